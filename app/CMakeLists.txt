@@ -1,0 +1,21 @@
+# app: command line, image and video writers, image comparison, ImGui panel and viewer.
+# Built-in scenes: assets/scenes/*.yaml compiled into the binary.
+file(GLOB KINVIZ_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.yaml)
+set(EMBEDDED_SCENES_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp)
+add_custom_command(
+  OUTPUT ${EMBEDDED_SCENES_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED_SCENES_CPP} -DSCENES="${KINVIZ_SCENES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenes.cmake
+  DEPENDS ${KINVIZ_SCENES} ${PROJECT_SOURCE_DIR}/cmake/embed_scenes.cmake
+  COMMENT "Embedding built-in scenes")
+
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(kinviz_app STATIC ${APP_SOURCES} ${EMBEDDED_SCENES_CPP})
+target_include_directories(kinviz_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(kinviz_app PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(kinviz_app PUBLIC kinematics render PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
+                      PkgConfig::SDL2 PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::GL Threads::Threads)
+
+add_executable(kinviz main.cpp)
+target_link_libraries(kinviz PRIVATE kinviz_app)

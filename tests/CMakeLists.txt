@@ -1,0 +1,32 @@
+# One test executable per tests/<module>/*_test.cpp, linked against that module's library.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(kinviz_test_main STATIC test_main.cpp)
+target_include_directories(kinviz_test_main PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kinviz_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
+target_compile_definitions(kinviz_test_main PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           KINVIZ_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+function(kinviz_add_tests module library)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  foreach(src ${tests})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE kinviz_test_main ${library})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
+                         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  endforeach()
+endfunction()
+
+kinviz_add_tests(kinematics kinematics)
+kinviz_add_tests(render render)
+kinviz_add_tests(app kinviz_app)
+
+# Command-line tests: shell scripts tests/cli/*.sh run against the built binary.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${cli_tests})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:kinviz> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endforeach()
