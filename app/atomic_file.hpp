@@ -1,0 +1,65 @@
+#pragma once
+// Atomic file output: write under a temporary name in the destination folder, flush it to disk,
+// then rename it over the final name. A reader never sees a half-written file, and a failure
+// (full disk, unwritable folder) leaves neither the final file nor the temporary behind.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+namespace kinviz {
+
+/// A system failure (disk full, folder not writable, external tool missing or failing); the
+/// message names the file or tool and the OS reason. The command line maps it to exit status 1.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Returns "PATH: WHAT: strerror(err)", the message format of every IoError about a file.
+std::string ioErrorMessage(const std::filesystem::path& path, const std::string& what, int err);
+
+/// Returns a fresh temporary name next to `path` (same folder, hidden, unique per process and
+/// call, keeping the extension), e.g. "out/.frame_0001.png.tmp-1234-7.png".
+std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
+
+/// A file being written atomically: bytes go to a temporary file in the destination folder;
+/// commit() fsyncs, closes and renames it to the final path. Destroying an uncommitted
+/// AtomicFile removes the temporary.
+class AtomicFile {
+ public:
+  /// Creates the temporary next to `path`; throws IoError if the folder is not writable.
+  explicit AtomicFile(std::filesystem::path path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  /// Appends bytes to the temporary; throws IoError (e.g. disk full) naming the final path.
+  void write(std::span<const std::uint8_t> bytes);
+  /// Flushes to disk, closes and renames onto the final path; throws IoError on any failure.
+  void commit();
+
+  /// The final path.
+  const std::filesystem::path& path() const { return path_; }
+  /// The temporary path (exists until commit() or destruction).
+  const std::filesystem::path& temporaryPath() const { return tempPath_; }
+
+ private:
+  void discard() noexcept;
+
+  std::filesystem::path path_;
+  std::filesystem::path tempPath_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+/// Writes `bytes` to `path` atomically (see AtomicFile); throws IoError on failure.
+void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+
+/// Renames `from` onto `to` and fsyncs the folder of `to`; throws IoError naming `to`.
+void renameAtomic(const std::filesystem::path& from, const std::filesystem::path& to);
+
+}  // namespace kinviz

@@ -1,0 +1,54 @@
+#pragma once
+// PNG output and input. Encoding is a small writer on libdeflate (fast zlib levels, one cheap
+// filter choice per row); decoding uses libpng and accepts every colour type and bit depth.
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+
+namespace kinviz {
+
+/// A file that is not a valid PNG (or cannot be read); the message starts with the file name.
+class PngFormatError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The PNG row filter the encoder applies (PNG spec section 9).
+enum class PngFilter {
+  None,     ///< raw bytes
+  Sub,      ///< difference to the pixel on the left
+  Up,       ///< difference to the pixel above
+  Paeth,    ///< Paeth predictor
+  Adaptive  ///< per row: the one of None/Sub/Up/Paeth with the least sum of |signed bytes|
+};
+
+/// Encoder settings; the defaults are the measured best speed/size trade for rendered frames.
+struct PngOptions {
+  int level = 2;                           ///< libdeflate level, 0 (store) .. 12
+  PngFilter filter = PngFilter::Adaptive;  ///< row filter
+  bool dropOpaqueAlpha = true;             ///< write RGB when every alpha is 255
+};
+
+/// Returns the PNG file bytes for `image` (RGBA8, or RGB8 if opaque and allowed); needs
+/// width, height >= 1 and rgba.size() == width * height * 4, else throws std::invalid_argument.
+std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions& options = {});
+
+/// Encodes `image` and writes it to `path` atomically; throws IoError naming the file.
+void writePng(const std::filesystem::path& path, const render::Image& image,
+              const PngOptions& options = {});
+
+/// Decodes PNG bytes (any colour type, bit depth 1..16, palette, tRNS, interlace) to RGBA8,
+/// without gamma conversion; `name` prefixes error messages. Throws PngFormatError.
+render::Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name = "<memory>");
+
+/// Reads and decodes the PNG file at `path`; throws PngFormatError ("FILE: not a PNG file",
+/// "FILE: cannot read: No such file or directory", ...).
+render::Image readPng(const std::filesystem::path& path);
+
+}  // namespace kinviz
