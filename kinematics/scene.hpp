@@ -1,0 +1,122 @@
+#pragma once
+// A scene: the mechanism model plus what the pictures show (bodies, layers, camera hints),
+// read from a YAML scene file (docs/scene-format.md).
+
+#include <Eigen/Core>
+#include <array>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kinematics/model.hpp"
+
+namespace kinviz {
+
+/// Bad scene input: what() is "file:line:col: message" (line and column 1-based).
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::string file, int line, int column, std::string message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string message_;
+};
+
+using Rgba = std::array<float, 4>;
+
+/// A solid attached to a frame. Link: a bar from `from` to `to` (frame coordinates) of the
+/// given width. Others: the shape of render/draw_list.hpp with `size`, placed by (R, offset).
+struct BodySpec {
+  std::string name;
+  int frame = 0;
+  std::string shape = "box";  ///< box cylinder sphere capsule cone link
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();
+  Eigen::Vector3d to = Eigen::Vector3d::UnitX();
+  double width = 0.08;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  Rgba color{0.36f, 0.55f, 0.85f, 1.0f};
+};
+
+/// v_Q = v_P + omega x r_PQ drawn as a vector sum at Q.
+struct VelocitySum {
+  int point = -1;  ///< Q
+  int base = -1;   ///< P
+  int frame = 0;   ///< the body both are fixed to (its omega)
+};
+
+/// Which quantities the pictures draw.
+struct DisplaySpec {
+  std::vector<int> frames;  ///< triads (frame indices)
+  double frame_size = 0.3;  ///< triad axis length (world units)
+  bool labels = true;
+  bool vectors = true;  ///< the scene's declared vectors
+  std::vector<int> points;
+  std::vector<int> velocity;          ///< points
+  std::vector<int> acceleration;      ///< points
+  std::vector<int> angular_velocity;  ///< frames
+  std::vector<VelocitySum> velocity_sums;
+  std::vector<int> traces;                     ///< points
+  std::vector<int> icr;                        ///< frames (relative to I)
+  std::vector<std::pair<int, int>> centrodes;  ///< (frame, relative_to)
+  std::vector<int> instant_centres;  ///< frames of one planar mechanism (all pairs; 0 = ground)
+  std::vector<int> screw_axes;       ///< frames
+  bool grid = true;
+  double velocity_scale = 0.25;          ///< world units per m/s
+  double acceleration_scale = 0.08;      ///< world units per m/s^2
+  double angular_velocity_scale = 0.25;  ///< world units per rad/s
+  bool planar = true;  ///< the mechanism moves in the xy plane (orthographic front view)
+};
+
+/// Camera hints; anything unset is chosen by auto-framing.
+struct CameraSpec {
+  std::optional<bool> orthographic;
+  std::optional<Eigen::Vector3d> eye;
+  std::optional<Eigen::Vector3d> target;
+  std::optional<Eigen::Vector3d> up;
+  std::optional<double> half_height;
+  double fovy_deg = 35.0;
+  double azimuth_deg = -60.0;   ///< orbit: around I's z axis, from +x
+  double elevation_deg = 25.0;  ///< orbit: above the xy plane
+  double margin = 0.12;         ///< auto-framing margin, fraction of the view
+};
+
+/// A loaded scene.
+struct Scene {
+  std::string name;
+  std::string title;
+  std::string description;
+  std::string source;  ///< file name or "builtin:NAME" for messages
+  std::map<std::string, double, std::less<>> parameters;
+  Model model;
+  std::vector<BodySpec> bodies;
+  DisplaySpec show;
+  CameraSpec camera;
+  double fps = 30.0;
+  std::vector<double> figure_times;  ///< default times of `kinviz figure`
+};
+
+/// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.
+struct Override {
+  std::string name;
+  std::string value;
+};
+
+/// Parses a scene from YAML text; `source` names it in error messages. Throws SceneError.
+Scene parseScene(const std::string& yaml, const std::string& source,
+                 const std::vector<Override>& overrides = {});
+
+/// Reads and parses a scene file. Throws SceneError (also when the file cannot be read).
+Scene loadSceneFile(const std::string& path, const std::vector<Override>& overrides = {});
+
+}  // namespace kinviz
