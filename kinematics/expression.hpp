@@ -1,0 +1,121 @@
+#pragma once
+// Motion expressions: closed-form functions of time t written in scene files, such as
+// "pi/4 + 0.5*sin(2*t)" or "a1 * cos(w*t)^2", compiled once into a flat instruction array and
+// evaluated to a Jet (value and exact first and second time derivatives, forward-mode AD).
+//
+// Grammar (lowest to highest precedence):
+//   sum     := product (('+' | '-') product)*
+//   product := signed (('*' | '/') signed)*
+//   signed  := ('-' | '+') signed | power
+//   power   := primary ('^' signed)?        right-associative, binds tighter than unary minus:
+//                                           -2^2 = -4, 2^3^2 = 2^9, 2^-1 = 0.5
+//   primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
+// Numbers: 123, 1.5, 1e-3, .5, 5.  Names: t (time), pi, e (these three are reserved), and the
+// scene parameters given at parse time. Functions: sin cos tan asin acos atan atan2(y, x) sinh
+// cosh tanh sqrt exp log abs sign min(a, b) max(a, b) pow(a, b).
+//
+// Parameters are bound when parsing and folded into constants together with every constant
+// sub-expression; to change a parameter, parse the text again.
+//
+// Derivatives at points where a function is not differentiable (a one-sided choice, never NaN):
+//   abs(u) at u = 0        derivatives of +u (the branch u >= 0);
+//   min(a, b), max(a, b)   on a tie, the first argument's derivatives;
+//   sign(u)                derivatives 0 everywhere (sign(0) = 0);
+//   sqrt(u), u^c (c not an integer) at u = 0, asin/acos at u = +-1: the derivative terms that
+//                          blow up are +-infinity (an inner derivative that is exactly 0 cancels
+//                          its infinite factor, so e.g. sqrt(t^4) at t = 0 gives {0, 0, inf});
+//   atan2(0, 0)            value as std::atan2, derivatives +infinity.
+// Domain errors (log of a negative number, asin(2), a negative base with a non-integer exponent,
+// division by zero) make evaluate() return non-finite values, as IEEE arithmetic does;
+// evaluateChecked() instead throws an ExpressionError naming the operation and its column.
+// A variable exponent uses a^b = exp(b log a) and so needs a > 0; an integer-valued constant
+// exponent works for every base, e.g. (-2)^3 = -8 and t^2 at t < 0.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kinematics/jet.hpp"
+
+namespace kinviz {
+
+/// Error in an expression: a parse error or a failed checked evaluation, with its 1-based column.
+class ExpressionError : public std::runtime_error {
+ public:
+  /// Builds the error; what() reads "column C: DETAIL in 'TEXT'".
+  ExpressionError(std::string detail, std::string_view text, int column);
+
+  /// 1-based column (in characters) inside the expression text where the problem is.
+  int column() const { return column_; }
+  /// The message without the column and the expression text.
+  const std::string& detail() const { return detail_; }
+  /// The expression text the error is about.
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string detail_;
+  std::string text_;
+  int column_;
+};
+
+/// Scene parameters by name, as handed to Expression::parse.
+using ParameterMap = std::map<std::string, double, std::less<>>;
+/// Looks a scene parameter up by name; std::nullopt when there is no such parameter.
+using ParameterLookup = std::function<std::optional<double>(std::string_view)>;
+
+/// A compiled expression of time t; a small copyable value type. Default: the constant 0.
+class Expression {
+ public:
+  /// The constant expression "0".
+  Expression();
+
+  /// Parses text with the given parameters; throws ExpressionError on any syntax or name error.
+  static Expression parse(std::string_view text, const ParameterMap& parameters = {});
+  /// Parses text with parameters from lookup; knownNames feed the "did you mean" suggestions.
+  static Expression parseWith(std::string_view text, const ParameterLookup& lookup,
+                              const std::vector<std::string>& knownNames = {});
+
+  /// f(t), f'(t), f''(t); never allocates. Non-finite results signal a domain error (see top).
+  Jet evaluate(double t) const;
+  /// Like evaluate, but throws ExpressionError (with the column of the failing operation) as
+  /// soon as any operation produces a non-finite value or derivative.
+  Jet evaluateChecked(double t) const;
+  /// f(t) alone (the same number as evaluate(t).v).
+  double value(double t) const { return evaluate(t).v; }
+
+  /// True when the compiled program still reads t (false for constants, e.g. "pi/4 + k").
+  bool dependsOnTime() const { return dependsOnTime_; }
+  /// The source text as given to parse.
+  std::string_view text() const { return text_; }
+  /// Names of the scene parameters the text uses, sorted, each once.
+  const std::vector<std::string>& parameterNames() const { return parameterNames_; }
+  /// Number of instructions after constant folding (1 for a constant expression).
+  std::size_t instructionCount() const { return code_.size(); }
+
+  /// Opcodes of the compiled program (an implementation detail, public for the .cpp helpers).
+  enum class Op : std::uint8_t;
+  /// One instruction: an opcode with an immediate (constant, exponent) and its source column.
+  struct Instruction {
+    double imm = 0.0;
+    std::int32_t column = 1;
+    Op op{};
+  };
+
+ private:
+  friend class ExpressionParser;
+  template <bool kChecked>
+  Jet run(double t) const;
+
+  std::string text_;
+  std::vector<Instruction> code_;
+  std::vector<std::string> parameterNames_;
+  int maxStack_ = 1;
+  bool dependsOnTime_ = false;
+};
+
+}  // namespace kinviz
