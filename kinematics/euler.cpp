@@ -50,7 +50,9 @@ double angleAbout(int axis, const Eigen::Matrix3d& M) {
   return std::atan2(M(p, n) - M(n, p), M(n, n) + M(p, p));
 }
 
-EulerAngles intrinsicAngles(const std::array<int, 3>& ax, const Eigen::Matrix3d& R) {
+// Intrinsic angles of R; at gimbal lock the first (zeroFirst) or the last angle is set to ~0.
+EulerAngles intrinsicAngles(const std::array<int, 3>& ax, const Eigen::Matrix3d& R,
+                            bool zeroFirst) {
   const int i = ax[0];
   const int j = ax[1];
   const int k = ax[2];
@@ -74,7 +76,15 @@ EulerAngles intrinsicAngles(const std::array<int, 3>& ax, const Eigen::Matrix3d&
     if (!out.singular) q1 = std::atan2(R(j, i), -eps * R(l, i));
   }
   const Eigen::Matrix3d R2 = rot(j, q2);
-  // At gimbal lock R * R_j(q2)^T is a pure turn about axis i by q1 +/- q3: take it all as q1.
+  if (out.singular && zeroFirst) {
+    // At gimbal lock R_j(q2)^T R is a pure turn about axis k by q3 +/- q1: take it all as q3,
+    // then q1 (~0) from what remains, for an exact reconstruction.
+    const double q3 = angleAbout(k, R2.transpose() * R);
+    q1 = angleAbout(i, R * (R2 * rot(k, q3)).transpose());
+    out.angles = Eigen::Vector3d(q1, q2, q3);
+    return out;
+  }
+  // At gimbal lock R R_j(q2)^T is a pure turn about axis i by q1 +/- q3: take it all as q1.
   if (out.singular) q1 = angleAbout(i, R * R2.transpose());
   // q3 from what remains: exact reconstruction even where q1 is poorly conditioned.
   const double q3 = angleAbout(k, R2.transpose() * rot(i, q1).transpose() * R);
@@ -252,7 +262,8 @@ Eigen::Matrix3d eulerToRotation(const EulerSequence& sequence, const Eigen::Vect
 EulerAngles rotationToEuler(const EulerSequence& sequence, const Eigen::Matrix3d& R_IB) {
   requireValid(sequence, "rotationToEuler");
   requireRotationMatrix(R_IB, "rotationToEuler");
-  EulerAngles out = intrinsicAngles(intrinsicAxes(sequence), R_IB);
+  // The sequence's third angle is the intrinsic form's first one for extrinsic sequences.
+  EulerAngles out = intrinsicAngles(intrinsicAxes(sequence), R_IB, !sequence.intrinsic);
   out.angles = intrinsicOrder(sequence, out.angles);
   return out;
 }

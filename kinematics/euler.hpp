@@ -20,8 +20,9 @@
 namespace kinviz {
 
 /// |cos q2| (Tait-Bryan) or |sin q2| (proper Euler) below which a configuration is singular
-/// (gimbal lock: the first and third axes are parallel; |det E| equals this quantity).
-inline constexpr double kEulerSingularityTolerance = 1e-9;
+/// (gimbal lock: the first and third axes are parallel; |det E| equals this quantity). Choosing
+/// the gimbal-lock solution there changes the reconstructed matrix by at most about this much.
+inline constexpr double kEulerSingularityTolerance = 1e-12;
 
 /// An Euler axis sequence: three axes, consecutive axes different, intrinsic or extrinsic.
 struct EulerSequence {
