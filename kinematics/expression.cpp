@@ -70,20 +70,27 @@ bool isBinary(Op op) {
 // ---------------------------------------------------------------------------------------------
 // Jet arithmetic for the operations with singular points.
 
-// Chain rule that never forms 0 * inf: an inner derivative that is exactly 0 cancels its factor,
-// and an infinite g'' term dominates a g' term (g'' is the more singular one at a power-type
-// singularity), so the result is +-inf where the true derivative blows up, never NaN.
+// Chain rule for functions with a singular point (g' or g'' infinite there), never forming
+// 0 * inf. An infinite g' with a moving argument (u' != 0) gives the one-sided +-inf
+// derivatives, the g'' term dominating the g' term in q''. An infinite g' with u' = 0 leaves the
+// derivatives undetermined by u', u'' (sqrt(t^2) has a kink at 0): they are reported as +inf.
+// A finite g' with an infinite g'' and u' = 0 has the finite limit, as for (t^2)^1.5 at 0.
 Jet chainSingular(Jet a, double g, double g1, double g2) {
-  const double d = a.d == 0.0 ? 0.0 : g1 * a.d;
+  if (std::isinf(g1)) {
+    if (a.d == 0.0) return {g, kInf, kInf};
+    const double s2 = g2 * a.d * a.d;
+    const double s1 = a.dd == 0.0 ? 0.0 : g1 * a.dd;
+    return {g, g1 * a.d, std::isinf(s2) ? s2 : s2 + s1};
+  }
   const double s2 = a.d == 0.0 ? 0.0 : g2 * a.d * a.d;
-  const double s1 = a.dd == 0.0 ? 0.0 : g1 * a.dd;
-  return {g, d, std::isinf(s2) ? s2 : s2 + s1};
+  return {g, g1 * a.d, s2 + g1 * a.dd};
 }
 
 Jet sqrtJet(Jet a) {
-  const double r = std::sqrt(a.v);
+  const double u = a.v + 0.0;  // -0 becomes +0, so that 1/sqrt(u) is +inf there
+  const double r = std::sqrt(u);
   const double g1 = 0.5 / r;
-  return chainSingular(a, r, g1, -0.5 * g1 / a.v);
+  return chainSingular(a, r, g1, -0.5 * g1 / u);
 }
 
 Jet asinJet(Jet a) {
@@ -344,6 +351,12 @@ int editDistance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
+std::size_t commonPrefix(std::string_view a, std::string_view b) {
+  std::size_t n = 0;
+  while (n < a.size() && n < b.size() && a[n] == b[n]) ++n;
+  return n;
+}
+
 // The closest candidate to name within a small edit distance, or empty.
 std::string closestName(std::string_view name, const std::vector<std::string>& candidates) {
   const int limit = name.size() <= 3 ? 1 : 2;
@@ -352,10 +365,11 @@ std::string closestName(std::string_view name, const std::vector<std::string>& c
   for (const std::string& c : candidates) {
     if (c == name) continue;
     const int dist = editDistance(name, c);
-    if (dist < best_distance && dist < static_cast<int>(name.size())) {
-      best = c;
-      best_distance = dist;
-    }
+    if (dist >= static_cast<int>(name.size()) || dist > best_distance) continue;
+    // Ties go to the candidate sharing the longer prefix ("sinn": "sin" before "sign").
+    if (dist == best_distance && commonPrefix(name, c) <= commonPrefix(name, best)) continue;
+    best = c;
+    best_distance = dist;
   }
   return best;
 }
@@ -761,6 +775,14 @@ class ExpressionParser {
   void emitBinary(Op op, std::size_t left, std::size_t right, int column) {
     const bool left_const = isSingleConst(left, right);
     const bool right_const = isSingleConst(right, code_.size());
+    if (op == Op::kPow && right_const) {
+      // A constant exponent: integer powers work for every base, others need a base >= 0.
+      const double c = code_[right].imm;
+      const Op fused = (c == std::trunc(c) && std::fabs(c) <= 1e9) ? Op::kPowInt : Op::kPowC;
+      code_.pop_back();
+      emitUnary(fused, left, c, column);
+      return;
+    }
     if (left_const && right_const) {
       const Jet a = Jet::constant(code_[left].imm);
       const Jet b = Jet::constant(code_[right].imm);
@@ -783,9 +805,6 @@ class ExpressionParser {
           break;
         case Op::kDiv:
           fused = Op::kDivC;
-          break;
-        case Op::kPow:
-          fused = (c == std::trunc(c) && std::fabs(c) <= 1e9) ? Op::kPowInt : Op::kPowC;
           break;
         default:
           break;

@@ -21,9 +21,11 @@
 //   abs(u) at u = 0        derivatives of +u (the branch u >= 0);
 //   min(a, b), max(a, b)   on a tie, the first argument's derivatives;
 //   sign(u)                derivatives 0 everywhere (sign(0) = 0);
-//   sqrt(u), u^c (c not an integer) at u = 0, asin/acos at u = +-1: the derivative terms that
-//                          blow up are +-infinity (an inner derivative that is exactly 0 cancels
-//                          its infinite factor, so e.g. sqrt(t^4) at t = 0 gives {0, 0, inf});
+//   sqrt(u), u^c (0 < c < 1) at u = 0, asin/acos at u = +-1, where the derivative is infinite:
+//                          +-infinity when the argument moves (u' != 0), e.g. sqrt(t) at 0 gives
+//                          {0, +inf, -inf}; +infinity when u' = 0 leaves them undetermined, e.g.
+//                          sqrt(t^2) at 0 (a kink) gives {0, +inf, +inf};
+//   u^c (c > 1, not an integer) at u = 0: the finite limits, e.g. (t^2)^1.5 at 0 gives {0, 0, 0};
 //   atan2(0, 0)            value as std::atan2, derivatives +infinity.
 // Domain errors (log of a negative number, asin(2), a negative base with a non-integer exponent,
 // division by zero) make evaluate() return non-finite values, as IEEE arithmetic does;
