@@ -40,8 +40,10 @@ std::string ioErrorMessage(const std::filesystem::path& path, const std::string&
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
   const unsigned long n = g_tempCounter.fetch_add(1);
-  std::string name = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                     std::to_string(n) + path.extension().string();
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(n);
+  name += path.extension().string();
   return path.parent_path() / name;
 }
 

@@ -40,22 +40,20 @@ class CompressorCache {
   std::array<libdeflate_compressor*, 13> compressors_{};
 };
 
-void putU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  out.push_back(static_cast<std::uint8_t>(v >> 24));
-  out.push_back(static_cast<std::uint8_t>(v >> 16));
-  out.push_back(static_cast<std::uint8_t>(v >> 8));
-  out.push_back(static_cast<std::uint8_t>(v));
+void putU32(std::uint8_t* out, std::uint32_t v) {
+  out[0] = static_cast<std::uint8_t>(v >> 24);
+  out[1] = static_cast<std::uint8_t>(v >> 16);
+  out[2] = static_cast<std::uint8_t>(v >> 8);
+  out[3] = static_cast<std::uint8_t>(v);
 }
 
-// Appends a chunk: length, type, data, CRC-32 over type and data.
-void putChunk(std::vector<std::uint8_t>& out, const char type[4], const std::uint8_t* data,
-              std::size_t size) {
-  putU32(out, static_cast<std::uint32_t>(size));
-  const std::size_t typeAt = out.size();
-  out.insert(out.end(), type, type + 4);
-  out.insert(out.end(), data, data + size);
-  const std::uint32_t crc = libdeflate_crc32(0, out.data() + typeAt, size + 4);
-  putU32(out, crc);
+// Completes the chunk at `chunk` whose `size` data bytes are already in place after the 8-byte
+// header: writes length and type, and the CRC-32 over type and data. Returns the chunk's end.
+std::uint8_t* finishChunk(std::uint8_t* chunk, const char type[4], std::size_t size) {
+  putU32(chunk, static_cast<std::uint32_t>(size));
+  std::memcpy(chunk + 4, type, 4);
+  putU32(chunk + 8 + size, libdeflate_crc32(0, chunk + 4, size + 4));
+  return chunk + 12 + size;
 }
 
 inline std::uint8_t paeth(int a, int b, int c) {
@@ -288,28 +286,29 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
 
   thread_local CompressorCache cache;
   libdeflate_compressor* compressor = cache.get(options.level);
-  std::vector<std::uint8_t> zdata(libdeflate_zlib_compress_bound(compressor, filtered.size()));
+  // Layout: signature (8), IHDR (12 + 13), IDAT (12 + zlib stream), IEND (12). The zlib stream
+  // is compressed straight into place.
+  constexpr std::size_t kIdatData = 8 + 25 + 8;
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered.size());
+  std::vector<std::uint8_t> png(kIdatData + bound + 4 + 12);
   const std::size_t zsize = libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(),
-                                                     zdata.data(), zdata.size());
+                                                     png.data() + kIdatData, bound);
   if (zsize == 0) throw std::runtime_error("encodePng: libdeflate output exceeded its bound");
 
-  std::vector<std::uint8_t> png;
-  png.reserve(zsize + 64);
   static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  png.insert(png.end(), kSignature, kSignature + 8);
-  std::uint8_t ihdr[13];
-  for (int i = 0; i < 4; ++i) {
-    ihdr[i] = static_cast<std::uint8_t>(w >> (24 - 8 * i));
-    ihdr[4 + i] = static_cast<std::uint8_t>(h >> (24 - 8 * i));
-  }
-  ihdr[8] = 8;            // bit depth
-  ihdr[9] = rgb ? 2 : 6;  // colour type: truecolour, or truecolour with alpha
-  ihdr[10] = 0;           // deflate
-  ihdr[11] = 0;           // adaptive filtering
-  ihdr[12] = 0;           // no interlace
-  putChunk(png, "IHDR", ihdr, sizeof(ihdr));
-  putChunk(png, "IDAT", zdata.data(), zsize);
-  putChunk(png, "IEND", nullptr, 0);
+  std::memcpy(png.data(), kSignature, 8);
+  std::uint8_t* ihdr = png.data() + 8;
+  putU32(ihdr + 8, static_cast<std::uint32_t>(w));
+  putU32(ihdr + 12, static_cast<std::uint32_t>(h));
+  ihdr[16] = 8;            // bit depth
+  ihdr[17] = rgb ? 2 : 6;  // colour type: truecolour, or truecolour with alpha
+  ihdr[18] = 0;            // deflate
+  ihdr[19] = 0;            // adaptive filtering
+  ihdr[20] = 0;            // no interlace
+  std::uint8_t* idat = finishChunk(ihdr, "IHDR", 13);
+  std::uint8_t* iend = finishChunk(idat, "IDAT", zsize);
+  std::uint8_t* end = finishChunk(iend, "IEND", 0);
+  png.resize(static_cast<std::size_t>(end - png.data()));
   return png;
 }
 

@@ -28,11 +28,12 @@ enum class PngFilter {
   Adaptive  ///< per row: the one of None/Sub/Up/Paeth with the least sum of |signed bytes|
 };
 
-/// Encoder settings; the defaults are the measured best speed/size trade for rendered frames.
+/// Encoder settings; the defaults are the measured best speed/size trade for rendered frames
+/// (bench/png_bench.cpp: level 2 + Sub is as small as the adaptive choice and faster).
 struct PngOptions {
-  int level = 2;                           ///< libdeflate level, 0 (store) .. 12
-  PngFilter filter = PngFilter::Adaptive;  ///< row filter
-  bool dropOpaqueAlpha = true;             ///< write RGB when every alpha is 255
+  int level = 2;                      ///< libdeflate level, 0 (store) .. 12
+  PngFilter filter = PngFilter::Sub;  ///< row filter
+  bool dropOpaqueAlpha = true;        ///< write RGB when every alpha is 255
 };
 
 /// Returns the PNG file bytes for `image` (RGBA8, or RGB8 if opaque and allowed); needs

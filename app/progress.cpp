@@ -28,8 +28,10 @@ std::string formatProgress(int done, int total, double elapsedSeconds, int width
   const int clampedDone = std::clamp(done, 0, std::max(total, 0));
   const double fraction = total > 0 ? static_cast<double>(clampedDone) / total : 1.0;
   const int filled = static_cast<int>(std::floor(fraction * width));
-  std::string bar = "[" + std::string(static_cast<std::size_t>(filled), '#') +
-                    std::string(static_cast<std::size_t>(width - filled), '.') + "]";
+  std::string bar = "[";
+  bar.append(static_cast<std::size_t>(filled), '#');
+  bar.append(static_cast<std::size_t>(width - filled), '.');
+  bar += ']';
   const int digits = static_cast<int>(std::to_string(std::max(total, 0)).size());
   char counts[64];
   std::snprintf(counts, sizeof(counts), " %*d/%d", digits, clampedDone, total);
