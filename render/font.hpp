@@ -1,0 +1,82 @@
+#pragma once
+// TrueType fonts through stb_truetype: glyph lookup, metrics in pixels and signed distance
+// field bitmaps. No GL. The DejaVu Sans family (fonts-dejavu-core) is located at run time.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kinviz::render {
+
+/// The four faces of a family.
+enum class FontStyle { Regular, Bold, Italic, BoldItalic };
+
+/// Font style from bold / italic flags.
+FontStyle fontStyle(bool bold, bool italic);
+
+/// Glyph metrics at one pixel size, y down from the baseline (so y0 < 0 is above it).
+struct GlyphMetrics {
+  float advance = 0;  ///< pen advance in pixels
+  float x0 = 0, y0 = 0, x1 = 0,
+        y1 = 0;  ///< ink box relative to the pen position; empty if x0 >= x1
+};
+
+/// A single-channel signed distance field of one glyph: value 128 on the outline, larger
+/// inside, falling by sdf_per_pixel per pixel; (x_offset, y_offset) places its top-left corner
+/// relative to the pen position (y down).
+struct GlyphSdf {
+  int width = 0, height = 0;
+  int x_offset = 0, y_offset = 0;
+  float sdf_per_pixel = 0;
+  std::vector<std::uint8_t> values;  ///< width * height, rows top-down
+};
+
+/// One TrueType face loaded from a file.
+class Font {
+ public:
+  /// Loads the font file; throws std::runtime_error naming the file when it cannot be read or
+  /// parsed.
+  explicit Font(const std::string& path);
+  ~Font();
+  Font(const Font&) = delete;
+  Font& operator=(const Font&) = delete;
+
+  /// Glyph index of a Unicode code point (0 = missing glyph).
+  int glyphIndex(char32_t codepoint) const;
+  /// Metrics of a glyph at a pixel size (size = ascent - descent, the line height).
+  GlyphMetrics metrics(int glyph, float size_px) const;
+  /// Kerning adjustment in pixels between two consecutive glyphs.
+  float kerning(int left, int right, float size_px) const;
+  /// Ascent above the baseline in pixels (positive).
+  float ascent(float size_px) const;
+  /// Descent below the baseline in pixels (positive).
+  float descent(float size_px) const;
+  /// SDF bitmap of a glyph at a pixel size with `padding` pixels of distance range outside.
+  GlyphSdf sdf(int glyph, float size_px, int padding) const;
+  /// The file this face was loaded from.
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Impl;
+  std::string path_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Full path of a font file found in the usual font directories ($KINVIZ_FONT_DIR first);
+/// throws std::runtime_error listing the places searched and the package to install.
+std::string findFontFile(const std::string& file_name);
+
+/// DejaVu Sans in its four styles, loaded on first use.
+class FontSet {
+ public:
+  /// Locates and loads DejaVuSans{,-Bold,-Oblique,-BoldOblique}.ttf; throws when missing.
+  FontSet();
+  /// The face of a style.
+  const Font& face(FontStyle style) const { return *faces_[static_cast<int>(style)]; }
+
+ private:
+  std::unique_ptr<Font> faces_[4];
+};
+
+}  // namespace kinviz::render
