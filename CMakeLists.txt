@@ -15,6 +15,11 @@ option(KINVIZ_BUILD_TESTS "Build the test suite" ON)
 option(KINVIZ_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O3 (GCC bug
+# 105329); the warning says nothing about our code there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(KINVIZ_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,12 +1,60 @@
 #include "app/cli.hpp"
 
 #include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/compare_command.hpp"
+#include "app/scene_commands.hpp"
+#include "kinematics/did_you_mean.hpp"
+#include "kinematics/version.hpp"
 
 namespace kinviz {
 
-int runCli(int, char**) {
-  std::puts("kinviz: under construction");
-  return 0;
+namespace {
+
+const char* kUsage =
+    "usage: kinviz [COMMAND] [ARGS...]\n"
+    "\n"
+    "With no command: renders the default example two_link to out/two_link/.\n"
+    "\n"
+    "commands:\n"
+    "  examples                 list the built-in example scenes\n"
+    "  check SCENE              validate a scene and summarise it\n"
+    "  eval SCENE --time T      print the state at time T (--json for JSON)\n"
+    "  compare A.png B.png      compare two images (rms, max, perceptual)\n"
+    "\n"
+    "SCENE is a built-in example name (see 'kinviz examples') or a path to a YAML file.\n"
+    "Every command has --help.\n";
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+  std::vector<std::string> words(argv + 1, argv + argc);
+  if (words.empty()) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  const std::string command = words.front();
+  const std::vector<std::string> rest(words.begin() + 1, words.end());
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (command == "--version") {
+    std::printf("kinviz %s\n", std::string(version()).c_str());
+    return 0;
+  }
+  if (command == "examples") return runExamples(rest);
+  if (command == "check") return runCheck(rest);
+  if (command == "eval") return runEval(rest);
+  if (command == "compare") return runCompare(rest);
+  const std::vector<std::string> commands = {"examples", "check", "eval", "compare"};
+  std::cerr << "kinviz: unknown command '" << command << "'" << didYouMean(command, commands)
+            << "\n"
+            << kUsage;
+  return 2;
 }
 
 }  // namespace kinviz

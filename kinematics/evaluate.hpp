@@ -6,7 +6,7 @@
 // bases are integrated with RK4 on a fixed step grid, so a state at time t does not depend on
 // which times were evaluated before (frame ranges render byte-identical frames).
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <stdexcept>
 #include <vector>
 

@@ -2,7 +2,7 @@
 // Instantaneous centres of rotation (planar motion in the xy plane of I) and the
 // instantaneous screw axis (spatial motion).
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "kinematics/evaluate.hpp"

@@ -640,10 +640,15 @@ void Reader::readFrames(const YAML::Node& node) {
     const std::string name = text(require(f, "name", "frame"), "frame name");
     if (!names.insert(name).second) fail(f["name"], "duplicate frame name '" + name + "'");
   }
-  while (!pending.empty()) {
+  // (YAML::Node assignment copies the node's content, so track placement by index instead of
+  // erasing from the vector.)
+  std::vector<bool> placed(pending.size(), false);
+  std::size_t remaining = pending.size();
+  while (remaining > 0) {
     bool progress = false;
-    for (auto it = pending.begin(); it != pending.end();) {
-      const YAML::Node& f = *it;
+    for (std::size_t k = 0; k < pending.size(); ++k) {
+      if (placed[k]) continue;
+      const YAML::Node& f = pending[k];
       const std::string parent = f["parent"] ? text(f["parent"], "frame parent") : "I";
       if (!names.count(parent)) {
         std::vector<std::string> all(names.begin(), names.end());
@@ -651,10 +656,7 @@ void Reader::readFrames(const YAML::Node& node) {
                               "', which is not a frame" + didYouMean(parent, all));
       }
       const int parent_frame = m.frameIndex(parent);
-      if (parent_frame < 0) {
-        ++it;
-        continue;
-      }
+      if (parent_frame < 0) continue;
       Frame frame;
       frame.name = f["name"].Scalar();
       frame.label = f["label"] ? text(f["label"], "frame label") : frame.name;
@@ -667,14 +669,19 @@ void Reader::readFrames(const YAML::Node& node) {
                                     : Eigen::Matrix3d::Identity();
       addJoint(f, frame, m.frames[parent_frame].node, R, r);
       m.frames.push_back(frame);
-      it = pending.erase(it);
+      placed[k] = true;
+      --remaining;
       progress = true;
     }
     if (!progress) {
       std::string cycle;
-      for (const auto& f : pending)
-        cycle += (cycle.empty() ? "'" : ", '") + f["name"].Scalar() + "'";
-      fail(pending.front()["parent"], "frames " + cycle + " form a cycle of parents");
+      std::size_t first = pending.size();
+      for (std::size_t k = 0; k < pending.size(); ++k) {
+        if (placed[k]) continue;
+        if (first == pending.size()) first = k;
+        cycle += (cycle.empty() ? "'" : ", '") + pending[k]["name"].Scalar() + "'";
+      }
+      fail(pending[first]["parent"], "frames " + cycle + " form a cycle of parents");
     }
   }
 }

@@ -1,0 +1,65 @@
+#pragma once
+// A small command-line option parser shared by every kinviz command: positional arguments,
+// "--name value" / "--name=value" options and flags, unknown options rejected with the usage.
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace kinviz {
+
+/// Bad command-line input; the CLI prints it with the command's usage and exits 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Declared options of one command and, after parse(), their values.
+class Args {
+ public:
+  /// usage: the one-line synopsis, e.g. "kinviz eval SCENE --time T [--in FRAME] [--json]".
+  explicit Args(std::string usage) : usage_(std::move(usage)) {}
+
+  /// Declares an option taking a value; `repeatable` collects every occurrence (--set).
+  Args& option(const std::string& name, const std::string& help, bool repeatable = false);
+  /// Declares a flag without a value.
+  Args& flag(const std::string& name, const std::string& help);
+
+  /// Parses argv-style words (after the command word). Throws UsageError.
+  void parse(const std::vector<std::string>& words);
+
+  bool has(const std::string& name) const;
+  /// The last value of an option, if given.
+  std::optional<std::string> get(const std::string& name) const;
+  /// Every value of a repeatable option, in order.
+  std::vector<std::string> all(const std::string& name) const;
+  /// A value parsed as a number; throws UsageError naming the option when it is not one.
+  std::optional<double> number(const std::string& name) const;
+  std::optional<int> integer(const std::string& name) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+  bool helpRequested() const { return help_; }
+
+  const std::string& usage() const { return usage_; }
+  /// Usage line plus one line per option.
+  std::string help() const;
+
+ private:
+  struct Spec {
+    std::string help;
+    bool takes_value;
+    bool repeatable;
+  };
+  std::string usage_;
+  std::vector<std::string> order_;
+  std::map<std::string, Spec> specs_;
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> positional_;
+  bool help_ = false;
+};
+
+/// Parses "WxH" (e.g. 1920x1080, each 1..8192). Throws UsageError.
+std::pair<int, int> parseSize(const std::string& text, const std::string& option);
+
+}  // namespace kinviz

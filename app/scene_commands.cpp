@@ -1,0 +1,285 @@
+#include "app/scene_commands.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "app/args.hpp"
+#include "app/embedded_scenes.hpp"
+#include "app/scene_source.hpp"
+#include "kinematics/evaluate.hpp"
+#include "kinematics/icr.hpp"
+
+namespace kinviz {
+
+namespace {
+
+// Shortest text that reads back as the same double ("-0" printed as "0").
+std::string num(double v) {
+  if (v == 0.0) v = 0.0;
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string jsonVec(const Eigen::Vector3d& v) {
+  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
+}
+
+std::string jsonMat(const Eigen::Matrix3d& R) {
+  std::string s = "[";
+  for (int i = 0; i < 3; ++i) s += (i ? ", " : "") + jsonVec(R.row(i).transpose());
+  return s + "]";
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string textVec(const Eigen::Vector3d& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%12.6f %12.6f %12.6f)", v.x() == 0 ? 0.0 : v.x(),
+                v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
+  return buf;
+}
+
+// Reports a problem of the command line (usage) or of the scene (file:line:col) and returns 2.
+template <typename F>
+int guarded(const Args& args, F&& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
+    return 2;
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const LoopError& e) {
+    std::cerr << "kinviz: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+int runExamples(const std::vector<std::string>& words) {
+  Args args("kinviz examples");
+  return guarded(args, [&] {
+    args.parse(words);
+    if (args.helpRequested()) {
+      std::cout << args.help() << "Lists the built-in example scenes, one line each.\n";
+      return 0;
+    }
+    if (!args.positional().empty()) throw UsageError("examples takes no arguments");
+    for (const EmbeddedScene& s : embeddedScenes()) {
+      const Scene scene = parseScene(std::string(s.yaml), std::string(s.name) + ".yaml");
+      std::printf("%-16s %s\n", std::string(s.name).c_str(),
+                  (scene.title.empty() ? scene.description : scene.title).c_str());
+    }
+    return 0;
+  });
+}
+
+int runCheck(const std::vector<std::string>& words) {
+  Args args("kinviz check SCENE [--set NAME=VALUE ...]");
+  args.option("set", "override a parameter or a coordinate's motion", true);
+  return guarded(args, [&] {
+    args.parse(words);
+    if (args.helpRequested()) {
+      std::cout << args.help() << "Validates a scene and prints a summary.\n";
+      return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("check needs exactly one SCENE");
+    const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    const Model& m = scene.model;
+    int joints = 0;
+    for (std::size_t i = 1; i < m.frames.size(); ++i)
+      if (m.frames[i].joint_type != "fixed" && m.frames[i].joint_type != "intermediate") ++joints;
+    std::printf("%s: ok\n", scene.source.c_str());
+    std::printf("  title        %s\n", scene.title.c_str());
+    std::printf("  frames       %zu (including I)\n", m.frames.size());
+    std::printf("  joints       %d\n", joints);
+    for (std::size_t i = 1; i < m.frames.size(); ++i) {
+      const Frame& f = m.frames[i];
+      std::printf("    %-12s %-12s parent %s\n", f.name.c_str(), f.joint_type.c_str(),
+                  m.frames[f.parent_frame].name.c_str());
+    }
+    std::printf("  coordinates  %zu\n", m.coordinates.size());
+    static const char* kinds[] = {"constant", "expression", "keyframes", "solved", "linked"};
+    for (const Coordinate& c : m.coordinates) {
+      std::printf("    %-14s %s%s%s\n", c.name.c_str(), kinds[int(c.kind)],
+                  c.expression ? ": " : "",
+                  c.expression ? std::string(c.expression->text()).c_str() : "");
+    }
+    std::printf("  degrees of freedom  %d\n", m.degreesOfFreedom());
+    std::printf("  loops        %zu (%d equations)\n", m.loops.size(), m.loopEquationCount());
+    for (const LoopConstraint& l : m.loops) std::printf("    %s\n", l.name.c_str());
+    std::printf("  mobile bases %zu\n", m.bases.size());
+    std::printf("  points %zu, vectors %zu, bodies %zu\n", m.points.size(), m.vectors.size(),
+                scene.bodies.size());
+    std::printf("  time         %g .. %g s at %g frames/s\n", m.start_time, m.end_time, scene.fps);
+    return 0;
+  });
+}
+
+int runEval(const std::vector<std::string>& words) {
+  Args args("kinviz eval SCENE --time T [--in FRAME] [--json] [--set NAME=VALUE ...]");
+  args.option("time", "time in seconds (default: the scene's start time)")
+      .option("in", "express every vector in this frame (default I)")
+      .flag("json", "print JSON (schema in docs/eval-json.md)")
+      .option("set", "override a parameter or a coordinate's motion", true);
+  return guarded(args, [&] {
+    args.parse(words);
+    if (args.helpRequested()) {
+      std::cout << args.help()
+                << "Prints the state at time T: every frame's pose, angular velocity and\n"
+                   "acceleration, every point's position, velocity and acceleration, every\n"
+                   "vector, and the ICR of every frame in planar motion.\n";
+      return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("eval needs exactly one SCENE");
+    const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    const Model& m = scene.model;
+    const double t = args.number("time").value_or(m.start_time);
+    int in = 0;
+    if (const auto f = args.get("in")) {
+      in = m.frameIndex(*f);
+      if (in < 0) throw UsageError("--in '" + *f + "' is not a frame of the scene");
+    }
+    Data data(m);
+    evaluate(m, data, t);
+    const NodeState F = frameState(m, data, in);
+    const Eigen::Matrix3d R_FI = F.R_IN.transpose();
+    const auto pos = [&](const Eigen::Vector3d& I_r) -> Eigen::Vector3d {
+      return R_FI * (I_r - F.I_r_ON);
+    };
+    const bool json = args.has("json");
+    std::ostringstream os;
+    if (json) {
+      os << "{\n  \"scene\": " << jsonString(scene.name) << ",\n  \"time\": " << num(t)
+         << ",\n  \"expressed_in\": " << jsonString(m.frames[in].name) << ",\n  \"coordinates\": {";
+      for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+        const Jet& q = data.q[i];
+        os << (i ? ",\n" : "\n") << "    " << jsonString(m.coordinates[i].name)
+           << ": {\"q\": " << num(q.v) << ", \"qd\": " << num(q.d) << ", \"qdd\": " << num(q.dd)
+           << "}";
+      }
+      os << "\n  },\n  \"frames\": {";
+      for (std::size_t i = 0; i < m.frames.size(); ++i) {
+        const NodeState s = frameState(m, data, int(i));
+        os << (i ? ",\n" : "\n") << "    " << jsonString(m.frames[i].name) << ": {\n"
+           << "      \"position\": " << jsonVec(pos(s.I_r_ON)) << ",\n"
+           << "      \"rotation\": " << jsonMat(R_FI * s.R_IN) << ",\n"
+           << "      \"angular_velocity\": " << jsonVec(R_FI * s.I_omega_IN) << ",\n"
+           << "      \"angular_acceleration\": " << jsonVec(R_FI * s.I_alpha_IN) << ",\n"
+           << "      \"velocity\": " << jsonVec(R_FI * s.I_v_N) << ",\n"
+           << "      \"acceleration\": " << jsonVec(R_FI * s.I_a_N);
+        const Icr icr = planarIcr(s);
+        if (scene.show.planar && i > 0) {
+          os << ",\n      \"icr\": ";
+          if (icr.at_infinity)
+            os << "{\"at_infinity\": true, \"direction\": " << jsonVec(R_FI * icr.direction) << "}";
+          else
+            os << "{\"at_infinity\": false, \"position\": " << jsonVec(pos(icr.I_r_OC)) << "}";
+        } else if (i > 0) {
+          const ScrewAxis ax = screwAxis(s);
+          os << ",\n      \"screw_axis\": {\"pure_translation\": "
+             << (ax.pure_translation ? "true" : "false")
+             << ", \"point\": " << jsonVec(pos(ax.I_r_OA))
+             << ", \"direction\": " << jsonVec(R_FI * ax.direction)
+             << ", \"pitch\": " << num(ax.pitch) << "}";
+        }
+        os << "\n    }";
+      }
+      os << "\n  },\n  \"points\": {";
+      for (std::size_t i = 0; i < m.points.size(); ++i) {
+        const PointState p = pointState(m, data, int(i));
+        os << (i ? ",\n" : "\n") << "    " << jsonString(m.points[i].name)
+           << ": {\"position\": " << jsonVec(pos(p.I_r_OP))
+           << ", \"velocity\": " << jsonVec(R_FI * p.I_v_P)
+           << ", \"acceleration\": " << jsonVec(R_FI * p.I_a_P) << "}";
+      }
+      os << "\n  },\n  \"vectors\": {";
+      for (std::size_t i = 0; i < m.vectors.size(); ++i) {
+        const VectorSpec& v = m.vectors[i];
+        const int frame = args.get("in") ? in : v.expressed_in;
+        const Eigen::Vector3d I_r =
+            pointState(m, data, v.to).I_r_OP - pointState(m, data, v.from).I_r_OP;
+        const Eigen::Vector3d c = frameState(m, data, frame).R_IN.transpose() * I_r;
+        os << (i ? ",\n" : "\n") << "    " << jsonString(v.name)
+           << ": {\"from\": " << jsonString(m.points[v.from].name)
+           << ", \"to\": " << jsonString(m.points[v.to].name)
+           << ", \"in\": " << jsonString(m.frames[frame].name) << ", \"components\": " << jsonVec(c)
+           << "}";
+      }
+      os << "\n  }\n}\n";
+    } else {
+      os << scene.name << " at t = " << t << " s, vectors expressed in " << m.frames[in].name
+         << "\n\ncoordinates" << std::string(12, ' ') << "q            q'           q''\n";
+      for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f %12.6f\n",
+                      m.coordinates[i].name.c_str(), data.q[i].v, data.q[i].d, data.q[i].dd);
+        os << buf;
+      }
+      os << "\nframes\n";
+      for (std::size_t i = 1; i < m.frames.size(); ++i) {
+        const NodeState s = frameState(m, data, int(i));
+        os << "  " << m.frames[i].name << "\n"
+           << "    position              " << textVec(pos(s.I_r_ON)) << "\n"
+           << "    angular velocity      " << textVec(R_FI * s.I_omega_IN) << "\n"
+           << "    angular acceleration  " << textVec(R_FI * s.I_alpha_IN) << "\n"
+           << "    origin velocity       " << textVec(R_FI * s.I_v_N) << "\n"
+           << "    origin acceleration   " << textVec(R_FI * s.I_a_N) << "\n";
+        const Eigen::Matrix3d R = R_FI * s.R_IN;
+        for (int r = 0; r < 3; ++r)
+          os << (r == 0 ? "    rotation R_" + m.frames[in].name + m.frames[i].name : std::string())
+             << std::string(
+                    r == 0
+                        ? std::max<int>(
+                              1, 22 - 14 - int(m.frames[in].name.size() + m.frames[i].name.size()))
+                        : 26,
+                    ' ')
+             << textVec(R.row(r).transpose()) << "\n";
+        if (scene.show.planar) {
+          const Icr icr = planarIcr(s);
+          os << "    ICR                   "
+             << (icr.at_infinity ? "at infinity (pure translation)" : textVec(pos(icr.I_r_OC)))
+             << "\n";
+        }
+      }
+      if (!m.points.empty())
+        os << "\npoints" << std::string(14, ' ') << "position" << std::string(33, ' ') << "velocity"
+           << std::string(33, ' ') << "acceleration\n";
+      for (std::size_t i = 0; i < m.points.size(); ++i) {
+        const PointState p = pointState(m, data, int(i));
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "  %-6s", m.points[i].name.c_str());
+        os << buf << textVec(pos(p.I_r_OP)) << " " << textVec(R_FI * p.I_v_P) << " "
+           << textVec(R_FI * p.I_a_P) << "\n";
+      }
+      if (!m.vectors.empty()) os << "\nvectors\n";
+      for (const VectorSpec& v : m.vectors) {
+        const int frame = args.get("in") ? in : v.expressed_in;
+        const Eigen::Vector3d I_r =
+            pointState(m, data, v.to).I_r_OP - pointState(m, data, v.from).I_r_OP;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "  %-10s in %-6s", v.name.c_str(),
+                      m.frames[frame].name.c_str());
+        os << buf << textVec(frameState(m, data, frame).R_IN.transpose() * I_r) << "\n";
+      }
+    }
+    std::cout << os.str();
+    return 0;
+  });
+}
+
+}  // namespace kinviz

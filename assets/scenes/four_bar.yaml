@@ -1,0 +1,52 @@
+# A Grashof crank-rocker four-bar A-B-C-D: crank AB driven, coupler BC and rocker DC closed by
+# the loop constraint B + BC = D + DC, solved at each instant by Newton's method. All six
+# instant centres are shown (Kennedy: any three of one triple lie on a line) and the fixed and
+# moving centrodes of the coupler.
+name: four_bar
+title: Four-bar linkage, instant centres and centrodes
+description: Loop closure solved by Newton continuation; Kennedy's theorem; coupler centrodes
+parameters:
+  a: 0.4   # crank AB
+  b: 1.0   # coupler BC
+  c: 0.8   # rocker DC
+  d: 1.0   # ground AD
+  w: 1.2
+time: {start: 0, end: 5.236, fps: 30, figure: 0.6}
+frames:
+  - name: crank
+    label: "2"
+    joint: {type: revolute, axis: z, coordinate: theta2, motion: "0.6 + w*t"}
+  - name: coupler
+    label: "3"
+    parent: crank
+    position: [a, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: theta3, motion: {solve: -0.008}}
+  - name: rocker
+    label: "4"
+    position: [d, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: theta4, motion: {solve: 1.369}}
+loops:
+  - name: coupler_rocker
+    a: {frame: coupler, position: [b, 0, 0]}
+    b: {frame: rocker, position: [c, 0, 0]}
+    components: [x, y]
+points:
+  - {name: A, frame: I}
+  - {name: B, frame: crank, position: [a, 0, 0]}
+  - {name: C, frame: rocker, position: [c, 0, 0]}
+  - {name: D, frame: I, position: [d, 0, 0]}
+  - {name: K, frame: coupler, position: [0.5, 0.35, 0], label: "K"}
+bodies:
+  - {frame: crank, shape: link, to: [a, 0, 0], width: 0.07, color: "#d9534f"}
+  - {frame: coupler, shape: link, to: [b, 0, 0], width: 0.06, color: "#4a78c2"}
+  - {frame: coupler, shape: link, from: [0, 0, 0], to: [0.5, 0.35, 0], width: 0.04, color: "#4a78c2"}
+  - {frame: coupler, shape: link, from: [b, 0, 0], to: [0.5, 0.35, 0], width: 0.04, color: "#4a78c2"}
+  - {frame: rocker, shape: link, to: [c, 0, 0], width: 0.07, color: "#5cb85c"}
+show:
+  frames: []
+  points: [A, B, C, D, K]
+  velocity: [B, C]
+  instant_centres: [I, crank, coupler, rocker]
+  centrodes: [coupler]
+  traces: [K]
+  scale: {velocity: 0.3}

@@ -1,0 +1,27 @@
+# The seed's one-link manipulator: r_OP = a1 cos(theta1) e1 + a1 sin(theta1) e2,
+# v_P = (-a1 s1 theta1_dot, a1 c1 theta1_dot).
+name: one_link
+title: One-link manipulator
+description: Position and velocity of the tip P of a single rotating link
+parameters:
+  a1: 1.0
+  w: 0.8
+time: {start: 0, end: 4, fps: 30, figure: 1.0}
+frames:
+  - name: F1
+    label: "F_1"
+    joint: {type: revolute, axis: z, coordinate: theta1, motion: "pi/8 + w*t"}
+points:
+  - {name: O, frame: I}
+  - {name: P, frame: F1, position: [a1, 0, 0]}
+vectors:
+  - {from: O, to: P, label: "r_OP"}
+bodies:
+  - {frame: F1, shape: link, to: [a1, 0, 0], width: 0.09, color: "#4a78c2"}
+show:
+  frames: [I, F1]
+  points: [O, P]
+  velocity: [P]
+  acceleration: [P]
+  traces: [P]
+  scale: {velocity: 0.5, acceleration: 0.5}
