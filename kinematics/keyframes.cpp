@@ -90,22 +90,18 @@ Keyframes::Keyframes(std::vector<double> times, std::vector<double> values,
   }
 }
 
-Keyframes::Keyframes(const std::vector<std::pair<double, double>>& keys,
-                     Interpolation interpolation)
-    : Keyframes(
-          [&keys] {
-            std::vector<double> t;
-            t.reserve(keys.size());
-            for (const auto& key : keys) t.push_back(key.first);
-            return t;
-          }(),
-          [&keys] {
-            std::vector<double> v;
-            v.reserve(keys.size());
-            for (const auto& key : keys) v.push_back(key.second);
-            return v;
-          }(),
-          interpolation) {}
+Keyframes Keyframes::fromPairs(const std::vector<std::pair<double, double>>& keys,
+                               Interpolation interpolation) {
+  std::vector<double> times;
+  std::vector<double> values;
+  times.reserve(keys.size());
+  values.reserve(keys.size());
+  for (const auto& [t, q] : keys) {
+    times.push_back(t);
+    values.push_back(q);
+  }
+  return Keyframes(std::move(times), std::move(values), interpolation);
+}
 
 // Clamped cubic spline, q'(t_0) = q'(t_n) = 0. Unknowns: second derivatives M_k at the keys,
 // from the tridiagonal system (h_k = t_{k+1} - t_k, d_k = (q_{k+1} - q_k) / h_k):
@@ -236,7 +232,7 @@ Jet Keyframes::evaluate(double t) const {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan, nan};
   }
-  if (times_.size() == 1 || t <= times_.front()) return Jet::constant(values_.front());
+  if (times_.size() == 1 || t < times_.front()) return Jet::constant(values_.front());
   if (t >= times_.back()) return Jet::constant(values_.back());
   const auto it = std::upper_bound(times_.begin(), times_.end(), t);
   const auto k = static_cast<std::size_t>(it - times_.begin()) - 1;

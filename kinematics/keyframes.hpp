@@ -42,11 +42,12 @@ class Keyframes {
   Keyframes(std::vector<double> times, std::vector<double> values,
             Interpolation interpolation = Interpolation::Cubic);
   /// The same from (time, value) pairs.
-  explicit Keyframes(const std::vector<std::pair<double, double>>& keys,
-                     Interpolation interpolation = Interpolation::Cubic);
+  static Keyframes fromPairs(const std::vector<std::pair<double, double>>& keys,
+                             Interpolation interpolation = Interpolation::Cubic);
 
-  /// q(t), q'(t), q''(t): exact derivatives of the piece containing t (the later piece at a
-  /// knot); outside [startTime, endTime] the end value with zero derivatives.
+  /// q(t), q'(t), q''(t): exact derivatives of the piece containing t, the later piece at a
+  /// key (so at startTime the first polynomial, at endTime and after it the held end value);
+  /// before startTime the first value, all derivatives zero.
   Jet evaluate(double t) const;
 
   /// Number of keys (>= 1).
