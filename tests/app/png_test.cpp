@@ -95,7 +95,12 @@ TEST_P(PngRoundTrip, LibpngDecodesByteExactPixels) {
 INSTANTIATE_TEST_SUITE_P(Sizes, PngRoundTrip,
                          testing::Values(SizeCase{1, 1, true}, SizeCase{1, 1, false},
                                          SizeCase{3, 5, true}, SizeCase{17, 9, false},
-                                         SizeCase{101, 33, true}, SizeCase{640, 480, false}));
+                                         SizeCase{101, 33, true}, SizeCase{640, 480, false}),
+                         [](const testing::TestParamInfo<SizeCase>& info) {
+                           return std::to_string(info.param.w) + "x" +
+                                  std::to_string(info.param.h) +
+                                  (info.param.opaque ? "_opaque" : "_transparent");
+                         });
 
 TEST(Png, FullHdRoundTripOpaqueAndTransparent) {
   for (bool opaque : {true, false}) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -109,7 +110,12 @@ INSTANTIATE_TEST_SUITE_P(Formats, VideoEncode,
                                          VideoCase{"odd.mp4", 63, 47, "h264", 64, 48, "yuv420p"},
                                          VideoCase{"clip.webm", 64, 48, "vp9", 64, 48, "yuv420p"},
                                          VideoCase{"odd.webm", 33, 21, "vp9", 34, 22, "yuv420p"},
-                                         VideoCase{"clip.gif", 63, 47, "gif", 63, 47, nullptr}));
+                                         VideoCase{"clip.gif", 63, 47, "gif", 63, 47, nullptr}),
+                         [](const testing::TestParamInfo<VideoCase>& info) {
+                           std::string name = info.param.file;
+                           std::replace(name.begin(), name.end(), '.', '_');
+                           return name;
+                         });
 
 TEST(VideoWriter, ChoosesFormatByExtension) {
   EXPECT_EQ(videoFormatForPath("a/b.mp4"), VideoFormat::Mp4);
