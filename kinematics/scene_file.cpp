@@ -314,7 +314,7 @@ void Reader::readParameters(const YAML::Node& node) {
 // motion: number | "expression" | {keyframes: [[t, v], ...], interpolation: cubic}
 //       | {follow: base.signal, scale: k, offset: c} | {solve: initial guess}
 void Reader::applyMotion(Coordinate& c, const YAML::Node& motion, const std::string& what) {
-  if (!motion) {
+  if (!motion || motion.IsNull()) {  // no motion given (also a missing list entry): constant
     c.kind = MotionKind::Constant;
     return;
   }
@@ -540,7 +540,7 @@ void Reader::addJoint(const YAML::Node& fnode, Frame& frame, int parent_node,
     const int angle = addCoordinate(cname, j["motion"], j, what + " motion");
     // Contact point at -radius * (axis x along) from the centre: v_centre = omega x
     // r_contact,centre.
-    const Eigen::Vector3d down = axis.cross(along);  // from the centre to the contact point
+    const Eigen::Vector3d down = along.cross(axis);  // from the centre to the contact point
     // v = omega * axis x (centre - contact) = omega * axis x (-down)
     const double sign = axis.cross(-down).dot(along);
     Coordinate travel;

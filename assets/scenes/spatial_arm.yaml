@@ -40,7 +40,7 @@ frames:
   - name: L6
     label: "6"
     parent: L5
-    position: [0, -d5, 0]
+    position: [0, 0, d5]
     rotation: {axis: x, angle: -90 deg}
     joint: {type: revolute, axis: z, coordinate: q6, motion: "0.8*t"}
   - name: tool
