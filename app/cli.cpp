@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/compare_command.hpp"
+#include "app/render_commands.hpp"
 #include "app/scene_commands.hpp"
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/version.hpp"
@@ -23,6 +24,8 @@ const char* kUsage =
     "  examples                 list the built-in example scenes\n"
     "  check SCENE              validate a scene and summarise it\n"
     "  eval SCENE --time T      print the state at time T (--json for JSON)\n"
+    "  render SCENE             render an animation (PNG frames, --video for MP4/WebM/GIF)\n"
+    "  figure SCENE -o F.png    render one print-quality still (--times for a stroboscope)\n"
     "  compare A.png B.png      compare two images (rms, max, perceptual)\n"
     "\n"
     "SCENE is a built-in example name (see 'kinviz examples') or a path to a YAML file.\n"
@@ -32,10 +35,7 @@ const char* kUsage =
 
 int runCli(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
-  if (words.empty()) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
+  if (words.empty()) return runMainJob();
   const std::string command = words.front();
   const std::vector<std::string> rest(words.begin() + 1, words.end());
   if (command == "--help" || command == "-h" || command == "help") {
@@ -50,7 +50,10 @@ int runCli(int argc, char** argv) {
   if (command == "check") return runCheck(rest);
   if (command == "eval") return runEval(rest);
   if (command == "compare") return runCompare(rest);
-  const std::vector<std::string> commands = {"examples", "check", "eval", "compare"};
+  if (command == "render") return runRender(rest);
+  if (command == "figure") return runFigure(rest);
+  const std::vector<std::string> commands = {"examples", "check",  "eval",
+                                             "compare",  "render", "figure"};
   std::cerr << "kinviz: unknown command '" << command << "'" << didYouMean(command, commands)
             << "\n"
             << kUsage;

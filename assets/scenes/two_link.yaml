@@ -7,7 +7,7 @@ description: Tip velocity two ways - direct differentiation and v_Q = v_P + omeg
 parameters:
   a1: 1.0
   a2: 0.75
-time: {start: 0, end: 4, fps: 30, figure: 1.2}
+time: {start: 0, end: 4.5, fps: 30, figure: 0.25}
 frames:
   - name: F1
     label: "F_1"
@@ -28,10 +28,10 @@ bodies:
   - {frame: F1, shape: link, to: [a1, 0, 0], width: 0.09, color: "#4a78c2"}
   - {frame: F2, shape: link, to: [a2, 0, 0], width: 0.07, color: "#e08a2e"}
 show:
-  frames: [I, F1, F2]
+  frames: [I]
   frame_size: 0.3
   points: [O, P, Q]
   velocity: [P, Q]
   velocity_sum: [{point: Q, base: P, frame: F2}]
   traces: [Q]
-  scale: {velocity: 0.35}
+  scale: {velocity: 0.7}

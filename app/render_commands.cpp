@@ -1,0 +1,311 @@
+#include "app/render_commands.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "app/args.hpp"
+#include "app/atomic_file.hpp"
+#include "app/frame_pipeline.hpp"
+#include "app/png.hpp"
+#include "app/progress.hpp"
+#include "app/scene_source.hpp"
+#include "app/video_writer.hpp"
+#include "render/gl_context.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/scene_view.hpp"
+
+namespace kinviz {
+
+namespace {
+
+// Options shared by render and figure.
+void declarePictureOptions(Args& args) {
+  args.option("size", "image size WxH in pixels (before --scale)")
+      .option("samples", "MSAA samples (default 4)")
+      .option("theme", "light or dark (default light)")
+      .flag("transparent", "transparent background (PNG alpha)")
+      .option("gl", "osmesa or egl (default osmesa)")
+      .option("projection", "orthographic or perspective (default: the scene's)")
+      .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true);
+}
+
+struct PictureSetup {
+  render::ViewOptions view;
+  render::RendererOptions renderer;
+};
+
+PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float scale) {
+  PictureSetup s;
+  auto [w, h] = args.get("size") ? parseSize(*args.get("size"), "size")
+                                 : std::pair<int, int>{default_w, default_h};
+  s.view.scale = scale;
+  s.view.width = int(std::lround(w * scale));
+  s.view.height = int(std::lround(h * scale));
+  if (s.view.width > 8192 || s.view.height > 8192)
+    throw UsageError("--size times --scale gives " + std::to_string(s.view.width) + "x" +
+                     std::to_string(s.view.height) + ", larger than 8192x8192");
+  if (const auto theme = args.get("theme")) {
+    if (*theme == "dark") {
+      s.view.theme = render::Theme::Dark;
+    } else if (*theme != "light") {
+      throw UsageError("--theme must be light or dark, got '" + *theme + "'");
+    }
+  }
+  s.view.transparent = args.has("transparent");
+  if (const auto p = args.get("projection")) {
+    if (*p == "orthographic") {
+      s.view.projection = render::Projection::Orthographic;
+    } else if (*p == "perspective") {
+      s.view.projection = render::Projection::Perspective;
+    } else {
+      throw UsageError("--projection must be orthographic or perspective, got '" + *p + "'");
+    }
+  }
+  if (const auto samples = args.integer("samples")) {
+    if (*samples < 1 || *samples > 64) throw UsageError("--samples must be between 1 and 64");
+    s.renderer.samples = *samples;
+  }
+  if (const auto gl = args.get("gl")) {
+    if (*gl == "egl") {
+      s.renderer.backend = render::GlBackend::Egl;
+    } else if (*gl != "osmesa") {
+      throw UsageError("--gl must be osmesa or egl, got '" + *gl + "'");
+    }
+  }
+  return s;
+}
+
+// Runs body, mapping errors to exit statuses: usage and scene errors 2, the rest 1.
+template <typename F>
+int guarded(const Args& args, F&& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
+    return 2;
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "kinviz: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+std::vector<double> parseTimes(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    Args tmp("");
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw UsageError("--times needs comma-separated numbers, got '" + item + "'");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError("--times needs at least one time");
+  return out;
+}
+
+struct RenderJob {
+  std::string scene;
+  std::filesystem::path out_dir;
+  std::optional<std::filesystem::path> video;
+  double fps = 0;       // 0: the scene's
+  double duration = 0;  // 0: the scene's span
+  std::optional<std::pair<int, int>> range;
+  PictureSetup setup;
+  std::vector<Override> overrides;
+  bool quiet = false;
+};
+
+int renderJob(const RenderJob& job) {
+  const Scene scene = loadScene(job.scene, job.overrides);
+  const double fps = job.fps > 0 ? job.fps : scene.fps;
+  const double duration =
+      job.duration > 0 ? job.duration : scene.model.end_time - scene.model.start_time;
+  const int total = std::max(1, int(std::floor(duration * fps + 1e-9)));
+  int first = 0, last = total;
+  if (job.range) {
+    first = job.range->first;
+    last = std::min(job.range->second, total);
+    if (first >= last)
+      throw UsageError("--frames " + std::to_string(job.range->first) + ":" +
+                       std::to_string(job.range->second) + " selects no frame of the " +
+                       std::to_string(total) + " frames");
+  }
+  render::SceneView view(scene, job.setup.view);
+  render::GlRenderer renderer(job.setup.renderer);
+  std::filesystem::create_directories(job.out_dir);
+  FramePipelineOptions po;
+  po.outputDir = job.out_dir;
+  std::unique_ptr<VideoWriter> video;
+  if (job.video) {
+    VideoOptions vo;
+    vo.fps = fps;
+    video =
+        std::make_unique<VideoWriter>(*job.video, job.setup.view.width, job.setup.view.height, vo);
+    po.forwardTo(*video);
+  }
+  FramePipeline pipeline(po);
+  ProgressBar progress(last - first);
+  const auto t0 = std::chrono::steady_clock::now();
+  double draw_ms = 0, readback_ms = 0, build_ms = 0;
+  for (int k = first; k < last; ++k) {
+    const double t = scene.model.start_time + double(k) / fps;
+    const auto b0 = std::chrono::steady_clock::now();
+    const render::DrawList list = view.build(t);
+    build_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
+    render::Image image;
+    renderer.render(list, image);
+    draw_ms += renderer.lastTimings().draw_ms;
+    readback_ms += renderer.lastTimings().readback_ms;
+    pipeline.push(k, std::move(image));
+    progress.update(k - first + 1);
+  }
+  pipeline.finish();
+  if (video) video->finish();
+  progress.finish();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const int n = last - first;
+  if (!job.quiet) {
+    const FramePipelineStats st = pipeline.stats();
+    std::printf("kinviz: wrote %d frames (%s .. %s) to %s\n", n, frameFileName(first).c_str(),
+                frameFileName(last - 1).c_str(), job.out_dir.string().c_str());
+    if (video) std::printf("kinviz: wrote %s\n", video->path().string().c_str());
+    std::printf(
+        "kinviz: %.1f frames/s (%dx%d, %d samples): scene %.2f ms, draw %.2f ms, read-back %.2f "
+        "ms, encode %.2f ms per frame\n",
+        n / secs, job.setup.view.width, job.setup.view.height, renderer.samples(), build_ms / n,
+        draw_ms / n, readback_ms / n, st.encodeMsPerFrame());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& words) {
+  Args args(
+      "kinviz render SCENE [-o DIR] [--fps N] [--duration S] [--frames A:B] [--size WxH] "
+      "[--samples N] [--video FILE.mp4|.webm|.gif] [--theme light|dark] [--transparent]");
+  args.option("o", "output folder for frame_NNNN.png (default out/SCENE)")
+      .option("fps", "frames per second (default: the scene's)")
+      .option("duration", "seconds to render (default: the scene's time span)")
+      .option("frames", "half-open frame range A:B, numbered as in the full run")
+      .option("video", "also write a video: .mp4 (H.264), .webm or .gif")
+      .flag("quiet", "print nothing but errors");
+  declarePictureOptions(args);
+  return guarded(args, [&] {
+    args.parse(words);
+    if (args.helpRequested()) {
+      std::cout << args.help() << "Renders an animation as a PNG sequence (and a video).\n";
+      return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("render needs exactly one SCENE");
+    RenderJob job;
+    job.scene = args.positional()[0];
+    job.setup = pictureSetup(args, 1280, 720, 1.0f);
+    job.overrides = parseOverrides(args.all("set"));
+    job.fps = args.number("fps").value_or(0);
+    if (args.has("fps") && !(job.fps > 0)) throw UsageError("--fps must be greater than 0");
+    job.duration = args.number("duration").value_or(0);
+    if (args.has("duration") && !(job.duration > 0))
+      throw UsageError("--duration must be greater than 0");
+    if (const auto r = args.get("frames")) {
+      const auto colon = r->find(':');
+      Args tmp("");
+      try {
+        if (colon == std::string::npos) throw std::invalid_argument("");
+        std::size_t u1 = 0, u2 = 0;
+        const int a = std::stoi(r->substr(0, colon), &u1);
+        const int b = std::stoi(r->substr(colon + 1), &u2);
+        if (u1 != colon || u2 != r->size() - colon - 1 || a < 0 || b <= a)
+          throw std::invalid_argument("");
+        job.range = {a, b};
+      } catch (const std::exception&) {
+        throw UsageError("--frames needs A:B with 0 <= A < B (half-open), got '" + *r + "'");
+      }
+    }
+    const std::string name = std::filesystem::path(job.scene).stem().string();
+    job.out_dir = args.get("o").value_or("out/" + name);
+    if (const auto v = args.get("video")) {
+      videoFormatForPath(*v);  // rejects an unknown extension before any rendering
+      job.video = *v;
+    }
+    job.quiet = args.has("quiet");
+    try {
+      return renderJob(job);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  });
+}
+
+int runFigure(const std::vector<std::string>& words) {
+  Args args(
+      "kinviz figure SCENE -o FILE.png [--time T | --times T1,T2,...] [--size WxH] [--scale K] "
+      "[--transparent]");
+  args.option("o", "output PNG file (required)")
+      .option("time", "time of the figure (default: the scene's figure time)")
+      .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
+      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)");
+  declarePictureOptions(args);
+  return guarded(args, [&] {
+    args.parse(words);
+    if (args.helpRequested()) {
+      std::cout << args.help() << "Renders one print-quality still.\n";
+      return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
+    const auto out = args.get("o");
+    if (!out) throw UsageError("figure needs -o FILE.png");
+    const double scale = args.number("scale").value_or(1.0);
+    if (!(scale > 0.0) || scale > 16.0) throw UsageError("--scale must be in (0, 16]");
+    const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
+    const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    std::vector<double> times;
+    if (const auto ts = args.get("times")) {
+      times = parseTimes(*ts);
+    } else if (const auto t = args.number("time")) {
+      times = {*t};
+    } else if (!scene.figure_times.empty()) {
+      times = scene.figure_times;
+    } else {
+      times = {scene.model.start_time};
+    }
+    render::SceneView view(scene, setup.view);
+    const double t = times.back();
+    times.pop_back();
+    const render::DrawList list = view.buildFigure(t, times);
+    render::GlRenderer renderer(setup.renderer);
+    render::Image image;
+    renderer.render(list, image);
+    writePng(*out, image);
+    std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), image.width, image.height);
+    return 0;
+  });
+}
+
+int runMainJob() {
+  RenderJob job;
+  job.scene = kDefaultExample;
+  job.out_dir = std::filesystem::path("out") / kDefaultExample;
+  job.video = job.out_dir / (std::string(kDefaultExample) + ".mp4");
+  Args args("kinviz");
+  return guarded(args, [&] { return renderJob(job); });
+}
+
+}  // namespace kinviz

@@ -1,0 +1,786 @@
+#include "render/scene_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kinematics/icr.hpp"
+#include "render/label_markup.hpp"
+
+namespace kinviz::render {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Color rgb(int hex, float a = 1.0f) {
+  return {float((hex >> 16) & 0xff) / 255.f, float((hex >> 8) & 0xff) / 255.f,
+          float(hex & 0xff) / 255.f, a};
+}
+
+Eigen::Vector3f f3(const Eigen::Vector3d& v) {
+  return v.cast<float>();
+}
+
+// Text sizes and line widths in pixels at scale 1.
+constexpr float kLabelPx = 21.0f;
+constexpr float kSmallPx = 16.0f;
+constexpr float kArrowWidthPx = 3.4f;
+constexpr float kArrowHeadPx = 15.0f;
+constexpr float kAxisWidthPx = 2.6f;
+constexpr float kAxisHeadPx = 11.0f;
+
+// A "nice" grid step (1, 2 or 5 times a power of ten) near `raw`.
+double niceStep(double raw) {
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p;
+  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
+}
+
+Text label(const std::vector<TextSpan>& spans, const Eigen::Vector3f& anchor,
+           const Eigen::Vector2f& offset, const Color& color, const Palette& pal,
+           float size = kLabelPx, Align align = Align::Center) {
+  Text t;
+  t.spans = spans;
+  t.anchor = anchor;
+  t.offset_px = offset;
+  t.color = color;
+  t.halo_color = pal.halo;
+  t.size_px = size;
+  t.align = align;
+  return t;
+}
+
+std::vector<TextSpan> symbol(const std::string& name, const std::string& sub, bool bold = true) {
+  std::vector<TextSpan> s(1);
+  s[0].text = name;
+  s[0].bold = bold;
+  if (!sub.empty()) {
+    TextSpan t;
+    t.text = sub;
+    t.script = Script::Subscript;
+    s.push_back(t);
+  }
+  return s;
+}
+
+}  // namespace
+
+const Palette& palette(Theme theme) {
+  static const Palette light = [] {
+    Palette p;
+    p.background = rgb(0xffffff);
+    p.grid = rgb(0xe6e8ec);
+    p.grid_axis = rgb(0xb9bec7);
+    p.text = rgb(0x1c1e22);
+    p.halo = rgb(0xffffff, 0.9f);
+    p.position = rgb(0x2b2d31);
+    p.velocity = rgb(0xe07b00);
+    p.acceleration = rgb(0x8e44ad);
+    p.angular_velocity = rgb(0x0f8b7d);
+    p.relative_velocity = rgb(0x2f7fd1);
+    p.trace = rgb(0x6c7a89);
+    p.icr = rgb(0xc62828);
+    p.fixed_centrode = rgb(0xc62828);
+    p.moving_centrode = rgb(0x1565c0);
+    p.point = rgb(0x1c1e22);
+    p.pin = rgb(0x1c1e22);
+    p.axis_x = rgb(0xd62d20);
+    p.axis_y = rgb(0x2e9e44);
+    p.axis_z = rgb(0x2a5bd7);
+    return p;
+  }();
+  static const Palette dark = [] {
+    Palette p;
+    p.background = rgb(0x1d1f24);
+    p.grid = rgb(0x2c2f36);
+    p.grid_axis = rgb(0x4a4f59);
+    p.text = rgb(0xeceff4);
+    p.halo = rgb(0x1d1f24, 0.9f);
+    p.position = rgb(0xe5e7eb);
+    p.velocity = rgb(0xffa726);
+    p.acceleration = rgb(0xce93d8);
+    p.angular_velocity = rgb(0x4dd0c1);
+    p.relative_velocity = rgb(0x64b5f6);
+    p.trace = rgb(0x9aa5b1);
+    p.icr = rgb(0xff6b6b);
+    p.fixed_centrode = rgb(0xff6b6b);
+    p.moving_centrode = rgb(0x64b5f6);
+    p.point = rgb(0xeceff4);
+    p.pin = rgb(0xeceff4);
+    p.axis_x = rgb(0xff5a4e);
+    p.axis_y = rgb(0x5fd17a);
+    p.axis_z = rgb(0x6f9bff);
+    return p;
+  }();
+  return theme == Theme::Light ? light : dark;
+}
+
+SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options)
+    : scene_(scene), options_(options), data_(scene.model) {
+  const Model& m = scene.model;
+  const DisplaySpec& show = scene.show;
+  const int n = std::max(2, options.trace_samples);
+  for (int k = 0; k < n; ++k)
+    trace_times_.push_back(m.start_time + (m.end_time - m.start_time) * double(k) / double(n - 1));
+  traces_.assign(show.traces.size(), {});
+  std::vector<std::vector<Eigen::Vector3d>> centrode_fixed(show.centrodes.size()),
+      centrode_moving(show.centrodes.size());
+  std::vector<std::vector<bool>> centrode_valid(show.centrodes.size());
+
+  bounds_.setEmpty();
+  for (std::size_t k = 0; k < trace_times_.size(); ++k) {
+    evaluate(m, data_, trace_times_[k]);
+    for (std::size_t i = 0; i < show.traces.size(); ++i)
+      traces_[i].push_back(f3(pointState(m, data_, show.traces[i]).I_r_OP));
+    for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
+      const auto [frame, rel] = show.centrodes[i];
+      const NodeState ref = frameState(m, data_, rel), body = frameState(m, data_, frame);
+      const Icr icr = relativeIcr(ref, body);
+      centrode_valid[i].push_back(!icr.at_infinity);
+      centrode_fixed[i].push_back(ref.R_IN.transpose() * (icr.I_r_OC - ref.I_r_ON));
+      centrode_moving[i].push_back(body.R_IN.transpose() * (icr.I_r_OC - body.I_r_ON));
+    }
+    if (k % 4 != 0 && k + 1 != trace_times_.size()) continue;  // bounds: every 4th sample
+    for (std::size_t f = 0; f < m.frames.size(); ++f) {
+      if (f == 0 && !show.frames.empty() && show.frames[0] != 0) continue;
+      bounds_.extend(frameState(m, data_, int(f)).I_r_ON);
+    }
+    for (std::size_t p = 0; p < m.points.size(); ++p)
+      bounds_.extend(pointState(m, data_, int(p)).I_r_OP);
+    for (const BodySpec& b : scene.bodies) {
+      const NodeState s = frameState(m, data_, b.frame);
+      if (b.shape == "link") {
+        bounds_.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.from));
+        bounds_.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.to));
+      } else {
+        const double r = b.shape == "box" ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());
+        const Eigen::Vector3d c = s.I_r_ON + s.R_IN * b.offset;
+        bounds_.extend(c + Eigen::Vector3d::Constant(r));
+        bounds_.extend(c - Eigen::Vector3d::Constant(r));
+      }
+    }
+  }
+  if (bounds_.isEmpty()) bounds_.extend(Eigen::Vector3d::Zero());
+  characteristic_ = std::max(bounds_.diagonal().norm(), 0.5);
+  // Velocity arrow heads belong in the picture too (so nothing is clipped).
+  for (std::size_t k = 0; k < trace_times_.size(); k += 8) {
+    evaluate(m, data_, trace_times_[k]);
+    for (int p : show.velocity) {
+      const PointState s = pointState(m, data_, p);
+      bounds_.extend(s.I_r_OP + s.I_v_P * show.velocity_scale * options.velocity_scale);
+    }
+  }
+
+  // Centrodes: break where the ICR is at infinity or jumps far outside the mechanism.
+  const double far = 4.0 * characteristic_;
+  const Eigen::Vector3d centre = bounds_.center();
+  centrodes_.resize(show.centrodes.size());
+  for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
+    std::vector<Eigen::Vector3f> fixed_piece;
+    std::vector<Eigen::Vector3d> moving_piece;
+    for (std::size_t k = 0; k < trace_times_.size(); ++k) {
+      const bool ok = centrode_valid[i][k] && (centrode_fixed[i][k] - centre).norm() < far;
+      if (ok) {
+        fixed_piece.push_back(f3(centrode_fixed[i][k]));
+        moving_piece.push_back(centrode_moving[i][k]);
+      }
+      if ((!ok || k + 1 == trace_times_.size()) && fixed_piece.size() > 1) {
+        centrodes_[i].fixed.push_back(fixed_piece);
+        centrodes_[i].moving.push_back(moving_piece);
+      }
+      if (!ok) {
+        fixed_piece.clear();
+        moving_piece.clear();
+      }
+    }
+  }
+  frameCamera();
+}
+
+void SceneView::setOptions(const ViewOptions& options) {
+  options_ = options;
+  frameCamera();
+}
+
+void SceneView::frameCamera() {
+  if (options_.camera) {
+    camera_ = *options_.camera;
+    return;
+  }
+  const CameraSpec& spec = scene_.camera;
+  const bool planar = scene_.show.planar;
+  Camera c;
+  const bool ortho = options_.projection ? *options_.projection == Projection::Orthographic
+                                         : spec.orthographic.value_or(planar);
+  c.projection = ortho ? Projection::Orthographic : Projection::Perspective;
+  c.fovy_deg = float(spec.fovy_deg);
+  const double aspect = double(options_.width) / double(options_.height);
+  const double margin = std::clamp(spec.margin, 0.0, 0.45);
+  Eigen::Vector3d target = spec.target.value_or(bounds_.center());
+  const Eigen::Vector3d half = 0.5 * bounds_.diagonal();
+  double radius = std::max(half.norm(), 0.25);
+
+  Eigen::Vector3d dir, up;
+  if (planar && options_.orbit_azimuth_deg == 0.0 && options_.orbit_elevation_deg == 0.0) {
+    dir = Eigen::Vector3d::UnitZ();
+    up = Eigen::Vector3d::UnitY();
+  } else {
+    const double az = (planar ? -90.0 : spec.azimuth_deg) + options_.orbit_azimuth_deg;
+    const double el = std::clamp(
+        (planar ? 90.0 : spec.elevation_deg) + options_.orbit_elevation_deg, -89.0, 89.0);
+    const double a = az * kPi / 180.0, e = el * kPi / 180.0;
+    dir = Eigen::Vector3d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    up = Eigen::Vector3d::UnitZ();
+    if (planar && std::abs(el) > 88.0) up = Eigen::Vector3d::UnitY();
+  }
+  if (spec.up) up = *spec.up;
+
+  double half_height;
+  if (planar && ortho && !spec.eye) {
+    // Fit the bounding rectangle of the xy plane.
+    half_height = std::max(half.y(), half.x() / aspect);
+  } else {
+    half_height = radius;
+  }
+  half_height = std::max(half_height, 0.2) / (1.0 - 2.0 * margin) / options_.zoom;
+  if (spec.half_height) half_height = *spec.half_height / options_.zoom;
+  const double fov = spec.fovy_deg * kPi / 180.0;
+  const double distance = ortho ? 4.0 * radius + 1.0 : half_height / std::tan(0.5 * fov);
+  // Pan in view-plane units of the framed height.
+  const Eigen::Vector3d right = up.cross(dir).normalized() * -1.0;
+  const Eigen::Vector3d true_up = dir.cross(right).normalized() * -1.0;
+  target += (options_.pan.x() * right + options_.pan.y() * true_up) * half_height;
+
+  c.target = f3(target);
+  c.eye = spec.eye ? f3(*spec.eye) : f3(target + distance * dir);
+  c.up = f3(up);
+  c.half_height = float(half_height);
+  const double span = (c.eye.cast<double>() - target).norm();
+  c.near_plane = float(std::max(0.01, span - 3.0 * radius - 1.0));
+  c.far_plane = float(span + 3.0 * radius + 1.0);
+  camera_ = c;
+}
+
+float SceneView::worldPerPixel() const {
+  return camera_.worldPerPixel(camera_.target, options_.height);
+}
+
+DrawList SceneView::build(double t, const std::vector<double>& ghosts) const {
+  return buildImpl(t, ghosts, !ghosts.empty());
+}
+
+DrawList SceneView::buildFigure(double t, const std::vector<double>& ghosts) const {
+  return buildImpl(t, ghosts, true);
+}
+
+DrawList SceneView::buildImpl(double t, const std::vector<double>& ghosts, bool whole_span) const {
+  const Palette& pal = palette(options_.theme);
+  DrawList list;
+  list.width = options_.width;
+  list.height = options_.height;
+  list.scale = options_.scale;
+  list.camera = camera_;
+  list.background = pal.background;
+  list.transparent = options_.transparent;
+  const Model& m = scene_.model;
+  if (options_.layers.grid && scene_.show.grid) addGrid(list);
+  const std::size_t grid_lines = list.polylines.size();
+  if (options_.layers.bodies) {
+    for (std::size_t g = 0; g < ghosts.size(); ++g) {
+      evaluate(m, data_, ghosts[g]);
+      addBodies(list, data_, 0.12f + 0.33f * float(g + 1) / float(ghosts.size() + 1));
+    }
+  }
+  evaluate(m, data_, t);
+  if (options_.layers.bodies) addBodies(list, data_, 1.0f);
+  if (options_.layers.traces) addTraces(list, t, whole_span);
+  if (options_.layers.frames) addFrames(list, data_);
+  addPointsAndVectors(list, data_);
+  addArrows(list, data_);
+  addIcr(list, data_);
+  if (options_.layers.legend) addLegend(list, grid_lines);
+  if (!options_.layers.labels)
+    list.texts.erase(std::remove_if(list.texts.begin(), list.texts.end(),
+                                    [](const Text& x) { return !x.screen_space; }),
+                     list.texts.end());
+  return list;
+}
+
+void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
+  const Model& m = scene_.model;
+  const bool planar = scene_.show.planar;
+  for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
+    const BodySpec& b = scene_.bodies[i];
+    const NodeState s = frameState(m, data, b.frame);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = s.R_IN * b.R;
+    pose.translation() = s.I_r_ON + s.R_IN * b.offset;
+    Mesh mesh;
+    mesh.color = {b.color[0], b.color[1], b.color[2], b.color[3] * alpha};
+    if (b.shape == "link") {
+      const Eigen::Vector3d from = pose * b.from, to = pose * b.to;
+      const Eigen::Vector3d d = to - from;
+      const double len = d.norm();
+      if (len < 1e-12) continue;
+      Eigen::Isometry3d lp = Eigen::Isometry3d::Identity();
+      lp.linear() =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / len).toRotationMatrix();
+      lp.translation() = 0.5 * (from + to);
+      mesh.shape = Shape::Capsule;
+      mesh.size = Eigen::Vector3f(float(b.width / 2), float(b.width / 2), float(len));
+      pose = lp;
+    } else if (b.shape == "box") {
+      mesh.shape = Shape::Box;
+      mesh.size = b.size.cast<float>();
+    } else {
+      mesh.shape = b.shape == "cylinder"  ? Shape::Cylinder
+                   : b.shape == "sphere"  ? Shape::Sphere
+                   : b.shape == "capsule" ? Shape::Capsule
+                                          : Shape::Cone;
+      mesh.size = b.size.cast<float>();
+    }
+    // Planar figures: later bodies lie a little above earlier ones (no z-fighting).
+    if (planar) pose.translation().z() += 1e-3 * characteristic_ * double(i);
+    mesh.pose = pose.cast<float>();
+    list.meshes.push_back(mesh);
+  }
+  // Revolute joints of planar mechanisms get a pin.
+  if (planar && alpha >= 1.0f) {
+    const Palette& pal = palette(options_.theme);
+    for (std::size_t f = 1; f < m.frames.size(); ++f) {
+      if (m.frames[f].joint_type != "revolute") continue;
+      Marker pin;
+      pin.position = f3(frameState(m, data, int(f)).I_r_ON);
+      pin.position.z() += float(0.02 * characteristic_);
+      pin.color = pal.pin;
+      pin.shape = MarkerShape::Circle;
+      pin.size_px = 11.0f;
+      list.markers.push_back(pin);
+    }
+  }
+}
+
+void SceneView::addFrames(DrawList& list, const Data& data) const {
+  const Model& m = scene_.model;
+  const Palette& pal = palette(options_.theme);
+  const Eigen::Vector3f view = (camera_.eye - camera_.target).normalized();
+  const double L = scene_.show.frame_size;
+  std::vector<Eigen::Vector3f> origins;
+  for (int f : scene_.show.frames) {
+    const NodeState s = frameState(m, data, f);
+    const Eigen::Vector3f o = f3(s.I_r_ON);
+    // Frames sharing an origin (Euler sequences) are told apart by their axis labels alone.
+    bool shared_origin = false;
+    for (const auto& p : origins) shared_origin |= (p - o).norm() < 1e-6f * float(characteristic_);
+    origins.push_back(o);
+    const std::string& name = m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
+    const Color axis_colors[3] = {pal.axis_x, pal.axis_y, pal.axis_z};
+    const char* letters[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+      const Eigen::Vector3f dir = f3(s.R_IN.col(a));
+      if (std::abs(dir.dot(view)) > 0.985f) {
+        // Axis along the line of sight: the "out of the page" (or "into") symbol.
+        Marker ring;
+        ring.position = o;
+        ring.color = axis_colors[a];
+        ring.shape = dir.dot(view) > 0 ? MarkerShape::Circle : MarkerShape::Cross;
+        ring.size_px = 13.0f;
+        list.markers.push_back(ring);
+        if (dir.dot(view) > 0) {
+          Marker dot = ring;
+          dot.shape = MarkerShape::Dot;
+          dot.size_px = 4.0f;
+          list.markers.push_back(dot);
+        }
+        continue;
+      }
+      Arrow arrow;
+      arrow.tail = o;
+      arrow.head = o + float(L) * dir;
+      arrow.color = axis_colors[a];
+      arrow.quantity = Quantity::FrameAxis;
+      arrow.width_px = kAxisWidthPx;
+      arrow.head_px = kAxisHeadPx;
+      list.arrows.push_back(arrow);
+      auto spans = parseLabel(name);
+      for (auto& sp : spans) {
+        if (sp.script == Script::Normal) sp.script = Script::Subscript;
+        sp.bold = false;
+      }
+      std::vector<TextSpan> axis_label(1);
+      axis_label[0].text = letters[a];
+      axis_label[0].italic = true;
+      axis_label.insert(axis_label.end(), spans.begin(), spans.end());
+      // Place the letter beyond the tip, along the axis on screen.
+      const Eigen::Vector3f p0 = camera_.project(o, list.width, list.height);
+      const Eigen::Vector3f p1 = camera_.project(arrow.head, list.width, list.height);
+      Eigen::Vector2f d(p1.x() - p0.x(), p1.y() - p0.y());
+      d = d.norm() > 1e-3f ? Eigen::Vector2f(d.normalized()) : Eigen::Vector2f(1, 0);
+      list.texts.push_back(label(axis_label, arrow.head, d * 14.0f + Eigen::Vector2f(0, 6),
+                                 axis_colors[a], pal, kSmallPx));
+    }
+    if (!shared_origin)
+      list.texts.push_back(label(parseLabel(name), o, Eigen::Vector2f(-16, 22), pal.text, pal,
+                                 kLabelPx, Align::Right));
+  }
+}
+
+void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
+  const Model& m = scene_.model;
+  const Palette& pal = palette(options_.theme);
+  if (options_.layers.points) {
+    for (int p : scene_.show.points) {
+      Marker mk;
+      mk.position = f3(pointState(m, data, p).I_r_OP);
+      mk.color = pal.point;
+      mk.shape = MarkerShape::Dot;
+      mk.size_px = 9.0f;
+      list.markers.push_back(mk);
+      const std::string& name = m.points[p].label.empty() ? m.points[p].name : m.points[p].label;
+      list.texts.push_back(label(parseLabel(name), mk.position, Eigen::Vector2f(12, -12), pal.text,
+                                 pal, kLabelPx, Align::Left));
+    }
+  }
+  if (!options_.layers.vectors || !scene_.show.vectors) return;
+  for (const VectorSpec& v : m.vectors) {
+    Arrow a;
+    a.tail = f3(pointState(m, data, v.from).I_r_OP);
+    a.head = f3(pointState(m, data, v.to).I_r_OP);
+    if ((a.head - a.tail).norm() < 1e-9f) continue;
+    a.color = pal.position;
+    a.quantity = Quantity::Position;
+    a.width_px = 2.6f;
+    a.head_px = 13.0f;
+    list.arrows.push_back(a);
+    // Label beside the middle of the arrow, on its left (screen space).
+    const Eigen::Vector3f p0 = camera_.project(a.tail, list.width, list.height);
+    const Eigen::Vector3f p1 = camera_.project(a.head, list.width, list.height);
+    Eigen::Vector2f d(p1.x() - p0.x(), p1.y() - p0.y());
+    const Eigen::Vector2f n =
+        d.norm() > 1e-3f ? Eigen::Vector2f(d.y(), -d.x()).normalized() : Eigen::Vector2f(0, -1);
+    list.texts.push_back(label(parseLabel(v.label), 0.5f * (a.tail + a.head),
+                               n * 18.0f + Eigen::Vector2f(0, 7), pal.position, pal));
+  }
+}
+
+void SceneView::addArrows(DrawList& list, const Data& data) const {
+  const Model& m = scene_.model;
+  const DisplaySpec& show = scene_.show;
+  const Palette& pal = palette(options_.theme);
+  const float lift = show.planar ? float(0.05 * characteristic_) : 0.0f;
+  const auto arrow = [&](const Eigen::Vector3d& tail, const Eigen::Vector3d& vec,
+                         const Color& color, Quantity q, const std::vector<TextSpan>& text,
+                         bool double_head = false, bool label_at_middle = false) {
+    if (vec.norm() < 1e-9) return;
+    Arrow a;
+    a.tail = f3(tail);
+    a.head = f3(tail + vec);
+    a.tail.z() += lift;
+    a.head.z() += lift;
+    a.color = color;
+    a.quantity = q;
+    a.width_px = kArrowWidthPx;
+    a.head_px = kArrowHeadPx;
+    a.double_head = double_head;
+    list.arrows.push_back(a);
+    if (text.empty()) return;
+    const Eigen::Vector3f p0 = camera_.project(a.tail, list.width, list.height);
+    const Eigen::Vector3f p1 = camera_.project(a.head, list.width, list.height);
+    Eigen::Vector2f d(p1.x() - p0.x(), p1.y() - p0.y());
+    d = d.norm() > 1e-3f ? Eigen::Vector2f(d.normalized()) : Eigen::Vector2f(1, 0);
+    if (label_at_middle) {
+      // Beside the middle, on the arrow's right-hand side (screen space).
+      const Eigen::Vector2f n(-d.y(), d.x());
+      list.texts.push_back(
+          label(text, 0.5f * (a.tail + a.head), n * 20.0f + Eigen::Vector2f(0, 7), color, pal));
+    } else {
+      list.texts.push_back(label(text, a.head, d * 16.0f + Eigen::Vector2f(0, 7), color, pal));
+    }
+  };
+  const double vs = show.velocity_scale * options_.velocity_scale;
+  const double as = show.acceleration_scale * options_.acceleration_scale;
+  const double ws = show.angular_velocity_scale * options_.angular_velocity_scale;
+  const auto pointName = [&](int p) {
+    return m.points[p].label.empty() ? m.points[p].name : m.points[p].label;
+  };
+  const auto frameName = [&](int f) {
+    return m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
+  };
+  if (options_.layers.velocity) {
+    for (int p : show.velocity) {
+      const PointState s = pointState(m, data, p);
+      arrow(s.I_r_OP, s.I_v_P * vs, pal.velocity, Quantity::Velocity, symbol("v", pointName(p)));
+    }
+    for (const VelocitySum& sum : show.velocity_sums) {
+      // v_Q = v_P + omega x r_PQ, drawn head to tail at Q.
+      const PointState Q = pointState(m, data, sum.point), P = pointState(m, data, sum.base);
+      const NodeState body = frameState(m, data, sum.frame);
+      const Eigen::Vector3d wxr = body.I_omega_IN.cross(Q.I_r_OP - P.I_r_OP);
+      arrow(Q.I_r_OP, P.I_v_P * vs, pal.velocity, Quantity::Velocity, {});
+      std::vector<TextSpan> t = symbol("\u03c9", "", true);
+      t.push_back({" \u00d7 ", Script::Normal, false, false});
+      const auto r = symbol("r", pointName(sum.base) + pointName(sum.point));
+      t.insert(t.end(), r.begin(), r.end());
+      arrow(Q.I_r_OP + P.I_v_P * vs, wxr * vs, pal.relative_velocity, Quantity::Velocity, t, false,
+            true);
+      // Label the copied v_P at its middle.
+      const Eigen::Vector3f mid = f3(Q.I_r_OP + 0.5 * P.I_v_P * vs) + Eigen::Vector3f(0, 0, lift);
+      list.texts.push_back(label(symbol("v", pointName(sum.base)), mid, Eigen::Vector2f(-14, -10),
+                                 pal.velocity, pal, kLabelPx, Align::Right));
+    }
+  }
+  if (options_.layers.acceleration) {
+    for (int p : show.acceleration) {
+      const PointState s = pointState(m, data, p);
+      arrow(s.I_r_OP, s.I_a_P * as, pal.acceleration, Quantity::Acceleration,
+            symbol("a", pointName(p)));
+    }
+  }
+  if (options_.layers.angular_velocity) {
+    const Eigen::Vector3d view = (camera_.eye - camera_.target).cast<double>().normalized();
+    for (int f : show.angular_velocity) {
+      const NodeState s = frameState(m, data, f);
+      const auto text = symbol("\u03c9", "I" + frameName(f));
+      if (std::abs(s.I_omega_IN.normalized().dot(view)) > 0.95 && s.I_omega_IN.norm() > 1e-9) {
+        // Along the line of sight: a curved arrow around the origin, turning with omega.
+        const double sign = s.I_omega_IN.dot(view) > 0 ? 1.0 : -1.0;
+        const double r = 34.0 * worldPerPixel() * options_.scale;
+        Polyline arc;
+        arc.color = pal.angular_velocity;
+        arc.width_px = kArrowWidthPx * 0.8f;
+        const int n = 40;
+        const Eigen::Vector3d ex = camera_.up.cast<double>().cross(view).normalized();
+        const Eigen::Vector3d ey = view.cross(ex);
+        for (int k = 0; k <= n; ++k) {
+          const double a = -0.25 * kPi + sign * 1.4 * kPi * double(k) / n;
+          arc.points.push_back(f3(s.I_r_ON + r * (std::cos(a) * ex + std::sin(a) * ey)) +
+                               Eigen::Vector3f(0, 0, lift));
+        }
+        const Eigen::Vector3f end = arc.points.back(), before = arc.points[n - 3];
+        list.polylines.push_back(arc);
+        Arrow tip;
+        tip.tail = before;
+        tip.head = end + (end - before) * 0.8f;
+        tip.color = pal.angular_velocity;
+        tip.quantity = Quantity::AngularVelocity;
+        tip.width_px = kArrowWidthPx * 0.8f;
+        tip.head_px = 13.0f;
+        list.arrows.push_back(tip);
+        list.texts.push_back(
+            label(text, f3(s.I_r_ON), Eigen::Vector2f(0, -48), pal.angular_velocity, pal));
+        continue;
+      }
+      arrow(s.I_r_ON, s.I_omega_IN * ws, pal.angular_velocity, Quantity::AngularVelocity, text,
+            true);
+    }
+  }
+}
+
+void SceneView::addTraces(DrawList& list, double t, bool whole_span) const {
+  const Palette& pal = palette(options_.theme);
+  for (const auto& trace : traces_) {
+    Polyline line;
+    line.color = pal.trace;
+    line.width_px = 2.2f;
+    line.fade = !whole_span;
+    for (std::size_t k = 0; k < trace.size(); ++k) {
+      if (!whole_span && trace_times_[k] > t + 1e-12) break;
+      line.points.push_back(trace[k]);
+    }
+    if (!whole_span && !scene_.show.traces.empty()) {
+      // End exactly at the point's current position.
+      const int idx = int(&trace - traces_.data());
+      line.points.push_back(f3(pointState(scene_.model, data_, scene_.show.traces[idx]).I_r_OP));
+    }
+    if (line.points.size() > 1) list.polylines.push_back(line);
+  }
+}
+
+void SceneView::addIcr(DrawList& list, const Data& data) const {
+  const Model& m = scene_.model;
+  const DisplaySpec& show = scene_.show;
+  const Palette& pal = palette(options_.theme);
+  const double far = 4.0 * characteristic_;
+  const Eigen::Vector3d centre = bounds_.center();
+  const float lift = show.planar ? float(0.06 * characteristic_) : 0.0f;
+  const auto frameName = [&](int f) {
+    return m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
+  };
+  if (options_.layers.icr) {
+    for (int f : show.icr) {
+      const NodeState s = frameState(m, data, f);
+      const Icr icr = planarIcr(s);
+      if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far) continue;
+      Marker mk;
+      mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);
+      mk.color = pal.icr;
+      mk.shape = MarkerShape::Icr;
+      mk.size_px = 16.0f;
+      list.markers.push_back(mk);
+      list.texts.push_back(label(symbol("ICR", show.icr.size() > 1 ? frameName(f) : "", false),
+                                 mk.position, Eigen::Vector2f(14, 24), pal.icr, pal, kLabelPx,
+                                 Align::Left));
+      // The construction: each velocity is perpendicular to the line from the ICR.
+      for (int p : show.velocity) {
+        if (m.points[p].frame != f) continue;
+        Polyline ray;
+        ray.points = {mk.position, f3(pointState(m, data, p).I_r_OP) + Eigen::Vector3f(0, 0, lift)};
+        ray.color = pal.icr;
+        ray.color.a = 0.55f;
+        ray.width_px = 1.4f;
+        ray.dashed = true;
+        ray.dash_px = 7.0f;
+        list.polylines.push_back(ray);
+      }
+    }
+    // Instant centres of every pair of the listed bodies (Kennedy), I counts as body "1".
+    const std::vector<int>& bodies = show.instant_centres;
+    const auto bodyLabel = [&](int f) { return f == 0 ? std::string("1") : frameName(f); };
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      for (std::size_t j = i + 1; j < bodies.size(); ++j) {
+        const Icr icr = relativeIcr(frameState(m, data, bodies[i]), frameState(m, data, bodies[j]));
+        if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far) continue;
+        Marker mk;
+        mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);
+        mk.color = pal.icr;
+        mk.shape = MarkerShape::Icr;
+        mk.size_px = 13.0f;
+        list.markers.push_back(mk);
+        list.texts.push_back(label(symbol("I", bodyLabel(bodies[i]) + bodyLabel(bodies[j]), false),
+                                   mk.position, Eigen::Vector2f(12, 22), pal.icr, pal, kSmallPx + 2,
+                                   Align::Left));
+      }
+    }
+  }
+  if (options_.layers.centrodes) {
+    for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
+      const auto [frame, rel] = show.centrodes[i];
+      const NodeState ref = frameState(m, data, rel), body = frameState(m, data, frame);
+      for (const auto& piece : centrodes_[i].fixed) {
+        Polyline line;
+        line.color = pal.fixed_centrode;
+        line.width_px = 2.0f;
+        for (const auto& p : piece)
+          line.points.push_back(f3(ref.I_r_ON + ref.R_IN * p.cast<double>()));
+        list.polylines.push_back(line);
+      }
+      for (const auto& piece : centrodes_[i].moving) {
+        Polyline line;
+        line.color = pal.moving_centrode;
+        line.width_px = 2.0f;
+        line.dashed = true;
+        for (const auto& p : piece) line.points.push_back(f3(body.I_r_ON + body.R_IN * p));
+        list.polylines.push_back(line);
+      }
+    }
+  }
+}
+
+void SceneView::addGrid(DrawList& list) const {
+  const Palette& pal = palette(options_.theme);
+  const bool planar = scene_.show.planar;
+  Eigen::Vector2d lo, hi;
+  double z = 0.0;
+  if (planar && camera_.projection == Projection::Orthographic) {
+    const double hh = camera_.half_height, hw = hh * double(list.width) / double(list.height);
+    lo = Eigen::Vector2d(camera_.target.x() - hw, camera_.target.y() - hh);
+    hi = Eigen::Vector2d(camera_.target.x() + hw, camera_.target.y() + hh);
+    z = bounds_.min().z() - 0.05 * characteristic_;
+  } else {
+    const Eigen::Vector3d c = bounds_.center();
+    const double r = 0.75 * std::max(bounds_.diagonal().head<2>().maxCoeff(), 1.0) + 0.5;
+    lo = Eigen::Vector2d(c.x() - r, c.y() - r);
+    hi = Eigen::Vector2d(c.x() + r, c.y() + r);
+  }
+  const double step = niceStep((hi - lo).maxCoeff() / 14.0);
+  const auto line = [&](Eigen::Vector3d a, Eigen::Vector3d b, bool axis) {
+    Polyline l;
+    l.points = {f3(a), f3(b)};
+    l.color = axis ? pal.grid_axis : pal.grid;
+    l.width_px = axis ? 1.6f : 1.0f;
+    list.polylines.push_back(l);
+  };
+  for (double x = std::ceil(lo.x() / step) * step; x <= hi.x(); x += step)
+    line({x, lo.y(), z}, {x, hi.y(), z}, std::abs(x) < step * 1e-6);
+  for (double y = std::ceil(lo.y() / step) * step; y <= hi.y(); y += step)
+    line({lo.x(), y, z}, {hi.x(), y, z}, std::abs(y) < step * 1e-6);
+}
+
+void SceneView::addLegend(DrawList& list, std::size_t grid_lines) const {
+  const Palette& pal = palette(options_.theme);
+  const DisplaySpec& show = scene_.show;
+  const Layers& ly = options_.layers;
+  std::vector<std::pair<std::string, Color>> entries;
+  if (ly.vectors && show.vectors && !scene_.model.vectors.empty())
+    entries.push_back({"position vector", pal.position});
+  if (ly.velocity && (!show.velocity.empty() || !show.velocity_sums.empty()))
+    entries.push_back({"velocity", pal.velocity});
+  if (ly.velocity && !show.velocity_sums.empty())
+    entries.push_back({"\u03c9 \u00d7 r (relative part)", pal.relative_velocity});
+  if (ly.acceleration && !show.acceleration.empty())
+    entries.push_back({"acceleration", pal.acceleration});
+  if (ly.angular_velocity && !show.angular_velocity.empty())
+    entries.push_back({"angular velocity", pal.angular_velocity});
+  if (ly.traces && !show.traces.empty()) entries.push_back({"trajectory", pal.trace});
+  if (ly.icr && (!show.icr.empty() || !show.instant_centres.empty()))
+    entries.push_back({"instantaneous centre of rotation", pal.icr});
+  if (ly.centrodes && !show.centrodes.empty()) {
+    entries.push_back({"fixed centrode", pal.fixed_centrode});
+    entries.push_back({"moving centrode (dashed)", pal.moving_centrode});
+  }
+  if (entries.empty()) return;
+  // Screen-space anchors are in output pixels; sizes and offsets scale with the print scale.
+  const float k = options_.scale;
+  const float line_px = 22.0f * k, pad = 16.0f * k;
+  std::size_t longest = 0;
+  for (const auto& e : entries) longest = std::max(longest, e.first.size() + 3);
+  const float box_w = float(longest) * kSmallPx * 0.55f * k,
+              box_h = line_px * float(entries.size());
+  // Put the legend in the image corner that covers the least of the picture.
+  const float W = float(list.width), H = float(list.height);
+  const Eigen::Vector2f corners[4] = {{pad, H - pad - box_h},
+                                      {pad, pad},
+                                      {W - pad - box_w, pad},
+                                      {W - pad - box_w, H - pad - box_h}};
+  int best = 0, best_count = -1;
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector2f lo = corners[c], hi = corners[c] + Eigen::Vector2f(box_w, box_h);
+    int count = 0;
+    const auto hit = [&](const Eigen::Vector3f& w) {
+      const Eigen::Vector3f p = camera_.project(w, list.width, list.height);
+      count += p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
+    };
+    for (const Mesh& mesh : list.meshes) hit(mesh.pose.translation());
+    for (const Arrow& a : list.arrows) {
+      for (float u = 0; u <= 1.0f; u += 0.25f) hit(a.tail + u * (a.head - a.tail));
+    }
+    for (const Marker& mk : list.markers) hit(mk.position);
+    for (const Text& t : list.texts)
+      if (!t.screen_space) hit(t.anchor);
+    for (std::size_t i = grid_lines; i < list.polylines.size(); ++i) {
+      const auto& pts = list.polylines[i].points;
+      for (std::size_t j = 0; j + 1 < pts.size(); ++j)
+        for (float u = 0; u < 1.0f; u += 0.25f) hit(pts[j] + u * (pts[j + 1] - pts[j]));
+    }
+    if (best_count < 0 || count < best_count) {
+      best = c;
+      best_count = count;
+    }
+  }
+  float y = corners[best].y() + line_px * 0.75f;
+  for (const auto& [text, color] : entries) {
+    Text t;
+    t.spans = {{"\u2501\u2501 ", Script::Normal, true, false},
+               {text, Script::Normal, false, false}};
+    t.screen_space = true;
+    t.anchor = Eigen::Vector3f(corners[best].x(), y, 0);
+    t.size_px = kSmallPx;
+    t.color = color;
+    t.halo_color = pal.halo;
+    t.align = Align::Left;
+    list.texts.push_back(t);
+    y += line_px;
+  }
+}
+
+}  // namespace kinviz::render

@@ -1,0 +1,115 @@
+#pragma once
+// The CPU layer of the renderer: a scene and its evaluated state at time t -> a draw list
+// (bodies, frame triads, position vectors head to tail, velocity / acceleration / angular
+// velocity arrows, traces, ICR markers, centrodes, labels, grid, legend). No GL.
+
+#include <optional>
+#include <vector>
+
+#include "kinematics/evaluate.hpp"
+#include "kinematics/scene.hpp"
+#include "render/draw_list.hpp"
+
+namespace kinviz::render {
+
+enum class Theme { Light, Dark };
+
+/// Which layers a picture shows (each only where the scene asks for it).
+struct Layers {
+  bool bodies = true;
+  bool frames = true;
+  bool labels = true;
+  bool points = true;
+  bool vectors = true;  ///< position vectors
+  bool velocity = true;
+  bool acceleration = true;
+  bool angular_velocity = true;
+  bool traces = true;
+  bool icr = true;
+  bool centrodes = true;
+  bool grid = true;
+  bool legend = true;
+};
+
+/// Picture options that do not come from the scene.
+struct ViewOptions {
+  int width = 1280;
+  int height = 720;
+  float scale = 1.0f;  ///< print scale: multiplies line widths and text sizes
+  Theme theme = Theme::Light;
+  bool transparent = false;
+  Layers layers;
+  /// Multiplies the scene's arrow scales (world units per unit of the quantity).
+  double velocity_scale = 1.0;
+  double acceleration_scale = 1.0;
+  double angular_velocity_scale = 1.0;
+  std::optional<Projection> projection;  ///< overrides the scene's / the default
+  std::optional<Camera> camera;          ///< overrides auto-framing entirely
+  /// Camera orbit adjustments (the viewer): added to the scene's azimuth / elevation (deg),
+  /// zoom divides the framed size, pan moves the target in view-plane units of the framed size.
+  double orbit_azimuth_deg = 0.0;
+  double orbit_elevation_deg = 0.0;
+  double zoom = 1.0;
+  Eigen::Vector2d pan = Eigen::Vector2d::Zero();
+  int trace_samples = 400;  ///< samples of each trace over the whole time span
+};
+
+/// Colours of one theme, per kind of quantity (the legend explains them).
+struct Palette {
+  Color background, grid, grid_axis, text, halo;
+  Color position, velocity, acceleration, angular_velocity, relative_velocity;
+  Color trace, icr, fixed_centrode, moving_centrode, point, pin;
+  Color axis_x, axis_y, axis_z;
+};
+
+/// The palette of a theme.
+const Palette& palette(Theme theme);
+
+/// Builds draw lists of one scene. Precomputes what spans the whole motion (auto-framing,
+/// traces, centrodes) once; build() is then cheap per frame.
+class SceneView {
+ public:
+  /// Samples the motion over the scene's time span. Throws LoopError if a loop cannot close.
+  SceneView(const kinviz::Scene& scene, const ViewOptions& options);
+
+  /// The picture at time t. ghosts: earlier times drawn as fading translucent bodies
+  /// (stroboscopic figure); traces then cover the whole span.
+  DrawList build(double t, const std::vector<double>& ghosts = {}) const;
+  /// A still figure at time t: like build(), with the traces over the whole time span.
+  DrawList buildFigure(double t, const std::vector<double>& ghosts = {}) const;
+
+  /// The camera in use (auto-framed unless overridden).
+  const Camera& camera() const { return camera_; }
+  const ViewOptions& options() const { return options_; }
+  /// Changes options that need no new sampling (layers, theme, scales, size, camera orbit).
+  void setOptions(const ViewOptions& options);
+
+ private:
+  void frameCamera();
+  void addBodies(DrawList& list, const Data& data, float alpha) const;
+  void addFrames(DrawList& list, const Data& data) const;
+  void addPointsAndVectors(DrawList& list, const Data& data) const;
+  void addArrows(DrawList& list, const Data& data) const;
+  void addTraces(DrawList& list, double t, bool whole_span) const;
+  void addIcr(DrawList& list, const Data& data) const;
+  void addGrid(DrawList& list) const;
+  void addLegend(DrawList& list, std::size_t grid_lines) const;
+  DrawList buildImpl(double t, const std::vector<double>& ghosts, bool whole_span) const;
+  float worldPerPixel() const;
+
+  const kinviz::Scene& scene_;
+  ViewOptions options_;
+  Camera camera_;
+  mutable Data data_;
+  Eigen::AlignedBox3d bounds_;                        ///< of the whole motion
+  double characteristic_ = 1.0;                       ///< size of the mechanism (world units)
+  std::vector<double> trace_times_;                   ///< sample times of traces and centrodes
+  std::vector<std::vector<Eigen::Vector3f>> traces_;  ///< per show.traces entry
+  struct CentrodeTrace {
+    std::vector<std::vector<Eigen::Vector3f>> fixed;   ///< pieces in I (breaks at infinity)
+    std::vector<std::vector<Eigen::Vector3d>> moving;  ///< pieces in the body's frame
+  };
+  std::vector<CentrodeTrace> centrodes_;
+};
+
+}  // namespace kinviz::render
