@@ -10,75 +10,82 @@
 namespace kinviz::render {
 
 // X(name) for every GL function in the table; the member is the name without the "gl" prefix.
-#define KINVIZ_GL_FUNCTIONS(X)                                                                         \
-  X(GetError, GETERROR)                                                                                \
-  X(GetIntegerv, GETINTEGERV) X(GetString, GETSTRING) X(Viewport, VIEWPORT) X(                         \
-      ClearColor, CLEARCOLOR) X(ClearDepth,                                                            \
-                                CLEARDEPTH) X(Clear, CLEAR) X(Enable, ENABLE) X(Disable, DISABLE)      \
-      X(BlendFunc, BLENDFUNC) X(DepthFunc, DEPTHFUNC) X(DepthMask, DEPTHMASK) X(                       \
-          CullFace, CULLFACE) X(FrontFace, FRONTFACE) X(PolygonOffset,                                 \
-                                                        POLYGONOFFSET) X(PixelStorei, PIXELSTOREI)     \
-          X(ReadPixels, READPIXELS) X(Finish, FINISH) X(Flush, FLUSH) X(                               \
-              GenFramebuffers,                                                                         \
-              GENFRAMEBUFFERS) X(DeleteFramebuffers,                                                   \
-                                 DELETEFRAMEBUFFERS) X(BindFramebuffer,                                \
-                                                       BINDFRAMEBUFFER) X(FramebufferRenderbuffer,     \
-                                                                          FRAMEBUFFERRENDERBUFFER)     \
-              X(CheckFramebufferStatus, CHECKFRAMEBUFFERSTATUS) X(                                     \
-                  BlitFramebuffer, BLITFRAMEBUFFER) X(GenRenderbuffers,                                \
-                                                      GENRENDERBUFFERS) X(DeleteRenderbuffers,         \
-                                                                          DELETERENDERBUFFERS)         \
-                  X(BindRenderbuffer, BINDRENDERBUFFER) X(                                             \
-                      RenderbufferStorage,                                                             \
-                      RENDERBUFFERSTORAGE) X(RenderbufferStorageMultisample,                           \
-                                             RENDERBUFFERSTORAGEMULTISAMPLE) X(CreateShader,           \
-                                                                               CREATESHADER)           \
-                      X(ShaderSource, SHADERSOURCE) X(CompileShader, COMPILESHADER) X(                 \
-                          GetShaderiv, GETSHADERIV) X(GetShaderInfoLog, GETSHADERINFOLOG)              \
-                          X(DeleteShader, DELETESHADER) X(CreateProgram, CREATEPROGRAM) X(             \
-                              AttachShader,                                                            \
-                              ATTACHSHADER) X(LinkProgram, LINKPROGRAM)                                \
-                              X(GetProgramiv, GETPROGRAMIV) X(GetProgramInfoLog, GETPROGRAMINFOLOG) X( \
-                                  DeleteProgram,                                                       \
-                                  DELETEPROGRAM) X(UseProgram,                                         \
-                                                   USEPROGRAM) X(BindAttribLocation,                   \
-                                                                 BINDATTRIBLOCATION)                   \
-                                  X(GetUniformLocation, GETUNIFORMLOCATION) X(                         \
-                                      Uniform1i, UNIFORM1I) X(Uniform1f, UNIFORM1F)                    \
-                                      X(Uniform2f,                                                     \
-                                        UNIFORM2F) X(Uniform3f,                                        \
-                                                     UNIFORM3F) X(Uniform4f, UNIFORM4F)                \
-                                          X(UniformMatrix3fv, UNIFORMMATRIX3FV) X(                     \
-                                              UniformMatrix4fv,                                        \
-                                              UNIFORMMATRIX4FV) X(GenVertexArrays, GENVERTEXARRAYS)    \
-                                              X(DeleteVertexArrays, DELETEVERTEXARRAYS) X(             \
-                                                  BindVertexArray, BINDVERTEXARRAY)                    \
-                                                  X(GenBuffers, GENBUFFERS) X(                         \
-                                                      DeleteBuffers,                                   \
-                                                      DELETEBUFFERS) X(BindBuffer, BINDBUFFER)         \
-                                                      X(BufferData, BUFFERDATA) X(                     \
-                                                          BufferSubData,                               \
-                                                          BUFFERSUBDATA) X(VertexAttribPointer,        \
-                                                                           VERTEXATTRIBPOINTER)        \
-                                                          X(EnableVertexAttribArray,                   \
-                                                            ENABLEVERTEXATTRIBARRAY) X(DrawArrays,     \
-                                                                                       DRAWARRAYS)     \
-                                                              X(DrawElements, DRAWELEMENTS) X(         \
-                                                                  GenTextures,                         \
-                                                                  GENTEXTURES) X(DeleteTextures,       \
-                                                                                 DELETETEXTURES)       \
-                                                                  X(BindTexture, BINDTEXTURE) X(       \
-                                                                      ActiveTexture,                   \
-                                                                      ACTIVETEXTURE)                   \
-                                                                      X(TexImage2D, TEXIMAGE2D) X(     \
-                                                                          TexSubImage2D,               \
-                                                                          TEXSUBIMAGE2D)               \
-                                                                          X(TexParameteri,             \
-                                                                            TEXPARAMETERI)             \
-                                                                              X(MapBufferRange,        \
-                                                                                MAPBUFFERRANGE)        \
-                                                                                  X(UnmapBuffer,       \
-                                                                                    UNMAPBUFFER)
+// clang-format off
+#define KINVIZ_GL_FUNCTIONS(X) \
+  X(GetError, GETERROR) \
+  X(GetIntegerv, GETINTEGERV) \
+  X(GetString, GETSTRING) \
+  X(Viewport, VIEWPORT) \
+  X(ClearColor, CLEARCOLOR) \
+  X(ClearDepth, CLEARDEPTH) \
+  X(Clear, CLEAR) \
+  X(Enable, ENABLE) \
+  X(Disable, DISABLE) \
+  X(BlendFunc, BLENDFUNC) \
+  X(DepthFunc, DEPTHFUNC) \
+  X(DepthMask, DEPTHMASK) \
+  X(CullFace, CULLFACE) \
+  X(FrontFace, FRONTFACE) \
+  X(PolygonOffset, POLYGONOFFSET) \
+  X(PixelStorei, PIXELSTOREI) \
+  X(ReadPixels, READPIXELS) \
+  X(Finish, FINISH) \
+  X(Flush, FLUSH) \
+  X(GenFramebuffers, GENFRAMEBUFFERS) \
+  X(DeleteFramebuffers, DELETEFRAMEBUFFERS) \
+  X(BindFramebuffer, BINDFRAMEBUFFER) \
+  X(FramebufferRenderbuffer, FRAMEBUFFERRENDERBUFFER) \
+  X(CheckFramebufferStatus, CHECKFRAMEBUFFERSTATUS) \
+  X(BlitFramebuffer, BLITFRAMEBUFFER) \
+  X(GenRenderbuffers, GENRENDERBUFFERS) \
+  X(DeleteRenderbuffers, DELETERENDERBUFFERS) \
+  X(BindRenderbuffer, BINDRENDERBUFFER) \
+  X(RenderbufferStorage, RENDERBUFFERSTORAGE) \
+  X(RenderbufferStorageMultisample, RENDERBUFFERSTORAGEMULTISAMPLE) \
+  X(CreateShader, CREATESHADER) \
+  X(ShaderSource, SHADERSOURCE) \
+  X(CompileShader, COMPILESHADER) \
+  X(GetShaderiv, GETSHADERIV) \
+  X(GetShaderInfoLog, GETSHADERINFOLOG) \
+  X(DeleteShader, DELETESHADER) \
+  X(CreateProgram, CREATEPROGRAM) \
+  X(AttachShader, ATTACHSHADER) \
+  X(LinkProgram, LINKPROGRAM) \
+  X(GetProgramiv, GETPROGRAMIV) \
+  X(GetProgramInfoLog, GETPROGRAMINFOLOG) \
+  X(DeleteProgram, DELETEPROGRAM) \
+  X(UseProgram, USEPROGRAM) \
+  X(BindAttribLocation, BINDATTRIBLOCATION) \
+  X(GetUniformLocation, GETUNIFORMLOCATION) \
+  X(Uniform1i, UNIFORM1I) \
+  X(Uniform1f, UNIFORM1F) \
+  X(Uniform2f, UNIFORM2F) \
+  X(Uniform3f, UNIFORM3F) \
+  X(Uniform4f, UNIFORM4F) \
+  X(UniformMatrix3fv, UNIFORMMATRIX3FV) \
+  X(UniformMatrix4fv, UNIFORMMATRIX4FV) \
+  X(GenVertexArrays, GENVERTEXARRAYS) \
+  X(DeleteVertexArrays, DELETEVERTEXARRAYS) \
+  X(BindVertexArray, BINDVERTEXARRAY) \
+  X(GenBuffers, GENBUFFERS) \
+  X(DeleteBuffers, DELETEBUFFERS) \
+  X(BindBuffer, BINDBUFFER) \
+  X(BufferData, BUFFERDATA) \
+  X(BufferSubData, BUFFERSUBDATA) \
+  X(VertexAttribPointer, VERTEXATTRIBPOINTER) \
+  X(EnableVertexAttribArray, ENABLEVERTEXATTRIBARRAY) \
+  X(DrawArrays, DRAWARRAYS) \
+  X(DrawElements, DRAWELEMENTS) \
+  X(GenTextures, GENTEXTURES) \
+  X(DeleteTextures, DELETETEXTURES) \
+  X(BindTexture, BINDTEXTURE) \
+  X(ActiveTexture, ACTIVETEXTURE) \
+  X(TexImage2D, TEXIMAGE2D) \
+  X(TexSubImage2D, TEXSUBIMAGE2D) \
+  X(TexParameteri, TEXPARAMETERI) \
+  X(MapBufferRange, MAPBUFFERRANGE) \
+  X(UnmapBuffer, UNMAPBUFFER)
+// clang-format on
 
 /// Function pointers for the GL entry points above, all non-null once loaded.
 struct GlFunctions {

@@ -79,7 +79,6 @@ out vec4 vColor;
 out vec4 vA;
 flat out vec4 vB;
 flat out vec4 vC;
-flat out int vKind;
 void main() {
   // Pixel row 0 goes to GL row 0, so glReadPixels returns the rows top-down.
   gl_Position = vec4(aPosition.x / uViewport.x * 2.0 - 1.0, aPosition.y / uViewport.y * 2.0 - 1.0,
@@ -88,16 +87,14 @@ void main() {
   vA = aA;
   vB = aB;
   vC = aC;
-  vKind = int(aPosition.w + 0.5);
 }
 )";
 
-constexpr const char* kScreenFragment = R"(#version 330 core
+constexpr const char* kScreenFragment = R"(
 in vec4 vColor;
 in vec4 vA;
 flat in vec4 vB;
 flat in vec4 vC;
-flat in int vKind;
 uniform sampler2D uAtlas;
 out vec4 fragColor;
 
@@ -132,7 +129,8 @@ vec4 filledWithOutline(float d, float o) {
 }
 
 void main() {
-  if (vKind == 0) {  // line: vA = (across, along), vB = (half width, dash length)
+#if KIND == 0  // line: vA = (across, along), vB = (half width, dash length)
+  {
     float cov = clamp(vB.x + 0.5 - abs(vA.x), 0.0, 1.0);
     if (vB.y > 0.0) {
       float m = mod(vA.y, 2.0 * vB.y);
@@ -140,7 +138,9 @@ void main() {
       cov *= clamp(inside + 0.5, 0.0, 1.0);
     }
     fragColor = vec4(vColor.rgb, 1.0) * (vColor.a * cov);
-  } else if (vKind == 1) {  // arrow: vA = (u, v, double head, outline), vB = (L, sw, hl, hw)
+  }
+#elif KIND == 1  // arrow: vA = (u, v, double head, outline), vB = (L, sw, hl, hw)
+  {
     vec2 p = vA.xy;
     float L = vB.x, sw = vB.y, hl = vB.z, hw = vB.w;
     float tip = L;
@@ -152,7 +152,9 @@ void main() {
     float shaft_end = max(tip - 0.6 * hl, 0.0);
     d = min(d, sdBox(p - vec2(0.5 * shaft_end, 0.0), vec2(0.5 * shaft_end, sw)));
     fragColor = filledWithOutline(d, vA.w);
-  } else if (vKind == 2) {  // marker: vA = (x, y), vB = (radius, shape, half line width, outline)
+  }
+#elif KIND == 2  // marker: vA = (x, y), vB = (radius, shape, half line width, outline)
+  {
     vec2 p = vA.xy;
     float R = vB.x, lw = vB.z;
     int shape = int(vB.y + 0.5);
@@ -172,12 +174,15 @@ void main() {
       d = min(ring, cross);
     }
     fragColor = filledWithOutline(d, vB.w);
-  } else {  // glyph: vA = atlas uv, vB = (screen px per atlas px, halo px, sdf per atlas px)
+  }
+#else  // glyph: vA = atlas uv, vB = (screen px per atlas px, halo px or 0, sdf per atlas px)
+  {
     float s = texture(uAtlas, vA.xy).r * 255.0;
     float d = (s - 128.0) / vB.z * vB.x;  // screen pixels, positive inside
-    float cov = clamp(d + 0.5 + (vKind == 4 ? vB.y : 0.0), 0.0, 1.0);
+    float cov = clamp(d + 0.5 + vB.y, 0.0, 1.0);
     fragColor = vec4(vColor.rgb, 1.0) * (vColor.a * cov);
   }
+#endif
 }
 )";
 
@@ -185,7 +190,9 @@ void main() {
 // Helpers
 // ---------------------------------------------------------------------------------------------
 
-enum Kind { kLine = 0, kArrow = 1, kMarker = 2, kGlyph = 3, kHalo = 4 };
+// One fragment shader per kind (llvmpipe runs every branch of an uber-shader).
+enum Kind { kLine = 0, kArrow = 1, kMarker = 2, kGlyph = 3 };
+constexpr int kKinds = 4;
 
 /// One vertex of the screen-space items (20 floats).
 struct ScreenVertex {
@@ -248,11 +255,17 @@ struct GlRenderer::Impl {
   std::vector<std::string> warnings;
   RenderTimings timings;
 
-  GLuint mesh_program = 0, screen_program = 0;
+  GLuint mesh_program = 0;
+  std::array<GLuint, kKinds> screen_programs{};
   struct {
     GLint model, view_proj, normal_matrix, color, light_dir, ambient, eye, view_dir, ortho, mode;
   } mu{};
-  GLint su_viewport = -1, su_atlas = -1;
+  std::array<GLint, kKinds> su_viewport{}, su_atlas{};
+  struct Batch {
+    Kind kind;
+    std::size_t first, count;
+  };
+  std::vector<Batch> batches;  // consecutive vertex ranges of one kind, in drawing order
 
   GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0;
   struct Range {
@@ -311,7 +324,7 @@ struct GlRenderer::Impl {
       return;  // the context is gone; its objects went with it
     }
     gl.DeleteProgram(mesh_program);
-    gl.DeleteProgram(screen_program);
+    for (const GLuint p : screen_programs) gl.DeleteProgram(p);
     gl.DeleteVertexArrays(1, &mesh_vao);
     gl.DeleteVertexArrays(1, &screen_vao);
     const GLuint buffers[] = {mesh_vbo, mesh_ibo, screen_vbo};
@@ -371,9 +384,14 @@ struct GlRenderer::Impl {
     const auto m = [&](const char* n) { return gl.GetUniformLocation(mesh_program, n); };
     mu = {m("uModel"),   m("uViewProj"), m("uNormalMatrix"), m("uColor"), m("uLightDir"),
           m("uAmbient"), m("uEye"),      m("uViewDir"),      m("uOrtho"), m("uMode")};
-    screen_program = link(kScreenVertex, kScreenFragment, "screen");
-    su_viewport = gl.GetUniformLocation(screen_program, "uViewport");
-    su_atlas = gl.GetUniformLocation(screen_program, "uAtlas");
+    const char* names[kKinds] = {"line", "arrow", "marker", "glyph"};
+    for (int k = 0; k < kKinds; ++k) {
+      const std::string fragment =
+          "#version 330 core\n#define KIND " + std::to_string(k) + "\n" + kScreenFragment;
+      screen_programs[k] = link(kScreenVertex, fragment.c_str(), names[k]);
+      su_viewport[k] = gl.GetUniformLocation(screen_programs[k], "uViewport");
+      su_atlas[k] = gl.GetUniformLocation(screen_programs[k], "uAtlas");
+    }
   }
 
   void createMeshes() {
@@ -734,7 +752,6 @@ struct GlRenderer::Impl {
     origin = origin.array().round();
 
     for (int pass = text.halo ? 0 : 1; pass < 2; ++pass) {
-      const Kind kind = pass == 0 ? kHalo : kGlyph;
       const Color& color = pass == 0 ? text.halo_color : text.color;
       for (const PlacedGlyph& pg : layout.glyphs) {
         const AtlasGlyph& ag = atlasGlyph(pg.style, pg.glyph);
@@ -743,9 +760,9 @@ struct GlRenderer::Impl {
         const float x0 = origin.x() + pg.x + ag.x_offset * k;
         const float y0 = origin.y() + pg.y + ag.y_offset * k;
         const float x1 = x0 + ag.width * k, y1 = y0 + ag.height * k;
-        ScreenVertex base = vertex({0, 0}, 0, kind, color);
+        ScreenVertex base = vertex({0, 0}, 0, kGlyph, color);
         base.b[0] = k;
-        base.b[1] = halo;
+        base.b[1] = pass == 0 ? halo : 0.0f;
         base.b[2] = 128.0f / float(kAtlasPadding);
         const auto corner = [&](float x, float y, float u, float v) {
           ScreenVertex c = base;
@@ -885,9 +902,21 @@ struct GlRenderer::Impl {
 
   // --- frame ---------------------------------------------------------------------------------
 
-  void uploadAndDraw(std::size_t first, std::size_t count) {
-    if (count == 0) return;
-    gl.DrawArrays(GL_TRIANGLES, GLint(first), GLsizei(count));
+  // Records that the vertices added since the last batch are of `kind`.
+  void closeBatch(Kind kind) {
+    const std::size_t first = batches.empty() ? 0 : batches.back().first + batches.back().count;
+    if (verts.size() > first) batches.push_back({kind, first, verts.size() - first});
+  }
+
+  // Draws the batches whose vertices lie in [begin, end).
+  void drawBatches(std::size_t begin, std::size_t end) {
+    for (const Batch& b : batches) {
+      if (b.first < begin || b.first >= end) continue;
+      gl.UseProgram(screen_programs[b.kind]);
+      gl.Uniform2f(su_viewport[b.kind], float(width), float(height));
+      if (b.kind == kGlyph) gl.Uniform1i(su_atlas[b.kind], 0);
+      gl.DrawArrays(GL_TRIANGLES, GLint(b.first), GLsizei(b.count));
+    }
   }
 
   void uploadScreenVertices() {
@@ -929,15 +958,20 @@ struct GlRenderer::Impl {
 
     // Screen-space geometry: depth-tested polylines first, then everything drawn on top.
     verts.clear();
+    batches.clear();
     for (const Polyline& p : list.polylines) {
       if (!p.on_top) addPolyline(p);
     }
+    closeBatch(kLine);
     const std::size_t depth_tested = verts.size();
     for (const Polyline& p : list.polylines) {
       if (p.on_top) addPolyline(p);
     }
+    closeBatch(kLine);
     for (const Arrow& a : list.arrows) addArrow(a);
+    closeBatch(kArrow);
     for (const Marker& m : list.markers) addMarker(m);
+    closeBatch(kMarker);
     const std::size_t before_text = verts.size();
     try {
       for (const Text& t : list.texts) addText(t);
@@ -952,6 +986,7 @@ struct GlRenderer::Impl {
             "atlas holds");
       }
     }
+    closeBatch(kGlyph);
 
     gl.BindFramebuffer(GL_FRAMEBUFFER, samples > 1 ? msaa_fbo : resolve_fbo);
     gl.Viewport(0, 0, width, height);
@@ -968,29 +1003,25 @@ struct GlRenderer::Impl {
     drawMeshes(list, gl_view_proj);
 
     uploadScreenVertices();
-    gl.UseProgram(screen_program);
     gl.BindVertexArray(screen_vao);
-    gl.Uniform2f(su_viewport, float(width), float(height));
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
-    gl.Uniform1i(su_atlas, 0);
     gl.Disable(GL_CULL_FACE);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LEQUAL);
     gl.DepthMask(GL_FALSE);
-    uploadAndDraw(0, depth_tested);
+    drawBatches(0, depth_tested);
 
     drawTranslucentMeshes(list, gl_view_proj);
 
-    gl.UseProgram(screen_program);
     gl.BindVertexArray(screen_vao);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_DEPTH_TEST);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    uploadAndDraw(depth_tested, verts.size() - depth_tested);
+    drawBatches(depth_tested, verts.size());
     gl.DepthMask(GL_TRUE);
     translucent_meshes.clear();
 
