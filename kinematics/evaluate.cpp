@@ -21,20 +21,21 @@ Jet jetTan(Jet a) {
   return chain(a, t, s2, 2.0 * t * s2);
 }
 
-// Rotation by q about a unit axis: Rodrigues, with the common coordinate axes special-cased.
-Eigen::Matrix3d axisRotation(const Eigen::Vector3d& axis, double q) {
+// R * (rotation by q about a unit axis). About a coordinate axis only two columns of R change
+// (R Rz(q) = [c r0 + s r1, c r1 - s r0, r2]); other axes use Rodrigues.
+Eigen::Matrix3d rotateAbout(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double q) {
   const double c = std::cos(q), s = std::sin(q);
-  Eigen::Matrix3d R;
+  Eigen::Matrix3d out;
   if (axis == Eigen::Vector3d::UnitZ()) {
-    R << c, -s, 0, s, c, 0, 0, 0, 1;
+    out << c * R.col(0) + s * R.col(1), c * R.col(1) - s * R.col(0), R.col(2);
   } else if (axis == Eigen::Vector3d::UnitX()) {
-    R << 1, 0, 0, 0, c, -s, 0, s, c;
+    out << R.col(0), c * R.col(1) + s * R.col(2), c * R.col(2) - s * R.col(1);
   } else if (axis == Eigen::Vector3d::UnitY()) {
-    R << c, 0, s, 0, 1, 0, -s, 0, c;
+    out << c * R.col(0) - s * R.col(2), R.col(1), c * R.col(2) + s * R.col(0);
   } else {
-    R = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+    out = R * Eigen::AngleAxisd(q, axis).toRotationMatrix();
   }
-  return R;
+  return out;
 }
 
 // ------------------------------------------------------------------------------------------
@@ -322,14 +323,19 @@ void forwardKinematics(const Model& model, Data& data) {
     const Node& n = model.nodes[i];
     const NodeState& p = n.parent >= 0 ? data.nodes[n.parent] : kInertial;
     NodeState& s = data.nodes[i];
+    // Placement on the parent, R_IN0 = R_IP R_PN0 and I_r = R_IP P_r_PN0 (from the parent's
+    // origin to the node's); joint nodes have the identity / zero placement, which costs nothing.
+    const Eigen::Matrix3d R_IN0 = n.R_placement == Eigen::Matrix3d::Identity()
+                                      ? p.R_IN
+                                      : Eigen::Matrix3d(p.R_IN * n.R_placement);
+    Eigen::Vector3d I_r = n.r_placement.isZero(0.0) ? Eigen::Vector3d::Zero()
+                                                    : Eigen::Vector3d(p.R_IN * n.r_placement);
     const Jet q = n.coordinate >= 0 ? data.q[n.coordinate] : Jet{};
-    const Eigen::Matrix3d R_IN0 = p.R_IN * n.R_placement;
-    Eigen::Vector3d I_r = p.R_IN * n.r_placement;  // r from parent origin to node origin
     s.I_omega_IN = p.I_omega_IN;
     s.I_alpha_IN = p.I_alpha_IN;
     Eigen::Vector3d I_v_rel = Eigen::Vector3d::Zero(), I_a_rel = Eigen::Vector3d::Zero();
     if (n.joint == AxisJoint::Revolute) {
-      s.R_IN = R_IN0 * axisRotation(n.axis, q.v);
+      s.R_IN = rotateAbout(R_IN0, n.axis, q.v);
       const Eigen::Vector3d I_axis = R_IN0 * n.axis;
       s.I_omega_IN += I_axis * q.d;
       s.I_alpha_IN += I_axis * q.dd + p.I_omega_IN.cross(I_axis * q.d);
