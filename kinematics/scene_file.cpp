@@ -651,7 +651,9 @@ void Reader::readFrames(const YAML::Node& node) {
       const YAML::Node& f = pending[k];
       const std::string parent = f["parent"] ? text(f["parent"], "frame parent") : "I";
       if (!names.count(parent)) {
-        std::vector<std::string> all(names.begin(), names.end());
+        std::vector<std::string> all;
+        for (const auto& nm : names)
+          if (nm != f["name"].Scalar()) all.push_back(nm);
         fail(f["parent"], "frame '" + f["name"].Scalar() + "' has parent '" + parent +
                               "', which is not a frame" + didYouMean(parent, all));
       }

@@ -688,7 +688,9 @@ void SceneView::addGrid(DrawList& list) const {
     z = bounds_.min().z() - 0.05 * characteristic_;
   } else {
     const Eigen::Vector3d c = bounds_.center();
-    const double r = 0.75 * std::max(bounds_.diagonal().head<2>().maxCoeff(), 1.0) + 0.5;
+    const double r = 0.65 * bounds_.diagonal().head<2>().maxCoeff() + 0.25 * characteristic_;
+    // Under the whole motion, so no body dips through the ground grid.
+    z = std::min(0.0, bounds_.min().z()) - 0.01 * characteristic_;
     lo = Eigen::Vector2d(c.x() - r, c.y() - r);
     hi = Eigen::Vector2d(c.x() + r, c.y() + r);
   }
@@ -710,21 +712,30 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines) const {
   const Palette& pal = palette(options_.theme);
   const DisplaySpec& show = scene_.show;
   const Layers& ly = options_.layers;
+  // Only what the picture actually draws gets an entry.
+  const auto drawn = [&](Quantity q, const Color& c) {
+    return std::any_of(list.arrows.begin(), list.arrows.end(), [&](const Arrow& a) {
+      return a.quantity == q && a.color.r == c.r && a.color.g == c.g && a.color.b == c.b;
+    });
+  };
+  const auto drawnLine = [&](const Color& c) {
+    return std::any_of(list.polylines.begin() + long(grid_lines), list.polylines.end(),
+                       [&](const Polyline& l) { return l.color.r == c.r && l.color.g == c.g; });
+  };
   std::vector<std::pair<std::string, Color>> entries;
-  if (ly.vectors && show.vectors && !scene_.model.vectors.empty())
-    entries.push_back({"position vector", pal.position});
-  if (ly.velocity && (!show.velocity.empty() || !show.velocity_sums.empty()))
-    entries.push_back({"velocity", pal.velocity});
-  if (ly.velocity && !show.velocity_sums.empty())
+  if (drawn(Quantity::Position, pal.position)) entries.push_back({"position vector", pal.position});
+  if (drawn(Quantity::Velocity, pal.velocity)) entries.push_back({"velocity", pal.velocity});
+  if (drawn(Quantity::Velocity, pal.relative_velocity))
     entries.push_back({"\u03c9 \u00d7 r (relative part)", pal.relative_velocity});
-  if (ly.acceleration && !show.acceleration.empty())
+  if (drawn(Quantity::Acceleration, pal.acceleration))
     entries.push_back({"acceleration", pal.acceleration});
-  if (ly.angular_velocity && !show.angular_velocity.empty())
+  if (drawn(Quantity::AngularVelocity, pal.angular_velocity))
     entries.push_back({"angular velocity", pal.angular_velocity});
   if (ly.traces && !show.traces.empty()) entries.push_back({"trajectory", pal.trace});
-  if (ly.icr && (!show.icr.empty() || !show.instant_centres.empty()))
+  if (std::any_of(list.markers.begin(), list.markers.end(),
+                  [](const Marker& m) { return m.shape == MarkerShape::Icr; }))
     entries.push_back({"instantaneous centre of rotation", pal.icr});
-  if (ly.centrodes && !show.centrodes.empty()) {
+  if (ly.centrodes && !show.centrodes.empty() && drawnLine(pal.moving_centrode)) {
     entries.push_back({"fixed centrode", pal.fixed_centrode});
     entries.push_back({"moving centrode (dashed)", pal.moving_centrode});
   }

@@ -40,4 +40,4 @@ show:
   velocity: [C, F]
   icr: [robot]
   traces: [C]
-  scale: {velocity: 0.6}
+  scale: {velocity: 1.2}

@@ -20,7 +20,7 @@ bodies:
   - {frame: W, shape: cylinder, radius: r, length: 0.05, color: [0.80, 0.84, 0.90]}
   - {frame: W, shape: link, from: [0, -r, 0], to: [0, r, 0], width: 0.03, position: [0, 0, 0.04], color: grey}
 show:
-  frames: [I, W]
+  frames: [I]
   frame_size: 0.25
   points: [M, R, T]
   velocity: [M, R, T]

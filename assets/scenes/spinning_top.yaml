@@ -23,11 +23,11 @@ points:
   - {name: S, frame: top, position: [0, 0, 0.9], label: "S"}
   - {name: E, frame: top, position: [0.35, 0, 0.75], label: "E"}
 bodies:
-  - {frame: top, shape: cone, radius: 0.4, length: 0.6, position: [0, 0, 0.9], rotation: {axis: x, angle: 180 deg}, color: [0.85, 0.45, 0.35, 1]}
+  - {frame: top, shape: cone, radius: 0.4, length: 0.9, position: [0, 0, 0.9], rotation: {axis: x, angle: 180 deg}, color: [0.85, 0.45, 0.35, 1]}
   - {frame: top, shape: cylinder, radius: 0.4, length: 0.08, position: [0, 0, 0.9], color: [0.85, 0.45, 0.35, 1]}
   - {frame: top, shape: cylinder, radius: 0.03, length: 0.4, position: [0, 0, 1.05], color: grey}
 show:
-  frames: [I, "top''", top]
+  frames: [I]
   frame_size: 0.6
   points: [S, E]
   angular_velocity: [top, "top''"]

@@ -26,7 +26,7 @@ vectors:
   - {from: P, to: Q, label: "r_PQ"}
 bodies:
   - {frame: F1, shape: link, to: [a1, 0, 0], width: 0.09, color: "#4a78c2"}
-  - {frame: F2, shape: link, to: [a2, 0, 0], width: 0.07, color: "#e08a2e"}
+  - {frame: F2, shape: link, to: [a2, 0, 0], width: 0.07, color: "#8796aa"}
 show:
   frames: [I]
   frame_size: 0.3
