@@ -39,7 +39,8 @@ kinviz_install_packages() {
 # Configures (first time) and builds BUILD_DIR; extra arguments go to cmake's configure step.
 kinviz_build() {
   local dir="$1"; shift
-  if [ ! -f "$dir/build.ninja" ]; then
+  # Configure the first time, and again whenever options are given (cheap when nothing changed).
+  if [ ! -f "$dir/build.ninja" ] || [ $# -gt 0 ]; then
     cmake -S "$KINVIZ_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
   fi
   cmake --build "$dir" -j2 -- ${KINVIZ_NINJA_TARGETS:-}
