@@ -62,7 +62,7 @@ void main() {
   float shade = uAmbient + (1.0 - uAmbient) * diffuse;
   if (uMode == 1) {
     vec3 v = uOrtho == 1 ? uViewDir : normalize(uEye - vWorld);
-    shade *= mix(0.6, 1.0, smoothstep(0.0, 0.5, abs(dot(n, v))));
+    shade *= mix(0.75, 1.0, smoothstep(0.0, 0.5, abs(dot(n, v))));
   }
   fragColor = vec4(uColor.rgb * shade * uColor.a, uColor.a);
 }
@@ -932,7 +932,7 @@ struct GlRenderer::Impl {
     }
   }
 
-  void render(const DrawList& list, Image& out) {
+  void render(const DrawList& list, Image& out, const GlOverlay* overlay = nullptr) {
     const auto t0 = std::chrono::steady_clock::now();
     if (list.width < 1 || list.height < 1 || list.width > max_size || list.height > max_size) {
       throw std::invalid_argument("renderer: image size " + std::to_string(list.width) + " x " +
@@ -1030,6 +1030,16 @@ struct GlRenderer::Impl {
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
       gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
+    if (overlay && *overlay) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+      gl.Viewport(0, 0, width, height);
+      gl.Disable(GL_DEPTH_TEST);
+      gl.Disable(GL_CULL_FACE);
+      gl.Enable(GL_BLEND);
+      gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      (*overlay)(gl, width, height);
+      checkGl("overlay");
+    }
     gl.Finish();
     checkGl("drawing");
     timings.draw_ms = msSince(t0);
@@ -1067,6 +1077,9 @@ GlRenderer::~GlRenderer() = default;
 
 void GlRenderer::render(const DrawList& list, Image& out) {
   impl_->render(list, out);
+}
+void GlRenderer::render(const DrawList& list, Image& out, const GlOverlay& overlay) {
+  impl_->render(list, out, &overlay);
 }
 RenderTimings GlRenderer::lastTimings() const {
   return impl_->timings;

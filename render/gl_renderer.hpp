@@ -2,6 +2,7 @@
 // The GL layer: draws a DrawList into an Image through an offscreen, multisampled framebuffer.
 // No GL headers here (the implementation is in gl_renderer.cpp).
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,14 @@
 #include "render/image.hpp"
 
 namespace kinviz::render {
+
+struct GlFunctions;
+
+/// Extra GL drawing into a finished frame (e.g. an ImGui panel), called after the draw list and
+/// the MSAA resolve, before read-back, with the GL table of the current context and the frame
+/// size. The single-sample framebuffer is bound, the viewport covers it, depth test is off and
+/// blending is ONE, ONE_MINUS_SRC_ALPHA (premultiplied colours); GL row 0 is the top image row.
+using GlOverlay = std::function<void(const GlFunctions& gl, int width, int height)>;
 
 /// How to create the renderer.
 struct RendererOptions {
@@ -42,6 +51,8 @@ class GlRenderer {
   /// std::invalid_argument for a size outside 1..maxImageSize() or a bad scale, std::runtime_error
   /// for malformed UTF-8 text, GlError for GL failures.
   void render(const DrawList& list, Image& out);
+  /// Like render(), then runs `overlay` on the same frame before reading it back.
+  void render(const DrawList& list, Image& out, const GlOverlay& overlay);
   /// Timings of the last render().
   RenderTimings lastTimings() const;
   /// The MSAA sample count in use (after clamping).
