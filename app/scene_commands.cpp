@@ -100,6 +100,19 @@ int runCheck(const std::vector<std::string>& words) {
     if (args.positional().size() != 1) throw UsageError("check needs exactly one SCENE");
     const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
     const Model& m = scene.model;
+    // Every animation frame must evaluate: a loop that cannot close is a scene error.
+    {
+      Data data(m);
+      const int frames = std::max(1, int((m.end_time - m.start_time) * scene.fps));
+      for (int k = 0; k <= frames; ++k) {
+        try {
+          evaluate(m, data, m.start_time + (m.end_time - m.start_time) * k / frames);
+        } catch (const LoopError& e) {
+          throw SceneError(scene.source, 1, 1,
+                           std::string(e.what()) + " (within the scene's time span)");
+        }
+      }
+    }
     int joints = 0;
     for (std::size_t i = 1; i < m.frames.size(); ++i)
       if (m.frames[i].joint_type != "fixed" && m.frames[i].joint_type != "intermediate") ++joints;

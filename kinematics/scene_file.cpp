@@ -881,7 +881,13 @@ void Reader::readShow(const YAML::Node& node) {
   if (node["grid"]) s.grid = boolean(node["grid"], "show grid");
   if (node["planar"]) s.planar = boolean(node["planar"], "show planar");
   if (const YAML::Node sc = node["scale"]) {
-    checkKeys(sc, {"velocity", "acceleration", "angular_velocity"}, "show scale");
+    checkKeys(sc, {"velocity", "acceleration", "angular_velocity", "units"}, "show scale");
+    if (const YAML::Node u = sc["units"]) {
+      const std::string units = text(u, "show scale units");
+      if (units != "world" && units != "pixels")
+        fail(u, "show scale units must be world or pixels (got '" + units + "')");
+      s.scale_in_pixels = units == "pixels";
+    }
     if (sc["velocity"]) s.velocity_scale = positive(sc["velocity"], "velocity scale");
     if (sc["acceleration"])
       s.acceleration_scale = positive(sc["acceleration"], "acceleration scale");

@@ -163,7 +163,7 @@ SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options)
   if (bounds_.isEmpty()) bounds_.extend(Eigen::Vector3d::Zero());
   characteristic_ = std::max(bounds_.diagonal().norm(), 0.5);
   // Velocity arrow heads belong in the picture too (so nothing is clipped).
-  for (std::size_t k = 0; k < trace_times_.size(); k += 8) {
+  for (std::size_t k = 0; k < trace_times_.size() && !show.scale_in_pixels; k += 8) {
     evaluate(m, data_, trace_times_[k]);
     for (int p : show.velocity) {
       const PointState s = pointState(m, data_, p);
@@ -497,9 +497,11 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
       list.texts.push_back(label(text, a.head, d * 16.0f + Eigen::Vector2f(0, 7), color, pal));
     }
   };
-  const double vs = show.velocity_scale * options_.velocity_scale;
-  const double as = show.acceleration_scale * options_.acceleration_scale;
-  const double ws = show.angular_velocity_scale * options_.angular_velocity_scale;
+  // Scales are world units per unit of the quantity, or pixels per unit (scale: {units: pixels}).
+  const double unit = show.scale_in_pixels ? double(worldPerPixel()) : 1.0;
+  const double vs = show.velocity_scale * options_.velocity_scale * unit;
+  const double as = show.acceleration_scale * options_.acceleration_scale * unit;
+  const double ws = show.angular_velocity_scale * options_.angular_velocity_scale * unit;
   const auto pointName = [&](int p) {
     return m.points[p].label.empty() ? m.points[p].name : m.points[p].label;
   };
