@@ -169,7 +169,7 @@ Jet maxJet(Jet a, Jet b) {
 }
 
 // One unary instruction applied to a (imm is the instruction's immediate).
-inline Jet applyUnary(Op op, Jet a, double imm) {
+[[gnu::always_inline]] inline Jet applyUnary(Op op, Jet a, double imm) {
   switch (op) {
     case Op::kNeg:
       return -a;
@@ -223,7 +223,7 @@ inline Jet applyUnary(Op op, Jet a, double imm) {
 }
 
 // One binary instruction applied to a (op) b.
-inline Jet applyBinary(Op op, Jet a, Jet b) {
+[[gnu::always_inline]] inline Jet applyBinary(Op op, Jet a, Jet b) {
   switch (op) {
     case Op::kAdd:
       return a + b;
@@ -902,48 +902,49 @@ Expression Expression::parseWith(std::string_view text, const ParameterLookup& l
 
 template <bool kChecked>
 Jet Expression::run(double t) const {
-  // Uninitialised storage: every slot is written before it is read.
+  // The top of the stack lives in acc, the values below it in uninitialised storage (every slot
+  // is written before it is read). The first leaf pushes the empty acc, so the storage holds at
+  // most maxStack_ <= kMaxStack slots.
   union Stack {
     Stack() {}
     Jet slot[kMaxStack];
   } stack;
   Jet* s = stack.slot;
   int top = -1;
+  Jet acc;
   for (const Instruction& in : code_) {
     const Op op = in.op;
     if (op == Op::kConst) {
-      s[++top] = Jet::constant(in.imm);
-      continue;
-    }
-    if (op == Op::kTime) {
-      s[++top] = Jet::variable(t);
-      continue;
-    }
-    if (isBinary(op)) {
-      const Jet b = s[top--];
-      const Jet a = s[top];
-      s[top] = applyBinary(op, a, b);
+      s[++top] = acc;
+      acc = Jet::constant(in.imm);
+    } else if (op == Op::kTime) {
+      s[++top] = acc;
+      acc = Jet::variable(t);
+    } else if (isBinary(op)) {
+      const Jet a = s[top--];
+      const Jet b = acc;
+      acc = applyBinary(op, a, b);
       if constexpr (kChecked) {
-        if (!isFinite(s[top])) {
+        if (!isFinite(acc)) {
           throw ExpressionError(
-              "at t = " + formatNumber(t) + ": " + describeFailure(op, a, b, in.imm, s[top]), text_,
+              "at t = " + formatNumber(t) + ": " + describeFailure(op, a, b, in.imm, acc), text_,
               in.column);
         }
       }
     } else {
-      const Jet a = s[top];
-      s[top] = applyUnary(op, a, in.imm);
+      const Jet a = acc;
+      acc = applyUnary(op, a, in.imm);
       if constexpr (kChecked) {
-        if (!isFinite(s[top])) {
+        if (!isFinite(acc)) {
           throw ExpressionError(
-              "at t = " + formatNumber(t) + ": " + describeFailure(op, a, {}, in.imm, s[top]),
-              text_, in.column);
+              "at t = " + formatNumber(t) + ": " + describeFailure(op, a, {}, in.imm, acc), text_,
+              in.column);
         }
       }
     }
   }
   assert(top == 0 && "program must leave exactly one value");
-  return s[0];
+  return acc;
 }
 
 Jet Expression::evaluate(double t) const {
