@@ -8,6 +8,7 @@
 #include "app/compare_command.hpp"
 #include "app/render_commands.hpp"
 #include "app/scene_commands.hpp"
+#include "app/viewer.hpp"
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/version.hpp"
 
@@ -27,6 +28,7 @@ const char* kUsage =
     "  render SCENE             render an animation (PNG frames, --video for MP4/WebM/GIF)\n"
     "  figure SCENE -o F.png    render one print-quality still (--times for a stroboscope)\n"
     "  compare A.png B.png      compare two images (rms, max, perceptual)\n"
+    "  view SCENE               open the interactive viewer (window with a control panel)\n"
     "\n"
     "SCENE is a built-in example name (see 'kinviz examples') or a path to a YAML file.\n"
     "Every command has --help.\n";
@@ -52,8 +54,9 @@ int runCli(int argc, char** argv) {
   if (command == "compare") return runCompare(rest);
   if (command == "render") return runRender(rest);
   if (command == "figure") return runFigure(rest);
+  if (command == "view") return runView(rest);
   const std::vector<std::string> commands = {"examples", "check",  "eval",
-                                             "compare",  "render", "figure"};
+                                             "compare",  "render", "figure", "view"};
   std::cerr << "kinviz: unknown command '" << command << "'" << didYouMean(command, commands)
             << "\n"
             << kUsage;

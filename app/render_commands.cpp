@@ -12,10 +12,12 @@
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
 #include "app/frame_pipeline.hpp"
+#include "app/hud.hpp"
 #include "app/png.hpp"
 #include "app/progress.hpp"
 #include "app/scene_source.hpp"
 #include "app/video_writer.hpp"
+#include "app/view_args.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/scene_view.hpp"
@@ -32,12 +34,15 @@ void declarePictureOptions(Args& args) {
       .flag("transparent", "transparent background (PNG alpha)")
       .option("gl", "osmesa or egl (default osmesa)")
       .option("projection", "orthographic or perspective (default: the scene's)")
-      .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true);
+      .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true)
+      .flag("hud", "draw the time and each coordinate's q, q', q'' into the picture");
+  declareViewOptions(args);
 }
 
 struct PictureSetup {
   render::ViewOptions view;
   render::RendererOptions renderer;
+  bool hud = false;
 };
 
 PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float scale) {
@@ -78,6 +83,8 @@ PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float 
       throw UsageError("--gl must be osmesa or egl, got '" + *gl + "'");
     }
   }
+  applyViewOptions(args, s.view);
+  s.hud = args.has("hud");
   return s;
 }
 
@@ -160,6 +167,12 @@ int renderJob(const RenderJob& job) {
     po.forwardTo(*video);
   }
   FramePipeline pipeline(po);
+  std::unique_ptr<Hud> hud;
+  std::unique_ptr<Data> hud_data;
+  if (job.setup.hud) {
+    hud = std::make_unique<Hud>(job.setup.view.scale, job.setup.view.theme == render::Theme::Dark);
+    hud_data = std::make_unique<Data>(scene.model);
+  }
   ProgressBar progress(last - first);
   const auto t0 = std::chrono::steady_clock::now();
   double draw_ms = 0, readback_ms = 0, build_ms = 0;
@@ -170,7 +183,12 @@ int renderJob(const RenderJob& job) {
     build_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
     render::Image image;
-    renderer.render(list, image);
+    if (hud) {
+      evaluate(scene.model, *hud_data, t);
+      hud->render(renderer, list, scene.model, *hud_data, image);
+    } else {
+      renderer.render(list, image);
+    }
     draw_ms += renderer.lastTimings().draw_ms;
     readback_ms += renderer.lastTimings().readback_ms;
     pipeline.push(k, std::move(image));
@@ -292,7 +310,14 @@ int runFigure(const std::vector<std::string>& words) {
     const render::DrawList list = view.buildFigure(t, times);
     render::GlRenderer renderer(setup.renderer);
     render::Image image;
-    renderer.render(list, image);
+    if (setup.hud) {
+      Data data(scene.model);
+      evaluate(scene.model, data, t);
+      Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
+      hud.render(renderer, list, scene.model, data, image);
+    } else {
+      renderer.render(list, image);
+    }
     writePng(*out, image);
     std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), image.width, image.height);
     return 0;
