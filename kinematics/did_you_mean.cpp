@@ -1,35 +1,56 @@
 #include "kinematics/did_you_mean.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 namespace kinviz {
 
+namespace {
+
+char lower(char c) {
+  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+std::size_t commonPrefix(std::string_view a, std::string_view b) {
+  std::size_t n = 0;
+  while (n < a.size() && n < b.size() && a[n] == b[n]) ++n;
+  return n;
+}
+
+}  // namespace
+
 int editDistance(std::string_view a, std::string_view b) {
-  std::vector<int> row(b.size() + 1);
-  std::iota(row.begin(), row.end(), 0);
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = int(i);
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const int above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const int cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1])) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
     }
   }
-  return row[b.size()];
+  return d[n][m];
 }
 
 std::optional<std::string> closestName(std::string_view name,
                                        const std::vector<std::string>& candidates) {
+  const int limit = name.size() <= 3 ? 1 : 2;
   std::optional<std::string> best;
-  int best_distance = std::max<int>(1, int(name.size()) / 3) + 1;
+  int best_distance = limit + 1;
   for (const std::string& c : candidates) {
-    const int d = editDistance(name, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
+    if (c == name) continue;
+    const int dist = editDistance(name, c);
+    if (dist >= static_cast<int>(name.size()) || dist > best_distance) continue;
+    // Ties go to the candidate sharing the longer prefix ("sinn": "sin" before "sign").
+    if (best && dist == best_distance && commonPrefix(name, c) <= commonPrefix(name, *best))
+      continue;
+    best = c;
+    best_distance = dist;
   }
   return best;
 }

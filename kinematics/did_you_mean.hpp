@@ -8,11 +8,12 @@
 
 namespace kinviz {
 
-/// Levenshtein distance between two strings (bytes).
+/// Optimal string alignment distance (Levenshtein plus adjacent transpositions), ASCII
+/// case-insensitive.
 int editDistance(std::string_view a, std::string_view b);
 
-/// The candidate closest to `name` when it is close enough to be a likely typo
-/// (distance <= max(1, size / 3)), else nullopt.
+/// The candidate closest to `name` when it is close enough to be a likely typo (distance 1 for
+/// names of up to 3 characters, else 2; ties go to the longer common prefix), else nullopt.
 std::optional<std::string> closestName(std::string_view name,
                                        const std::vector<std::string>& candidates);
 

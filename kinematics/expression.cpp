@@ -1,5 +1,7 @@
 #include "kinematics/expression.hpp"
 
+#include "kinematics/did_you_mean.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cassert>
@@ -39,6 +41,7 @@ enum class Expression::Op : std::uint8_t {
   kLog,
   kAbs,
   kSign,
+  kFloor,
   // Binary: pop b, replace a by a (op) b.
   kAdd,
   kSub,
@@ -48,6 +51,7 @@ enum class Expression::Op : std::uint8_t {
   kAtan2,
   kMin,
   kMax,
+  kMod,
 };
 
 namespace {
@@ -158,6 +162,23 @@ Jet signJet(Jet a) {
   return Jet::constant(a.v > 0.0 ? 1.0 : (a.v < 0.0 ? -1.0 : 0.0));
 }
 
+// floor(u): piecewise constant, so both derivatives are 0 (at a jump: the right-hand value).
+Jet floorJet(Jet a) {
+  if (std::isnan(a.v)) return {kNaN, 0.0, 0.0};
+  return Jet::constant(std::floor(a.v));
+}
+
+// mod(a, b) = a - b floor(a / b): the floored remainder, with the sign of b. Between jumps
+// floor(a / b) is constant k, so the derivatives are those of a - k b.
+Jet modJet(Jet a, Jet b) {
+  if (b.v == 0.0 || std::isnan(a.v) || std::isnan(b.v)) return {kNaN, kNaN, kNaN};
+  const double k = std::floor(a.v / b.v);
+  Jet r = a - k * b;
+  // Rounding can leave the value a hair outside [0, b): keep the documented range.
+  if ((b.v > 0.0 && r.v >= b.v) || (b.v < 0.0 && r.v <= b.v)) r.v -= b.v;
+  return r;
+}
+
 Jet minJet(Jet a, Jet b) {
   if (std::isnan(a.v) || std::isnan(b.v)) return {kNaN, kNaN, kNaN};
   return a.v <= b.v ? a : b;
@@ -215,6 +236,8 @@ Jet maxJet(Jet a, Jet b) {
       return absJet(a);
     case Op::kSign:
       return signJet(a);
+    case Op::kFloor:
+      return floorJet(a);
     default:
       break;
   }
@@ -241,6 +264,8 @@ Jet maxJet(Jet a, Jet b) {
       return minJet(a, b);
     case Op::kMax:
       return maxJet(a, b);
+    case Op::kMod:
+      return modJet(a, b);
     default:
       break;
   }
@@ -261,24 +286,14 @@ struct FunctionInfo {
   int arity;
 };
 
-constexpr std::array<FunctionInfo, 18> kFunctions{{
-    {"abs", Op::kAbs, 1},
-    {"acos", Op::kAcos, 1},
-    {"asin", Op::kAsin, 1},
-    {"atan", Op::kAtan, 1},
-    {"atan2", Op::kAtan2, 2},
-    {"cos", Op::kCos, 1},
-    {"cosh", Op::kCosh, 1},
-    {"exp", Op::kExp, 1},
-    {"log", Op::kLog, 1},
-    {"max", Op::kMax, 2},
-    {"min", Op::kMin, 2},
-    {"pow", Op::kPow, 2},
-    {"sign", Op::kSign, 1},
-    {"sin", Op::kSin, 1},
-    {"sinh", Op::kSinh, 1},
-    {"sqrt", Op::kSqrt, 1},
-    {"tan", Op::kTan, 1},
+constexpr std::array<FunctionInfo, 21> kFunctions{{
+    {"abs", Op::kAbs, 1},     {"clamp", Op::kMin, 3},  // clamp(x, lo, hi) = min(max(x, lo), hi)
+    {"floor", Op::kFloor, 1}, {"mod", Op::kMod, 2},   {"acos", Op::kAcos, 1},
+    {"asin", Op::kAsin, 1},   {"atan", Op::kAtan, 1}, {"atan2", Op::kAtan2, 2},
+    {"cos", Op::kCos, 1},     {"cosh", Op::kCosh, 1}, {"exp", Op::kExp, 1},
+    {"log", Op::kLog, 1},     {"max", Op::kMax, 2},   {"min", Op::kMin, 2},
+    {"pow", Op::kPow, 2},     {"sign", Op::kSign, 1}, {"sin", Op::kSin, 1},
+    {"sinh", Op::kSinh, 1},   {"sqrt", Op::kSqrt, 1}, {"tan", Op::kTan, 1},
     {"tanh", Op::kTanh, 1},
 }};
 
@@ -327,51 +342,6 @@ std::string formatNumber(double x) {
   std::array<char, 32> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);
   return std::string(buf.data(), r.ptr);
-}
-
-// Optimal string alignment distance (Levenshtein plus adjacent transpositions), ASCII
-// case-insensitive.
-int editDistance(std::string_view a, std::string_view b) {
-  auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
-  const std::size_t n = a.size();
-  const std::size_t m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1, 0));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      const int cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
-          lower(a[i - 2]) == lower(b[j - 1])) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[n][m];
-}
-
-std::size_t commonPrefix(std::string_view a, std::string_view b) {
-  std::size_t n = 0;
-  while (n < a.size() && n < b.size() && a[n] == b[n]) ++n;
-  return n;
-}
-
-// The closest candidate to name within a small edit distance, or empty.
-std::string closestName(std::string_view name, const std::vector<std::string>& candidates) {
-  const int limit = name.size() <= 3 ? 1 : 2;
-  std::string best;
-  int best_distance = limit + 1;
-  for (const std::string& c : candidates) {
-    if (c == name) continue;
-    const int dist = editDistance(name, c);
-    if (dist >= static_cast<int>(name.size()) || dist > best_distance) continue;
-    // Ties go to the candidate sharing the longer prefix ("sinn": "sin" before "sign").
-    if (dist == best_distance && commonPrefix(name, c) <= commonPrefix(name, best)) continue;
-    best = c;
-    best_distance = dist;
-  }
-  return best;
 }
 
 // 1-based column in characters (UTF-8 code points) of byte offset pos in text.
@@ -662,7 +632,7 @@ class ExpressionParser {
     }
     std::vector<std::string> candidates = knownNames_;
     candidates.insert(candidates.end(), {"t", "pi", "e"});
-    const std::string suggestion = closestName(name, candidates);
+    const std::string suggestion = closestName(name, candidates).value_or("");
     if (!suggestion.empty()) {
       fail(begin, "unknown name '" + std::string(name) + "' (did you mean '" + suggestion + "'?)");
     }
@@ -679,7 +649,7 @@ class ExpressionParser {
       }
       std::vector<std::string> candidates;
       for (const FunctionInfo& g : kFunctions) candidates.emplace_back(g.name);
-      const std::string suggestion = closestName(name, candidates);
+      const std::string suggestion = closestName(name, candidates).value_or("");
       fail(name_begin,
            "unknown function '" + std::string(name) + "'" +
                (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)"));
@@ -694,6 +664,8 @@ class ExpressionParser {
       skipSpace();
       while (peek() == ',') {
         ++pos_;
+        // clamp(x, lo, hi): emit max(x, lo) before hi's code, so min(., hi) follows it.
+        if (f->arity == 3 && args.size() == 2) emitBinary(Op::kMax, args[0], args[1], column);
         args.push_back(parseSum());
         skipSpace();
       }
@@ -707,6 +679,8 @@ class ExpressionParser {
     }
     if (f->arity == 1) {
       emitUnary(f->op, args[0], 0.0, column);
+    } else if (f->arity == 3) {
+      emitBinary(f->op, args[0], args[2], column);
     } else {
       emitBinary(f->op, args[0], args[1], column);
     }

@@ -12,7 +12,9 @@
 //   primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
 // Numbers: 123, 1.5, 1e-3, .5, 5.  Names: t (time), pi, e (these three are reserved), and the
 // scene parameters given at parse time. Functions: sin cos tan asin acos atan atan2(y, x) sinh
-// cosh tanh sqrt exp log abs sign min(a, b) max(a, b) pow(a, b).
+// cosh tanh sqrt exp log abs sign min(a, b) max(a, b) pow(a, b) floor(x) mod(x, y) (floored:
+// the sign of y) clamp(x, lo, hi). floor and mod are piecewise: their derivatives are those of
+// the piece (floor: 0; mod(a, b): a - k b with k = floor(a / b)).
 //
 // Parameters are bound when parsing and folded into constants together with every constant
 // sub-expression; to change a parameter, parse the text again.

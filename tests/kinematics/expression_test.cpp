@@ -473,3 +473,27 @@ TEST(Expression, DomainErrorsAreNaNOrThrowWhenChecked) {
 
 }  // namespace
 }  // namespace kinviz
+
+// floor, mod and clamp are piecewise smooth: values as in the piece, derivatives of the piece.
+TEST(ExpressionPiecewise, FloorModClamp) {
+  const kinviz::Expression f = kinviz::Expression::parse("floor(t/2)");
+  EXPECT_EQ(f.evaluate(3.9).v, 1.0);
+  EXPECT_EQ(f.evaluate(-0.5).v, -1.0);
+  EXPECT_EQ(f.evaluate(3.9).d, 0.0);
+
+  const kinviz::Expression m = kinviz::Expression::parse("mod(t^2, 3)");
+  const kinviz::Jet j = m.evaluate(2.0);  // 4 mod 3 = 1, d/dt t^2 = 2t = 4, second 2
+  EXPECT_NEAR(j.v, 1.0, 1e-15);
+  EXPECT_NEAR(j.d, 4.0, 1e-15);
+  EXPECT_NEAR(j.dd, 2.0, 1e-15);
+  EXPECT_NEAR(kinviz::Expression::parse("mod(t, 0.8)").evaluate(-0.1).v, 0.7, 1e-15);
+  EXPECT_NEAR(kinviz::Expression::parse("mod(t, -2)").evaluate(3.0).v, -1.0, 1e-15);
+
+  const kinviz::Expression c = kinviz::Expression::parse("clamp(3*t, -1, 2)");
+  EXPECT_EQ(c.evaluate(0.1).d, 3.0);
+  EXPECT_EQ(c.evaluate(5.0).v, 2.0);
+  EXPECT_EQ(c.evaluate(5.0).d, 0.0);
+  EXPECT_EQ(c.evaluate(-5.0).v, -1.0);
+  EXPECT_EQ(kinviz::Expression::parse("clamp(1, 2, 3)").instructionCount(), 1u);
+  EXPECT_THROW(kinviz::Expression::parse("clamp(t, 1)"), kinviz::ExpressionError);
+}
