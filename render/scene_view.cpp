@@ -55,8 +55,9 @@ std::vector<TextSpan> symbol(const std::string& name, const std::string& sub, bo
   s[0].text = name;
   s[0].bold = bold;
   if (!sub.empty()) {
+    // A label written in markup ("F_A") becomes a flat subscript ("FA").
     TextSpan t;
-    t.text = sub;
+    for (const TextSpan& part : parseLabel(sub)) t.text += part.text;
     t.script = Script::Subscript;
     s.push_back(t);
   }

@@ -27,6 +27,7 @@ frames:
     parent: hip
     joint: {type: revolute, axis: z, coordinate: qA, motion: "-(1 - 2*mod(floor(t/T), 2))*beta*(2*mod(t, T)/T - 1)"}
   - name: shinA
+    label: "A"
     parent: legA
     joint: {type: prismatic, axis: y, coordinate: liftA, motion: "lift*sin(pi*mod(t, T)/T)*mod(floor(t/T), 2)"}
   - name: legB
@@ -34,6 +35,7 @@ frames:
     parent: hip
     joint: {type: revolute, axis: z, coordinate: qB, motion: "(1 - 2*mod(floor(t/T), 2))*beta*(2*mod(t, T)/T - 1)"}
   - name: shinB
+    label: "B"
     parent: legB
     joint: {type: prismatic, axis: y, coordinate: liftB, motion: "lift*sin(pi*mod(t, T)/T)*(1 - mod(floor(t/T), 2))"}
 points:
@@ -44,8 +46,8 @@ bodies:
   - {frame: hip, shape: sphere, radius: 0.07, color: [0.3, 0.32, 0.36, 1]}
   - {frame: legA, shape: link, to: [0, -0.5, 0], width: 0.06, color: "#4a78c2"}
   - {frame: shinA, shape: link, from: [0, -0.45, 0], to: [0, -1, 0], width: 0.045, color: "#4a78c2"}
-  - {frame: legB, shape: link, to: [0, -0.5, 0], width: 0.06, color: "#e08a2e"}
-  - {frame: shinB, shape: link, from: [0, -0.45, 0], to: [0, -1, 0], width: 0.045, color: "#e08a2e"}
+  - {frame: legB, shape: link, to: [0, -0.5, 0], width: 0.06, color: "#8796aa"}
+  - {frame: shinB, shape: link, from: [0, -0.45, 0], to: [0, -1, 0], width: 0.045, color: "#8796aa"}
 show:
   frames: []
   points: [H, FA, FB]
