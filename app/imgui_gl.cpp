@@ -214,7 +214,9 @@ void ImGuiGl::draw(const render::GlFunctions& gl, const ImDrawData& data, int wi
       const float y1 = (cmd.ClipRect.w - data.DisplayPos.y) * sy;
       if (x1 <= x0 || y1 <= y0) continue;
       gl.Uniform4f(d.u_clip, x0, y0, x1, y1);
-      gl.BindTexture(GL_TEXTURE_2D, GLuint(reinterpret_cast<std::uintptr_t>(cmd.GetTexID())));
+      // Commands recorded before the atlas had its GL texture carry a null id: the font then.
+      const auto id = GLuint(reinterpret_cast<std::uintptr_t>(cmd.GetTexID()));
+      gl.BindTexture(GL_TEXTURE_2D, id ? id : d.texture);
       gl.DrawElements(GL_TRIANGLES, GLsizei(cmd.ElemCount),
                       sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
                       reinterpret_cast<void*>(std::uintptr_t(cmd.IdxOffset) * sizeof(ImDrawIdx)));

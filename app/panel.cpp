@@ -160,7 +160,7 @@ bool handleCameraMouse(PanelState& state) {
   } else if (moved && (ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
                        ImGui::IsMouseDown(ImGuiMouseButton_Middle))) {
     // Pan is in units of the framed half height, which spans h / 2 pixels.
-    state.view.pan.x() -= 2.0 * d.x / h;
+    state.view.pan.x() += 2.0 * d.x / h;
     state.view.pan.y() += 2.0 * d.y / h;
     changed = true;
   }
@@ -172,12 +172,22 @@ bool handleCameraMouse(PanelState& state) {
   return changed;
 }
 
+namespace {
+bool drawViewTab(const Scene& scene, PanelState& state);
+bool drawMotionTab(const Scene& scene, const Data& data, PanelState& state);
+void drawReadout(const Model& m, const Data& data, PanelState& state);
+void drawExportTab(PanelState& state);
+}  // namespace
+
 PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) {
   const Model& m = scene.model;
   PanelChanges ch;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - kPanelWidth, 0.0f), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), ImGuiCond_Always);
+  state.widgets.clear();
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(5.0f, 2.0f));
   ImGui::Begin("kinviz", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoTitleBar);
@@ -210,14 +220,44 @@ PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) 
   if (sliderDouble("speed", state.speed, 0.05, 4.0, "%.2fx", true)) ch.time = true;
   record(state, "speed");
 
-  // Coordinates.
+  ImGui::BeginTabBar("sections");
+  const bool view_tab = ImGui::BeginTabItem("View");
+  record(state, "tab.view");
+  if (view_tab) {
+    ch.view |= drawViewTab(scene, state);
+    ImGui::EndTabItem();
+  }
+  const bool motion_tab = ImGui::BeginTabItem("Motion");
+  record(state, "tab.motion");
+  if (motion_tab) {
+    ch.overrides |= drawMotionTab(scene, data, state);
+    ImGui::EndTabItem();
+  }
+  const bool export_tab = ImGui::BeginTabItem("Export");
+  record(state, "tab.export");
+  if (export_tab) {
+    drawExportTab(state);
+    ImGui::EndTabItem();
+  }
+  ImGui::EndTabBar();
+  ImGui::PopItemWidth();
+  ImGui::PopStyleVar(2);
+  ImGui::End();
+  return ch;
+}
+
+namespace {
+
+bool drawMotionTab(const Scene& scene, const Data& data, PanelState& state) {
+  const Model& m = scene.model;
+  bool changed = false;
   if (ImGui::CollapsingHeader("Coordinates", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
       const Coordinate& c = m.coordinates[i];
       ImGui::PushID(int(i));
       if (isDriven(c) && i < state.overrides.size()) {
         CoordinateOverride& o = state.overrides[i];
-        if (checkbox(state, "##hold", "hold." + c.name, o.enabled)) ch.overrides = true;
+        if (checkbox(state, "##hold", "hold." + c.name, o.enabled)) changed = true;
         if (ImGui::IsItemHovered())
           ImGui::SetTooltip("hold %s at the slider's value", c.name.c_str());
         ImGui::SameLine();
@@ -226,7 +266,7 @@ PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) 
         if (sliderDouble(c.name.c_str(), v, lo, hi, "%.4f")) {
           o.enabled = true;
           o.value = v;
-          ch.overrides = true;
+          changed = true;
         }
         record(state, "coordinate." + c.name);
       } else {
@@ -238,7 +278,14 @@ PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) 
     }
   }
 
-  // Layers.
+  // Readout.
+  if (ImGui::CollapsingHeader("Readout", ImGuiTreeNodeFlags_DefaultOpen))
+    drawReadout(m, data, state);
+  return changed;
+}
+
+bool drawViewTab(const Scene& scene, PanelState& state) {
+  PanelChanges ch;
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) {
     render::Layers& L = state.view.layers;
     struct Item {
@@ -308,8 +355,11 @@ PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) 
     ImGui::TextDisabled("drag: orbit / pan, wheel: zoom");
   }
 
-  // Readout.
-  if (ImGui::CollapsingHeader("Readout", ImGuiTreeNodeFlags_DefaultOpen)) {
+  return ch.view;
+}
+
+void drawReadout(const Model& m, const Data& data, PanelState& state) {
+  {
     ReadoutChoice& rc = state.readout;
     std::string preview = rc.frame           ? "frame " + frameName(m, rc.index)
                           : m.points.empty() ? std::string("-")
@@ -349,9 +399,10 @@ PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) 
       ImGui::Text("|v| %.4f   |a| %.4f", r.F_v_P.norm(), r.F_a_P.norm());
     }
   }
+}
 
-  // Export.
-  if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) {
+void drawExportTab(PanelState& state) {
+  {
     if (ImGui::Button("Save figure")) state.save_figure = true;
     record(state, "save_figure");
     ImGui::SameLine();
@@ -362,9 +413,8 @@ PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) 
     if (busy) ImGui::ProgressBar(float(state.sequence_progress), ImVec2(-1.0f, 0.0f));
     for (const std::string& line : state.messages) ImGui::TextWrapped("%s", line.c_str());
   }
-  ImGui::PopItemWidth();
-  ImGui::End();
-  return ch;
 }
+
+}  // namespace
 
 }  // namespace kinviz

@@ -107,7 +107,7 @@ void ViewerCore::resize(int width, int height) {
   options_.height = height;
   if (view_) {
     render::ViewOptions v = exportView();
-    v.pan.x() += double(kPanelWidth) / double(options_.height);
+    v.pan.x() -= double(kPanelWidth) / double(options_.height);
     view_->setOptions(v);
   }
 }
@@ -123,7 +123,7 @@ void ViewerCore::rebuildScene() {
   Scene next = applyOverrides(base_, state_.overrides);
   // Centre the picture in the part of the frame the panel leaves free.
   render::ViewOptions v = exportView();
-  v.pan.x() += double(kPanelWidth) / double(options_.height);
+  v.pan.x() -= double(kPanelWidth) / double(options_.height);
   std::unique_ptr<render::SceneView> view;
   try {
     scene_ = std::move(next);
@@ -185,7 +185,7 @@ const render::Image& ViewerCore::frame(double dt) {
     rebuildScene();
   } else if (changes.view || camera) {
     render::ViewOptions v = exportView();
-    v.pan.x() += double(kPanelWidth) / double(options_.height);
+    v.pan.x() -= double(kPanelWidth) / double(options_.height);
     view_->setOptions(v);
   }
   if (changes.time || played || changes.overrides) evaluate(scene_.model, data_, state_.time);
@@ -356,6 +356,9 @@ namespace {
 struct SdlWindow {
   SDL_Window* window = nullptr;
   SdlWindow(const std::string& title, int w, int h) {
+    // The window surface must be plain X11 memory: SDL's default GL-accelerated surface would
+    // load the window system's GL next to the offscreen one (and crashes with OSMesa).
+    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     if (SDL_Init(SDL_INIT_VIDEO) != 0)
       throw std::runtime_error(std::string("view: cannot open a window: ") + SDL_GetError() +
                                " (no display? run it under Xvfb, see docs/viewer.md)");

@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# `kinviz view` in a real window under Xvfb: it starts, takes mouse and key input sent with
+# xdotool, and its screenshot shows the panel. $1: the kinviz binary, $2: the source directory.
+# Skipped (exit 0) only when Xvfb is not installed.
+set -u
+kinviz=$1
+if ! command -v Xvfb >/dev/null 2>&1; then
+  echo "SKIP: Xvfb is not installed (Debian package xvfb)"
+  exit 0
+fi
+if ! command -v xdotool >/dev/null 2>&1; then
+  echo "FAIL: xdotool is not installed (Debian package xdotool)" >&2
+  exit 1
+fi
+tmp=$(mktemp -d)
+xvfb_pid=""
+viewer_pid=""
+cleanup() {
+  [ -n "$viewer_pid" ] && kill "$viewer_pid" 2>/dev/null
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+failures=0
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+
+# A free display number: Xvfb refuses one that is taken, so try until one stays up.
+display=""
+for n in $(seq 71 120); do
+  [ -e "/tmp/.X$n-lock" ] && continue
+  Xvfb ":$n" -screen 0 1280x800x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
+  xvfb_pid=$!
+  for _ in $(seq 50); do
+    if DISPLAY=":$n" xdotool getdisplaygeometry >/dev/null 2>&1; then
+      display=":$n"
+      break
+    fi
+    kill -0 "$xvfb_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  [ -n "$display" ] && break
+  kill "$xvfb_pid" 2>/dev/null
+  wait "$xvfb_pid" 2>/dev/null
+  xvfb_pid=""
+done
+if [ -z "$display" ]; then
+  echo "FAIL: could not start Xvfb: $(cat "$tmp/xvfb.log")" >&2
+  exit 1
+fi
+export DISPLAY=$display
+unset SDL_VIDEODRIVER
+
+value() { sed -n "s/^$1=//p" "$2"; }
+
+# 1. Starts, renders a few frames, quits by itself, writes its screenshot and state.
+if timeout 60 "$kinviz" view two_link --size 800x500 --exit-after-frames 5 \
+  --screenshot "$tmp/first.png" --state "$tmp/first.state" >"$tmp/out1" 2>"$tmp/err1"; then
+  [ -s "$tmp/first.png" ] || fail "no screenshot written"
+  [ "$(value frames "$tmp/first.state")" = 5 ] || fail "expected 5 frames: $(cat "$tmp/first.state")"
+  [ "$(value layer.velocity "$tmp/first.state")" = 1 ] || fail "velocity layer should start on"
+  python3 - "$tmp/first.png" <<'PY' || fail "screenshot does not show the panel"
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+w, h = struct.unpack(">II", data[16:24])
+assert (w, h) == (800, 500), (w, h)
+# Decode the PNG (8-bit RGBA) and count the light-grey panel background on the right.
+pos, idat = 8, b""
+while pos < len(data):
+    n = struct.unpack(">I", data[pos:pos + 4])[0]
+    if data[pos + 4:pos + 8] == b"IDAT":
+        idat += data[pos + 8:pos + 8 + n]
+    pos += 12 + n
+raw, bpp, stride = zlib.decompress(idat), 4, 800 * 4
+rows, prev = [], bytearray(stride)
+for y in range(h):
+    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - bpp] if i >= bpp else 0
+        b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+        p = a + b - c
+        pr = a if abs(p - a) <= abs(p - b) and abs(p - a) <= abs(p - c) else b if abs(p - b) <= abs(p - c) else c
+        line[i] = (line[i] + [0, a, b, (a + b) // 2, pr][f]) & 255
+    rows.append(line)
+    prev = line
+panel = sum(1 for y in range(0, h, 4) for x in range(800 - 320, 800, 4)
+            if all(abs(rows[y][4 * x + k] - 240) <= 3 for k in range(3)))
+total = len(range(0, h, 4)) * len(range(800 - 320, 800, 4))
+assert panel > total // 3, (panel, total)
+PY
+else
+  fail "view exited $?: $(cat "$tmp/err1")"
+fi
+
+# 2. Runs until q: a click on the velocity checkbox and the space key change its state.
+rect=$(value widget.layer.velocity "$tmp/first.state")
+IFS=, read -r x0 y0 x1 y1 <<<"$rect"
+cx=$(python3 -c "print(int(($x0 + $x1) / 2))" 2>/dev/null)
+cy=$(python3 -c "print(int(($y0 + $y1) / 2))" 2>/dev/null)
+timeout 60 "$kinviz" view two_link --size 800x500 --screenshot "$tmp/second.png" \
+  --state "$tmp/second.state" >"$tmp/out2" 2>"$tmp/err2" &
+viewer_pid=$!
+wid=$(timeout 20 xdotool search --sync --onlyvisible --name "kinviz view" | head -1)
+if [ -z "$wid" ]; then
+  fail "no viewer window appeared: $(cat "$tmp/err2")"
+else
+  sleep 0.5
+  xdotool mousemove --window "$wid" "$cx" "$cy"
+  sleep 0.3
+  xdotool click 1
+  sleep 0.5
+  xdotool key space
+  sleep 0.8
+  xdotool key q
+fi
+wait "$viewer_pid"
+status=$?
+viewer_pid=""
+[ "$status" = 0 ] || fail "view exited $status: $(cat "$tmp/err2")"
+if [ -s "$tmp/second.state" ]; then
+  [ "$(value layer.velocity "$tmp/second.state")" = 0 ] ||
+    fail "the click at $cx,$cy did not turn the velocity layer off"
+  [ "$(value playing "$tmp/second.state")" = 1 ] || fail "space did not start playback"
+  python3 -c "import sys; sys.exit(0 if float('$(value time "$tmp/second.state")') > 0 else 1)" ||
+    fail "time did not advance while playing"
+  cmp -s "$tmp/first.png" "$tmp/second.png" && fail "the second screenshot equals the first"
+else
+  fail "no state written by the second run"
+fi
+
+[ "$failures" = 0 ] && echo "viewer under Xvfb: ok"
+exit $((failures > 0))
