@@ -66,14 +66,15 @@ import struct, sys, zlib
 data = open(sys.argv[1], "rb").read()
 w, h = struct.unpack(">II", data[16:24])
 assert (w, h) == (800, 500), (w, h)
-# Decode the PNG (8-bit RGBA) and count the light-grey panel background on the right.
+# Decode the PNG (8-bit RGB or RGBA) and count the light-grey panel background on the right.
 pos, idat = 8, b""
 while pos < len(data):
     n = struct.unpack(">I", data[pos:pos + 4])[0]
     if data[pos + 4:pos + 8] == b"IDAT":
         idat += data[pos + 8:pos + 8 + n]
     pos += 12 + n
-raw, bpp, stride = zlib.decompress(idat), 4, 800 * 4
+bpp = {6: 4, 2: 3}[data[25]]  # colour type: RGBA or RGB, 8 bits
+raw, stride = zlib.decompress(idat), 800 * bpp
 rows, prev = [], bytearray(stride)
 for y in range(h):
     f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
@@ -86,7 +87,7 @@ for y in range(h):
     rows.append(line)
     prev = line
 panel = sum(1 for y in range(0, h, 4) for x in range(800 - 320, 800, 4)
-            if all(abs(rows[y][4 * x + k] - 240) <= 3 for k in range(3)))
+            if all(abs(rows[y][bpp * x + k] - 240) <= 3 for k in range(3)))
 total = len(range(0, h, 4)) * len(range(800 - 320, 800, 4))
 assert panel > total // 3, (panel, total)
 PY
