@@ -1,0 +1,64 @@
+// Viewer frame cost: one ViewerCore frame (ImGui panel, scene draw list, offscreen render with
+// the panel drawn into it) and one HUD frame, at 800x500 with OSMesa.
+
+#include <benchmark/benchmark.h>
+
+#include "app/hud.hpp"
+#include "app/scene_source.hpp"
+#include "app/viewer.hpp"
+
+namespace {
+
+void BM_ViewerFrame(benchmark::State& state) {
+  kinviz::ViewerOptions o;
+  o.scene = "two_link";
+  o.width = 800;
+  o.height = 500;
+  kinviz::ViewerCore core(o);
+  core.state().playing = true;
+  core.frame(1.0 / 60);
+  for (auto _ : state) benchmark::DoNotOptimize(core.frame(1.0 / 60).rgba.data());
+}
+BENCHMARK(BM_ViewerFrame)->Unit(benchmark::kMillisecond);
+
+// Holding a coordinate rebuilds the scene view (it resamples traces and centrodes): the cost
+// of each slider step, besides the frame itself.
+void BM_HoldCoordinateRebuild(benchmark::State& state) {
+  const kinviz::Scene scene = kinviz::loadScene("four_bar");
+  kinviz::render::ViewOptions vo;
+  vo.width = 800;
+  vo.height = 500;
+  kinviz::PanelState ps = kinviz::initialPanelState(scene, vo);
+  ps.overrides[0].enabled = true;
+  for (auto _ : state) {
+    ps.overrides[0].value += 1e-3;
+    const kinviz::Scene held = kinviz::applyOverrides(scene, ps.overrides);
+    kinviz::render::SceneView view(held, vo);
+    benchmark::DoNotOptimize(view.camera());
+  }
+}
+BENCHMARK(BM_HoldCoordinateRebuild)->Unit(benchmark::kMillisecond);
+
+void BM_HudFrame(benchmark::State& state) {
+  const kinviz::Scene scene = kinviz::loadScene("two_link");
+  kinviz::render::ViewOptions vo;
+  vo.width = 800;
+  vo.height = 500;
+  kinviz::render::SceneView view(scene, vo);
+  kinviz::render::GlRenderer renderer;
+  kinviz::Hud hud;
+  kinviz::Data data(scene.model);
+  kinviz::render::Image image;
+  double t = 0;
+  for (auto _ : state) {
+    t += 1.0 / 30;
+    kinviz::evaluate(scene.model, data, t);
+    hud.render(renderer, view.build(t), scene.model, data, image);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
+BENCHMARK(BM_HudFrame)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
