@@ -260,7 +260,11 @@ int runRender(const std::vector<std::string>& words) {
     const std::string name = std::filesystem::path(job.scene).stem().string();
     job.out_dir = args.get("o").value_or("out/" + name);
     if (const auto v = args.get("video")) {
-      videoFormatForPath(*v);  // rejects an unknown extension before any rendering
+      try {
+        videoFormatForPath(*v);  // rejects an unknown extension before any rendering
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--video ") + e.what());
+      }
       job.video = *v;
     }
     job.quiet = args.has("quiet");
