@@ -1,0 +1,194 @@
+// The golden comparison is useful (GL: real OSMesa/llvmpipe): at the golden tolerances of
+// tests/app/golden.hpp it catches a missing one-pixel-wide arrow, a label moved by a few pixels
+// and a faint change everywhere, while anti-aliasing noise (a sub-pixel camera shift) passes;
+// the CLI's output does not depend on llvmpipe's thread count at all.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/image_compare.hpp"
+#include "app/png.hpp"
+#include "app/scene_source.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/scene_view.hpp"
+#include "tests/app/golden.hpp"
+
+namespace kinviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 640, kHeight = 400;
+
+// One renderer for the whole program, as the CLI uses it (OSMesa, 4 samples).
+render::GlRenderer& renderer() {
+  static const std::unique_ptr<render::GlRenderer> r = std::make_unique<render::GlRenderer>();
+  return *r;
+}
+
+// The two_link figure (the default example) at golden-test size.
+render::DrawList twoLinkFigure(const std::optional<render::Camera>& camera = std::nullopt) {
+  static const Scene scene = loadScene("two_link");
+  render::ViewOptions options;
+  options.width = kWidth;
+  options.height = kHeight;
+  options.camera = camera;
+  const render::SceneView view(scene, options);
+  return view.buildFigure(scene.figure_times.at(0));
+}
+
+render::Image draw(const render::DrawList& list) {
+  render::Image image;
+  renderer().render(list, image);
+  return image;
+}
+
+// World point of pixel (x, y) for the planar orthographic camera of two_link.
+Eigen::Vector3f worldAt(const render::Camera& cam, float x, float y) {
+  const float wpp = cam.worldPerPixel(cam.target, kHeight);
+  return cam.target + Eigen::Vector3f((x - 0.5f * kWidth) * wpp, (0.5f * kHeight - y) * wpp, 0.2f);
+}
+
+// With KINVIZ_TEST_PNG_DIR set, keeps the pictures of a comparison there (expected, actual and
+// the diff image) for a look at what differs.
+void keep(const std::string& name, const render::Image& expected, const render::Image& actual) {
+  const char* dir = std::getenv("KINVIZ_TEST_PNG_DIR");
+  if (dir == nullptr) return;
+  render::Image diff;
+  compareImages(expected, actual, {}, &diff);
+  writePng(fs::path(dir) / (name + ".expected.png"), expected);
+  writePng(fs::path(dir) / (name + ".actual.png"), actual);
+  writePng(fs::path(dir) / (name + ".diff.png"), diff);
+}
+
+// Background or grid line: every channel at least 220.
+bool isLight(const render::Image& img, int x, int y) {
+  const std::uint8_t* p = img.pixel(x, y);
+  return p[0] >= 220 && p[1] >= 220 && p[2] >= 220;
+}
+
+TEST(CompareUsefulness, OnePixelWideArrowRemovedFails) {
+  const render::DrawList without = twoLinkFigure();
+  const render::Image base = draw(without);
+  // A thin velocity-coloured arrow in an empty part of the picture (checked below), about 60 px.
+  render::DrawList with = without;
+  render::Arrow thin;
+  thin.tail = worldAt(with.camera, 470, 250);
+  thin.head = worldAt(with.camera, 525, 228);
+  thin.color = render::palette(render::Theme::Light).velocity;
+  thin.quantity = render::Quantity::Velocity;
+  thin.width_px = 1.0f;
+  thin.head_px = 8.0f;
+  with.arrows.push_back(thin);
+  for (int x = 465; x <= 530; ++x)
+    for (int y = 222; y <= 256; ++y) ASSERT_TRUE(isLight(base, x, y)) << x << "," << y;
+  const render::Image full = draw(with);
+  const CompareResult r = compareImages(full, base);
+  keep("thin_arrow", full, base);
+  EXPECT_FALSE(golden::matches(r)) << golden::describe(r);
+  EXPECT_GT(r.differentPixels, golden::kMaxDifferentPixels) << golden::describe(r);
+}
+
+TEST(CompareUsefulness, LabelShiftedByThreePixelsFails) {
+  const render::DrawList list = twoLinkFigure();
+  const render::Image base = draw(list);
+  int labels = 0;
+  for (std::size_t i = 0; i < list.texts.size(); ++i) {
+    const render::Text& text = list.texts[i];
+    if (text.screen_space) continue;  // the legend
+    std::vector<Eigen::Vector2f> shifts = {{3, 0}, {-3, 0}, {2, -2}};
+    // A lone upright "I" moved along its own stroke changes only its two ends (about 5 pixels):
+    // the one vertical shift the pixel-count tolerance does not see (docs/testing.md).
+    if (!(text.spans.size() == 1 && text.spans[0].text == "I")) {
+      shifts.push_back({0, 3});
+      shifts.push_back({0, -3});
+    }
+    for (const Eigen::Vector2f& shift : shifts) {
+      render::DrawList moved = list;
+      moved.texts[i].offset_px += shift;
+      const CompareResult r = compareImages(base, draw(moved));
+      EXPECT_FALSE(golden::matches(r)) << "label " << i << " '" << text.spans.at(0).text
+                                       << "' shifted by (" << shift.transpose() << ") px:\n"
+                                       << golden::describe(r);
+    }
+    ++labels;
+  }
+  EXPECT_GE(labels, 10);  // axes, frame, points, vectors, velocities
+}
+
+// Anti-aliasing noise: moving the camera by a twentieth of a pixel changes the MSAA coverage of
+// every edge (4 samples, the most llvmpipe offers), yet stays within the tolerances.
+TEST(CompareUsefulness, SubPixelCameraShiftPassesButIsNotIdentical) {
+  const render::DrawList list = twoLinkFigure();
+  const render::Image base = draw(list);
+  const float wpp = list.camera.worldPerPixel(list.camera.target, kHeight);
+  const std::vector<Eigen::Vector2f> shifts = {
+      {0.05f, 0.0f}, {-0.05f, 0.0f}, {0.0f, 0.05f}, {0.0f, -0.05f}, {0.05f, 0.05f}};
+  for (const Eigen::Vector2f& px : shifts) {
+    render::Camera cam = list.camera;
+    const Eigen::Vector3f d(px.x() * wpp, px.y() * wpp, 0.0f);
+    cam.target += d;
+    cam.eye += d;
+    const render::Image shifted = draw(twoLinkFigure(cam));
+    const CompareResult r = compareImages(base, shifted);
+    keep("camera_shift", base, shifted);
+    EXPECT_TRUE(golden::matches(r)) << "camera shifted by (" << px.transpose() << ") px:\n"
+                                    << golden::describe(r);
+    EXPECT_GT(r.antialiasedPixels, 0) << "the shift changed nothing: the test proves nothing";
+  }
+}
+
+// A faint change everywhere (the background 5 levels darker) is below pixelmatch's colour
+// threshold, so only the RMS guard catches it.
+TEST(CompareUsefulness, FaintChangeEverywhereFailsByTheRmsGuard) {
+  render::DrawList list = twoLinkFigure();
+  const render::Image base = draw(list);
+  list.background = {250.0f / 255.0f, 250.0f / 255.0f, 250.0f / 255.0f, 1.0f};
+  const CompareResult r = compareImages(base, draw(list));
+  EXPECT_LE(r.differentPixels, golden::kMaxDifferentPixels) << golden::describe(r);
+  EXPECT_GT(r.rms, golden::kMaxRms) << golden::describe(r);
+  EXPECT_FALSE(golden::matches(r));
+}
+
+std::vector<std::uint8_t> readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// llvmpipe reads LP_NUM_THREADS once per process, so each count runs the CLI as a child.
+TEST(CompareUsefulness, ThreadCountGivesByteIdenticalImages) {
+  const fs::path kinviz = fs::path(KINVIZ_BINARY_DIR) / "app" / "kinviz";
+  ASSERT_TRUE(fs::exists(kinviz)) << kinviz << " not found: build the kinviz target";
+  const fs::path dir =
+      fs::temp_directory_path() / ("kinviz_compare_usefulness_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<std::vector<std::uint8_t>> files;
+  for (const int threads : {1, 2}) {
+    const fs::path out = dir / ("threads" + std::to_string(threads) + ".png");
+    const std::string command = "LP_NUM_THREADS=" + std::to_string(threads) + " '" +
+                                kinviz.string() + "' figure two_link --size " +
+                                std::to_string(kWidth) + "x" + std::to_string(kHeight) + " -o '" +
+                                out.string() + "' > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    files.push_back(readBytes(out));
+    ASSERT_FALSE(files.back().empty()) << out;
+  }
+  EXPECT_TRUE(files[0] == files[1]) << "LP_NUM_THREADS=1 and 2 give different PNG files";
+  // The CLI's figure is also the in-process picture, pixel for pixel.
+  const render::Image cli = decodePng(files[0], "threads1.png");
+  const CompareResult r = compareImages(draw(twoLinkFigure()), cli);
+  EXPECT_EQ(r.maxDifference, 0) << golden::describe(r);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kinviz

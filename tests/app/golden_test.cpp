@@ -1,0 +1,236 @@
+// Golden-image tests (GL: real OSMesa/llvmpipe): two animation frames of every built-in example
+// and a few figure stills, rendered in-process exactly as `kinviz render` / `kinviz figure` do
+// (SceneView -> GlRenderer, 4x MSAA), compared with tests/golden/NAME.png at the tolerances of
+// tests/app/golden.hpp. On a mismatch the actual image and a diff image are written to
+// BUILD/golden-failures/ and their paths printed.
+//
+// With KINVIZ_UPDATE_GOLDEN=1 (tools/update-golden) the cases write their image into
+// tests/golden/ instead and print "golden: NAME new|unchanged|changed ..." with the figures.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/embedded_scenes.hpp"
+#include "app/image_compare.hpp"
+#include "app/png.hpp"
+#include "app/scene_source.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/scene_view.hpp"
+#include "tests/app/golden.hpp"
+
+namespace kinviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One golden image: an animation frame numbered as `kinviz render` numbers it, or a figure.
+struct GoldenCase {
+  std::string name;   ///< file stem in tests/golden/
+  std::string scene;  ///< built-in example
+  bool figure = false;
+  int frame = 0;              ///< animation frame: t = start + frame / fps
+  std::vector<double> times;  ///< figure: ghosts, then the pose; empty: the scene's figure time
+  int width = 640, height = 400;
+  float scale = 1.0f;
+  render::Theme theme = render::Theme::Light;
+  std::string load_error;  ///< set when the scene could not be loaded while listing the cases
+};
+
+// Frame count of the scene's own animation, as renderJob() computes it.
+int frameCount(const Scene& scene) {
+  const double span = scene.model.end_time - scene.model.start_time;
+  return std::max(1, int(std::floor(span * scene.fps + 1e-9)));
+}
+
+std::vector<GoldenCase> goldenCases() {
+  std::vector<GoldenCase> cases;
+  // Every example: its first frame (traces start empty, the motion at rest or starting) and the
+  // middle frame (mid-motion, with the fading trace so far).
+  for (const EmbeddedScene& e : embeddedScenes()) {
+    int frames = 2;  // distinct case names even when loading fails
+    std::string error;
+    try {
+      frames = frameCount(loadScene(std::string(e.name)));
+    } catch (const std::exception& x) {
+      error = x.what();  // reported by the case itself, so listing the tests never aborts
+    }
+    for (const int frame : {0, frames / 2}) {
+      GoldenCase c;
+      c.scene = std::string(e.name);
+      c.frame = frame;
+      c.load_error = error;
+      char number[16];
+      std::snprintf(number, sizeof number, "%04d", frame);
+      c.name = c.scene + "_frame_" + number;
+      cases.push_back(c);
+    }
+  }
+  // Figures. two_link: the default figure at its figure time, with the whole trace and the
+  // velocity sum v_Q = v_P + omega x r_PQ drawn head to tail.
+  GoldenCase two_link;
+  two_link.name = "two_link_figure";
+  two_link.scene = "two_link";
+  two_link.figure = true;
+  two_link.width = 800;
+  two_link.height = 500;
+  cases.push_back(two_link);
+  // euler_zxz: a stroboscope (translucent ghosts) after each of the three rotations.
+  GoldenCase euler = two_link;
+  euler.name = "euler_zxz_strobe";
+  euler.scene = "euler_zxz";
+  euler.times = {1.0, 2.1, 3.5};
+  cases.push_back(euler);
+  // four_bar: print scale 2 in the dark theme (line widths and text scaled), with the six
+  // instant centres and both centrodes.
+  GoldenCase four_bar = two_link;
+  four_bar.name = "four_bar_figure_dark_scale2";
+  four_bar.scene = "four_bar";
+  four_bar.width = 400;
+  four_bar.height = 250;
+  four_bar.scale = 2.0f;
+  four_bar.theme = render::Theme::Dark;
+  cases.push_back(four_bar);
+  return cases;
+}
+
+// One renderer for the whole program, as the CLI uses it (OSMesa, 4 samples).
+render::GlRenderer& renderer() {
+  static const std::unique_ptr<render::GlRenderer> r = std::make_unique<render::GlRenderer>();
+  return *r;
+}
+
+render::Image renderCase(const GoldenCase& c) {
+  const Scene scene = loadScene(c.scene);
+  render::ViewOptions options;
+  options.width = int(std::lround(c.width * c.scale));
+  options.height = int(std::lround(c.height * c.scale));
+  options.scale = c.scale;
+  options.theme = c.theme;
+  const render::SceneView view(scene, options);
+  render::DrawList list;
+  if (c.figure) {
+    std::vector<double> times = c.times;
+    if (times.empty()) times = scene.figure_times;
+    if (times.empty()) times = {scene.model.start_time};
+    const double t = times.back();
+    times.pop_back();
+    list = view.buildFigure(t, times);
+  } else {
+    list = view.build(scene.model.start_time + double(c.frame) / scene.fps);
+  }
+  render::Image image;
+  renderer().render(list, image);
+  return image;
+}
+
+fs::path goldenDir() {
+  return fs::path(KINVIZ_SOURCE_DIR) / "tests" / "golden";
+}
+fs::path failureDir() {
+  return fs::path(KINVIZ_BINARY_DIR) / "golden-failures";
+}
+
+std::vector<std::uint8_t> readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool updating() {
+  const char* v = std::getenv("KINVIZ_UPDATE_GOLDEN");
+  return v != nullptr && *v != '\0' && std::string(v) != "0";
+}
+
+// Writes the new golden image and reports what changed.
+void updateGolden(const GoldenCase& c, const render::Image& actual) {
+  const fs::path path = goldenDir() / (c.name + ".png");
+  const std::vector<std::uint8_t> bytes = encodePng(actual);
+  std::ostringstream line;
+  line << "golden: " << c.name << " ";
+  if (!fs::exists(path)) {
+    line << "new " << actual.width << "x" << actual.height;
+  } else if (readBytes(path) == bytes) {
+    line << "unchanged";
+  } else {
+    const CompareResult r = compareImages(readPng(path), actual);
+    if (r.sizeMismatch) {
+      line << "changed: size " << r.expectedWidth << "x" << r.expectedHeight << " -> "
+           << r.actualWidth << "x" << r.actualHeight;
+    } else {
+      line << "changed: perceptual " << r.differentPixels << " px (anti-aliasing "
+           << r.antialiasedPixels << " px), rms " << r.rms << ", max " << r.maxDifference
+           << (golden::matches(r) ? " (within tolerance)" : " (beyond tolerance)");
+    }
+  }
+  if (line.str().find("unchanged") == std::string::npos) writePng(path, actual);
+  std::printf("%s\n", line.str().c_str());
+}
+
+class Golden : public testing::TestWithParam<GoldenCase> {};
+
+TEST_P(Golden, MatchesGoldenImage) {
+  const GoldenCase& c = GetParam();
+  ASSERT_TRUE(c.load_error.empty()) << c.scene << ": " << c.load_error;
+  const render::Image actual = renderCase(c);
+  ASSERT_EQ(actual.width, int(std::lround(c.width * c.scale)));
+  if (updating()) {
+    updateGolden(c, actual);
+    return;
+  }
+  const fs::path golden_path = goldenDir() / (c.name + ".png");
+  ASSERT_TRUE(fs::exists(golden_path))
+      << golden_path << " does not exist; run tools/update-golden (docs/testing.md)";
+  const render::Image expected = readPng(golden_path);
+  render::Image diff;
+  const CompareResult result = compareImages(expected, actual, {}, &diff);
+  const fs::path actual_path = failureDir() / (c.name + ".actual.png");
+  const fs::path diff_path = failureDir() / (c.name + ".diff.png");
+  if (golden::matches(result)) {
+    fs::remove(actual_path);
+    fs::remove(diff_path);
+    return;
+  }
+  fs::create_directories(failureDir());
+  writePng(actual_path, actual);
+  if (!result.sizeMismatch) writePng(diff_path, diff);
+  ADD_FAILURE() << c.name << " differs from " << golden_path.string() << "\n"
+                << golden::describe(result) << "actual image: " << actual_path.string() << "\n"
+                << (result.sizeMismatch ? std::string("(no diff image: the sizes differ)")
+                                        : "diff image:   " + diff_path.string())
+                << "\nIf the change is intended, run tools/update-golden and review the images.";
+}
+
+INSTANTIATE_TEST_SUITE_P(Golden, Golden, testing::ValuesIn(goldenCases()),
+                         [](const testing::TestParamInfo<GoldenCase>& info) {
+                           return info.param.name;
+                         });
+
+// Every PNG in tests/golden/ belongs to a case (nothing stale is kept), and every example has
+// its frames.
+TEST(GoldenFiles, EveryImageBelongsToACaseAndEveryExampleIsCovered) {
+  const std::vector<GoldenCase> cases = goldenCases();
+  for (const auto& entry : fs::directory_iterator(goldenDir())) {
+    if (entry.path().extension() != ".png") continue;
+    const std::string stem = entry.path().stem().string();
+    EXPECT_TRUE(std::any_of(cases.begin(), cases.end(),
+                            [&](const GoldenCase& c) { return c.name == stem; }))
+        << entry.path() << " is not rendered by any golden case (stale: delete it)";
+  }
+  for (const EmbeddedScene& e : embeddedScenes()) {
+    const auto frames = std::count_if(cases.begin(), cases.end(), [&](const GoldenCase& c) {
+      return c.scene == e.name && !c.figure;
+    });
+    EXPECT_EQ(frames, 2) << e.name;
+  }
+}
+
+}  // namespace
+}  // namespace kinviz

@@ -1,0 +1,138 @@
+#!/usr/bin/env bash
+# kinviz figure: --time, --times (stroboscopic), the scene's figure time, --scale, --transparent
+# (read back with a small PNG reader in python3), exit statuses.
+# $1: the kinviz binary, $2: the source directory.
+set -u
+kinviz=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+run() {
+  local name=$1
+  shift
+  "$kinviz" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+}
+# pnginfo FILE: prints "WIDTH HEIGHT A_TOPLEFT A_TOPRIGHT A_BOTTOMLEFT A_BOTTOMRIGHT A_CENTREROW_MIN"
+# (alpha 255 for a PNG without an alpha channel); decodes 8-bit RGB/RGBA with zlib.
+pnginfo() {
+  python3 - "$1" <<'PY'
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+pos, idat = 8, b""
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    if kind == b"IHDR":
+        w, h, depth, ctype, _, _, interlace = struct.unpack(">IIBBBBB", body)
+    elif kind == b"IDAT":
+        idat += body
+    pos += 12 + n
+assert depth == 8 and ctype in (2, 6) and interlace == 0, (depth, ctype, interlace)
+bpp = 4 if ctype == 6 else 3
+raw = zlib.decompress(idat)
+stride = w * bpp
+rows, prev = [], bytearray(stride)
+for y in range(h):
+    f = raw[y * (stride + 1)]
+    line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - bpp] if i >= bpp else 0
+        b = prev[i]
+        c = prev[i - bpp] if i >= bpp else 0
+        if f == 1: line[i] = (line[i] + a) & 255
+        elif f == 2: line[i] = (line[i] + b) & 255
+        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            pr = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+            line[i] = (line[i] + pr) & 255
+    rows.append(line)
+    prev = line
+def alpha(x, y):
+    return rows[y][x * bpp + 3] if bpp == 4 else 255
+mid = min(alpha(x, h // 2) for x in range(w))
+print(w, h, alpha(0, 0), alpha(w - 1, 0), alpha(0, h - 1), alpha(w - 1, h - 1), mid)
+PY
+}
+small=(--size 320x200)
+
+# --time: the requested size, opaque.
+run time figure two_link --time 1.0 -o "$tmp/t1.png" "${small[@]}" ||
+  fail "figure --time 1.0 exited $?: $(cat "$tmp/time.err")"
+read -r w h a1 a2 a3 a4 _ <<<"$(pnginfo "$tmp/t1.png")"
+[ "$w x $h" = "320 x 200" ] || fail "figure --size 320x200 is $w x $h"
+[ "$a1 $a2 $a3 $a4" = "255 255 255 255" ] || fail "opaque figure has corner alphas $a1 $a2 $a3 $a4"
+grep -q "t1.png (320x200)" "$tmp/time.out" || fail "figure does not report what it wrote: $(cat "$tmp/time.out")"
+
+# Another time is another picture; without --time the scene's figure time (two_link: 0.25).
+run time2 figure two_link --time 2.0 -o "$tmp/t2.png" "${small[@]}" || fail "figure --time 2.0 exited $?"
+cmp -s "$tmp/t1.png" "$tmp/t2.png" && fail "figures at t = 1 and t = 2 are identical"
+run default figure two_link -o "$tmp/default.png" "${small[@]}" || fail "figure (default time) exited $?"
+run quarter figure two_link --time 0.25 -o "$tmp/quarter.png" "${small[@]}" || fail "figure --time 0.25 exited $?"
+cmp -s "$tmp/default.png" "$tmp/quarter.png" || fail "the default figure is not the scene's figure time 0.25"
+
+# --times: a stroboscope ending at the last time; it differs from the last pose alone.
+run times figure two_link --times 0,0.5,1.0 -o "$tmp/strobe.png" "${small[@]}" ||
+  fail "figure --times exited $?: $(cat "$tmp/times.err")"
+read -r w h _ <<<"$(pnginfo "$tmp/strobe.png")"
+[ "$w x $h" = "320 x 200" ] || fail "stroboscopic figure is $w x $h"
+cmp -s "$tmp/strobe.png" "$tmp/t1.png" && fail "--times 0,0.5,1.0 is identical to --time 1.0 (no ghosts)"
+
+# --scale 2 doubles the pixel size.
+run scale figure two_link --time 1.0 --scale 2 -o "$tmp/s2.png" "${small[@]}" ||
+  fail "figure --scale 2 exited $?: $(cat "$tmp/scale.err")"
+read -r w h _ <<<"$(pnginfo "$tmp/s2.png")"
+[ "$w x $h" = "640 x 400" ] || fail "figure --size 320x200 --scale 2 is $w x $h, expected 640 x 400"
+
+# --transparent: the background (corners) has alpha 0, the mechanism stays opaque.
+run transparent figure two_link --time 1.0 --transparent -o "$tmp/tr.png" "${small[@]}" ||
+  fail "figure --transparent exited $?: $(cat "$tmp/transparent.err")"
+read -r w h a1 a2 a3 a4 _ <<<"$(pnginfo "$tmp/tr.png")"
+[ "$a1 $a2 $a3 $a4" = "0 0 0 0" ] || fail "transparent figure has corner alphas $a1 $a2 $a3 $a4"
+python3 - "$tmp/tr.png" <<'PY' || fail "transparent figure: PNG has no alpha channel"
+import struct, sys
+d = open(sys.argv[1], "rb").read()
+assert d[25] == 6, "colour type %d" % d[25]
+PY
+
+# Bad input: exit 2 with the message and the usage line; no file written.
+bad() {
+  local expect=$1
+  shift
+  run bad figure "$@"
+  local status=$?
+  [ $status -eq 2 ] || fail "figure $* exited $status, expected 2"
+  grep -q -- "$expect" "$tmp/bad.err" || fail "figure $*: stderr lacks '$expect': $(cat "$tmp/bad.err")"
+  grep -q "^usage: kinviz figure" "$tmp/bad.err" || fail "figure $*: no usage line: $(cat "$tmp/bad.err")"
+}
+bad "\-o FILE.png" two_link
+bad "\-\-time" two_link --time soon -o "$tmp/bad.png"
+bad "\-\-times" two_link --times 0,,1 -o "$tmp/bad.png"
+bad "\-\-times" two_link --times 0,x -o "$tmp/bad.png"
+bad "\-\-scale" two_link --scale 0 -o "$tmp/bad.png"
+bad "\-\-scale" two_link --scale 17 -o "$tmp/bad.png"
+bad "8192" two_link --size 4000x4000 --scale 3 -o "$tmp/bad.png"
+bad "\-\-size" two_link --size 320 -o "$tmp/bad.png"
+bad "unknown option" two_link --frames 0:2 -o "$tmp/bad.png"
+bad "exactly one SCENE" -o "$tmp/bad.png"
+run bad figure no_such_scene -o "$tmp/bad.png"
+[ $? -eq 2 ] || fail "figure no_such_scene: expected exit 2"
+[ -e "$tmp/bad.png" ] && fail "a rejected figure wrote its output"
+
+# An unwritable output: exit 1, the file named, no temporary file left.
+touch "$tmp/plain_file"
+run unwritable figure two_link -o "$tmp/plain_file/f.png" "${small[@]}"
+status=$?
+[ $status -eq 1 ] || fail "figure into an unwritable folder exited $status, expected 1"
+grep -q "plain_file/f.png" "$tmp/unwritable.err" || fail "unwritable figure: message does not name the file: $(cat "$tmp/unwritable.err")"
+leftovers=$(find "$tmp" -name '*.tmp*')
+[ -z "$leftovers" ] || fail "temporary files left behind: $leftovers"
+
+[ $failures -eq 0 ] && echo "figure_test: all passed"
+exit $((failures > 0))
