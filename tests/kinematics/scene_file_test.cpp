@@ -51,6 +51,13 @@ TEST(SceneFile, UnknownKeyWithSuggestion) {
       "  - name: upper_arm\n"
       "    joinr: {type: revolute}\n",
       4, 5, {"unknown key 'joinr' in frame", "did you mean 'joint'", "expected one of"});
+  // A transposition, the commonest typo, gets its suggestion too.
+  expectError(
+      "name: x\n"
+      "frames:\n"
+      "  - name: upper_arm\n"
+      "    joitn: {type: revolute}\n",
+      4, 5, {"unknown key 'joitn' in frame", "did you mean 'joint'"});
   expectError(
       "name: x\n"
       "paramters: {a: 1}\n",
