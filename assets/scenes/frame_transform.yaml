@@ -27,5 +27,5 @@ bodies:
 show:
   frames: [I, B]
   frame_size: 0.4
-  points: [O, B, P]
+  points: [O, P]
   grid: true

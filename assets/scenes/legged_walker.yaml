@@ -11,7 +11,7 @@ parameters:
   T: 0.8
   s: 2*L*sin(beta)
   lift: 0.08
-time: {start: 0, end: 4.8, fps: 30, figure: 1.0}
+time: {start: 0, end: 4.8, fps: 30, figure: 1.5}
 frames:
   - name: hip
     label: "H"

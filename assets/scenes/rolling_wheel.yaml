@@ -6,7 +6,7 @@ description: Rolling without slipping - the ICR is the contact point; a rim poin
 parameters:
   r: 0.5
   w: 1.6
-time: {start: 0, end: 5, fps: 30, figure: 2.2}
+time: {start: 0, end: 5, fps: 30, figure: 2.6}
 frames:
   - name: W
     label: "W"

@@ -25,5 +25,6 @@ show:
   frame_size: 0.45
   points: [O, P]
   velocity: [P]
+  angular_velocity: [B]
   traces: [P]
   scale: {velocity: 0.8}

@@ -7,7 +7,7 @@ parameters:
   r: 0.3
   l: 1.0
   w: 2.0
-time: {start: 0, end: 3.1416, fps: 30, figure: 0.5}
+time: {start: 0, end: 3.1416, fps: 30, figure: 0.25}
 frames:
   - name: crank
     label: "2"
