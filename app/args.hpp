@@ -2,6 +2,8 @@
 // A small command-line option parser shared by every kinviz command: positional arguments,
 // "--name value" / "--name=value" options and flags, unknown options rejected with the usage.
 
+#include <exception>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -58,6 +60,23 @@ class Args {
   std::vector<std::string> positional_;
   bool help_ = false;
 };
+
+/// Runs a command's body and maps its errors to exit statuses: UsageError (printed with the
+/// usage line) and SceneError-like input errors (any exception type listed in InputErrors,
+/// printed as they are: "file:line:col: ...") give 2, every other std::exception 1.
+template <typename... InputErrors, typename Body>
+int runCommand(const Args& args, Body&& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    const bool input = (... || (dynamic_cast<const InputErrors*>(&e) != nullptr));
+    std::cerr << (input ? "" : "kinviz: ") << e.what() << "\n";
+    return input ? 2 : 1;
+  }
+}
 
 /// Parses "WxH" (e.g. 1920x1080, each 1..8192). Throws UsageError.
 std::pair<int, int> parseSize(const std::string& text, const std::string& option);

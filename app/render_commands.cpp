@@ -88,23 +88,6 @@ PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float 
   return s;
 }
 
-// Runs body, mapping errors to exit statuses: usage and scene errors 2, the rest 1.
-template <typename F>
-int guarded(const Args& args, F&& body) {
-  try {
-    return body();
-  } catch (const UsageError& e) {
-    std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
-    return 2;
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "kinviz: " << e.what() << "\n";
-    return 1;
-  }
-}
-
 std::vector<double> parseTimes(const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -226,7 +209,7 @@ int runRender(const std::vector<std::string>& words) {
       .option("video", "also write a video: .mp4 (H.264), .webm or .gif")
       .flag("quiet", "print nothing but errors");
   declarePictureOptions(args);
-  return guarded(args, [&] {
+  return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
       std::cout << args.help() << "Renders an animation as a PNG sequence (and a video).\n";
@@ -285,7 +268,7 @@ int runFigure(const std::vector<std::string>& words) {
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
       .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)");
   declarePictureOptions(args);
-  return guarded(args, [&] {
+  return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
       std::cout << args.help() << "Renders one print-quality still.\n";
@@ -334,7 +317,7 @@ int runMainJob() {
   job.out_dir = std::filesystem::path("out") / kDefaultExample;
   job.video = job.out_dir / (std::string(kDefaultExample) + ".mp4");
   Args args("kinviz");
-  return guarded(args, [&] { return renderJob(job); });
+  return runCommand<SceneError>(args, [&] { return renderJob(job); });
 }
 
 }  // namespace kinviz

@@ -51,28 +51,11 @@ std::string textVec(const Eigen::Vector3d& v) {
   return buf;
 }
 
-// Reports a problem of the command line (usage) or of the scene (file:line:col) and returns 2.
-template <typename F>
-int guarded(const Args& args, F&& body) {
-  try {
-    return body();
-  } catch (const UsageError& e) {
-    std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
-    return 2;
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const LoopError& e) {
-    std::cerr << "kinviz: " << e.what() << "\n";
-    return 1;
-  }
-}
-
 }  // namespace
 
 int runExamples(const std::vector<std::string>& words) {
   Args args("kinviz examples");
-  return guarded(args, [&] {
+  return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
       std::cout << args.help() << "Lists the built-in example scenes, one line each.\n";
@@ -91,7 +74,7 @@ int runExamples(const std::vector<std::string>& words) {
 int runCheck(const std::vector<std::string>& words) {
   Args args("kinviz check SCENE [--set NAME=VALUE ...]");
   args.option("set", "override a parameter or a coordinate's motion", true);
-  return guarded(args, [&] {
+  return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
       std::cout << args.help() << "Validates a scene and prints a summary.\n";
@@ -149,7 +132,7 @@ int runEval(const std::vector<std::string>& words) {
       .option("in", "express every vector in this frame (default I)")
       .flag("json", "print JSON (schema in docs/eval-json.md)")
       .option("set", "override a parameter or a coordinate's motion", true);
-  return guarded(args, [&] {
+  return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
       std::cout << args.help()

@@ -231,6 +231,7 @@ class Reader {
   };
   std::vector<PendingFollow> follows_;
   std::vector<YAML::Node> coordinate_nodes_;
+  std::vector<YAML::Node> base_nodes_;  ///< the joint node of each mobile base
 };
 
 Rgba Reader::color(const YAML::Node& node, const std::string& what) const {
@@ -572,6 +573,7 @@ void Reader::addJoint(const YAML::Node& fnode, Frame& frame, int parent_node,
     base.wheel_radius = positive(require(j, "wheel_radius", what), what + " wheel_radius");
     if (j["initial"]) base.initial = vec3(j["initial"], what + " initial [x, y, theta]");
     m.bases.push_back(base);
+    base_nodes_.push_back(j);
     const int b = int(m.bases.size()) - 1;
     const char* names[3] = {"x", "y", "theta"};
     for (int i = 0; i < 3; ++i) {
@@ -955,14 +957,16 @@ void Reader::checkMotions(const YAML::Node&) {
       }
     }
   }
-  for (const MobileBase& b : m.bases) {
+  for (std::size_t i = 0; i < m.bases.size(); ++i) {
+    const MobileBase& b = m.bases[i];
     for (int k = 0; k <= samples; ++k) {
       const double t = m.start_time + (m.end_time - m.start_time) * k / samples;
       const Jet a = b.input_a.evaluate(t), bb = b.input_b.evaluate(t);
-      if (!std::isfinite(a.v + a.d + a.dd + bb.v + bb.d + bb.dd))
-        throw SceneError(
-            source_, 1, 1,
-            "inputs of mobile base '" + b.name + "' are not finite at t = " + std::to_string(t));
+      if (!std::isfinite(a.v + a.d + a.dd + bb.v + bb.d + bb.dd)) {
+        std::ostringstream os;
+        os << "inputs of mobile base '" << b.name << "' are not finite at t = " << t;
+        fail(base_nodes_[i], os.str());
+      }
     }
   }
 }
