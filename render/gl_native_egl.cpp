@@ -34,15 +34,16 @@ bool hasExtension(const char* list, const char* name) {
   return false;
 }
 
-// The surfaceless display is one per process; it is initialised by the first context and
-// terminated when the last one goes away.
+// The surfaceless display is one per process, initialised by the first context and kept for the
+// process lifetime: eglTerminate would unload the driver while contexts of other renderers (or
+// its own exit-time clean-up) may still need it, and re-initialising costs a driver load.
 std::mutex display_mutex;
 EGLDisplay shared_display = EGL_NO_DISPLAY;
 int display_users = 0;
 
 EGLDisplay acquireDisplay() {
   std::lock_guard lock(display_mutex);
-  if (display_users == 0) {
+  if (shared_display == EGL_NO_DISPLAY) {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!hasExtension(client, "EGL_MESA_platform_surfaceless")) {
       throw GlError(
@@ -74,10 +75,7 @@ EGLDisplay acquireDisplay() {
 
 void releaseDisplay() {
   std::lock_guard lock(display_mutex);
-  if (--display_users == 0) {
-    eglTerminate(shared_display);
-    shared_display = EGL_NO_DISPLAY;
-  }
+  --display_users;
 }
 
 class EglContext final : public NativeGlContext {
