@@ -8,5 +8,7 @@ file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(render STATIC ${RENDER_SOURCES})
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render PRIVATE EGL_NO_X11 MESA_EGL_NO_X11_HEADERS)
-target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::OSMESA PkgConfig::EGL
-                      PkgConfig::STB Threads::Threads)
+# libOSMesa is opened with dlopen (render/gl_native_osmesa.cpp), so only its headers are used.
+target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::EGL PkgConfig::STB
+                      Threads::Threads ${CMAKE_DL_LIBS})
