@@ -304,26 +304,5 @@ TEST(PngFile, FullDiskLeavesNoFileAndNoTemporary) {
   EXPECT_EQ(dir.fileCount(), 0u);
 }
 
-TEST(AtomicFile, UncommittedFileLeavesNothing) {
-  TempDir dir;
-  {
-    AtomicFile f(dir.path() / "x.bin");
-    const std::uint8_t b[3] = {1, 2, 3};
-    f.write(b);
-    EXPECT_TRUE(fs::exists(f.temporaryPath()));
-    EXPECT_FALSE(fs::exists(f.path()));
-  }
-  EXPECT_EQ(dir.fileCount(), 0u);
-}
-
-TEST(AtomicFile, TemporaryNamesAreUniqueAndInSameFolder) {
-  const fs::path a = temporaryPathFor("out/frame.png");
-  const fs::path b = temporaryPathFor("out/frame.png");
-  EXPECT_NE(a, b);
-  EXPECT_EQ(a.parent_path(), fs::path("out"));
-  EXPECT_EQ(a.extension(), ".png");
-  EXPECT_EQ(a.filename().string().front(), '.');
-}
-
 }  // namespace
 }  // namespace kinviz

@@ -1,0 +1,78 @@
+#include "app/atomic_file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace kinviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() /
+            ("kinviz_atomic_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  std::size_t fileCount() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(path_), {}));
+  }
+
+ private:
+  static inline int counter_ = 0;
+  fs::path path_;
+};
+
+TEST(AtomicFile, CommitWritesContentAndLeavesOnlyTheFile) {
+  TempDir dir;
+  const std::uint8_t b[4] = {1, 2, 3, 4};
+  writeFileAtomic(dir.path() / "a.bin", b);
+  std::ifstream in(dir.path() / "a.bin", std::ios::binary);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, std::string("\x01\x02\x03\x04"));
+  EXPECT_EQ(dir.fileCount(), 1u);
+}
+
+TEST(AtomicFile, UnwritableFolderNamesFileAndReason) {
+  TempDir dir;
+  const std::uint8_t b[1] = {0};
+  try {
+    writeFileAtomic(dir.path() / "missing" / "a.bin", b);
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("a.bin: cannot create file in folder"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("No such file or directory"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(dir.fileCount(), 0u);
+}
+
+TEST(AtomicFile, UncommittedFileLeavesNothing) {
+  TempDir dir;
+  {
+    AtomicFile f(dir.path() / "x.bin");
+    const std::uint8_t b[3] = {1, 2, 3};
+    f.write(b);
+    EXPECT_TRUE(fs::exists(f.temporaryPath()));
+    EXPECT_FALSE(fs::exists(f.path()));
+  }
+  EXPECT_EQ(dir.fileCount(), 0u);
+}
+
+TEST(AtomicFile, TemporaryNamesAreUniqueAndInSameFolder) {
+  const fs::path a = temporaryPathFor("out/frame.png");
+  const fs::path b = temporaryPathFor("out/frame.png");
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a.parent_path(), fs::path("out"));
+  EXPECT_EQ(a.extension(), ".png");
+  EXPECT_EQ(a.filename().string().front(), '.');
+}
+
+}  // namespace
+}  // namespace kinviz
