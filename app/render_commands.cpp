@@ -29,13 +29,10 @@ namespace {
 // Options shared by render and figure.
 void declarePictureOptions(Args& args) {
   args.option("size", "image size WxH in pixels (before --scale)")
-      .option("samples", "MSAA samples (default 4)")
-      .option("theme", "light or dark (default light)")
       .flag("transparent", "transparent background (PNG alpha)")
-      .option("gl", "osmesa or egl (default osmesa)")
-      .option("projection", "orthographic or perspective (default: the scene's)")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true)
       .flag("hud", "draw the time and each coordinate's q, q', q'' into the picture");
+  declareStyleOptions(args);
   declareViewOptions(args);
 }
 
@@ -55,34 +52,8 @@ PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float 
   if (s.view.width > 8192 || s.view.height > 8192)
     throw UsageError("--size times --scale gives " + std::to_string(s.view.width) + "x" +
                      std::to_string(s.view.height) + ", larger than 8192x8192");
-  if (const auto theme = args.get("theme")) {
-    if (*theme == "dark") {
-      s.view.theme = render::Theme::Dark;
-    } else if (*theme != "light") {
-      throw UsageError("--theme must be light or dark, got '" + *theme + "'");
-    }
-  }
   s.view.transparent = args.has("transparent");
-  if (const auto p = args.get("projection")) {
-    if (*p == "orthographic") {
-      s.view.projection = render::Projection::Orthographic;
-    } else if (*p == "perspective") {
-      s.view.projection = render::Projection::Perspective;
-    } else {
-      throw UsageError("--projection must be orthographic or perspective, got '" + *p + "'");
-    }
-  }
-  if (const auto samples = args.integer("samples")) {
-    if (*samples < 1 || *samples > 64) throw UsageError("--samples must be between 1 and 64");
-    s.renderer.samples = *samples;
-  }
-  if (const auto gl = args.get("gl")) {
-    if (*gl == "egl") {
-      s.renderer.backend = render::GlBackend::Egl;
-    } else if (*gl != "osmesa") {
-      throw UsageError("--gl must be osmesa or egl, got '" + *gl + "'");
-    }
-  }
+  applyStyleOptions(args, s.view, s.renderer);
   applyViewOptions(args, s.view);
   s.hud = args.has("hud");
   return s;

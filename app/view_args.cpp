@@ -158,4 +158,42 @@ std::string shellCommand(const std::vector<std::string>& words) {
   return out;
 }
 
+void declareStyleOptions(Args& args) {
+  args.option("theme", "light or dark (default light)")
+      .option("projection", "orthographic or perspective (default: the scene's)")
+      .option("samples", "MSAA samples (default 4)")
+      .option("gl", "osmesa or egl (default osmesa)");
+}
+
+void applyStyleOptions(const Args& args, render::ViewOptions& view,
+                       render::RendererOptions& renderer) {
+  if (const auto theme = args.get("theme")) {
+    if (*theme == "dark") {
+      view.theme = render::Theme::Dark;
+    } else if (*theme != "light") {
+      throw UsageError("--theme must be light or dark, got '" + *theme + "'");
+    }
+  }
+  if (const auto p = args.get("projection")) {
+    if (*p == "orthographic") {
+      view.projection = render::Projection::Orthographic;
+    } else if (*p == "perspective") {
+      view.projection = render::Projection::Perspective;
+    } else {
+      throw UsageError("--projection must be orthographic or perspective, got '" + *p + "'");
+    }
+  }
+  if (const auto samples = args.integer("samples")) {
+    if (*samples < 1 || *samples > 64) throw UsageError("--samples must be between 1 and 64");
+    renderer.samples = *samples;
+  }
+  if (const auto gl = args.get("gl")) {
+    if (*gl == "egl") {
+      renderer.backend = render::GlBackend::Egl;
+    } else if (*gl != "osmesa") {
+      throw UsageError("--gl must be osmesa or egl, got '" + *gl + "'");
+    }
+  }
+}
+
 }  // namespace kinviz

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/args.hpp"
+#include "render/gl_renderer.hpp"
 #include "render/scene_view.hpp"
 
 namespace kinviz {
@@ -18,6 +19,14 @@ void declareViewOptions(Args& args);
 /// Applies the options declared by declareViewOptions() to `view`. Throws UsageError naming the
 /// option and what it expects.
 void applyViewOptions(const Args& args, render::ViewOptions& view);
+
+/// Declares --theme, --projection, --samples and --gl (the picture's style and renderer), shared
+/// by render, figure and view.
+void declareStyleOptions(Args& args);
+
+/// Applies the options declared by declareStyleOptions(). Throws UsageError.
+void applyStyleOptions(const Args& args, render::ViewOptions& view,
+                       render::RendererOptions& renderer);
 
 /// Names of the layers --hide accepts, in a fixed order.
 const std::vector<std::string>& layerNames();

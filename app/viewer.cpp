@@ -406,16 +406,13 @@ int runView(const std::vector<std::string>& words) {
   args.option("size", "window size WxH in pixels (default 1100x680)")
       .option("time", "initial time (default: the scene's start)")
       .flag("play", "start playing")
-      .option("theme", "light or dark (default light)")
-      .option("projection", "orthographic or perspective (default: the scene's)")
-      .option("samples", "MSAA samples (default 4)")
-      .option("gl", "osmesa or egl (default osmesa)")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true)
       .option("o", "folder for saved figures and sequences (default out/SCENE)")
       .option("screenshot", "write the last frame to this PNG file on exit")
       .option("state", "write the viewer state (key=value lines) to this file on exit")
       .option("duration", "seconds of motion the Render sequence button renders (default: all)")
       .option("exit-after-frames", "quit after N frames (scripts and tests)");
+  declareStyleOptions(args);
   declareViewOptions(args);
   try {
     args.parse(words);
@@ -431,33 +428,7 @@ int runView(const std::vector<std::string>& words) {
     vo.sets = args.all("set");
     if (const auto size = args.get("size"))
       std::tie(vo.width, vo.height) = parseSize(*size, "size");
-    if (const auto theme = args.get("theme")) {
-      if (*theme == "dark") {
-        vo.view.theme = render::Theme::Dark;
-      } else if (*theme != "light") {
-        throw UsageError("--theme must be light or dark, got '" + *theme + "'");
-      }
-    }
-    if (const auto p = args.get("projection")) {
-      if (*p == "orthographic") {
-        vo.view.projection = render::Projection::Orthographic;
-      } else if (*p == "perspective") {
-        vo.view.projection = render::Projection::Perspective;
-      } else {
-        throw UsageError("--projection must be orthographic or perspective, got '" + *p + "'");
-      }
-    }
-    if (const auto samples = args.integer("samples")) {
-      if (*samples < 1 || *samples > 64) throw UsageError("--samples must be between 1 and 64");
-      vo.renderer.samples = *samples;
-    }
-    if (const auto gl = args.get("gl")) {
-      if (*gl == "egl") {
-        vo.renderer.backend = render::GlBackend::Egl;
-      } else if (*gl != "osmesa") {
-        throw UsageError("--gl must be osmesa or egl, got '" + *gl + "'");
-      }
-    }
+    applyStyleOptions(args, vo.view, vo.renderer);
     applyViewOptions(args, vo.view);
     vo.start_time = args.number("time");
     vo.playing = args.has("play");
