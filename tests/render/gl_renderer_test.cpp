@@ -21,11 +21,14 @@ void savePng(const Image& img, const std::string& name) {
 }
 
 // One renderer per backend and sample count for the whole test program (context creation is
-// the slow part).
+// the slow part). They are never destroyed: destroying GL contexts from static destructors runs
+// after Mesa has begun its own exit-time teardown and crashed the test process after its tests
+// had passed (seen intermittently with several contexts alive at exit). The pointers stay
+// reachable, so LeakSanitizer does not report them.
 GlRenderer& renderer(GlBackend backend = GlBackend::OSMesa, int samples = 4) {
-  static std::unique_ptr<GlRenderer> cache[2][2];
-  auto& r = cache[backend == GlBackend::Egl][samples == 1];
-  if (!r) r = std::make_unique<GlRenderer>(RendererOptions{backend, samples});
+  static GlRenderer* cache[2][2] = {};
+  GlRenderer*& r = cache[backend == GlBackend::Egl][samples == 1];
+  if (!r) r = new GlRenderer(RendererOptions{backend, samples});
   return *r;
 }
 
