@@ -104,7 +104,9 @@ std::vector<GoldenCase> goldenCases() {
 
 // One renderer for the whole program, as the CLI uses it (OSMesa, 4 samples).
 render::GlRenderer& renderer() {
-  static const std::unique_ptr<render::GlRenderer> r = std::make_unique<render::GlRenderer>();
+  // Never destroyed: GL contexts torn down by static destructors can crash inside Mesa's own
+  // exit-time clean-up (see tests/render/gl_renderer_test.cpp).
+  static render::GlRenderer* const r = new render::GlRenderer();
   return *r;
 }
 
