@@ -16,6 +16,7 @@ namespace kinviz::render {
   X(GetIntegerv, GETINTEGERV) \
   X(GetString, GETSTRING) \
   X(Viewport, VIEWPORT) \
+  X(Scissor, SCISSOR) \
   X(ClearColor, CLEARCOLOR) \
   X(ClearDepth, CLEARDEPTH) \
   X(Clear, CLEAR) \

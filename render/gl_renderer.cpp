@@ -452,13 +452,8 @@ struct GlRenderer::Impl {
   }
 
   void resetAtlas() {
-    atlas_glyphs.clear();
-    atlas_x = atlas_y = atlas_row = 0;
-    std::fill(atlas_pixels.begin(), atlas_pixels.end(), 0);
-    gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
-    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasSize, kAtlasSize, GL_RED, GL_UNSIGNED_BYTE,
-                     atlas_pixels.data());
+    atlas_used_rows = kAtlasSize;
+    beginAtlasFrame();
   }
 
   void deleteFramebuffers() {
@@ -689,11 +684,42 @@ struct GlRenderer::Impl {
 
   // --- text ----------------------------------------------------------------------------------
 
+  // The atlas is laid out afresh for every draw list, in the order its texts use the glyphs, so
+  // the picture depends on the draw list alone and not on what the renderer drew before (frame
+  // ranges and fresh renderers give the same bytes as one long run). Distance fields are cached
+  // on the CPU, so a frame only copies them into place and uploads the rows it uses.
+  std::map<std::pair<int, int>, GlyphSdf> sdf_cache;
+  int atlas_used_rows = 0;  ///< rows of atlas_pixels that the previous frame wrote
+  bool atlas_dirty = false;
+
+  void beginAtlasFrame() {
+    atlas_glyphs.clear();
+    std::fill_n(atlas_pixels.begin(), std::size_t(atlas_used_rows) * kAtlasSize, 0);
+    atlas_x = atlas_y = atlas_row = 0;
+    atlas_dirty = atlas_used_rows > 0;
+  }
+
+  void uploadAtlas() {
+    const int rows = std::max(atlas_used_rows, std::min(kAtlasSize, atlas_y + atlas_row + 1));
+    if (!atlas_dirty && rows == atlas_used_rows) return;
+    gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (rows > 0)
+      gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasSize, rows, GL_RED, GL_UNSIGNED_BYTE,
+                       atlas_pixels.data());
+    atlas_used_rows = std::min(kAtlasSize, atlas_y + atlas_row + 1);
+    atlas_dirty = false;
+  }
+
   const AtlasGlyph& atlasGlyph(FontStyle style, int glyph) {
     const auto key = std::make_pair(static_cast<int>(style), glyph);
     const auto it = atlas_glyphs.find(key);
     if (it != atlas_glyphs.end()) return it->second;
-    const GlyphSdf sdf = fonts->face(style).sdf(glyph, kAtlasGlyphPx, kAtlasPadding);
+    auto cached = sdf_cache.find(key);
+    if (cached == sdf_cache.end())
+      cached =
+          sdf_cache.emplace(key, fonts->face(style).sdf(glyph, kAtlasGlyphPx, kAtlasPadding)).first;
+    const GlyphSdf& sdf = cached->second;
     AtlasGlyph g;
     if (sdf.width > 0 && sdf.height > 0) {
       if (atlas_x + sdf.width + 1 > kAtlasSize) {
@@ -706,10 +732,7 @@ struct GlRenderer::Impl {
         std::copy_n(sdf.values.data() + std::size_t(y) * sdf.width, sdf.width,
                     atlas_pixels.data() + std::size_t(atlas_y + y) * kAtlasSize + atlas_x);
       }
-      gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
-      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      gl.TexSubImage2D(GL_TEXTURE_2D, 0, atlas_x, atlas_y, sdf.width, sdf.height, GL_RED,
-                       GL_UNSIGNED_BYTE, sdf.values.data());
+      atlas_dirty = true;
       const float inv = 1.0f / float(kAtlasSize);
       g = {float(atlas_x) * inv,
            float(atlas_y) * inv,
@@ -821,6 +844,39 @@ struct GlRenderer::Impl {
 
   bool validMesh(const Mesh& m) const {
     return m.size.allFinite() && m.size.minCoeff() > 0.0f && m.pose.matrix().allFinite();
+  }
+
+  struct PixelRect {
+    int x = 0, y = 0, w = 0, h = 0;
+  };
+
+  // The pixel rectangle (rows top-down, as the framebuffer is flipped) that holds every solid of
+  // the list with its outline: each solid's bounding sphere projected, plus a margin.
+  PixelRect solidsRect(const DrawList& list) const {
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (const Mesh& m : list.meshes) {
+      if (!validMesh(m) || m.color.a <= 0.0f) continue;
+      const Eigen::Vector3f axes = m.pose.linear().colwise().norm();
+      const Eigen::Vector3f s = m.size.cwiseProduct(axes);
+      // A radius that bounds every shape about its origin (the cone starts at its base).
+      const float radius = s.norm() + std::max({s.x(), s.y(), s.z()});
+      const Eigen::Vector3f c = m.pose.translation();
+      const Eigen::Vector3f p = list.camera.project(c, width, height);
+      if (!p.allFinite() || list.camera.projection == Projection::Perspective) {
+        return {0, 0, width, height};  // perspective: the sphere's image is not a disc
+      }
+      const float rp = radius / list.camera.worldPerPixel(c, height) + 4.0f * scale + 4.0f;
+      x0 = std::min(x0, p.x() - rp);
+      x1 = std::max(x1, p.x() + rp);
+      y0 = std::min(y0, p.y() - rp);
+      y1 = std::max(y1, p.y() + rp);
+    }
+    if (x1 < x0) return {};
+    const int ix0 = std::clamp(int(std::floor(x0)), 0, width);
+    const int iy0 = std::clamp(int(std::floor(y0)), 0, height);
+    const int ix1 = std::clamp(int(std::ceil(x1)), 0, width);
+    const int iy1 = std::clamp(int(std::ceil(y1)), 0, height);
+    return {ix0, iy0, ix1 - ix0, iy1 - iy0};
   }
 
   void drawMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
@@ -973,6 +1029,7 @@ struct GlRenderer::Impl {
     for (const Marker& m : list.markers) addMarker(m);
     closeBatch(kMarker);
     const std::size_t before_text = verts.size();
+    beginAtlasFrame();
     try {
       for (const Text& t : list.texts) addText(t);
     } catch (const AtlasFull&) {
@@ -987,49 +1044,83 @@ struct GlRenderer::Impl {
       }
     }
     closeBatch(kGlyph);
+    uploadAtlas();
 
-    gl.BindFramebuffer(GL_FRAMEBUFFER, samples > 1 ? msaa_fbo : resolve_fbo);
-    gl.Viewport(0, 0, width, height);
     const Color& bg = list.background;
-    if (list.transparent) {
-      gl.ClearColor(0, 0, 0, 0);
-    } else {
-      gl.ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
-    }
-    gl.ClearDepth(1.0);
-    gl.DepthMask(GL_TRUE);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-
-    drawMeshes(list, gl_view_proj);
-
+    const auto clearColor = [&] {
+      if (list.transparent) {
+        gl.ClearColor(0, 0, 0, 0);
+      } else {
+        gl.ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+      }
+    };
+    const auto screenState = [&] {
+      gl.BindVertexArray(screen_vao);
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
+      gl.Disable(GL_CULL_FACE);
+      gl.Enable(GL_BLEND);
+      gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    };
     uploadScreenVertices();
-    gl.BindVertexArray(screen_vao);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
-    gl.Disable(GL_CULL_FACE);
-    gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LEQUAL);
-    gl.DepthMask(GL_FALSE);
-    drawBatches(0, depth_tested);
+    gl.Viewport(0, 0, width, height);
+    if (samples == 1) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+      clearColor();
+      gl.ClearDepth(1.0);
+      gl.DepthMask(GL_TRUE);
+      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      drawMeshes(list, gl_view_proj);
+      screenState();
+      gl.Enable(GL_DEPTH_TEST);
+      gl.DepthFunc(GL_LEQUAL);
+      gl.DepthMask(GL_FALSE);
+      drawBatches(0, depth_tested);
+      drawTranslucentMeshes(list, gl_view_proj);
+    } else {
+      // Lines, arrows, markers and text are anti-aliased in their shaders; only the solids need
+      // the multisampled buffer. So the MSAA pass (clear, draw, resolve) covers just the screen
+      // rectangle of the solids, which llvmpipe makes far cheaper than a full-frame pass; the
+      // rest of the frame is drawn single-sampled. Depth-tested lines are drawn in both passes
+      // (outside the rectangle single-sampled, inside it under and between the solids).
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+      clearColor();
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+      screenState();
+      gl.Disable(GL_DEPTH_TEST);
+      drawBatches(0, depth_tested);
+      const PixelRect r = solidsRect(list);
+      if (r.w > 0 && r.h > 0) {
+        gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+        gl.Enable(GL_SCISSOR_TEST);
+        gl.Scissor(r.x, r.y, r.w, r.h);
+        clearColor();
+        gl.ClearDepth(1.0);
+        gl.DepthMask(GL_TRUE);
+        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        drawMeshes(list, gl_view_proj);
+        screenState();
+        gl.Enable(GL_DEPTH_TEST);
+        gl.DepthFunc(GL_LEQUAL);
+        gl.DepthMask(GL_FALSE);
+        drawBatches(0, depth_tested);
+        drawTranslucentMeshes(list, gl_view_proj);
+        gl.Disable(GL_SCISSOR_TEST);
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+        gl.BlitFramebuffer(r.x, r.y, r.x + r.w, r.y + r.h, r.x, r.y, r.x + r.w, r.y + r.h,
+                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      }
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    }
 
-    drawTranslucentMeshes(list, gl_view_proj);
-
-    gl.BindVertexArray(screen_vao);
-    gl.Disable(GL_CULL_FACE);
+    // Everything drawn on top (on_top lines, arrows over the solids, markers, labels).
+    screenState();
     gl.Disable(GL_DEPTH_TEST);
-    gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     drawBatches(depth_tested, verts.size());
     gl.DepthMask(GL_TRUE);
     translucent_meshes.clear();
 
-    if (samples > 1) {
-      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
-      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-      gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
     if (overlay && *overlay) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
       gl.Viewport(0, 0, width, height);

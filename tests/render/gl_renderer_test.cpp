@@ -469,6 +469,7 @@ TEST(GlRenderer, ShowcaseRendersDeterministically) {
   GlRenderer fresh(RendererOptions{GlBackend::OSMesa, 4});
   Image c;
   fresh.render(list, c);
+  savePng(c, "gl_showcase_fresh");
   EXPECT_EQ(a.rgba, c.rgba);
 }
 
