@@ -241,7 +241,8 @@ void SceneView::frameCamera() {
     // Fit the bounding rectangle of the xy plane.
     half_height = std::max(half.y(), half.x() / aspect);
   } else {
-    half_height = radius;
+    // The bounding sphere is conservative for most poses: fill a little more of the view.
+    half_height = ortho ? radius : 0.8 * radius;
   }
   half_height = std::max(half_height, 0.2) / (1.0 - 2.0 * margin) / options_.zoom;
   if (spec.half_height) half_height = *spec.half_height / options_.zoom;
@@ -609,11 +610,17 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
   const auto frameName = [&](int f) {
     return m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
   };
+  // A marker outside the picture would leave only its label, pushed to the edge.
+  const auto onScreen = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3f px = camera_.project(f3(p), list.width, list.height);
+    return px.x() >= 0 && px.y() >= 0 && px.x() <= float(list.width) &&
+           px.y() <= float(list.height);
+  };
   if (options_.layers.icr) {
     for (int f : show.icr) {
       const NodeState s = frameState(m, data, f);
       const Icr icr = planarIcr(s);
-      if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far) continue;
+      if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far || !onScreen(icr.I_r_OC)) continue;
       Marker mk;
       mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);
       mk.color = pal.icr;
@@ -642,7 +649,8 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       for (std::size_t j = i + 1; j < bodies.size(); ++j) {
         const Icr icr = relativeIcr(frameState(m, data, bodies[i]), frameState(m, data, bodies[j]));
-        if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far) continue;
+        if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far || !onScreen(icr.I_r_OC))
+          continue;
         Marker mk;
         mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);
         mk.color = pal.icr;
@@ -663,6 +671,7 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
         Polyline line;
         line.color = pal.fixed_centrode;
         line.width_px = 2.0f;
+        line.on_top = true;  // visible over the bodies (a wheel's rim hides its moving centrode)
         for (const auto& p : piece)
           line.points.push_back(f3(ref.I_r_ON + ref.R_IN * p.cast<double>()));
         list.polylines.push_back(line);
@@ -672,6 +681,7 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
         line.color = pal.moving_centrode;
         line.width_px = 2.0f;
         line.dashed = true;
+        line.on_top = true;
         for (const auto& p : piece) line.points.push_back(f3(body.I_r_ON + body.R_IN * p));
         list.polylines.push_back(line);
       }
