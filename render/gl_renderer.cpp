@@ -1062,10 +1062,9 @@ struct GlRenderer::Impl {
       gl.Enable(GL_BLEND);
       gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     };
-    uploadScreenVertices();
-    gl.Viewport(0, 0, width, height);
-    if (samples == 1) {
-      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    // Clear colour and depth of the bound framebuffer, then the solids with the depth-tested
+    // lines under and between them, then the translucent solids.
+    const auto drawSolidsPass = [&] {
       clearColor();
       gl.ClearDepth(1.0);
       gl.DepthMask(GL_TRUE);
@@ -1077,6 +1076,12 @@ struct GlRenderer::Impl {
       gl.DepthMask(GL_FALSE);
       drawBatches(0, depth_tested);
       drawTranslucentMeshes(list, gl_view_proj);
+    };
+    uploadScreenVertices();
+    gl.Viewport(0, 0, width, height);
+    if (samples == 1) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+      drawSolidsPass();
     } else {
       // Lines, arrows, markers and text are anti-aliased in their shaders; only the solids need
       // the multisampled buffer. So the MSAA pass (clear, draw, resolve) covers just the screen
@@ -1094,17 +1099,7 @@ struct GlRenderer::Impl {
         gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
         gl.Enable(GL_SCISSOR_TEST);
         gl.Scissor(r.x, r.y, r.w, r.h);
-        clearColor();
-        gl.ClearDepth(1.0);
-        gl.DepthMask(GL_TRUE);
-        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        drawMeshes(list, gl_view_proj);
-        screenState();
-        gl.Enable(GL_DEPTH_TEST);
-        gl.DepthFunc(GL_LEQUAL);
-        gl.DepthMask(GL_FALSE);
-        drawBatches(0, depth_tested);
-        drawTranslucentMeshes(list, gl_view_proj);
+        drawSolidsPass();
         gl.Disable(GL_SCISSOR_TEST);
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
