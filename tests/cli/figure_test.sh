@@ -3,19 +3,7 @@
 # (read back with a small PNG reader in python3), exit statuses.
 # $1: the kinviz binary, $2: the source directory.
 set -u
-kinviz=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-run() {
-  local name=$1
-  shift
-  "$kinviz" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-}
+source "$(dirname "$0")/common.bash"
 # pnginfo FILE: prints "WIDTH HEIGHT A_TOPLEFT A_TOPRIGHT A_BOTTOMLEFT A_BOTTOMRIGHT A_CENTREROW_MIN"
 # (alpha 255 for a PNG without an alpha channel); decodes 8-bit RGB/RGBA with zlib.
 pnginfo() {

@@ -3,20 +3,7 @@
 # and llvmpipe thread counts, videos ffprobe accepts, exit statuses, no temporary files left.
 # $1: the kinviz binary, $2: the source directory.
 set -u
-kinviz=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-# run NAME ARGS...: runs kinviz, keeps stdout/stderr in $tmp/NAME.out / .err, returns its status.
-run() {
-  local name=$1
-  shift
-  "$kinviz" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-}
+source "$(dirname "$0")/common.bash"
 small=(--size 320x200 --quiet)
 
 # A frame range and the full run give the same bytes, under the full run's frame names.

@@ -2,40 +2,21 @@
 # kinviz examples / check / eval against the built-in scenes; exit status and error format.
 # $1: the kinviz binary, $2: the source directory.
 set -u
-kinviz=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-
-# legged_walker needs floor() and mod() in the expression language; until they exist, that
-# example (and `kinviz examples`, which parses every built-in) is skipped, nothing else.
-skip=none
-if "$kinviz" check legged_walker 2>&1 >/dev/null | grep -q "unknown function 'floor'"; then
-  echo "SKIP: legged_walker and 'kinviz examples' (the expression language has no floor yet)"
-  skip=legged_walker
-fi
+source "$(dirname "$0")/common.bash"
 
 # `kinviz examples` lists every file of assets/scenes, one line each.
-if [ "$skip" = none ]; then
-  "$kinviz" examples >"$tmp/examples" 2>"$tmp/err" || fail "examples exited $?: $(cat "$tmp/err")"
-  count=0
-  for f in "$src"/assets/scenes/*.yaml; do
-    name=$(basename "$f" .yaml)
-    count=$((count + 1))
-    grep -q "^$name " "$tmp/examples" || fail "examples does not list $name"
-  done
-  [ "$(wc -l <"$tmp/examples")" -eq "$count" ] || fail "examples prints $(wc -l <"$tmp/examples") lines for $count scenes"
-fi
+"$kinviz" examples >"$tmp/examples" 2>"$tmp/err" || fail "examples exited $?: $(cat "$tmp/err")"
+count=0
+for f in "$src"/assets/scenes/*.yaml; do
+  name=$(basename "$f" .yaml)
+  count=$((count + 1))
+  grep -q "^$name " "$tmp/examples" || fail "examples does not list $name"
+done
+[ "$(wc -l <"$tmp/examples")" -eq "$count" ] || fail "examples prints $(wc -l <"$tmp/examples") lines for $count scenes"
 
 # `kinviz check` passes on every example, by name and by path.
 for f in "$src"/assets/scenes/*.yaml; do
   name=$(basename "$f" .yaml)
-  [ "$name" = "$skip" ] && continue
   "$kinviz" check "$name" >"$tmp/check" 2>"$tmp/err" || fail "check $name exited $?: $(cat "$tmp/err")"
   grep -q ": ok$" "$tmp/check" || fail "check $name does not say ok"
   "$kinviz" check "$f" >/dev/null 2>"$tmp/err" || fail "check $f exited $?: $(cat "$tmp/err")"
