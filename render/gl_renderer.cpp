@@ -856,10 +856,28 @@ struct GlRenderer::Impl {
     float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
     for (const Mesh& m : list.meshes) {
       if (!validMesh(m) || m.color.a <= 0.0f) continue;
-      const Eigen::Vector3f axes = m.pose.linear().colwise().norm();
-      const Eigen::Vector3f s = m.size.cwiseProduct(axes);
-      // A radius that bounds every shape about its origin (the cone starts at its base).
-      const float radius = s.norm() + std::max({s.x(), s.y(), s.z()});
+      // A radius that bounds the shape about its origin (see draw_list.hpp for the shapes).
+      const float scale_max = m.pose.linear().colwise().norm().maxCoeff();
+      const float r = std::max(m.size.x(), m.size.y()), len = m.size.z();
+      float radius = 0.0f;
+      switch (m.shape) {
+        case Shape::Box:
+          radius = 0.5f * m.size.norm();
+          break;
+        case Shape::Cylinder:
+          radius = std::hypot(r, 0.5f * len);
+          break;
+        case Shape::Capsule:
+          radius = 0.5f * len + r;
+          break;
+        case Shape::Sphere:
+          radius = m.size.x();
+          break;
+        case Shape::Cone:
+          radius = std::hypot(r, len);  // base at z = 0, apex at z = len
+          break;
+      }
+      radius *= scale_max;
       const Eigen::Vector3f c = m.pose.translation();
       const Eigen::Vector3f p = list.camera.project(c, width, height);
       if (!p.allFinite() || list.camera.projection == Projection::Perspective) {
