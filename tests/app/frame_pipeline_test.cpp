@@ -1,4 +1,5 @@
 #include "app/frame_pipeline.hpp"
+#include "tests/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -18,26 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() / ("kinviz_pipeline_test_" + std::to_string(::getpid()) +
-                                         "_" + std::to_string(counter_++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  std::vector<std::string> names() const {
-    std::vector<std::string> v;
-    for (const auto& e : fs::directory_iterator(path_)) v.push_back(e.path().filename().string());
-    std::sort(v.begin(), v.end());
-    return v;
-  }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
+using kinviz::test_support::TempDir;
 
 // A frame whose first pixel encodes its number, with some structure to compress.
 render::Image numberedFrame(int number, int w = 96, int h = 64) {

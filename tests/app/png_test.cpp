@@ -1,4 +1,5 @@
 #include "app/png.hpp"
+#include "tests/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -44,23 +45,7 @@ render::Image decodeWithLibpng(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() /
-            ("kinviz_png_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  std::size_t fileCount() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(path_), {}));
-  }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
+using kinviz::test_support::TempDir;
 
 struct SizeCase {
   int w, h;

@@ -1,4 +1,5 @@
 #include "app/video_writer.hpp"
+#include "tests/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -16,25 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() /
-            ("kinviz_video_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  std::vector<std::string> names() const {
-    std::vector<std::string> v;
-    for (const auto& e : fs::directory_iterator(path_)) v.push_back(e.path().filename().string());
-    return v;
-  }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
+using kinviz::test_support::TempDir;
 
 render::Image movingSquare(int w, int h, int k) {
   render::Image img(w, h);
