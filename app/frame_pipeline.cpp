@@ -85,7 +85,12 @@ void FramePipeline::fail(std::exception_ptr error) {
 }
 
 void FramePipeline::release(Slot& slot) {
-  slot.image = render::Image();  // both stages are done with the pixels
+  // Both stages are done with the pixels; keep the buffer for a later frame (at most
+  // maxInFlight of them, so the memory stays bounded).
+  if (static_cast<int>(spare_.size()) < options_.maxInFlight) {
+    spare_.push_back(std::move(slot.image));
+  }
+  slot.image = render::Image();
   --inFlight_;
   spaceCv_.notify_all();
 }
@@ -119,7 +124,16 @@ void FramePipeline::push(int frameNumber, render::Image&& frame) {
   if (consume) orderCv_.notify_one();
 }
 
+render::Image FramePipeline::recycledImage() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (spare_.empty()) return {};
+  render::Image image = std::move(spare_.back());
+  spare_.pop_back();
+  return image;
+}
+
 void FramePipeline::encoderLoop() {
+  PngEncoder encoder;
   for (;;) {
     std::shared_ptr<Slot> slot;
     {
@@ -131,7 +145,7 @@ void FramePipeline::encoderLoop() {
     }
     try {
       const auto t0 = std::chrono::steady_clock::now();
-      const std::vector<std::uint8_t> bytes = encodePng(slot->image, options_.png);
+      const std::span<const std::uint8_t> bytes = encoder.encode(slot->image, options_.png);
       const double encodeMs = msSince(t0);
       const auto t1 = std::chrono::steady_clock::now();
       writeFileAtomic(options_.outputDir / frameFileName(slot->number), bytes);

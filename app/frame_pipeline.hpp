@@ -66,6 +66,10 @@ class FramePipeline {
   /// Hands frame `frameNumber` (>= 0) over, without copying its pixels; blocks while
   /// maxInFlight frames are held. Rethrows the first error of any stage.
   void push(int frameNumber, render::Image&& frame);
+  /// Returns the pixel buffer of a frame the pipeline is done with (an empty image when there
+  /// is none yet), so the render thread can draw the next frame into memory it has touched
+  /// already instead of a fresh allocation.
+  render::Image recycledImage();
   /// Waits until every frame is written and consumed, joins the threads and rethrows the first
   /// error of any stage. Call once.
   void finish();
@@ -94,6 +98,7 @@ class FramePipeline {
   std::condition_variable spaceCv_;  // push/finish: a frame released, or an error
   std::deque<std::shared_ptr<Slot>> toEncode_;
   std::deque<std::shared_ptr<Slot>> toConsume_;
+  std::vector<render::Image> spare_;  // released pixel buffers for recycledImage()
   int inFlight_ = 0;
   bool closing_ = false;
   bool finished_ = false;

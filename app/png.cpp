@@ -218,7 +218,8 @@ const char* decodeInto(const std::uint8_t* data, std::size_t size, render::Image
 
 }  // namespace
 
-std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions& options) {
+std::span<const std::uint8_t> PngEncoder::encode(const render::Image& image,
+                                                 const PngOptions& options) {
   if (image.width < 1 || image.height < 1) {
     throw std::invalid_argument("encodePng: image size " + std::to_string(image.width) + "x" +
                                 std::to_string(image.height) + " must be at least 1x1");
@@ -240,19 +241,20 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
   const std::size_t rowBytes = w * bpp;
 
   // Filtered scanlines: one filter-type byte, then the row.
-  std::vector<std::uint8_t> filtered(h * (rowBytes + 1));
-  std::vector<std::uint8_t> packed(rgb ? 2 * rowBytes : 0);
-  std::vector<std::uint8_t> zeroRow(rowBytes, 0);
-  std::array<std::vector<std::uint8_t>, 4> trial;
+  // The buffers keep their capacity between calls: fresh multi-megabyte allocations would be
+  // zero-filled page by page by the kernel, which costs more than the filtering.
+  filtered_.resize(h * (rowBytes + 1));
+  packed_.resize(rgb ? 2 * rowBytes : 0);
+  zeroRow_.assign(rowBytes, 0);
   if (options.filter == PngFilter::Adaptive) {
-    for (auto& t : trial) t.resize(rowBytes);
+    for (auto& t : trial_) t.resize(rowBytes);
   }
-  const std::uint8_t* prev = zeroRow.data();
+  const std::uint8_t* prev = zeroRow_.data();
   for (std::size_t y = 0; y < h; ++y) {
     const std::uint8_t* src = image.rgba.data() + y * w * 4;
     const std::uint8_t* cur = src;
     if (rgb) {
-      std::uint8_t* dst = packed.data() + (y % 2) * rowBytes;
+      std::uint8_t* dst = packed_.data() + (y % 2) * rowBytes;
       for (std::size_t x = 0; x < w; ++x) {
         dst[3 * x + 0] = src[4 * x + 0];
         dst[3 * x + 1] = src[4 * x + 1];
@@ -260,7 +262,7 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
       }
       cur = dst;
     }
-    std::uint8_t* out = filtered.data() + y * (rowBytes + 1);
+    std::uint8_t* out = filtered_.data() + y * (rowBytes + 1);
     if (options.filter == PngFilter::Adaptive) {
       constexpr std::array<PngFilter, 4> kCandidates = {PngFilter::None, PngFilter::Sub,
                                                         PngFilter::Up, PngFilter::Paeth};
@@ -268,7 +270,7 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
       unsigned long bestSum = ~0ul;
       for (std::size_t k = 0; k < kCandidates.size(); ++k) {
         const unsigned long s =
-            applyFilter(kCandidates[k], cur, prev, trial[k].data(), rowBytes, bpp);
+            applyFilter(kCandidates[k], cur, prev, trial_[k].data(), rowBytes, bpp);
         if (s < bestSum) {
           bestSum = s;
           best = k;
@@ -276,7 +278,7 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
         if (s == 0) break;
       }
       out[0] = filterType(kCandidates[best]);
-      std::memcpy(out + 1, trial[best].data(), rowBytes);
+      std::memcpy(out + 1, trial_[best].data(), rowBytes);
     } else {
       out[0] = filterType(options.filter);
       applyFilter(options.filter, cur, prev, out + 1, rowBytes, bpp);
@@ -289,15 +291,15 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
   // Layout: signature (8), IHDR (12 + 13), IDAT (12 + zlib stream), IEND (12). The zlib stream
   // is compressed straight into place.
   constexpr std::size_t kIdatData = 8 + 25 + 8;
-  const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered.size());
-  std::vector<std::uint8_t> png(kIdatData + bound + 4 + 12);
-  const std::size_t zsize = libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(),
-                                                     png.data() + kIdatData, bound);
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered_.size());
+  png_.resize(kIdatData + bound + 4 + 12);
+  const std::size_t zsize = libdeflate_zlib_compress(compressor, filtered_.data(), filtered_.size(),
+                                                     png_.data() + kIdatData, bound);
   if (zsize == 0) throw std::runtime_error("encodePng: libdeflate output exceeded its bound");
 
   static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  std::memcpy(png.data(), kSignature, 8);
-  std::uint8_t* ihdr = png.data() + 8;
+  std::memcpy(png_.data(), kSignature, 8);
+  std::uint8_t* ihdr = png_.data() + 8;
   putU32(ihdr + 8, static_cast<std::uint32_t>(w));
   putU32(ihdr + 12, static_cast<std::uint32_t>(h));
   ihdr[16] = 8;            // bit depth
@@ -308,14 +310,19 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
   std::uint8_t* idat = finishChunk(ihdr, "IHDR", 13);
   std::uint8_t* iend = finishChunk(idat, "IDAT", zsize);
   std::uint8_t* end = finishChunk(iend, "IEND", 0);
-  png.resize(static_cast<std::size_t>(end - png.data()));
-  return png;
+  return {png_.data(), static_cast<std::size_t>(end - png_.data())};
+}
+
+std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions& options) {
+  PngEncoder encoder;
+  const std::span<const std::uint8_t> bytes = encoder.encode(image, options);
+  return {bytes.begin(), bytes.end()};
 }
 
 void writePng(const std::filesystem::path& path, const render::Image& image,
               const PngOptions& options) {
-  const std::vector<std::uint8_t> bytes = encodePng(image, options);
-  writeFileAtomic(path, bytes);
+  PngEncoder encoder;
+  writeFileAtomic(path, encoder.encode(image, options));
 }
 
 render::Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {

@@ -2,6 +2,7 @@
 // PNG output and input. Encoding is a small writer on libdeflate (fast zlib levels, one cheap
 // filter choice per row); decoding uses libpng and accepts every colour type and bit depth.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -34,6 +35,22 @@ struct PngOptions {
   int level = 2;                      ///< libdeflate level, 0 (store) .. 12
   PngFilter filter = PngFilter::Sub;  ///< row filter
   bool dropOpaqueAlpha = true;        ///< write RGB when every alpha is 255
+};
+
+/// A PNG encoder that keeps its working buffers between calls, so encoding a sequence of
+/// frames allocates nothing after the first frame (one encoder per thread).
+class PngEncoder {
+ public:
+  /// Returns the PNG file bytes for `image` as encodePng() does; they stay valid until the next
+  /// call. Throws std::invalid_argument like encodePng().
+  std::span<const std::uint8_t> encode(const render::Image& image, const PngOptions& options = {});
+
+ private:
+  std::vector<std::uint8_t> filtered_;              // filter-type byte + filtered row, per row
+  std::vector<std::uint8_t> packed_;                // the current and previous row as RGB
+  std::vector<std::uint8_t> zeroRow_;               // the row "above" the first one
+  std::array<std::vector<std::uint8_t>, 4> trial_;  // adaptive filtering's candidates
+  std::vector<std::uint8_t> png_;                   // the file
 };
 
 /// Returns the PNG file bytes for `image` (RGBA8, or RGB8 if opaque and allowed); needs

@@ -136,7 +136,7 @@ int renderJob(const RenderJob& job) {
     const render::DrawList list = view.build(t);
     build_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
-    render::Image image;
+    render::Image image = pipeline.recycledImage();
     if (hud) {
       evaluate(scene.model, *hud_data, t);
       hud->render(renderer, list, scene.model, *hud_data, image);

@@ -96,6 +96,42 @@ TEST(FramePipeline, PeakFramesHeldIsBounded) {
   EXPECT_EQ(dir.names().size(), 30u);
 }
 
+// The render thread draws into pixel buffers the pipeline is done with, so a long run does
+// not allocate (and page in) a fresh frame each time; at most maxInFlight buffers are kept.
+TEST(FramePipeline, RecyclesPixelBuffersOfWrittenFrames) {
+  TempDir dir;
+  FramePipelineOptions opt;
+  opt.outputDir = dir.path();
+  opt.encoderThreads = 2;
+  opt.maxInFlight = 3;
+  FramePipeline pipeline(opt);
+  EXPECT_TRUE(pipeline.recycledImage().rgba.empty());  // nothing released yet
+  std::vector<const std::uint8_t*> pushed;
+  int recycled = 0;
+  for (int n = 0; n < 40; ++n) {
+    render::Image frame = pipeline.recycledImage();
+    if (!frame.rgba.empty()) {
+      ++recycled;
+      EXPECT_NE(std::find(pushed.begin(), pushed.end(), frame.rgba.data()), pushed.end());
+    }
+    const render::Image content = numberedFrame(n);
+    frame.width = content.width;
+    frame.height = content.height;
+    frame.rgba.assign(content.rgba.begin(), content.rgba.end());  // keeps the capacity
+    pushed.push_back(frame.rgba.data());
+    pipeline.push(n, std::move(frame));
+  }
+  pipeline.finish();
+  EXPECT_GT(recycled, 20);
+  int kept = 0;
+  while (!pipeline.recycledImage().rgba.empty()) ++kept;
+  EXPECT_GE(kept, 1);
+  EXPECT_LE(kept, opt.maxInFlight);
+  for (int n = 0; n < 40; ++n) {
+    EXPECT_EQ(readPng(dir.path() / frameFileName(n)).rgba, numberedFrame(n).rgba) << n;
+  }
+}
+
 TEST(FramePipeline, WorkerErrorPropagatesToCaller) {
   TempDir dir;
   const fs::path notADir = dir.path() / "file";

@@ -98,6 +98,29 @@ TEST(Png, FullHdRoundTripOpaqueAndTransparent) {
   }
 }
 
+// One encoder reused across sizes, colour types and filters (its buffers keep their capacity)
+// gives the same bytes as a fresh one each time.
+TEST(Png, ReusedEncoderGivesTheBytesOfAFreshOne) {
+  PngEncoder encoder;
+  PngOptions adaptive;
+  adaptive.filter = PngFilter::Adaptive;
+  const struct {
+    int w, h;
+    bool opaque;
+    PngOptions options;
+  } cases[] = {{640, 360, true, {}},  {640, 360, false, {}},   {17, 300, true, adaptive},
+               {1280, 720, true, {}}, {3, 2, false, adaptive}, {640, 360, true, {}}};
+  unsigned seed = 0;
+  for (const auto& c : cases) {
+    const render::Image img = makeTestImage(c.w, c.h, c.opaque, ++seed);
+    const std::span<const std::uint8_t> reused = encoder.encode(img, c.options);
+    const std::vector<std::uint8_t> fresh = encodePng(img, c.options);
+    ASSERT_EQ(std::vector<std::uint8_t>(reused.begin(), reused.end()), fresh)
+        << c.w << "x" << c.h << (c.opaque ? " opaque" : " transparent");
+    EXPECT_EQ(decodeWithLibpng(fresh).rgba, img.rgba);
+  }
+}
+
 TEST(Png, RgbKeptAsRgbaWhenDropOpaqueAlphaIsOff) {
   const render::Image img = makeTestImage(8, 8, true, 1);
   PngOptions opt;
