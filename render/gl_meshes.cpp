@@ -58,6 +58,17 @@ UnitMesh unitBox() {
   return m;
 }
 
+int roundDetail(float radius_px, float tolerance_px) {
+  const int finest = int(kRoundSegments.size()) - 1;
+  for (int k = 0; k < finest; ++k) {
+    const float segments = float(kRoundSegments[std::size_t(k)]);
+    if (radius_px * (1.0f - std::cos(std::numbers::pi_v<float> / segments)) <= tolerance_px) {
+      return k;
+    }
+  }
+  return finest;  // also for NaN
+}
+
 UnitMesh unitCylinder(int segments) {
   UnitMesh m;
   const std::uint32_t first = 0;

@@ -1,6 +1,7 @@
 #pragma once
 // Unit meshes for the shaded solids (CPU geometry, uploaded once by the GL renderer).
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,16 @@ struct UnitMesh {
   std::vector<MeshVertex> vertices;
   std::vector<std::uint32_t> indices;
 };
+
+/// Segment counts (around the axis) of the round meshes' levels of detail, coarsest first.
+/// Each level doubles the last; a sphere has half as many rings as segments.
+inline constexpr std::array<int, 6> kRoundSegments = {12, 24, 48, 96, 192, 384};
+
+/// The level of detail (index into kRoundSegments) for a round solid of `radius_px` pixels:
+/// the coarsest whose polygon stays within `tolerance_px` of the circle, i.e. with
+/// radius_px * (1 - cos(pi / segments)) <= tolerance_px; the finest when none does. Fewer
+/// triangles matter: llvmpipe's multisampled rasterizer pays per triangle.
+int roundDetail(float radius_px, float tolerance_px = 0.2f);
 
 /// Cube [-0.5, 0.5]^3 with flat faces.
 UnitMesh unitBox();

@@ -1,4 +1,5 @@
 #include "render/gl_renderer.hpp"
+#include "render/msaa_regions.hpp"
 
 #include <algorithm>
 #include <array>
@@ -251,6 +252,7 @@ struct GlRenderer::Impl {
   GlContext context;
   const GlFunctions& gl;
   int samples = 4;
+  bool whole_frame_msaa = false;  // RendererOptions::multisample_whole_frame
   int max_size = kMaxImageSize;
   std::vector<std::string> warnings;
   RenderTimings timings;
@@ -272,7 +274,10 @@ struct GlRenderer::Impl {
     GLsizei count = 0;
     std::size_t offset = 0;  // bytes into the index buffer
   };
-  std::array<Range, 4> shape_ranges{};  // box, cylinder, sphere, cone
+  static constexpr std::size_t kDetails = kRoundSegments.size();
+  Range box_range;
+  // Cylinder, sphere, cone (Shape order without box and capsule), one range per detail level.
+  std::array<std::array<Range, kDetails>, 3> round_ranges{};
 
   GLuint screen_vao = 0, screen_vbo = 0;
   std::size_t screen_capacity = 0;  // vertices
@@ -294,7 +299,10 @@ struct GlRenderer::Impl {
   float scale = 1;
 
   explicit Impl(const RendererOptions& options)
-      : context(options.backend), gl(context.gl()), samples(options.samples) {
+      : context(options.backend),
+        gl(context.gl()),
+        samples(options.samples),
+        whole_frame_msaa(options.multisample_whole_frame) {
     if (options.samples < 1) {
       throw std::invalid_argument("renderer: samples must be at least 1, got " +
                                   std::to_string(options.samples));
@@ -395,14 +403,20 @@ struct GlRenderer::Impl {
   }
 
   void createMeshes() {
-    const UnitMesh meshes[4] = {unitBox(), unitCylinder(), unitSphere(), unitCone()};
     std::vector<MeshVertex> vertices;
     std::vector<std::uint32_t> indices;
-    for (int i = 0; i < 4; ++i) {
+    const auto add = [&](const UnitMesh& mesh, Range& range) {
       const auto base = static_cast<std::uint32_t>(vertices.size());
-      shape_ranges[i] = {GLsizei(meshes[i].indices.size()), indices.size() * sizeof(std::uint32_t)};
-      vertices.insert(vertices.end(), meshes[i].vertices.begin(), meshes[i].vertices.end());
-      for (const std::uint32_t k : meshes[i].indices) indices.push_back(base + k);
+      range = {GLsizei(mesh.indices.size()), indices.size() * sizeof(std::uint32_t)};
+      vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+      for (const std::uint32_t k : mesh.indices) indices.push_back(base + k);
+    };
+    add(unitBox(), box_range);
+    for (std::size_t d = 0; d < kDetails; ++d) {
+      const int n = kRoundSegments[d];
+      add(unitCylinder(n), round_ranges[0][d]);
+      add(unitSphere(n / 2, n), round_ranges[1][d]);
+      add(unitCone(n), round_ranges[2][d]);
     }
     gl.GenVertexArrays(1, &mesh_vao);
     gl.BindVertexArray(mesh_vao);
@@ -802,12 +816,26 @@ struct GlRenderer::Impl {
   // --- meshes --------------------------------------------------------------------------------
 
   struct MeshDraw {
-    int shape;  // index into shape_ranges
+    const Range* range;  // the unit mesh
     Eigen::Matrix4f model;
   };
 
-  // The unit-mesh draws that make up one solid, grown by `grow` world units (outline hull).
-  static std::vector<MeshDraw> meshParts(const Mesh& mesh, float grow) {
+  // The level of detail for the round parts of `mesh`: from its radius in pixels where it is
+  // nearest to the eye.
+  int detailFor(const Mesh& mesh, const Camera& cam) const {
+    const float radius = mesh.size.x() * mesh.pose.linear().colwise().norm().maxCoeff();
+    const Eigen::Vector3f centre = mesh.pose.translation();
+    const Eigen::Vector3f towards_eye = (cam.eye - centre).normalized();
+    const float world_per_px = cam.worldPerPixel(centre + radius * towards_eye, height);
+    return roundDetail(radius * scale / world_per_px);
+  }
+
+  // The unit-mesh draws that make up one solid, grown by `grow` world units (outline hull),
+  // with round parts at level of detail `detail`.
+  std::vector<MeshDraw> meshParts(const Mesh& mesh, float grow, int detail) const {
+    const Range* cylinder = &round_ranges[0][std::size_t(detail)];
+    const Range* sphere = &round_ranges[1][std::size_t(detail)];
+    const Range* cone = &round_ranges[2][std::size_t(detail)];
     const Eigen::Matrix4f pose = mesh.pose.matrix();
     const auto scaled = [&](float sx, float sy, float sz, float dz) {
       Eigen::Matrix4f s = Eigen::Matrix4f::Identity();
@@ -818,17 +846,17 @@ struct GlRenderer::Impl {
     const float r = z.x() + grow;
     switch (mesh.shape) {
       case Shape::Box:
-        return {{0, scaled(z.x() + 2 * grow, z.y() + 2 * grow, z.z() + 2 * grow, 0)}};
+        return {{&box_range, scaled(z.x() + 2 * grow, z.y() + 2 * grow, z.z() + 2 * grow, 0)}};
       case Shape::Cylinder:
-        return {{1, scaled(r, r, z.z() + 2 * grow, 0)}};
+        return {{cylinder, scaled(r, r, z.z() + 2 * grow, 0)}};
       case Shape::Sphere:
-        return {{2, scaled(r, r, r, 0)}};
+        return {{sphere, scaled(r, r, r, 0)}};
       case Shape::Capsule:
-        return {{1, scaled(r, r, z.z(), 0)},
-                {2, scaled(r, r, r, 0.5f * z.z())},
-                {2, scaled(r, r, r, -0.5f * z.z())}};
+        return {{cylinder, scaled(r, r, z.z(), 0)},
+                {sphere, scaled(r, r, r, 0.5f * z.z())},
+                {sphere, scaled(r, r, r, -0.5f * z.z())}};
       case Shape::Cone:
-        return {{3, scaled(r, r, z.z() + 2 * grow, -grow)}};
+        return {{cone, scaled(r, r, z.z() + 2 * grow, -grow)}};
     }
     return {};
   }
@@ -837,70 +865,14 @@ struct GlRenderer::Impl {
     const Eigen::Matrix3f normal = part.model.topLeftCorner<3, 3>().inverse().transpose();
     gl.UniformMatrix4fv(mu.model, 1, GL_FALSE, part.model.data());
     gl.UniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, normal.data());
-    const Range& range = shape_ranges[part.shape];
-    gl.DrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT,
-                    reinterpret_cast<const void*>(range.offset));
-  }
-
-  bool validMesh(const Mesh& m) const {
-    return m.size.allFinite() && m.size.minCoeff() > 0.0f && m.pose.matrix().allFinite();
-  }
-
-  struct PixelRect {
-    int x = 0, y = 0, w = 0, h = 0;
-  };
-
-  // The pixel rectangle (rows top-down, as the framebuffer is flipped) that holds every solid of
-  // the list with its outline: each solid's bounding sphere projected, plus a margin.
-  PixelRect solidsRect(const DrawList& list) const {
-    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
-    for (const Mesh& m : list.meshes) {
-      if (!validMesh(m) || m.color.a <= 0.0f) continue;
-      // A radius that bounds the shape about its origin (see draw_list.hpp for the shapes).
-      const float scale_max = m.pose.linear().colwise().norm().maxCoeff();
-      const float r = std::max(m.size.x(), m.size.y()), len = m.size.z();
-      float radius = 0.0f;
-      switch (m.shape) {
-        case Shape::Box:
-          radius = 0.5f * m.size.norm();
-          break;
-        case Shape::Cylinder:
-          radius = std::hypot(r, 0.5f * len);
-          break;
-        case Shape::Capsule:
-          radius = 0.5f * len + r;
-          break;
-        case Shape::Sphere:
-          radius = m.size.x();
-          break;
-        case Shape::Cone:
-          radius = std::hypot(r, len);  // base at z = 0, apex at z = len
-          break;
-      }
-      radius *= scale_max;
-      const Eigen::Vector3f c = m.pose.translation();
-      const Eigen::Vector3f p = list.camera.project(c, width, height);
-      if (!p.allFinite() || list.camera.projection == Projection::Perspective) {
-        return {0, 0, width, height};  // perspective: the sphere's image is not a disc
-      }
-      const float rp = radius / list.camera.worldPerPixel(c, height) + 4.0f * scale + 4.0f;
-      x0 = std::min(x0, p.x() - rp);
-      x1 = std::max(x1, p.x() + rp);
-      y0 = std::min(y0, p.y() - rp);
-      y1 = std::max(y1, p.y() + rp);
-    }
-    if (x1 < x0) return {};
-    const int ix0 = std::clamp(int(std::floor(x0)), 0, width);
-    const int iy0 = std::clamp(int(std::floor(y0)), 0, height);
-    const int ix1 = std::clamp(int(std::ceil(x1)), 0, width);
-    const int iy1 = std::clamp(int(std::ceil(y1)), 0, height);
-    return {ix0, iy0, ix1 - ix0, iy1 - iy0};
+    gl.DrawElements(GL_TRIANGLES, part.range->count, GL_UNSIGNED_INT,
+                    reinterpret_cast<const void*>(part.range->offset));
   }
 
   void drawMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
     std::vector<const Mesh*> opaque, translucent;
     for (const Mesh& m : list.meshes) {
-      if (!validMesh(m) || m.color.a <= 0.0f) continue;
+      if (!isDrawable(m)) continue;
       (m.color.a >= 1.0f ? opaque : translucent).push_back(&m);
     }
     if (opaque.empty() && translucent.empty()) return;
@@ -927,7 +899,7 @@ struct GlRenderer::Impl {
       gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, 1.0f);
       gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
       gl.CullFace(GL_BACK);
-      for (const MeshDraw& part : meshParts(*m, 0.0f)) drawMeshPart(part);
+      for (const MeshDraw& part : meshParts(*m, 0.0f, detailFor(*m, cam))) drawMeshPart(part);
     }
     // Outline hulls: the back faces of each solid grown by the outline width, drawn behind it.
     gl.CullFace(GL_FRONT);
@@ -938,7 +910,7 @@ struct GlRenderer::Impl {
       const float grow = 1.25f * scale * cam.worldPerPixel(centre, height);
       const Color dark = darker(m->color, 0.3f);
       gl.Uniform4f(mu.color, dark.r, dark.g, dark.b, 1.0f);
-      for (const MeshDraw& part : meshParts(*m, grow)) drawMeshPart(part);
+      for (const MeshDraw& part : meshParts(*m, grow, detailFor(*m, cam))) drawMeshPart(part);
     }
     gl.CullFace(GL_BACK);
     translucent_meshes = std::move(translucent);
@@ -969,7 +941,9 @@ struct GlRenderer::Impl {
     for (const auto& [z, m] : sorted) {
       gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, m->color.a);
       gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
-      for (const MeshDraw& part : meshParts(*m, 0.0f)) drawMeshPart(part);
+      for (const MeshDraw& part : meshParts(*m, 0.0f, detailFor(*m, list.camera))) {
+        drawMeshPart(part);
+      }
     }
     gl.DepthMask(GL_TRUE);
   }
@@ -1080,13 +1054,9 @@ struct GlRenderer::Impl {
       gl.Enable(GL_BLEND);
       gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     };
-    // Clear colour and depth of the bound framebuffer, then the solids with the depth-tested
-    // lines under and between them, then the translucent solids.
-    const auto drawSolidsPass = [&] {
-      clearColor();
-      gl.ClearDepth(1.0);
-      gl.DepthMask(GL_TRUE);
-      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    // The solids with the depth-tested lines under and between them, then the translucent
+    // solids, into the bound framebuffer (cleared by the caller).
+    const auto drawSolids = [&] {
       drawMeshes(list, gl_view_proj);
       screenState();
       gl.Enable(GL_DEPTH_TEST);
@@ -1095,34 +1065,54 @@ struct GlRenderer::Impl {
       drawBatches(0, depth_tested);
       drawTranslucentMeshes(list, gl_view_proj);
     };
+    const auto clearColorAndDepth = [&] {
+      clearColor();
+      gl.ClearDepth(1.0);
+      gl.DepthMask(GL_TRUE);
+      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    };
     uploadScreenVertices();
     gl.Viewport(0, 0, width, height);
     if (samples == 1) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-      drawSolidsPass();
+      clearColorAndDepth();
+      drawSolids();
     } else {
-      // Lines, arrows, markers and text are anti-aliased in their shaders; only the solids need
-      // the multisampled buffer. So the MSAA pass (clear, draw, resolve) covers just the screen
-      // rectangle of the solids, which llvmpipe makes far cheaper than a full-frame pass; the
-      // rest of the frame is drawn single-sampled. Depth-tested lines are drawn in both passes
-      // (outside the rectangle single-sampled, inside it under and between the solids).
+      // The whole frame single-sampled first (background and depth-tested lines), then the
+      // multisampled pass only over the solids' regions (msaa_regions.hpp): clear each region,
+      // draw the solids and the depth-tested lines once, scissored to the regions' bounding
+      // box, and resolve each region over the single-sampled picture. The multisampled buffer
+      // outside the regions is never cleared or resolved, so what is drawn there is discarded.
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
       clearColor();
       gl.Clear(GL_COLOR_BUFFER_BIT);
       screenState();
       gl.Disable(GL_DEPTH_TEST);
       drawBatches(0, depth_tested);
-      const PixelRect r = solidsRect(list);
-      if (r.w > 0 && r.h > 0) {
+      const std::vector<PixelRect> regions =
+          whole_frame_msaa ? std::vector<PixelRect>{{0, 0, width, height}}
+                           : solidRegions(list, width, height, 3.0f * scale + 3.0f);
+      if (!regions.empty()) {
+        int x0 = width, y0 = height, x1 = 0, y1 = 0;
+        for (const PixelRect& r : regions) {
+          x0 = std::min(x0, r.x), y0 = std::min(y0, r.y);
+          x1 = std::max(x1, r.x + r.w), y1 = std::max(y1, r.y + r.h);
+        }
         gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
         gl.Enable(GL_SCISSOR_TEST);
-        gl.Scissor(r.x, r.y, r.w, r.h);
-        drawSolidsPass();
+        for (const PixelRect& r : regions) {
+          gl.Scissor(r.x, r.y, r.w, r.h);
+          clearColorAndDepth();
+        }
+        gl.Scissor(x0, y0, x1 - x0, y1 - y0);
+        drawSolids();
         gl.Disable(GL_SCISSOR_TEST);
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-        gl.BlitFramebuffer(r.x, r.y, r.x + r.w, r.y + r.h, r.x, r.y, r.x + r.w, r.y + r.h,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        for (const PixelRect& r : regions) {
+          gl.BlitFramebuffer(r.x, r.y, r.x + r.w, r.y + r.h, r.x, r.y, r.x + r.w, r.y + r.h,
+                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
       }
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     }

@@ -25,6 +25,9 @@ using GlOverlay = std::function<void(const GlFunctions& gl, int width, int heigh
 struct RendererOptions {
   GlBackend backend = GlBackend::OSMesa;
   int samples = 4;  ///< MSAA samples, 1 (none) .. GL_MAX_SAMPLES; larger values are clamped
+  /// Reference path for tests: multisample the whole frame, not only the solids' regions
+  /// (msaa_regions.hpp). Slower; the solids come out byte for byte the same.
+  bool multisample_whole_frame = false;
 };
 
 /// Wall-clock milliseconds of the last render() call.

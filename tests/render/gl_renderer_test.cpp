@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -471,6 +472,82 @@ TEST(GlRenderer, ShowcaseRendersDeterministically) {
   fresh.render(list, c);
   savePng(c, "gl_showcase_fresh");
   EXPECT_EQ(a.rgba, c.rgba);
+}
+
+// The showcase with more solids: a diagonal capsule, a sphere, a cone and a tilted box.
+DrawList manySolids(Projection projection) {
+  DrawList list = showcase();
+  if (projection == Projection::Perspective) {
+    list.camera.projection = Projection::Perspective;
+    list.camera.eye = {0.8f, -2.5f, 5.0f};
+    list.camera.fovy_deg = 40.0f;
+  }
+  Mesh capsule;
+  capsule.shape = Shape::Capsule;
+  capsule.size = {0.08f, 0.08f, 2.0f};
+  capsule.pose = Eigen::Translation3f(-0.8f, 0.3f, 0) *
+                 Eigen::AngleAxisf(1.2f, Eigen::Vector3f(1, 1, 0).normalized());
+  capsule.color = {0.8f, 0.3f, 0.3f, 1};
+  list.meshes.push_back(capsule);
+  Mesh ball;
+  ball.shape = Shape::Sphere;
+  ball.size = {0.25f, 0.25f, 0.25f};
+  ball.pose = Eigen::Isometry3f(Eigen::Translation3f(1.6f, -0.6f, 0.1f));
+  ball.color = {0.3f, 0.7f, 0.4f, 1};
+  list.meshes.push_back(ball);
+  Mesh cone;
+  cone.shape = Shape::Cone;
+  cone.size = {0.15f, 0.15f, 0.5f};
+  cone.pose =
+      Eigen::Translation3f(-1.8f, 0.9f, 0) * Eigen::AngleAxisf(1.0f, Eigen::Vector3f::UnitY());
+  cone.color = {0.9f, 0.7f, 0.2f, 1};
+  list.meshes.push_back(cone);
+  Mesh box;
+  box.size = {0.5f, 0.3f, 0.3f};
+  box.pose = Eigen::Translation3f(0.6f, -1.0f, 0) *
+             Eigen::AngleAxisf(0.5f, Eigen::Vector3f(1, 2, 3).normalized());
+  box.color = {0.6f, 0.4f, 0.8f, 1};
+  list.meshes.push_back(box);
+  return list;
+}
+
+// The renderer multisamples only the solids' regions (msaa_regions.hpp); the reference path
+// multisamples the whole frame. The solids come out byte for byte the same; where lines cross
+// the rest of the frame, they are drawn single-sampled instead (anti-aliased by their shader),
+// which changes a few of their pixels by a little.
+TEST(GlRenderer, MultisampledRegionsGiveTheWholeFramePicture) {
+  static GlRenderer* whole = new GlRenderer(RendererOptions{GlBackend::OSMesa, 4, true});
+  for (const Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+    SCOPED_TRACE(projection == Projection::Perspective ? "perspective" : "orthographic");
+    DrawList list = manySolids(projection);
+    DrawList solids_only = list;
+    solids_only.polylines.clear();
+    solids_only.arrows.clear();
+    solids_only.markers.clear();
+    solids_only.texts.clear();
+    Image reference;
+    whole->render(solids_only, reference);
+    const Image regions = render(solids_only);
+    EXPECT_EQ(regions.rgba, reference.rgba);
+
+    whole->render(list, reference);
+    const Image full = render(list);
+    savePng(full, projection == Projection::Perspective ? "gl_regions_persp" : "gl_regions");
+    savePng(reference, projection == Projection::Perspective ? "gl_whole_persp" : "gl_whole");
+    int differing = 0, max_diff = 0;
+    for (std::size_t i = 0; i < full.rgba.size(); i += 4) {
+      int d = 0;
+      for (int k = 0; k < 4; ++k) {
+        d = std::max(d, std::abs(full.rgba[i + k] - reference.rgba[i + k]));
+      }
+      differing += d > 0;
+      max_diff = std::max(max_diff, d);
+    }
+    // Seen: 570 pixels differ by up to 15 levels (orthographic), 95 by up to 30 (perspective);
+    // a solid edge resolved wrongly would change thousands of pixels by far more.
+    EXPECT_LT(differing, 1000);
+    EXPECT_LE(max_diff, 48);
+  }
 }
 
 TEST(GlRenderer, EglGivesNearlyTheSamePictureAsOsmesa) {
