@@ -14,6 +14,7 @@
 #include "render/font.hpp"
 #include "render/gl_loader.hpp"
 #include "render/gl_meshes.hpp"
+#include "render/label_placement.hpp"
 #include "render/text_layout.hpp"
 
 namespace kinviz::render {
@@ -762,32 +763,105 @@ struct GlRenderer::Impl {
     return atlas_glyphs.emplace(key, g).first->second;
   }
 
-  void addText(const Text& text) {
-    const float size = text.size_px * scale;
-    if (!(size > 0.0f) || text.spans.empty()) return;
-    Eigen::Vector2f origin;
-    if (text.screen_space) {
-      origin = text.anchor.head<2>();
-    } else {
-      const ScreenPoint p = project(text.anchor);
-      if (!p.valid) return;
-      origin = p.px;
-    }
-    origin += text.offset_px * scale;
-    const TextLayout layout = layoutText(text.spans, size, text.align, *fonts);
-    if (layout.glyphs.empty()) return;
-    const float halo = text.halo ? kHaloPerSize * size : 0.0f;
-    // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
-    const float margin = halo + 1.0f;
-    const auto inside = [](float lo, float hi, float pos, float limit) {
-      if (pos + hi > limit) pos = limit - hi;
-      if (pos + lo < 0) pos = -lo;
-      return pos;
-    };
-    origin.x() = inside(layout.ink_x0 - margin, layout.ink_x1 + margin, origin.x(), float(width));
-    origin.y() = inside(layout.ink_y0 - margin, layout.ink_y1 + margin, origin.y(), float(height));
-    origin = origin.array().round();
+  // Where each text of the list goes: laid out, kept inside the image, then moved off other
+  // labels, arrows and markers (label_placement.hpp; screen-space texts stay where they are).
+  struct TextPlan {
+    TextLayout layout;
+    Eigen::Vector2f origin{0, 0};  // baseline origin in pixels, rounded
+    bool visible = false;
+  };
 
+  std::vector<TextPlan> planTexts(const DrawList& list) const {
+    std::vector<TextPlan> plans(list.texts.size());
+    std::vector<LabelBox> boxes;
+    std::vector<std::size_t> owner;  // plans index of each box
+    for (std::size_t i = 0; i < list.texts.size(); ++i) {
+      const Text& text = list.texts[i];
+      TextPlan& plan = plans[i];
+      const float size = text.size_px * scale;
+      if (!(size > 0.0f) || text.spans.empty()) continue;
+      Eigen::Vector2f origin;
+      if (text.screen_space) {
+        origin = text.anchor.head<2>();
+      } else {
+        const ScreenPoint p = project(text.anchor);
+        if (!p.valid) continue;
+        origin = p.px;
+      }
+      origin += text.offset_px * scale;
+      plan.layout = layoutText(text.spans, size, text.align, *fonts);
+      const TextLayout& layout = plan.layout;
+      if (layout.glyphs.empty()) continue;
+      const float halo = text.halo ? kHaloPerSize * size : 0.0f;
+      // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
+      const float margin = halo + 1.0f;
+      const auto inside = [](float lo, float hi, float pos, float limit) {
+        if (pos + hi > limit) pos = limit - hi;
+        if (pos + lo < 0) pos = -lo;
+        return pos;
+      };
+      origin.x() = inside(layout.ink_x0 - margin, layout.ink_x1 + margin, origin.x(), float(width));
+      origin.y() =
+          inside(layout.ink_y0 - margin, layout.ink_y1 + margin, origin.y(), float(height));
+      plan.origin = origin;
+      plan.visible = true;
+      boxes.push_back({{origin.x() + layout.ink_x0 - margin, origin.y() + layout.ink_y0 - margin,
+                        origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin},
+                       !text.screen_space,
+                       text.screen_space ? -1 : labelledItem(list, text.anchor)});
+      owner.push_back(i);
+    }
+    const std::vector<Eigen::Vector2f> shifts =
+        placeLabels(boxes, labelObstacles(list), width, height);
+    for (std::size_t k = 0; k < owner.size(); ++k) plans[owner[k]].origin += shifts[k];
+    for (TextPlan& plan : plans) plan.origin = plan.origin.array().round();
+    return plans;
+  }
+
+  // The arrow or marker a label at `anchor` names, as a label-obstacle group: arrow k is group
+  // k, marker k is group arrows.size() + k; -1 for none. The scene view anchors labels exactly
+  // at an arrow's head or middle, or at a point's marker.
+  static int labelledItem(const DrawList& list, const Eigen::Vector3f& anchor) {
+    for (std::size_t k = 0; k < list.arrows.size(); ++k) {
+      const Arrow& a = list.arrows[k];
+      if (anchor == a.head || anchor == 0.5f * (a.tail + a.head)) return int(k);
+    }
+    for (std::size_t k = 0; k < list.markers.size(); ++k) {
+      if (anchor == list.markers[k].position) return int(list.arrows.size() + k);
+    }
+    return -1;
+  }
+
+  // The arrows (shaft and head) and markers of the list in pixels, for label placement.
+  LabelObstacles labelObstacles(const DrawList& list) const {
+    LabelObstacles o;
+    for (std::size_t k = 0; k < list.arrows.size(); ++k) {
+      const Arrow& arrow = list.arrows[k];
+      const ScreenPoint t = project(arrow.tail), h = project(arrow.head);
+      if (!t.valid || !h.valid) continue;
+      const Eigen::Vector2f delta = h.px - t.px;
+      const float L = delta.norm();
+      if (!(L > 0.5f)) continue;
+      const float sw = std::max(0.5f * arrow.width_px * scale, 0.5f);
+      const float hl = std::min(std::max(arrow.head_px * scale, 1.0f), 0.7f * L);
+      o.segments.push_back({t.px, h.px, sw + scale, int(k)});
+      o.discs.push_back({h.px - 0.5f * hl * delta / L, 0.5f * hl, int(k)});
+    }
+    for (std::size_t k = 0; k < list.markers.size(); ++k) {
+      const Marker& marker = list.markers[k];
+      const ScreenPoint p = project(marker.position);
+      const float r = 0.5f * marker.size_px * scale;
+      if (p.valid && r > 0.0f) o.discs.push_back({p.px, r + scale, int(list.arrows.size() + k)});
+    }
+    return o;
+  }
+
+  void addText(const Text& text, const TextPlan& plan) {
+    if (!plan.visible) return;
+    const TextLayout& layout = plan.layout;
+    const Eigen::Vector2f& origin = plan.origin;
+    const float size = text.size_px * scale;
+    const float halo = text.halo ? kHaloPerSize * size : 0.0f;
     for (int pass = text.halo ? 0 : 1; pass < 2; ++pass) {
       const Color& color = pass == 0 ? text.halo_color : text.color;
       for (const PlacedGlyph& pg : layout.glyphs) {
@@ -1021,14 +1095,18 @@ struct GlRenderer::Impl {
     for (const Marker& m : list.markers) addMarker(m);
     closeBatch(kMarker);
     const std::size_t before_text = verts.size();
+    const std::vector<TextPlan> text_plans = planTexts(list);
+    const auto addTexts = [&] {
+      for (std::size_t i = 0; i < list.texts.size(); ++i) addText(list.texts[i], text_plans[i]);
+    };
     beginAtlasFrame();
     try {
-      for (const Text& t : list.texts) addText(t);
+      addTexts();
     } catch (const AtlasFull&) {
       resetAtlas();
       verts.resize(before_text);
       try {
-        for (const Text& t : list.texts) addText(t);
+        addTexts();
       } catch (const AtlasFull&) {
         throw std::invalid_argument(
             "renderer: the texts of this draw list need more distinct glyphs than the glyph "

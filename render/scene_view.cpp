@@ -36,6 +36,28 @@ double niceStep(double raw) {
   return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
 }
 
+// Drops a label that says what an earlier one at the same place says: a point E at the
+// origin of frame E is named once, by the frame.
+void removeRepeatedLabels(std::vector<Text>& texts) {
+  const auto same = [](const Text& a, const Text& b) {
+    if (a.screen_space || b.screen_space || a.spans.size() != b.spans.size()) return false;
+    if (!((a.anchor - b.anchor).norm() <= 1e-5f * std::max(1.0f, a.anchor.norm()))) return false;
+    for (std::size_t i = 0; i < a.spans.size(); ++i) {
+      const TextSpan &p = a.spans[i], &q = b.spans[i];
+      if (p.text != q.text || p.script != q.script || p.bold != q.bold || p.italic != q.italic)
+        return false;
+    }
+    return true;
+  };
+  std::vector<Text> kept;
+  kept.reserve(texts.size());
+  for (Text& t : texts) {
+    if (std::none_of(kept.begin(), kept.end(), [&](const Text& k) { return same(k, t); }))
+      kept.push_back(std::move(t));
+  }
+  texts = std::move(kept);
+}
+
 Text label(const std::vector<TextSpan>& spans, const Eigen::Vector3f& anchor,
            const Eigen::Vector2f& offset, const Color& color, const Palette& pal,
            float size = kLabelPx, Align align = Align::Center) {
@@ -300,6 +322,7 @@ DrawList SceneView::buildImpl(double t, const std::vector<double>& ghosts, bool 
   addPointsAndVectors(list, data_);
   addArrows(list, data_);
   addIcr(list, data_);
+  removeRepeatedLabels(list.texts);
   if (options_.layers.legend) addLegend(list, grid_lines);
   if (!options_.layers.labels)
     list.texts.erase(std::remove_if(list.texts.begin(), list.texts.end(),

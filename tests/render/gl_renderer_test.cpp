@@ -285,6 +285,45 @@ TEST(GlRenderer, TextHasInkAndHalo) {
   EXPECT_EQ(outside, 0);
 }
 
+// Two labels at one world point (v_E and omega_IE at a tool tip): the second is moved so both
+// stay readable; each shows as much ink as when drawn alone. Screen-space texts never move.
+TEST(GlRenderer, LabelsAtOnePointAreMovedApart) {
+  DrawList list = emptyList();
+  Text red;
+  red.spans = {{"Hello"}};
+  red.anchor = {0.2f, 0.1f, 0};
+  red.size_px = 24;
+  red.color = {1, 0, 0, 1};
+  red.halo = false;
+  Text blue = red;
+  blue.color = {0, 0, 1, 1};
+  const auto count = [](const Image& img) {
+    int r = 0, b = 0;
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
+      r += img.rgba[i] > 200 && img.rgba[i + 1] < 60 && img.rgba[i + 2] < 60;
+      b += img.rgba[i + 2] > 200 && img.rgba[i] < 60 && img.rgba[i + 1] < 60;
+    }
+    return std::pair{r, b};
+  };
+  list.texts = {red};
+  const int alone = count(render(list)).first;
+  ASSERT_GT(alone, 100);
+  list.texts = {red, blue};
+  const Image both = render(list);
+  savePng(both, "gl_labels_apart");
+  const auto [r, b] = count(both);
+  EXPECT_NEAR(r, alone, 0.05 * alone);
+  EXPECT_NEAR(b, alone, 0.05 * alone);
+
+  for (Text& t : list.texts) {
+    t.screen_space = true;
+    t.anchor = {100, 100, 0};
+  }
+  const auto [r_fixed, b_fixed] = count(render(list));
+  EXPECT_LT(r_fixed, alone / 2);  // blue drawn over red where they were put
+  EXPECT_NEAR(b_fixed, alone, 0.05 * alone);
+}
+
 TEST(GlRenderer, SubscriptIsSmallerAndLower) {
   DrawList list = emptyList();
   Text normal;

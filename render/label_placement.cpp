@@ -1,0 +1,139 @@
+#include "render/label_placement.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace kinviz::render {
+
+namespace {
+
+constexpr int kDirections = 16;
+constexpr int kRings = 4;
+// Overlap (px^2) below which a label stays where it is: a corner of halo on a line is fine.
+constexpr float kNegligible = 2.0f;
+// Cost per pixel of shift when no spot is clear: among equal overlaps the nearest wins.
+constexpr float kShiftCost = 0.02f;
+
+float intersectionArea(const Box2& a, const Box2& b) {
+  const float w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0);
+  const float h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+  return w > 0 && h > 0 ? w * h : 0.0f;
+}
+
+// Length of segment ab inside box (Liang-Barsky clipping).
+float clippedLength(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Box2& box) {
+  const Eigen::Vector2f d = b - a;
+  float t0 = 0.0f, t1 = 1.0f;
+  const std::array<float, 4> p = {-d.x(), d.x(), -d.y(), d.y()};
+  const std::array<float, 4> q = {a.x() - box.x0, box.x1 - a.x(), a.y() - box.y0, box.y1 - a.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0f) {
+      if (q[i] < 0.0f) return 0.0f;  // parallel and outside
+      continue;
+    }
+    const float t = q[i] / p[i];
+    if (p[i] < 0.0f) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return 0.0f;
+  }
+  return (t1 - t0) * d.norm();
+}
+
+Box2 shifted(const Box2& b, const Eigen::Vector2f& s) {
+  return {b.x0 + s.x(), b.y0 + s.y(), b.x1 + s.x(), b.y1 + s.y()};
+}
+
+bool insideImage(const Box2& b, int width, int height) {
+  return b.x0 >= 0 && b.y0 >= 0 && b.x1 <= float(width) && b.y1 <= float(height);
+}
+
+// The shift moved as little as needed to keep the shifted box inside the image.
+Eigen::Vector2f keptInside(const Box2& b, Eigen::Vector2f s, int width, int height) {
+  s.x() = std::clamp(s.x(), -b.x0, float(width) - b.x1);
+  s.y() = std::clamp(s.y(), -b.y0, float(height) - b.y1);
+  return s;
+}
+
+}  // namespace
+
+float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
+                   const LabelObstacles& obstacles, int owner) {
+  float cost = 0.0f;
+  for (const Box2& p : placed) cost += intersectionArea(box, p);
+  for (const LabelObstacles::Segment& s : obstacles.segments) {
+    if (owner >= 0 && s.group == owner) continue;
+    const float hw = s.half_width;
+    const Box2 grown{box.x0 - hw, box.y0 - hw, box.x1 + hw, box.y1 + hw};
+    cost += 0.5f * clippedLength(s.a, s.b, grown) * 2.0f * hw;
+  }
+  for (const LabelObstacles::Disc& d : obstacles.discs) {
+    if (owner >= 0 && d.group == owner) continue;
+    const Box2 square{d.centre.x() - d.radius, d.centre.y() - d.radius, d.centre.x() + d.radius,
+                      d.centre.y() + d.radius};
+    cost += 0.5f * (std::numbers::pi_v<float> / 4.0f) * intersectionArea(box, square);
+  }
+  return cost;
+}
+
+std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
+                                         const LabelObstacles& obstacles, int width, int height) {
+  std::vector<Eigen::Vector2f> shifts(labels.size(), Eigen::Vector2f::Zero());
+  std::vector<Box2> placed;
+  placed.reserve(labels.size());
+  for (const LabelBox& l : labels) {
+    if (!l.movable) placed.push_back(l.box);
+  }
+  // Directions in order of preference: straight up and down first (labels are wider than tall,
+  // so vertical moves are the short ones), then alternately nearer the horizontal.
+  constexpr std::array<int, kDirections> kOrder = {0, 8,  1, 15, 7, 9,  2, 14,
+                                                   6, 10, 3, 13, 5, 11, 4, 12};
+  std::array<Eigen::Vector2f, kDirections> dirs;
+  for (int j = 0; j < kDirections; ++j) {
+    const float a =
+        2.0f * std::numbers::pi_v<float> * float(kOrder[std::size_t(j)]) / float(kDirections);
+    dirs[std::size_t(j)] = {std::sin(a), -std::cos(a)};  // 0: up, 4: right, 8: down
+  }
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const LabelBox& l = labels[i];
+    if (!l.movable) continue;
+    const Box2& b = l.box;
+    // The first clear spot in a fixed order, not the least overlap: the choice then does not
+    // flip between two nearly equal spots when the picture moves by a fraction of a pixel.
+    Eigen::Vector2f best = Eigen::Vector2f::Zero();
+    if (labelOverlap(b, placed, obstacles, l.owner) > kNegligible) {
+      const bool inside = insideImage(b, width, height);
+      const float step = std::max(4.0f, 0.45f * (b.y1 - b.y0));
+      float best_cost = std::numeric_limits<float>::infinity();
+      bool clear = false;
+      for (int k = 1; k <= kRings && !clear; ++k) {
+        for (const Eigen::Vector2f& dir : dirs) {
+          Eigen::Vector2f s = float(k) * step * dir;
+          if (inside) s = keptInside(b, s, width, height);
+          const float overlap = labelOverlap(shifted(b, s), placed, obstacles, l.owner);
+          if (overlap <= kNegligible) {
+            best = s;
+            clear = true;
+            break;
+          }
+          // No clear spot at all: the least overlap, nearer spots winning ties.
+          const float cost = overlap + kShiftCost * s.norm();
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = s;
+          }
+        }
+      }
+    }
+    shifts[i] = best;
+    placed.push_back(shifted(b, best));
+  }
+  return shifts;
+}
+
+}  // namespace kinviz::render

@@ -1,0 +1,56 @@
+#pragma once
+// Label placement: moves world-anchored labels off each other and off the arrows and markers
+// they would cover, so a figure with v_E, omega_IE and an axis letter at one point stays
+// legible. Each label starts where the scene view put it (its preferred spot); a label that
+// overlaps nothing there stays. Otherwise it takes the first clear candidate shift (rings of 16
+// directions around the preferred spot, vertical ones first, up to about two text heights
+// away), or the one with the least overlap when none is clear. Greedy in order, fixed labels
+// first: deterministic, and stable when the picture moves by a fraction of a pixel. No GL.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace kinviz::render {
+
+/// A pixel box (x right, y down), x0 <= x1, y0 <= y1.
+struct Box2 {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+/// One label: its box at the preferred spot (inked glyphs with halo), whether it may move, and
+/// the obstacle group it labels (its own arrow or point, which it may touch), -1 for none.
+struct LabelBox {
+  Box2 box;
+  bool movable = true;
+  int owner = -1;
+};
+
+/// What labels should not cover, in pixels: thick segments (arrows) and discs (markers).
+struct LabelObstacles {
+  struct Segment {
+    Eigen::Vector2f a, b;
+    float half_width = 1;
+    int group = -1;  ///< which arrow it is part of (LabelBox::owner), -1 for none
+  };
+  struct Disc {
+    Eigen::Vector2f centre;
+    float radius = 1;
+    int group = -1;
+  };
+  std::vector<Segment> segments;
+  std::vector<Disc> discs;
+};
+
+/// Returns the shift (pixels) to apply to each label, in the order given. Shifted boxes stay
+/// inside the width x height image when the preferred one was. Fixed labels get (0, 0) and
+/// are obstacles for all movable ones.
+std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
+                                         const LabelObstacles& obstacles, int width, int height);
+
+/// The overlap measure placeLabels minimises for `box` (area in px^2: other boxes count in
+/// full, segments and discs at half weight; obstacles of group `owner` do not count). Exposed
+/// for tests.
+float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
+                   const LabelObstacles& obstacles, int owner = -1);
+
+}  // namespace kinviz::render

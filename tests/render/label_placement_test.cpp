@@ -1,0 +1,120 @@
+#include "render/label_placement.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace kinviz::render {
+namespace {
+
+constexpr int kW = 640, kH = 400;
+
+Box2 box(float x, float y, float w = 40, float h = 20) {
+  return {x, y, x + w, y + h};
+}
+
+Box2 moved(const Box2& b, const Eigen::Vector2f& s) {
+  return {b.x0 + s.x(), b.y0 + s.y(), b.x1 + s.x(), b.y1 + s.y()};
+}
+
+float overlapArea(const Box2& a, const Box2& b) {
+  const float w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0);
+  const float h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+  return w > 0 && h > 0 ? w * h : 0.0f;
+}
+
+TEST(LabelOverlap, MeasuresBoxesSegmentsAndDiscs) {
+  const Box2 b = box(100, 100);  // 40 x 20
+  EXPECT_FLOAT_EQ(labelOverlap(b, {box(120, 110)}, {}), 20.0f * 10.0f);
+  EXPECT_FLOAT_EQ(labelOverlap(b, {box(300, 300)}, {}), 0.0f);
+  LabelObstacles o;
+  o.segments.push_back({{90, 110}, {200, 110}, 2.0f});  // crosses the box horizontally
+  // Clipped to the box grown by the half width: 44 px long, 4 px wide, half weight.
+  EXPECT_FLOAT_EQ(labelOverlap(b, {}, o), 0.5f * 44.0f * 4.0f);
+  o.segments = {{{0, 0}, {50, 0}, 2.0f}};  // far away
+  EXPECT_FLOAT_EQ(labelOverlap(b, {}, o), 0.0f);
+  o.segments.clear();
+  o.discs.push_back({{100, 100}, 4.0f});  // a quarter of its square inside
+  EXPECT_NEAR(labelOverlap(b, {}, o), 0.5f * 0.785398f * 16.0f, 1e-3f);
+}
+
+TEST(PlaceLabels, ALabelOverlappingNothingStays) {
+  const auto shifts = placeLabels({{box(100, 100)}, {box(300, 100)}}, {}, kW, kH);
+  ASSERT_EQ(shifts.size(), 2u);
+  EXPECT_EQ(shifts[0], Eigen::Vector2f::Zero());
+  EXPECT_EQ(shifts[1], Eigen::Vector2f::Zero());
+}
+
+TEST(PlaceLabels, TheSecondOfTwoLabelsOnOneSpotMovesClearAndStaysNear) {
+  const std::vector<LabelBox> labels = {{box(200, 200)}, {box(205, 203)}};
+  const auto shifts = placeLabels(labels, {}, kW, kH);
+  EXPECT_EQ(shifts[0], Eigen::Vector2f::Zero());  // first come, first placed
+  const Box2 second = moved(labels[1].box, shifts[1]);
+  EXPECT_EQ(overlapArea(labels[0].box, second), 0.0f);
+  EXPECT_LT(shifts[1].norm(), 4 * 0.45f * 20 + 1);  // within the rings of candidates
+  // The nearest clear spot: straight down or up by about the height (20 px), not sideways by
+  // the width.
+  EXPECT_LT(std::abs(shifts[1].x()), std::abs(shifts[1].y()));
+}
+
+TEST(PlaceLabels, FixedLabelsDoNotMoveAndMovableOnesAvoidThem) {
+  const std::vector<LabelBox> labels = {{box(200, 200), true}, {box(200, 200), false}};
+  const auto shifts = placeLabels(labels, {}, kW, kH);
+  EXPECT_EQ(shifts[1], Eigen::Vector2f::Zero());  // the legend-like fixed label
+  EXPECT_EQ(overlapArea(moved(labels[0].box, shifts[0]), labels[1].box), 0.0f);
+}
+
+TEST(PlaceLabels, ALabelOnAnArrowMovesOffIt) {
+  LabelObstacles o;
+  o.segments.push_back({{150, 210}, {300, 210}, 2.0f});
+  o.discs.push_back({{300, 210}, 6.0f});
+  const std::vector<LabelBox> labels = {{box(200, 200)}};
+  const auto shifts = placeLabels(labels, o, kW, kH);
+  EXPECT_GT(shifts[0].norm(), 0.0f);
+  EXPECT_EQ(labelOverlap(moved(labels[0].box, shifts[0]), {}, o), 0.0f);
+}
+
+// A label at its own arrow's head may touch that arrow (the scene view put it there), but not
+// another arrow.
+TEST(PlaceLabels, ALabelMayTouchItsOwnArrowButNotAnother) {
+  LabelObstacles o;
+  o.segments.push_back({{150, 210}, {300, 210}, 2.0f, 0});
+  o.discs.push_back({{300, 210}, 6.0f, 0});
+  LabelBox own{box(200, 200)};
+  own.owner = 0;
+  EXPECT_EQ(labelOverlap(own.box, {}, o, 0), 0.0f);
+  EXPECT_GT(labelOverlap(own.box, {}, o, 1), 0.0f);
+  EXPECT_EQ(placeLabels({own}, o, kW, kH)[0], Eigen::Vector2f::Zero());
+  own.owner = 1;
+  EXPECT_NE(placeLabels({own}, o, kW, kH)[0], Eigen::Vector2f::Zero());
+}
+
+TEST(PlaceLabels, ShiftedLabelsStayInsideTheImage) {
+  // Two labels stacked in the top-left corner: the second cannot go up or left.
+  const std::vector<LabelBox> labels = {{box(0, 0)}, {box(0, 0)}};
+  const auto shifts = placeLabels(labels, {}, kW, kH);
+  const Box2 b = moved(labels[1].box, shifts[1]);
+  EXPECT_GE(b.x0, 0.0f);
+  EXPECT_GE(b.y0, 0.0f);
+  EXPECT_EQ(overlapArea(labels[0].box, b), 0.0f);
+}
+
+TEST(PlaceLabels, ManyLabelsOverlapLessAndTheSameInputGivesTheSameShifts) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> x(150, 250), y(150, 250);
+  std::vector<LabelBox> labels;
+  for (int i = 0; i < 12; ++i) labels.push_back({box(x(rng), y(rng), 30, 16)});
+  const auto shifts = placeLabels(labels, {}, kW, kH);
+  EXPECT_EQ(placeLabels(labels, {}, kW, kH), shifts);
+  float before = 0, after = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      before += overlapArea(labels[i].box, labels[j].box);
+      after += overlapArea(moved(labels[i].box, shifts[i]), moved(labels[j].box, shifts[j]));
+    }
+  }
+  EXPECT_LT(after, 0.1f * before);
+}
+
+}  // namespace
+}  // namespace kinviz::render
