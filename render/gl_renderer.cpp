@@ -895,12 +895,19 @@ struct GlRenderer::Impl {
   };
 
   // The level of detail for the round parts of `mesh`: from its radius in pixels where it is
-  // nearest to the eye.
+  // nearest to the eye (the nearer end of a long cylinder, capsule or cone in perspective).
   int detailFor(const Mesh& mesh, const Camera& cam) const {
     const float radius = mesh.size.x() * mesh.pose.linear().colwise().norm().maxCoeff();
-    const Eigen::Vector3f centre = mesh.pose.translation();
-    const Eigen::Vector3f towards_eye = (cam.eye - centre).normalized();
-    const float world_per_px = cam.worldPerPixel(centre + radius * towards_eye, height);
+    Eigen::Vector3f nearest = mesh.pose.translation();
+    if (mesh.shape != Shape::Sphere && mesh.shape != Shape::Box) {
+      const float lo = mesh.shape == Shape::Cone ? 0.0f : -0.5f * mesh.size.z();
+      const float hi = mesh.shape == Shape::Cone ? mesh.size.z() : 0.5f * mesh.size.z();
+      const Eigen::Vector3f a = mesh.pose * Eigen::Vector3f(0, 0, lo);
+      const Eigen::Vector3f b = mesh.pose * Eigen::Vector3f(0, 0, hi);
+      nearest = (a - cam.eye).squaredNorm() < (b - cam.eye).squaredNorm() ? a : b;
+    }
+    const Eigen::Vector3f towards_eye = (cam.eye - nearest).normalized();
+    const float world_per_px = cam.worldPerPixel(nearest + radius * towards_eye, height);
     return roundDetail(radius * scale / world_per_px);
   }
 
