@@ -767,7 +767,7 @@ struct GlRenderer::Impl {
   // labels, arrows and markers (label_placement.hpp; screen-space texts stay where they are).
   struct TextPlan {
     TextLayout layout;
-    Eigen::Vector2f origin{0, 0};  // baseline origin in pixels, rounded
+    Eigen::Vector2f origin{0, 0};  // baseline origin in pixels (sub-pixel: labels glide)
     bool visible = false;
   };
 
@@ -814,7 +814,6 @@ struct GlRenderer::Impl {
     const std::vector<Eigen::Vector2f> shifts =
         placeLabels(boxes, labelObstacles(list), width, height);
     for (std::size_t k = 0; k < owner.size(); ++k) plans[owner[k]].origin += shifts[k];
-    for (TextPlan& plan : plans) plan.origin = plan.origin.array().round();
     return plans;
   }
 
@@ -852,6 +851,19 @@ struct GlRenderer::Impl {
       const ScreenPoint p = project(marker.position);
       const float r = 0.5f * marker.size_px * scale;
       if (p.valid && r > 0.0f) o.discs.push_back({p.px, r + scale, int(list.arrows.size() + k)});
+    }
+    for (const Mesh& mesh : list.meshes) {
+      if (!isDrawable(mesh) || mesh.color.a < 1.0f) continue;  // ghosts are faint: no obstacle
+      const auto [lo, hi] = localBounds(mesh);
+      std::vector<Eigen::Vector2f> corners;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3f local{(c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                    (c & 4) ? hi.z() : lo.z()};
+        const ScreenPoint p = project(mesh.pose * local);
+        if (!p.valid) break;
+        corners.push_back(p.px);
+      }
+      if (corners.size() == 8) o.solids.push_back(convexHull(std::move(corners)));
     }
     return o;
   }

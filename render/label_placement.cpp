@@ -60,7 +60,81 @@ Eigen::Vector2f keptInside(const Box2& b, Eigen::Vector2f s, int width, int heig
   return s;
 }
 
+// Twice the signed area of triangle o, a, b (positive when a -> b turns counter-clockwise).
+float cross(const Eigen::Vector2f& o, const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+float solidOverlap(const Box2& box, const LabelObstacles& obstacles) {
+  float area = 0.0f;
+  for (const auto& hull : obstacles.solids) area += coveredArea(box, hull);
+  return area;
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector2f> convexHull(std::vector<Eigen::Vector2f> p) {
+  if (p.size() < 3) return p;
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  // Andrew's monotone chain.
+  std::vector<Eigen::Vector2f> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0.0f) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(h[k - 2], h[k - 1], p[i]) <= 0.0f) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k > 1 ? k - 1 : k);
+  return h;
+}
+
+float coveredArea(const Box2& box, const std::vector<Eigen::Vector2f>& hull) {
+  if (hull.size() < 3) return 0.0f;
+  // Clip the polygon by the box's four half-planes (Sutherland-Hodgman), then the shoelace.
+  std::vector<Eigen::Vector2f> poly = hull, next;
+  const auto clip = [&](auto inside, auto cut) {
+    next.clear();
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Eigen::Vector2f& a = poly[i];
+      const Eigen::Vector2f& b = poly[(i + 1) % poly.size()];
+      const bool ia = inside(a), ib = inside(b);
+      if (ia) next.push_back(a);
+      if (ia != ib) next.push_back(cut(a, b));
+    }
+    std::swap(poly, next);
+  };
+  const auto atX = [](float x) {
+    return [x](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+      const float t = (x - a.x()) / (b.x() - a.x());
+      return Eigen::Vector2f(x, a.y() + t * (b.y() - a.y()));
+    };
+  };
+  const auto atY = [](float y) {
+    return [y](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+      const float t = (y - a.y()) / (b.y() - a.y());
+      return Eigen::Vector2f(a.x() + t * (b.x() - a.x()), y);
+    };
+  };
+  clip([&](const Eigen::Vector2f& q) { return q.x() >= box.x0; }, atX(box.x0));
+  if (poly.empty()) return 0.0f;
+  clip([&](const Eigen::Vector2f& q) { return q.x() <= box.x1; }, atX(box.x1));
+  if (poly.empty()) return 0.0f;
+  clip([&](const Eigen::Vector2f& q) { return q.y() >= box.y0; }, atY(box.y0));
+  if (poly.empty()) return 0.0f;
+  clip([&](const Eigen::Vector2f& q) { return q.y() <= box.y1; }, atY(box.y1));
+  float twice = 0.0f;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2f& a = poly[i];
+    const Eigen::Vector2f& b = poly[(i + 1) % poly.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5f * std::abs(twice);
+}
 
 float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
                    const LabelObstacles& obstacles, int owner) {
@@ -105,20 +179,40 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
     const Box2& b = l.box;
     // The first clear spot in a fixed order, not the least overlap: the choice then does not
     // flip between two nearly equal spots when the picture moves by a fraction of a pixel.
+    // Clear of everything (solids too) first; else clear of labels, arrows and markers.
+    const auto hard = [&](const Box2& c) { return labelOverlap(c, placed, obstacles, l.owner); };
+    const auto soft = [&](const Box2& c) { return solidOverlap(c, obstacles); };
     Eigen::Vector2f best = Eigen::Vector2f::Zero();
-    if (labelOverlap(b, placed, obstacles, l.owner) > kNegligible) {
+    // Touching a solid with a little halo is fine: a twentieth of the label's box.
+    const float soft_ok = std::max(kNegligible, 0.05f * (b.x1 - b.x0) * (b.y1 - b.y0));
+    const bool hard_clear_here = hard(b) <= kNegligible;
+    if (!hard_clear_here || soft(b) > soft_ok) {
       const bool inside = insideImage(b, width, height);
       const float step = std::max(4.0f, 0.45f * (b.y1 - b.y0));
-      float best_cost = std::numeric_limits<float>::infinity();
-      bool clear = false;
-      for (int k = 1; k <= kRings && !clear; ++k) {
+      std::vector<Eigen::Vector2f> candidates;
+      for (int k = 1; k <= kRings; ++k) {
         for (const Eigen::Vector2f& dir : dirs) {
-          Eigen::Vector2f s = float(k) * step * dir;
-          if (inside) s = keptInside(b, s, width, height);
-          const float overlap = labelOverlap(shifted(b, s), placed, obstacles, l.owner);
+          const Eigen::Vector2f s = float(k) * step * dir;
+          candidates.push_back(inside ? keptInside(b, s, width, height) : s);
+        }
+      }
+      bool found = false;
+      // A fully clear spot nearby; a label clear of all but a solid only looks two rings out.
+      const std::size_t soft_reach = hard_clear_here ? 2 * dirs.size() : candidates.size();
+      for (std::size_t c = 0; c < soft_reach && !found; ++c) {
+        const Box2 moved = shifted(b, candidates[c]);
+        if (hard(moved) <= kNegligible && soft(moved) <= soft_ok) {
+          best = candidates[c];
+          found = true;
+        }
+      }
+      if (!found && !hard_clear_here) {
+        float best_cost = std::numeric_limits<float>::infinity();
+        for (const Eigen::Vector2f& s : candidates) {
+          const float overlap = hard(shifted(b, s));
           if (overlap <= kNegligible) {
             best = s;
-            clear = true;
+            found = true;
             break;
           }
           // No clear spot at all: the least overlap, nearer spots winning ties.

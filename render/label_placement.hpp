@@ -4,7 +4,9 @@
 // legible. Each label starts where the scene view put it (its preferred spot); a label that
 // overlaps nothing there stays. Otherwise it takes the first clear candidate shift (rings of 16
 // directions around the preferred spot, vertical ones first, up to about two text heights
-// away), or the one with the least overlap when none is clear. Greedy in order, fixed labels
+// away), or the one with the least overlap when none is clear. Solids are softer: a spot clear
+// of them too is preferred, but a label does not leave its spot for a solid alone unless a
+// fully clear spot is near. Greedy in order, fixed labels
 // first: deterministic, and stable when the picture moves by a fraction of a pixel. No GL.
 
 #include <Eigen/Core>
@@ -25,7 +27,9 @@ struct LabelBox {
   int owner = -1;
 };
 
-/// What labels should not cover, in pixels: thick segments (arrows) and discs (markers).
+/// What labels should not cover, in pixels: thick segments (arrows) and discs (markers), and,
+/// softer, the solids' outlines (convex polygons): a label leaves a solid when a spot clear of
+/// everything is near, but stays on it (the disc of a rotating frame) rather than go far.
 struct LabelObstacles {
   struct Segment {
     Eigen::Vector2f a, b;
@@ -39,7 +43,15 @@ struct LabelObstacles {
   };
   std::vector<Segment> segments;
   std::vector<Disc> discs;
+  std::vector<std::vector<Eigen::Vector2f>> solids;  ///< convex polygons
 };
+
+/// The convex hull of `points` (counter-clockwise in x right / y down pixels seen as a plain
+/// xy plane; collinear points dropped); fewer than 3 points come back as they are.
+std::vector<Eigen::Vector2f> convexHull(std::vector<Eigen::Vector2f> points);
+
+/// The area of `box` covered by the convex polygon `hull`.
+float coveredArea(const Box2& box, const std::vector<Eigen::Vector2f>& hull);
 
 /// Returns the shift (pixels) to apply to each label, in the order given. Shifted boxes stay
 /// inside the width x height image when the preferred one was. Fixed labels get (0, 0) and
@@ -48,8 +60,8 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
                                          const LabelObstacles& obstacles, int width, int height);
 
 /// The overlap measure placeLabels minimises for `box` (area in px^2: other boxes count in
-/// full, segments and discs at half weight; obstacles of group `owner` do not count). Exposed
-/// for tests.
+/// full, segments and discs at half weight; obstacles of group `owner` do not count; solids do
+/// not count here). Exposed for tests.
 float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
                    const LabelObstacles& obstacles, int owner = -1);
 

@@ -9,9 +9,13 @@ namespace kinviz::render {
 
 namespace {
 
-// The shape's bounding box in its own coordinates (see draw_list.hpp for the unit shapes):
-// its lower and upper corner.
-std::pair<Eigen::Vector3f, Eigen::Vector3f> localBox(const Mesh& m) {
+struct Interval {
+  float x0, x1;
+};
+
+}  // namespace
+
+std::pair<Eigen::Vector3f, Eigen::Vector3f> localBounds(const Mesh& m) {
   const Eigen::Vector3f& s = m.size;
   const float r = s.x();
   Eigen::Vector3f hi{r, r, r};  // sphere
@@ -32,12 +36,6 @@ std::pair<Eigen::Vector3f, Eigen::Vector3f> localBox(const Mesh& m) {
   return {-hi, hi};
 }
 
-struct Interval {
-  float x0, x1;
-};
-
-}  // namespace
-
 bool isDrawable(const Mesh& mesh) {
   return mesh.size.allFinite() && mesh.size.minCoeff() > 0.0f && mesh.pose.matrix().allFinite() &&
          mesh.color.a > 0.0f;
@@ -56,7 +54,7 @@ std::vector<PixelRect> solidRegions(const DrawList& list, int width, int height,
 
   for (const Mesh& m : list.meshes) {
     if (!isDrawable(m)) continue;
-    const auto [lo, hi] = localBox(m);
+    const auto [lo, hi] = localBounds(m);
     std::array<Eigen::Vector2f, 8> px;
     float ymin = 1e30f, ymax = -1e30f;
     for (int k = 0; k < 8; ++k) {

@@ -6,6 +6,7 @@
 // box band by band (a diagonal link bar gets a staircase, not its whole bounding square).
 // No GL here, so tests can check the regions directly.
 
+#include <utility>
 #include <vector>
 
 #include "render/draw_list.hpp"
@@ -20,6 +21,10 @@ struct PixelRect {
 
 /// True when the renderer draws `mesh`: finite positive size, finite pose, alpha > 0.
 bool isDrawable(const Mesh& mesh);
+
+/// The bounding box of the mesh's shape in its own coordinates (before its pose): the lower and
+/// the upper corner (see draw_list.hpp for the unit shapes).
+std::pair<Eigen::Vector3f, Eigen::Vector3f> localBounds(const Mesh& mesh);
 
 /// The rectangles of a width x height frame that hold every drawable solid of `list` with
 /// `margin_px` pixels around its projected bounding box (outlines and edge anti-aliasing fit in

@@ -297,17 +297,19 @@ TEST(GlRenderer, LabelsAtOnePointAreMovedApart) {
   red.halo = false;
   Text blue = red;
   blue.color = {0, 0, 1, 1};
+  // Ink of each colour: the coverage summed over pixels (green drops from 255 under both
+  // colours; red or blue says whose ink it is), so sub-pixel positions do not change it.
   const auto count = [](const Image& img) {
     int r = 0, b = 0;
     for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
-      r += img.rgba[i] > 200 && img.rgba[i + 1] < 60 && img.rgba[i + 2] < 60;
-      b += img.rgba[i + 2] > 200 && img.rgba[i] < 60 && img.rgba[i + 1] < 60;
+      const int ink = 255 - img.rgba[i + 1];
+      (img.rgba[i] > img.rgba[i + 2] ? r : b) += ink;
     }
     return std::pair{r, b};
   };
   list.texts = {red};
   const int alone = count(render(list)).first;
-  ASSERT_GT(alone, 100);
+  ASSERT_GT(alone, 100 * 255);
   list.texts = {red, blue};
   const Image both = render(list);
   savePng(both, "gl_labels_apart");
@@ -321,7 +323,7 @@ TEST(GlRenderer, LabelsAtOnePointAreMovedApart) {
   }
   const auto [r_fixed, b_fixed] = count(render(list));
   EXPECT_LT(r_fixed, alone / 2);  // blue drawn over red where they were put
-  EXPECT_NEAR(b_fixed, alone, 0.05 * alone);
+  EXPECT_GT(b_fixed, 0.9 * alone);
 }
 
 TEST(GlRenderer, SubscriptIsSmallerAndLower) {

@@ -89,6 +89,34 @@ TEST(PlaceLabels, ALabelMayTouchItsOwnArrowButNotAnother) {
   EXPECT_NE(placeLabels({own}, o, kW, kH)[0], Eigen::Vector2f::Zero());
 }
 
+TEST(ConvexHull, KeepsTheOutlineAndCoveredAreaClipsItToTheBox) {
+  // A square with a point inside and one on an edge: the hull is the four corners.
+  const std::vector<Eigen::Vector2f> hull =
+      convexHull({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {5, 5}, {5, 0}});
+  EXPECT_EQ(hull.size(), 4u);
+  EXPECT_FLOAT_EQ(coveredArea(box(-5, -5, 10, 10), hull), 25.0f);  // a corner
+  EXPECT_FLOAT_EQ(coveredArea(box(2, 2, 4, 4), hull), 16.0f);      // inside
+  EXPECT_FLOAT_EQ(coveredArea(box(20, 20), hull), 0.0f);           // apart
+  // A diamond: the box over its right half covers half of it.
+  const auto diamond = convexHull({{0, -10}, {10, 0}, {0, 10}, {-10, 0}});
+  EXPECT_NEAR(coveredArea(box(0, -20, 40, 40), diamond), 100.0f, 1e-3f);
+}
+
+// A label on a thin link moves beside it when a clear spot is near; a label on a large solid
+// (the disc of a rotating frame) stays where the scene view put it.
+TEST(PlaceLabels, SolidsAreLeftWhenASpotNearbyIsClearElseTheLabelStays) {
+  LabelObstacles thin;
+  thin.solids.push_back(convexHull({{100, 205}, {400, 205}, {400, 215}, {100, 215}}));
+  const std::vector<LabelBox> on_link = {{box(200, 200)}};
+  const auto moved_off = placeLabels(on_link, thin, kW, kH);
+  EXPECT_GT(moved_off[0].norm(), 0.0f);
+  EXPECT_LT(coveredArea(moved(on_link[0].box, moved_off[0]), thin.solids[0]), 40.0f);
+
+  LabelObstacles disc;
+  disc.solids.push_back(convexHull({{50, 50}, {450, 50}, {450, 380}, {50, 380}}));
+  EXPECT_EQ(placeLabels(on_link, disc, kW, kH)[0], Eigen::Vector2f::Zero());
+}
+
 TEST(PlaceLabels, ShiftedLabelsStayInsideTheImage) {
   // Two labels stacked in the top-left corner: the second cannot go up or left.
   const std::vector<LabelBox> labels = {{box(0, 0)}, {box(0, 0)}};
