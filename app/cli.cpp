@@ -55,8 +55,8 @@ int runCli(int argc, char** argv) {
   if (command == "render") return runRender(rest);
   if (command == "figure") return runFigure(rest);
   if (command == "view") return runView(rest);
-  const std::vector<std::string> commands = {"examples", "check",  "eval",
-                                             "compare",  "render", "figure", "view"};
+  const std::vector<std::string> commands = {"examples", "check",  "eval", "compare",
+                                             "render",   "figure", "view"};
   std::cerr << "kinviz: unknown command '" << command << "'" << didYouMean(command, commands)
             << "\n"
             << kUsage;

@@ -75,7 +75,7 @@ struct DisplaySpec {
   double velocity_scale = 0.25;          ///< world units per m/s
   double acceleration_scale = 0.08;      ///< world units per m/s^2
   double angular_velocity_scale = 0.25;  ///< world units per rad/s
-  bool scale_in_pixels = false;  ///< the scales are pixels (not world units) per unit
+  bool scale_in_pixels = false;          ///< the scales are pixels (not world units) per unit
   bool planar = true;  ///< the mechanism moves in the xy plane (orthographic front view)
 };
 

@@ -33,7 +33,5 @@ template <typename A, typename B>
 
 }  // namespace kinviz::testing
 
-#define EXPECT_EIGEN_NEAR(a, b, tol) \
-  EXPECT_PRED_FORMAT3(::kinviz::testing::eigenNear, a, b, tol)
-#define ASSERT_EIGEN_NEAR(a, b, tol) \
-  ASSERT_PRED_FORMAT3(::kinviz::testing::eigenNear, a, b, tol)
+#define EXPECT_EIGEN_NEAR(a, b, tol) EXPECT_PRED_FORMAT3(::kinviz::testing::eigenNear, a, b, tol)
+#define ASSERT_EIGEN_NEAR(a, b, tol) ASSERT_PRED_FORMAT3(::kinviz::testing::eigenNear, a, b, tol)
