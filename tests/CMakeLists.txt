@@ -30,3 +30,10 @@ foreach(script ${cli_tests})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:kinviz> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+
+# The tracked C++ sources are formatted by the project's .clang-format (clang-format from
+# packages.txt; Debian 12 ships version 14, whose output this tree follows).
+find_program(CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME format.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh
+                                          ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+set_tests_properties(format.clang_format PROPERTIES LABELS format SKIP_RETURN_CODE 77)
