@@ -65,6 +65,25 @@ float cross(const Eigen::Vector2f& o, const Eigen::Vector2f& a, const Eigen::Vec
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
+// The overlap with the segments and discs whose group passes `counts`.
+template <typename Counts>
+float itemOverlap(const Box2& box, const LabelObstacles& obstacles, Counts counts) {
+  float cost = 0.0f;
+  for (const LabelObstacles::Segment& s : obstacles.segments) {
+    if (!counts(s.group)) continue;
+    const float hw = s.half_width;
+    const Box2 grown{box.x0 - hw, box.y0 - hw, box.x1 + hw, box.y1 + hw};
+    cost += 0.5f * clippedLength(s.a, s.b, grown) * 2.0f * hw;
+  }
+  for (const LabelObstacles::Disc& d : obstacles.discs) {
+    if (!counts(d.group)) continue;
+    const Box2 square{d.centre.x() - d.radius, d.centre.y() - d.radius, d.centre.x() + d.radius,
+                      d.centre.y() + d.radius};
+    cost += 0.5f * (std::numbers::pi_v<float> / 4.0f) * intersectionArea(box, square);
+  }
+  return cost;
+}
+
 float solidOverlap(const Box2& box, const LabelObstacles& obstacles) {
   float area = 0.0f;
   for (const auto& hull : obstacles.solids) area += coveredArea(box, hull);
@@ -140,19 +159,7 @@ float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
                    const LabelObstacles& obstacles, int owner) {
   float cost = 0.0f;
   for (const Box2& p : placed) cost += intersectionArea(box, p);
-  for (const LabelObstacles::Segment& s : obstacles.segments) {
-    if (owner >= 0 && s.group == owner) continue;
-    const float hw = s.half_width;
-    const Box2 grown{box.x0 - hw, box.y0 - hw, box.x1 + hw, box.y1 + hw};
-    cost += 0.5f * clippedLength(s.a, s.b, grown) * 2.0f * hw;
-  }
-  for (const LabelObstacles::Disc& d : obstacles.discs) {
-    if (owner >= 0 && d.group == owner) continue;
-    const Box2 square{d.centre.x() - d.radius, d.centre.y() - d.radius, d.centre.x() + d.radius,
-                      d.centre.y() + d.radius};
-    cost += 0.5f * (std::numbers::pi_v<float> / 4.0f) * intersectionArea(box, square);
-  }
-  return cost;
+  return cost + itemOverlap(box, obstacles, [owner](int g) { return owner < 0 || g != owner; });
 }
 
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
@@ -181,7 +188,12 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
     // flip between two nearly equal spots when the picture moves by a fraction of a pixel.
     // Clear of everything (solids too) first; else clear of labels, arrows and markers.
     const auto hard = [&](const Box2& c) { return labelOverlap(c, placed, obstacles, l.owner); };
-    const auto soft = [&](const Box2& c) { return solidOverlap(c, obstacles); };
+    // Soft: the solids, and the label's own arrow or point (it belongs next to them).
+    const auto soft = [&](const Box2& c) {
+      const float own =
+          l.owner < 0 ? 0.0f : itemOverlap(c, obstacles, [&](int g) { return g == l.owner; });
+      return solidOverlap(c, obstacles) + own;
+    };
     Eigen::Vector2f best = Eigen::Vector2f::Zero();
     // Touching a solid with a little halo is fine: a twentieth of the label's box.
     const float soft_ok = std::max(kNegligible, 0.05f * (b.x1 - b.x0) * (b.y1 - b.y0));

@@ -20,7 +20,8 @@ struct Box2 {
 };
 
 /// One label: its box at the preferred spot (inked glyphs with halo), whether it may move, and
-/// the obstacle group it labels (its own arrow or point, which it may touch), -1 for none.
+/// the obstacle group it labels (its own arrow or point, a soft obstacle for it, like solids),
+/// -1 for none.
 struct LabelBox {
   Box2 box;
   bool movable = true;

@@ -74,19 +74,26 @@ TEST(PlaceLabels, ALabelOnAnArrowMovesOffIt) {
   EXPECT_EQ(labelOverlap(moved(labels[0].box, shifts[0]), {}, o), 0.0f);
 }
 
-// A label at its own arrow's head may touch that arrow (the scene view put it there), but not
-// another arrow.
+// A label may touch its own arrow (the scene view put it at the head), not another one; lying
+// across its own arrow, it moves beside it.
 TEST(PlaceLabels, ALabelMayTouchItsOwnArrowButNotAnother) {
   LabelObstacles o;
-  o.segments.push_back({{150, 210}, {300, 210}, 2.0f, 0});
-  o.discs.push_back({{300, 210}, 6.0f, 0});
+  o.segments.push_back({{100, 210}, {196, 210}, 2.0f, 0});
+  o.discs.push_back({{197, 210}, 6.0f, 0});  // the head, just touching the label's box
   LabelBox own{box(200, 200)};
   own.owner = 0;
   EXPECT_EQ(labelOverlap(own.box, {}, o, 0), 0.0f);
-  EXPECT_GT(labelOverlap(own.box, {}, o, 1), 0.0f);
+  EXPECT_GT(labelOverlap(own.box, {}, o, 1), 2.0f);
   EXPECT_EQ(placeLabels({own}, o, kW, kH)[0], Eigen::Vector2f::Zero());
   own.owner = 1;
   EXPECT_NE(placeLabels({own}, o, kW, kH)[0], Eigen::Vector2f::Zero());
+
+  LabelObstacles across;  // its own arrow runs through the middle of the label
+  across.segments.push_back({{150, 210}, {300, 210}, 2.0f, 0});
+  own.owner = 0;
+  const Eigen::Vector2f s = placeLabels({own}, across, kW, kH)[0];
+  EXPECT_GT(s.norm(), 0.0f);
+  EXPECT_EQ(labelOverlap(moved(own.box, s), {}, across, -1), 0.0f);
 }
 
 TEST(ConvexHull, KeepsTheOutlineAndCoveredAreaClipsItToTheBox) {
