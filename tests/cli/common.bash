@@ -1,7 +1,9 @@
 # Shared set-up of the command-line tests (sourced; not a test itself).
 # $1: the kinviz binary, $2: the source directory. Gives $kinviz, $src, a temporary folder $tmp
 # removed on exit, fail MESSAGE (counts into $failures) and run NAME ARGS... (runs kinviz,
-# keeps stdout/stderr in $tmp/NAME.out / .err, returns its status).
+# keeps stdout/stderr in $tmp/NAME.out / .err, returns its status) and
+# usage_error COMMAND EXPECT ARGS... (kinviz COMMAND ARGS... must exit 2 with EXPECT and the
+# command's usage line on stderr).
 kinviz=$1
 src=${2:-}
 tmp=$(mktemp -d)
@@ -15,4 +17,13 @@ run() {
   local name=$1
   shift
   "$kinviz" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+}
+usage_error() {
+  local command=$1 expect=$2
+  shift 2
+  run bad "$command" "$@"
+  local status=$?
+  [ $status -eq 2 ] || fail "$command $* exited $status, expected 2"
+  grep -q -- "$expect" "$tmp/bad.err" || fail "$command $*: stderr lacks '$expect': $(cat "$tmp/bad.err")"
+  grep -q "^usage: kinviz $command" "$tmp/bad.err" || fail "$command $*: no usage line: $(cat "$tmp/bad.err")"
 }

@@ -90,15 +90,7 @@ assert d[25] == 6, "colour type %d" % d[25]
 PY
 
 # Bad input: exit 2 with the message and the usage line; no file written.
-bad() {
-  local expect=$1
-  shift
-  run bad figure "$@"
-  local status=$?
-  [ $status -eq 2 ] || fail "figure $* exited $status, expected 2"
-  grep -q -- "$expect" "$tmp/bad.err" || fail "figure $*: stderr lacks '$expect': $(cat "$tmp/bad.err")"
-  grep -q "^usage: kinviz figure" "$tmp/bad.err" || fail "figure $*: no usage line: $(cat "$tmp/bad.err")"
-}
+bad() { usage_error figure "$@"; }
 bad "\-o FILE.png" two_link
 bad "\-\-time" two_link --time soon -o "$tmp/bad.png"
 bad "\-\-times" two_link --times 0,,1 -o "$tmp/bad.png"

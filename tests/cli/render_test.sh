@@ -47,15 +47,7 @@ for ext in mp4 webm gif; do
 done
 
 # Bad options: exit status 2, a message naming the problem and the usage line.
-bad() {
-  local expect=$1
-  shift
-  run bad render "$@"
-  local status=$?
-  [ $status -eq 2 ] || fail "render $* exited $status, expected 2"
-  grep -q -- "$expect" "$tmp/bad.err" || fail "render $*: stderr lacks '$expect': $(cat "$tmp/bad.err")"
-  grep -q "^usage: kinviz render" "$tmp/bad.err" || fail "render $*: no usage line: $(cat "$tmp/bad.err")"
-}
+bad() { usage_error render "$@"; }
 bad "unknown option" two_link --bogus -o "$tmp/bad"
 bad "\-\-frames" two_link --frames 5:2 -o "$tmp/bad"
 bad "\-\-frames" two_link --frames 10 -o "$tmp/bad"
