@@ -97,9 +97,38 @@ struct ImGuiGl::Impl {
   const ImFontAtlas* atlas = nullptr;  ///< the atlas uploaded into `texture`
   int atlas_w = 0, atlas_h = 0;
 
+  GLuint compile(GLenum type, const char* source) {
+    const GLuint s = gl->CreateShader(type);
+    gl->ShaderSource(s, 1, &source, nullptr);
+    gl->CompileShader(s);
+    GLint ok = 0;
+    gl->GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[1024] = {0};
+      gl->GetShaderInfoLog(s, sizeof log, nullptr, log);
+      gl->DeleteShader(s);
+      throw render::GlError(std::string("ImGui GL pass: shader does not compile: ") + log);
+    }
+    return s;
+  }
+
   void create(const render::GlFunctions& table) {
     gl = &table;
-    program = render::linkProgram(table, kVertex, kFragment, "ImGui GL pass");
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertex);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragment);
+    program = gl->CreateProgram();
+    gl->AttachShader(program, vs);
+    gl->AttachShader(program, fs);
+    gl->LinkProgram(program);
+    gl->DeleteShader(vs);
+    gl->DeleteShader(fs);
+    GLint ok = 0;
+    gl->GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[1024] = {0};
+      gl->GetProgramInfoLog(program, sizeof log, nullptr, log);
+      throw render::GlError(std::string("ImGui GL pass: program does not link: ") + log);
+    }
     u_origin = gl->GetUniformLocation(program, "uOrigin");
     u_scale = gl->GetUniformLocation(program, "uScale");
     u_viewport = gl->GetUniformLocation(program, "uViewport");

@@ -5,8 +5,6 @@
 
 #include <GL/glcorearb.h>
 
-#include <string>
-
 #include "render/gl_context.hpp"
 
 namespace kinviz::render {
@@ -99,11 +97,5 @@ struct GlFunctions {
 
 /// Fills every member of `gl` through `load`; throws GlError naming the first missing function.
 void loadGlFunctions(GlFunctions& gl, GlProcLoader load, const char* backend_name);
-
-/// Compiles a vertex and a fragment shader and links them into a program. On failure throws
-/// GlError "WHAT: vertex shader does not compile: LOG" (or fragment shader, or "does not link"),
-/// with nothing left allocated.
-GLuint linkProgram(const GlFunctions& gl, const char* vertex_source, const char* fragment_source,
-                   const std::string& what);
 
 }  // namespace kinviz::render

@@ -353,8 +353,39 @@ struct GlRenderer::Impl {
 
   // --- set-up --------------------------------------------------------------------------------
 
+  GLuint compile(GLenum type, const char* source, const char* name) {
+    const GLuint shader = gl.CreateShader(type);
+    gl.ShaderSource(shader, 1, &source, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {0};
+      gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+      gl.DeleteShader(shader);
+      throw GlError(std::string("renderer: shader ") + name + " does not compile: " + log);
+    }
+    return shader;
+  }
+
   GLuint link(const char* vs, const char* fs, const char* name) {
-    return linkProgram(gl, vs, fs, std::string("renderer: ") + name + " shaders");
+    const GLuint v = compile(GL_VERTEX_SHADER, vs, name);
+    const GLuint f = compile(GL_FRAGMENT_SHADER, fs, name);
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, v);
+    gl.AttachShader(program, f);
+    gl.LinkProgram(program);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
+    GLint ok = 0;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {0};
+      gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+      gl.DeleteProgram(program);
+      throw GlError(std::string("renderer: program ") + name + " does not link: " + log);
+    }
+    return program;
   }
 
   void createPrograms() {

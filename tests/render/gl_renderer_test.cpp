@@ -1,9 +1,7 @@
 // GL tests (prefix Gl): real OSMesa and EGL (llvmpipe) contexts, small images.
 // Set KINVIZ_TEST_PNG_DIR to a folder to get the rendered pictures as PNG files.
 #include "render/gl_renderer.hpp"
-#include "render/gl_loader.hpp"
 
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
 
@@ -651,33 +649,6 @@ TEST(GlRenderer, TooManySamplesAreClampedAndReported) {
   ASSERT_EQ(r.warnings().size(), 1u);
   EXPECT_NE(r.warnings()[0].find("GL_MAX_SAMPLES"), std::string::npos);
   EXPECT_THROW(GlRenderer(RendererOptions{GlBackend::OSMesa, 0}), std::invalid_argument);
-}
-
-// Shader build errors name the program, the stage and carry the driver's log.
-TEST(GlProgram, BuildErrorsNameTheStage) {
-  static GlContext* context = new GlContext(GlBackend::OSMesa);  // never destroyed, as above
-  context->makeCurrent();
-  const GlFunctions& gl = context->gl();
-  const char* vs = "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
-  const char* fs = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
-  const char* broken = "#version 330 core\nvoid main() { this is not glsl }\n";
-  const GLuint program = linkProgram(gl, vs, fs, "test");
-  EXPECT_NE(program, 0u);
-  gl.DeleteProgram(program);
-  const auto message = [&](const char* v, const char* f) {
-    try {
-      linkProgram(gl, v, f, "test program");
-    } catch (const GlError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_THAT(message(broken, fs),
-              testing::StartsWith("test program: vertex shader does not compile: "));
-  EXPECT_THAT(message(vs, broken),
-              testing::StartsWith("test program: fragment shader does not compile: "));
-  EXPECT_GT(message(vs, broken).size(),
-            std::string("test program: fragment shader does not compile: ").size());
 }
 
 TEST(GlBackend, ParsesNames) {
