@@ -98,14 +98,16 @@ int runCheck(const std::vector<std::string>& words) {
     }
     int joints = 0;
     for (std::size_t i = 1; i < m.frames.size(); ++i)
-      if (m.frames[i].joint_type != "fixed" && m.frames[i].joint_type != "intermediate") ++joints;
+      if (m.frames[i].joint_type != JointType::Fixed &&
+          m.frames[i].joint_type != JointType::Intermediate)
+        ++joints;
     std::printf("%s: ok\n", scene.source.c_str());
     std::printf("  title        %s\n", scene.title.c_str());
     std::printf("  frames       %zu (including I)\n", m.frames.size());
     std::printf("  joints       %d\n", joints);
     for (std::size_t i = 1; i < m.frames.size(); ++i) {
       const Frame& f = m.frames[i];
-      std::printf("    %-12s %-12s parent %s\n", f.name.c_str(), f.joint_type.c_str(),
+      std::printf("    %-12s %-12s parent %s\n", f.name.c_str(), jointTypeName(f.joint_type),
                   m.frames[f.parent_frame].name.c_str());
     }
     std::printf("  coordinates  %zu\n", m.coordinates.size());

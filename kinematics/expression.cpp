@@ -61,7 +61,6 @@ using Instruction = Expression::Instruction;
 
 constexpr int kMaxStack = 64;     // evaluation stack slots (on the C++ stack, no allocation)
 constexpr int kMaxNesting = 200;  // parser recursion depth
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool isLeaf(Op op) {
@@ -72,40 +71,8 @@ bool isBinary(Op op) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Jet arithmetic for the operations with singular points.
-
-// Chain rule for functions with a singular point (g' or g'' infinite there), never forming
-// 0 * inf. An infinite g' with a moving argument (u' != 0) gives the one-sided +-inf
-// derivatives, the g'' term dominating the g' term in q''. An infinite g' with u' = 0 leaves the
-// derivatives undetermined by u', u'' (sqrt(t^2) has a kink at 0): they are reported as +inf.
-// A finite g' with an infinite g'' and u' = 0 has the finite limit, as for (t^2)^1.5 at 0.
-Jet chainSingular(Jet a, double g, double g1, double g2) {
-  if (std::isinf(g1)) {
-    if (a.d == 0.0) return {g, kInf, kInf};
-    const double s2 = g2 * a.d * a.d;
-    const double s1 = a.dd == 0.0 ? 0.0 : g1 * a.dd;
-    return {g, g1 * a.d, std::isinf(s2) ? s2 : s2 + s1};
-  }
-  const double s2 = a.d == 0.0 ? 0.0 : g2 * a.d * a.d;
-  return {g, g1 * a.d, s2 + g1 * a.dd};
-}
-
-Jet sqrtJet(Jet a) {
-  const double u = a.v + 0.0;  // -0 becomes +0, so that 1/sqrt(u) is +inf there
-  const double r = std::sqrt(u);
-  const double g1 = 0.5 / r;
-  return chainSingular(a, r, g1, -0.5 * g1 / u);
-}
-
-Jet asinJet(Jet a) {
-  const double g1 = 1.0 / std::sqrt(1.0 - a.v * a.v);
-  return chainSingular(a, std::asin(a.v), g1, a.v * g1 * g1 * g1);
-}
-
-Jet acosJet(Jet a) {
-  const double g1 = 1.0 / std::sqrt(1.0 - a.v * a.v);
-  return chainSingular(a, std::acos(a.v), -g1, -a.v * g1 * g1 * g1);
-}
+// Jet arithmetic beyond jet.hpp (whose sqrt, asin, acos, pow and atan2 handle the singular
+// points): the piecewise and integer-power operations of the language.
 
 // u^n by repeated squaring, n >= 0.
 double integerPower(double u, long long n) {
@@ -132,12 +99,6 @@ Jet powIntJet(Jet a, double exponent) {
                exponent * (exponent - 1.0) * std::pow(a.v, exponent - 2.0));
 }
 
-// a^c for a constant non-integer c: needs a >= 0.
-Jet powConstJet(Jet a, double c) {
-  return chainSingular(a, std::pow(a.v, c), c * std::pow(a.v, c - 1.0),
-                       c * (c - 1.0) * std::pow(a.v, c - 2.0));
-}
-
 // a^b = exp(b log a) for a non-constant exponent: needs a > 0.
 Jet powJet(Jet a, Jet b) {
   if (!(a.v > 0.0)) return {kNaN, kNaN, kNaN};
@@ -145,11 +106,6 @@ Jet powJet(Jet a, Jet b) {
   const Jet log_a = chain(a, std::log(a.v), inv, -inv * inv);
   const double g = std::pow(a.v, b.v);
   return chain(b * log_a, g, g, g);
-}
-
-Jet atan2Jet(Jet y, Jet x) {
-  if (x.v == 0.0 && y.v == 0.0) return {std::atan2(y.v, x.v), kInf, kInf};
-  return atan2(y, x);
 }
 
 Jet absJet(Jet a) {
@@ -207,7 +163,7 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kPowInt:
       return powIntJet(a, imm);
     case Op::kPowC:
-      return powConstJet(a, imm);
+      return pow(a, imm);
     case Op::kSin:
       return sin(a);
     case Op::kCos:
@@ -215,9 +171,9 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kTan:
       return tan(a);
     case Op::kAsin:
-      return asinJet(a);
+      return asin(a);
     case Op::kAcos:
-      return acosJet(a);
+      return acos(a);
     case Op::kAtan:
       return atan(a);
     case Op::kSinh:
@@ -227,7 +183,7 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kTanh:
       return tanh(a);
     case Op::kSqrt:
-      return sqrtJet(a);
+      return sqrt(a);
     case Op::kExp:
       return exp(a);
     case Op::kLog:
@@ -259,7 +215,7 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kPow:
       return powJet(a, b);
     case Op::kAtan2:
-      return atan2Jet(a, b);
+      return atan2(a, b);
     case Op::kMin:
       return minJet(a, b);
     case Op::kMax:

@@ -3,6 +3,7 @@
 // A Jet carries a value and its exact first and second derivatives: f, f', f''.
 
 #include <cmath>
+#include <limits>
 
 namespace kinviz {
 
@@ -46,9 +47,29 @@ inline Jet operator/(Jet a, Jet b) {
   return a * chain(b, inv, -inv * inv, 2.0 * inv * inv * inv);
 }
 
+/// Chain rule for a function with a singular point (g' or g'' infinite there), never forming
+/// 0 * inf. An infinite g' with a moving argument (u' != 0) gives the one-sided +-inf
+/// derivatives, the g'' term dominating the g' term in f''. An infinite g' with u' = 0 leaves
+/// the derivatives undetermined by u', u'' (sqrt(t^2) has a kink at 0): they are reported as
+/// +inf. A finite g' with an infinite g'' and u' = 0 has the finite limit, as for (t^2)^1.5 at 0.
+inline Jet chainSingular(Jet a, double g, double g1, double g2) {
+  if (std::isinf(g1)) {
+    if (a.d == 0.0)
+      return {g, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    const double s2 = g2 * a.d * a.d;
+    const double s1 = a.dd == 0.0 ? 0.0 : g1 * a.dd;
+    return {g, g1 * a.d, std::isinf(s2) ? s2 : s2 + s1};
+  }
+  const double s2 = a.d == 0.0 ? 0.0 : g2 * a.d * a.d;
+  return {g, g1 * a.d, s2 + g1 * a.dd};
+}
+
 // ---------------------------------------------------------------------------------------------
 // Elementary functions. Each applies the chain rule with g(u), g'(u), g''(u) in closed form.
-// They follow IEEE arithmetic at singular points (e.g. sqrt at 0 gives infinite derivatives).
+// This is the one Jet library: the motion expressions (expression.hpp) evaluate with these
+// very functions. At the singular points of sqrt, asin, acos, pow and atan2 they follow
+// chainSingular (one-sided infinite derivatives, never NaN from 0 * inf); domain errors give
+// IEEE non-finite values.
 
 /// sin(a): (sin u)' = cos u, (sin u)'' = -sin u.
 inline Jet sin(Jet a) {
@@ -81,11 +102,34 @@ inline Jet log(Jet a) {
   return chain(a, std::log(a.v), inv, -inv * inv);
 }
 
-/// sqrt(a); needs a.v >= 0, derivatives are infinite at 0: (sqrt u)' = 1/(2 sqrt u).
+/// sqrt(a); needs a.v >= 0: (sqrt u)' = 1/(2 sqrt u), (sqrt u)'' = -1/(4 u sqrt u). At u = 0
+/// the derivatives are infinite (chainSingular): sqrt(t) at 0 gives {0, +inf, -inf}.
 inline Jet sqrt(Jet a) {
-  const double r = std::sqrt(a.v);
+  const double u = a.v + 0.0;  // -0 becomes +0, so that 1/sqrt(u) is +inf there
+  const double r = std::sqrt(u);
   const double g1 = 0.5 / r;
-  return chain(a, r, g1, -0.5 * g1 / a.v);
+  return chainSingular(a, r, g1, -0.5 * g1 / u);
+}
+
+/// asin(a); needs |a.v| <= 1: (asin u)' = 1/sqrt(1 - u^2), (asin u)'' = u/(1 - u^2)^(3/2);
+/// infinite at u = +-1 (chainSingular).
+inline Jet asin(Jet a) {
+  const double g1 = 1.0 / std::sqrt(1.0 - a.v * a.v);
+  return chainSingular(a, std::asin(a.v), g1, a.v * g1 * g1 * g1);
+}
+
+/// acos(a); needs |a.v| <= 1: (acos u)' = -1/sqrt(1 - u^2), (acos u)'' = -u/(1 - u^2)^(3/2);
+/// infinite at u = +-1 (chainSingular).
+inline Jet acos(Jet a) {
+  const double g1 = 1.0 / std::sqrt(1.0 - a.v * a.v);
+  return chainSingular(a, std::acos(a.v), -g1, -a.v * g1 * g1 * g1);
+}
+
+/// a^c for a constant non-integer c; needs a.v >= 0: (u^c)' = c u^(c-1), (u^c)'' = c (c-1)
+/// u^(c-2). At u = 0: infinite derivatives for 0 < c < 1, the finite limits for c > 1.
+inline Jet pow(Jet a, double c) {
+  return chainSingular(a, std::pow(a.v, c), c * std::pow(a.v, c - 1.0),
+                       c * (c - 1.0) * std::pow(a.v, c - 2.0));
 }
 
 /// atan(a): (atan u)' = 1/(1 + u^2), (atan u)'' = -2u/(1 + u^2)^2.
@@ -94,8 +138,13 @@ inline Jet atan(Jet a) {
   return chain(a, std::atan(a.v), g1, -2.0 * a.v * g1 * g1);
 }
 
-/// atan2(y, x), the angle of (x, y); derivatives need (x, y) != (0, 0).
+/// atan2(y, x), the angle of (x, y); at (0, 0) the value is std::atan2's and the derivatives
+/// are +infinity.
 inline Jet atan2(Jet y, Jet x) {
+  if (x.v == 0.0 && y.v == 0.0) {
+    return {std::atan2(y.v, x.v), std::numeric_limits<double>::infinity(),
+            std::numeric_limits<double>::infinity()};
+  }
   // theta' = N / D with N = x y' - y x', D = x^2 + y^2; N' = x y'' - y x''.
   const double n = x.v * y.d - y.v * x.d;
   const double dn = x.v * y.dd - y.v * x.dd;

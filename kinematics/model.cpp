@@ -58,4 +58,30 @@ std::optional<MobileBase::Signal> MobileBase::signalByName(Kind kind, std::strin
   return std::nullopt;
 }
 
+const char* jointTypeName(JointType type) {
+  switch (type) {
+    case JointType::Fixed:
+      return "fixed";
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::Planar:
+      return "planar";
+    case JointType::Spherical:
+      return "spherical";
+    case JointType::Free:
+      return "free";
+    case JointType::Rolling:
+      return "rolling";
+    case JointType::DiffDrive:
+      return "diff_drive";
+    case JointType::Bicycle:
+      return "bicycle";
+    case JointType::Intermediate:
+      return "intermediate";
+  }
+  return "fixed";
+}
+
 }  // namespace kinviz

@@ -69,13 +69,30 @@ struct Node {
   bool is_frame = true;  ///< false for the hidden intermediate nodes of multi-axis joints
 };
 
+/// Joint types of the scene format (how a frame moves on its parent).
+enum class JointType {
+  Fixed,
+  Revolute,
+  Prismatic,
+  Planar,
+  Spherical,
+  Free,
+  Rolling,
+  DiffDrive,
+  Bicycle,
+  Intermediate,  ///< not written: an intermediate frame of a spherical or free joint
+};
+
+/// The name of a joint type as written in scene files ("diff_drive", ...; "intermediate").
+const char* jointTypeName(JointType type);
+
 /// A frame of the scene: a name and the node that carries it. Index 0 is the inertial frame.
 struct Frame {
   std::string name;
   std::string label;  ///< label markup for pictures ("I", "B'"), defaults to the name
   int node = -1;      ///< -1 for the inertial frame
   int parent_frame = -1;
-  std::string joint_type;  ///< "fixed", "revolute", ... as written in the scene
+  JointType joint_type = JointType::Fixed;
 };
 
 /// A point fixed to a frame.

@@ -33,12 +33,18 @@ class SceneError : public std::runtime_error {
 
 using Rgba = std::array<float, 4>;
 
+/// Body shapes of the scene format.
+enum class BodyShape { Box, Cylinder, Sphere, Capsule, Cone, Link };
+
+/// The name of a shape as written in scene files ("capsule", ...).
+const char* bodyShapeName(BodyShape shape);
+
 /// A solid attached to a frame. Link: a bar from `from` to `to` (frame coordinates) of the
 /// given width. Others: the shape of render/draw_list.hpp with `size`, placed by (R, offset).
 struct BodySpec {
   std::string name;
   int frame = 0;
-  std::string shape = "box";  ///< box cylinder sphere capsule cone link
+  BodyShape shape = BodyShape::Box;
   Eigen::Vector3d size = Eigen::Vector3d::Ones();
   Eigen::Vector3d from = Eigen::Vector3d::Zero();
   Eigen::Vector3d to = Eigen::Vector3d::UnitX();

@@ -172,11 +172,12 @@ SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options)
       bounds_.extend(pointState(m, data_, int(p)).I_r_OP);
     for (const BodySpec& b : scene.bodies) {
       const NodeState s = frameState(m, data_, b.frame);
-      if (b.shape == "link") {
+      if (b.shape == BodyShape::Link) {
         bounds_.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.from));
         bounds_.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.to));
       } else {
-        const double r = b.shape == "box" ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());
+        const double r =
+            b.shape == BodyShape::Box ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());
         const Eigen::Vector3d c = s.I_r_ON + s.R_IN * b.offset;
         bounds_.extend(c + Eigen::Vector3d::Constant(r));
         bounds_.extend(c - Eigen::Vector3d::Constant(r));
@@ -342,7 +343,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
     pose.translation() = s.I_r_ON + s.R_IN * b.offset;
     Mesh mesh;
     mesh.color = {b.color[0], b.color[1], b.color[2], b.color[3] * alpha};
-    if (b.shape == "link") {
+    if (b.shape == BodyShape::Link) {
       const Eigen::Vector3d from = pose * b.from, to = pose * b.to;
       const Eigen::Vector3d d = to - from;
       const double len = d.norm();
@@ -354,14 +355,14 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
       mesh.shape = Shape::Capsule;
       mesh.size = Eigen::Vector3f(float(b.width / 2), float(b.width / 2), float(len));
       pose = lp;
-    } else if (b.shape == "box") {
+    } else if (b.shape == BodyShape::Box) {
       mesh.shape = Shape::Box;
       mesh.size = b.size.cast<float>();
     } else {
-      mesh.shape = b.shape == "cylinder"  ? Shape::Cylinder
-                   : b.shape == "sphere"  ? Shape::Sphere
-                   : b.shape == "capsule" ? Shape::Capsule
-                                          : Shape::Cone;
+      mesh.shape = b.shape == BodyShape::Cylinder  ? Shape::Cylinder
+                   : b.shape == BodyShape::Sphere  ? Shape::Sphere
+                   : b.shape == BodyShape::Capsule ? Shape::Capsule
+                                                   : Shape::Cone;
       mesh.size = b.size.cast<float>();
     }
     // Planar figures: later bodies lie a little above earlier ones (no z-fighting).
@@ -373,7 +374,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
   if (planar && alpha >= 1.0f) {
     const Palette& pal = palette(options_.theme);
     for (std::size_t f = 1; f < m.frames.size(); ++f) {
-      if (m.frames[f].joint_type != "revolute") continue;
+      if (m.frames[f].joint_type != JointType::Revolute) continue;
       Marker pin;
       pin.position = f3(frameState(m, data, int(f)).I_r_ON);
       pin.position.z() += float(0.02 * characteristic_);

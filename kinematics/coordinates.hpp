@@ -1,0 +1,15 @@
+#pragma once
+// The motion of the joint coordinates at time t: constants, expressions and keyframes with
+// their exact derivatives, then the linked coordinates that follow a mobile base's signal or
+// another coordinate. Solved coordinates are the loop solver's (loop_closure.hpp).
+
+#include "kinematics/data.hpp"
+#include "kinematics/model.hpp"
+
+namespace kinviz {
+
+/// Sets every coordinate of data.q to its motion at time t except the Solved ones (left as
+/// they are); advances the mobile bases' caches.
+void evaluateCoordinates(const Model& model, Data& data, double t);
+
+}  // namespace kinviz

@@ -1,0 +1,42 @@
+#pragma once
+// The state of a Model at one instant (Pinocchio's model/data split): coordinates with their
+// exact first and second time derivatives, the nodes' poses and motion, and the caches of the
+// fixed time grids that loop closure and mobile bases step along.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kinematics/jet.hpp"
+#include "kinematics/model.hpp"
+
+namespace kinviz {
+
+/// Kinematic state of one node (its frame N) relative to I, everything expressed in I.
+struct NodeState {
+  Eigen::Matrix3d R_IN = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d I_r_ON = Eigen::Vector3d::Zero();      ///< position of N's origin
+  Eigen::Vector3d I_omega_IN = Eigen::Vector3d::Zero();  ///< angular velocity
+  Eigen::Vector3d I_alpha_IN = Eigen::Vector3d::Zero();  ///< angular acceleration
+  Eigen::Vector3d I_v_N = Eigen::Vector3d::Zero();       ///< velocity of N's origin
+  Eigen::Vector3d I_a_N = Eigen::Vector3d::Zero();       ///< acceleration of N's origin
+};
+
+/// Everything computed at one instant. Holds caches for continuation and integration.
+struct Data {
+  explicit Data(const Model& model);
+
+  double time = 0.0;
+  std::vector<Jet> q;  ///< per coordinate: value, rate, acceleration
+  std::vector<NodeState> nodes;
+
+  // Caches along the fixed time grids (see evaluate.hpp).
+  struct BaseCache {
+    long step = -1;  ///< grid index of `state`, -1: none
+    Eigen::Matrix<double, 5, 1> state = Eigen::Matrix<double, 5, 1>::Zero();
+  };
+  std::vector<BaseCache> base_cache;
+  long loop_step = -1;
+  Eigen::VectorXd loop_solution;  ///< Solved coordinates at grid index loop_step
+};
+
+}  // namespace kinviz

@@ -1,0 +1,194 @@
+#pragma once
+// A scene file as written, before any meaning is given to it: the plain description that the
+// YAML reader (scene_yaml.cpp) produces and the model builder (scene_builder.cpp) turns into a
+// Model and a Scene. Every value keeps where it was written (line and column, 1-based), so the
+// builder reports its errors there. Numbers stay text: they are expressions of the scene
+// parameters, compiled by the builder. Names and keywords (joint types, shapes, axes, yes/no)
+// are already decoded into enums, and the structure (which keys, lists, mappings) is checked.
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinematics/euler.hpp"
+#include "kinematics/keyframes.hpp"
+#include "kinematics/rotation.hpp"
+#include "kinematics/scene.hpp"
+
+namespace kinviz {
+
+/// Where something was written in the scene file (1-based).
+struct SourceLocation {
+  int line = 1;
+  int column = 1;
+};
+
+/// A scalar as written: a number or expression (compiled by the builder) or a name.
+struct SourceText {
+  std::string text;
+  SourceLocation at;
+  bool quoted = false;  ///< written in quotes: the text starts one column after `at`
+};
+
+/// A list of 2 or 3 numbers [x, y(, z)].
+struct SourceVector {
+  std::vector<SourceText> components;
+  SourceLocation at;
+};
+
+/// An axis: a letter x, y, z or a vector (normalised by the builder).
+struct AxisDescription {
+  std::optional<Axis> named;
+  SourceVector vector;  ///< when not named
+  SourceLocation at;
+};
+
+/// rotation: {axis: z, angle: 30 deg} or {euler: zxz, angles: [a, b, c]}.
+struct RotationDescription {
+  bool axis_angle = true;
+  AxisDescription axis;
+  SourceText angle;
+  EulerSequence sequence;
+  SourceVector angles;
+  SourceLocation at;
+};
+
+/// A colour: a name or '#rrggbb' (decoded), or a list [r, g, b(, a)] of numbers.
+struct ColorDescription {
+  std::optional<std::array<float, 4>> fixed;
+  std::vector<SourceText> components;
+  SourceLocation at;
+};
+
+/// The motion of one coordinate.
+struct MotionDescription {
+  enum class Kind { None, Expression, Keyframes, Follow, Solve };
+  Kind kind = Kind::None;  ///< None: no motion given (constant 0)
+  bool given = false;      ///< the key was written (perhaps empty); `at` is its place
+  SourceLocation at;
+  SourceText expression;                        ///< Expression; Solve: the initial guess
+  std::vector<std::array<SourceText, 2>> keys;  ///< Keyframes: [time, value]
+  Interpolation interpolation = Interpolation::Cubic;
+  SourceText follow;  ///< Follow: the signal or coordinate name
+  std::optional<SourceText> scale, offset;
+};
+
+/// A frame's joint; which fields are used depends on the type.
+struct JointDescription {
+  JointType type = JointType::Fixed;
+  SourceLocation at;  ///< the joint mapping (the frame when there is no joint)
+  // revolute, prismatic, rolling
+  std::optional<AxisDescription> axis;
+  std::optional<SourceText> coordinate;
+  MotionDescription motion;
+  // planar, spherical, free
+  std::optional<std::vector<SourceText>> coordinates;
+  std::vector<MotionDescription> motions;  ///< one per coordinate (None when not given)
+  EulerSequence sequence = kTaitBryanZyx;
+  bool intermediate_frames = false;
+  // rolling
+  SourceText radius;
+  std::optional<AxisDescription> along;
+  // diff_drive, bicycle
+  SourceText track, wheelbase, wheel_radius;
+  SourceText input_a, input_b;  ///< left, right wheel speeds / speed, steering
+  std::optional<SourceVector> initial;
+};
+
+struct FrameDescription {
+  SourceText name;
+  std::optional<SourceText> label;
+  std::optional<SourceText> parent;
+  std::optional<SourceVector> position;
+  std::optional<RotationDescription> rotation;
+  JointDescription joint;
+  SourceLocation at;
+};
+
+struct PointDescription {
+  SourceText name;
+  std::optional<SourceText> label;
+  std::optional<SourceText> frame;
+  std::optional<SourceVector> position;
+};
+
+struct VectorDescription {
+  std::optional<SourceText> name, label, in;
+  SourceText from, to;
+};
+
+struct BodyDescription {
+  std::optional<SourceText> name;
+  SourceText frame;
+  BodyShape shape = BodyShape::Box;
+  std::optional<SourceVector> size, from, to, position;
+  std::optional<SourceText> radius, length, width;
+  std::optional<RotationDescription> rotation;
+  std::optional<ColorDescription> color;
+  SourceLocation at;
+};
+
+struct LoopDescription {
+  std::string name;
+  SourceText frame_a, frame_b;
+  std::optional<SourceVector> a, b;
+  std::optional<std::vector<Axis>> components;
+};
+
+/// A list of names or 'all'.
+struct NameList {
+  bool all = false;
+  std::vector<SourceText> names;
+};
+
+struct ShowDescription {
+  bool present = false;
+  std::optional<NameList> frames, points, velocity, acceleration, angular_velocity, traces, icr,
+      instant_centres, screw_axis;
+  struct VelocitySum {
+    SourceText point, base, frame;
+  };
+  std::optional<std::vector<VelocitySum>> velocity_sum;
+  struct Centrode {
+    SourceText frame;
+    std::optional<SourceText> relative_to;
+  };
+  std::optional<std::vector<Centrode>> centrodes;
+  std::optional<SourceText> frame_size;
+  std::optional<bool> labels, vectors, grid, planar, scale_in_pixels;
+  std::optional<SourceText> velocity_scale, acceleration_scale, angular_velocity_scale;
+};
+
+struct CameraDescription {
+  std::optional<bool> orthographic;
+  std::optional<SourceVector> eye, target, up;
+  std::optional<SourceText> half_height, fov, azimuth, elevation, margin;
+};
+
+struct TimeDescription {
+  bool present = false;
+  SourceLocation at;
+  std::optional<SourceText> start, end, fps, step;
+  std::vector<SourceText> figure;
+};
+
+/// A whole scene file as written.
+struct SceneDescription {
+  std::string source;  ///< the file name (or "builtin:NAME") for messages
+  std::optional<std::string> name, title, description;
+  std::vector<std::pair<SourceText, SourceText>> parameters;  ///< (name, value) in file order
+  TimeDescription time;
+  std::vector<FrameDescription> frames;
+  std::vector<PointDescription> points;
+  std::vector<VectorDescription> vectors;
+  std::vector<BodyDescription> bodies;
+  std::vector<LoopDescription> loops;
+  SourceLocation loops_at;
+  bool has_loops = false;
+  ShowDescription show;
+  CameraDescription camera;
+};
+
+}  // namespace kinviz
