@@ -14,10 +14,15 @@
 //   forward_kinematics.hpp  poses, angular velocity/acceleration, point velocity/acceleration
 //   jacobians.hpp           geometric Jacobians of frames and points
 
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <vector>
+
 #include "kinematics/coordinates.hpp"
 #include "kinematics/data.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/jet.hpp"
 #include "kinematics/loop_closure.hpp"
 #include "kinematics/model.hpp"
 
