@@ -16,6 +16,10 @@ namespace kinviz {
 
 namespace {
 
+// check evaluates every animation frame of the time span, but at most this many evenly spaced
+// instants (docs/limits.md).
+constexpr double kMaxCheckInstants = 100'000;
+
 // Shortest text that reads back as the same double ("-0" printed as "0").
 std::string num(double v) {
   if (v == 0.0) v = 0.0;
@@ -35,11 +39,22 @@ std::string jsonMat(const Eigen::Matrix3d& R) {
   return s + "]";
 }
 
+// A JSON string literal: '"' and '\\' escaped, every control character (NUL included) as
+// \u00XX, other bytes (UTF-8) as they are.
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04X", unsigned(u));
+      out += buf;
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
@@ -86,7 +101,10 @@ int runCheck(const std::vector<std::string>& words) {
     // Every animation frame must evaluate: a loop that cannot close is a scene error.
     {
       Data data(m);
-      const int frames = std::max(1, int((m.end_time - m.start_time) * scene.fps));
+      // In double first: a long span times the frame rate may not fit an int.
+      const double wanted = (m.end_time - m.start_time) * scene.fps;
+      const int frames =
+          wanted >= kMaxCheckInstants ? int(kMaxCheckInstants) : std::max(1, int(wanted));
       for (int k = 0; k <= frames; ++k) {
         try {
           evaluate(m, data, m.start_time + (m.end_time - m.start_time) * k / frames);
@@ -183,10 +201,14 @@ int runEval(const std::vector<std::string>& words) {
         const Icr icr = planarIcr(s);
         if (scene.show.planar && i > 0) {
           os << ",\n      \"icr\": ";
-          if (icr.at_infinity)
-            os << "{\"at_infinity\": true, \"direction\": " << jsonVec(R_FI * icr.direction) << "}";
+          if (icr.at_rest)
+            os << "{\"at_rest\": true, \"at_infinity\": false}";
+          else if (icr.at_infinity)
+            os << "{\"at_rest\": false, \"at_infinity\": true, \"direction\": "
+               << jsonVec(R_FI * icr.direction) << "}";
           else
-            os << "{\"at_infinity\": false, \"position\": " << jsonVec(pos(icr.I_r_OC)) << "}";
+            os << "{\"at_rest\": false, \"at_infinity\": false, \"position\": "
+               << jsonVec(pos(icr.I_r_OC)) << "}";
         } else if (i > 0) {
           const ScrewAxis ax = screwAxis(s);
           os << ",\n      \"screw_axis\": {\"pure_translation\": "
@@ -250,7 +272,9 @@ int runEval(const std::vector<std::string>& words) {
         if (scene.show.planar) {
           const Icr icr = planarIcr(s);
           os << "    ICR                   "
-             << (icr.at_infinity ? "at infinity (pure translation)" : textVec(pos(icr.I_r_OC)))
+             << (icr.at_rest       ? "none (at rest)"
+                 : icr.at_infinity ? "at infinity (pure translation)"
+                                   : textVec(pos(icr.I_r_OC)))
              << "\n";
         }
       }

@@ -1,10 +1,30 @@
 #include "kinematics/coordinates.hpp"
 
 #include <array>
+#include <cmath>
+#include <sstream>
 
 #include "kinematics/mobile_bases.hpp"
+#include "kinematics/scene.hpp"
 
 namespace kinviz {
+
+namespace {
+
+bool isFinite(const Jet& q) {
+  return std::isfinite(q.v) && std::isfinite(q.d) && std::isfinite(q.dd);
+}
+
+// A motion that is not finite at t (a pole, an overflowing spline) is an input error at the
+// place where the motion is written.
+[[noreturn]] void notFinite(const Model& model, const Coordinate& c, const Jet& q, double t) {
+  std::ostringstream os;
+  os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v << ", rate "
+     << q.d << ", acceleration " << q.dd << ")";
+  throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
+}
+
+}  // namespace
 
 // Every coordinate at time t except the Solved ones (left as they are in data.q).
 void evaluateCoordinates(const Model& model, Data& data, double t) {
@@ -36,6 +56,10 @@ void evaluateCoordinates(const Model& model, Data& data, double t) {
     const Jet src =
         c.link.base >= 0 ? signals[c.link.base][c.link.signal] : data.q[c.link.coordinate];
     data.q[i] = c.link.scale * src + Jet::constant(c.link.offset);
+  }
+  for (std::size_t i = 0; i < model.coordinates.size(); ++i) {
+    if (model.coordinates[i].kind != MotionKind::Solved && !isFinite(data.q[i]))
+      notFinite(model, model.coordinates[i], data.q[i], t);
   }
 }
 

@@ -9,7 +9,9 @@
 namespace kinviz {
 
 /// Sets every coordinate of data.q to its motion at time t except the Solved ones (left as
-/// they are); advances the mobile bases' caches.
+/// they are); advances the mobile bases' caches. Throws EvaluationError (scene.hpp) at the
+/// motion's place when a coordinate is not finite at t, or when t is beyond a mobile base's
+/// limit (mobile_bases.hpp).
 void evaluateCoordinates(const Model& model, Data& data, double t);
 
 }  // namespace kinviz

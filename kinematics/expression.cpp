@@ -61,6 +61,7 @@ using Instruction = Expression::Instruction;
 
 constexpr int kMaxStack = 64;     // evaluation stack slots (on the C++ stack, no allocation)
 constexpr int kMaxNesting = 200;  // parser recursion depth
+constexpr double kDegree = std::numbers::pi / 180.0;  // the unit deg, in rad
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool isLeaf(Op op) {
@@ -261,7 +262,7 @@ const FunctionInfo* findFunction(std::string_view name) {
 }
 
 bool isReservedName(std::string_view name) {
-  return name == "t" || name == "pi" || name == "e";
+  return name == "t" || name == "pi" || name == "e" || name == "deg";
 }
 
 std::string_view opName(Op op) {
@@ -407,8 +408,9 @@ class ExpressionParser {
   Expression parse() {
     skipSpace();
     if (pos_ == text_.size()) fail(pos_, "empty expression, expected a number, name or '('");
-    parseSum();
+    const std::size_t start = parseSum();
     skipSpace();
+    parseDegreeSuffix(start);
     if (pos_ != text_.size()) failTrailing();
 
     Expression e;
@@ -436,6 +438,20 @@ class ExpressionParser {
  private:
   // Every parse function emits the code of one sub-expression at the end of code_ and returns
   // the index where it starts.
+
+  // A trailing unit "deg" or "°" after the whole expression: multiply it by pi/180.
+  void parseDegreeSuffix(std::size_t start) {
+    const std::string_view rest = text_.substr(pos_);
+    std::size_t length = 0;
+    if (rest.substr(0, 3) == "deg" && (rest.size() == 3 || !isNameChar(rest[3]))) length = 3;
+    if (rest.substr(0, 2) == "\xC2\xB0") length = 2;  // U+00B0 DEGREE SIGN in UTF-8
+    if (length == 0) return;
+    const int column = columnAt(pos_);
+    pos_ += length;
+    skipSpace();
+    emitConst(kDegree, column);
+    emitBinary(Op::kMul, start, code_.size() - 1, column);
+  }
 
   std::size_t parseSum() {
     const std::size_t start = parseProduct();
@@ -560,14 +576,18 @@ class ExpressionParser {
     }
     if (isReservedName(name)) {
       if (lookup_ && lookup_(name).has_value()) {
-        fail(begin, "'" + std::string(name) +
-                        "' is reserved (t is time, pi and e are constants) but is also a scene "
-                        "parameter; rename the parameter");
+        fail(begin,
+             "'" + std::string(name) +
+                 "' is reserved (t is time, pi, e and deg are constants) but is also a scene "
+                 "parameter; rename the parameter");
       }
       if (name == "t") {
         code_.push_back({0.0, column, Op::kTime});
       } else {
-        emitConst(name == "pi" ? std::numbers::pi : std::numbers::e, column);
+        emitConst(name == "pi"  ? std::numbers::pi
+                  : name == "e" ? std::numbers::e
+                                : kDegree,
+                  column);
       }
       return;
     }
@@ -588,6 +608,8 @@ class ExpressionParser {
     }
     std::vector<std::string> candidates = knownNames_;
     candidates.insert(candidates.end(), {"t", "pi", "e"});
+    if (std::find(candidates.begin(), candidates.end(), "deg") == candidates.end())
+      candidates.emplace_back("deg");
     const std::string suggestion = closestName(name, candidates).value_or("");
     if (!suggestion.empty()) {
       fail(begin, "unknown name '" + std::string(name) + "' (did you mean '" + suggestion + "'?)");

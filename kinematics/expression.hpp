@@ -4,17 +4,22 @@
 // evaluated to a Jet (value and exact first and second time derivatives, forward-mode AD).
 //
 // Grammar (lowest to highest precedence):
+//   expression := sum unit?
+//   unit    := 'deg' | '°'                  degrees: the whole expression times pi/180, so
+//                                           "30 deg", "30deg", "90°" and "(1 + 2) deg" read
+//                                           as degrees; elsewhere write "*deg" (30*deg)
 //   sum     := product (('+' | '-') product)*
 //   product := signed (('*' | '/') signed)*
 //   signed  := ('-' | '+') signed | power
 //   power   := primary ('^' signed)?        right-associative, binds tighter than unary minus:
 //                                           -2^2 = -4, 2^3^2 = 2^9, 2^-1 = 0.5
 //   primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
-// Numbers: 123, 1.5, 1e-3, .5, 5.  Names: t (time), pi, e (these three are reserved), and the
-// scene parameters given at parse time. Functions: sin cos tan asin acos atan atan2(y, x) sinh
-// cosh tanh sqrt exp log abs sign min(a, b) max(a, b) pow(a, b) floor(x) mod(x, y) (floored:
-// the sign of y) clamp(x, lo, hi). floor and mod are piecewise: their derivatives are those of
-// the piece (floor: 0; mod(a, b): a - k b with k = floor(a / b)).
+// Numbers: 123, 1.5, 1e-3, .5, 5.  Names: t (time), pi, e, deg (= pi/180; these four are
+// reserved), and the scene parameters given at parse time (a parameter "adeg" is just a name).
+// Functions: sin cos tan asin acos atan atan2(y, x) sinh cosh tanh sqrt exp log abs sign min(a, b)
+// max(a, b) pow(a, b) floor(x) mod(x, y) (floored: the sign of y) clamp(x, lo, hi). floor and mod
+// are piecewise: their derivatives are those of the piece (floor: 0; mod(a, b): a - k b with k =
+// floor(a / b)).
 //
 // Parameters are bound when parsing and folded into constants together with every constant
 // sub-expression; to change a parameter, parse the text again.

@@ -8,7 +8,12 @@ Icr planarIcr(const Eigen::Vector3d& I_r_OP, const Eigen::Vector3d& I_v_P,
               const Eigen::Vector3d& I_omega) {
   Icr icr;
   const double w2 = I_omega.squaredNorm();
-  if (std::sqrt(w2) <= kIcrOmegaEpsilon) {
+  const double w = std::sqrt(w2), v = I_v_P.norm();
+  if (w == 0.0 && v == 0.0) {
+    icr.at_rest = true;
+    return icr;
+  }
+  if (w * (I_r_OP.norm() + 1.0) <= kIcrRelativeTolerance * v) {
     icr.at_infinity = true;
     const Eigen::Vector3d perp(-I_v_P.y(), I_v_P.x(), 0.0);
     const double n = perp.norm();
@@ -55,7 +60,7 @@ Centrodes sampleCentrodes(const Model& model, Data& data, int frame, int relativ
     const NodeState ref = frameState(model, data, relative_to);
     const NodeState body = frameState(model, data, frame);
     const Icr icr = relativeIcr(ref, body);
-    if (icr.at_infinity) continue;
+    if (icr.at_infinity || icr.at_rest) continue;
     out.times.push_back(t);
     out.fixed.push_back(ref.R_IN.transpose() * (icr.I_r_OC - ref.I_r_ON));
     out.moving.push_back(body.R_IN.transpose() * (icr.I_r_OC - body.I_r_ON));

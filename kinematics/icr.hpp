@@ -9,16 +9,24 @@
 
 namespace kinviz {
 
-/// Instantaneous centre of rotation. When the angular velocity vanishes the motion is a pure
-/// translation and the ICR is at infinity, in the direction perpendicular to the velocity.
+/// Instantaneous centre of rotation. When the angular velocity vanishes (relative to the
+/// velocities involved, see kIcrRelativeTolerance) the motion is a pure translation and the ICR
+/// is at infinity, in the direction perpendicular to the velocity; a body with no angular
+/// velocity and no velocity is at rest and has no ICR.
 struct Icr {
+  bool at_rest = false;  ///< omega = 0 and v = 0: every point is an ICR; neither field is set
   bool at_infinity = false;
   Eigen::Vector3d I_r_OC = Eigen::Vector3d::Zero();     ///< the ICR, when finite (z = that of P)
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< at infinity: unit, perpendicular to v
 };
 
-/// Angular speeds below this (rad/s) count as zero: the ICR is at infinity.
+/// Angular speeds below this (rad/s) count as zero for the screw axis: a pure translation.
 inline constexpr double kIcrOmegaEpsilon = 1e-9;
+
+/// The planar ICR is at infinity when it would lie farther from P than 1e12 times the scene
+/// scale |r_P| + 1 m: |omega| (|r_P| + 1 m) <= 1e-12 |v_P|. The test scales with the velocities,
+/// so a slowly turning body (5e-10 rad/s about a fixed pivot) still has its ICR at the pivot.
+inline constexpr double kIcrRelativeTolerance = 1e-12;
 
 /// ICR of a body in planar motion from one of its points: r_ICR = r_P + (omega x v_P) / |omega|^2.
 Icr planarIcr(const Eigen::Vector3d& I_r_OP, const Eigen::Vector3d& I_v_P,
@@ -45,7 +53,7 @@ ScrewAxis screwAxis(const NodeState& state);
 
 /// The two centrodes of a body (frame) relative to another (or I, relative = 0): the fixed
 /// centrode is the ICR in the reference frame over time, the moving centrode the ICR in the
-/// body's own frame. Samples at infinity are left out.
+/// body's own frame. Samples at infinity or at rest are left out.
 struct Centrodes {
   std::vector<double> times;
   std::vector<Eigen::Vector3d> fixed;   ///< in the reference frame's coordinates

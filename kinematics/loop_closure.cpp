@@ -8,6 +8,7 @@
 #include "kinematics/coordinates.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/scene.hpp"
 
 namespace kinviz {
 
@@ -115,7 +116,17 @@ void closeLoops(const Model& model, Data& data, double t) {
   const std::vector<int> solved = solvedCoordinates(model);
   if (solved.empty()) return;
   const double h = model.continuation_step, t0 = model.start_time;
-  const long target = static_cast<long>(std::floor((t - t0) / h));
+  const double steps = std::floor((t - t0) / h);
+  if (!(std::abs(steps) <= double(kMaxContinuationSteps))) {
+    std::ostringstream os;
+    os << "loop '" << model.loops.front().name << "' cannot be closed at t = " << t
+       << " s: the loop solver follows the mechanism in steps of " << h << " s from the start time "
+       << t0 << " s, at most " << double(kMaxContinuationSteps) << " steps ("
+       << double(kMaxContinuationSteps) * h << " s, see docs/limits.md)";
+    const SourceLocation& at = model.loops.front().where;
+    throw EvaluationError(model.source, at.line, at.column, os.str());
+  }
+  const long target = static_cast<long>(steps);
   const long dir = target >= 0 ? 1 : -1;
   const long goal = target >= 0 ? target : target + 1;
   Eigen::VectorXd x(solved.size());

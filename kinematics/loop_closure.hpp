@@ -25,6 +25,10 @@ class LoopError : public std::runtime_error {
   double time_;
 };
 
+/// At most this many continuation steps from the start time (1000 s at the default step of
+/// 10 ms, about 0.3 s of work); beyond, closeLoops throws EvaluationError (docs/limits.md).
+inline constexpr long kMaxContinuationSteps = 100'000;
+
 /// Leaves every coordinate of data.q at time t, the Solved ones closing the loops with their
 /// rates and accelerations (data.nodes are then stale: run forwardKinematics). Throws LoopError
 /// when a loop cannot close.

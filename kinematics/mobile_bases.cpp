@@ -1,6 +1,9 @@
 #include "kinematics/mobile_bases.hpp"
 
 #include <cmath>
+#include <sstream>
+
+#include "kinematics/scene.hpp"
 
 namespace kinviz {
 
@@ -40,12 +43,54 @@ BaseState rk4Step(const MobileBase& base, const BaseState& s, double t, double h
   return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
+// sin(x) / x, also near 0.
+double sinc(double x) {
+  if (std::abs(x) < 1e-4) return 1.0 - x * x / 6.0;  // next term x^4/120 < 1e-18
+  return std::sin(x) / x;
+}
+
+// Constant inputs: the exact state at t. The base moves on a circular arc (a line when
+// omega = 0): theta = theta0 + omega tau, and the chord from the start is
+// v tau sinc(omega tau / 2) along the mean heading theta0 + omega tau / 2.
+BaseState exactBase(const Model& model, const MobileBase& base, double t) {
+  const double tau = t - model.start_time;
+  const double ua = base.input_a.value(0.0), ub = base.input_b.value(0.0);
+  double v = 0.0, omega = 0.0, wa = 0.0, wb = 0.0;
+  if (base.kind == MobileBase::Kind::DiffDrive) {
+    v = base.wheel_radius * (ua + ub) / 2.0;
+    omega = base.wheel_radius * (ub - ua) / base.track;
+    wa = ua;
+    wb = ub;
+  } else {
+    v = ua;
+    omega = v * std::tan(ub) / base.wheelbase;
+    wa = v / base.wheel_radius;
+    wb = v / (base.wheel_radius * std::cos(ub));
+  }
+  const double half = 0.5 * omega * tau, chord = v * tau * sinc(half);
+  const double heading = base.initial(2) + half;
+  BaseState s;
+  s << base.initial(0) + chord * std::cos(heading), base.initial(1) + chord * std::sin(heading),
+      base.initial(2) + omega * tau, wa * tau, wb * tau;
+  return s;
+}
+
 // State at time t: from the cached grid point (or the start) along the fixed grid, then one
 // partial step. Stepping goes backwards for t before the start time.
 BaseState integrateBase(const Model& model, const MobileBase& base, Data::BaseCache& cache,
                         double t) {
   const double h = model.integration_step, t0 = model.start_time;
-  const long target = static_cast<long>(std::floor((t - t0) / h));
+  const double steps = std::floor((t - t0) / h);
+  if (!(std::abs(steps) <= double(kMaxIntegrationSteps))) {
+    std::ostringstream os;
+    os << "mobile base '" << base.name << "' cannot be evaluated at t = " << t
+       << " s: its inputs vary with time, so it is integrated in steps of " << h
+       << " s from the start time " << t0 << " s, at most " << double(kMaxIntegrationSteps)
+       << " steps (" << double(kMaxIntegrationSteps) * h
+       << " s; constant inputs have no limit, see docs/limits.md)";
+    throw EvaluationError(model.source, base.where.line, base.where.column, os.str());
+  }
+  const long target = static_cast<long>(steps);
   const long dir = target >= 0 ? 1 : -1;
   const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
   BaseState s;
@@ -74,7 +119,8 @@ BaseState integrateBase(const Model& model, const MobileBase& base, Data::BaseCa
 // rates come from the inputs exactly (no differencing of the integrated positions).
 void mobileBaseSignals(const Model& model, const MobileBase& base, Data::BaseCache& cache, double t,
                        Jet out[MobileBase::SignalCount]) {
-  const BaseState s = integrateBase(model, base, cache, t);
+  const bool constant = !base.input_a.dependsOnTime() && !base.input_b.dependsOnTime();
+  const BaseState s = constant ? exactBase(model, base, t) : integrateBase(model, base, cache, t);
   const Jet ua = base.input_a.evaluate(t), ub = base.input_b.evaluate(t);
   Jet v, omega, wa, wb;
   if (base.kind == MobileBase::Kind::DiffDrive) {

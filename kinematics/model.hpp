@@ -18,6 +18,12 @@
 
 namespace kinviz {
 
+/// Where something was written in the scene file (1-based), for errors found while evaluating.
+struct SourceLocation {
+  int line = 1;
+  int column = 1;
+};
+
 // ---------------------------------------------------------------------------------------------
 // Coordinates and their motion
 // ---------------------------------------------------------------------------------------------
@@ -48,6 +54,7 @@ struct Coordinate {
   std::optional<Expression> expression;
   std::optional<Keyframes> keyframes;
   LinkSource link;
+  SourceLocation where;  ///< where its motion (or its joint) is written
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -121,6 +128,7 @@ struct LoopConstraint {
   int frame_b = 0;
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   std::vector<int> components{0, 1};
+  SourceLocation where;  ///< the scene's list of loops
 };
 
 /// A nonholonomic platform whose planar pose (x, y, theta) and wheel angles are integrated
@@ -140,6 +148,7 @@ struct MobileBase {
   double track = 0.5;                                 ///< DiffDrive: distance between the wheels
   double wheelbase = 1.0;                             ///< Bicycle: rear to front axle
   Eigen::Vector3d initial = Eigen::Vector3d::Zero();  ///< x, y, theta at the start time
+  SourceLocation where;                               ///< its joint in the scene file
   /// Signal names: DiffDrive x y theta left_wheel right_wheel; Bicycle x y theta rear_wheel
   /// front_wheel steer.
   static std::optional<Signal> signalByName(Kind kind, std::string_view name);
@@ -147,6 +156,7 @@ struct MobileBase {
 
 /// The fixed structure of a scene.
 struct Model {
+  std::string source;  ///< the scene file's name, for messages
   std::vector<Coordinate> coordinates;
   std::vector<Node> nodes;
   std::vector<Frame> frames;  ///< frames[0] is the inertial frame

@@ -31,6 +31,14 @@ class SceneError : public std::runtime_error {
   std::string message_;
 };
 
+/// A scene that cannot be evaluated at some time: a motion that is not finite there, or a time
+/// beyond a documented limit (docs/limits.md). what() is "file:line:col: message" at the
+/// scene element concerned; an input error like SceneError.
+class EvaluationError : public SceneError {
+ public:
+  using SceneError::SceneError;
+};
+
 using Rgba = std::array<float, 4>;
 
 /// Body shapes of the scene format.

@@ -4,8 +4,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/euler.hpp"
@@ -15,8 +17,6 @@
 namespace kinviz {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 class Builder {
  public:
@@ -30,9 +30,11 @@ class Builder {
     throw SceneError(source_, at.line, at.column, message);
   }
 
+  // The names an expression may use besides t, pi and e, sorted (for "did you mean").
   std::vector<std::string> parameterNames() const {
-    std::vector<std::string> names;
+    std::vector<std::string> names{"deg"};
     for (const auto& [k, v] : scene_.parameters) names.push_back(k);
+    std::sort(names.begin(), names.end());
     return names;
   }
 
@@ -44,23 +46,10 @@ class Builder {
 
   // Compiles the text as an expression; errors point at the column inside it.
   Expression expression(const SourceText& node, const std::string& what) const {
-    std::string src = node.text;
-    // "30 deg" and "30deg" read as degrees.
-    const auto degrees = [](std::string& s) {
-      for (const char* suffix : {" deg", "deg", "°"}) {
-        const std::string suf(suffix);
-        if (s.size() > suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0) {
-          s = "(" + s.substr(0, s.size() - suf.size()) + ")*(pi/180)";
-          return true;
-        }
-      }
-      return false;
-    };
-    const bool had_degrees = degrees(src);
     try {
       const auto& params = scene_.parameters;
       return Expression::parseWith(
-          src,
+          node.text,
           [&params](std::string_view name) -> std::optional<double> {
             const auto it = params.find(name);
             if (it == params.end()) return std::nullopt;
@@ -69,8 +58,7 @@ class Builder {
           parameterNames());
     } catch (const ExpressionError& e) {
       const int quote = node.quoted ? 1 : 0;  // quoted scalars start one column later
-      const int col =
-          node.at.column + quote + (had_degrees ? std::max(0, e.column() - 2) : e.column() - 1);
+      const int col = node.at.column + quote + e.column() - 1;
       throw SceneError(source_, node.at.line, col,
                        "in " + what + " '" + node.text + "': " + e.detail());
     }
@@ -199,7 +187,6 @@ class Builder {
 };
 
 void Builder::buildParameters() {
-  scene_.parameters["deg"] = kPi / 180.0;
   for (const auto& [key, value] : d_.parameters) {
     const std::string& name = key.text;
     double v;
@@ -317,6 +304,10 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
   const std::string what = "joint of frame '" + frame.name + "'";
   // The placement node (fixed), then the joint's elementary nodes.
   std::vector<Node> chain;
+  // Extrinsic intermediate frames: nodes hanging from the node before the rotations (parent
+  // -1), or from the previous side node (parent -2).
+  std::vector<Node> side;
+  std::size_t rotations_from = 0;  // index in chain of the first rotation node
   Node placement =
       makeNode(frame.name, parent_node, AxisJoint::Fixed, Eigen::Vector3d::UnitZ(), -1);
   placement.R_placement = R;
@@ -385,12 +376,26 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
       std::array<int, 3> coords{};
       for (int i = 0; i < 3; ++i)
         coords[i] = addCoordinate(names[k + i], mo[k + i], j.at, what + " motion");
+      rotations_from = chain.size();
       for (int i = 0; i < 3; ++i) {
         const int a = order[i];
         const std::string nname = i == 2 ? frame.name : frame.name + std::string(i + 1, '\'');
         Node n = makeNode(nname, -1, AxisJoint::Revolute, axisVector(seq.axes[a]), coords[a]);
-        n.is_frame = j.intermediate_frames && i < 2;
+        // Intrinsic: the nodes after the first and second rotation are the intermediate frames.
+        n.is_frame = j.intermediate_frames && seq.intrinsic && i < 2;
         chain.push_back(n);
+      }
+      if (j.intermediate_frames && !seq.intrinsic) {
+        // Extrinsic: after the first rotation R_a(q1), after the second R_b(q2) R_a(q1), both
+        // about the parent's fixed axes: side branches, not on the chain to the final frame.
+        const std::string once = frame.name + "'", twice = frame.name + "''";
+        side.push_back(makeNode(once, -1, AxisJoint::Revolute, axisVector(seq.axes[0]), coords[0]));
+        side.back().is_frame = true;
+        side.push_back(
+            makeNode(twice + ".b", -1, AxisJoint::Revolute, axisVector(seq.axes[1]), coords[1]));
+        side.push_back(
+            makeNode(twice, -2, AxisJoint::Revolute, axisVector(seq.axes[0]), coords[0]));
+        side.back().is_frame = true;
       }
       break;
     }
@@ -402,6 +407,16 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
           j.axis ? axisOrVector(*j.axis, what + " axis") : Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d along =
           j.along ? axisOrVector(*j.along, what + " along") : Eigen::Vector3d::UnitX();
+      // Rolling without slipping needs the direction of travel perpendicular to the axle.
+      const SourceLocation along_at = j.along ? j.along->at : j.at;
+      if (axis.cross(along).norm() < 1e-9)
+        fail(along_at, what +
+                           " along is parallel to its axis: the wheel would spin in place; "
+                           "expected a direction perpendicular to the axis");
+      if (std::abs(axis.dot(along)) > 1e-9)
+        fail(along_at, what +
+                           " along is not perpendicular to its axis: the wheel would slip; "
+                           "expected a direction perpendicular to the axis");
       const std::string cname = j.coordinate ? j.coordinate->text : frame.name + ".angle";
       const int angle = addCoordinate(cname, j.motion, j.at, what + " motion");
       // Contact point at -radius * (axis x along) from the centre: v_centre = omega x
@@ -470,8 +485,15 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
       m.nodes.push_back(n);
     }
     m.nodes.back().is_frame = true;
+    const std::size_t frame_node = m.nodes.size() - 1;
+    const int side_root = int(frame_node - chain.size() + rotations_from);
+    for (auto& n : side) {
+      n.parent = n.parent == -2 ? int(m.nodes.size()) - 1 : side_root;
+      m.nodes.push_back(n);
+    }
     // Intermediate frames of a spherical joint become frames of the scene too.
-    for (std::size_t i = m.nodes.size() - chain.size(); i + 1 < m.nodes.size(); ++i) {
+    for (std::size_t i = frame_node + 1 - chain.size(); i < m.nodes.size(); ++i) {
+      if (i == frame_node) continue;
       if (m.nodes[i].is_frame && m.frameIndex(m.nodes[i].name) < 0) {
         Frame inter;
         inter.name = m.nodes[i].name;
@@ -483,8 +505,18 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
         m.frames.push_back(inter);
       }
     }
+    frame.node = int(frame_node);
+    return;
   }
   frame.node = int(m.nodes.size()) - 1;
+}
+
+// The names of the intermediate frames a frame's joint adds (NAME' and NAME''), if any.
+std::vector<std::string> intermediateFrameNames(const FrameDescription& f) {
+  const JointDescription& j = f.joint;
+  if ((j.type != JointType::Spherical && j.type != JointType::Free) || !j.intermediate_frames)
+    return {};
+  return {f.name.text + "'", f.name.text + "''"};
 }
 
 void Builder::buildFrames() {
@@ -493,56 +525,112 @@ void Builder::buildFrames() {
   inertial.name = "I";
   inertial.label = "I";
   m.frames.push_back(inertial);
-  // Frames may be listed in any order: place each after its parent (a cycle is an error).
+  // Frames may be listed in any order: each is placed after its parent (a cycle is an error).
   const std::vector<FrameDescription>& pending = d_.frames;
+  const std::size_t n = pending.size();
+  // Every name a parent may refer to, with the frame that brings it (intermediate frames come
+  // with the frame whose joint adds them); n stands for I.
+  std::unordered_map<std::string, std::size_t> owner{{"I", n}};
   std::set<std::string> names{"I"};
-  for (const auto& f : pending) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const FrameDescription& f = pending[k];
     if (!names.insert(f.name.text).second)
       fail(f.name.at, "duplicate frame name '" + f.name.text + "'");
+    owner[f.name.text] = k;
   }
-  std::vector<bool> placed(pending.size(), false);
-  std::size_t remaining = pending.size();
-  while (remaining > 0) {
-    bool progress = false;
-    for (std::size_t k = 0; k < pending.size(); ++k) {
-      if (placed[k]) continue;
-      const FrameDescription& f = pending[k];
-      const std::string parent = f.parent ? f.parent->text : "I";
-      if (!names.count(parent)) {
-        std::vector<std::string> all;
-        for (const auto& nm : names)
-          if (nm != f.name.text) all.push_back(nm);
-        fail(f.parent->at, "frame '" + f.name.text + "' has parent '" + parent +
-                               "', which is not a frame" + didYouMean(parent, all));
-      }
-      const int parent_frame = m.frameIndex(parent);
-      if (parent_frame < 0) continue;
-      Frame frame;
-      frame.name = f.name.text;
-      frame.label = f.label ? f.label->text : frame.name;
-      frame.parent_frame = parent_frame;
-      const Eigen::Vector3d r = f.position
-                                    ? vec3(*f.position, "frame '" + frame.name + "' position")
-                                    : Eigen::Vector3d::Zero();
-      const Eigen::Matrix3d R = f.rotation
-                                    ? rotation(*f.rotation, "frame '" + frame.name + "' rotation")
-                                    : Eigen::Matrix3d::Identity();
-      addJoint(f, frame, m.frames[parent_frame].node, R, r);
-      m.frames.push_back(frame);
-      placed[k] = true;
-      --remaining;
-      progress = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (const std::string& inter : intermediateFrameNames(pending[k])) {
+      if (!names.insert(inter).second)
+        fail(pending[k].joint.at, "joint of frame '" + pending[k].name.text +
+                                      "' adds the intermediate frame '" + inter +
+                                      "', which is also the name of a declared frame; rename "
+                                      "that frame");
+      owner[inter] = k;
     }
-    if (!progress) {
+  }
+  // The placement order is that of repeated scans in file order that place every frame whose
+  // parent is placed: scan(f) = scan(parent), plus one when the parent comes later in the file.
+  // Computed along the parent chains in linear time; unknown parents fail in the first scan,
+  // frames not reachable from I (a cycle) after all others.
+  constexpr long kUnknownParent = 1, kUnreached = std::numeric_limits<long>::max();
+  std::vector<std::size_t> parent(n, n);
+  std::vector<bool> unknown(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!pending[k].parent) continue;
+    const auto it = owner.find(pending[k].parent->text);
+    if (it == owner.end()) {
+      unknown[k] = true;
+    } else {
+      parent[k] = it->second;
+    }
+  }
+  std::vector<long> scan(n, 0);  // 0: not yet known
+  std::vector<bool> on_walk(n, false);
+  std::vector<std::size_t> walk;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t cur = k;
+    walk.clear();
+    while (scan[cur] == 0 && !on_walk[cur] && !unknown[cur] && parent[cur] != n) {
+      on_walk[cur] = true;
+      walk.push_back(cur);
+      cur = parent[cur];
+    }
+    if (scan[cur] == 0) {
+      if (unknown[cur]) {
+        scan[cur] = kUnknownParent;  // fails when reached, in the first scan
+      } else if (parent[cur] == n) {
+        scan[cur] = 1;
+      } else {
+        scan[cur] = kUnreached;  // on a cycle
+      }
+    }
+    for (auto w = walk.rbegin(); w != walk.rend(); ++w) {
+      if (*w == cur && scan[cur] != 0) continue;
+      const long ps = unknown[parent[*w]] ? kUnreached : scan[parent[*w]];
+      scan[*w] = ps == kUnreached ? kUnreached : ps + (parent[*w] > *w ? 1 : 0);
+    }
+    for (const std::size_t w : walk) on_walk[w] = false;
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return scan[a] < scan[b]; });
+  std::unordered_map<std::string, int> frame_index{{"I", 0}};
+  for (const std::size_t k : order) {
+    const FrameDescription& f = pending[k];
+    if (unknown[k]) {
+      const std::string& parent_name = f.parent->text;
+      std::vector<std::string> all;
+      for (const auto& nm : names)
+        if (nm != f.name.text) all.push_back(nm);
+      fail(f.parent->at, "frame '" + f.name.text + "' has parent '" + parent_name +
+                             "', which is not a frame" + didYouMean(parent_name, all));
+    }
+    if (scan[k] == kUnreached) {
       std::string cycle;
-      std::size_t first = pending.size();
-      for (std::size_t k = 0; k < pending.size(); ++k) {
-        if (placed[k]) continue;
-        if (first == pending.size()) first = k;
-        cycle += (cycle.empty() ? "'" : ", '") + pending[k].name.text + "'";
+      std::size_t first = n;
+      for (std::size_t u = 0; u < n; ++u) {
+        if (scan[u] != kUnreached) continue;
+        if (first == n) first = u;
+        cycle += (cycle.empty() ? "'" : ", '") + pending[u].name.text + "'";
       }
       fail(pending[first].parent->at, "frames " + cycle + " form a cycle of parents");
     }
+    const int parent_frame = frame_index.at(f.parent ? f.parent->text : "I");
+    Frame frame;
+    frame.name = f.name.text;
+    frame.label = f.label ? f.label->text : frame.name;
+    frame.parent_frame = parent_frame;
+    const Eigen::Vector3d r = f.position ? vec3(*f.position, "frame '" + frame.name + "' position")
+                                         : Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d R = f.rotation
+                                  ? rotation(*f.rotation, "frame '" + frame.name + "' rotation")
+                                  : Eigen::Matrix3d::Identity();
+    const std::size_t before = m.frames.size();
+    addJoint(f, frame, m.frames[parent_frame].node, R, r);
+    for (std::size_t i = before; i < m.frames.size(); ++i) frame_index[m.frames[i].name] = int(i);
+    frame_index[frame.name] = int(m.frames.size());
+    m.frames.push_back(frame);
   }
 }
 
@@ -638,7 +726,16 @@ void Builder::buildBodies() {
 }
 
 void Builder::buildLoops() {
-  if (!d_.has_loops) return;
+  if (!d_.has_loops) {
+    const std::vector<Coordinate>& cs = scene_.model.coordinates;
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      if (cs[i].kind == MotionKind::Solved)
+        fail(coordinate_at_[i], "coordinate '" + cs[i].name +
+                                    "' is marked {solve: ...} but the scene has no loops; "
+                                    "expected a loops: list whose equations determine it");
+    }
+    return;
+  }
   for (const LoopDescription& l : d_.loops) {
     LoopConstraint loop;
     loop.name = l.name;
@@ -772,6 +869,11 @@ Scene Builder::build() {
                            didYouMean(o.name, names));
     }
   }
+  Model& m = scene_.model;
+  m.source = source_;
+  for (std::size_t i = 0; i < m.coordinates.size(); ++i) m.coordinates[i].where = coordinate_at_[i];
+  for (std::size_t i = 0; i < m.bases.size(); ++i) m.bases[i].where = base_at_[i];
+  for (LoopConstraint& l : m.loops) l.where = d_.loops_at;
   checkMotions();
   // A loop that cannot close at the start is an input error too: say so now.
   if (!scene_.model.loops.empty()) {

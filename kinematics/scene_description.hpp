@@ -19,12 +19,6 @@
 
 namespace kinviz {
 
-/// Where something was written in the scene file (1-based).
-struct SourceLocation {
-  int line = 1;
-  int column = 1;
-};
-
 /// A scalar as written: a number or expression (compiled by the builder) or a name.
 struct SourceText {
   std::string text;

@@ -413,8 +413,8 @@ void YamlReader::readParameters(const YAML::Node& node) {
   if (!node.IsMap()) fail(node, "parameters must be a mapping of names to numbers");
   for (const auto& kv : node) {
     const std::string name = kv.first.as<std::string>();
-    if (name == "t" || name == "pi" || name == "e")
-      fail(kv.first, "parameter name '" + name + "' is reserved (t, pi and e are built in)");
+    if (name == "t" || name == "pi" || name == "e" || name == "deg")
+      fail(kv.first, "parameter name '" + name + "' is reserved (t, pi, e and deg are built in)");
     scene_.parameters.push_back({SourceText{name, location(kv.first), kv.first.Tag() == "!"},
                                  scalar(kv.second, "parameter '" + name + "'")});
   }

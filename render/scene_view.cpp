@@ -159,7 +159,7 @@ SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options)
       const auto [frame, rel] = show.centrodes[i];
       const NodeState ref = frameState(m, data_, rel), body = frameState(m, data_, frame);
       const Icr icr = relativeIcr(ref, body);
-      centrode_valid[i].push_back(!icr.at_infinity);
+      centrode_valid[i].push_back(!icr.at_infinity && !icr.at_rest);
       centrode_fixed[i].push_back(ref.R_IN.transpose() * (icr.I_r_OC - ref.I_r_ON));
       centrode_moving[i].push_back(body.R_IN.transpose() * (icr.I_r_OC - body.I_r_ON));
     }
@@ -644,7 +644,9 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
     for (int f : show.icr) {
       const NodeState s = frameState(m, data, f);
       const Icr icr = planarIcr(s);
-      if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far || !onScreen(icr.I_r_OC)) continue;
+      if (icr.at_infinity || icr.at_rest || (icr.I_r_OC - centre).norm() > far ||
+          !onScreen(icr.I_r_OC))
+        continue;
       Marker mk;
       mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);
       mk.color = pal.icr;
@@ -673,7 +675,8 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       for (std::size_t j = i + 1; j < bodies.size(); ++j) {
         const Icr icr = relativeIcr(frameState(m, data, bodies[i]), frameState(m, data, bodies[j]));
-        if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far || !onScreen(icr.I_r_OC))
+        if (icr.at_infinity || icr.at_rest || (icr.I_r_OC - centre).norm() > far ||
+            !onScreen(icr.I_r_OC))
           continue;
         Marker mk;
         mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);

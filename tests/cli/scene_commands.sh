@@ -49,6 +49,17 @@ PY
 else
   fail "eval two_link --json exited $?: $(cat "$tmp/err")"
 fi
+# Names with control characters (newline, tab, NUL, 0x01, 0x7f) and quotes stay valid JSON.
+printf '%s\n' 'name: "a\nb\tc\0d\x01e\x7f\"q\\"' 'frames:' '  - name: "F\nG"' \
+  'points:' '  - {name: "P\0", frame: "F\nG"}' >"$tmp/names.yaml"
+"$kinviz" eval "$tmp/names.yaml" --json >"$tmp/names.json" 2>"$tmp/err" ||
+  fail "eval --json of control-character names exited $?: $(cat "$tmp/err")"
+python3 - "$tmp/names.json" <<'PY' || fail "eval --json with control characters: $(cat "$tmp/names.json")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["scene"] == "a\nb\tc\0d\x01e\x7f\"q\\", repr(d["scene"])
+assert "F\nG" in d["frames"] and "P\0" in d["points"], (d["frames"].keys(), d["points"].keys())
+PY
 "$kinviz" eval two_link --time 0.5 >"$tmp/eval.txt" 2>"$tmp/err" || fail "eval text exited $?"
 grep -q "theta1" "$tmp/eval.txt" || fail "eval text lacks the coordinates"
 

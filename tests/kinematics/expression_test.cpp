@@ -497,3 +497,33 @@ TEST(ExpressionPiecewise, FloorModClamp) {
   EXPECT_EQ(kinviz::Expression::parse("clamp(1, 2, 3)").instructionCount(), 1u);
   EXPECT_THROW(kinviz::Expression::parse("clamp(t, 1)"), kinviz::ExpressionError);
 }
+
+namespace kinviz {
+namespace {
+
+// `deg` is a unit of the grammar and a reserved constant, not a suffix stripped from the text.
+TEST(Expression, DegreesAreAUnitAndAConstant) {
+  const double deg = std::numbers::pi / 180.0;
+  const std::vector<std::pair<std::string, double>> cases = {
+      {"30*deg", 30 * deg},     {"30 deg", 30 * deg},         {"30deg", 30 * deg},
+      {"-90deg", -90 * deg},    {"(10 + 20) deg", 30 * deg},  {"1 + 2 deg", 3 * deg},
+      {"90\xC2\xB0", 90 * deg}, {"2*deg + 1", 2 * deg + 1.0}, {"deg", deg},
+  };
+  for (const auto& [text, value] : cases)
+    EXPECT_DOUBLE_EQ(Expression::parse(text).value(0.0), value) << text;
+  // A trailing deg converts a motion and its derivatives.
+  const Jet j = Expression::parse("30*t deg").evaluate(2.0);
+  EXPECT_DOUBLE_EQ(j.v, 60 * deg);
+  EXPECT_DOUBLE_EQ(j.d, 30 * deg);
+  // A parameter whose name ends in deg is a name like any other.
+  EXPECT_EQ(Expression::parse("adeg", {{"adeg", 5.0}}).value(0.0), 5.0);
+  EXPECT_DOUBLE_EQ(Expression::parse("adeg deg", {{"adeg", 5.0}}).value(0.0), 5 * deg);
+  EXPECT_THROW(Expression::parse("a", {{"adeg", 5.0}}), ExpressionError);
+  // deg is reserved, and a unit only at the end.
+  EXPECT_THROW(Expression::parse("deg", {{"deg", 2.0}}), ExpressionError);
+  EXPECT_THROW(Expression::parse("30 deg + 1"), ExpressionError);
+  EXPECT_THROW(Expression::parse("30 degx"), ExpressionError);
+}
+
+}  // namespace
+}  // namespace kinviz

@@ -37,15 +37,34 @@ TEST(Icr, PureTranslationIsAtInfinityPerpendicularToVelocity) {
       planarIcr(Eigen::Vector3d(1, 2, 0), Eigen::Vector3d(3, 4, 0), Eigen::Vector3d::Zero());
   EXPECT_TRUE(icr.at_infinity);
   EXPECT_EIGEN_NEAR(icr.direction, Eigen::Vector3d(-0.8, 0.6, 0), 1e-15);
-  // At rest: at infinity with no direction.
+  EXPECT_FALSE(icr.at_rest);
+  // At rest: reported as such, neither at infinity nor anywhere.
   const Icr rest =
-      planarIcr(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  EXPECT_TRUE(rest.at_infinity);
-  EXPECT_EIGEN_NEAR(rest.direction, Eigen::Vector3d::Zero(), 0.0);
-  // Just below the threshold still counts as translation.
-  EXPECT_TRUE(planarIcr(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
-                        Eigen::Vector3d(0, 0, 0.5 * kIcrOmegaEpsilon))
-                  .at_infinity);
+      planarIcr(Eigen::Vector3d(0.5, 0.2, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  EXPECT_TRUE(rest.at_rest);
+  EXPECT_FALSE(rest.at_infinity);
+  // The cut-off is relative: an ICR 1e12 scene scales away counts as translation ...
+  const Eigen::Vector3d P(1, 2, 0), v(3, 4, 0);
+  const double scale = P.norm() + 1.0;
+  EXPECT_TRUE(planarIcr(P, v, Eigen::Vector3d(0, 0, 0.9e-12 * v.norm() / scale)).at_infinity);
+  EXPECT_FALSE(planarIcr(P, v, Eigen::Vector3d(0, 0, 1.1e-12 * v.norm() / scale)).at_infinity);
+}
+
+TEST(Icr, SlowRotationAboutAPivotHasItsIcrAtThePivot) {
+  // A link pivoted at (0.5, 0.2) turning at 5e-10 rad/s: its tip at (1.5, 0.2) moves with
+  // v = omega x (tip - pivot); the ICR is the pivot, however slow the turn.
+  const Eigen::Vector3d pivot(0.5, 0.2, 0), tip(1.5, 0.2, 0);
+  for (const double w : {5e-10, 1e-15, 3.0}) {
+    const Eigen::Vector3d omega(0, 0, w);
+    const Icr icr = planarIcr(tip, omega.cross(tip - pivot), omega);
+    ASSERT_FALSE(icr.at_infinity) << w;
+    ASSERT_FALSE(icr.at_rest) << w;
+    EXPECT_EIGEN_NEAR(icr.I_r_OC, pivot, 1e-15);
+    // From the pivot itself (v = 0): the pivot.
+    const Icr at_pivot = planarIcr(pivot, Eigen::Vector3d::Zero(), omega);
+    ASSERT_FALSE(at_pivot.at_infinity || at_pivot.at_rest) << w;
+    EXPECT_EIGEN_NEAR(at_pivot.I_r_OC, pivot, 0.0);
+  }
 }
 
 TEST(Icr, RelativeIcrIsWhereBothVelocitiesAgree) {

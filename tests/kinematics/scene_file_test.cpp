@@ -168,13 +168,39 @@ TEST(SceneFile, ExpressionErrorsPointInsideTheExpression) {
       "parameters:\n"
       "  k: '2*(3 + )'\n",
       3, 14, {"parameter 'k'"});
-  // With a degree suffix: "3*pii deg" is rewritten internally, the column still points at 'pii'.
+  // With a degree unit: the column points at 'pii'.
   expectError(
       "name: x\n"
       "frames:\n"
       "  - name: A\n"
       "    rotation: {axis: z, angle: \"3*pii deg\"}\n",
       4, 35, {"pii", "did you mean 'pi'"});
+}
+
+TEST(SceneFile, DegreesAreAUnitNotASuffixOfTheText) {
+  const Scene s = parseScene(
+      "name: x\n"
+      "parameters: {adeg: 0.5}\n"
+      "frames:\n"
+      "  - name: A\n"
+      "    rotation: {axis: z, angle: 30*deg}\n"
+      "    joint: {type: revolute, coordinate: qa, motion: adeg}\n"
+      "  - name: B\n"
+      "    rotation: {axis: z, angle: 30 deg}\n",
+      "test.yaml");
+  const Model& m = s.model;
+  Data d(m);
+  evaluate(m, d, 0.0);
+  EXPECT_EQ(d.q[std::size_t(m.coordinateIndex("qa"))].v, 0.5);  // 0.5 rad, not 0.5 deg
+  const Eigen::Matrix3d Rz30 = Eigen::AngleAxisd(kPi / 6, Eigen::Vector3d::UnitZ()).matrix();
+  EXPECT_EIGEN_NEAR(frameState(m, d, m.frameIndex("A")).R_IN,
+                    Eigen::AngleAxisd(kPi / 6 + 0.5, Eigen::Vector3d::UnitZ()).matrix(), 1e-15);
+  EXPECT_EIGEN_NEAR(frameState(m, d, m.frameIndex("B")).R_IN, Rz30, 1e-15);
+  expectError(
+      "name: x\n"
+      "parameters:\n"
+      "  deg: 2\n",
+      3, 3, {"parameter name 'deg' is reserved"});
 }
 
 TEST(SceneFile, NonFiniteValues) {
