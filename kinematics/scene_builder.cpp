@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/euler.hpp"
@@ -184,6 +185,7 @@ class Builder {
   std::vector<PendingFollow> follows_;
   std::vector<SourceLocation> coordinate_at_;  ///< where each coordinate's motion is written
   std::vector<SourceLocation> base_at_;        ///< the joint of each mobile base
+  std::unordered_set<std::string> coordinate_names_, point_names_;
 };
 
 void Builder::buildParameters() {
@@ -260,7 +262,7 @@ void Builder::applyMotion(Coordinate& c, const MotionDescription& motion, const 
 
 int Builder::addCoordinate(const std::string& name, const MotionDescription& motion,
                            const SourceLocation& where, const std::string& what) {
-  if (scene_.model.coordinateIndex(name) >= 0)
+  if (!coordinate_names_.insert(name).second)
     fail(where, "duplicate coordinate name '" + name + "'");
   scene_.model.coordinates.push_back({});
   coordinate_at_.push_back(motion.given ? motion.at : where);
@@ -429,6 +431,7 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
       travel.kind = MotionKind::Linked;
       travel.link.coordinate = angle;
       travel.link.scale = sign * radius;
+      coordinate_names_.insert(travel.name);
       m.coordinates.push_back(travel);
       coordinate_at_.push_back(j.at);
       chain.push_back(makeNode(frame.name + ".travel", -1, AxisJoint::Prismatic, along,
@@ -463,6 +466,7 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
         c.kind = MotionKind::Linked;
         c.link.base = b;
         c.link.signal = i;
+        coordinate_names_.insert(c.name);
         m.coordinates.push_back(c);
         coordinate_at_.push_back(j.at);
         chain.push_back(makeNode(i == 2 ? frame.name : frame.name + "." + names[i], -1,
@@ -676,7 +680,7 @@ void Builder::buildPoints() {
   for (const PointDescription& p : d_.points) {
     Point pt;
     pt.name = p.name.text;
-    if (scene_.model.pointIndex(pt.name) >= 0)
+    if (!point_names_.insert(pt.name).second)
       fail(p.name.at, "duplicate point name '" + pt.name + "'");
     pt.label = p.label ? p.label->text : pt.name;
     pt.frame = p.frame ? frameRef(*p.frame, "point frame") : 0;

@@ -60,6 +60,35 @@ d = json.load(open(sys.argv[1]))
 assert d["scene"] == "a\nb\tc\0d\x01e\x7f\"q\\", repr(d["scene"])
 assert "F\nG" in d["frames"] and "P\0" in d["points"], (d["frames"].keys(), d["points"].keys())
 PY
+# A motion that is not finite where it is evaluated (a pole between check's samples, keyframes
+# that overflow) is one line at the motion and exit status 2, for eval, figure and check.
+printf '%s\n' 'name: pole' 'time: {start: 0, end: 2}' 'frames:' '  - name: A' \
+  '    joint: {type: revolute, coordinate: q, motion: "1/(t-1.01)"}' >"$tmp/pole.yaml"
+for args in "eval $tmp/pole.yaml --time 1.01" "figure $tmp/pole.yaml --time 1.01 -o $tmp/pole.png"; do
+  "$kinviz" $args >/dev/null 2>"$tmp/err"
+  status=$?
+  [ "$status" -eq 2 ] || fail "'$args': exit status $status, expected 2"
+  grep -q "^$tmp/pole.yaml:5:52: motion of 'q' is not finite at t = 1.01" "$tmp/err" ||
+    fail "'$args': stderr is '$(cat "$tmp/err")'"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "'$args': more than one line on stderr"
+done
+[ ! -e "$tmp/pole.png" ] || fail "figure at a pole wrote a file"
+printf '%s\n' 'name: big' 'frames:' '  - name: A' \
+  '    joint: {type: revolute, motion: {keyframes: [[0, -1e308], [0.001, 1e308], [1, 0]]}}' \
+  >"$tmp/big.yaml"
+"$kinviz" check "$tmp/big.yaml" >/dev/null 2>"$tmp/err"
+status=$?
+[ "$status" -eq 2 ] || fail "check of overflowing keyframes: exit status $status, expected 2"
+grep -q "^$tmp/big.yaml:4:37: motion of 'A.angle' is not finite" "$tmp/err" ||
+  fail "check of overflowing keyframes: '$(cat "$tmp/err")'"
+# Times beyond the documented limits answer at once with the limit, exit status 2.
+for args in "diff_drive --time 1e6" "diff_drive --time 1e308" "diff_drive --time -1e20" \
+  "four_bar --time 1e5"; do
+  "$kinviz" eval $args >/dev/null 2>"$tmp/err"
+  status=$?
+  [ "$status" -eq 2 ] || fail "eval $args: exit status $status, expected 2"
+  grep -q "docs/limits.md" "$tmp/err" || fail "eval $args: '$(cat "$tmp/err")'"
+done
 "$kinviz" eval two_link --time 0.5 >"$tmp/eval.txt" 2>"$tmp/err" || fail "eval text exited $?"
 grep -q "theta1" "$tmp/eval.txt" || fail "eval text lacks the coordinates"
 
