@@ -38,6 +38,8 @@ pkg_check_modules(GL REQUIRED IMPORTED_TARGET gl)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# The vector backend (SVG, PDF) and its fonts: cairo with its FreeType font backend.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf cairo-ft freetype2)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 

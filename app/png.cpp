@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
@@ -288,9 +289,14 @@ std::span<const std::uint8_t> PngEncoder::encode(const render::Image& image,
 
   thread_local CompressorCache cache;
   libdeflate_compressor* compressor = cache.get(options.level);
-  // Layout: signature (8), IHDR (12 + 13), IDAT (12 + zlib stream), IEND (12). The zlib stream
-  // is compressed straight into place.
-  constexpr std::size_t kIdatData = 8 + 25 + 8;
+  // Layout: signature (8), IHDR (12 + 13), pHYs (12 + 9) when a resolution is given, IDAT
+  // (12 + zlib stream), IEND (12). The zlib stream is compressed straight into place.
+  if (options.dpi != 0.0 && !(options.dpi > 0.0 && options.dpi < 1e6)) {
+    throw std::invalid_argument("encodePng: dpi must be in (0, 1e6), got " +
+                                std::to_string(options.dpi));
+  }
+  const std::size_t phys = options.dpi > 0.0 ? 12 + 9 : 0;
+  const std::size_t kIdatData = 8 + 25 + phys + 8;
   const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered_.size());
   png_.resize(kIdatData + bound + 4 + 12);
   const std::size_t zsize = libdeflate_zlib_compress(compressor, filtered_.data(), filtered_.size(),
@@ -308,6 +314,14 @@ std::span<const std::uint8_t> PngEncoder::encode(const render::Image& image,
   ihdr[19] = 0;            // adaptive filtering
   ihdr[20] = 0;            // no interlace
   std::uint8_t* idat = finishChunk(ihdr, "IHDR", 13);
+  if (phys > 0) {
+    // Pixels per metre in x and y, unit 1 (metre).
+    const auto per_metre = static_cast<std::uint32_t>(std::lround(options.dpi / 0.0254));
+    putU32(idat + 8, per_metre);
+    putU32(idat + 12, per_metre);
+    idat[16] = 1;
+    idat = finishChunk(idat, "pHYs", 9);
+  }
   std::uint8_t* iend = finishChunk(idat, "IDAT", zsize);
   std::uint8_t* end = finishChunk(iend, "IEND", 0);
   return {png_.data(), static_cast<std::size_t>(end - png_.data())};

@@ -35,6 +35,9 @@ struct PngOptions {
   int level = 2;                      ///< libdeflate level, 0 (store) .. 12
   PngFilter filter = PngFilter::Sub;  ///< row filter
   bool dropOpaqueAlpha = true;        ///< write RGB when every alpha is 255
+  /// Print resolution in pixels per inch, written as the pHYs chunk (pixels per metre, rounded);
+  /// 0 writes no pHYs chunk. Must be in (0, 1e6) otherwise (std::invalid_argument).
+  double dpi = 0.0;
 };
 
 /// A PNG encoder that keeps its working buffers between calls, so encoding a sequence of

@@ -2,15 +2,18 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
+#include "app/figure_output.hpp"
 #include "app/frame_pipeline.hpp"
 #include "app/hud.hpp"
 #include "app/png.hpp"
@@ -57,6 +60,20 @@ PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float 
   applyViewOptions(args, s.view);
   s.hud = args.has("hud");
   return s;
+}
+
+// --scale: multiplies the pixel size, line widths and text; (0, 16].
+std::optional<double> parseScale(const Args& args) {
+  const auto scale = args.number("scale");
+  if (scale && (!(*scale > 0.0) || *scale > 16.0))
+    throw UsageError("--scale must be in (0, 16], got " + *args.get("scale"));
+  return scale;
+}
+
+/// The text and line scale of a render without --scale: grows with the frame height beyond
+/// 720 rows, so labels keep their size relative to the picture (1080p: 1.5).
+float defaultRenderScale(int height) {
+  return std::max(1.0f, float(height) / 720.0f);
 }
 
 std::vector<double> parseTimes(const std::string& text) {
@@ -172,12 +189,16 @@ int renderJob(const RenderJob& job) {
 int runRender(const std::vector<std::string>& words) {
   Args args(
       "kinviz render SCENE [-o DIR] [--fps N] [--duration S] [--frames A:B] [--size WxH] "
-      "[--samples N] [--video FILE.mp4|.webm|.gif] [--theme light|dark] [--transparent]");
+      "[--scale K] [--samples N] [--video FILE.mp4|.webm|.gif] [--theme light|dark] "
+      "[--transparent]");
   args.option("o", "output folder for frame_NNNN.png (default out/SCENE)")
       .option("fps", "frames per second (default: the scene's)")
       .option("duration", "seconds to render (default: the scene's time span)")
       .option("frames", "half-open frame range A:B, numbered as in the full run")
       .option("video", "also write a video: .mp4 (H.264), .webm or .gif")
+      .option("scale",
+              "multiplies the pixel size, line widths and text (default: pixel size as given, "
+              "text and lines grown by max(1, height / 720))")
       .flag("quiet", "print nothing but errors");
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
@@ -189,7 +210,12 @@ int runRender(const std::vector<std::string>& words) {
     if (args.positional().size() != 1) throw UsageError("render needs exactly one SCENE");
     RenderJob job;
     job.scene = args.positional()[0];
-    job.setup = pictureSetup(args, 1280, 720, 1.0f);
+    if (const auto scale = parseScale(args)) {
+      job.setup = pictureSetup(args, 1280, 720, float(*scale));
+    } else {
+      job.setup = pictureSetup(args, 1280, 720, 1.0f);
+      job.setup.view.scale = defaultRenderScale(job.setup.view.height);
+    }
     job.overrides = parseOverrides(args.all("set"));
     job.fps = args.number("fps").value_or(0);
     if (args.has("fps") && !(job.fps > 0)) throw UsageError("--fps must be greater than 0");
@@ -217,7 +243,7 @@ int runRender(const std::vector<std::string>& words) {
       try {
         videoFormatForPath(*v);  // rejects an unknown extension before any rendering
       } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--video ") + e.what());
+        throw UsageError(std::string("option --video: ") + e.what());
       }
       job.video = *v;
     }
@@ -232,12 +258,15 @@ int runRender(const std::vector<std::string>& words) {
 
 int runFigure(const std::vector<std::string>& words) {
   Args args(
-      "kinviz figure SCENE -o FILE.png [--time T | --times T1,T2,...] [--size WxH] [--scale K] "
-      "[--transparent]");
-  args.option("o", "output PNG file (required)")
+      "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,...] [--size WxH] "
+      "[--scale K] [--dpi N] [--transparent]");
+  args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("time", "time of the figure (default: the scene's figure time)")
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
-      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)");
+      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
+      .option("dpi",
+              "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
+              "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)");
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -247,10 +276,22 @@ int runFigure(const std::vector<std::string>& words) {
     }
     if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
     const auto out = args.get("o");
-    if (!out) throw UsageError("figure needs -o FILE.png");
-    const double scale = args.number("scale").value_or(1.0);
-    if (!(scale > 0.0) || scale > 16.0) throw UsageError("--scale must be in (0, 16]");
+    if (!out) throw UsageError("figure needs -o FILE.png, FILE.svg or FILE.pdf");
+    FigureFormat format = FigureFormat::Png;
+    try {
+      format = figureFormatForPath(*out);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("option -o: ") + e.what());
+    }
+    const double scale = parseScale(args).value_or(1.0);
+    const auto dpi = args.number("dpi");
+    if (dpi && (!(*dpi >= 1.0) || *dpi > 10000.0))
+      throw UsageError("option --dpi: " + *args.get("dpi") +
+                       " is out of range, expected pixels per inch in 1..10000");
     const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
+    if (setup.hud && format != FigureFormat::Png)
+      throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
+                       std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
     const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
     std::vector<double> times;
     if (const auto ts = args.get("times")) {
@@ -266,6 +307,12 @@ int runFigure(const std::vector<std::string>& words) {
     const double t = times.back();
     times.pop_back();
     const render::DrawList list = view.buildFigure(t, times);
+    if (format != FigureFormat::Png) {
+      writeVectorFigure(*out, list, format, dpi.value_or(96.0));
+      std::printf("kinviz: wrote %s (%dx%d px at %g dpi)\n", out->c_str(), list.width, list.height,
+                  dpi.value_or(96.0));
+      return 0;
+    }
     render::GlRenderer renderer(setup.renderer);
     render::Image image;
     if (setup.hud) {
@@ -276,7 +323,9 @@ int runFigure(const std::vector<std::string>& words) {
     } else {
       renderer.render(list, image);
     }
-    writePng(*out, image);
+    PngOptions png;
+    png.dpi = dpi.value_or(0.0);
+    writePng(*out, image, png);
     std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), image.width, image.height);
     return 0;
   });

@@ -70,6 +70,10 @@ float Font::descent(float size_px) const {
   return -float(impl_->descent) * impl_->scale(size_px);
 }
 
+float Font::emSize(float size_px) const {
+  return impl_->scale(size_px) / stbtt_ScaleForMappingEmToPixels(&impl_->info, 1.0f);
+}
+
 GlyphSdf Font::sdf(int glyph, float size_px, int padding) const {
   GlyphSdf out;
   out.sdf_per_pixel = 128.0f / float(padding);

@@ -52,6 +52,9 @@ class Font {
   float ascent(float size_px) const;
   /// Descent below the baseline in pixels (positive).
   float descent(float size_px) const;
+  /// The em size in pixels of this face at a pixel size (what other font engines call the
+  /// font size: size_px is ascent + descent, the em is the face's design square).
+  float emSize(float size_px) const;
   /// SDF bitmap of a glyph at a pixel size with `padding` pixels of distance range outside.
   GlyphSdf sdf(int glyph, float size_px, int padding) const;
   /// The file this face was loaded from.

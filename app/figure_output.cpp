@@ -1,0 +1,38 @@
+#include "app/figure_output.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+#include <string>
+
+#include "app/atomic_file.hpp"
+#include "render/vector_backend.hpp"
+
+namespace kinviz {
+
+FigureFormat figureFormatForPath(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".png") return FigureFormat::Png;
+  if (ext == ".svg") return FigureFormat::Svg;
+  if (ext == ".pdf") return FigureFormat::Pdf;
+  const std::string what =
+      ext.empty() ? std::string("has no extension") : "has the extension '" + ext + "'";
+  throw std::invalid_argument("'" + path.string() + "' " + what +
+                              ", expected one kinviz writes: .png, .svg or .pdf");
+}
+
+void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
+                       FigureFormat format, double dpi) {
+  if (format == FigureFormat::Png) {
+    throw std::invalid_argument("writeVectorFigure: PNG is not a vector format");
+  }
+  render::VectorOptions options;
+  options.format =
+      format == FigureFormat::Svg ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
+  options.dpi = dpi;
+  writeFileAtomic(path, render::renderVector(list, options));
+}
+
+}  // namespace kinviz

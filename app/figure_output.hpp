@@ -1,0 +1,24 @@
+#pragma once
+// The file formats `kinviz figure` writes, chosen by the output file's extension, and the
+// atomic writing of the vector ones (render/vector_backend.hpp draws them).
+
+#include <filesystem>
+
+#include "render/draw_list.hpp"
+
+namespace kinviz {
+
+enum class FigureFormat { Png, Svg, Pdf };
+
+/// The format for an output path by its extension (.png, .svg, .pdf, in any case). Throws
+/// std::invalid_argument naming the extension and the accepted ones for anything else,
+/// including no extension: kinviz never writes PNG bytes under another name.
+FigureFormat figureFormatForPath(const std::filesystem::path& path);
+
+/// Draws `list` as an SVG or PDF (format must be one of them) with the page size of its
+/// pixels at `dpi`, and writes it to `path` atomically. Throws IoError for the file,
+/// std::runtime_error when drawing fails.
+void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
+                       FigureFormat format, double dpi);
+
+}  // namespace kinviz

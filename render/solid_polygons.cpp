@@ -1,0 +1,260 @@
+#include "render/solid_polygons.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "render/gl_meshes.hpp"
+#include "render/msaa_regions.hpp"
+
+namespace kinviz::render {
+namespace {
+
+enum class Unit { Box, Cylinder, Sphere, Cone };
+
+/// One unit mesh scaled and placed: what the GL renderer draws as one DrawElements call.
+struct Part {
+  Unit unit;
+  Eigen::Matrix4f model;
+};
+
+/// The unit meshes of one call, made on first use per (unit, level of detail).
+class UnitMeshes {
+ public:
+  const UnitMesh& get(Unit unit, int detail) {
+    const auto key = std::make_pair(static_cast<int>(unit), unit == Unit::Box ? 0 : detail);
+    auto it = meshes_.find(key);
+    if (it != meshes_.end()) return it->second;
+    const int n = kRoundSegments[std::size_t(detail)];
+    UnitMesh mesh;
+    switch (unit) {
+      case Unit::Box:
+        mesh = unitBox();
+        break;
+      case Unit::Cylinder:
+        mesh = unitCylinder(n);
+        break;
+      case Unit::Sphere:
+        mesh = unitSphere(n / 2, n);
+        break;
+      case Unit::Cone:
+        mesh = unitCone(n);
+        break;
+    }
+    return meshes_.emplace(key, std::move(mesh)).first->second;
+  }
+
+ private:
+  std::map<std::pair<int, int>, UnitMesh> meshes_;
+};
+
+// The level of detail of the round parts, chosen as the GL renderer chooses it: from the
+// radius in pixels where the solid is nearest to the eye.
+int detailFor(const Mesh& mesh, const Camera& cam, int height, float scale) {
+  const float radius = mesh.size.x() * mesh.pose.linear().colwise().norm().maxCoeff();
+  Eigen::Vector3f nearest = mesh.pose.translation();
+  if (mesh.shape != Shape::Sphere && mesh.shape != Shape::Box) {
+    const float lo = mesh.shape == Shape::Cone ? 0.0f : -0.5f * mesh.size.z();
+    const float hi = mesh.shape == Shape::Cone ? mesh.size.z() : 0.5f * mesh.size.z();
+    const Eigen::Vector3f a = mesh.pose * Eigen::Vector3f(0, 0, lo);
+    const Eigen::Vector3f b = mesh.pose * Eigen::Vector3f(0, 0, hi);
+    nearest = (a - cam.eye).squaredNorm() < (b - cam.eye).squaredNorm() ? a : b;
+  }
+  const Eigen::Vector3f towards_eye = (cam.eye - nearest).normalized();
+  const float world_per_px = cam.worldPerPixel(nearest + radius * towards_eye, height);
+  return roundDetail(radius * scale / world_per_px);
+}
+
+// The unit-mesh parts of one solid grown by `grow` world units (as the GL renderer's meshParts).
+std::vector<Part> partsOf(const Mesh& mesh, float grow) {
+  const Eigen::Matrix4f pose = mesh.pose.matrix();
+  const auto scaled = [&](float sx, float sy, float sz, float dz) {
+    Eigen::Matrix4f s = Eigen::Matrix4f::Identity();
+    s(0, 0) = sx, s(1, 1) = sy, s(2, 2) = sz, s(2, 3) = dz;
+    return Eigen::Matrix4f(pose * s);
+  };
+  const Eigen::Vector3f& z = mesh.size;
+  const float r = z.x() + grow;
+  switch (mesh.shape) {
+    case Shape::Box:
+      return {{Unit::Box, scaled(z.x() + 2 * grow, z.y() + 2 * grow, z.z() + 2 * grow, 0)}};
+    case Shape::Cylinder:
+      return {{Unit::Cylinder, scaled(r, r, z.z() + 2 * grow, 0)}};
+    case Shape::Sphere:
+      return {{Unit::Sphere, scaled(r, r, r, 0)}};
+    case Shape::Capsule:
+      return {{Unit::Cylinder, scaled(r, r, z.z(), 0)},
+              {Unit::Sphere, scaled(r, r, r, 0.5f * z.z())},
+              {Unit::Sphere, scaled(r, r, r, -0.5f * z.z())}};
+    case Shape::Cone:
+      return {{Unit::Cone, scaled(r, r, z.z() + 2 * grow, -grow)}};
+  }
+  return {};
+}
+
+Color darker(const Color& c, float f) {
+  return {c.r * f, c.g * f, c.b * f, c.a};
+}
+
+float smoothstep(float e0, float e1, float x) {
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+/// A face of a unit mesh: its vertex indices around it (counter-clockwise from outside).
+struct Face {
+  std::vector<std::uint32_t> corners;
+};
+
+bool sameNormal(const MeshVertex& a, const MeshVertex& b) {
+  return std::abs(a.normal[0] - b.normal[0]) < 1e-6f &&
+         std::abs(a.normal[1] - b.normal[1]) < 1e-6f && std::abs(a.normal[2] - b.normal[2]) < 1e-6f;
+}
+
+// The triangles of a unit mesh joined into faces: the two triangles of each quad (a, b, c) +
+// (a, c, d), and the fans of flat caps, so that one face is one polygon without inner seams.
+std::vector<Face> facesOf(const UnitMesh& mesh) {
+  std::vector<Face> faces;
+  const auto& idx = mesh.indices;
+  const auto flat = [&](const Face& f) {
+    for (const std::uint32_t k : f.corners) {
+      if (!sameNormal(mesh.vertices[k], mesh.vertices[f.corners[0]])) return false;
+    }
+    return true;
+  };
+  for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+    const std::uint32_t a = idx[t], b = idx[t + 1], c = idx[t + 2];
+    if (!faces.empty()) {
+      Face& f = faces.back();
+      const bool continues = f.corners.front() == a && f.corners.back() == b;
+      const bool is_flat = flat(f) && sameNormal(mesh.vertices[a], mesh.vertices[c]);
+      if (continues && (is_flat || f.corners.size() == 3)) {
+        if (c != f.corners[1]) f.corners.push_back(c);  // a closing fan triangle adds nothing
+        continue;
+      }
+    }
+    faces.push_back({{a, b, c}});
+  }
+  return faces;
+}
+
+}  // namespace
+
+Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector3f& normal,
+                   const Eigen::Vector3f& world, bool edge_darkening) {
+  const Camera& cam = list.camera;
+  const Eigen::Vector3f light = list.light.direction.normalized();
+  const float ambient = std::clamp(list.light.ambient, 0.0f, 1.0f);
+  const float diffuse = std::max(normal.dot(light), 0.0f);
+  float shade = ambient + (1.0f - ambient) * diffuse;
+  if (edge_darkening) {
+    const Eigen::Vector3f v = cam.projection == Projection::Orthographic
+                                  ? Eigen::Vector3f((cam.eye - cam.target).normalized())
+                                  : Eigen::Vector3f((cam.eye - world).normalized());
+    const float t = smoothstep(0.0f, 0.5f, std::abs(normal.dot(v)));
+    shade *= 0.75f + 0.25f * t;
+  }
+  return {color.r * shade, color.g * shade, color.b * shade, color.a};
+}
+
+std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
+  std::vector<ShadedPolygon> out;
+  if (list.width < 1 || list.height < 1) return out;
+  const Camera& cam = list.camera;
+  const float W = float(list.width), H = float(list.height);
+  const Eigen::Matrix4f view = cam.view();
+  const Eigen::Matrix4f view_proj = cam.projectionMatrix(W / H) * view;
+  const bool ortho = cam.projection == Projection::Orthographic;
+  const Eigen::Vector3f view_dir = (cam.eye - cam.target).normalized();
+  UnitMeshes units;
+  std::map<const UnitMesh*, std::vector<Face>> faces_of;
+
+  // Appends the faces of `part` that face the eye (or, for hulls, away from it).
+  const auto addPart = [&](const Part& part, int detail, std::size_t index, const Mesh& mesh,
+                           bool hull) {
+    const UnitMesh& unit = units.get(part.unit, detail);
+    auto found = faces_of.find(&unit);
+    if (found == faces_of.end()) found = faces_of.emplace(&unit, facesOf(unit)).first;
+    const Eigen::Matrix3f linear = part.model.topLeftCorner<3, 3>();
+    const Eigen::Matrix3f normal_matrix = linear.inverse().transpose();
+    const Eigen::Vector3f offset = part.model.topRightCorner<3, 1>();
+    // Every vertex once: world position, pixel position, whether it is in front of the eye.
+    std::vector<Eigen::Vector3f> world(unit.vertices.size());
+    std::vector<Eigen::Vector2f> px(unit.vertices.size());
+    std::vector<char> valid(unit.vertices.size());
+    for (std::size_t k = 0; k < unit.vertices.size(); ++k) {
+      const float* p = unit.vertices[k].position;
+      world[k] = linear * Eigen::Vector3f(p[0], p[1], p[2]) + offset;
+      const Eigen::Vector4f clip = view_proj * world[k].homogeneous();
+      valid[k] = clip.w() > 1e-6f && clip.allFinite();
+      if (valid[k]) {
+        const Eigen::Vector2f ndc = clip.head<2>() / clip.w();
+        px[k] = {(ndc.x() * 0.5f + 0.5f) * W, (0.5f - ndc.y() * 0.5f) * H};
+      }
+    }
+    for (const Face& face : found->second) {
+      const auto& c = face.corners;
+      bool ok = true;
+      Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+      Eigen::Vector3f smooth = Eigen::Vector3f::Zero();
+      Eigen::Vector2f lo = px[c[0]], hi = px[c[0]];
+      for (const std::uint32_t k : c) {
+        ok = ok && valid[k];
+        centre += world[k];
+        const float* n = unit.vertices[k].normal;
+        smooth += Eigen::Vector3f(n[0], n[1], n[2]);
+        lo = lo.cwiseMin(px[k]);
+        hi = hi.cwiseMax(px[k]);
+      }
+      if (!ok) continue;
+      if (hi.x() < -2 || hi.y() < -2 || lo.x() > W + 2 || lo.y() > H + 2) continue;
+      centre /= float(c.size());
+      // The plane's outward normal from the corners (Newell's method: robust for the quads
+      // with a repeated corner at a sphere's pole).
+      Eigen::Vector3f geometric = Eigen::Vector3f::Zero();
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        geometric += world[c[i]].cross(world[c[(i + 1) % c.size()]]);
+      }
+      if (!(geometric.squaredNorm() > 0.0f)) continue;
+      const Eigen::Vector3f towards_eye = ortho ? view_dir : Eigen::Vector3f(cam.eye - centre);
+      const bool front = geometric.dot(towards_eye) > 0.0f;
+      if (front == hull) continue;
+      ShadedPolygon poly;
+      poly.points.reserve(c.size());
+      for (const std::uint32_t k : c) poly.points.push_back(px[k]);
+      poly.depth = -(view * centre.homogeneous()).z();
+      poly.hull = hull;
+      poly.opaque = mesh.color.a >= 1.0f;
+      poly.mesh = index;
+      if (hull) {
+        poly.color = darker(mesh.color, 0.3f);
+        poly.color.a = 1.0f;
+      } else {
+        const Eigen::Vector3f n = (normal_matrix * smooth).normalized();
+        poly.color = shadeSurface(list, mesh.color, n, centre, mesh.outline);
+        if (poly.opaque) poly.color.a = 1.0f;
+      }
+      out.push_back(std::move(poly));
+    }
+  };
+
+  for (std::size_t i = 0; i < list.meshes.size(); ++i) {
+    const Mesh& mesh = list.meshes[i];
+    if (!isDrawable(mesh)) continue;
+    const int detail = detailFor(mesh, cam, list.height, list.scale);
+    for (const Part& part : partsOf(mesh, 0.0f)) addPart(part, detail, i, mesh, false);
+    if (mesh.outline && mesh.color.a >= 1.0f) {
+      const float grow =
+          1.25f * list.scale * cam.worldPerPixel(mesh.pose.translation(), list.height);
+      for (const Part& part : partsOf(mesh, grow)) addPart(part, detail, i, mesh, true);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const ShadedPolygon& a, const ShadedPolygon& b) {
+    return a.depth > b.depth;
+  });
+  return out;
+}
+
+}  // namespace kinviz::render

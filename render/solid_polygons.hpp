@@ -1,0 +1,38 @@
+#pragma once
+// The shaded solids of a draw list as flat polygons in pixels, sorted back to front (painter's
+// algorithm), for backends that draw vectors instead of rasterising with a depth buffer.
+//
+// The solids are tessellated from the same unit meshes and levels of detail as the GL picture
+// (gl_meshes.hpp), back faces are dropped, and each face gets the colour the GL mesh shader
+// gives its middle: ambient plus diffuse light, darkened towards the silhouette for outlined
+// solids. The dark outline the GL picture draws with grown back-face hulls becomes the back
+// faces of the same grown hull here, sorted with the rest, so the solid in front covers all
+// but a rim of it. Sorting by face depth is exact for the planar figures and close for 3D ones
+// (interpenetrating solids may show a face in the wrong order where they cross). No GL.
+
+#include <vector>
+
+#include "render/draw_list.hpp"
+
+namespace kinviz::render {
+
+/// One face to fill: a convex polygon in pixels (x right, y down), straight-alpha colour.
+struct ShadedPolygon {
+  std::vector<Eigen::Vector2f> points;
+  Color color;
+  float depth = 0;       ///< distance from the eye along the view direction (sort key)
+  bool hull = false;     ///< a face of an outline hull (flat dark colour)
+  bool opaque = true;    ///< the solid is opaque (alpha 1)
+  std::size_t mesh = 0;  ///< index of the solid in DrawList::meshes
+};
+
+/// The visible faces of every drawable solid of `list` (the image is list.width x
+/// list.height), farthest first.
+std::vector<ShadedPolygon> shadedSolids(const DrawList& list);
+
+/// The colour the GL mesh shader gives a surface point with unit normal `normal` (world) at
+/// `world`, for a solid of colour `color`; `edge_darkening` for outlined solids.
+Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector3f& normal,
+                   const Eigen::Vector3f& world, bool edge_darkening);
+
+}  // namespace kinviz::render

@@ -1,0 +1,34 @@
+#pragma once
+// The vector backend: a finished draw list -> an SVG or PDF document through cairo, the same
+// picture the GL backend rasterises. Solids become depth-sorted shaded polygons
+// (solid_polygons.hpp); lines, arrows, markers and labels are drawn as the GL shaders draw
+// them, in pixels of the draw list, and the page is width x height pixels at `dpi` (points =
+// pixels * 72 / dpi). Text is real text in the DejaVu faces the raster picture uses, embedded
+// as subsets; in a PDF it can be selected and searched. No GL.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/draw_list.hpp"
+
+namespace kinviz::render {
+
+enum class VectorFormat { Svg, Pdf };
+
+struct VectorOptions {
+  VectorFormat format = VectorFormat::Svg;
+  /// Pixels per inch of the draw list: sets the physical page size. 96 is the CSS pixel, so an
+  /// SVG shown in a browser at 100% has the draw list's pixel size.
+  double dpi = 96.0;
+};
+
+/// The document bytes for `list`. Throws std::invalid_argument for a size or scale out of
+/// range or a dpi that is not positive, std::runtime_error when cairo fails or a font is
+/// missing.
+std::vector<std::uint8_t> renderVector(const DrawList& list, const VectorOptions& options);
+
+/// "svg" / "pdf".
+const char* vectorFormatName(VectorFormat format);
+
+}  // namespace kinviz::render
