@@ -8,6 +8,7 @@
 
 #include "render/gl_meshes.hpp"
 #include "render/msaa_regions.hpp"
+#include "render/polygon_depth_order.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -18,6 +19,10 @@ enum class Unit { Box, Cylinder, Sphere, Cone };
 struct Part {
   Unit unit;
   Eigen::Matrix4f model;
+  /// Which faces of the unit mesh: a capsule's cylinder without its caps and its end spheres
+  /// without the halves inside the cylinder, so that a capsule is one convex surface (no
+  /// hidden faces to order and cut).
+  enum Keep { All, Side, Upper, Lower } keep = All;
 };
 
 /// The unit meshes of one call, made on first use per (unit, level of detail).
@@ -85,9 +90,9 @@ std::vector<Part> partsOf(const Mesh& mesh, float grow) {
     case Shape::Sphere:
       return {{Unit::Sphere, scaled(r, r, r, 0)}};
     case Shape::Capsule:
-      return {{Unit::Cylinder, scaled(r, r, z.z(), 0)},
-              {Unit::Sphere, scaled(r, r, r, 0.5f * z.z())},
-              {Unit::Sphere, scaled(r, r, r, -0.5f * z.z())}};
+      return {{Unit::Cylinder, scaled(r, r, z.z(), 0), Part::Side},
+              {Unit::Sphere, scaled(r, r, r, 0.5f * z.z()), Part::Upper},
+              {Unit::Sphere, scaled(r, r, r, -0.5f * z.z()), Part::Lower}};
     case Shape::Cone:
       return {{Unit::Cone, scaled(r, r, z.z() + 2 * grow, -grow)}};
   }
@@ -131,13 +136,40 @@ std::vector<Face> facesOf(const UnitMesh& mesh) {
       const bool continues = f.corners.front() == a && f.corners.back() == b;
       const bool is_flat = flat(f) && sameNormal(mesh.vertices[a], mesh.vertices[c]);
       if (continues && (is_flat || f.corners.size() == 3)) {
-        if (c != f.corners[1]) f.corners.push_back(c);  // a closing fan triangle adds nothing
+        if (c != f.corners[1]) {
+          f.corners.push_back(c);
+        } else {
+          // The triangle that closes a fan around its centre: the face is the whole rim.
+          f.corners.erase(f.corners.begin());
+        }
         continue;
       }
     }
     faces.push_back({{a, b, c}});
   }
   return faces;
+}
+
+// Whether a face of a unit mesh belongs to the part (Part::keep).
+bool kept(const UnitMesh& unit, const Face& face, Part::Keep keep) {
+  if (keep == Part::All) return true;
+  for (const std::uint32_t k : face.corners) {
+    const MeshVertex& v = unit.vertices[k];
+    switch (keep) {
+      case Part::Side:
+        if (std::abs(v.normal[2]) > 0.5f) return false;  // a cap
+        break;
+      case Part::Upper:
+        if (v.position[2] < -1e-6f) return false;
+        break;
+      case Part::Lower:
+        if (v.position[2] > 1e-6f) return false;
+        break;
+      case Part::All:
+        break;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -162,6 +194,13 @@ Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector
 std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
   std::vector<ShadedPolygon> out;
   if (list.width < 1 || list.height < 1) return out;
+  struct Attributes {
+    Color color;
+    bool hull = false, opaque = true;
+    std::size_t mesh = 0;
+  };
+  std::vector<Attributes> attributes;
+  std::vector<WorldPolygon> faces;
   const Camera& cam = list.camera;
   const float W = float(list.width), H = float(list.height);
   const Eigen::Matrix4f view = cam.view();
@@ -196,6 +235,7 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
     }
     for (const Face& face : found->second) {
       const auto& c = face.corners;
+      if (!kept(unit, face, part.keep)) continue;
       bool ok = true;
       Eigen::Vector3f centre = Eigen::Vector3f::Zero();
       Eigen::Vector3f smooth = Eigen::Vector3f::Zero();
@@ -221,22 +261,24 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
       const Eigen::Vector3f towards_eye = ortho ? view_dir : Eigen::Vector3f(cam.eye - centre);
       const bool front = geometric.dot(towards_eye) > 0.0f;
       if (front == hull) continue;
-      ShadedPolygon poly;
-      poly.points.reserve(c.size());
-      for (const std::uint32_t k : c) poly.points.push_back(px[k]);
-      poly.depth = -(view * centre.homogeneous()).z();
-      poly.hull = hull;
-      poly.opaque = mesh.color.a >= 1.0f;
-      poly.mesh = index;
+      Attributes a;
+      a.hull = hull;
+      a.opaque = mesh.color.a >= 1.0f;
+      a.mesh = index;
       if (hull) {
-        poly.color = darker(mesh.color, 0.3f);
-        poly.color.a = 1.0f;
+        a.color = darker(mesh.color, 0.3f);
+        a.color.a = 1.0f;
       } else {
         const Eigen::Vector3f n = (normal_matrix * smooth).normalized();
-        poly.color = shadeSurface(list, mesh.color, n, centre, mesh.outline);
-        if (poly.opaque) poly.color.a = 1.0f;
+        a.color = shadeSurface(list, mesh.color, n, centre, mesh.outline);
+        if (a.opaque) a.color.a = 1.0f;
       }
-      out.push_back(std::move(poly));
+      WorldPolygon poly;
+      poly.points.reserve(c.size());
+      for (const std::uint32_t k : c) poly.points.push_back(world[k]);
+      poly.tag = attributes.size();
+      attributes.push_back(a);
+      faces.push_back(std::move(poly));
     }
   };
 
@@ -251,9 +293,24 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
       for (const Part& part : partsOf(mesh, grow)) addPart(part, detail, i, mesh, true);
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const ShadedPolygon& a, const ShadedPolygon& b) {
-    return a.depth > b.depth;
-  });
+  for (WorldPolygon& face : depthOrder(std::move(faces), cam, list.width, list.height)) {
+    const Attributes& a = attributes[face.tag];
+    ShadedPolygon poly;
+    poly.points.reserve(face.points.size());
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& p : face.points) {
+      const Eigen::Vector4f clip = view_proj * p.homogeneous();
+      const Eigen::Vector2f ndc = clip.head<2>() / clip.w();
+      poly.points.emplace_back((ndc.x() * 0.5f + 0.5f) * W, (0.5f - ndc.y() * 0.5f) * H);
+      centre += p;
+    }
+    poly.depth = -(view * (centre / float(face.points.size())).homogeneous()).z();
+    poly.color = a.color;
+    poly.hull = a.hull;
+    poly.opaque = a.opaque;
+    poly.mesh = a.mesh;
+    out.push_back(std::move(poly));
+  }
   return out;
 }
 

@@ -6,9 +6,8 @@
 // (gl_meshes.hpp), back faces are dropped, and each face gets the colour the GL mesh shader
 // gives its middle: ambient plus diffuse light, darkened towards the silhouette for outlined
 // solids. The dark outline the GL picture draws with grown back-face hulls becomes the back
-// faces of the same grown hull here, sorted with the rest, so the solid in front covers all
-// but a rim of it. Sorting by face depth is exact for the planar figures and close for 3D ones
-// (interpenetrating solids may show a face in the wrong order where they cross). No GL.
+// faces of the same grown hull here, ordered with the rest, so the solid in front covers all
+// but a rim of it. The order is exact, also where solids cross (polygon_depth_order.hpp). No GL.
 
 #include <vector>
 
@@ -27,7 +26,7 @@ struct ShadedPolygon {
 };
 
 /// The visible faces of every drawable solid of `list` (the image is list.width x
-/// list.height), farthest first.
+/// list.height) in drawing order, back to front (faces that cross are split).
 std::vector<ShadedPolygon> shadedSolids(const DrawList& list);
 
 /// The colour the GL mesh shader gives a surface point with unit normal `normal` (world) at

@@ -514,35 +514,31 @@ void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
   }
 }
 
-// The faces of the solids and the depth-tested polylines (grid, traces) in one back-to-front
-// order: a polyline sorts by the depth of its middle point.
+// The faces of the solids (in their back-to-front order) and the depth-tested polylines (grid,
+// traces) among them: a polyline goes before the first face nearer to the eye than its middle
+// point, so a grid behind the bodies stays under them, a trace in a body's plane passes under
+// the body's front and an ICR ray lifted towards the eye goes over it.
 void drawSolidsAndLines(cairo_t* cr, const DrawList& list, const Projector& project) {
   const std::vector<ShadedPolygon> polygons = shadedSolids(list);
-  struct Item {
-    float depth;
-    bool polyline;
-    std::size_t index;
-  };
-  std::vector<Item> items;
-  items.reserve(polygons.size() + list.polylines.size());
+  std::vector<std::pair<std::size_t, std::size_t>> lines;  // (before polygon, polyline)
   for (std::size_t i = 0; i < list.polylines.size(); ++i) {
     const Polyline& line = list.polylines[i];
     if (line.on_top || line.points.empty()) continue;
     Eigen::Vector3f centre = Eigen::Vector3f::Zero();
     for (const Eigen::Vector3f& p : line.points) centre += p;
     const ScreenPoint c = project(centre / float(line.points.size()));
-    items.push_back({c.valid ? c.depth : 0.0f, true, i});
+    std::size_t before = 0;
+    while (before < polygons.size() && !(c.valid && polygons[before].depth < c.depth)) ++before;
+    lines.emplace_back(before, i);
   }
-  // Lines first among equals: a trace in a body's plane stays under the body.
-  for (std::size_t i = 0; i < polygons.size(); ++i) items.push_back({polygons[i].depth, false, i});
-  std::stable_sort(items.begin(), items.end(),
-                   [](const Item& a, const Item& b) { return a.depth > b.depth; });
-  for (const Item& item : items) {
-    if (item.polyline) {
-      drawPolyline(cr, list.polylines[item.index], project, list.scale);
-    } else {
-      fillPolygon(cr, polygons[item.index]);
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::size_t next = 0;
+  for (std::size_t k = 0; k <= polygons.size(); ++k) {
+    for (; next < lines.size() && lines[next].first == k; ++next) {
+      drawPolyline(cr, list.polylines[lines[next].second], project, list.scale);
     }
+    if (k < polygons.size()) fillPolygon(cr, polygons[k]);
   }
 }
 

@@ -1,0 +1,206 @@
+#include "render/polygon_depth_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+namespace kinviz::render {
+namespace {
+
+struct Plane {
+  Eigen::Vector3d normal{0, 0, 1};
+  double offset = 0;  // points p with normal . p + offset = 0
+  double distance(const Eigen::Vector3f& p) const { return normal.dot(p.cast<double>()) + offset; }
+};
+
+// The plane of a polygon (Newell's method) and twice its area; area 0 for a degenerate one.
+std::pair<Plane, double> planeOf(const WorldPolygon& poly) {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero(), centre = Eigen::Vector3d::Zero();
+  const std::size_t k = poly.points.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    const Eigen::Vector3d a = poly.points[i].cast<double>();
+    const Eigen::Vector3d b = poly.points[(i + 1) % k].cast<double>();
+    n += a.cross(b);
+    centre += a;
+  }
+  const double area = n.norm();
+  Plane plane;
+  if (area > 0) {
+    plane.normal = n / area;
+    plane.offset = -plane.normal.dot(centre / double(k));
+  }
+  return {plane, area};
+}
+
+enum Side { kOn = 0, kFront = 1, kBack = 2, kBoth = 3 };
+
+/// A polygon with its pixel bounding box.
+struct Item {
+  WorldPolygon poly;
+  Eigen::AlignedBox2f box;
+};
+
+struct Node {
+  Plane plane;
+  std::vector<Item> here;  // in the plane
+  int front = -1, back = -1;
+};
+
+// Splits a convex polygon by a plane into its front and back parts.
+void split(const WorldPolygon& poly, const std::vector<double>& d, double eps, WorldPolygon& front,
+           WorldPolygon& back) {
+  front.tag = back.tag = poly.tag;
+  const std::size_t k = poly.points.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t j = (i + 1) % k;
+    const Eigen::Vector3f& a = poly.points[i];
+    const Eigen::Vector3f& b = poly.points[j];
+    const double da = d[i], db = d[j];
+    if (da >= -eps) front.points.push_back(a);
+    if (da <= eps) back.points.push_back(a);
+    if ((da > eps && db < -eps) || (da < -eps && db > eps)) {
+      const float t = float(da / (da - db));
+      const Eigen::Vector3f p = a + t * (b - a);
+      front.points.push_back(p);
+      back.points.push_back(p);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const Camera& camera,
+                                     int width, int height) {
+  const Eigen::Matrix4f view_proj =
+      camera.projectionMatrix(float(width) / float(std::max(height, 1))) * camera.view();
+  const auto boxOf = [&](const WorldPolygon& p) {
+    Eigen::AlignedBox2f box;
+    for (const Eigen::Vector3f& q : p.points) {
+      const Eigen::Vector4f clip = view_proj * q.homogeneous();
+      const Eigen::Vector2f ndc = clip.head<2>() / std::max(clip.w(), 1e-6f);
+      box.extend(Eigen::Vector2f((ndc.x() * 0.5f + 0.5f) * float(width),
+                                 (0.5f - ndc.y() * 0.5f) * float(height)));
+    }
+    return Eigen::AlignedBox2f(box.min().array() - 1.0f, box.max().array() + 1.0f);
+  };
+  // Large polygons first: they make the splitting planes near the root.
+  std::vector<std::pair<double, Item>> sized;
+  sized.reserve(polygons.size());
+  double extent = 0;
+  for (WorldPolygon& p : polygons) {
+    if (p.points.size() < 3) continue;
+    const double area = planeOf(p).second;
+    if (!(area > 0)) continue;
+    for (const Eigen::Vector3f& q : p.points) {
+      extent = std::max(extent, double(q.cwiseAbs().maxCoeff()));
+    }
+    Eigen::AlignedBox2f box = boxOf(p);
+    sized.emplace_back(area, Item{std::move(p), box});
+  }
+  std::stable_sort(sized.begin(), sized.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  const double eps = 1e-6 * std::max(extent, 1.0);
+
+  // Build without recursion: a work list of (node to fill, polygons for it).
+  std::vector<Node> nodes;
+  std::vector<std::pair<int, std::vector<Item>>> work;
+  {
+    std::vector<Item> all;
+    all.reserve(sized.size());
+    for (auto& [area, item] : sized) all.push_back(std::move(item));
+    if (all.empty()) return {};
+    nodes.emplace_back();
+    work.emplace_back(0, std::move(all));
+  }
+  std::vector<double> d;
+  while (!work.empty()) {
+    auto [index, list] = std::move(work.back());
+    work.pop_back();
+    Node node;
+    node.plane = planeOf(list.front().poly).first;
+    const Eigen::AlignedBox2f splitter_box = list.front().box;
+    std::vector<Item> front, back;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Item& item = list[i];
+      if (i == 0) {
+        node.here.push_back(std::move(item));
+        continue;
+      }
+      const WorldPolygon& p = item.poly;
+      d.resize(p.points.size());
+      int side = kOn;
+      double sum = 0;
+      for (std::size_t k = 0; k < p.points.size(); ++k) {
+        d[k] = node.plane.distance(p.points[k]);
+        sum += d[k];
+        if (d[k] > eps) side |= kFront;
+        if (d[k] < -eps) side |= kBack;
+      }
+      // A polygon across the plane that does not overlap the splitting polygon on screen
+      // goes whole to the side of its middle: cutting it would only add pieces.
+      if (side == kBoth && !item.box.intersects(splitter_box)) side = sum >= 0 ? kFront : kBack;
+      if (side == kOn) {
+        node.here.push_back(std::move(item));
+      } else if (side == kFront) {
+        front.push_back(std::move(item));
+      } else if (side == kBack) {
+        back.push_back(std::move(item));
+      } else {
+        WorldPolygon f, b;
+        split(p, d, eps, f, b);
+        if (f.points.size() >= 3) {
+          const Eigen::AlignedBox2f box = boxOf(f);
+          front.push_back({std::move(f), box});
+        }
+        if (b.points.size() >= 3) {
+          const Eigen::AlignedBox2f box = boxOf(b);
+          back.push_back({std::move(b), box});
+        }
+      }
+    }
+    if (!front.empty()) {
+      node.front = int(nodes.size());
+      nodes.emplace_back();
+      work.emplace_back(node.front, std::move(front));
+    }
+    if (!back.empty()) {
+      node.back = int(nodes.size());
+      nodes.emplace_back();
+      work.emplace_back(node.back, std::move(back));
+    }
+    nodes[std::size_t(index)] = std::move(node);
+  }
+
+  // Walk far side, the node's plane, near side.
+  const bool ortho = camera.projection == Projection::Orthographic;
+  const Eigen::Vector3d eye = camera.eye.cast<double>();
+  const Eigen::Vector3d towards_eye = (camera.eye - camera.target).cast<double>().normalized();
+  std::vector<WorldPolygon> out;
+  struct Visit {
+    int node;
+    bool expanded;
+  };
+  std::vector<Visit> stack{{0, false}};
+  while (!stack.empty()) {
+    const Visit v = stack.back();
+    stack.pop_back();
+    Node& node = nodes[std::size_t(v.node)];
+    if (v.expanded) {
+      for (Item& item : node.here) out.push_back(std::move(item.poly));
+      continue;
+    }
+    const double s =
+        ortho ? node.plane.normal.dot(towards_eye) : node.plane.normal.dot(eye) + node.plane.offset;
+    const int near = s >= 0 ? node.front : node.back;
+    const int far = s >= 0 ? node.back : node.front;
+    // Pushed in reverse: far first, then the node, then near.
+    if (near >= 0) stack.push_back({near, false});
+    stack.push_back({v.node, true});
+    if (far >= 0) stack.push_back({far, false});
+  }
+  return out;
+}
+
+}  // namespace kinviz::render

@@ -1,0 +1,29 @@
+#pragma once
+// Back-to-front order of planar convex polygons for a painter's algorithm, exact also where
+// solids cross each other: a BSP tree (binary space partitioning) of the polygons' planes,
+// splitting a polygon that crosses a plane, walked from the side away from the eye. Used by
+// the vector backend instead of a depth buffer. No GL.
+
+#include <cstddef>
+#include <vector>
+
+#include "render/draw_list.hpp"
+
+namespace kinviz::render {
+
+/// A planar convex polygon in world coordinates; `tag` says what it belongs to (pieces of a
+/// split polygon keep it).
+struct WorldPolygon {
+  std::vector<Eigen::Vector3f> points;
+  std::size_t tag = 0;
+};
+
+/// The polygons (or pieces of them) in an order in which each is drawn after every one that
+/// it hides part of, seen from `camera` in a width x height image. A polygon is cut by a
+/// plane only where it overlaps the plane's polygon on screen (pixel bounding boxes);
+/// otherwise it goes whole to the side of its middle, which keeps the count of pieces near
+/// the count of polygons. Polygons with fewer than 3 points or no area are dropped.
+std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const Camera& camera,
+                                     int width, int height);
+
+}  // namespace kinviz::render
