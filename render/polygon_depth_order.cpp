@@ -4,8 +4,6 @@
 #include <cmath>
 #include <utility>
 
-#include <Eigen/Geometry>
-
 namespace kinviz::render {
 namespace {
 
@@ -36,15 +34,9 @@ std::pair<Plane, double> planeOf(const WorldPolygon& poly) {
 
 enum Side { kOn = 0, kFront = 1, kBack = 2, kBoth = 3 };
 
-/// A polygon with its pixel bounding box.
-struct Item {
-  WorldPolygon poly;
-  Eigen::AlignedBox2f box;
-};
-
 struct Node {
   Plane plane;
-  std::vector<Item> here;  // in the plane
+  std::vector<WorldPolygon> here;  // in the plane
   int front = -1, back = -1;
 };
 
@@ -71,22 +63,9 @@ void split(const WorldPolygon& poly, const std::vector<double>& d, double eps, W
 
 }  // namespace
 
-std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const Camera& camera,
-                                     int width, int height) {
-  const Eigen::Matrix4f view_proj =
-      camera.projectionMatrix(float(width) / float(std::max(height, 1))) * camera.view();
-  const auto boxOf = [&](const WorldPolygon& p) {
-    Eigen::AlignedBox2f box;
-    for (const Eigen::Vector3f& q : p.points) {
-      const Eigen::Vector4f clip = view_proj * q.homogeneous();
-      const Eigen::Vector2f ndc = clip.head<2>() / std::max(clip.w(), 1e-6f);
-      box.extend(Eigen::Vector2f((ndc.x() * 0.5f + 0.5f) * float(width),
-                                 (0.5f - ndc.y() * 0.5f) * float(height)));
-    }
-    return Eigen::AlignedBox2f(box.min().array() - 1.0f, box.max().array() + 1.0f);
-  };
-  // Large polygons first: they make the splitting planes near the root.
-  std::vector<std::pair<double, Item>> sized;
+std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const Camera& camera) {
+  // Large polygons first: their planes split near the root, where a cut costs least.
+  std::vector<std::pair<double, WorldPolygon>> sized;
   sized.reserve(polygons.size());
   double extent = 0;
   for (WorldPolygon& p : polygons) {
@@ -96,8 +75,7 @@ std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const C
     for (const Eigen::Vector3f& q : p.points) {
       extent = std::max(extent, double(q.cwiseAbs().maxCoeff()));
     }
-    Eigen::AlignedBox2f box = boxOf(p);
-    sized.emplace_back(area, Item{std::move(p), box});
+    sized.emplace_back(area, std::move(p));
   }
   std::stable_sort(sized.begin(), sized.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -105,11 +83,11 @@ std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const C
 
   // Build without recursion: a work list of (node to fill, polygons for it).
   std::vector<Node> nodes;
-  std::vector<std::pair<int, std::vector<Item>>> work;
+  std::vector<std::pair<int, std::vector<WorldPolygon>>> work;
   {
-    std::vector<Item> all;
+    std::vector<WorldPolygon> all;
     all.reserve(sized.size());
-    for (auto& [area, item] : sized) all.push_back(std::move(item));
+    for (auto& [area, p] : sized) all.push_back(std::move(p));
     if (all.empty()) return {};
     nodes.emplace_back();
     work.emplace_back(0, std::move(all));
@@ -119,45 +97,32 @@ std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const C
     auto [index, list] = std::move(work.back());
     work.pop_back();
     Node node;
-    node.plane = planeOf(list.front().poly).first;
-    const Eigen::AlignedBox2f splitter_box = list.front().box;
-    std::vector<Item> front, back;
+    node.plane = planeOf(list.front()).first;
+    std::vector<WorldPolygon> front, back;
     for (std::size_t i = 0; i < list.size(); ++i) {
-      Item& item = list[i];
+      WorldPolygon& p = list[i];
       if (i == 0) {
-        node.here.push_back(std::move(item));
+        node.here.push_back(std::move(p));
         continue;
       }
-      const WorldPolygon& p = item.poly;
       d.resize(p.points.size());
       int side = kOn;
-      double sum = 0;
       for (std::size_t k = 0; k < p.points.size(); ++k) {
         d[k] = node.plane.distance(p.points[k]);
-        sum += d[k];
         if (d[k] > eps) side |= kFront;
         if (d[k] < -eps) side |= kBack;
       }
-      // A polygon across the plane that does not overlap the splitting polygon on screen
-      // goes whole to the side of its middle: cutting it would only add pieces.
-      if (side == kBoth && !item.box.intersects(splitter_box)) side = sum >= 0 ? kFront : kBack;
       if (side == kOn) {
-        node.here.push_back(std::move(item));
+        node.here.push_back(std::move(p));
       } else if (side == kFront) {
-        front.push_back(std::move(item));
+        front.push_back(std::move(p));
       } else if (side == kBack) {
-        back.push_back(std::move(item));
+        back.push_back(std::move(p));
       } else {
         WorldPolygon f, b;
         split(p, d, eps, f, b);
-        if (f.points.size() >= 3) {
-          const Eigen::AlignedBox2f box = boxOf(f);
-          front.push_back({std::move(f), box});
-        }
-        if (b.points.size() >= 3) {
-          const Eigen::AlignedBox2f box = boxOf(b);
-          back.push_back({std::move(b), box});
-        }
+        if (f.points.size() >= 3) front.push_back(std::move(f));
+        if (b.points.size() >= 3) back.push_back(std::move(b));
       }
     }
     if (!front.empty()) {
@@ -188,7 +153,7 @@ std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const C
     stack.pop_back();
     Node& node = nodes[std::size_t(v.node)];
     if (v.expanded) {
-      for (Item& item : node.here) out.push_back(std::move(item.poly));
+      for (WorldPolygon& p : node.here) out.push_back(std::move(p));
       continue;
     }
     const double s =

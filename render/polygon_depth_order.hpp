@@ -19,11 +19,8 @@ struct WorldPolygon {
 };
 
 /// The polygons (or pieces of them) in an order in which each is drawn after every one that
-/// it hides part of, seen from `camera` in a width x height image. A polygon is cut by a
-/// plane only where it overlaps the plane's polygon on screen (pixel bounding boxes);
-/// otherwise it goes whole to the side of its middle, which keeps the count of pieces near
-/// the count of polygons. Polygons with fewer than 3 points or no area are dropped.
-std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const Camera& camera,
-                                     int width, int height);
+/// it hides part of, seen from `camera`. Polygons with fewer than 3 points or no area are
+/// dropped.
+std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const Camera& camera);
 
 }  // namespace kinviz::render

@@ -293,7 +293,7 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
       for (const Part& part : partsOf(mesh, grow)) addPart(part, detail, i, mesh, true);
     }
   }
-  for (WorldPolygon& face : depthOrder(std::move(faces), cam, list.width, list.height)) {
+  for (WorldPolygon& face : depthOrder(std::move(faces), cam)) {
     const Attributes& a = attributes[face.tag];
     ShadedPolygon poly;
     poly.points.reserve(face.points.size());

@@ -369,27 +369,34 @@ void selectFont(cairo_t* cr, CairoFonts& fonts, const GlyphRun& run) {
   cairo_set_font_size(cr, fonts.fonts.face(run.style).emSize(run.size_px));
 }
 
-// The halo (the glyphs grown by the halo radius: a stroke of twice its width over their
-// filled outlines, as one group so it is blended once) and the glyphs over it.
+// The halo (the glyphs grown by the halo radius: a stroke of twice its width along their
+// outlines) and the glyphs over it. Translucent text gets its halo filled as one group, so the
+// halo does not show through it.
 void drawText(cairo_t* cr, CairoFonts& fonts, const Text& text, const PlacedText& placed,
               float scale) {
   if (!placed.visible) return;
   const std::vector<GlyphRun> runs = glyphRuns(placed);
   const float halo = kHaloPerSize * text.size_px * scale;
   if (text.halo && halo > 0.0f && text.halo_color.a > 0.0f) {
-    cairo_push_group(cr);
     cairo_new_path(cr);
     for (const GlyphRun& run : runs) {
       selectFont(cr, fonts, run);
       cairo_glyph_path(cr, run.glyphs.data(), int(run.glyphs.size()));
     }
-    setSourceOpaque(cr, text.halo_color);
     cairo_set_line_width(cr, 2.0 * halo);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    cairo_fill_preserve(cr);
-    cairo_stroke(cr);
-    cairo_pop_group_to_source(cr);
-    cairo_paint_with_alpha(cr, text.halo_color.a);
+    if (text.color.a >= 1.0f) {
+      // The glyphs cover the inner half of the stroke and their inside: one stroke suffices.
+      setSource(cr, text.halo_color);
+      cairo_stroke(cr);
+    } else {
+      cairo_push_group(cr);
+      setSourceOpaque(cr, text.halo_color);
+      cairo_fill_preserve(cr);
+      cairo_stroke(cr);
+      cairo_pop_group_to_source(cr);
+      cairo_paint_with_alpha(cr, text.halo_color.a);
+    }
   }
   setSource(cr, text.color);
   for (const GlyphRun& run : runs) {
