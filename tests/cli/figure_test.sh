@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# kinviz figure: --time, --times (stroboscopic), the scene's figure time, --scale, --transparent
+# kinviz figure: --time, --times (stroboscopic), the scene's figure time, --scale, --transparent,
+# --dpi (PNG pHYs, SVG/PDF page size), the output format by extension
 # (read back with a small PNG reader in python3), exit statuses.
 # $1: the kinviz binary, $2: the source directory.
 set -u
@@ -89,9 +90,49 @@ d = open(sys.argv[1], "rb").read()
 assert d[25] == 6, "colour type %d" % d[25]
 PY
 
+# --dpi: the PNG's pHYs chunk (pixels per metre, rounded) and the SVG / PDF page size in
+# points (pixels * 72 / dpi); without --dpi a PNG has no pHYs and vectors are at 96 dpi.
+phys() {
+  python3 - "$1" <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+pos = 8
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    if kind == b"pHYs":
+        x, y, unit = struct.unpack(">IIB", data[pos + 8:pos + 17])
+        print(x, y, unit)
+        sys.exit(0)
+    pos += 12 + n
+print("none")
+PY
+}
+run dpi figure two_link --dpi 300 -o "$tmp/dpi.png" "${small[@]}" || fail "figure --dpi 300 exited $?: $(cat "$tmp/dpi.err")"
+[ "$(phys "$tmp/dpi.png")" = "11811 11811 1" ] || fail "figure --dpi 300: pHYs is $(phys "$tmp/dpi.png"), expected 11811 11811 1"
+[ "$(phys "$tmp/t1.png")" = "none" ] || fail "figure without --dpi has a pHYs chunk"
+run dpi_svg figure two_link --dpi 192 -o "$tmp/dpi.svg" "${small[@]}" || fail "figure --dpi 192 -o .svg exited $?: $(cat "$tmp/dpi_svg.err")"
+grep -q 'width="120pt" height="75pt"' "$tmp/dpi.svg" || fail "SVG at --dpi 192 is not 120pt x 75pt: $(head -c 300 "$tmp/dpi.svg")"
+run dpi_pdf figure two_link --dpi 192 -o "$tmp/dpi.pdf" "${small[@]}" || fail "figure --dpi 192 -o .pdf exited $?: $(cat "$tmp/dpi_pdf.err")"
+grep -aq 'MediaBox \[ *0 0 120 75 *\]' "$tmp/dpi.pdf" || fail "PDF at --dpi 192 has no 120 x 75 pt MediaBox"
+run svg96 figure two_link -o "$tmp/d96.svg" "${small[@]}" || fail "figure -o .svg exited $?"
+grep -q 'width="240pt" height="150pt"' "$tmp/d96.svg" || fail "SVG without --dpi is not 240pt x 150pt (96 dpi)"
+head -c 5 "$tmp/d96.svg" | grep -q '<?xml' || fail "figure -o x.svg did not write an SVG"
+head -c 5 "$tmp/dpi.pdf" | grep -q '%PDF' || fail "figure -o x.pdf did not write a PDF"
+[ "$(head -c 4 "$tmp/dpi.png" | tail -c 3)" = "PNG" ] || fail "figure -o x.png did not write a PNG"
+
 # Bad input: exit 2 with the message and the usage line; no file written.
 bad() { usage_error figure "$@"; }
-bad "\-o FILE.png" two_link
+for ext in jpg bmp PNG.gz; do
+  bad "option -o: .*'.*\.$ext'.*\.png, \.svg or \.pdf" two_link -o "$tmp/bad.$ext" "${small[@]}"
+  [ -e "$tmp/bad.$ext" ] && fail "figure -o bad.$ext wrote a file"
+done
+bad "option -o: .*no extension.*\.png, \.svg or \.pdf" two_link -o "$tmp/noext" "${small[@]}"
+[ -e "$tmp/noext" ] && fail "figure -o without extension wrote a file"
+bad "option --dpi" two_link --dpi 0 -o "$tmp/bad.png"
+bad "option --dpi" two_link --dpi 20000 -o "$tmp/bad.svg"
+bad "\-\-dpi" two_link --dpi many -o "$tmp/bad.pdf"
+bad "option --hud" two_link --hud -o "$tmp/bad.svg"
+bad "\-o FILE.png, FILE.svg or FILE.pdf" two_link
 bad "\-\-time" two_link --time soon -o "$tmp/bad.png"
 bad "\-\-times" two_link --times 0,,1 -o "$tmp/bad.png"
 bad "\-\-times" two_link --times 0,x -o "$tmp/bad.png"
@@ -103,7 +144,7 @@ bad "unknown option" two_link --frames 0:2 -o "$tmp/bad.png"
 bad "exactly one SCENE" -o "$tmp/bad.png"
 run bad figure no_such_scene -o "$tmp/bad.png"
 [ $? -eq 2 ] || fail "figure no_such_scene: expected exit 2"
-[ -e "$tmp/bad.png" ] && fail "a rejected figure wrote its output"
+for f in bad.png bad.svg bad.pdf; do [ -e "$tmp/$f" ] && fail "a rejected figure wrote $f"; done
 
 # An unwritable output: exit 1, the file named, no temporary file left.
 touch "$tmp/plain_file"

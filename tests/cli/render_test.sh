@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # kinviz render: frame ranges numbered as in the full run, byte-identical output across ranges
-# and llvmpipe thread counts, videos ffprobe accepts, exit statuses, no temporary files left.
+# and llvmpipe thread counts, --scale and the default text scale of large frames, videos ffprobe accepts, exit statuses, no temporary files left.
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
@@ -32,6 +32,19 @@ for k in 0003 0004; do
     fail "frame_$k.png with LP_NUM_THREADS=1 differs from the default run"
 done
 
+# --scale multiplies the pixel size, line widths and text; without it a render's text and
+# lines grow by max(1, height / 720): --size 1440x1080 is --size 960x720 --scale 1.5.
+pngsize() { python3 -c 'import struct,sys; print(*struct.unpack(">II", open(sys.argv[1],"rb").read()[16:24]))' "$1"; }
+run scale2 render two_link --frames 0:1 --scale 2 -o "$tmp/S2" "${small[@]}" ||
+  fail "render --scale 2 exited $?: $(cat "$tmp/scale2.err")"
+[ "$(pngsize "$tmp/S2/frame_0000.png")" = "640 400" ] || fail "render --size 320x200 --scale 2 frame is $(pngsize "$tmp/S2/frame_0000.png")"
+run auto render two_link --frames 0:1 --size 1440x1080 --quiet -o "$tmp/AUTO" || fail "render --size 1440x1080 exited $?"
+run explicit render two_link --frames 0:1 --size 960x720 --scale 1.5 --quiet -o "$tmp/EXPL" || fail "render --scale 1.5 exited $?"
+cmp -s "$tmp/AUTO/frame_0000.png" "$tmp/EXPL/frame_0000.png" ||
+  fail "render --size 1440x1080 is not drawn at scale 1.5 (as --size 960x720 --scale 1.5)"
+run unscaled render two_link --frames 0:1 --size 1440x1080 --scale 1 --quiet -o "$tmp/ONE" || fail "render --scale 1 exited $?"
+cmp -s "$tmp/AUTO/frame_0000.png" "$tmp/ONE/frame_0000.png" && fail "render --scale 1 at 1080 rows equals the default (no growth)"
+
 # Videos: ffprobe reads them and counts 12 frames (0.4 s at 30 fps).
 for ext in mp4 webm gif; do
   if run "video_$ext" render two_link --duration 0.4 -o "$tmp/V$ext" --video "$tmp/v.$ext" "${small[@]}"; then
@@ -56,7 +69,10 @@ bad "\-\-fps" two_link --fps -3 -o "$tmp/bad"
 bad "\-\-duration" two_link --duration 0 -o "$tmp/bad"
 bad "\-\-samples" two_link --samples 0 -o "$tmp/bad"
 bad "\-\-theme" two_link --theme blue -o "$tmp/bad"
-bad "\.avi" two_link --video "$tmp/x.avi" -o "$tmp/bad"
+bad "option --video: .*\.avi.*\.mp4, \.webm, \.gif" two_link --video "$tmp/x.avi" -o "$tmp/bad"
+bad "option --video: .*\.mp4, \.webm, \.gif" two_link --video "$tmp/novideo" -o "$tmp/bad"
+bad "\-\-scale" two_link --scale 0 -o "$tmp/bad"
+bad "\-\-scale" two_link --scale 17 -o "$tmp/bad"
 bad "exactly one SCENE" -o "$tmp/bad"
 run bad render no_such_scene -o "$tmp/bad"
 [ $? -eq 2 ] || fail "render no_such_scene: expected exit 2"

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# kinviz figure -o .svg / .pdf: every built-in example's SVG and PDF, rasterised by real
+# renderers (rsvg-convert from librsvg2-bin, pdftoppm from poppler-utils), agree with its PNG
+# by `kinviz compare --metric perceptual` within the tolerance documented in docs/testing.md;
+# the PDF's text is selectable and its fonts are embedded subsets.
+# $1: the kinviz binary, $2: the source directory.
+set -u
+source "$(dirname "$0")/common.bash"
+for tool in rsvg-convert pdftoppm pdftotext pdffonts; do
+  command -v "$tool" >/dev/null || {
+    echo "vector_figures: $tool missing (packages librsvg2-bin, poppler-utils)" >&2
+    exit 1
+  }
+done
+W=800 H=500
+# Differing pixels allowed per image (anti-aliasing is ignored by the metric): 0.5% for the
+# SVG, 1% for the PDF (poppler anti-aliases edges further from llvmpipe's 4x MSAA than librsvg).
+declare -A tol=([svg]=$((W * H / 200)) [pdf]=$((W * H / 100)))
+examples=$("$kinviz" examples | awk '{print $1}')
+[ -n "$examples" ] || fail "kinviz examples lists nothing"
+for e in $examples; do
+  for ext in png svg pdf; do
+    run "$e.$ext" figure "$e" --size ${W}x$H -o "$tmp/$e.$ext" ||
+      fail "figure $e -o $e.$ext exited $?: $(cat "$tmp/$e.$ext.err")"
+  done
+  rsvg-convert -w $W -h $H -b white "$tmp/$e.svg" -o "$tmp/$e.svg.png" || fail "rsvg-convert fails on $e.svg"
+  pdftoppm -r 96 -scale-to-x $W -scale-to-y $H -png -singlefile "$tmp/$e.pdf" "$tmp/$e.pdf" ||
+    fail "pdftoppm fails on $e.pdf"
+  for ext in svg pdf; do
+    run "cmp_$e.$ext" compare "$tmp/$e.png" "$tmp/$e.$ext.png" --metric perceptual --tol ${tol[$ext]} ||
+      fail "$e.$ext differs from $e.png by more than ${tol[$ext]} pixels: $(grep perceptual "$tmp/cmp_$e.$ext.out")"
+    echo "$e.$ext: $(grep perceptual "$tmp/cmp_$e.$ext.out" | head -1)"
+  done
+done
+
+# The comparison can fail: another time of the same scene is another picture.
+run other figure two_link --time 1.0 --size ${W}x$H -o "$tmp/other.svg" || fail "figure --time 1.0 -o .svg exited $?"
+rsvg-convert -w $W -h $H -b white "$tmp/other.svg" -o "$tmp/other.png"
+run cmp_other compare "$tmp/two_link.png" "$tmp/other.png" --metric perceptual --tol ${tol[svg]} &&
+  fail "two_link at t = 1.0 passes as the figure at its figure time"
+
+# PDF text is text: the legend and the labels can be searched and copied, in embedded subsets.
+pdftotext "$tmp/two_link.pdf" "$tmp/two_link.txt" || fail "pdftotext fails on two_link.pdf"
+for word in "position vector" "velocity" "trajectory"; do
+  grep -q "$word" "$tmp/two_link.txt" || fail "two_link.pdf: no selectable text '$word': $(tr '\n' ' ' <"$tmp/two_link.txt")"
+done
+pdffonts "$tmp/two_link.pdf" >"$tmp/fonts.txt" || fail "pdffonts fails on two_link.pdf"
+grep -q "DejaVuSans" "$tmp/fonts.txt" || fail "two_link.pdf does not use DejaVu Sans: $(cat "$tmp/fonts.txt")"
+awk 'NR > 2 && ($(NF-4) != "yes" || $(NF-3) != "yes") { bad = 1 } END { exit bad }' "$tmp/fonts.txt" ||
+  fail "two_link.pdf has fonts that are not embedded subsets: $(cat "$tmp/fonts.txt")"
+
+[ $failures -eq 0 ] && echo "vector_figures: all passed"
+exit $((failures > 0))
