@@ -150,6 +150,90 @@ std::vector<Face> facesOf(const UnitMesh& mesh) {
   return faces;
 }
 
+/// A shade that is linear over a face's plane: s(x) = s0 + su (x - o).u + sv (x - o).v.
+struct LinearShade {
+  Eigen::Vector3f origin{0, 0, 0}, u{1, 0, 0}, v{0, 1, 0};
+  float s0 = 1, su = 0, sv = 0;
+
+  float operator()(const Eigen::Vector3f& x) const {
+    const Eigen::Vector3f d = x - origin;
+    return s0 + su * d.dot(u) + sv * d.dot(v);
+  }
+
+  /// Least squares through the corners' shades; `normal` is the face's unit normal.
+  static LinearShade fit(const std::vector<Eigen::Vector3f>& corners,
+                         const std::vector<float>& shades, const Eigen::Vector3f& normal) {
+    LinearShade f;
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& p : corners) centre += p;
+    f.origin = centre / float(corners.size());
+    f.u = normal.unitOrthogonal();
+    f.v = normal.cross(f.u);
+    Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const Eigen::Vector3f d = corners[k] - f.origin;
+      const Eigen::Vector3d row(1.0, d.dot(f.u), d.dot(f.v));
+      ata += row * row.transpose();
+      atb += row * double(shades[k]);
+    }
+    const Eigen::Vector3d x = ata.ldlt().solve(atb);
+    if (x.allFinite()) {
+      f.s0 = float(x[0]), f.su = float(x[1]), f.sv = float(x[2]);
+    } else {
+      float mean = 0;
+      for (const float s : shades) mean += s;
+      f.s0 = mean / float(shades.size());
+    }
+    return f;
+  }
+};
+
+// Gives `poly` (pixel points) a linear gradient through its corners' shades (least squares
+// in pixels), or one flat colour when the shade hardly changes across it.
+void setGradient(ShadedPolygon& poly, const Color& base, const std::vector<float>& shades) {
+  const std::size_t n = poly.points.size();
+  Eigen::Vector2f centre = Eigen::Vector2f::Zero();
+  float mean = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    centre += poly.points[k];
+    mean += shades[k];
+  }
+  centre /= float(n);
+  mean /= float(n);
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2f d = poly.points[k] - centre;
+    const Eigen::Vector3d row(1.0, d.x(), d.y());
+    ata += row * row.transpose();
+    atb += row * double(shades[k]);
+  }
+  const Eigen::Vector3d x = ata.ldlt().solve(atb);
+  const auto colour = [&](float s) { return Color{base.r * s, base.g * s, base.b * s, base.a}; };
+  poly.color = colour(mean);
+  if (!x.allFinite()) return;
+  const Eigen::Vector2f g{float(x[1]), float(x[2])};
+  const float slope = g.norm();
+  if (!(slope > 0.0f)) return;
+  const Eigen::Vector2f dir = g / slope;
+  float lo = 0, hi = 0;
+  for (const Eigen::Vector2f& p : poly.points) {
+    const float t = (p - centre).dot(dir);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  // Flat when the face's lightest and darkest ends are less than two 8-bit levels apart:
+  // such steps between neighbouring faces do not show, and a gradient costs a PDF shading.
+  const float brightest = std::max({base.r, base.g, base.b});
+  if (slope * (hi - lo) * brightest * 255.0f < 2.0f) return;
+  poly.gradient = true;
+  poly.from = centre + lo * dir;
+  poly.to = centre + hi * dir;
+  poly.from_color = colour(float(x[0]) + slope * lo);
+  poly.to_color = colour(float(x[0]) + slope * hi);
+}
+
 // Whether a face of a unit mesh belongs to the part (Part::keep).
 bool kept(const UnitMesh& unit, const Face& face, Part::Keep keep) {
   if (keep == Part::All) return true;
@@ -174,8 +258,8 @@ bool kept(const UnitMesh& unit, const Face& face, Part::Keep keep) {
 
 }  // namespace
 
-Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector3f& normal,
-                   const Eigen::Vector3f& world, bool edge_darkening) {
+float shadeFactor(const DrawList& list, const Eigen::Vector3f& normal, const Eigen::Vector3f& world,
+                  bool edge_darkening) {
   const Camera& cam = list.camera;
   const Eigen::Vector3f light = list.light.direction.normalized();
   const float ambient = std::clamp(list.light.ambient, 0.0f, 1.0f);
@@ -188,6 +272,12 @@ Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector
     const float t = smoothstep(0.0f, 0.5f, std::abs(normal.dot(v)));
     shade *= 0.75f + 0.25f * t;
   }
+  return shade;
+}
+
+Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector3f& normal,
+                   const Eigen::Vector3f& world, bool edge_darkening) {
+  const float shade = shadeFactor(list, normal, world, edge_darkening);
   return {color.r * shade, color.g * shade, color.b * shade, color.a};
 }
 
@@ -195,9 +285,11 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
   std::vector<ShadedPolygon> out;
   if (list.width < 1 || list.height < 1) return out;
   struct Attributes {
-    Color color;
+    Color color;  // flat colour; for a smooth face the base colour, times its shade
     bool hull = false, opaque = true;
     std::size_t mesh = 0;
+    bool smooth = false;
+    LinearShade shade;
   };
   std::vector<Attributes> attributes;
   std::vector<WorldPolygon> faces;
@@ -269,8 +361,27 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
         a.color = darker(mesh.color, 0.3f);
         a.color.a = 1.0f;
       } else {
-        const Eigen::Vector3f n = (normal_matrix * smooth).normalized();
-        a.color = shadeSurface(list, mesh.color, n, centre, mesh.outline);
+        bool flat = true;
+        for (const std::uint32_t k : c)
+          flat = flat && sameNormal(unit.vertices[k], unit.vertices[c[0]]);
+        if (flat) {
+          const Eigen::Vector3f n = (normal_matrix * smooth).normalized();
+          a.color = shadeSurface(list, mesh.color, n, centre, mesh.outline);
+        } else {
+          // The shader's light at each corner, interpolated linearly across the face.
+          std::vector<float> shades;
+          std::vector<Eigen::Vector3f> corners;
+          for (const std::uint32_t k : c) {
+            const float* n = unit.vertices[k].normal;
+            const Eigen::Vector3f nw =
+                (normal_matrix * Eigen::Vector3f(n[0], n[1], n[2])).normalized();
+            shades.push_back(shadeFactor(list, nw, world[k], mesh.outline));
+            corners.push_back(world[k]);
+          }
+          a.smooth = true;
+          a.shade = LinearShade::fit(corners, shades, geometric.normalized());
+          a.color = mesh.color;
+        }
         if (a.opaque) a.color.a = 1.0f;
       }
       WorldPolygon poly;
@@ -306,6 +417,11 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
     }
     poly.depth = -(view * (centre / float(face.points.size())).homogeneous()).z();
     poly.color = a.color;
+    if (a.smooth) {
+      std::vector<float> shades;
+      for (const Eigen::Vector3f& p : face.points) shades.push_back(a.shade(p));
+      setGradient(poly, a.color, shades);
+    }
     poly.hull = a.hull;
     poly.opaque = a.opaque;
     poly.mesh = a.mesh;

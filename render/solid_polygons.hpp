@@ -15,10 +15,15 @@
 
 namespace kinviz::render {
 
-/// One face to fill: a convex polygon in pixels (x right, y down), straight-alpha colour.
+/// One face to fill: a convex polygon in pixels (x right, y down), straight-alpha colour. A
+/// round solid's face is lit as the GL shader lights its corners, interpolated: a linear
+/// gradient from `from` (from_color) to `to` (to_color); `color` is then its mean.
 struct ShadedPolygon {
   std::vector<Eigen::Vector2f> points;
   Color color;
+  bool gradient = false;
+  Eigen::Vector2f from{0, 0}, to{0, 0};
+  Color from_color, to_color;
   float depth = 0;       ///< distance from the eye along the view direction (sort key)
   bool hull = false;     ///< a face of an outline hull (flat dark colour)
   bool opaque = true;    ///< the solid is opaque (alpha 1)
@@ -28,6 +33,11 @@ struct ShadedPolygon {
 /// The visible faces of every drawable solid of `list` (the image is list.width x
 /// list.height) in drawing order, back to front (faces that cross are split).
 std::vector<ShadedPolygon> shadedSolids(const DrawList& list);
+
+/// The factor the GL mesh shader multiplies a solid's colour by at a surface point with unit
+/// normal `normal` (world) at `world`; `edge_darkening` for outlined solids.
+float shadeFactor(const DrawList& list, const Eigen::Vector3f& normal, const Eigen::Vector3f& world,
+                  bool edge_darkening);
 
 /// The colour the GL mesh shader gives a surface point with unit normal `normal` (world) at
 /// `world`, for a solid of colour `color`; `edge_darkening` for outlined solids.

@@ -502,21 +502,64 @@ std::vector<PlacedText> placeTextsFromDrawList(const DrawList& list, const FontS
 // Solids and the depth-tested lines among them
 // ---------------------------------------------------------------------------------------------
 
-void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
-  cairo_new_path(cr);
-  cairo_move_to(cr, poly.points[0].x(), poly.points[0].y());
-  for (std::size_t i = 1; i < poly.points.size(); ++i) {
-    cairo_line_to(cr, poly.points[i].x(), poly.points[i].y());
+// A convex polygon grown by `delta` pixels on every side (edges moved outwards, corners
+// mitred up to 4 delta). Repeated corners are dropped first.
+std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points, float delta) {
+  std::vector<Eigen::Vector2f> p;
+  for (const Eigen::Vector2f& q : points) {
+    if (p.empty() || (q - p.back()).squaredNorm() > 1e-8f) p.push_back(q);
   }
+  while (p.size() > 1 && (p.front() - p.back()).squaredNorm() <= 1e-8f) p.pop_back();
+  const std::size_t n = p.size();
+  if (n < 3) return p;
+  float area = 0;  // orientation: the outward normal of an edge is on the side away from it
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2f& a = p[i];
+    const Eigen::Vector2f& b = p[(i + 1) % n];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  const float sign = area >= 0 ? 1.0f : -1.0f;
+  std::vector<Eigen::Vector2f> normals(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2f e = (p[(i + 1) % n] - p[i]).normalized();
+    normals[i] = sign * Eigen::Vector2f(e.y(), -e.x());
+  }
+  std::vector<Eigen::Vector2f> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2f& n1 = normals[(i + n - 1) % n];
+    const Eigen::Vector2f& n2 = normals[i];
+    const float c = 1.0f + n1.dot(n2);
+    Eigen::Vector2f offset =
+        c > 1e-3f ? Eigen::Vector2f((n1 + n2) * (delta / c)) : Eigen::Vector2f(n2 * delta);
+    const float len = offset.norm();
+    if (len > 4.0f * delta) offset *= 4.0f * delta / len;
+    out[i] = p[i] + offset;
+  }
+  return out;
+}
+
+// Fills one face. An opaque face is grown by a third of a pixel, under the faces drawn after
+// it, which closes the anti-aliasing seams between neighbouring faces.
+void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
+  const bool opaque = poly.color.a >= 1.0f;
+  const std::vector<Eigen::Vector2f> points = opaque ? grown(poly.points, 0.33f) : poly.points;
+  if (points.size() < 3) return;
+  cairo_new_path(cr);
+  cairo_move_to(cr, points[0].x(), points[0].y());
+  for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr, points[i].x(), points[i].y());
   cairo_close_path(cr);
-  setSource(cr, poly.color);
-  if (poly.color.a >= 1.0f) {
-    // A hairline of the fill colour closes the anti-aliasing seams between neighbouring faces.
-    cairo_fill_preserve(cr);
-    cairo_set_line_width(cr, 0.5);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    cairo_stroke(cr);
+  if (poly.gradient) {
+    cairo_pattern_t* gradient =
+        cairo_pattern_create_linear(poly.from.x(), poly.from.y(), poly.to.x(), poly.to.y());
+    const Color& a = poly.from_color;
+    const Color& b = poly.to_color;
+    cairo_pattern_add_color_stop_rgba(gradient, 0, a.r, a.g, a.b, a.a);
+    cairo_pattern_add_color_stop_rgba(gradient, 1, b.r, b.g, b.b, b.a);
+    cairo_set_source(cr, gradient);
+    cairo_fill(cr);
+    cairo_pattern_destroy(gradient);
   } else {
+    setSource(cr, poly.color);
     cairo_fill(cr);
   }
 }
