@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <utility>
 
@@ -212,6 +213,7 @@ void setGradient(ShadedPolygon& poly, const Color& base, const std::vector<float
   const Eigen::Vector3d x = ata.ldlt().solve(atb);
   const auto colour = [&](float s) { return Color{base.r * s, base.g * s, base.b * s, base.a}; };
   poly.color = colour(mean);
+  if (std::getenv("KV_FLAT")) return;
   if (!x.allFinite()) return;
   const Eigen::Vector2f g{float(x[1]), float(x[2])};
   const float slope = g.norm();
@@ -351,8 +353,9 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
       }
       if (!(geometric.squaredNorm() > 0.0f)) continue;
       const Eigen::Vector3f towards_eye = ortho ? view_dir : Eigen::Vector3f(cam.eye - centre);
-      const bool front = geometric.dot(towards_eye) > 0.0f;
-      if (front == hull) continue;
+      // Faces seen edge-on are left out (no area on screen), on the solid and on its hull.
+      const float facing = geometric.normalized().dot(towards_eye.normalized());
+      if (hull ? !(facing < -1e-6f) : !(facing > 1e-6f)) continue;
       Attributes a;
       a.hull = hull;
       a.opaque = mesh.color.a >= 1.0f;
