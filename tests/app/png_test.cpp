@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -139,6 +140,41 @@ TEST(Png, RejectsBadImages) {
   PngOptions opt;
   opt.level = 13;
   EXPECT_THROW(encodePng(render::Image(2, 2), opt), std::invalid_argument);
+}
+
+// libpng reads the pHYs chunk back: pixels per metre and the unit.
+TEST(Png, DpiIsWrittenAsPhysChunk) {
+  const render::Image img = makeTestImage(9, 5, true, 4);
+  PngOptions opt;
+  opt.dpi = 300;
+  const std::vector<std::uint8_t> bytes = encodePng(img, opt);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  struct Reader {
+    const std::vector<std::uint8_t>* bytes;
+    std::size_t pos = 0;
+  } reader{&bytes};
+  png_set_read_fn(png, &reader, [](png_structp p, png_bytep out, png_size_t n) {
+    auto* r = static_cast<Reader*>(png_get_io_ptr(p));
+    std::memcpy(out, r->bytes->data() + r->pos, n);
+    r->pos += n;
+  });
+  png_read_info(png, info);
+  png_uint_32 x = 0, y = 0;
+  int unit = -1;
+  ASSERT_TRUE(png_get_pHYs(png, info, &x, &y, &unit));
+  EXPECT_EQ(x, 11811u);  // 300 / 0.0254, rounded
+  EXPECT_EQ(y, 11811u);
+  EXPECT_EQ(unit, PNG_RESOLUTION_METER);
+  png_destroy_read_struct(&png, &info, nullptr);
+  // The pixels are unchanged, and without a dpi there is no pHYs chunk at all.
+  EXPECT_EQ(decodeWithLibpng(bytes).rgba, img.rgba);
+  const std::vector<std::uint8_t> plain = encodePng(img);
+  const std::string text(plain.begin(), plain.end());
+  EXPECT_EQ(text.find("pHYs"), std::string::npos);
+  EXPECT_NE(std::string(bytes.begin(), bytes.end()).find("pHYs"), std::string::npos);
+  opt.dpi = -1;
+  EXPECT_THROW(encodePng(img, opt), std::invalid_argument);
 }
 
 // Writes a PNG with libpng itself in the given colour type / bit depth.
