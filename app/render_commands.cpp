@@ -20,6 +20,7 @@
 #include "app/view_args.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
+#include "render/picture.hpp"
 #include "render/scene_view.hpp"
 
 namespace kinviz {
@@ -122,10 +123,17 @@ int renderJob(const RenderJob& job) {
   }
   FramePipeline pipeline(po);
   std::unique_ptr<Hud> hud;
-  std::unique_ptr<Data> hud_data;
-  if (job.setup.hud) {
+  if (job.setup.hud)
     hud = std::make_unique<Hud>(job.setup.view.scale, job.setup.view.theme == render::Theme::Dark);
-    hud_data = std::make_unique<Data>(scene.model);
+  // One evaluation per frame, shared by the draw list and the HUD.
+  Data data(scene.model);
+  // Label placement carries over from frame to frame; a part of a run (--frames A:B) replays
+  // the placement of the frames before it so that its frames are those of the full run.
+  render::LabelHistory history;
+  for (int k = 0; k < first; ++k) {
+    evaluate(scene.model, data, scene.model.start_time + double(k) / fps);
+    render::DrawList list = view.build(data);
+    render::finishPicture(list, &history);
   }
   ProgressBar progress(last - first);
   const auto t0 = std::chrono::steady_clock::now();
@@ -133,13 +141,14 @@ int renderJob(const RenderJob& job) {
   for (int k = first; k < last; ++k) {
     const double t = scene.model.start_time + double(k) / fps;
     const auto b0 = std::chrono::steady_clock::now();
-    const render::DrawList list = view.build(t);
+    evaluate(scene.model, data, t);
+    render::DrawList list = view.build(data);
+    render::finishPicture(list, &history);
     build_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
     render::Image image = pipeline.recycledImage();
     if (hud) {
-      evaluate(scene.model, *hud_data, t);
-      hud->render(renderer, list, scene.model, *hud_data, image);
+      hud->render(renderer, list, scene.model, data, image);
     } else {
       renderer.render(list, image);
     }
@@ -265,12 +274,20 @@ int runFigure(const std::vector<std::string>& words) {
     render::SceneView view(scene, setup.view);
     const double t = times.back();
     times.pop_back();
-    const render::DrawList list = view.buildFigure(t, times);
+    // One evaluation per instant, shared by the draw list and the HUD.
+    Data data(scene.model);
+    evaluate(scene.model, data, t);
+    std::vector<Data> ghost_data(times.size(), Data(scene.model));
+    std::vector<const Data*> ghosts;
+    for (std::size_t g = 0; g < times.size(); ++g) {
+      evaluate(scene.model, ghost_data[g], times[g]);
+      ghosts.push_back(&ghost_data[g]);
+    }
+    render::DrawList list = view.buildFigure(data, ghosts);
+    render::finishPicture(list);
     render::GlRenderer renderer(setup.renderer);
     render::Image image;
     if (setup.hud) {
-      Data data(scene.model);
-      evaluate(scene.model, data, t);
       Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
       hud.render(renderer, list, scene.model, data, image);
     } else {

@@ -51,6 +51,8 @@ struct ViewerCore::Gui {
 struct ViewerCore::Sequence {
   Scene scene;
   std::unique_ptr<render::SceneView> view;
+  std::optional<Data> data;      ///< the frame being written, evaluated once
+  render::LabelHistory history;  ///< label placement from frame to frame, as `kinviz render`
   std::unique_ptr<FramePipeline> pipeline;
   std::string dir, command;
   double fps = 30;
@@ -182,8 +184,12 @@ const render::Image& ViewerCore::frame(double dt) {
   ImGui::Render();
   const bool played = advancePlayback(scene_, dt, state_);
   if (changes.overrides) {
+    label_history_ = {};
     rebuildScene();
   } else if (changes.view || camera) {
+    // A change made in the panel (reset view, layers, size) starts the labels afresh; a mouse
+    // orbit keeps them gliding from frame to frame.
+    if (changes.view) label_history_ = {};
     render::ViewOptions v = exportView();
     v.pan.x() -= double(kPanelWidth) / double(options_.height);
     view_->setOptions(v);
@@ -192,7 +198,9 @@ const render::Image& ViewerCore::frame(double dt) {
   runRequests();
   stepSequence();
 
-  const render::DrawList list = view_->build(state_.time);
+  // data_ is the one evaluation of this frame: the panel's readout, the draw list.
+  render::DrawList list = view_->build(data_);
+  render::finishPicture(list, &label_history_);
   const ImDrawData* draw_data = ImGui::GetDrawData();
   renderer_->render(list, image_, [&](const render::GlFunctions& gl, int w, int h) {
     gui_->gl.draw(gl, *draw_data, w, h);
@@ -281,6 +289,7 @@ void ViewerCore::runRequests() {
                                 : scene_.model.end_time - scene_.model.start_time;
     s->total = std::max(1, int(std::floor(duration * s->fps + 1e-9)));
     s->view = std::make_unique<render::SceneView>(s->scene, exportView());
+    s->data.emplace(s->scene.model);
     std::filesystem::create_directories(s->dir);
     FramePipelineOptions po;
     po.outputDir = s->dir;
@@ -299,8 +308,11 @@ void ViewerCore::stepSequence() {
   try {
     for (int n = 0; n < 3 && s.next < s.total; ++n, ++s.next) {
       const double t = s.scene.model.start_time + double(s.next) / s.fps;
+      evaluate(s.scene.model, *s.data, t);
+      render::DrawList list = s.view->build(*s.data);
+      render::finishPicture(list, &s.history);
       render::Image frame;
-      renderer_->render(s.view->build(t), frame);
+      renderer_->render(list, frame);
       s.pipeline->push(s.next, std::move(frame));
     }
     state_.sequence_progress = double(s.next) / double(s.total);

@@ -13,6 +13,7 @@
 #include "kinematics/scene.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/image.hpp"
+#include "render/picture.hpp"
 #include "render/scene_view.hpp"
 
 namespace kinviz {
@@ -104,6 +105,7 @@ class ViewerCore {
   PanelState state_;
   Data data_;
   std::unique_ptr<render::SceneView> view_;
+  render::LabelHistory label_history_;  ///< label placement carried from frame to frame
   std::unique_ptr<render::GlRenderer> renderer_;
   struct Gui;
   std::unique_ptr<Gui> gui_;

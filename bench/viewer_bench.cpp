@@ -48,12 +48,15 @@ void BM_HudFrame(benchmark::State& state) {
   kinviz::render::GlRenderer renderer;
   kinviz::Hud hud;
   kinviz::Data data(scene.model);
+  kinviz::render::LabelHistory history;
   kinviz::render::Image image;
   double t = 0;
   for (auto _ : state) {
     t += 1.0 / 30;
     kinviz::evaluate(scene.model, data, t);
-    hud.render(renderer, view.build(t), scene.model, data, image);
+    kinviz::render::DrawList list = view.build(data);
+    kinviz::render::finishPicture(list, &history);
+    hud.render(renderer, list, scene.model, data, image);
     benchmark::DoNotOptimize(image.rgba.data());
   }
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,8 +15,8 @@
 #include "render/font.hpp"
 #include "render/gl_loader.hpp"
 #include "render/gl_meshes.hpp"
-#include "render/label_placement.hpp"
-#include "render/text_layout.hpp"
+#include "render/picture.hpp"
+#include "render/screen_geometry.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -214,7 +215,6 @@ struct AtlasGlyph {
 constexpr int kAtlasSize = 2048;
 constexpr float kAtlasGlyphPx = 48.0f;  // SDF glyphs are rasterised at this size
 constexpr int kAtlasPadding = 10;       // distance range outside the outline, atlas pixels
-constexpr float kHaloPerSize = 0.12f;   // halo radius relative to the font size
 
 struct AtlasFull {};
 
@@ -228,20 +228,9 @@ std::string hex(unsigned v) {
   return buf;
 }
 
-Color darker(const Color& c, float f) {
-  return {c.r * f, c.g * f, c.b * f, c.a};
-}
-
 void setColor(float dst[4], const Color& c) {
   dst[0] = c.r, dst[1] = c.g, dst[2] = c.b, dst[3] = c.a;
 }
-
-/// A projected point: pixel position (y down), NDC depth, and whether it is in front of the eye.
-struct ScreenPoint {
-  Eigen::Vector2f px;
-  float depth = 0;
-  bool valid = false;
-};
 
 }  // namespace
 
@@ -288,14 +277,13 @@ struct GlRenderer::Impl {
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
   GLuint resolve_fbo = 0, resolve_color = 0, resolve_depth = 0;
 
-  std::unique_ptr<FontSet> fonts;
+  const FontSet* fonts = nullptr;
   GLuint atlas_texture = 0;
   std::vector<std::uint8_t> atlas_pixels;
   std::map<std::pair<int, int>, AtlasGlyph> atlas_glyphs;  // (style, glyph index)
   int atlas_x = 0, atlas_y = 0, atlas_row = 0;
 
   // Per frame.
-  Eigen::Matrix4f view_proj = Eigen::Matrix4f::Identity();
   int width = 0, height = 0;
   float scale = 1;
 
@@ -543,19 +531,6 @@ struct GlRenderer::Impl {
     fb_height = height;
   }
 
-  // --- projection ----------------------------------------------------------------------------
-
-  ScreenPoint project(const Eigen::Vector3f& world) const {
-    const Eigen::Vector4f clip = view_proj * world.homogeneous();
-    ScreenPoint p;
-    if (!(clip.w() > 1e-6f) || !clip.allFinite()) return p;
-    const Eigen::Vector3f ndc = clip.head<3>() / clip.w();
-    p.px = {(ndc.x() * 0.5f + 0.5f) * float(width), (0.5f - ndc.y() * 0.5f) * float(height)};
-    p.depth = ndc.z();
-    p.valid = std::abs(p.px.x()) < 1e7f && std::abs(p.px.y()) < 1e7f;
-    return p;
-  }
-
   ScreenVertex vertex(const Eigen::Vector2f& px, float depth, Kind kind, const Color& color) const {
     ScreenVertex v{};
     v.position[0] = px.x(), v.position[1] = px.y(), v.position[2] = depth;
@@ -572,33 +547,18 @@ struct GlRenderer::Impl {
 
   // --- polylines -----------------------------------------------------------------------------
 
-  void addPolyline(const Polyline& line) {
-    const float hw = 0.5f * line.width_px * scale;
+  void addPolyline(const ScreenPolyline& line) {
+    const float hw = line.half_width;
     if (!(hw > 0.0f)) return;
-    // Project and split where points fall behind the eye; drop repeated screen points.
-    std::vector<std::vector<ScreenPoint>> runs(1);
-    for (const Eigen::Vector3f& w : line.points) {
-      const ScreenPoint p = project(w);
-      if (!p.valid) {
-        if (!runs.back().empty()) runs.emplace_back();
-        continue;
-      }
-      if (!runs.back().empty() && (runs.back().back().px - p.px).norm() < 1e-3f) continue;
-      runs.back().push_back(p);
-    }
-    float total = 0;
-    for (const auto& run : runs) {
-      for (std::size_t i = 1; i < run.size(); ++i) total += (run[i].px - run[i - 1].px).norm();
-    }
-    const float dash = line.dashed ? std::max(line.dash_px * scale, 1.0f) : 0.0f;
-    float along = 0;
+    const float total = line.length;
+    const float dash = line.dash_px;
     const float hwf = hw + 1.0f;  // geometry reaches one pixel beyond the edge for the ramp
-    for (const auto& run : runs) {
-      if (run.size() < 2) continue;
-      const std::size_t n = run.size();
+    for (const ScreenPolyline::Run& run : line.runs) {
+      if (run.px.size() < 2) continue;
+      const std::size_t n = run.px.size();
       std::vector<Eigen::Vector2f> normals(n - 1);
       for (std::size_t i = 0; i + 1 < n; ++i) {
-        const Eigen::Vector2f d = (run[i + 1].px - run[i].px).normalized();
+        const Eigen::Vector2f d = (run.px[i + 1] - run.px[i]).normalized();
         normals[i] = {-d.y(), d.x()};
       }
       std::vector<ScreenVertex> left(n), right(n);
@@ -622,12 +582,12 @@ struct GlRenderer::Impl {
             offset = m * len;
           }
         }
-        if (i > 0) along += (run[i].px - run[i - 1].px).norm();
+        const float along = run.along[i];
         Color c = line.color;
         if (line.fade) c.a *= total > 0 ? along / total : 1.0f;
         for (int side = 0; side < 2; ++side) {
           const float sgn = side == 0 ? 1.0f : -1.0f;
-          ScreenVertex v = vertex(run[i].px + sgn * offset, run[i].depth, kLine, c);
+          ScreenVertex v = vertex(run.px[i] + sgn * offset, run.depth[i], kLine, c);
           v.a[0] = sgn * across;
           v.a[1] = along;
           v.b[0] = hw;
@@ -641,30 +601,21 @@ struct GlRenderer::Impl {
 
   // --- arrows --------------------------------------------------------------------------------
 
-  void addArrow(const Arrow& arrow) {
-    if (!((arrow.head - arrow.tail).norm() > 0.0f)) return;  // zero length (or NaN): nothing
-    const ScreenPoint t = project(arrow.tail), h = project(arrow.head);
-    if (!t.valid || !h.valid) return;
-    const Eigen::Vector2f delta = h.px - t.px;
-    const float L = delta.norm();
-    if (!(L > 0.5f)) return;  // pointing at the eye: nothing visible to draw
-    const Eigen::Vector2f e = delta / L, nrm{-e.y(), e.x()};
-    const float sw = std::max(0.5f * arrow.width_px * scale, 0.5f);
-    float hl = std::max(arrow.head_px * scale, 1.0f);
-    const float max_heads = arrow.double_head ? 1.62f : 1.0f;
-    hl = std::min(hl, 0.7f * L / max_heads);  // short arrows keep a proportionate head
-    const float hw = std::max(0.42f * hl, sw + 0.75f * scale);
-    const float outline = 1.0f * scale;
+  void addArrow(const ScreenArrow& arrow) {
+    if (!arrow.visible) return;
+    const float L = arrow.length, sw = arrow.shaft_half_width, hl = arrow.head_length,
+                hw = arrow.head_half_width, outline = arrow.outline_px;
+    const Eigen::Vector2f e = arrow.dir, nrm{-e.y(), e.x()};
     const float pad = outline + 1.5f;
     const float ext = std::max(hw, sw) + pad;
-    ScreenVertex base = vertex({0, 0}, 0, kArrow, arrow.color);
-    base.a[2] = arrow.double_head ? 1.0f : 0.0f;
+    ScreenVertex base = vertex({0, 0}, 0, kArrow, arrow.fill);
+    base.a[2] = arrow.heads > 1 ? 1.0f : 0.0f;
     base.a[3] = outline;
     base.b[0] = L, base.b[1] = sw, base.b[2] = hl, base.b[3] = hw;
-    setColor(base.c, darker(arrow.color, 0.35f));
+    setColor(base.c, arrow.outline_color);
     const auto corner = [&](float u, float v) {
       ScreenVertex c = base;
-      const Eigen::Vector2f p = t.px + u * e + v * nrm;
+      const Eigen::Vector2f p = arrow.tail + u * e + v * nrm;
       c.position[0] = p.x(), c.position[1] = p.y();
       c.a[0] = u, c.a[1] = v;
       return c;
@@ -674,23 +625,20 @@ struct GlRenderer::Impl {
 
   // --- markers -------------------------------------------------------------------------------
 
-  void addMarker(const Marker& marker) {
-    const ScreenPoint p = project(marker.position);
-    if (!p.valid) return;
-    const float R = 0.5f * marker.size_px * scale;
-    if (!(R > 0.0f)) return;
-    const float lw = std::max(0.75f * scale, 0.12f * R);
-    const float outline = marker.shape == MarkerShape::Dot ? 1.0f * scale : 0.0f;
+  void addMarker(const ScreenMarker& marker) {
+    if (!marker.visible) return;
+    const float R = marker.radius, lw = marker.line_half_width, outline = marker.outline_px;
     const float ext = 1.3f * R + lw + outline + 1.5f;
-    ScreenVertex base = vertex(p.px, 0, kMarker, marker.color);
+    const Eigen::Vector2f& centre = marker.centre;
+    ScreenVertex base = vertex(centre, 0, kMarker, marker.fill);
     base.b[0] = R;
     base.b[1] = float(static_cast<int>(marker.shape));
     base.b[2] = lw;
     base.b[3] = outline;
-    setColor(base.c, darker(marker.color, 0.35f));
+    setColor(base.c, marker.outline_color);
     const auto corner = [&](float x, float y) {
       ScreenVertex c = base;
-      c.position[0] = p.px.x() + x, c.position[1] = p.px.y() + y;
+      c.position[0] = centre.x() + x, c.position[1] = centre.y() + y;
       c.a[0] = x, c.a[1] = y;
       return c;
     };
@@ -763,125 +711,18 @@ struct GlRenderer::Impl {
     return atlas_glyphs.emplace(key, g).first->second;
   }
 
-  // Where each text of the list goes: laid out, kept inside the image, then moved off other
-  // labels, arrows and markers (label_placement.hpp; screen-space texts stay where they are).
-  struct TextPlan {
-    TextLayout layout;
-    Eigen::Vector2f origin{0, 0};  // baseline origin in pixels (sub-pixel: labels glide)
-    bool visible = false;
-  };
-
-  std::vector<TextPlan> planTexts(const DrawList& list) const {
-    std::vector<TextPlan> plans(list.texts.size());
-    std::vector<LabelBox> boxes;
-    std::vector<std::size_t> owner;  // plans index of each box
-    for (std::size_t i = 0; i < list.texts.size(); ++i) {
-      const Text& text = list.texts[i];
-      TextPlan& plan = plans[i];
-      const float size = text.size_px * scale;
-      if (!(size > 0.0f) || text.spans.empty()) continue;
-      Eigen::Vector2f origin;
-      if (text.screen_space) {
-        origin = text.anchor.head<2>();
-      } else {
-        const ScreenPoint p = project(text.anchor);
-        if (!p.valid) continue;
-        origin = p.px;
-      }
-      origin += text.offset_px * scale;
-      plan.layout = layoutText(text.spans, size, text.align, *fonts);
-      const TextLayout& layout = plan.layout;
-      if (layout.glyphs.empty()) continue;
-      const float halo = text.halo ? kHaloPerSize * size : 0.0f;
-      // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
-      const float margin = halo + 1.0f;
-      const auto inside = [](float lo, float hi, float pos, float limit) {
-        if (pos + hi > limit) pos = limit - hi;
-        if (pos + lo < 0) pos = -lo;
-        return pos;
-      };
-      origin.x() = inside(layout.ink_x0 - margin, layout.ink_x1 + margin, origin.x(), float(width));
-      origin.y() =
-          inside(layout.ink_y0 - margin, layout.ink_y1 + margin, origin.y(), float(height));
-      plan.origin = origin;
-      plan.visible = true;
-      boxes.push_back({{origin.x() + layout.ink_x0 - margin, origin.y() + layout.ink_y0 - margin,
-                        origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin},
-                       !text.screen_space,
-                       text.screen_space ? -1 : labelledItem(list, text.anchor)});
-      owner.push_back(i);
-    }
-    const std::vector<Eigen::Vector2f> shifts =
-        placeLabels(boxes, labelObstacles(list), width, height);
-    for (std::size_t k = 0; k < owner.size(); ++k) plans[owner[k]].origin += shifts[k];
-    return plans;
-  }
-
-  // The arrow or marker a label at `anchor` names, as a label-obstacle group: arrow k is group
-  // k, marker k is group arrows.size() + k; -1 for none. The scene view anchors labels exactly
-  // at an arrow's head or middle, or at a point's marker.
-  static int labelledItem(const DrawList& list, const Eigen::Vector3f& anchor) {
-    for (std::size_t k = 0; k < list.arrows.size(); ++k) {
-      const Arrow& a = list.arrows[k];
-      if (anchor == a.head || anchor == 0.5f * (a.tail + a.head)) return int(k);
-    }
-    for (std::size_t k = 0; k < list.markers.size(); ++k) {
-      if (anchor == list.markers[k].position) return int(list.arrows.size() + k);
-    }
-    return -1;
-  }
-
-  // The arrows (shaft and head) and markers of the list in pixels, for label placement.
-  LabelObstacles labelObstacles(const DrawList& list) const {
-    LabelObstacles o;
-    for (std::size_t k = 0; k < list.arrows.size(); ++k) {
-      const Arrow& arrow = list.arrows[k];
-      const ScreenPoint t = project(arrow.tail), h = project(arrow.head);
-      if (!t.valid || !h.valid) continue;
-      const Eigen::Vector2f delta = h.px - t.px;
-      const float L = delta.norm();
-      if (!(L > 0.5f)) continue;
-      const float sw = std::max(0.5f * arrow.width_px * scale, 0.5f);
-      const float hl = std::min(std::max(arrow.head_px * scale, 1.0f), 0.7f * L);
-      o.segments.push_back({t.px, h.px, sw + scale, int(k)});
-      o.discs.push_back({h.px - 0.5f * hl * delta / L, 0.5f * hl, int(k)});
-    }
-    for (std::size_t k = 0; k < list.markers.size(); ++k) {
-      const Marker& marker = list.markers[k];
-      const ScreenPoint p = project(marker.position);
-      const float r = 0.5f * marker.size_px * scale;
-      if (p.valid && r > 0.0f) o.discs.push_back({p.px, r + scale, int(list.arrows.size() + k)});
-    }
-    for (const Mesh& mesh : list.meshes) {
-      if (!isDrawable(mesh) || mesh.color.a < 1.0f) continue;  // ghosts are faint: no obstacle
-      const auto [lo, hi] = localBounds(mesh);
-      std::vector<Eigen::Vector2f> corners;
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3f local{(c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
-                                    (c & 4) ? hi.z() : lo.z()};
-        const ScreenPoint p = project(mesh.pose * local);
-        if (!p.valid) break;
-        corners.push_back(p.px);
-      }
-      if (corners.size() == 8) o.solids.push_back(convexHull(std::move(corners)));
-    }
-    return o;
-  }
-
-  void addText(const Text& text, const TextPlan& plan) {
-    if (!plan.visible) return;
-    const TextLayout& layout = plan.layout;
-    const Eigen::Vector2f& origin = plan.origin;
-    const float size = text.size_px * scale;
-    const float halo = text.halo ? kHaloPerSize * size : 0.0f;
-    for (int pass = text.halo ? 0 : 1; pass < 2; ++pass) {
-      const Color& color = pass == 0 ? text.halo_color : text.color;
-      for (const PlacedGlyph& pg : layout.glyphs) {
+  // A finished label: its halo pass, then its glyphs, at the pen positions the finishing pass
+  // gave them.
+  void addLabel(const FinishedLabel& label) {
+    const float halo = label.halo_px;
+    for (int pass = halo > 0.0f ? 0 : 1; pass < 2; ++pass) {
+      const Color& color = pass == 0 ? label.halo_color : label.color;
+      for (const FinishedGlyph& pg : label.glyphs) {
         const AtlasGlyph& ag = atlasGlyph(pg.style, pg.glyph);
         if (ag.width <= 0) continue;
         const float k = pg.size_px / kAtlasGlyphPx;
-        const float x0 = origin.x() + pg.x + ag.x_offset * k;
-        const float y0 = origin.y() + pg.y + ag.y_offset * k;
+        const float x0 = pg.x + ag.x_offset * k;
+        const float y0 = pg.y + ag.y_offset * k;
         const float x1 = x0 + ag.width * k, y1 = y0 + ag.height * k;
         ScreenVertex base = vertex({0, 0}, 0, kGlyph, color);
         base.b[0] = k;
@@ -906,52 +747,17 @@ struct GlRenderer::Impl {
     Eigen::Matrix4f model;
   };
 
-  // The level of detail for the round parts of `mesh`: from its radius in pixels where it is
-  // nearest to the eye (the nearer end of a long cylinder, capsule or cone in perspective).
-  int detailFor(const Mesh& mesh, const Camera& cam) const {
-    const float radius = mesh.size.x() * mesh.pose.linear().colwise().norm().maxCoeff();
-    Eigen::Vector3f nearest = mesh.pose.translation();
-    if (mesh.shape != Shape::Sphere && mesh.shape != Shape::Box) {
-      const float lo = mesh.shape == Shape::Cone ? 0.0f : -0.5f * mesh.size.z();
-      const float hi = mesh.shape == Shape::Cone ? mesh.size.z() : 0.5f * mesh.size.z();
-      const Eigen::Vector3f a = mesh.pose * Eigen::Vector3f(0, 0, lo);
-      const Eigen::Vector3f b = mesh.pose * Eigen::Vector3f(0, 0, hi);
-      nearest = (a - cam.eye).squaredNorm() < (b - cam.eye).squaredNorm() ? a : b;
+  // The unit-mesh draws that make up one solid (screen_geometry.hpp), grown by `grow` world
+  // units (outline hull), with round parts at the solid's level of detail.
+  std::vector<MeshDraw> meshParts(const Mesh& mesh, float grow, const Projector& p) const {
+    const std::size_t detail = std::size_t(solidDetail(mesh, p));
+    std::vector<MeshDraw> out;
+    for (const SolidPart& part : solidParts(mesh, grow)) {
+      const Range* range =
+          part.unit == SolidPart::Box ? &box_range : &round_ranges[part.unit - 1][detail];
+      out.push_back({range, part.model});
     }
-    const Eigen::Vector3f towards_eye = (cam.eye - nearest).normalized();
-    const float world_per_px = cam.worldPerPixel(nearest + radius * towards_eye, height);
-    return roundDetail(radius * scale / world_per_px);
-  }
-
-  // The unit-mesh draws that make up one solid, grown by `grow` world units (outline hull),
-  // with round parts at level of detail `detail`.
-  std::vector<MeshDraw> meshParts(const Mesh& mesh, float grow, int detail) const {
-    const Range* cylinder = &round_ranges[0][std::size_t(detail)];
-    const Range* sphere = &round_ranges[1][std::size_t(detail)];
-    const Range* cone = &round_ranges[2][std::size_t(detail)];
-    const Eigen::Matrix4f pose = mesh.pose.matrix();
-    const auto scaled = [&](float sx, float sy, float sz, float dz) {
-      Eigen::Matrix4f s = Eigen::Matrix4f::Identity();
-      s(0, 0) = sx, s(1, 1) = sy, s(2, 2) = sz, s(2, 3) = dz;
-      return Eigen::Matrix4f(pose * s);
-    };
-    const Eigen::Vector3f& z = mesh.size;
-    const float r = z.x() + grow;
-    switch (mesh.shape) {
-      case Shape::Box:
-        return {{&box_range, scaled(z.x() + 2 * grow, z.y() + 2 * grow, z.z() + 2 * grow, 0)}};
-      case Shape::Cylinder:
-        return {{cylinder, scaled(r, r, z.z() + 2 * grow, 0)}};
-      case Shape::Sphere:
-        return {{sphere, scaled(r, r, r, 0)}};
-      case Shape::Capsule:
-        return {{cylinder, scaled(r, r, z.z(), 0)},
-                {sphere, scaled(r, r, r, 0.5f * z.z())},
-                {sphere, scaled(r, r, r, -0.5f * z.z())}};
-      case Shape::Cone:
-        return {{cone, scaled(r, r, z.z() + 2 * grow, -grow)}};
-    }
-    return {};
+    return out;
   }
 
   void drawMeshPart(const MeshDraw& part) {
@@ -963,6 +769,7 @@ struct GlRenderer::Impl {
   }
 
   void drawMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
+    const Projector projector(list);
     std::vector<const Mesh*> opaque, translucent;
     for (const Mesh& m : list.meshes) {
       if (!isDrawable(m)) continue;
@@ -992,7 +799,7 @@ struct GlRenderer::Impl {
       gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, 1.0f);
       gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
       gl.CullFace(GL_BACK);
-      for (const MeshDraw& part : meshParts(*m, 0.0f, detailFor(*m, cam))) drawMeshPart(part);
+      for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) drawMeshPart(part);
     }
     // Outline hulls: the back faces of each solid grown by the outline width, drawn behind it.
     gl.CullFace(GL_FRONT);
@@ -1003,7 +810,7 @@ struct GlRenderer::Impl {
       const float grow = 1.25f * scale * cam.worldPerPixel(centre, height);
       const Color dark = darker(m->color, 0.3f);
       gl.Uniform4f(mu.color, dark.r, dark.g, dark.b, 1.0f);
-      for (const MeshDraw& part : meshParts(*m, grow, detailFor(*m, cam))) drawMeshPart(part);
+      for (const MeshDraw& part : meshParts(*m, grow, projector)) drawMeshPart(part);
     }
     gl.CullFace(GL_BACK);
     translucent_meshes = std::move(translucent);
@@ -1013,6 +820,7 @@ struct GlRenderer::Impl {
 
   void drawTranslucentMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
     if (translucent_meshes.empty()) return;
+    const Projector projector(list);
     const Eigen::Matrix4f view = list.camera.view();
     std::vector<std::pair<float, const Mesh*>> sorted;
     for (const Mesh* m : translucent_meshes) {
@@ -1034,7 +842,7 @@ struct GlRenderer::Impl {
     for (const auto& [z, m] : sorted) {
       gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, m->color.a);
       gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
-      for (const MeshDraw& part : meshParts(*m, 0.0f, detailFor(*m, list.camera))) {
+      for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) {
         drawMeshPart(part);
       }
     }
@@ -1073,8 +881,17 @@ struct GlRenderer::Impl {
     }
   }
 
-  void render(const DrawList& list, Image& out, const GlOverlay* overlay = nullptr) {
+  void render(const DrawList& unfinished_or_finished, Image& out,
+              const GlOverlay* overlay = nullptr) {
     const auto t0 = std::chrono::steady_clock::now();
+    // A list that has not been through the finishing pass is finished here, as a still.
+    std::optional<DrawList> finished_copy;
+    if (!unfinished_or_finished.finished.done) {
+      finished_copy = unfinished_or_finished;
+      finishPicture(*finished_copy);
+    }
+    const DrawList& list = finished_copy ? *finished_copy : unfinished_or_finished;
+    const FinishedPicture& fin = list.finished;
     if (list.width < 1 || list.height < 1 || list.width > max_size || list.height > max_size) {
       throw std::invalid_argument("renderer: image size " + std::to_string(list.width) + " x " +
                                   std::to_string(list.height) + " is out of range (expected 1.." +
@@ -1089,10 +906,10 @@ struct GlRenderer::Impl {
     scale = list.scale;
     context.makeCurrent();
     ensureFramebuffers();
-    if (!fonts && !list.texts.empty()) fonts = std::make_unique<FontSet>();
+    if (!fonts && !fin.labels.empty()) fonts = &defaultFonts();
 
     const float aspect = float(width) / float(height);
-    view_proj = list.camera.projectionMatrix(aspect) * list.camera.view();
+    const Eigen::Matrix4f view_proj = list.camera.projectionMatrix(aspect) * list.camera.view();
     Eigen::Matrix4f flip = Eigen::Matrix4f::Identity();
     flip(1, 1) = -1.0f;
     const Eigen::Matrix4f gl_view_proj = flip * view_proj;
@@ -1100,23 +917,31 @@ struct GlRenderer::Impl {
     // Screen-space geometry: depth-tested polylines first, then everything drawn on top.
     verts.clear();
     batches.clear();
-    for (const Polyline& p : list.polylines) {
+    for (const ScreenPolyline& p : fin.polylines) {
       if (!p.on_top) addPolyline(p);
     }
     closeBatch(kLine);
     const std::size_t depth_tested = verts.size();
-    for (const Polyline& p : list.polylines) {
+    for (const ScreenPolyline& p : fin.polylines) {
       if (p.on_top) addPolyline(p);
     }
     closeBatch(kLine);
-    for (const Arrow& a : list.arrows) addArrow(a);
+    for (const ScreenArrow& a : fin.arrows) addArrow(a);
     closeBatch(kArrow);
-    for (const Marker& m : list.markers) addMarker(m);
+    for (const ScreenMarker& m : fin.markers) addMarker(m);
     closeBatch(kMarker);
+    for (const LeaderLine& l : fin.leaders) {
+      ScreenPolyline line;
+      line.half_width = l.half_width;
+      line.color = l.color;
+      line.length = (l.to - l.from).norm();
+      line.runs.push_back({{l.from, l.to}, {0.0f, 0.0f}, {0.0f, line.length}});
+      addPolyline(line);
+    }
+    closeBatch(kLine);
     const std::size_t before_text = verts.size();
-    const std::vector<TextPlan> text_plans = planTexts(list);
     const auto addTexts = [&] {
-      for (std::size_t i = 0; i < list.texts.size(); ++i) addText(list.texts[i], text_plans[i]);
+      for (const FinishedLabel& label : fin.labels) addLabel(label);
     };
     beginAtlasFrame();
     try {

@@ -163,7 +163,8 @@ float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
 }
 
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
-                                         const LabelObstacles& obstacles, int width, int height) {
+                                         const LabelObstacles& obstacles, int width, int height,
+                                         float max_step) {
   std::vector<Eigen::Vector2f> shifts(labels.size(), Eigen::Vector2f::Zero());
   std::vector<Box2> placed;
   placed.reserve(labels.size());
@@ -235,6 +236,29 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
           }
         }
       }
+    }
+    if (l.previous) {
+      // Temporal coherence: stay at the previous spot while it is about as good as the fresh
+      // choice (hysteresis of a tenth of the box), go home once the preferred spot is good, and
+      // move there continuously.
+      const bool inside = insideImage(b, width, height);
+      const Eigen::Vector2f prev = inside ? keptInside(b, *l.previous, width, height) : *l.previous;
+      const float area = (b.x1 - b.x0) * (b.y1 - b.y0);
+      const float hysteresis = std::max(4.0f * kNegligible, 0.1f * area);
+      Eigen::Vector2f target = best;
+      if (!best.isZero()) {
+        const Box2 at_prev = shifted(b, prev), at_best = shifted(b, best);
+        if (hard(at_prev) <= hard(at_best) + hysteresis &&
+            soft(at_prev) <= soft(at_best) + hysteresis)
+          target = prev;
+      }
+      // A label whose spot has become covered moves away faster (still continuously).
+      const bool covered = hard(shifted(b, prev)) > hysteresis;
+      const float reach = covered ? kCoveredStepFactor * max_step : max_step;
+      const Eigen::Vector2f step = target - prev;
+      const float len = step.norm();
+      best = len > reach ? Eigen::Vector2f(prev + step * (reach / len)) : target;
+      if (inside) best = keptInside(b, best, width, height);
     }
     shifts[i] = best;
     placed.push_back(shifted(b, best));

@@ -4,20 +4,19 @@
 // legible. Each label starts where the scene view put it (its preferred spot); a label that
 // overlaps nothing there stays. Otherwise it takes the first clear candidate shift (rings of 16
 // directions around the preferred spot, vertical ones first, up to about two text heights
-// away), or the one with the least overlap when none is clear. Solids are softer: a spot clear
+// away), or the one with the least overlap when none is clear. In an animation a label with a
+// previous shift moves continuously from it (LabelBox::previous). Solids are softer: a spot clear
 // of them too is preferred, but a label does not leave its spot for a solid alone unless a
 // fully clear spot is near. Greedy in order, fixed labels
 // first: deterministic, and stable when the picture moves by a fraction of a pixel. No GL.
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
-namespace kinviz::render {
+#include "render/draw_list.hpp"
 
-/// A pixel box (x right, y down), x0 <= x1, y0 <= y1.
-struct Box2 {
-  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};
+namespace kinviz::render {
 
 /// One label: its box at the preferred spot (inked glyphs with halo), whether it may move, and
 /// the obstacle group it labels (its own arrow or point, a soft obstacle for it, like solids),
@@ -26,6 +25,10 @@ struct LabelBox {
   Box2 box;
   bool movable = true;
   int owner = -1;
+  /// The shift this label had in the previous frame of an animation, if any: it keeps it while
+  /// that spot is about as good as the best one (hysteresis), goes back to its preferred spot
+  /// once that is clear, and moves by at most max_step pixels per frame.
+  std::optional<Eigen::Vector2f> previous = std::nullopt;
 };
 
 /// What labels should not cover, in pixels: thick segments (arrows) and discs (markers), and,
@@ -54,11 +57,16 @@ std::vector<Eigen::Vector2f> convexHull(std::vector<Eigen::Vector2f> points);
 /// The area of `box` covered by the convex polygon `hull`.
 float coveredArea(const Box2& box, const std::vector<Eigen::Vector2f>& hull);
 
+/// How much faster than max_step a label moves while its previous spot is covered.
+inline constexpr float kCoveredStepFactor = 3.0f;
+
 /// Returns the shift (pixels) to apply to each label, in the order given. Shifted boxes stay
 /// inside the width x height image when the preferred one was. Fixed labels get (0, 0) and
-/// are obstacles for all movable ones.
+/// are obstacles for all movable ones. max_step: the largest change of a shift from a label's
+/// previous one (pixels), kCoveredStepFactor times that while the previous spot is covered.
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
-                                         const LabelObstacles& obstacles, int width, int height);
+                                         const LabelObstacles& obstacles, int width, int height,
+                                         float max_step = 3.0f);
 
 /// The overlap measure placeLabels minimises for `box` (area in px^2: other boxes count in
 /// full, segments and discs at half weight; obstacles of group `owner` do not count; solids do

@@ -86,6 +86,11 @@ std::vector<TextSpan> symbol(const std::string& name, const std::string& sub, bo
   return s;
 }
 
+// The item the last label added names.
+void names(DrawList& list, ItemKind kind, std::size_t index) {
+  list.texts.back().names = {kind, int(index)};
+}
+
 }  // namespace
 
 const Palette& palette(Theme theme) {
@@ -138,78 +143,85 @@ const Palette& palette(Theme theme) {
   return theme == Theme::Light ? light : dark;
 }
 
-SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options)
-    : scene_(scene), options_(options), data_(scene.model) {
+MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& options) {
+  MotionSamples ms;
   const Model& m = scene.model;
+  Data data(m);
   const DisplaySpec& show = scene.show;
   const int n = std::max(2, options.trace_samples);
   for (int k = 0; k < n; ++k)
-    trace_times_.push_back(m.start_time + (m.end_time - m.start_time) * double(k) / double(n - 1));
-  traces_.assign(show.traces.size(), {});
+    ms.times.push_back(m.start_time + (m.end_time - m.start_time) * double(k) / double(n - 1));
+  ms.traces.assign(show.traces.size(), {});
   std::vector<std::vector<Eigen::Vector3d>> centrode_fixed(show.centrodes.size()),
       centrode_moving(show.centrodes.size());
   std::vector<std::vector<bool>> centrode_valid(show.centrodes.size());
 
-  bounds_.setEmpty();
-  for (std::size_t k = 0; k < trace_times_.size(); ++k) {
-    evaluate(m, data_, trace_times_[k]);
+  ms.bounds.setEmpty();
+  for (std::size_t k = 0; k < ms.times.size(); ++k) {
+    evaluate(m, data, ms.times[k]);
     for (std::size_t i = 0; i < show.traces.size(); ++i)
-      traces_[i].push_back(f3(pointState(m, data_, show.traces[i]).I_r_OP));
+      ms.traces[i].push_back(f3(pointState(m, data, show.traces[i]).I_r_OP));
     for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
       const auto [frame, rel] = show.centrodes[i];
-      const NodeState ref = frameState(m, data_, rel), body = frameState(m, data_, frame);
+      const NodeState ref = frameState(m, data, rel), body = frameState(m, data, frame);
       const Icr icr = relativeIcr(ref, body);
       centrode_valid[i].push_back(!icr.at_infinity);
       centrode_fixed[i].push_back(ref.R_IN.transpose() * (icr.I_r_OC - ref.I_r_ON));
       centrode_moving[i].push_back(body.R_IN.transpose() * (icr.I_r_OC - body.I_r_ON));
     }
-    if (k % 4 != 0 && k + 1 != trace_times_.size()) continue;  // bounds: every 4th sample
+    if (k % 4 != 0 && k + 1 != ms.times.size()) continue;  // bounds: every 4th sample
     for (std::size_t f = 0; f < m.frames.size(); ++f) {
       if (f == 0 && !show.frames.empty() && show.frames[0] != 0) continue;
-      bounds_.extend(frameState(m, data_, int(f)).I_r_ON);
+      ms.bounds.extend(frameState(m, data, int(f)).I_r_ON);
+      ms.places.push_back(f3(frameState(m, data, int(f)).I_r_ON));
     }
-    for (std::size_t p = 0; p < m.points.size(); ++p)
-      bounds_.extend(pointState(m, data_, int(p)).I_r_OP);
+    for (std::size_t p = 0; p < m.points.size(); ++p) {
+      ms.bounds.extend(pointState(m, data, int(p)).I_r_OP);
+      ms.places.push_back(f3(pointState(m, data, int(p)).I_r_OP));
+    }
     for (const BodySpec& b : scene.bodies) {
-      const NodeState s = frameState(m, data_, b.frame);
+      const NodeState s = frameState(m, data, b.frame);
       if (b.shape == "link") {
-        bounds_.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.from));
-        bounds_.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.to));
+        ms.bounds.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.from));
+        ms.bounds.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.to));
       } else {
         const double r = b.shape == "box" ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());
         const Eigen::Vector3d c = s.I_r_ON + s.R_IN * b.offset;
-        bounds_.extend(c + Eigen::Vector3d::Constant(r));
-        bounds_.extend(c - Eigen::Vector3d::Constant(r));
+        ms.bounds.extend(c + Eigen::Vector3d::Constant(r));
+        ms.bounds.extend(c - Eigen::Vector3d::Constant(r));
       }
     }
   }
-  if (bounds_.isEmpty()) bounds_.extend(Eigen::Vector3d::Zero());
-  characteristic_ = std::max(bounds_.diagonal().norm(), 0.5);
+  if (ms.bounds.isEmpty()) ms.bounds.extend(Eigen::Vector3d::Zero());
+  ms.characteristic = std::max(ms.bounds.diagonal().norm(), 0.5);
   // Velocity arrow heads belong in the picture too (so nothing is clipped).
-  for (std::size_t k = 0; k < trace_times_.size() && !show.scale_in_pixels; k += 8) {
-    evaluate(m, data_, trace_times_[k]);
+  for (std::size_t k = 0; k < ms.times.size() && !show.scale_in_pixels; k += 8) {
+    evaluate(m, data, ms.times[k]);
     for (int p : show.velocity) {
-      const PointState s = pointState(m, data_, p);
-      bounds_.extend(s.I_r_OP + s.I_v_P * show.velocity_scale * options.velocity_scale);
+      const PointState s = pointState(m, data, p);
+      ms.bounds.extend(s.I_r_OP + s.I_v_P * show.velocity_scale * options.velocity_scale);
+      ms.places.push_back(
+          f3(s.I_r_OP + 0.5 * s.I_v_P * show.velocity_scale * options.velocity_scale));
+      ms.places.push_back(f3(s.I_r_OP + s.I_v_P * show.velocity_scale * options.velocity_scale));
     }
   }
 
   // Centrodes: break where the ICR is at infinity or jumps far outside the mechanism.
-  const double far = 4.0 * characteristic_;
-  const Eigen::Vector3d centre = bounds_.center();
-  centrodes_.resize(show.centrodes.size());
+  const double far = 4.0 * ms.characteristic;
+  const Eigen::Vector3d centre = ms.bounds.center();
+  ms.centrodes.resize(show.centrodes.size());
   for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
     std::vector<Eigen::Vector3f> fixed_piece;
     std::vector<Eigen::Vector3d> moving_piece;
-    for (std::size_t k = 0; k < trace_times_.size(); ++k) {
+    for (std::size_t k = 0; k < ms.times.size(); ++k) {
       const bool ok = centrode_valid[i][k] && (centrode_fixed[i][k] - centre).norm() < far;
       if (ok) {
         fixed_piece.push_back(f3(centrode_fixed[i][k]));
         moving_piece.push_back(centrode_moving[i][k]);
       }
-      if ((!ok || k + 1 == trace_times_.size()) && fixed_piece.size() > 1) {
-        centrodes_[i].fixed.push_back(fixed_piece);
-        centrodes_[i].moving.push_back(moving_piece);
+      if ((!ok || k + 1 == ms.times.size()) && fixed_piece.size() > 1) {
+        ms.centrodes[i].fixed.push_back(fixed_piece);
+        ms.centrodes[i].moving.push_back(moving_piece);
       }
       if (!ok) {
         fixed_piece.clear();
@@ -217,6 +229,14 @@ SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options)
       }
     }
   }
+  return ms;
+}
+
+SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options)
+    : SceneView(scene, options, sampleMotion(scene, options)) {}
+
+SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options, MotionSamples motion)
+    : scene_(scene), options_(options), motion_(std::move(motion)) {
   frameCamera();
 }
 
@@ -228,6 +248,7 @@ void SceneView::setOptions(const ViewOptions& options) {
 void SceneView::frameCamera() {
   if (options_.camera) {
     camera_ = *options_.camera;
+    chooseLegendCorner();
     return;
   }
   const CameraSpec& spec = scene_.camera;
@@ -239,8 +260,8 @@ void SceneView::frameCamera() {
   c.fovy_deg = float(spec.fovy_deg);
   const double aspect = double(options_.width) / double(options_.height);
   const double margin = std::clamp(spec.margin, 0.0, 0.45);
-  Eigen::Vector3d target = spec.target.value_or(bounds_.center());
-  const Eigen::Vector3d half = 0.5 * bounds_.diagonal();
+  Eigen::Vector3d target = spec.target.value_or(motion_.bounds.center());
+  const Eigen::Vector3d half = 0.5 * motion_.bounds.diagonal();
   double radius = std::max(half.norm(), 0.25);
 
   Eigen::Vector3d dir, up;
@@ -283,21 +304,23 @@ void SceneView::frameCamera() {
   c.near_plane = float(std::max(0.01, span - 3.0 * radius - 1.0));
   c.far_plane = float(span + 3.0 * radius + 1.0);
   camera_ = c;
+  chooseLegendCorner();
 }
 
 float SceneView::worldPerPixel() const {
   return camera_.worldPerPixel(camera_.target, options_.height);
 }
 
-DrawList SceneView::build(double t, const std::vector<double>& ghosts) const {
-  return buildImpl(t, ghosts, !ghosts.empty());
+DrawList SceneView::build(const Data& now, const std::vector<const Data*>& ghosts) const {
+  return buildImpl(now, ghosts, !ghosts.empty());
 }
 
-DrawList SceneView::buildFigure(double t, const std::vector<double>& ghosts) const {
-  return buildImpl(t, ghosts, true);
+DrawList SceneView::buildFigure(const Data& now, const std::vector<const Data*>& ghosts) const {
+  return buildImpl(now, ghosts, true);
 }
 
-DrawList SceneView::buildImpl(double t, const std::vector<double>& ghosts, bool whole_span) const {
+DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& ghosts,
+                              bool whole_span) const {
   const Palette& pal = palette(options_.theme);
   DrawList list;
   list.width = options_.width;
@@ -306,22 +329,18 @@ DrawList SceneView::buildImpl(double t, const std::vector<double>& ghosts, bool 
   list.camera = camera_;
   list.background = pal.background;
   list.transparent = options_.transparent;
-  const Model& m = scene_.model;
   if (options_.layers.grid && scene_.show.grid) addGrid(list);
   const std::size_t grid_lines = list.polylines.size();
   if (options_.layers.bodies) {
-    for (std::size_t g = 0; g < ghosts.size(); ++g) {
-      evaluate(m, data_, ghosts[g]);
-      addBodies(list, data_, 0.12f + 0.33f * float(g + 1) / float(ghosts.size() + 1));
-    }
+    for (std::size_t g = 0; g < ghosts.size(); ++g)
+      addBodies(list, *ghosts[g], 0.12f + 0.33f * float(g + 1) / float(ghosts.size() + 1));
   }
-  evaluate(m, data_, t);
-  if (options_.layers.bodies) addBodies(list, data_, 1.0f);
-  if (options_.layers.traces) addTraces(list, t, whole_span);
-  if (options_.layers.frames) addFrames(list, data_);
-  addPointsAndVectors(list, data_);
-  addArrows(list, data_);
-  addIcr(list, data_);
+  if (options_.layers.bodies) addBodies(list, now, 1.0f);
+  if (options_.layers.traces) addTraces(list, now, whole_span);
+  if (options_.layers.frames) addFrames(list, now);
+  addPointsAndVectors(list, now);
+  addArrows(list, now);
+  addIcr(list, now);
   removeRepeatedLabels(list.texts);
   if (options_.layers.legend) addLegend(list, grid_lines);
   if (!options_.layers.labels)
@@ -365,7 +384,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
       mesh.size = b.size.cast<float>();
     }
     // Planar figures: later bodies lie a little above earlier ones (no z-fighting).
-    if (planar) pose.translation().z() += 1e-3 * characteristic_ * double(i);
+    if (planar) pose.translation().z() += 1e-3 * motion_.characteristic * double(i);
     mesh.pose = pose.cast<float>();
     list.meshes.push_back(mesh);
   }
@@ -376,7 +395,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
       if (m.frames[f].joint_type != "revolute") continue;
       Marker pin;
       pin.position = f3(frameState(m, data, int(f)).I_r_ON);
-      pin.position.z() += float(0.02 * characteristic_);
+      pin.position.z() += float(0.02 * motion_.characteristic);
       pin.color = pal.pin;
       pin.shape = MarkerShape::Circle;
       pin.size_px = 11.0f;
@@ -396,10 +415,12 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
     const Eigen::Vector3f o = f3(s.I_r_ON);
     // Frames sharing an origin (Euler sequences) are told apart by their axis labels alone.
     bool shared_origin = false;
-    for (const auto& p : origins) shared_origin |= (p - o).norm() < 1e-6f * float(characteristic_);
+    for (const auto& p : origins)
+      shared_origin |= (p - o).norm() < 1e-6f * float(motion_.characteristic);
     origins.push_back(o);
     const std::string& name = m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
     const Color axis_colors[3] = {pal.axis_x, pal.axis_y, pal.axis_z};
+    ItemRef frame_item;  // what the frame's name labels: its first axis (or axis symbol)
     const char* letters[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
       const Eigen::Vector3f dir = f3(s.R_IN.col(a));
@@ -411,6 +432,8 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
         ring.shape = dir.dot(view) > 0 ? MarkerShape::Circle : MarkerShape::Cross;
         ring.size_px = 13.0f;
         list.markers.push_back(ring);
+        if (frame_item.kind == ItemKind::None)
+          frame_item = {ItemKind::Marker, int(list.markers.size() - 1)};
         if (dir.dot(view) > 0) {
           Marker dot = ring;
           dot.shape = MarkerShape::Dot;
@@ -427,6 +450,8 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       arrow.width_px = kAxisWidthPx;
       arrow.head_px = kAxisHeadPx;
       list.arrows.push_back(arrow);
+      const std::size_t axis = list.arrows.size() - 1;
+      if (frame_item.kind == ItemKind::None) frame_item = {ItemKind::Arrow, int(axis)};
       auto spans = parseLabel(name);
       for (auto& sp : spans) {
         if (sp.script == Script::Normal) sp.script = Script::Subscript;
@@ -443,10 +468,13 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       d = d.norm() > 1e-3f ? Eigen::Vector2f(d.normalized()) : Eigen::Vector2f(1, 0);
       list.texts.push_back(label(axis_label, arrow.head, d * 14.0f + Eigen::Vector2f(0, 6),
                                  axis_colors[a], pal, kSmallPx));
+      names(list, ItemKind::Arrow, axis);
     }
-    if (!shared_origin)
+    if (!shared_origin) {
       list.texts.push_back(label(parseLabel(name), o, Eigen::Vector2f(-16, 22), pal.text, pal,
                                  kLabelPx, Align::Right));
+      list.texts.back().names = frame_item;
+    }
   }
 }
 
@@ -464,6 +492,7 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
       const std::string& name = m.points[p].label.empty() ? m.points[p].name : m.points[p].label;
       list.texts.push_back(label(parseLabel(name), mk.position, Eigen::Vector2f(12, -12), pal.text,
                                  pal, kLabelPx, Align::Left));
+      names(list, ItemKind::Marker, list.markers.size() - 1);
     }
   }
   if (!options_.layers.vectors || !scene_.show.vectors) return;
@@ -485,6 +514,7 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
         d.norm() > 1e-3f ? Eigen::Vector2f(d.y(), -d.x()).normalized() : Eigen::Vector2f(0, -1);
     list.texts.push_back(label(parseLabel(v.label), 0.5f * (a.tail + a.head),
                                n * 18.0f + Eigen::Vector2f(0, 7), pal.position, pal));
+    names(list, ItemKind::Arrow, list.arrows.size() - 1);
   }
 }
 
@@ -492,7 +522,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
   const Model& m = scene_.model;
   const DisplaySpec& show = scene_.show;
   const Palette& pal = palette(options_.theme);
-  const float lift = show.planar ? float(0.05 * characteristic_) : 0.0f;
+  const float lift = show.planar ? float(0.05 * motion_.characteristic) : 0.0f;
   const auto arrow = [&](const Eigen::Vector3d& tail, const Eigen::Vector3d& vec,
                          const Color& color, Quantity q, const std::vector<TextSpan>& text,
                          bool double_head = false, bool label_at_middle = false) {
@@ -521,6 +551,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
     } else {
       list.texts.push_back(label(text, a.head, d * 16.0f + Eigen::Vector2f(0, 7), color, pal));
     }
+    names(list, ItemKind::Arrow, list.arrows.size() - 1);
   };
   // Scales are world units per unit of the quantity, or pixels per unit (scale: {units: pixels}).
   const double unit = show.scale_in_pixels ? double(worldPerPixel()) : 1.0;
@@ -543,7 +574,9 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
       const PointState Q = pointState(m, data, sum.point), P = pointState(m, data, sum.base);
       const NodeState body = frameState(m, data, sum.frame);
       const Eigen::Vector3d wxr = body.I_omega_IN.cross(Q.I_r_OP - P.I_r_OP);
+      const std::size_t arrows_before = list.arrows.size();
       arrow(Q.I_r_OP, P.I_v_P * vs, pal.velocity, Quantity::Velocity, {});
+      const bool copied = list.arrows.size() > arrows_before;
       std::vector<TextSpan> t = symbol("\u03c9", "", true);
       t.push_back({" \u00d7 ", Script::Normal, false, false});
       const auto r = symbol("r", pointName(sum.base) + pointName(sum.point));
@@ -551,9 +584,12 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
       arrow(Q.I_r_OP + P.I_v_P * vs, wxr * vs, pal.relative_velocity, Quantity::Velocity, t, false,
             true);
       // Label the copied v_P at its middle.
-      const Eigen::Vector3f mid = f3(Q.I_r_OP + 0.5 * P.I_v_P * vs) + Eigen::Vector3f(0, 0, lift);
-      list.texts.push_back(label(symbol("v", pointName(sum.base)), mid, Eigen::Vector2f(-14, -10),
-                                 pal.velocity, pal, kLabelPx, Align::Right));
+      if (copied) {
+        const Eigen::Vector3f mid = f3(Q.I_r_OP + 0.5 * P.I_v_P * vs) + Eigen::Vector3f(0, 0, lift);
+        list.texts.push_back(label(symbol("v", pointName(sum.base)), mid, Eigen::Vector2f(-14, -10),
+                                   pal.velocity, pal, kLabelPx, Align::Right));
+        names(list, ItemKind::Arrow, arrows_before);
+      }
     }
   }
   if (options_.layers.acceleration) {
@@ -595,6 +631,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
         list.arrows.push_back(tip);
         list.texts.push_back(
             label(text, f3(s.I_r_ON), Eigen::Vector2f(0, -48), pal.angular_velocity, pal));
+        names(list, ItemKind::Polyline, list.polylines.size() - 1);
         continue;
       }
       arrow(s.I_r_ON, s.I_omega_IN * ws, pal.angular_velocity, Quantity::AngularVelocity, text,
@@ -603,21 +640,22 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
   }
 }
 
-void SceneView::addTraces(DrawList& list, double t, bool whole_span) const {
+void SceneView::addTraces(DrawList& list, const Data& data, bool whole_span) const {
+  const double t = data.time;
   const Palette& pal = palette(options_.theme);
-  for (const auto& trace : traces_) {
+  for (const auto& trace : motion_.traces) {
     Polyline line;
     line.color = pal.trace;
     line.width_px = 2.2f;
     line.fade = !whole_span;
     for (std::size_t k = 0; k < trace.size(); ++k) {
-      if (!whole_span && trace_times_[k] > t + 1e-12) break;
+      if (!whole_span && motion_.times[k] > t + 1e-12) break;
       line.points.push_back(trace[k]);
     }
     if (!whole_span && !scene_.show.traces.empty()) {
       // End exactly at the point's current position.
-      const int idx = int(&trace - traces_.data());
-      line.points.push_back(f3(pointState(scene_.model, data_, scene_.show.traces[idx]).I_r_OP));
+      const int idx = int(&trace - motion_.traces.data());
+      line.points.push_back(f3(pointState(scene_.model, data, scene_.show.traces[idx]).I_r_OP));
     }
     if (line.points.size() > 1) list.polylines.push_back(line);
   }
@@ -627,9 +665,9 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
   const Model& m = scene_.model;
   const DisplaySpec& show = scene_.show;
   const Palette& pal = palette(options_.theme);
-  const double far = 4.0 * characteristic_;
-  const Eigen::Vector3d centre = bounds_.center();
-  const float lift = show.planar ? float(0.06 * characteristic_) : 0.0f;
+  const double far = 4.0 * motion_.characteristic;
+  const Eigen::Vector3d centre = motion_.bounds.center();
+  const float lift = show.planar ? float(0.06 * motion_.characteristic) : 0.0f;
   const auto frameName = [&](int f) {
     return m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
   };
@@ -653,6 +691,7 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
       list.texts.push_back(label(symbol("ICR", show.icr.size() > 1 ? frameName(f) : "", false),
                                  mk.position, Eigen::Vector2f(14, 24), pal.icr, pal, kLabelPx,
                                  Align::Left));
+      names(list, ItemKind::Marker, list.markers.size() - 1);
       // The construction: each velocity is perpendicular to the line from the ICR.
       for (int p : show.velocity) {
         if (m.points[p].frame != f) continue;
@@ -683,6 +722,7 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
         list.texts.push_back(label(symbol("I", bodyLabel(bodies[i]) + bodyLabel(bodies[j]), false),
                                    mk.position, Eigen::Vector2f(12, 22), pal.icr, pal, kSmallPx + 2,
                                    Align::Left));
+        names(list, ItemKind::Marker, list.markers.size() - 1);
       }
     }
   }
@@ -690,7 +730,7 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
     for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
       const auto [frame, rel] = show.centrodes[i];
       const NodeState ref = frameState(m, data, rel), body = frameState(m, data, frame);
-      for (const auto& piece : centrodes_[i].fixed) {
+      for (const auto& piece : motion_.centrodes[i].fixed) {
         Polyline line;
         line.color = pal.fixed_centrode;
         line.width_px = 2.0f;
@@ -699,7 +739,7 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
           line.points.push_back(f3(ref.I_r_ON + ref.R_IN * p.cast<double>()));
         list.polylines.push_back(line);
       }
-      for (const auto& piece : centrodes_[i].moving) {
+      for (const auto& piece : motion_.centrodes[i].moving) {
         Polyline line;
         line.color = pal.moving_centrode;
         line.width_px = 2.0f;
@@ -721,12 +761,13 @@ void SceneView::addGrid(DrawList& list) const {
     const double hh = camera_.half_height, hw = hh * double(list.width) / double(list.height);
     lo = Eigen::Vector2d(camera_.target.x() - hw, camera_.target.y() - hh);
     hi = Eigen::Vector2d(camera_.target.x() + hw, camera_.target.y() + hh);
-    z = bounds_.min().z() - 0.05 * characteristic_;
+    z = motion_.bounds.min().z() - 0.05 * motion_.characteristic;
   } else {
-    const Eigen::Vector3d c = bounds_.center();
-    const double r = 0.65 * bounds_.diagonal().head<2>().maxCoeff() + 0.25 * characteristic_;
+    const Eigen::Vector3d c = motion_.bounds.center();
+    const double r =
+        0.65 * motion_.bounds.diagonal().head<2>().maxCoeff() + 0.25 * motion_.characteristic;
     // Under the whole motion, so no body dips through the ground grid.
-    z = std::min(0.0, bounds_.min().z()) - 0.01 * characteristic_;
+    z = std::min(0.0, motion_.bounds.min().z()) - 0.01 * motion_.characteristic;
     lo = Eigen::Vector2d(c.x() - r, c.y() - r);
     hi = Eigen::Vector2d(c.x() + r, c.y() + r);
   }
@@ -742,6 +783,72 @@ void SceneView::addGrid(DrawList& list) const {
     line({x, lo.y(), z}, {x, hi.y(), z}, std::abs(x) < step * 1e-6);
   for (double y = std::ceil(lo.y() / step) * step; y <= hi.y(); y += step)
     line({lo.x(), y, z}, {hi.x(), y, z}, std::abs(y) < step * 1e-6);
+}
+
+void SceneView::chooseLegendCorner() {
+  // The largest legend the scene can show: every entry its layers allow.
+  const DisplaySpec& show = scene_.show;
+  const Layers& ly = options_.layers;
+  const Model& m = scene_.model;
+  std::vector<std::string> entries;
+  if (ly.vectors && show.vectors && !m.vectors.empty()) entries.push_back("position vector");
+  if (ly.velocity && (!show.velocity.empty() || !show.velocity_sums.empty()))
+    entries.push_back("velocity");
+  if (ly.velocity && !show.velocity_sums.empty()) entries.push_back("w x r (relative part)");
+  if (ly.acceleration && !show.acceleration.empty()) entries.push_back("acceleration");
+  if (ly.angular_velocity && !show.angular_velocity.empty()) entries.push_back("angular velocity");
+  if (ly.traces && !show.traces.empty()) entries.push_back("trajectory");
+  if (ly.icr && (!show.icr.empty() || show.instant_centres.size() > 1))
+    entries.push_back("instantaneous centre of rotation");
+  if (ly.centrodes && !show.centrodes.empty()) {
+    entries.push_back("fixed centrode");
+    entries.push_back("moving centrode (dashed)");
+  }
+  legend_corner_ = 0;
+  if (entries.empty()) return;
+  const float k = options_.scale;
+  const float line_px = 22.0f * k, pad = 16.0f * k;
+  std::size_t longest = 0;
+  for (const auto& e : entries) longest = std::max(longest, e.size() + 3);
+  const float box_w = float(longest) * kSmallPx * 0.47f * k,
+              box_h = line_px * float(entries.size());
+  const int w = options_.width, h = options_.height;
+  const float W = float(w), H = float(h);
+  const Eigen::Vector2f corners[4] = {{pad, H - pad - box_h},
+                                      {pad, pad},
+                                      {W - pad - box_w, pad},
+                                      {W - pad - box_w, H - pad - box_h}};
+  // Everything the motion shows at some time, projected once.
+  std::vector<Eigen::Vector2f> px;
+  const auto add = [&](const Eigen::Vector3f& world) {
+    const Eigen::Vector3f p = camera_.project(world, w, h);
+    if (p.allFinite()) px.push_back(p.head<2>());
+  };
+  for (const auto& p : motion_.places) add(p);
+  for (const auto& trace : motion_.traces)
+    for (std::size_t i = 0; i < trace.size(); i += 2) add(trace[i]);
+  for (const auto& c : motion_.centrodes)
+    for (const auto& piece : c.fixed)
+      for (std::size_t i = 0; i < piece.size(); i += 2) add(piece[i]);
+  // The grid's axis lines (x = 0 and y = 0) show through a legend's lines of text.
+  if (options_.layers.grid && scene_.show.grid) {
+    const double r = 4.0 * motion_.characteristic;
+    for (int i = -40; i <= 40; ++i) {
+      add(Eigen::Vector3f(float(r * i / 40.0), 0.0f, 0.0f));
+      add(Eigen::Vector3f(0.0f, float(r * i / 40.0), 0.0f));
+    }
+  }
+  int best_count = -1;
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector2f lo = corners[c], hi = corners[c] + Eigen::Vector2f(box_w, box_h);
+    int count = 0;
+    for (const auto& p : px)
+      count += p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
+    if (best_count < 0 || count < best_count) {
+      legend_corner_ = c;
+      best_count = count;
+    }
+  }
 }
 
 void SceneView::addLegend(DrawList& list, std::size_t grid_lines) const {
@@ -780,41 +887,23 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines) const {
   const float k = options_.scale;
   const float line_px = 22.0f * k, pad = 16.0f * k;
   std::size_t longest = 0;
-  for (const auto& e : entries) longest = std::max(longest, e.first.size() + 3);
-  const float box_w = float(longest) * kSmallPx * 0.55f * k,
+  // Characters, not bytes: the estimate of the legend's width puts it in a right-hand corner.
+  const auto chars = [](const std::string& u) {
+    return std::size_t(
+        std::count_if(u.begin(), u.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+  };
+  for (const auto& e : entries) longest = std::max(longest, chars(e.first) + 3);
+  const float box_w = float(longest) * kSmallPx * 0.47f * k,
               box_h = line_px * float(entries.size());
-  // Put the legend in the image corner that covers the least of the picture.
+  // The corner was chosen once for the whole motion (chooseLegendCorner).
   const float W = float(list.width), H = float(list.height);
   const Eigen::Vector2f corners[4] = {{pad, H - pad - box_h},
                                       {pad, pad},
                                       {W - pad - box_w, pad},
                                       {W - pad - box_w, H - pad - box_h}};
-  int best = 0, best_count = -1;
-  for (int c = 0; c < 4; ++c) {
-    const Eigen::Vector2f lo = corners[c], hi = corners[c] + Eigen::Vector2f(box_w, box_h);
-    int count = 0;
-    const auto hit = [&](const Eigen::Vector3f& w) {
-      const Eigen::Vector3f p = camera_.project(w, list.width, list.height);
-      count += p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
-    };
-    for (const Mesh& mesh : list.meshes) hit(mesh.pose.translation());
-    for (const Arrow& a : list.arrows) {
-      for (float u = 0; u <= 1.0f; u += 0.25f) hit(a.tail + u * (a.head - a.tail));
-    }
-    for (const Marker& mk : list.markers) hit(mk.position);
-    for (const Text& t : list.texts)
-      if (!t.screen_space) hit(t.anchor);
-    for (std::size_t i = grid_lines; i < list.polylines.size(); ++i) {
-      const auto& pts = list.polylines[i].points;
-      for (std::size_t j = 0; j + 1 < pts.size(); ++j)
-        for (float u = 0; u < 1.0f; u += 0.25f) hit(pts[j] + u * (pts[j + 1] - pts[j]));
-    }
-    if (best_count < 0 || count < best_count) {
-      best = c;
-      best_count = count;
-    }
-  }
+  const int best = legend_corner_;
   float y = corners[best].y() + line_px * 0.75f;
+  (void)grid_lines;
   for (const auto& [text, color] : entries) {
     Text t;
     t.spans = {{"\u2501\u2501 ", Script::Normal, true, false},

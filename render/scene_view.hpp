@@ -65,18 +65,47 @@ struct Palette {
 /// The palette of a theme.
 const Palette& palette(Theme theme);
 
-/// Builds draw lists of one scene. Precomputes what spans the whole motion (auto-framing,
-/// traces, centrodes) once; build() is then cheap per frame.
+/// What spans the whole motion, sampled once over the scene's time span: the bounds (for
+/// auto-framing), the traces, the centrodes and the places the picture shows at some time
+/// (for the legend's corner).
+struct MotionSamples {
+  std::vector<double> times;                         ///< sample times of traces and centrodes
+  std::vector<std::vector<Eigen::Vector3f>> traces;  ///< per show.traces entry
+  struct CentrodeTrace {
+    std::vector<std::vector<Eigen::Vector3f>> fixed;   ///< pieces in I (breaks at infinity)
+    std::vector<std::vector<Eigen::Vector3d>> moving;  ///< pieces in the body's frame
+  };
+  std::vector<CentrodeTrace> centrodes;  ///< per show.centrodes entry
+  Eigen::AlignedBox3d bounds;            ///< of the whole motion
+  double characteristic = 1.0;           ///< size of the mechanism (world units)
+  std::vector<Eigen::Vector3f> places;   ///< frame origins, points, velocity arrows over time
+};
+
+/// Samples the motion over the scene's time span (one evaluation per sample). Throws LoopError
+/// if a loop cannot close.
+MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& options);
+
+/// Builds draw lists of one scene: a pure function of the scene, the evaluated Data of the
+/// instant shown (kinematics/evaluate.hpp), the motion samples, the view options and the
+/// camera, as MuJoCo's mjv_updateScene receives mjData. It evaluates nothing; build() is const
+/// and safe to call from several threads at once. The caller evaluates each instant once and
+/// shares that Data with the HUD and the viewer's readout.
 class SceneView {
  public:
-  /// Samples the motion over the scene's time span. Throws LoopError if a loop cannot close.
+  /// Samples the motion (sampleMotion). Throws LoopError if a loop cannot close.
   SceneView(const kinviz::Scene& scene, const ViewOptions& options);
+  /// With motion samples taken before (they depend on the scene and options.trace_samples and
+  /// the velocity scale only).
+  SceneView(const kinviz::Scene& scene, const ViewOptions& options, MotionSamples motion);
 
-  /// The picture at time t. ghosts: earlier times drawn as fading translucent bodies
-  /// (stroboscopic figure); traces then cover the whole span.
-  DrawList build(double t, const std::vector<double>& ghosts = {}) const;
-  /// A still figure at time t: like build(), with the traces over the whole time span.
-  DrawList buildFigure(double t, const std::vector<double>& ghosts = {}) const;
+  /// The picture of `now` (evaluated at now.time; traces end there and fade). ghosts: earlier
+  /// instants drawn as fading translucent bodies (stroboscopic figure); traces then cover the
+  /// whole span.
+  DrawList build(const Data& now, const std::vector<const Data*>& ghosts = {}) const;
+  /// A still figure of `now`: like build(), with the traces over the whole time span.
+  DrawList buildFigure(const Data& now, const std::vector<const Data*>& ghosts = {}) const;
+  /// The motion samples in use.
+  const MotionSamples& motion() const { return motion_; }
 
   /// The camera in use (auto-framed unless overridden).
   const Camera& camera() const { return camera_; }
@@ -90,26 +119,20 @@ class SceneView {
   void addFrames(DrawList& list, const Data& data) const;
   void addPointsAndVectors(DrawList& list, const Data& data) const;
   void addArrows(DrawList& list, const Data& data) const;
-  void addTraces(DrawList& list, double t, bool whole_span) const;
+  void addTraces(DrawList& list, const Data& data, bool whole_span) const;
   void addIcr(DrawList& list, const Data& data) const;
   void addGrid(DrawList& list) const;
   void addLegend(DrawList& list, std::size_t grid_lines) const;
-  DrawList buildImpl(double t, const std::vector<double>& ghosts, bool whole_span) const;
+  DrawList buildImpl(const Data& now, const std::vector<const Data*>& ghosts,
+                     bool whole_span) const;
+  void chooseLegendCorner();
   float worldPerPixel() const;
 
   const kinviz::Scene& scene_;
   ViewOptions options_;
   Camera camera_;
-  mutable Data data_;
-  Eigen::AlignedBox3d bounds_;                        ///< of the whole motion
-  double characteristic_ = 1.0;                       ///< size of the mechanism (world units)
-  std::vector<double> trace_times_;                   ///< sample times of traces and centrodes
-  std::vector<std::vector<Eigen::Vector3f>> traces_;  ///< per show.traces entry
-  struct CentrodeTrace {
-    std::vector<std::vector<Eigen::Vector3f>> fixed;   ///< pieces in I (breaks at infinity)
-    std::vector<std::vector<Eigen::Vector3d>> moving;  ///< pieces in the body's frame
-  };
-  std::vector<CentrodeTrace> centrodes_;
+  MotionSamples motion_;
+  int legend_corner_ = 0;  ///< chosen once per camera from the motion samples
 };
 
 }  // namespace kinviz::render

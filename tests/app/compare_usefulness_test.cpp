@@ -45,7 +45,9 @@ render::DrawList twoLinkFigure(const std::optional<render::Camera>& camera = std
   options.height = kHeight;
   options.camera = camera;
   const render::SceneView view(scene, options);
-  return view.buildFigure(scene.figure_times.at(0));
+  Data now(scene.model);
+  evaluate(scene.model, now, scene.figure_times.at(0));
+  return view.buildFigure(now);
 }
 
 render::Image draw(const render::DrawList& list) {

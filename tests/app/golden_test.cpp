@@ -24,6 +24,7 @@
 #include "app/png.hpp"
 #include "app/scene_source.hpp"
 #include "render/gl_renderer.hpp"
+#include "render/picture.hpp"
 #include "render/scene_view.hpp"
 #include "tests/app/golden.hpp"
 
@@ -125,9 +126,25 @@ render::Image renderCase(const GoldenCase& c) {
     if (times.empty()) times = {scene.model.start_time};
     const double t = times.back();
     times.pop_back();
-    list = view.buildFigure(t, times);
+    Data now(scene.model);
+    evaluate(scene.model, now, t);
+    std::vector<Data> ghost_data(times.size(), Data(scene.model));
+    std::vector<const Data*> ghosts;
+    for (std::size_t g = 0; g < times.size(); ++g) {
+      evaluate(scene.model, ghost_data[g], times[g]);
+      ghosts.push_back(&ghost_data[g]);
+    }
+    list = view.buildFigure(now, ghosts);
+    render::finishPicture(list);
   } else {
-    list = view.build(scene.model.start_time + double(c.frame) / scene.fps);
+    // An animation frame is placed as in a render from the first frame on.
+    Data now(scene.model);
+    render::LabelHistory history;
+    for (int k = 0; k <= c.frame; ++k) {
+      evaluate(scene.model, now, scene.model.start_time + double(k) / scene.fps);
+      list = view.build(now);
+      render::finishPicture(list, &history);
+    }
   }
   render::Image image;
   renderer().render(list, image);

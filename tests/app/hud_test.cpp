@@ -43,12 +43,12 @@ TEST(HudGl, DrawsIntoTheTopLeftCornerAndLeavesTheRestAlone) {
   vo.width = 800;
   vo.height = 500;
   render::SceneView view(scene, vo);
-  const render::DrawList list = view.build(0.5);
+  Data data(scene.model);
+  evaluate(scene.model, data, 0.5);
+  const render::DrawList list = view.build(data);
   render::GlRenderer renderer;
   render::Image plain, with_hud;
   renderer.render(list, plain);
-  Data data(scene.model);
-  evaluate(scene.model, data, 0.5);
   Hud hud;
   hud.render(renderer, list, scene.model, data, with_hud);
   ASSERT_EQ(with_hud.width, 800);

@@ -41,6 +41,13 @@ double phi(double t) {
   return 0.3 + 0.8 * t;
 }
 
+// The scene evaluated at t (the scene view evaluates nothing itself).
+Data at(const Scene& scene, double t) {
+  Data data(scene.model);
+  evaluate(scene.model, data, t);
+  return data;
+}
+
 ViewOptions options() {
   ViewOptions o;
   o.width = 640;
@@ -84,7 +91,7 @@ TEST(SceneView, OneLinkVelocityArrowStartsAtPAndIsScaledVP) {
   const SceneView view(scene, options());
   for (const double t : {0.0, 0.7, 1.9}) {
     SCOPED_TRACE(t);
-    const DrawList list = view.build(t);
+    const DrawList list = view.build(at(scene, t));
     const double p = phi(t), phidot = 0.8;
     const Eigen::Vector3f I_r_OP(float(kL * std::cos(p)), float(kL * std::sin(p)), 0);
     const Eigen::Vector3f I_v_P(float(-kL * phidot * std::sin(p)), float(kL * phidot * std::cos(p)),
@@ -143,7 +150,7 @@ TEST(SceneView, OneLinkVelocityArrowStartsAtPAndIsScaledVP) {
 
 TEST(SceneView, LegendListsOnlyWhatIsDrawn) {
   const Scene scene = parseScene(kOneLink, "one_link_test.yaml");
-  const DrawList all = SceneView(scene, options()).build(0.5);
+  const DrawList all = SceneView(scene, options()).build(at(scene, 0.5));
   EXPECT_TRUE(legendSays(all, "velocity"));
   EXPECT_TRUE(legendSays(all, "position vector"));
   EXPECT_FALSE(legendSays(all, "acceleration"));
@@ -152,7 +159,7 @@ TEST(SceneView, LegendListsOnlyWhatIsDrawn) {
 
   ViewOptions no_velocity = options();
   no_velocity.layers.velocity = false;
-  const DrawList without = SceneView(scene, no_velocity).build(0.5);
+  const DrawList without = SceneView(scene, no_velocity).build(at(scene, 0.5));
   EXPECT_TRUE(arrowsOf(without, Quantity::Velocity).empty());
   EXPECT_EQ(textSaying(without, "vP"), nullptr);
   EXPECT_FALSE(legendSays(without, "velocity"));
@@ -163,19 +170,19 @@ TEST(SceneView, LayersAndThemes) {
   const Scene scene = parseScene(kOneLink, "one_link_test.yaml");
   ViewOptions o = options();
   o.layers.labels = false;
-  const DrawList unlabelled = SceneView(scene, o).build(0.5);
+  const DrawList unlabelled = SceneView(scene, o).build(at(scene, 0.5));
   EXPECT_FALSE(unlabelled.texts.empty());  // the legend stays
   for (const Text& t : unlabelled.texts) EXPECT_TRUE(t.screen_space) << plain(t);
 
   o = options();
   o.layers.bodies = false;
   o.layers.frames = false;
-  EXPECT_TRUE(SceneView(scene, o).build(0.5).meshes.empty());
-  EXPECT_TRUE(arrowsOf(SceneView(scene, o).build(0.5), Quantity::FrameAxis).empty());
+  EXPECT_TRUE(SceneView(scene, o).build(at(scene, 0.5)).meshes.empty());
+  EXPECT_TRUE(arrowsOf(SceneView(scene, o).build(at(scene, 0.5)), Quantity::FrameAxis).empty());
 
   o = options();
   o.theme = Theme::Dark;
-  const DrawList dark = SceneView(scene, o).build(0.5);
+  const DrawList dark = SceneView(scene, o).build(at(scene, 0.5));
   EXPECT_TRUE(sameColor(dark.background, palette(Theme::Dark).background));
   EXPECT_TRUE(
       sameColor(arrowsOf(dark, Quantity::Velocity)[0]->color, palette(Theme::Dark).velocity));
@@ -202,7 +209,7 @@ show:
 
 TEST(SceneView, PointAtAFrameOriginWithTheFramesNameIsLabelledOnce) {
   const Scene scene = parseScene(kTool, "tool_test.yaml");
-  const DrawList list = SceneView(scene, options()).build(0.5);
+  const DrawList list = SceneView(scene, options()).build(at(scene, 0.5));
   int e_labels = 0;
   for (const Text& t : list.texts) e_labels += !t.screen_space && plain(t) == "E";
   EXPECT_EQ(e_labels, 1);

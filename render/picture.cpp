@@ -1,0 +1,207 @@
+#include "render/picture.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/label_markup.hpp"
+#include "render/label_placement.hpp"
+#include "render/screen_geometry.hpp"
+#include "render/text_layout.hpp"
+
+namespace kinviz::render {
+
+namespace {
+
+// The label-obstacle group of an item (label_placement.hpp): arrow k is group k, marker k is
+// group arrows + k; -1 for anything else.
+int obstacleGroup(const DrawList& list, ItemRef ref) {
+  if (ref.index < 0) return -1;
+  if (ref.kind == ItemKind::Arrow && std::size_t(ref.index) < list.arrows.size()) return ref.index;
+  if (ref.kind == ItemKind::Marker && std::size_t(ref.index) < list.markers.size())
+    return int(list.arrows.size()) + ref.index;
+  return -1;
+}
+
+// The arrows (shaft and head), markers and opaque solids in pixels, for label placement.
+LabelObstacles labelObstacles(const DrawList& list) {
+  const FinishedPicture& f = list.finished;
+  const float scale = list.scale;
+  LabelObstacles o;
+  for (std::size_t k = 0; k < f.arrows.size(); ++k) {
+    const ScreenArrow& a = f.arrows[k];
+    if (!a.visible) continue;
+    // One head's length at most 0.7 of the arrow, as the first head of a double arrow.
+    const float hl = std::min(std::max(list.arrows[k].head_px * scale, 1.0f), 0.7f * a.length);
+    o.segments.push_back({a.tail, a.tip, a.shaft_half_width + scale, int(k)});
+    o.discs.push_back({a.tip - 0.5f * hl * a.dir, 0.5f * hl, int(k)});
+  }
+  for (std::size_t k = 0; k < f.markers.size(); ++k) {
+    const ScreenMarker& m = f.markers[k];
+    if (m.visible) o.discs.push_back({m.centre, m.radius + scale, int(f.arrows.size() + k)});
+  }
+  for (std::size_t k = 0; k < f.solids.size(); ++k) {
+    if (list.meshes[k].color.a < 1.0f) continue;  // ghosts are faint: no obstacle
+    if (f.solids[k].hull.size() >= 3) o.solids.push_back(f.solids[k].hull);
+  }
+  return o;
+}
+
+// Moves `pos` so that [pos + lo, pos + hi] lies inside [0, limit]; keeps the low end inside
+// when it does not fit.
+float inside(float lo, float hi, float pos, float limit) {
+  if (pos + hi > limit) pos = limit - hi;
+  if (pos + lo < 0) pos = -lo;
+  return pos;
+}
+
+std::vector<std::string> labelKeys(const DrawList& list) {
+  std::vector<std::string> keys(list.texts.size());
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < list.texts.size(); ++i) {
+    const Text& t = list.texts[i];
+    std::string key = (t.screen_space ? "screen:" : "") + plainText(t.spans);
+    keys[i] = key + "#" + std::to_string(seen[key]++);
+  }
+  return keys;
+}
+
+}  // namespace
+
+void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history);
+
+const FontSet& defaultFonts() {
+  static const FontSet fonts;
+  return fonts;
+}
+
+std::string labelKey(const DrawList& list, int text) {
+  return labelKeys(list).at(std::size_t(text));
+}
+
+void finishPicture(DrawList& list, LabelHistory* history) {
+  // Fonts are loaded only when there is text to lay out.
+  const bool any_text = std::any_of(list.texts.begin(), list.texts.end(),
+                                    [](const Text& t) { return !t.spans.empty(); });
+  finishImpl(list, any_text ? &defaultFonts() : nullptr, history);
+}
+
+void finishPicture(DrawList& list, const FontSet& fonts, LabelHistory* history) {
+  finishImpl(list, &fonts, history);
+}
+
+void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
+  FinishedPicture& f = list.finished;
+  f = {};
+  const Projector p(list);
+  const float scale = list.scale;
+  const int width = list.width, height = list.height;
+  f.solids.reserve(list.meshes.size());
+  for (const Mesh& m : list.meshes) f.solids.push_back(screenSolid(m, p));
+  f.polylines.reserve(list.polylines.size());
+  for (const Polyline& l : list.polylines) f.polylines.push_back(screenPolyline(l, p));
+  f.arrows.reserve(list.arrows.size());
+  for (const Arrow& a : list.arrows) f.arrows.push_back(screenArrow(a, p));
+  f.markers.reserve(list.markers.size());
+  for (const Marker& m : list.markers) f.markers.push_back(screenMarker(m, p));
+
+  // Lay out every text at its preferred spot, kept inside the image.
+  struct Plan {
+    int text;
+    TextLayout layout;
+    Eigen::Vector2f origin;
+    float margin;
+  };
+  std::vector<Plan> plans;
+  std::vector<LabelBox> boxes;
+  const std::vector<std::string> keys = labelKeys(list);
+  for (std::size_t i = 0; i < list.texts.size(); ++i) {
+    const Text& text = list.texts[i];
+    const float size = text.size_px * scale;
+    if (!(size > 0.0f) || text.spans.empty() || !fonts) continue;
+    Eigen::Vector2f origin;
+    if (text.screen_space) {
+      origin = text.anchor.head<2>();
+    } else {
+      const ScreenPoint q = p.project(text.anchor);
+      if (!q.valid) continue;
+      origin = q.px;
+    }
+    origin += text.offset_px * scale;
+    TextLayout layout = layoutText(text.spans, size, text.align, *fonts);
+    if (layout.glyphs.empty()) continue;
+    const float halo = text.halo ? kHaloPerSize * size : 0.0f;
+    // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
+    const float margin = halo + 1.0f;
+    origin.x() = inside(layout.ink_x0 - margin, layout.ink_x1 + margin, origin.x(), float(width));
+    origin.y() = inside(layout.ink_y0 - margin, layout.ink_y1 + margin, origin.y(), float(height));
+    LabelBox box{{origin.x() + layout.ink_x0 - margin, origin.y() + layout.ink_y0 - margin,
+                  origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin},
+                 !text.screen_space,
+                 text.screen_space ? -1 : obstacleGroup(list, text.names),
+                 std::nullopt};
+    if (history && box.movable) {
+      const auto it = history->shifts.find(keys[i]);
+      if (it != history->shifts.end()) box.previous = it->second * scale;
+    }
+    boxes.push_back(box);
+    plans.push_back({int(i), std::move(layout), origin, margin});
+  }
+  const std::vector<Eigen::Vector2f> shifts =
+      placeLabels(boxes, labelObstacles(list), width, height, kMaxLabelStepPx * scale);
+
+  if (history) history->shifts.clear();
+  for (std::size_t k = 0; k < plans.size(); ++k) {
+    const Plan& plan = plans[k];
+    const Text& text = list.texts[std::size_t(plan.text)];
+    FinishedLabel label;
+    label.text = plan.text;
+    label.names = text.names;
+    label.shift = shifts[k];
+    label.origin = plan.origin + shifts[k];
+    label.color = text.color;
+    label.halo_color = text.halo_color;
+    label.halo_px = text.halo ? kHaloPerSize * text.size_px * scale : 0.0f;
+    label.screen_space = text.screen_space;
+    const TextLayout& layout = plan.layout;
+    label.ink = {label.origin.x() + layout.ink_x0, label.origin.y() + layout.ink_y0,
+                 label.origin.x() + layout.ink_x1, label.origin.y() + layout.ink_y1};
+    label.glyphs.reserve(layout.glyphs.size());
+    for (const PlacedGlyph& g : layout.glyphs)
+      label.glyphs.push_back({g.style, g.glyph, g.codepoint, label.origin.x() + g.x,
+                              label.origin.y() + g.y, g.size_px});
+    if (history && !text.screen_space)
+      history->shifts[keys[std::size_t(plan.text)]] = shifts[k] / scale;
+
+    // A label moved away from its item gets a leader line back to it.
+    if (!text.screen_space && text.names.kind != ItemKind::None && !shifts[k].isZero()) {
+      const Box2 preferred{label.ink.x0 - shifts[k].x(), label.ink.y0 - shifts[k].y(),
+                           label.ink.x1 - shifts[k].x(), label.ink.y1 - shifts[k].y()};
+      Eigen::Vector2f item_point;
+      const float now = distanceToItem(label.ink, f, text.names, &item_point);
+      const float before = distanceToItem(preferred, f, text.names);
+      if (std::isfinite(now) && now > before + kLeaderAfterPx * scale &&
+          now > kLeaderMinPx * scale) {
+        LeaderLine leader;
+        leader.to = item_point;
+        leader.from = {std::clamp(item_point.x(), label.ink.x0, label.ink.x1),
+                       std::clamp(item_point.y(), label.ink.y0, label.ink.y1)};
+        // Start a little off the ink and end a little off the item.
+        const Eigen::Vector2f d = leader.to - leader.from;
+        const float len = d.norm();
+        if (len > 10.0f * scale) {
+          leader.from += d * (2.0f * scale / len);
+          leader.to -= d * (3.0f * scale / len);
+          leader.half_width = 0.6f * scale;
+          leader.color = text.color;
+          leader.color.a *= 0.7f;
+          leader.label = int(f.labels.size());
+          f.leaders.push_back(leader);
+        }
+      }
+    }
+    f.labels.push_back(std::move(label));
+  }
+  f.done = true;
+}
+
+}  // namespace kinviz::render

@@ -1,0 +1,52 @@
+#pragma once
+// The finishing pass: a draw list in world units -> the finished picture in output pixels
+// (DrawList::finished, see draw_list.hpp). It projects every item (screen_geometry.hpp), lays
+// out every text (text_layout.hpp), keeps labels inside the image, moves them off each other
+// and off other items (label_placement.hpp), and gives a label that had to move away from the
+// item it names a leader line back to it. Backends draw the result and decide nothing.
+//
+// In an animation, pass the same LabelHistory to every frame in order: a label then keeps its
+// previous shift while that spot stays acceptable (hysteresis) and moves to a new spot by a
+// few pixels per frame (kMaxLabelStepPx), so labels move continuously. No GL.
+
+#include <map>
+#include <string>
+
+#include "render/draw_list.hpp"
+#include "render/font.hpp"
+
+namespace kinviz::render {
+
+/// Change of a label's placement shift from one frame to the next (pixels at scale 1) when the
+/// frames share a LabelHistory: at most this, or kCoveredStepFactor (label_placement.hpp) times
+/// this while the label's previous spot is covered by another label or item.
+inline constexpr float kMaxLabelStepPx = 3.0f;
+
+/// A label that ends farther than kLeaderAfterPx from its item than at its preferred spot, and
+/// more than kLeaderMinPx from it (pixels at scale 1), gets a leader line.
+inline constexpr float kLeaderAfterPx = 8.0f;
+inline constexpr float kLeaderMinPx = 16.0f;
+
+/// Halo radius of a label relative to its text size.
+inline constexpr float kHaloPerSize = 0.12f;
+
+/// What placement remembers from one frame to the next: each label's shift, by label key
+/// (its plain text and how many labels before it in the list had the same text).
+struct LabelHistory {
+  std::map<std::string, Eigen::Vector2f> shifts;
+};
+
+/// DejaVu Sans, loaded once per process on first use (thread-safe); throws when missing.
+const FontSet& defaultFonts();
+
+/// Finishes `list` (fills list.finished; list.finished.done afterwards). history: the previous
+/// frame's placement (updated), or null for a still picture. Throws std::invalid_argument for
+/// malformed UTF-8 in a text.
+void finishPicture(DrawList& list, LabelHistory* history = nullptr);
+/// The same with explicit fonts.
+void finishPicture(DrawList& list, const FontSet& fonts, LabelHistory* history = nullptr);
+
+/// A label's key in a LabelHistory (exposed for tests and the jump measurement).
+std::string labelKey(const DrawList& list, int text);
+
+}  // namespace kinviz::render
