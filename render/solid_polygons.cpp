@@ -3,28 +3,41 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <utility>
 
 #include "render/gl_meshes.hpp"
 #include "render/msaa_regions.hpp"
 #include "render/polygon_depth_order.hpp"
+#include "render/screen_geometry.hpp"
 
 namespace kinviz::render {
 namespace {
 
-enum class Unit { Box, Cylinder, Sphere, Cone };
+using Unit = SolidPart::Unit;
 
-/// One unit mesh scaled and placed: what the GL renderer draws as one DrawElements call.
+/// One unit mesh scaled and placed (screen_geometry.hpp), and which of its faces to keep: a
+/// capsule's cylinder without its caps and its end spheres without the halves inside the
+/// cylinder, so that a capsule is one convex surface (no hidden faces to order and cut).
 struct Part {
   Unit unit;
   Eigen::Matrix4f model;
-  /// Which faces of the unit mesh: a capsule's cylinder without its caps and its end spheres
-  /// without the halves inside the cylinder, so that a capsule is one convex surface (no
-  /// hidden faces to order and cut).
   enum Keep { All, Side, Upper, Lower } keep = All;
 };
+
+/// The parts of a solid grown by `grow` world units (solidParts: a capsule is its cylinder and
+/// the spheres at +z and -z, in that order).
+std::vector<Part> partsOf(const Mesh& mesh, float grow) {
+  std::vector<Part> out;
+  const std::vector<SolidPart> parts = solidParts(mesh, grow);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    Part::Keep keep = Part::All;
+    if (mesh.shape == Shape::Capsule)
+      keep = i == 0 ? Part::Side : i == 1 ? Part::Upper : Part::Lower;
+    out.push_back({parts[i].unit, parts[i].model, keep});
+  }
+  return out;
+}
 
 /// The unit meshes of one call, made on first use per (unit, level of detail).
 class UnitMeshes {
@@ -55,54 +68,6 @@ class UnitMeshes {
  private:
   std::map<std::pair<int, int>, UnitMesh> meshes_;
 };
-
-// The level of detail of the round parts, chosen as the GL renderer chooses it: from the
-// radius in pixels where the solid is nearest to the eye.
-int detailFor(const Mesh& mesh, const Camera& cam, int height, float scale) {
-  const float radius = mesh.size.x() * mesh.pose.linear().colwise().norm().maxCoeff();
-  Eigen::Vector3f nearest = mesh.pose.translation();
-  if (mesh.shape != Shape::Sphere && mesh.shape != Shape::Box) {
-    const float lo = mesh.shape == Shape::Cone ? 0.0f : -0.5f * mesh.size.z();
-    const float hi = mesh.shape == Shape::Cone ? mesh.size.z() : 0.5f * mesh.size.z();
-    const Eigen::Vector3f a = mesh.pose * Eigen::Vector3f(0, 0, lo);
-    const Eigen::Vector3f b = mesh.pose * Eigen::Vector3f(0, 0, hi);
-    nearest = (a - cam.eye).squaredNorm() < (b - cam.eye).squaredNorm() ? a : b;
-  }
-  const Eigen::Vector3f towards_eye = (cam.eye - nearest).normalized();
-  const float world_per_px = cam.worldPerPixel(nearest + radius * towards_eye, height);
-  return roundDetail(radius * scale / world_per_px);
-}
-
-// The unit-mesh parts of one solid grown by `grow` world units (as the GL renderer's meshParts).
-std::vector<Part> partsOf(const Mesh& mesh, float grow) {
-  const Eigen::Matrix4f pose = mesh.pose.matrix();
-  const auto scaled = [&](float sx, float sy, float sz, float dz) {
-    Eigen::Matrix4f s = Eigen::Matrix4f::Identity();
-    s(0, 0) = sx, s(1, 1) = sy, s(2, 2) = sz, s(2, 3) = dz;
-    return Eigen::Matrix4f(pose * s);
-  };
-  const Eigen::Vector3f& z = mesh.size;
-  const float r = z.x() + grow;
-  switch (mesh.shape) {
-    case Shape::Box:
-      return {{Unit::Box, scaled(z.x() + 2 * grow, z.y() + 2 * grow, z.z() + 2 * grow, 0)}};
-    case Shape::Cylinder:
-      return {{Unit::Cylinder, scaled(r, r, z.z() + 2 * grow, 0)}};
-    case Shape::Sphere:
-      return {{Unit::Sphere, scaled(r, r, r, 0)}};
-    case Shape::Capsule:
-      return {{Unit::Cylinder, scaled(r, r, z.z(), 0), Part::Side},
-              {Unit::Sphere, scaled(r, r, r, 0.5f * z.z()), Part::Upper},
-              {Unit::Sphere, scaled(r, r, r, -0.5f * z.z()), Part::Lower}};
-    case Shape::Cone:
-      return {{Unit::Cone, scaled(r, r, z.z() + 2 * grow, -grow)}};
-  }
-  return {};
-}
-
-Color darker(const Color& c, float f) {
-  return {c.r * f, c.g * f, c.b * f, c.a};
-}
 
 float smoothstep(float e0, float e1, float x) {
   const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
@@ -302,6 +267,7 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
   const bool ortho = cam.projection == Projection::Orthographic;
   const Eigen::Vector3f view_dir = (cam.eye - cam.target).normalized();
   UnitMeshes units;
+  const Projector projector(list);
   std::map<const UnitMesh*, std::vector<Face>> faces_of;
 
   // Appends the faces of `part` that face the eye (or, for hulls, away from it).
@@ -399,7 +365,7 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
   for (std::size_t i = 0; i < list.meshes.size(); ++i) {
     const Mesh& mesh = list.meshes[i];
     if (!isDrawable(mesh)) continue;
-    const int detail = detailFor(mesh, cam, list.height, list.scale);
+    const int detail = solidDetail(mesh, projector);
     for (const Part& part : partsOf(mesh, 0.0f)) addPart(part, detail, i, mesh, false);
     if (mesh.outline && mesh.color.a >= 1.0f) {
       const float grow =
