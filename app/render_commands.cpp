@@ -33,7 +33,7 @@ namespace {
 // Options shared by render and figure.
 void declarePictureOptions(Args& args) {
   args.option("size", "image size WxH in pixels (before --scale)")
-      .flag("transparent", "transparent background (PNG alpha)")
+      .flag("transparent", "transparent background (PNG alpha; no background in SVG/PDF)")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true)
       .flag("hud", "draw the time and each coordinate's q, q', q'' into the picture");
   declareStyleOptions(args);
@@ -213,7 +213,10 @@ int runRender(const std::vector<std::string>& words) {
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
-      std::cout << args.help() << "Renders an animation as a PNG sequence (and a video).\n";
+      std::cout << args.help()
+                << "Renders an animation as a PNG sequence (and a video). Without --scale, text\n"
+                   "and lines grow by max(1, height / 720): a 1920x1080 video is drawn at scale\n"
+                   "1.5, legible on a projector.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("render needs exactly one SCENE");
@@ -280,7 +283,11 @@ int runFigure(const std::vector<std::string>& words) {
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
-      std::cout << args.help() << "Renders one print-quality still.\n";
+      std::cout << args.help()
+                << "Renders one print-quality still. The extension of -o picks the format:\n"
+                   ".png (raster, GL), .svg or .pdf (vectors: shaded polygons, real text,\n"
+                   "selectable in the PDF). --dpi sets the printed size without changing the\n"
+                   "picture: a 1600x1000 figure at --dpi 300 is 5.33 x 3.33 inches.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
