@@ -23,6 +23,7 @@
 #include "app/view_args.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
+#include "render/picture.hpp"
 #include "render/scene_view.hpp"
 
 namespace kinviz {
@@ -32,7 +33,7 @@ namespace {
 // Options shared by render and figure.
 void declarePictureOptions(Args& args) {
   args.option("size", "image size WxH in pixels (before --scale)")
-      .flag("transparent", "transparent background (PNG alpha)")
+      .flag("transparent", "transparent background (PNG alpha; no background in SVG/PDF)")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true)
       .flag("hud", "draw the time and each coordinate's q, q', q'' into the picture");
   declareStyleOptions(args);
@@ -139,10 +140,17 @@ int renderJob(const RenderJob& job) {
   }
   FramePipeline pipeline(po);
   std::unique_ptr<Hud> hud;
-  std::unique_ptr<Data> hud_data;
-  if (job.setup.hud) {
+  if (job.setup.hud)
     hud = std::make_unique<Hud>(job.setup.view.scale, job.setup.view.theme == render::Theme::Dark);
-    hud_data = std::make_unique<Data>(scene.model);
+  // One evaluation per frame, shared by the draw list and the HUD.
+  Data data(scene.model);
+  // Label placement carries over from frame to frame; a part of a run (--frames A:B) replays
+  // the placement of the frames before it so that its frames are those of the full run.
+  render::LabelHistory history;
+  for (int k = 0; k < first; ++k) {
+    evaluate(scene.model, data, scene.model.start_time + double(k) / fps);
+    render::DrawList list = view.build(data);
+    render::finishPicture(list, &history);
   }
   ProgressBar progress(last - first);
   const auto t0 = std::chrono::steady_clock::now();
@@ -150,13 +158,14 @@ int renderJob(const RenderJob& job) {
   for (int k = first; k < last; ++k) {
     const double t = scene.model.start_time + double(k) / fps;
     const auto b0 = std::chrono::steady_clock::now();
-    const render::DrawList list = view.build(t);
+    evaluate(scene.model, data, t);
+    render::DrawList list = view.build(data);
+    render::finishPicture(list, &history);
     build_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
     render::Image image = pipeline.recycledImage();
     if (hud) {
-      evaluate(scene.model, *hud_data, t);
-      hud->render(renderer, list, scene.model, *hud_data, image);
+      hud->render(renderer, list, scene.model, data, image);
     } else {
       renderer.render(list, image);
     }
@@ -204,7 +213,10 @@ int runRender(const std::vector<std::string>& words) {
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
-      std::cout << args.help() << "Renders an animation as a PNG sequence (and a video).\n";
+      std::cout << args.help()
+                << "Renders an animation as a PNG sequence (and a video). Without --scale, text\n"
+                   "and lines grow by max(1, height / 720): a 1920x1080 video is drawn at scale\n"
+                   "1.5, legible on a projector.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("render needs exactly one SCENE");
@@ -271,7 +283,11 @@ int runFigure(const std::vector<std::string>& words) {
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
-      std::cout << args.help() << "Renders one print-quality still.\n";
+      std::cout << args.help()
+                << "Renders one print-quality still. The extension of -o picks the format:\n"
+                   ".png (raster, GL), .svg or .pdf (vectors: shaded polygons, real text,\n"
+                   "selectable in the PDF). --dpi sets the printed size without changing the\n"
+                   "picture: a 1600x1000 figure at --dpi 300 is 5.33 x 3.33 inches.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
@@ -306,7 +322,17 @@ int runFigure(const std::vector<std::string>& words) {
     render::SceneView view(scene, setup.view);
     const double t = times.back();
     times.pop_back();
-    const render::DrawList list = view.buildFigure(t, times);
+    // One evaluation per instant, shared by the draw list and the HUD.
+    Data data(scene.model);
+    evaluate(scene.model, data, t);
+    std::vector<Data> ghost_data(times.size(), Data(scene.model));
+    std::vector<const Data*> ghosts;
+    for (std::size_t g = 0; g < times.size(); ++g) {
+      evaluate(scene.model, ghost_data[g], times[g]);
+      ghosts.push_back(&ghost_data[g]);
+    }
+    render::DrawList list = view.buildFigure(data, ghosts);
+    render::finishPicture(list);
     if (format != FigureFormat::Png) {
       writeVectorFigure(*out, list, format, dpi.value_or(96.0));
       std::printf("kinviz: wrote %s (%dx%d px at %g dpi)\n", out->c_str(), list.width, list.height,
@@ -316,8 +342,6 @@ int runFigure(const std::vector<std::string>& words) {
     render::GlRenderer renderer(setup.renderer);
     render::Image image;
     if (setup.hud) {
-      Data data(scene.model);
-      evaluate(scene.model, data, t);
       Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
       hud.render(renderer, list, scene.model, data, image);
     } else {
