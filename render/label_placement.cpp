@@ -239,12 +239,12 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
     }
     if (l.previous) {
       // Temporal coherence: stay at the previous spot while it is about as good as the fresh
-      // choice (hysteresis of a tenth of the box), go home once the preferred spot is good, and
+      // choice (hysteresis of a 25th of the box), go home once the preferred spot is good, and
       // move there continuously.
       const bool inside = insideImage(b, width, height);
       const Eigen::Vector2f prev = inside ? keptInside(b, *l.previous, width, height) : *l.previous;
       const float area = (b.x1 - b.x0) * (b.y1 - b.y0);
-      const float hysteresis = std::max(4.0f * kNegligible, 0.1f * area);
+      const float hysteresis = std::max(4.0f * kNegligible, 0.04f * area);
       Eigen::Vector2f target = best;
       if (!best.isZero()) {
         const Box2 at_prev = shifted(b, prev), at_best = shifted(b, best);
@@ -252,7 +252,8 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
             soft(at_prev) <= soft(at_best) + hysteresis)
           target = prev;
       }
-      // A label whose spot has become covered moves away faster (still continuously).
+      // A label whose spot has become covered moves away faster, still continuously: a label
+      // that jumped would be lost by the eye.
       const bool covered = hard(shifted(b, prev)) > hysteresis;
       const float reach = covered ? kCoveredStepFactor * max_step : max_step;
       const Eigen::Vector2f step = target - prev;

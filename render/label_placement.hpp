@@ -27,7 +27,7 @@ struct LabelBox {
   int owner = -1;
   /// The shift this label had in the previous frame of an animation, if any: it keeps it while
   /// that spot is about as good as the best one (hysteresis), goes back to its preferred spot
-  /// once that is clear, and moves by at most max_step pixels per frame.
+  /// once that is clear, and glides by at most max_step pixels per frame (see placeLabels).
   std::optional<Eigen::Vector2f> previous = std::nullopt;
 };
 

@@ -188,7 +188,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
         // Start a little off the ink and end a little off the item.
         const Eigen::Vector2f d = leader.to - leader.from;
         const float len = d.norm();
-        if (len > 10.0f * scale) {
+        if (len > 12.0f * scale) {
           leader.from += d * (2.0f * scale / len);
           leader.to -= d * (3.0f * scale / len);
           leader.half_width = 0.6f * scale;

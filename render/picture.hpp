@@ -25,7 +25,7 @@ inline constexpr float kMaxLabelStepPx = 3.0f;
 /// A label that ends farther than kLeaderAfterPx from its item than at its preferred spot, and
 /// more than kLeaderMinPx from it (pixels at scale 1), gets a leader line.
 inline constexpr float kLeaderAfterPx = 8.0f;
-inline constexpr float kLeaderMinPx = 16.0f;
+inline constexpr float kLeaderMinPx = 26.0f;
 
 /// Halo radius of a label relative to its text size.
 inline constexpr float kHaloPerSize = 0.12f;

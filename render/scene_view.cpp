@@ -86,6 +86,13 @@ std::vector<TextSpan> symbol(const std::string& name, const std::string& sub, bo
   return s;
 }
 
+// How far out an arrow's label sits, as a fraction of its full offset: 1 for arrows longer
+// than 24 px (at scale 1), less for shorter ones, 0 for none, so that the label moves
+// continuously when the arrow turns through zero length.
+float shortArrowReach(float length_px, float scale) {
+  return std::clamp(length_px / (24.0f * scale), 0.0f, 1.0f);
+}
+
 // The item the last label added names.
 void names(DrawList& list, ItemKind kind, std::size_t index) {
   list.texts.back().names = {kind, int(index)};
@@ -182,11 +189,15 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
     for (const BodySpec& b : scene.bodies) {
       const NodeState s = frameState(m, data, b.frame);
       if (b.shape == "link") {
-        ms.bounds.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.from));
-        ms.bounds.extend(s.I_r_ON + s.R_IN * (b.offset + b.R * b.to));
+        const Eigen::Vector3d from = s.I_r_ON + s.R_IN * (b.offset + b.R * b.from);
+        const Eigen::Vector3d to = s.I_r_ON + s.R_IN * (b.offset + b.R * b.to);
+        ms.bounds.extend(from);
+        ms.bounds.extend(to);
+        for (int u = 0; u <= 4; ++u) ms.body_places.push_back(f3(from + (to - from) * (u / 4.0)));
       } else {
         const double r = b.shape == "box" ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());
         const Eigen::Vector3d c = s.I_r_ON + s.R_IN * b.offset;
+        ms.body_places.push_back(f3(c));
         ms.bounds.extend(c + Eigen::Vector3d::Constant(r));
         ms.bounds.extend(c - Eigen::Vector3d::Constant(r));
       }
@@ -312,15 +323,15 @@ float SceneView::worldPerPixel() const {
 }
 
 DrawList SceneView::build(const Data& now, const std::vector<const Data*>& ghosts) const {
-  return buildImpl(now, ghosts, !ghosts.empty());
+  return buildImpl(now, ghosts, !ghosts.empty(), false);
 }
 
 DrawList SceneView::buildFigure(const Data& now, const std::vector<const Data*>& ghosts) const {
-  return buildImpl(now, ghosts, true);
+  return buildImpl(now, ghosts, true, true);
 }
 
 DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& ghosts,
-                              bool whole_span) const {
+                              bool whole_span, bool still) const {
   const Palette& pal = palette(options_.theme);
   DrawList list;
   list.width = options_.width;
@@ -342,7 +353,7 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
   addArrows(list, now);
   addIcr(list, now);
   removeRepeatedLabels(list.texts);
-  if (options_.layers.legend) addLegend(list, grid_lines);
+  if (options_.layers.legend) addLegend(list, grid_lines, still);
   if (!options_.layers.labels)
     list.texts.erase(std::remove_if(list.texts.begin(), list.texts.end(),
                                     [](const Text& x) { return !x.screen_space; }),
@@ -512,8 +523,9 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
     Eigen::Vector2f d(p1.x() - p0.x(), p1.y() - p0.y());
     const Eigen::Vector2f n =
         d.norm() > 1e-3f ? Eigen::Vector2f(d.y(), -d.x()).normalized() : Eigen::Vector2f(0, -1);
+    const float reach = shortArrowReach(d.norm(), options_.scale);
     list.texts.push_back(label(parseLabel(v.label), 0.5f * (a.tail + a.head),
-                               n * 18.0f + Eigen::Vector2f(0, 7), pal.position, pal));
+                               n * (18.0f * reach) + Eigen::Vector2f(0, 7), pal.position, pal));
     names(list, ItemKind::Arrow, list.arrows.size() - 1);
   }
 }
@@ -542,14 +554,18 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
     const Eigen::Vector3f p0 = camera_.project(a.tail, list.width, list.height);
     const Eigen::Vector3f p1 = camera_.project(a.head, list.width, list.height);
     Eigen::Vector2f d(p1.x() - p0.x(), p1.y() - p0.y());
+    // A short arrow's label comes in towards the tail, so it does not jump across when the
+    // arrow turns through zero length.
+    const float reach = shortArrowReach(d.norm(), options_.scale);
     d = d.norm() > 1e-3f ? Eigen::Vector2f(d.normalized()) : Eigen::Vector2f(1, 0);
     if (label_at_middle) {
       // Beside the middle, on the arrow's right-hand side (screen space).
       const Eigen::Vector2f n(-d.y(), d.x());
-      list.texts.push_back(
-          label(text, 0.5f * (a.tail + a.head), n * 20.0f + Eigen::Vector2f(0, 7), color, pal));
+      list.texts.push_back(label(text, 0.5f * (a.tail + a.head),
+                                 n * (20.0f * reach) + Eigen::Vector2f(0, 7), color, pal));
     } else {
-      list.texts.push_back(label(text, a.head, d * 16.0f + Eigen::Vector2f(0, 7), color, pal));
+      list.texts.push_back(
+          label(text, a.head, d * (16.0f * reach) + Eigen::Vector2f(0, 7), color, pal));
     }
     names(list, ItemKind::Arrow, list.arrows.size() - 1);
   };
@@ -818,32 +834,35 @@ void SceneView::chooseLegendCorner() {
                                       {pad, pad},
                                       {W - pad - box_w, pad},
                                       {W - pad - box_w, H - pad - box_h}};
-  // Everything the motion shows at some time, projected once.
-  std::vector<Eigen::Vector2f> px;
-  const auto add = [&](const Eigen::Vector3f& world) {
+  // Everything the motion shows at some time, projected once, weighted: the mechanism (its
+  // bodies, points, frames and arrows) most, lines that cross the picture (traces, centrodes,
+  // the grid's axes) less.
+  std::vector<std::pair<Eigen::Vector2f, float>> px;
+  const auto add = [&](const Eigen::Vector3f& world, float weight) {
     const Eigen::Vector3f p = camera_.project(world, w, h);
-    if (p.allFinite()) px.push_back(p.head<2>());
+    if (p.allFinite()) px.push_back({p.head<2>(), weight});
   };
-  for (const auto& p : motion_.places) add(p);
+  for (const auto& p : motion_.places) add(p, 4.0f);
+  for (const auto& p : motion_.body_places) add(p, 4.0f);
   for (const auto& trace : motion_.traces)
-    for (std::size_t i = 0; i < trace.size(); i += 2) add(trace[i]);
+    for (std::size_t i = 0; i < trace.size(); i += 2) add(trace[i], 1.0f);
   for (const auto& c : motion_.centrodes)
     for (const auto& piece : c.fixed)
-      for (std::size_t i = 0; i < piece.size(); i += 2) add(piece[i]);
+      for (std::size_t i = 0; i < piece.size(); i += 2) add(piece[i], 0.25f);
   // The grid's axis lines (x = 0 and y = 0) show through a legend's lines of text.
   if (options_.layers.grid && scene_.show.grid) {
     const double r = 4.0 * motion_.characteristic;
     for (int i = -40; i <= 40; ++i) {
-      add(Eigen::Vector3f(float(r * i / 40.0), 0.0f, 0.0f));
-      add(Eigen::Vector3f(0.0f, float(r * i / 40.0), 0.0f));
+      add(Eigen::Vector3f(float(r * i / 40.0), 0.0f, 0.0f), 1.0f);
+      add(Eigen::Vector3f(0.0f, float(r * i / 40.0), 0.0f), 1.0f);
     }
   }
-  int best_count = -1;
+  float best_count = -1;
   for (int c = 0; c < 4; ++c) {
     const Eigen::Vector2f lo = corners[c], hi = corners[c] + Eigen::Vector2f(box_w, box_h);
-    int count = 0;
-    for (const auto& p : px)
-      count += p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
+    float count = 0;
+    for (const auto& [p, weight] : px)
+      if (p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y()) count += weight;
     if (best_count < 0 || count < best_count) {
       legend_corner_ = c;
       best_count = count;
@@ -851,7 +870,7 @@ void SceneView::chooseLegendCorner() {
   }
 }
 
-void SceneView::addLegend(DrawList& list, std::size_t grid_lines) const {
+void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) const {
   const Palette& pal = palette(options_.theme);
   const DisplaySpec& show = scene_.show;
   const Layers& ly = options_.layers;
@@ -895,15 +914,42 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines) const {
   for (const auto& e : entries) longest = std::max(longest, chars(e.first) + 3);
   const float box_w = float(longest) * kSmallPx * 0.47f * k,
               box_h = line_px * float(entries.size());
-  // The corner was chosen once for the whole motion (chooseLegendCorner).
+  // An animation's corner was chosen once for the whole motion (chooseLegendCorner); a still
+  // figure's is the corner that covers the least of this picture.
   const float W = float(list.width), H = float(list.height);
   const Eigen::Vector2f corners[4] = {{pad, H - pad - box_h},
                                       {pad, pad},
                                       {W - pad - box_w, pad},
                                       {W - pad - box_w, H - pad - box_h}};
-  const int best = legend_corner_;
+  int best = legend_corner_;
+  if (still) {
+    int best_count = -1;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector2f lo = corners[c], hi = corners[c] + Eigen::Vector2f(box_w, box_h);
+      int count = 0;
+      const auto hit = [&](const Eigen::Vector3f& w) {
+        const Eigen::Vector3f p = camera_.project(w, list.width, list.height);
+        count += p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
+      };
+      for (const Mesh& mesh : list.meshes) hit(mesh.pose.translation());
+      for (const Arrow& a : list.arrows) {
+        for (float u = 0; u <= 1.0f; u += 0.25f) hit(a.tail + u * (a.head - a.tail));
+      }
+      for (const Marker& mk : list.markers) hit(mk.position);
+      for (const Text& t : list.texts)
+        if (!t.screen_space) hit(t.anchor);
+      for (std::size_t i = grid_lines; i < list.polylines.size(); ++i) {
+        const auto& pts = list.polylines[i].points;
+        for (std::size_t j = 0; j + 1 < pts.size(); ++j)
+          for (float u = 0; u < 1.0f; u += 0.25f) hit(pts[j] + u * (pts[j + 1] - pts[j]));
+      }
+      if (best_count < 0 || count < best_count) {
+        best = c;
+        best_count = count;
+      }
+    }
+  }
   float y = corners[best].y() + line_px * 0.75f;
-  (void)grid_lines;
   for (const auto& [text, color] : entries) {
     Text t;
     t.spans = {{"\u2501\u2501 ", Script::Normal, true, false},

@@ -75,10 +75,11 @@ struct MotionSamples {
     std::vector<std::vector<Eigen::Vector3f>> fixed;   ///< pieces in I (breaks at infinity)
     std::vector<std::vector<Eigen::Vector3d>> moving;  ///< pieces in the body's frame
   };
-  std::vector<CentrodeTrace> centrodes;  ///< per show.centrodes entry
-  Eigen::AlignedBox3d bounds;            ///< of the whole motion
-  double characteristic = 1.0;           ///< size of the mechanism (world units)
-  std::vector<Eigen::Vector3f> places;   ///< frame origins, points, velocity arrows over time
+  std::vector<CentrodeTrace> centrodes;      ///< per show.centrodes entry
+  Eigen::AlignedBox3d bounds;                ///< of the whole motion
+  double characteristic = 1.0;               ///< size of the mechanism (world units)
+  std::vector<Eigen::Vector3f> places;       ///< frame origins, points, velocity arrows over time
+  std::vector<Eigen::Vector3f> body_places;  ///< along the bodies (link bars, centres) over time
 };
 
 /// Samples the motion over the scene's time span (one evaluation per sample). Throws LoopError
@@ -102,7 +103,9 @@ class SceneView {
   /// instants drawn as fading translucent bodies (stroboscopic figure); traces then cover the
   /// whole span.
   DrawList build(const Data& now, const std::vector<const Data*>& ghosts = {}) const;
-  /// A still figure of `now`: like build(), with the traces over the whole time span.
+  /// A still figure of `now`: like build(), with the traces over the whole time span and the
+  /// legend in the corner that covers the least of this picture (an animation keeps the one
+  /// corner chosen for its whole motion).
   DrawList buildFigure(const Data& now, const std::vector<const Data*>& ghosts = {}) const;
   /// The motion samples in use.
   const MotionSamples& motion() const { return motion_; }
@@ -122,9 +125,9 @@ class SceneView {
   void addTraces(DrawList& list, const Data& data, bool whole_span) const;
   void addIcr(DrawList& list, const Data& data) const;
   void addGrid(DrawList& list) const;
-  void addLegend(DrawList& list, std::size_t grid_lines) const;
-  DrawList buildImpl(const Data& now, const std::vector<const Data*>& ghosts,
-                     bool whole_span) const;
+  void addLegend(DrawList& list, std::size_t grid_lines, bool still) const;
+  DrawList buildImpl(const Data& now, const std::vector<const Data*>& ghosts, bool whole_span,
+                     bool still) const;
   void chooseLegendCorner();
   float worldPerPixel() const;
 
