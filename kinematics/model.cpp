@@ -43,6 +43,11 @@ int Model::degreesOfFreedom() const {
   return free - loopEquationCount();
 }
 
+bool Model::hasInertia() const {
+  return std::any_of(nodes.begin(), nodes.end(),
+                     [](const Node& n) { return n.inertia.mass() > 0.0; });
+}
+
 std::optional<MobileBase::Signal> MobileBase::signalByName(Kind kind, std::string_view name) {
   if (name == "x") return X;
   if (name == "y") return Y;

@@ -15,6 +15,7 @@
 
 #include "kinematics/expression.hpp"
 #include "kinematics/keyframes.hpp"
+#include "kinematics/spatial_inertia.hpp"
 
 namespace kinviz {
 
@@ -48,6 +49,8 @@ struct Coordinate {
   std::optional<Expression> expression;
   std::optional<Keyframes> keyframes;
   LinkSource link;
+  double damping =
+      0.0;  ///< viscous joint damping: the joint force -damping * qd (N m s/rad, N s/m)
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -66,7 +69,8 @@ struct Node {
   AxisJoint joint = AxisJoint::Fixed;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   int coordinate = -1;
-  bool is_frame = true;  ///< false for the hidden intermediate nodes of multi-axis joints
+  bool is_frame = true;    ///< false for the hidden intermediate nodes of multi-axis joints
+  SpatialInertia inertia;  ///< the mass this node carries, in its own frame (none by default)
 };
 
 /// A frame of the scene: a name and the node that carries it. Index 0 is the inertial frame.
@@ -139,8 +143,9 @@ struct Model {
   std::vector<MobileBase> bases;
   double start_time = 0.0;
   double end_time = 5.0;
-  double integration_step = 1e-3;   ///< RK4 step of the mobile bases (s)
-  double continuation_step = 1e-2;  ///< time grid of the loop solver's continuation (s)
+  double integration_step = 1e-3;            ///< RK4 step of the mobile bases (s)
+  double continuation_step = 1e-2;           ///< time grid of the loop solver's continuation (s)
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< I_g, the acceleration of gravity (m/s^2)
 
   /// Index of the frame with this name, or -1.
   int frameIndex(std::string_view name) const;
@@ -154,6 +159,8 @@ struct Model {
   int loopEquationCount() const;
   /// Degrees of freedom: coordinates minus independent loop equations (assumed independent).
   int degreesOfFreedom() const;
+  /// True if some node carries mass (the scene has dynamics).
+  bool hasInertia() const;
 };
 
 }  // namespace kinviz
