@@ -1,8 +1,24 @@
 # Google Benchmarks: one executable per bench/*_bench.cpp. Run them by hand (see docs/benchmarks.md).
 find_package(benchmark REQUIRED)
+# dynamics_bench measures against Orocos KDL and MuJoCo; both are benchmark-only packages
+# (packages.txt), linked into nothing else. Without them that one benchmark is skipped.
+find_package(orocos_kdl QUIET)
+# MuJoCo by its library and header (Debian's mujoco CMake config names a qhull include folder
+# that libmujoco-dev does not need).
+find_library(MUJOCO_LIBRARY mujoco)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${benches})
   get_filename_component(name ${src} NAME_WE)
+  if(name STREQUAL "dynamics_bench" AND NOT (orocos_kdl_FOUND AND MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR))
+    message(STATUS "dynamics_bench skipped: liborocos-kdl-dev and libmujoco-dev are not installed")
+    continue()
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE kinviz_app benchmark::benchmark)
+  if(name STREQUAL "dynamics_bench")
+    target_include_directories(${name} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
+                                                      ${MUJOCO_INCLUDE_DIR})
+    target_link_libraries(${name} PRIVATE ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY})
+  endif()
 endforeach()

@@ -8,38 +8,35 @@ namespace kinviz {
 
 namespace {
 
-// I^c S for a joint (a spatial force in the node's coordinates).
-Force compositeTimesAxis(const Node& node, const SpatialInertia& Ic) {
-  return node.joint == AxisJoint::Revolute ? Ic * Motion(node.axis, Eigen::Vector3d::Zero())
-                                           : Ic * Motion(Eigen::Vector3d::Zero(), node.axis);
+// I^c S for a joint (a spatial force in the body's coordinates).
+Force compositeTimesAxis(const Node& body, const SpatialInertia& Ic) {
+  return body.joint == AxisJoint::Revolute ? Ic * Motion(body.axis, Eigen::Vector3d::Zero())
+                                           : Ic * Motion(Eigen::Vector3d::Zero(), body.axis);
 }
 
 }  // namespace
 
-const Eigen::MatrixXd& crba(const Model& model, DynamicsData& data, const Eigen::VectorXd& q) {
+const Eigen::MatrixXd& crba([[maybe_unused]] const Model& model, DynamicsData& data,
+                            const Eigen::VectorXd& q) {
   assert(q.size() == Eigen::Index(model.coordinates.size()) && "q has one entry per coordinate");
-  const std::size_t n = model.nodes.size();
+  const std::size_t n = data.bodies.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Node& node = model.nodes[i];
-    const bool moving = node.coordinate >= 0 && node.joint != AxisJoint::Fixed;
-    data.X[i] = nodeTransform(node, moving ? q(node.coordinate) : 0.0);
-    data.composite[i] = node.inertia;
+    data.X[i] = nodeTransform(data.bodies[i], q(data.bodies[i].coordinate));
+    data.composite[i] = data.bodies[i].inertia;
   }
   data.M.setZero();
   for (std::size_t i = n; i-- > 0;) {
-    const Node& node = model.nodes[i];
-    if (node.parent >= 0)
-      data.composite[node.parent] +=
+    const Node& body = data.bodies[i];
+    if (body.parent >= 0)
+      data.composite[body.parent] +=
           data.composite[i].expressedIn(data.X[i].R_PN, data.X[i].P_r_PN);
-    if (node.coordinate < 0 || node.joint == AxisJoint::Fixed) continue;
-    Force F = compositeTimesAxis(node, data.composite[i]);
-    const int ci = node.coordinate;
-    data.M(ci, ci) = jointForce(node, F);
-    for (int j = int(i); model.nodes[j].parent >= 0;) {
+    Force F = compositeTimesAxis(body, data.composite[i]);
+    const int ci = body.coordinate;
+    data.M(ci, ci) = jointForce(body, F);
+    for (int j = int(i); data.bodies[j].parent >= 0;) {
       F = data.X[j].toParent(F);
-      j = model.nodes[j].parent;
-      const Node& up = model.nodes[j];
-      if (up.coordinate < 0 || up.joint == AxisJoint::Fixed) continue;
+      j = data.bodies[j].parent;
+      const Node& up = data.bodies[j];
       data.M(ci, up.coordinate) = data.M(up.coordinate, ci) = jointForce(up, F);
     }
   }

@@ -78,6 +78,19 @@ inline Model randomTree(std::mt19937& rng, int nodes) {
   return m;
 }
 
+/// The model without the mass of nodes welded to the ground (no moving node between them and
+/// the inertial frame): the ground carries that weight directly, not through a joint.
+inline Model withoutGroundedMass(Model m) {
+  std::vector<bool> grounded(m.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    const Node& n = m.nodes[i];
+    const bool moves = n.coordinate >= 0 && n.joint != AxisJoint::Fixed;
+    grounded[i] = !moves && (n.parent < 0 || grounded[n.parent]);
+    if (grounded[i]) m.nodes[i].inertia = SpatialInertia();
+  }
+  return m;
+}
+
 /// A random vector with one entry per coordinate.
 inline Eigen::VectorXd randomState(std::mt19937& rng, const Model& m, double scale = 1.0) {
   Eigen::VectorXd x(Eigen::Index(m.coordinates.size()));

@@ -145,14 +145,14 @@ TEST(Rnea, OneLinkHoldsItsWeight) {
 TEST(Rnea, GroundForceIsNewtonsLawForTheWholeTree) {
   std::mt19937 rng(31);
   for (int trial = 0; trial < 100; ++trial) {
-    const Model m = randomTree(rng, 1 + trial % 12);
+    const Model m = testing::withoutGroundedMass(randomTree(rng, 1 + trial % 12));
     DynamicsData ddata(m);
     const Eigen::VectorXd q = randomState(rng, m, 3.0), qd = randomState(rng, m, 2.0),
                           qdd = randomState(rng, m, 3.0);
     rnea(m, ddata, q, qd, qdd);
     Eigen::Vector3d ground = Eigen::Vector3d::Zero();  // force of I on the roots, in I
-    for (std::size_t i = 0; i < m.nodes.size(); ++i)
-      if (m.nodes[i].parent < 0) ground += ddata.X[i].toParent(ddata.f[i]).linear();
+    for (std::size_t i = 0; i < ddata.bodies.size(); ++i)
+      if (ddata.bodies[i].parent < 0) ground += ddata.X[i].toParent(ddata.f[i]).linear();
     Data data(m);
     for (std::size_t k = 0; k < m.coordinates.size(); ++k)
       data.q[k] = {q(Eigen::Index(k)), qd(Eigen::Index(k)), qdd(Eigen::Index(k))};
