@@ -34,36 +34,14 @@ using namespace kinviz;
 // The arm in three libraries
 // ---------------------------------------------------------------------------------------------
 
-// UR5-like link inertias (the published link masses; centres of mass and inertias of solid
-// cylinders along each link), per joint frame L1..L6 of spatial_arm.yaml.
-struct LinkInertia {
-  double mass, radius, length;
-  Eigen::Vector3d com, along;  ///< centre of mass and cylinder axis, in the link's frame
-};
-const LinkInertia kArm[6] = {
-    {3.7, 0.06, 0.12, {0, 0, 0.03}, {0, 0, 1}},
-    {8.393, 0.06, 0.425, {-0.2125, 0, 0}, {1, 0, 0}},
-    {2.275, 0.05, 0.392, {-0.196, 0, 0}, {1, 0, 0}},
-    {1.219, 0.045, 0.1, {0, 0, 0}, {0, 0, 1}},
-    {1.219, 0.045, 0.1, {0, 0, 0}, {0, 0, 1}},
-    {0.1879, 0.04, 0.06, {0, 0, 0.02}, {0, 0, 1}},
-};
-
+// The arm with the link inertias of its scene file.
 const Model& arm() {
   static const Model m = [] {
     Model model =
         loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/spatial_arm.yaml").model;
     if (!model.hasInertia()) {
-      int k = 0;
-      for (Node& n : model.nodes) {
-        if (n.joint == AxisJoint::Fixed || k >= 6) continue;
-        const LinkInertia& l = kArm[k++];
-        const double axial = 0.5 * l.mass * l.radius * l.radius;
-        const double side = l.mass * (3.0 * l.radius * l.radius + l.length * l.length) / 12.0;
-        const Eigen::Matrix3d I =
-            side * Eigen::Matrix3d::Identity() + (axial - side) * l.along * l.along.transpose();
-        n.inertia = SpatialInertia(l.mass, l.com, I);
-      }
+      std::fprintf(stderr, "spatial_arm.yaml has no inertias\n");
+      std::exit(1);
     }
     return model;
   }();

@@ -11,6 +11,7 @@
 #include "kinematics/euler.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/rotation.hpp"
+#include "kinematics/scene_dynamics.hpp"
 
 namespace kinviz {
 
@@ -763,6 +764,9 @@ Scene Builder::build() {
   buildLoops();
   buildShow();
   buildCamera();
+  buildSceneDynamics(d_, scene_, [this](const SourceText& text, const std::string& what) {
+    return number(text, what);
+  });
   for (const Override& o : overrides_) {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();

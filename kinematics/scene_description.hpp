@@ -75,6 +75,15 @@ struct MotionDescription {
   std::optional<SourceText> scale, offset;
 };
 
+/// A frame's own mass: inertia: {mass: m, com: [x, y, z], tensor: [...]} (scene_dynamics_yaml).
+struct InertiaDescription {
+  SourceText mass;
+  std::optional<SourceVector> com;
+  std::vector<SourceText> tensor;  ///< 3 (principal Ixx Iyy Izz), 6 (+ Ixy Ixz Iyz) or 9 (rows)
+  SourceLocation tensor_at;
+  SourceLocation at;
+};
+
 /// A frame's joint; which fields are used depends on the type.
 struct JointDescription {
   JointType type = JointType::Fixed;
@@ -95,6 +104,8 @@ struct JointDescription {
   SourceText track, wheelbase, wheel_radius;
   SourceText input_a, input_b;  ///< left, right wheel speeds / speed, steering
   std::optional<SourceVector> initial;
+  // revolute, prismatic (scene_dynamics_yaml)
+  std::optional<SourceText> damping;
 };
 
 struct FrameDescription {
@@ -104,6 +115,7 @@ struct FrameDescription {
   std::optional<SourceVector> position;
   std::optional<RotationDescription> rotation;
   JointDescription joint;
+  std::optional<InertiaDescription> inertia;  ///< (scene_dynamics_yaml)
   SourceLocation at;
 };
 
@@ -127,6 +139,7 @@ struct BodyDescription {
   std::optional<SourceText> radius, length, width;
   std::optional<RotationDescription> rotation;
   std::optional<ColorDescription> color;
+  std::optional<SourceText> mass, density;  ///< (scene_dynamics_yaml)
   SourceLocation at;
 };
 
@@ -189,6 +202,7 @@ struct SceneDescription {
   bool has_loops = false;
   ShowDescription show;
   CameraDescription camera;
+  std::optional<SourceVector> gravity;  ///< (scene_dynamics_yaml)
 };
 
 }  // namespace kinviz

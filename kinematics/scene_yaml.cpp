@@ -8,6 +8,7 @@
 
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/scene.hpp"
+#include "kinematics/scene_dynamics_yaml.hpp"
 
 namespace kinviz {
 
@@ -351,7 +352,8 @@ JointDescription YamlReader::joint(const YAML::Node& fnode, const std::string& f
       break;
     case JointType::Revolute:
     case JointType::Prismatic:
-      checkKeys(j, {"type", "axis", "coordinate", "motion"}, what);
+      checkKeys(j, {"type", "axis", "coordinate", "motion", kJointDynamicsKey}, what);
+      readJointDamping(j, d, source_);
       d.axis = optionalAxis(j["axis"], what + " axis");
       d.coordinate = optionalName(j["coordinate"], what + " coordinate");
       d.motion = motion(j["motion"], what + " motion");
@@ -443,7 +445,8 @@ void YamlReader::readFrames(const YAML::Node& node) {
   if (!node) return;
   if (!node.IsSequence()) fail(node, "frames must be a list of frames");
   for (const auto& f : node) {
-    checkKeys(f, {"name", "label", "parent", "position", "rotation", "joint"}, "frame");
+    checkKeys(f, {"name", "label", "parent", "position", "rotation", "joint", kFrameDynamicsKey},
+              "frame");
     scene_.frames.push_back({});
     FrameDescription& d = scene_.frames.back();
     d.at = location(f);
@@ -458,6 +461,7 @@ void YamlReader::readFrames(const YAML::Node& node) {
     d.position = optionalVec3(f["position"], "frame '" + frame + "' position");
     if (f["rotation"]) d.rotation = rotation(f["rotation"], "frame '" + frame + "' rotation");
     d.joint = joint(f, frame);
+    readFrameInertia(f, d, source_);
   }
 }
 
@@ -496,10 +500,11 @@ void YamlReader::readBodies(const YAML::Node& node) {
   static const BodyShape shapes[] = {BodyShape::Box,     BodyShape::Cylinder, BodyShape::Sphere,
                                      BodyShape::Capsule, BodyShape::Cone,     BodyShape::Link};
   for (const auto& b : node) {
-    checkKeys(b,
-              {"name", "frame", "shape", "size", "radius", "length", "height", "from", "to",
-               "width", "position", "rotation", "color"},
-              "body");
+    checkKeys(
+        b,
+        {"name", "frame", "shape", "size", "radius", "length", "height", "from", "to", "width",
+         "position", "rotation", "color", kBodyDynamicsKeys[0], kBodyDynamicsKeys[1]},
+        "body");
     BodyDescription d;
     d.at = location(b);
     d.frame = name(require(b, "frame", "body"), "body frame");
@@ -534,6 +539,7 @@ void YamlReader::readBodies(const YAML::Node& node) {
     d.position = optionalVec3(b["position"], what + " position");
     if (b["rotation"]) d.rotation = rotation(b["rotation"], what + " rotation");
     if (b["color"]) d.color = color(b["color"], what + " color");
+    readBodyMass(b, d, source_);
     scene_.bodies.push_back(d);
   }
 }
@@ -652,7 +658,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   if (!root.IsMap()) fail(root, "a scene file must be a mapping with frames, points, bodies, ...");
   checkKeys(root,
             {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
-             "bodies", "loops", "show", "camera"},
+             "bodies", "loops", "show", "camera", kSceneDynamicsKey},
             "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
@@ -667,6 +673,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   readLoops(root["loops"]);
   readShow(root["show"]);
   readCamera(root["camera"]);
+  readGravity(root, scene_, source_);
   return scene_;
 }
 

@@ -20,11 +20,11 @@ Eigen::Matrix3d cylinderInertia(double m, double r, double l) {
 
 double shapeVolume(const BodySpec& b) {
   const double r = b.size.x(), l = b.size.z();
-  if (b.shape == "box") return b.size.prod();
-  if (b.shape == "cylinder") return kPi * r * r * l;
-  if (b.shape == "sphere") return 4.0 / 3.0 * kPi * r * r * r;
-  if (b.shape == "capsule") return kPi * r * r * l + 4.0 / 3.0 * kPi * r * r * r;
-  if (b.shape == "cone") return kPi * r * r * l / 3.0;
+  if (b.shape == BodyShape::Box) return b.size.prod();
+  if (b.shape == BodyShape::Cylinder) return kPi * r * r * l;
+  if (b.shape == BodyShape::Sphere) return 4.0 / 3.0 * kPi * r * r * r;
+  if (b.shape == BodyShape::Capsule) return kPi * r * r * l + 4.0 / 3.0 * kPi * r * r * r;
+  if (b.shape == BodyShape::Cone) return kPi * r * r * l / 3.0;
   // link: a cylinder of diameter width
   const double w = 0.5 * b.width;
   return kPi * w * w * (b.to - b.from).norm();
@@ -36,15 +36,15 @@ SpatialInertia shapeInertia(const BodySpec& b, double m) {
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d R = b.R;  // shape in frame
   Eigen::Vector3d offset = b.offset;
-  if (b.shape == "box") {
+  if (b.shape == BodyShape::Box) {
     const Eigen::Vector3d s2 = b.size.cwiseProduct(b.size);
     I = (m / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()))
             .asDiagonal();
-  } else if (b.shape == "cylinder") {
+  } else if (b.shape == BodyShape::Cylinder) {
     I = cylinderInertia(m, r, l);
-  } else if (b.shape == "sphere") {
+  } else if (b.shape == BodyShape::Sphere) {
     I = (0.4 * m * r * r) * Eigen::Matrix3d::Identity();
-  } else if (b.shape == "capsule") {
+  } else if (b.shape == BodyShape::Capsule) {
     // A cylinder and two hemispheres, the mass split by volume. A hemisphere's centre of mass is
     // 3r/8 from its flat face, its transverse moment about that centre 83/320 m r^2.
     const double vc = kPi * r * r * l, vh = 2.0 / 3.0 * kPi * r * r * r;
@@ -53,7 +53,7 @@ SpatialInertia shapeInertia(const BodySpec& b, double m) {
     const double t = 2.0 * mh * (83.0 / 320.0 * r * r + d * d);
     I = cylinderInertia(mc, r, l);
     I.diagonal() += Eigen::Vector3d(t, t, 2.0 * 0.4 * mh * r * r);
-  } else if (b.shape == "cone") {
+  } else if (b.shape == BodyShape::Cone) {
     c = Eigen::Vector3d(0, 0, 0.25 * l);
     const double t = m * (3.0 / 20.0 * r * r + 3.0 / 80.0 * l * l);
     I = Eigen::Vector3d(t, t, 0.3 * m * r * r).asDiagonal();

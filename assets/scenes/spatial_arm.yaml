@@ -1,5 +1,7 @@
 # A spatial 6-DOF serial arm with UR5 dimensions (standard Denavit-Hartenberg parameters):
 # each frame is placed by the previous link's Tz(d) Tx(a) Rx(alpha), then turns about its z.
+# Inertias: the UR5's published link masses; centres of mass and inertia tensors (about the
+# centre of mass, in the link's frame) of solid cylinders along each link. Gravity -z.
 name: spatial_arm
 title: Spatial 6-DOF arm (UR5 dimensions)
 description: Forward kinematics of a six-joint arm; tool velocity, angular velocity and screw axis
@@ -15,34 +17,40 @@ frames:
   - name: L1
     label: "1"
     joint: {type: revolute, axis: z, coordinate: q1, motion: "0.6*sin(0.5*t)"}
+    inertia: {mass: 3.7, com: [0, 0, 0.03], tensor: [0.00777, 0.00777, 0.00666]}
   - name: L2
     label: "2"
     parent: L1
     position: [0, 0, d1]
     rotation: {axis: x, angle: 90 deg}
     joint: {type: revolute, axis: z, coordinate: q2, motion: "-1.2 + 0.3*sin(0.7*t)"}
+    inertia: {mass: 8.393, com: [a2/2, 0, 0], tensor: [0.0151074, 0.133886, 0.133886]}
   - name: L3
     label: "3"
     parent: L2
     position: [a2, 0, 0]
     joint: {type: revolute, axis: z, coordinate: q3, motion: "1.3 + 0.4*sin(0.9*t)"}
+    inertia: {mass: 2.275, com: [a3/2, 0, 0], tensor: [0.00284375, 0.030554, 0.030554]}
   - name: L4
     label: "4"
     parent: L3
     position: [a3, 0, d4]
     joint: {type: revolute, axis: z, coordinate: q4, motion: "-1.6 + 0.3*sin(t)"}
+    inertia: {mass: 1.219, com: [0, 0, 0], tensor: [0.00163295, 0.00163295, 0.00123424]}
   - name: L5
     label: "5"
     parent: L4
     rotation: {axis: x, angle: 90 deg}
     position: [0, 0, 0]
     joint: {type: revolute, axis: z, coordinate: q5, motion: "-1.57 + 0.5*sin(0.8*t)"}
+    inertia: {mass: 1.219, com: [0, 0, 0], tensor: [0.00163295, 0.00163295, 0.00123424]}
   - name: L6
     label: "6"
     parent: L5
     position: [0, 0, d5]
     rotation: {axis: x, angle: -90 deg}
     joint: {type: revolute, axis: z, coordinate: q6, motion: "0.8*t"}
+    inertia: {mass: 0.1879, com: [0, 0, 0.02], tensor: [0.00013153, 0.00013153, 0.00015032]}
   - name: tool
     label: "E"
     parent: L6

@@ -1,0 +1,101 @@
+#include "kinematics/scene_dynamics.hpp"
+
+#include <sstream>
+
+#include "kinematics/shape_inertia.hpp"
+#include "kinematics/spatial_inertia.hpp"
+
+namespace kinviz {
+
+namespace {
+
+[[noreturn]] void fail(const SceneDescription& d, const SourceLocation& at,
+                       const std::string& message) {
+  throw SceneError(d.source, at.line, at.column, message);
+}
+
+double nonNegative(const SceneDescription& d, const NumberCompiler& number, const SourceText& text,
+                   const std::string& what, const char* unit) {
+  const double v = number(text, what);
+  if (v < 0.0) {
+    std::ostringstream os;
+    os << what << " " << v << " is negative; expected a value >= 0 " << unit;
+    fail(d, text.at, os.str());
+  }
+  return v;
+}
+
+// The rotational inertia about the centre of mass as written: principal moments, the six
+// entries Ixx Iyy Izz Ixy Ixz Iyz, or nine entries row by row.
+Eigen::Matrix3d tensor(const InertiaDescription& in, const NumberCompiler& number,
+                       const std::string& what) {
+  std::vector<double> v;
+  for (const SourceText& t : in.tensor) v.push_back(number(t, what + " tensor"));
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  if (v.size() == 3) {
+    I.diagonal() << v[0], v[1], v[2];
+  } else if (v.size() == 6) {
+    I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  } else if (v.size() == 9) {
+    I << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+  }
+  return I;
+}
+
+void addInertia(Model& m, int frame, const SpatialInertia& I) {
+  const int node = m.frames[frame].node;
+  if (node >= 0) m.nodes[node].inertia += I;  // mass on the inertial frame never moves
+}
+
+}  // namespace
+
+void buildSceneDynamics(const SceneDescription& d, Scene& scene, const NumberCompiler& number) {
+  Model& m = scene.model;
+  m.gravity = scene.show.planar ? Eigen::Vector3d(0, -kStandardGravity, 0)
+                                : Eigen::Vector3d(0, 0, -kStandardGravity);
+  if (d.gravity) {
+    for (int i = 0; i < 3; ++i)
+      m.gravity(i) = number(d.gravity->components[i], "gravity component " + std::to_string(i + 1));
+  }
+
+  for (const FrameDescription& f : d.frames) {
+    const int frame = m.frameIndex(f.name.text);
+    if (frame < 0) continue;
+    const std::string what = "frame '" + f.name.text + "'";
+    if (f.joint.damping) {
+      const int node = m.frames[frame].node;
+      const int c = node >= 0 ? m.nodes[node].coordinate : -1;
+      const double damping = nonNegative(d, number, *f.joint.damping, "joint damping of " + what,
+                                         "(N m s/rad or N s/m)");
+      if (c >= 0) m.coordinates[c].damping = damping;
+    }
+    if (!f.inertia) continue;
+    const InertiaDescription& in = *f.inertia;
+    const double mass = nonNegative(d, number, in.mass, "mass of " + what, "kg");
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    if (in.com) {
+      for (int i = 0; i < 3; ++i) c(i) = number(in.com->components[i], "centre of mass of " + what);
+    }
+    const Eigen::Matrix3d I = tensor(in, number, "inertia of " + what);
+    if (const auto problem = inertiaProblem(mass, I))
+      fail(d, in.tensor.empty() ? in.at : in.tensor_at, "inertia of " + what + ": " + *problem);
+    addInertia(m, frame, SpatialInertia(mass, c, I));
+  }
+
+  for (std::size_t i = 0; i < d.bodies.size() && i < scene.bodies.size(); ++i) {
+    const BodyDescription& b = d.bodies[i];
+    const BodySpec& body = scene.bodies[i];
+    const std::string what = "body '" + body.name + "'";
+    double mass = 0.0;
+    if (b.mass) {
+      mass = nonNegative(d, number, *b.mass, "mass of " + what, "kg");
+    } else if (b.density) {
+      mass = nonNegative(d, number, *b.density, "density of " + what, "kg/m^3") * shapeVolume(body);
+    } else {
+      continue;
+    }
+    addInertia(m, body.frame, shapeInertia(body, mass));
+  }
+}
+
+}  // namespace kinviz

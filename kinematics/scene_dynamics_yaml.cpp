@@ -1,0 +1,95 @@
+#include "kinematics/scene_dynamics_yaml.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "kinematics/did_you_mean.hpp"
+#include "kinematics/scene.hpp"
+
+namespace kinviz {
+
+namespace {
+
+SourceLocation location(const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  return {m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1};
+}
+
+[[noreturn]] void fail(const std::string& source, const YAML::Node& node,
+                       const std::string& message) {
+  const SourceLocation at = location(node);
+  throw SceneError(source, at.line, at.column, message);
+}
+
+SourceText scalar(const std::string& source, const YAML::Node& node, const std::string& what) {
+  if (!node.IsScalar()) fail(source, node, what + " must be a number or an expression");
+  return {node.Scalar(), location(node), node.Tag() == "!"};
+}
+
+SourceVector vec3(const std::string& source, const YAML::Node& node, const std::string& what) {
+  if (!node.IsSequence() || node.size() != 3)
+    fail(source, node, what + " must be a list of 3 numbers [x, y, z]");
+  SourceVector v;
+  v.at = location(node);
+  for (std::size_t i = 0; i < 3; ++i)
+    v.components.push_back(scalar(source, node[i], what + " component " + std::to_string(i + 1)));
+  return v;
+}
+
+}  // namespace
+
+void readFrameInertia(const YAML::Node& frame, FrameDescription& d, const std::string& source) {
+  const YAML::Node node = frame[kFrameDynamicsKey];
+  if (!node) return;
+  const std::string what = "inertia of frame '" + d.name.text + "'";
+  if (!node.IsMap()) fail(source, node, what + " must be a mapping {mass, com, tensor}");
+  const std::vector<std::string> keys = {"mass", "com", "tensor"};
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      fail(source, kv.first,
+           "unknown key '" + key + "' in " + what + didYouMean(key, keys) +
+               "; expected one of: mass, com, tensor");
+  }
+  InertiaDescription in;
+  in.at = location(node);
+  if (!node["mass"]) fail(source, node, what + " needs the key 'mass'");
+  in.mass = scalar(source, node["mass"], what + " mass");
+  if (node["com"]) in.com = vec3(source, node["com"], what + " centre of mass");
+  if (const YAML::Node t = node["tensor"]) {
+    in.tensor_at = location(t);
+    const std::string tw = what + " tensor";
+    const bool rows = t.IsSequence() && t.size() == 3 && t[0].IsSequence();
+    if (rows) {
+      for (std::size_t r = 0; r < 3; ++r) {
+        if (!t[r].IsSequence() || t[r].size() != 3)
+          fail(source, t[r], tw + " row " + std::to_string(r + 1) + " must be 3 numbers");
+        for (std::size_t c = 0; c < 3; ++c)
+          in.tensor.push_back(scalar(source, t[r][c], tw + " entry"));
+      }
+    } else if (t.IsSequence() && (t.size() == 3 || t.size() == 6)) {
+      for (std::size_t i = 0; i < t.size(); ++i) in.tensor.push_back(scalar(source, t[i], tw));
+    } else {
+      fail(source, t,
+           tw + " must be [Ixx, Iyy, Izz], [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] or three rows of 3");
+    }
+  }
+  d.inertia = in;
+}
+
+void readBodyMass(const YAML::Node& body, BodyDescription& d, const std::string& source) {
+  if (body["mass"] && body["density"])
+    fail(source, body["density"], "a body has a mass or a density, not both");
+  if (body["mass"]) d.mass = scalar(source, body["mass"], "body mass");
+  if (body["density"]) d.density = scalar(source, body["density"], "body density");
+}
+
+void readJointDamping(const YAML::Node& joint, JointDescription& d, const std::string& source) {
+  if (const YAML::Node n = joint[kJointDynamicsKey]) d.damping = scalar(source, n, "joint damping");
+}
+
+void readGravity(const YAML::Node& root, SceneDescription& d, const std::string& source) {
+  if (const YAML::Node n = root[kSceneDynamicsKey]) d.gravity = vec3(source, n, "gravity");
+}
+
+}  // namespace kinviz
