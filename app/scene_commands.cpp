@@ -4,13 +4,18 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
 #include "app/scene_source.hpp"
+#include "kinematics/crba.hpp"
+#include "kinematics/dynamics_data.hpp"
+#include "kinematics/energy.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/icr.hpp"
+#include "kinematics/rnea.hpp"
 
 namespace kinviz {
 
@@ -49,6 +54,33 @@ std::string textVec(const Eigen::Vector3d& v) {
   std::snprintf(buf, sizeof buf, "(%12.6f %12.6f %12.6f)", v.x() == 0 ? 0.0 : v.x(),
                 v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
   return buf;
+}
+
+// The dynamics of the evaluated motion: tau = M qdd + h + D qd (the joint forces the scripted
+// motion needs, damping included), M, h and the energy. Scenes with inertia and no loops.
+struct DynamicsAtT {
+  Eigen::VectorXd tau, bias;
+  Eigen::MatrixXd M;
+  Energy energy;
+};
+
+std::optional<DynamicsAtT> dynamicsAt(const Model& m, const Data& data) {
+  if (!m.hasInertia() || !m.loops.empty()) return std::nullopt;
+  const auto n = Eigen::Index(m.coordinates.size());
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    q(i) = data.q[i].v;
+    qd(i) = data.q[i].d;
+    qdd(i) = data.q[i].dd;
+  }
+  DynamicsData dd(m);
+  DynamicsAtT out;
+  out.tau = rnea(m, dd, q, qd, qdd);
+  for (Eigen::Index i = 0; i < n; ++i) out.tau(i) += m.coordinates[i].damping * qd(i);
+  out.bias = biasForces(m, dd, q, qd);
+  out.M = crba(m, dd, q);
+  out.energy = mechanicalEnergy(m, data);
+  return out;
 }
 
 }  // namespace
@@ -218,7 +250,29 @@ int runEval(const std::vector<std::string>& words) {
            << ", \"in\": " << jsonString(m.frames[frame].name) << ", \"components\": " << jsonVec(c)
            << "}";
       }
-      os << "\n  }\n}\n";
+      os << "\n  }";
+      if (const auto dyn = dynamicsAt(m, data)) {
+        const auto perCoordinate = [&](const Eigen::VectorXd& x) {
+          std::string out = "{";
+          for (std::size_t i = 0; i < m.coordinates.size(); ++i)
+            out += (i ? ", " : "") + jsonString(m.coordinates[i].name) + ": " +
+                   num(x(Eigen::Index(i)));
+          return out + "}";
+        };
+        os << ",\n  \"dynamics\": {\n    \"tau\": " << perCoordinate(dyn->tau)
+           << ",\n    \"mass_matrix\": [";
+        for (Eigen::Index r = 0; r < dyn->M.rows(); ++r) {
+          os << (r ? ", [" : "[");
+          for (Eigen::Index c = 0; c < dyn->M.cols(); ++c)
+            os << (c ? ", " : "") << num(dyn->M(r, c));
+          os << "]";
+        }
+        os << "],\n    \"bias\": " << perCoordinate(dyn->bias)
+           << ",\n    \"energy\": {\"kinetic\": " << num(dyn->energy.kinetic)
+           << ", \"potential\": " << num(dyn->energy.potential)
+           << ", \"total\": " << num(dyn->energy.total()) << "}\n  }";
+      }
+      os << "\n}\n";
     } else {
       os << scene.name << " at t = " << t << " s, vectors expressed in " << m.frames[in].name
          << "\n\ncoordinates" << std::string(12, ' ') << "q            q'           q''\n";
@@ -273,6 +327,19 @@ int runEval(const std::vector<std::string>& words) {
         std::snprintf(buf, sizeof buf, "  %-10s in %-6s", v.name.c_str(),
                       m.frames[frame].name.c_str());
         os << buf << textVec(frameState(m, data, frame).R_IN.transpose() * I_r) << "\n";
+      }
+      if (const auto dyn = dynamicsAt(m, data)) {
+        os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
+        for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n", m.coordinates[i].name.c_str(),
+                        dyn->tau(Eigen::Index(i)), dyn->bias(Eigen::Index(i)));
+          os << buf;
+        }
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "  energy  T %.6f  V %.6f  E %.6f\n", dyn->energy.kinetic,
+                      dyn->energy.potential, dyn->energy.total());
+        os << buf;
       }
     }
     std::cout << os.str();

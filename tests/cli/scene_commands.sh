@@ -45,6 +45,33 @@ t2 = math.pi / 3 + 0.6 * math.sin(1.4 * t)
 q = d["points"]["Q"]["position"]
 assert abs(q[0] - (math.cos(t1) + 0.75 * math.cos(t1 + t2))) < 1e-12, q
 assert abs(q[1] - (math.sin(t1) + 0.75 * math.sin(t1 + t2))) < 1e-12, q
+# The dynamics block: the seed's two-link equations of motion in closed form (uniform bars).
+dyn = d["dynamics"]
+assert set(dyn) == {"tau", "mass_matrix", "bias", "energy"}, dyn.keys()
+a1, a2, m1, m2, g = 1.0, 0.75, 2.0, 1.5, 9.81
+l1, l2, I1, I2 = a1 / 2, a2 / 2, m1 * a1 * a1 / 12, m2 * a2 * a2 / 12
+c = d["coordinates"]
+td1, td2 = c["theta1"]["qd"], c["theta2"]["qd"]
+tdd1, tdd2 = c["theta1"]["qdd"], c["theta2"]["qdd"]
+c2, s2 = math.cos(t2), math.sin(t2)
+M11 = m1 * l1 * l1 + I1 + m2 * (a1 * a1 + l2 * l2 + 2 * a1 * l2 * c2) + I2
+M12 = m2 * (l2 * l2 + a1 * l2 * c2) + I2
+M22 = m2 * l2 * l2 + I2
+h = m2 * a1 * l2 * s2
+G1 = (m1 * l1 + m2 * a1) * g * math.cos(t1) + m2 * l2 * g * math.cos(t1 + t2)
+G2 = m2 * l2 * g * math.cos(t1 + t2)
+b1, b2 = -h * (2 * td1 * td2 + td2 * td2) + G1, h * td1 * td1 + G2
+M = dyn["mass_matrix"]
+for (r, col, v) in ((0, 0, M11), (0, 1, M12), (1, 0, M12), (1, 1, M22)):
+    assert abs(M[r][col] - v) < 1e-12, (r, col, M)
+assert abs(dyn["bias"]["theta1"] - b1) < 1e-12 and abs(dyn["bias"]["theta2"] - b2) < 1e-12
+assert abs(dyn["tau"]["theta1"] - (M11 * tdd1 + M12 * tdd2 + b1)) < 1e-12, dyn["tau"]
+assert abs(dyn["tau"]["theta2"] - (M12 * tdd1 + M22 * tdd2 + b2)) < 1e-12, dyn["tau"]
+T = 0.5 * (M11 * td1 * td1 + 2 * M12 * td1 * td2 + M22 * td2 * td2)
+V = (m1 * l1 + m2 * a1) * g * math.sin(t1) + m2 * l2 * g * math.sin(t1 + t2)
+e = dyn["energy"]
+assert abs(e["kinetic"] - T) < 1e-12 and abs(e["potential"] - V) < 1e-12, e
+assert abs(e["total"] - (T + V)) < 1e-12, e
 PY
 else
   fail "eval two_link --json exited $?: $(cat "$tmp/err")"
