@@ -73,7 +73,7 @@ inline Model randomTree(std::mt19937& rng, int nodes) {
   m.coordinates.resize(coordinates);
   for (int k = 0; k < coordinates; ++k) m.coordinates[k].name = "q" + std::to_string(k);
   m.nodes = list;
-  m.frames.push_back({"I", "I", -1, -1, "fixed"});
+  m.frames.push_back({"I", "I", -1, -1, JointType::Fixed});
   m.gravity = randomVector(rng, 10.0);
   return m;
 }
