@@ -41,22 +41,34 @@ struct Node {
 };
 
 // Splits a convex polygon by a plane into its front and back parts.
+// Splits a convex polygon by a plane into its front and back parts. Each part keeps the
+// inner-edge flags of the original edges; the edge along the cut is inner.
 void split(const WorldPolygon& poly, const std::vector<double>& d, double eps, WorldPolygon& front,
            WorldPolygon& back) {
   front.tag = back.tag = poly.tag;
   const std::size_t k = poly.points.size();
+  const bool flags = poly.inner_edge.size() == k;
+  enum { F, B, On };
+  const auto sideOf = [&](double x) { return x > eps ? F : x < -eps ? B : On; };
+  const auto push = [&](WorldPolygon& part, const Eigen::Vector3f& p, bool inner) {
+    part.points.push_back(p);
+    if (flags) part.inner_edge.push_back(inner);
+  };
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t j = (i + 1) % k;
     const Eigen::Vector3f& a = poly.points[i];
     const Eigen::Vector3f& b = poly.points[j];
-    const double da = d[i], db = d[j];
-    if (da >= -eps) front.points.push_back(a);
-    if (da <= eps) back.points.push_back(a);
-    if ((da > eps && db < -eps) || (da < -eps && db > eps)) {
-      const float t = float(da / (da - db));
+    const int sa = sideOf(d[i]), sb = sideOf(d[j]);
+    const bool f = flags && poly.inner_edge[i];
+    // The edge leaving a point runs along the original edge while the next point is on the
+    // same side, else along the cut.
+    if (sa != B) push(front, a, sb != B ? f : (sa == F ? f : true));
+    if (sa != F) push(back, a, sb != F ? f : (sa == B ? f : true));
+    if ((sa == F && sb == B) || (sa == B && sb == F)) {
+      const float t = float(d[i] / (d[i] - d[j]));
       const Eigen::Vector3f p = a + t * (b - a);
-      front.points.push_back(p);
-      back.points.push_back(p);
+      push(front, p, sa == F ? true : f);
+      push(back, p, sa == B ? true : f);
     }
   }
 }

@@ -16,6 +16,10 @@ namespace kinviz::render {
 struct WorldPolygon {
   std::vector<Eigen::Vector3f> points;
   std::size_t tag = 0;
+  /// Optional, one per edge (points[i] -> points[i + 1]): whether the edge is inside a
+  /// surface (shared with a neighbouring face, or made by a cut) rather than on its outline.
+  /// Cutting keeps the flags and marks the new edges inner.
+  std::vector<char> inner_edge = {};
 };
 
 /// The polygons (or pieces of them) in an order in which each is drawn after every one that

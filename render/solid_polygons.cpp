@@ -201,6 +201,30 @@ void setGradient(ShadedPolygon& poly, const Color& base, const std::vector<float
   poly.to_color = colour(float(x[0]) + slope * hi);
 }
 
+// Marks the edges of faces[first..] that two of those faces share (by corner positions, so
+// also across the parts of a capsule) as inner; the others are the surface's outline.
+void markInnerEdges(std::vector<WorldPolygon>& faces, std::size_t first) {
+  using Key = std::array<long long, 3>;
+  const auto key = [](const Eigen::Vector3f& p) {
+    constexpr double q = 1e-5;  // world units: far below a pixel, far above float rounding
+    return Key{std::llround(p.x() / q), std::llround(p.y() / q), std::llround(p.z() / q)};
+  };
+  const auto edgeKey = [&](const WorldPolygon& f, std::size_t i) {
+    Key a = key(f.points[i]), b = key(f.points[(i + 1) % f.points.size()]);
+    if (b < a) std::swap(a, b);
+    return std::make_pair(a, b);
+  };
+  std::map<std::pair<Key, Key>, int> count;
+  for (std::size_t k = first; k < faces.size(); ++k) {
+    for (std::size_t i = 0; i < faces[k].points.size(); ++i) ++count[edgeKey(faces[k], i)];
+  }
+  for (std::size_t k = first; k < faces.size(); ++k) {
+    WorldPolygon& f = faces[k];
+    f.inner_edge.assign(f.points.size(), 0);
+    for (std::size_t i = 0; i < f.points.size(); ++i) f.inner_edge[i] = count[edgeKey(f, i)] > 1;
+  }
+}
+
 // Whether a face of a unit mesh belongs to the part (Part::keep).
 bool kept(const UnitMesh& unit, const Face& face, Part::Keep keep) {
   if (keep == Part::All) return true;
@@ -366,11 +390,15 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
     const Mesh& mesh = list.meshes[i];
     if (!isDrawable(mesh)) continue;
     const int detail = solidDetail(mesh, projector);
+    std::size_t first = faces.size();
     for (const Part& part : partsOf(mesh, 0.0f)) addPart(part, detail, i, mesh, false);
+    markInnerEdges(faces, first);
     if (mesh.outline && mesh.color.a >= 1.0f) {
       const float grow =
           1.25f * list.scale * cam.worldPerPixel(mesh.pose.translation(), list.height);
+      first = faces.size();
       for (const Part& part : partsOf(mesh, grow)) addPart(part, detail, i, mesh, true);
+      markInnerEdges(faces, first);
     }
   }
   for (WorldPolygon& face : depthOrder(std::move(faces), cam)) {
@@ -391,6 +419,7 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
       for (const Eigen::Vector3f& p : face.points) shades.push_back(a.shade(p));
       setGradient(poly, a.color, shades);
     }
+    poly.inner_edge = std::move(face.inner_edge);
     poly.hull = a.hull;
     poly.opaque = a.opaque;
     poly.mesh = a.mesh;

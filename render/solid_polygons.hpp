@@ -22,6 +22,10 @@ namespace kinviz::render {
 struct ShadedPolygon {
   std::vector<Eigen::Vector2f> points;
   Color color;
+  /// Per edge (points[i] -> points[i + 1]): shared with a neighbouring face of the same
+  /// surface (a backend may grow the polygon there to close anti-aliasing seams) or on the
+  /// outline (left exactly where it is).
+  std::vector<char> inner_edge;
   bool gradient = false;
   Eigen::Vector2f from{0, 0}, to{0, 0};
   Color from_color, to_color;

@@ -314,14 +314,25 @@ void drawLabel(cairo_t* cr, CairoFonts& fonts, const FinishedLabel& label) {
 // Solids and the depth-tested lines among them
 // ---------------------------------------------------------------------------------------------
 
-// A convex polygon grown by `delta` pixels on every side (edges moved outwards, corners
-// mitred up to 4 delta). Repeated corners are dropped first.
-std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points, float delta) {
+// A convex polygon grown by `delta` pixels across its inner edges (edges on the outline stay:
+// the silhouette keeps its exact place). Repeated corners are dropped first.
+std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points,
+                                   const std::vector<char>& inner, float delta) {
   std::vector<Eigen::Vector2f> p;
-  for (const Eigen::Vector2f& q : points) {
-    if (p.empty() || (q - p.back()).squaredNorm() > 1e-8f) p.push_back(q);
+  std::vector<char> flag;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const bool in = i < inner.size() && inner[i];
+    if (!p.empty() && (points[i] - p.back()).squaredNorm() <= 1e-8f) {
+      flag.back() = in;  // the zero-length edge goes; the next one leaves from here
+      continue;
+    }
+    p.push_back(points[i]);
+    flag.push_back(in);
   }
-  while (p.size() > 1 && (p.front() - p.back()).squaredNorm() <= 1e-8f) p.pop_back();
+  while (p.size() > 1 && (p.front() - p.back()).squaredNorm() <= 1e-8f) {
+    p.pop_back();
+    flag.pop_back();
+  }
   const std::size_t n = p.size();
   if (n < 3) return p;
   float area = 0;  // orientation: the outward normal of an edge is on the side away from it
@@ -338,11 +349,18 @@ std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points, f
   }
   std::vector<Eigen::Vector2f> out(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2f& n1 = normals[(i + n - 1) % n];
+    // The corner moves so that the edge before it moves out by d1 and the edge after it by d2.
+    const std::size_t h = (i + n - 1) % n;
+    const Eigen::Vector2f& n1 = normals[h];
     const Eigen::Vector2f& n2 = normals[i];
-    const float c = 1.0f + n1.dot(n2);
-    Eigen::Vector2f offset =
-        c > 1e-3f ? Eigen::Vector2f((n1 + n2) * (delta / c)) : Eigen::Vector2f(n2 * delta);
+    const float d1 = flag[h] ? delta : 0.0f, d2 = flag[i] ? delta : 0.0f;
+    const float det = n1.x() * n2.y() - n1.y() * n2.x();
+    Eigen::Vector2f offset;
+    if (std::abs(det) > 1e-3f) {
+      offset = {(d1 * n2.y() - d2 * n1.y()) / det, (n1.x() * d2 - n2.x() * d1) / det};
+    } else {
+      offset = n2 * std::max(d1, d2);  // (nearly) straight on
+    }
     const float len = offset.norm();
     if (len > 4.0f * delta) offset *= 4.0f * delta / len;
     out[i] = p[i] + offset;
@@ -350,11 +368,12 @@ std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points, f
   return out;
 }
 
-// Fills one face. An opaque face is grown by a third of a pixel, under the faces drawn after
-// it, which closes the anti-aliasing seams between neighbouring faces.
+// Fills one face. An opaque face is grown by a third of a pixel across its inner edges, under
+// the faces drawn after it, which closes the anti-aliasing seams between neighbouring faces.
 void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
   const bool opaque = poly.color.a >= 1.0f;
-  const std::vector<Eigen::Vector2f> points = opaque ? grown(poly.points, 0.33f) : poly.points;
+  const std::vector<Eigen::Vector2f> points =
+      opaque ? grown(poly.points, poly.inner_edge, 0.33f) : poly.points;
   if (points.size() < 3) return;
   cairo_new_path(cr);
   cairo_move_to(cr, points[0].x(), points[0].y());

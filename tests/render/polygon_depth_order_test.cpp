@@ -133,6 +133,29 @@ TEST(DepthOrder, PerspectiveUsesTheEyePosition) {
   EXPECT_EQ(ordered[1].tag, 0u);
 }
 
+TEST(DepthOrder, CutsKeepEdgeFlagsAndMarkTheCutInner) {
+  const Eigen::Vector3f y = Eigen::Vector3f::UnitY();
+  WorldPolygon a = square({0, 0, 0}, Eigen::Vector3f(1, 0, 0.5f).normalized(), y, 1.0f, 0);
+  WorldPolygon b = square({0, 0, 0}, Eigen::Vector3f(1, 0, -0.5f).normalized(), y, 1.0f, 1);
+  a.inner_edge.assign(4, 0);  // all four sides on the outline
+  b.inner_edge.assign(4, 0);
+  const std::vector<WorldPolygon> ordered = depthOrder({a, b}, topCamera());
+  int inner = 0;
+  for (const WorldPolygon& p : ordered) {
+    ASSERT_EQ(p.inner_edge.size(), p.points.size());
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+      if (!p.inner_edge[i]) continue;
+      ++inner;
+      // An inner edge is the cut: both ends on the line x = 0, z = 0.
+      const Eigen::Vector3f& e0 = p.points[i];
+      const Eigen::Vector3f& e1 = p.points[(i + 1) % p.points.size()];
+      EXPECT_NEAR(e0.x(), 0.0f, 1e-5f);
+      EXPECT_NEAR(e1.x(), 0.0f, 1e-5f);
+    }
+  }
+  EXPECT_EQ(inner, 2);  // one square is cut in two: each piece has the cut as an edge
+}
+
 TEST(DepthOrder, DegeneratePolygonsAreDropped) {
   const Eigen::Vector3f p(0, 0, 0);
   std::vector<WorldPolygon> polys = {{{p, p, p}, 0}, {{p, Eigen::Vector3f(1, 0, 0)}, 1}};

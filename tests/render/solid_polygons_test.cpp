@@ -51,6 +51,9 @@ TEST(SolidPolygons, ABoxSeenHeadOnIsItsFrontFaceOverItsOutlineHull) {
   EXPECT_NEAR(polys[1].color.r, expected.r, 1e-6f);
   EXPECT_NEAR(polys[1].color.b, expected.b, 1e-6f);
   EXPECT_FALSE(polys[1].gradient);
+  // Its neighbours are seen edge-on and left out: every edge is on the outline.
+  ASSERT_EQ(polys[1].inner_edge.size(), polys[1].points.size());
+  for (const char inner : polys[1].inner_edge) EXPECT_FALSE(inner);
 }
 
 TEST(SolidPolygons, ShadingFollowsTheGlShader) {
@@ -85,6 +88,13 @@ TEST(SolidPolygons, ASphereIsRoundSmoothAndFacesTheEye) {
     }
   }
   EXPECT_GT(gradients, 10) << "round faces are lit by a gradient, not one flat colour";
+  // Inside the sphere faces share edges; only the faces at the silhouette have outline edges.
+  int inner = 0, outline = 0;
+  for (const ShadedPolygon& p : polys) {
+    for (const char e : p.inner_edge) (e ? inner : outline)++;
+  }
+  EXPECT_GT(inner, 10 * outline);
+  EXPECT_GT(outline, 0);
   // The hull comes first: everything of the sphere is drawn over it.
   EXPECT_TRUE(polys.front().hull);
   EXPECT_FALSE(polys.back().hull);
