@@ -13,9 +13,9 @@ for tool in rsvg-convert pdftoppm pdftotext pdffonts; do
   }
 done
 W=800 H=500
-# Differing pixels allowed per image (anti-aliasing is ignored by the metric): 0.5% for the
+# Differing pixels allowed per image (anti-aliasing is ignored by the metric): 0.25% for the
 # SVG, 1% for the PDF (poppler anti-aliases edges further from llvmpipe's 4x MSAA than librsvg).
-declare -A tol=([svg]=$((W * H / 200)) [pdf]=$((W * H / 100)))
+declare -A tol=([svg]=$((W * H / 400)) [pdf]=$((W * H / 100)))
 examples=$("$kinviz" examples | awk '{print $1}')
 [ -n "$examples" ] || fail "kinviz examples lists nothing"
 for e in $examples; do
