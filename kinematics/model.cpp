@@ -43,6 +43,11 @@ int Model::degreesOfFreedom() const {
   return free - loopEquationCount();
 }
 
+bool Model::hasInertia() const {
+  return std::any_of(nodes.begin(), nodes.end(),
+                     [](const Node& n) { return n.inertia.mass() > 0.0; });
+}
+
 std::optional<MobileBase::Signal> MobileBase::signalByName(Kind kind, std::string_view name) {
   if (name == "x") return X;
   if (name == "y") return Y;
@@ -56,6 +61,32 @@ std::optional<MobileBase::Signal> MobileBase::signalByName(Kind kind, std::strin
     if (name == "steer") return Steer;
   }
   return std::nullopt;
+}
+
+const char* jointTypeName(JointType type) {
+  switch (type) {
+    case JointType::Fixed:
+      return "fixed";
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::Planar:
+      return "planar";
+    case JointType::Spherical:
+      return "spherical";
+    case JointType::Free:
+      return "free";
+    case JointType::Rolling:
+      return "rolling";
+    case JointType::DiffDrive:
+      return "diff_drive";
+    case JointType::Bicycle:
+      return "bicycle";
+    case JointType::Intermediate:
+      return "intermediate";
+  }
+  return "fixed";
 }
 
 }  // namespace kinviz
