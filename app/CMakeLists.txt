@@ -14,7 +14,7 @@ list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(kinviz_app STATIC ${APP_SOURCES} ${EMBEDDED_SCENES_CPP})
 target_include_directories(kinviz_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(kinviz_app PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(kinviz_app PUBLIC kinematics render PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
+target_link_libraries(kinviz_app PUBLIC kinematics render render_gl PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
                       PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
 add_executable(kinviz main.cpp)

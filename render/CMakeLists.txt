@@ -1,14 +1,36 @@
-# render: the CPU layer (scene state -> draw list, text layout) and the GL layer (gl_*.cpp:
-# OSMesa / EGL context, framebuffer, drawing). Only gl_* files include GL headers.
+# render: two libraries.
+#   render     the CPU layer, no GL: scene view (scene state -> draw list), the finishing pass
+#              (screen geometry, text layout, label placement), fonts, unit meshes.
+#   render_gl  the GL backend (gl_*.cpp): OSMesa / EGL context, GL loader, the renderer that
+#              rasterises finished draw lists, with its GLSL sources (render/shaders/*.glsl)
+#              embedded at build time. Only gl_* files include GL headers (a test checks).
 # GL entry points are loaded at run time through OSMesaGetProcAddress / eglGetProcAddress
 # (render/gl_loader.cpp): libGL's dispatch (glvnd) does not reach an OSMesa context, so libGL
 # is deliberately not linked. stb_truetype comes from Debian's prebuilt libstb.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB RENDER_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB RENDER_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl_*.cpp)
+set(RENDER_SOURCES ${RENDER_ALL})
+list(REMOVE_ITEM RENDER_SOURCES ${RENDER_GL_SOURCES})
+
 add_library(render STATIC ${RENDER_SOURCES})
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(render PRIVATE EGL_NO_X11 MESA_EGL_NO_X11_HEADERS)
+target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::STB)
+
+# GLSL sources compiled into the binary (as the built-in scenes are).
+file(GLOB KINVIZ_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+set(EMBEDDED_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/gl_shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${EMBEDDED_SHADERS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED_SHADERS_CPP} -DSHADERS="${KINVIZ_SHADERS}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${KINVIZ_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding GLSL shaders")
+
+add_library(render_gl STATIC ${RENDER_GL_SOURCES} ${EMBEDDED_SHADERS_CPP})
+target_include_directories(render_gl PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(render_gl PRIVATE EGL_NO_X11 MESA_EGL_NO_X11_HEADERS)
 # libOSMesa is opened with dlopen (render/gl_native_osmesa.cpp), so only its headers are used.
-target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::EGL PkgConfig::STB
-                      Threads::Threads ${CMAKE_DL_LIBS})
+target_include_directories(render_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(render_gl PUBLIC render PRIVATE PkgConfig::EGL Threads::Threads
+                      ${CMAKE_DL_LIBS})

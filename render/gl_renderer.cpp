@@ -13,181 +13,20 @@
 #include <utility>
 
 #include "render/font.hpp"
+#include "render/gl_glyph_atlas.hpp"
 #include "render/gl_loader.hpp"
-#include "render/gl_meshes.hpp"
+#include "render/gl_shader_sources.hpp"
 #include "render/picture.hpp"
 #include "render/screen_geometry.hpp"
+#include "render/unit_meshes.hpp"
 
 namespace kinviz::render {
 namespace {
 
 constexpr int kMaxImageSize = 8192;
 
-// ---------------------------------------------------------------------------------------------
-// Shaders. Every fragment shader writes premultiplied alpha; blending is ONE, ONE_MINUS_SRC_ALPHA.
-// ---------------------------------------------------------------------------------------------
-
-constexpr const char* kMeshVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-uniform mat4 uModel;
-uniform mat4 uViewProj;
-uniform mat3 uNormalMatrix;
-out vec3 vNormal;
-out vec3 vWorld;
-void main() {
-  vec4 world = uModel * vec4(aPosition, 1.0);
-  vWorld = world.xyz;
-  vNormal = uNormalMatrix * aNormal;
-  gl_Position = uViewProj * world;
-}
-)";
-
-constexpr const char* kMeshFragment = R"(#version 330 core
-in vec3 vNormal;
-in vec3 vWorld;
-uniform vec4 uColor;
-uniform vec3 uLightDir;
-uniform float uAmbient;
-uniform vec3 uEye;
-uniform vec3 uViewDir;
-uniform int uOrtho;
-uniform int uMode;  // 0 shaded, 1 shaded with edge darkening, 2 flat (outline hull)
-out vec4 fragColor;
-void main() {
-  if (uMode == 2) {
-    fragColor = vec4(uColor.rgb * uColor.a, uColor.a);
-    return;
-  }
-  vec3 n = normalize(vNormal);
-  if (!gl_FrontFacing) n = -n;
-  float diffuse = max(dot(n, uLightDir), 0.0);
-  float shade = uAmbient + (1.0 - uAmbient) * diffuse;
-  if (uMode == 1) {
-    vec3 v = uOrtho == 1 ? uViewDir : normalize(uEye - vWorld);
-    shade *= mix(0.75, 1.0, smoothstep(0.0, 0.5, abs(dot(n, v))));
-  }
-  fragColor = vec4(uColor.rgb * shade * uColor.a, uColor.a);
-}
-)";
-
-constexpr const char* kScreenVertex = R"(#version 330 core
-layout(location = 0) in vec4 aPosition;  // pixel x, pixel y (down), NDC depth, kind
-layout(location = 1) in vec4 aColor;
-layout(location = 2) in vec4 aA;
-layout(location = 3) in vec4 aB;
-layout(location = 4) in vec4 aC;
-uniform vec2 uViewport;
-out vec4 vColor;
-out vec4 vA;
-flat out vec4 vB;
-flat out vec4 vC;
-void main() {
-  // Pixel row 0 goes to GL row 0, so glReadPixels returns the rows top-down.
-  gl_Position = vec4(aPosition.x / uViewport.x * 2.0 - 1.0, aPosition.y / uViewport.y * 2.0 - 1.0,
-                     aPosition.z, 1.0);
-  vColor = aColor;
-  vA = aA;
-  vB = aB;
-  vC = aC;
-}
-)";
-
-constexpr const char* kScreenFragment = R"(
-in vec4 vColor;
-in vec4 vA;
-flat in vec4 vB;
-flat in vec4 vC;
-uniform sampler2D uAtlas;
-out vec4 fragColor;
-
-float sdSegment(vec2 p, vec2 a, vec2 b) {
-  vec2 pa = p - a, ba = b - a;
-  float h = clamp(dot(pa, ba) / dot(ba, ba), 0.0, 1.0);
-  return length(pa - ba * h);
-}
-float sdBox(vec2 p, vec2 b) {
-  vec2 d = abs(p) - b;
-  return length(max(d, 0.0)) + min(max(d.x, d.y), 0.0);
-}
-float sdTriangle(vec2 p, vec2 p0, vec2 p1, vec2 p2) {
-  vec2 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
-  vec2 v0 = p - p0, v1 = p - p1, v2 = p - p2;
-  vec2 pq0 = v0 - e0 * clamp(dot(v0, e0) / dot(e0, e0), 0.0, 1.0);
-  vec2 pq1 = v1 - e1 * clamp(dot(v1, e1) / dot(e1, e1), 0.0, 1.0);
-  vec2 pq2 = v2 - e2 * clamp(dot(v2, e2) / dot(e2, e2), 0.0, 1.0);
-  float s = sign(e0.x * e2.y - e0.y * e2.x);
-  vec2 d = min(min(vec2(dot(pq0, pq0), s * (v0.x * e0.y - v0.y * e0.x)),
-                   vec2(dot(pq1, pq1), s * (v1.x * e1.y - v1.y * e1.x))),
-               vec2(dot(pq2, pq2), s * (v2.x * e2.y - v2.y * e2.x)));
-  return -sqrt(d.x) * sign(d.y);
-}
-// Fill (signed distance d, negative inside) with vColor over an outline of width o in vC.
-vec4 filledWithOutline(float d, float o) {
-  float fill = clamp(0.5 - d, 0.0, 1.0);
-  float total = clamp(0.5 - (d - o), 0.0, 1.0);
-  float ring = max(total - fill, 0.0);
-  return vec4(vColor.rgb * vColor.a * fill + vC.rgb * vC.a * ring,
-              vColor.a * fill + vC.a * ring);
-}
-
-void main() {
-#if KIND == 0  // line: vA = (across, along), vB = (half width, dash length)
-  {
-    float cov = clamp(vB.x + 0.5 - abs(vA.x), 0.0, 1.0);
-    if (vB.y > 0.0) {
-      float m = mod(vA.y, 2.0 * vB.y);
-      float inside = m <= vB.y ? min(m, vB.y - m) : max(vB.y - m, m - 2.0 * vB.y);
-      cov *= clamp(inside + 0.5, 0.0, 1.0);
-    }
-    fragColor = vec4(vColor.rgb, 1.0) * (vColor.a * cov);
-  }
-#elif KIND == 1  // arrow: vA = (u, v, double head, outline), vB = (L, sw, hl, hw)
-  {
-    vec2 p = vA.xy;
-    float L = vB.x, sw = vB.y, hl = vB.z, hw = vB.w;
-    float tip = L;
-    float d = sdTriangle(p, vec2(tip, 0.0), vec2(tip - hl, hw), vec2(tip - hl, -hw));
-    if (vA.z > 0.5) {
-      tip = L - 0.62 * hl;
-      d = min(d, sdTriangle(p, vec2(tip, 0.0), vec2(tip - hl, hw), vec2(tip - hl, -hw)));
-    }
-    float shaft_end = max(tip - 0.6 * hl, 0.0);
-    d = min(d, sdBox(p - vec2(0.5 * shaft_end, 0.0), vec2(0.5 * shaft_end, sw)));
-    fragColor = filledWithOutline(d, vA.w);
-  }
-#elif KIND == 2  // marker: vA = (x, y), vB = (radius, shape, half line width, outline)
-  {
-    vec2 p = vA.xy;
-    float R = vB.x, lw = vB.z;
-    int shape = int(vB.y + 0.5);
-    float d;
-    if (shape == 0) {
-      d = length(p) - R;
-    } else if (shape == 1) {
-      d = abs(length(p) - (R - lw)) - lw;
-    } else if (shape == 2) {
-      float a = 0.7071 * R;
-      d = min(sdSegment(p, vec2(-a, -a), vec2(a, a)), sdSegment(p, vec2(-a, a), vec2(a, -a))) - lw;
-    } else {
-      float ring = abs(length(p) - (R - lw)) - lw;
-      float c = 1.3 * R;
-      float cross = min(sdSegment(p, vec2(-c, 0.0), vec2(c, 0.0)),
-                        sdSegment(p, vec2(0.0, -c), vec2(0.0, c))) - lw;
-      d = min(ring, cross);
-    }
-    fragColor = filledWithOutline(d, vB.w);
-  }
-#else  // glyph: vA = atlas uv, vB = (screen px per atlas px, halo px or 0, sdf per atlas px)
-  {
-    float s = texture(uAtlas, vA.xy).r * 255.0;
-    float d = (s - 128.0) / vB.z * vB.x;  // screen pixels, positive inside
-    float cov = clamp(d + 0.5 + vB.y, 0.0, 1.0);
-    fragColor = vec4(vColor.rgb, 1.0) * (vColor.a * cov);
-  }
-#endif
-}
-)";
+// Shaders: render/shaders/*.glsl, embedded at build time (gl_shader_sources.hpp). Every fragment
+// shader writes premultiplied alpha; blending is ONE, ONE_MINUS_SRC_ALPHA.
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
@@ -205,18 +44,6 @@ struct ScreenVertex {
   float b[4];
   float c[4];
 };
-
-struct AtlasGlyph {
-  float u0 = 0, v0 = 0, u1 = 0, v1 = 0;  // atlas texture coordinates
-  float x_offset = 0, y_offset = 0;      // top-left corner relative to the pen, atlas pixels
-  float width = 0, height = 0;           // atlas pixels
-};
-
-constexpr int kAtlasSize = 2048;
-constexpr float kAtlasGlyphPx = 48.0f;  // SDF glyphs are rasterised at this size
-constexpr int kAtlasPadding = 10;       // distance range outside the outline, atlas pixels
-
-struct AtlasFull {};
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -278,10 +105,8 @@ struct GlRenderer::Impl {
   GLuint resolve_fbo = 0, resolve_color = 0, resolve_depth = 0;
 
   const FontSet* fonts = nullptr;
-  GLuint atlas_texture = 0;
-  std::vector<std::uint8_t> atlas_pixels;
-  std::map<std::pair<int, int>, AtlasGlyph> atlas_glyphs;  // (style, glyph index)
-  int atlas_x = 0, atlas_y = 0, atlas_row = 0;
+
+  std::unique_ptr<GlGlyphAtlas> atlas;
 
   // Per frame.
   int width = 0, height = 0;
@@ -310,7 +135,7 @@ struct GlRenderer::Impl {
     createPrograms();
     createMeshes();
     createScreenBuffers();
-    createAtlas();
+    atlas = std::make_unique<GlGlyphAtlas>(gl);
     checkGl("initialisation");
   }
 
@@ -318,6 +143,7 @@ struct GlRenderer::Impl {
     try {
       context.makeCurrent();
     } catch (const GlError&) {
+      if (atlas) atlas->abandon();
       return;  // the context is gone; its objects went with it
     }
     gl.DeleteProgram(mesh_program);
@@ -326,7 +152,7 @@ struct GlRenderer::Impl {
     gl.DeleteVertexArrays(1, &screen_vao);
     const GLuint buffers[] = {mesh_vbo, mesh_ibo, screen_vbo};
     gl.DeleteBuffers(3, buffers);
-    gl.DeleteTextures(1, &atlas_texture);
+    atlas.reset();
     deleteFramebuffers();
   }
 
@@ -377,15 +203,19 @@ struct GlRenderer::Impl {
   }
 
   void createPrograms() {
-    mesh_program = link(kMeshVertex, kMeshFragment, "mesh");
+    const std::string mesh_vertex(glShaderSource("mesh_vertex"));
+    const std::string mesh_fragment(glShaderSource("mesh_fragment"));
+    const std::string screen_vertex(glShaderSource("screen_vertex"));
+    const std::string screen_fragment(glShaderSource("screen_fragment"));
+    mesh_program = link(mesh_vertex.c_str(), mesh_fragment.c_str(), "mesh");
     const auto m = [&](const char* n) { return gl.GetUniformLocation(mesh_program, n); };
     mu = {m("uModel"),   m("uViewProj"), m("uNormalMatrix"), m("uColor"), m("uLightDir"),
           m("uAmbient"), m("uEye"),      m("uViewDir"),      m("uOrtho"), m("uMode")};
     const char* names[kKinds] = {"line", "arrow", "marker", "glyph"};
     for (int k = 0; k < kKinds; ++k) {
       const std::string fragment =
-          "#version 330 core\n#define KIND " + std::to_string(k) + "\n" + kScreenFragment;
-      screen_programs[k] = link(kScreenVertex, fragment.c_str(), names[k]);
+          "#version 330 core\n#define KIND " + std::to_string(k) + "\n" + screen_fragment;
+      screen_programs[k] = link(screen_vertex.c_str(), fragment.c_str(), names[k]);
       su_viewport[k] = gl.GetUniformLocation(screen_programs[k], "uViewport");
       su_atlas[k] = gl.GetUniformLocation(screen_programs[k], "uAtlas");
     }
@@ -439,24 +269,6 @@ struct GlRenderer::Impl {
       gl.EnableVertexAttribArray(i);
     }
     gl.BindVertexArray(0);
-  }
-
-  void createAtlas() {
-    atlas_pixels.assign(std::size_t(kAtlasSize) * kAtlasSize, 0);
-    gl.GenTextures(1, &atlas_texture);
-    gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
-    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, kAtlasSize, kAtlasSize, 0, GL_RED, GL_UNSIGNED_BYTE,
-                  atlas_pixels.data());
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  }
-
-  void resetAtlas() {
-    atlas_used_rows = kAtlasSize;
-    beginAtlasFrame();
   }
 
   void deleteFramebuffers() {
@@ -647,70 +459,6 @@ struct GlRenderer::Impl {
 
   // --- text ----------------------------------------------------------------------------------
 
-  // The atlas is laid out afresh for every draw list, in the order its texts use the glyphs, so
-  // the picture depends on the draw list alone and not on what the renderer drew before (frame
-  // ranges and fresh renderers give the same bytes as one long run). Distance fields are cached
-  // on the CPU, so a frame only copies them into place and uploads the rows it uses.
-  std::map<std::pair<int, int>, GlyphSdf> sdf_cache;
-  int atlas_used_rows = 0;  ///< rows of atlas_pixels that the previous frame wrote
-  bool atlas_dirty = false;
-
-  void beginAtlasFrame() {
-    atlas_glyphs.clear();
-    std::fill_n(atlas_pixels.begin(), std::size_t(atlas_used_rows) * kAtlasSize, 0);
-    atlas_x = atlas_y = atlas_row = 0;
-    atlas_dirty = atlas_used_rows > 0;
-  }
-
-  void uploadAtlas() {
-    const int rows = std::max(atlas_used_rows, std::min(kAtlasSize, atlas_y + atlas_row + 1));
-    if (!atlas_dirty && rows == atlas_used_rows) return;
-    gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
-    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (rows > 0)
-      gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasSize, rows, GL_RED, GL_UNSIGNED_BYTE,
-                       atlas_pixels.data());
-    atlas_used_rows = std::min(kAtlasSize, atlas_y + atlas_row + 1);
-    atlas_dirty = false;
-  }
-
-  const AtlasGlyph& atlasGlyph(FontStyle style, int glyph) {
-    const auto key = std::make_pair(static_cast<int>(style), glyph);
-    const auto it = atlas_glyphs.find(key);
-    if (it != atlas_glyphs.end()) return it->second;
-    auto cached = sdf_cache.find(key);
-    if (cached == sdf_cache.end())
-      cached =
-          sdf_cache.emplace(key, fonts->face(style).sdf(glyph, kAtlasGlyphPx, kAtlasPadding)).first;
-    const GlyphSdf& sdf = cached->second;
-    AtlasGlyph g;
-    if (sdf.width > 0 && sdf.height > 0) {
-      if (atlas_x + sdf.width + 1 > kAtlasSize) {
-        atlas_x = 0;
-        atlas_y += atlas_row + 1;
-        atlas_row = 0;
-      }
-      if (atlas_y + sdf.height + 1 > kAtlasSize) throw AtlasFull{};
-      for (int y = 0; y < sdf.height; ++y) {
-        std::copy_n(sdf.values.data() + std::size_t(y) * sdf.width, sdf.width,
-                    atlas_pixels.data() + std::size_t(atlas_y + y) * kAtlasSize + atlas_x);
-      }
-      atlas_dirty = true;
-      const float inv = 1.0f / float(kAtlasSize);
-      g = {float(atlas_x) * inv,
-           float(atlas_y) * inv,
-           float(atlas_x + sdf.width) * inv,
-           float(atlas_y + sdf.height) * inv,
-           float(sdf.x_offset),
-           float(sdf.y_offset),
-           float(sdf.width),
-           float(sdf.height)};
-      atlas_x += sdf.width + 1;
-      atlas_row = std::max(atlas_row, sdf.height);
-    }
-    return atlas_glyphs.emplace(key, g).first->second;
-  }
-
   // A finished label: its halo pass, then its glyphs, at the pen positions the finishing pass
   // gave them.
   void addLabel(const FinishedLabel& label) {
@@ -718,16 +466,16 @@ struct GlRenderer::Impl {
     for (int pass = halo > 0.0f ? 0 : 1; pass < 2; ++pass) {
       const Color& color = pass == 0 ? label.halo_color : label.color;
       for (const FinishedGlyph& pg : label.glyphs) {
-        const AtlasGlyph& ag = atlasGlyph(pg.style, pg.glyph);
+        const AtlasGlyph& ag = atlas->glyph(*fonts, pg.style, pg.glyph);
         if (ag.width <= 0) continue;
-        const float k = pg.size_px / kAtlasGlyphPx;
+        const float k = pg.size_px / GlGlyphAtlas::kGlyphPx;
         const float x0 = pg.x + ag.x_offset * k;
         const float y0 = pg.y + ag.y_offset * k;
         const float x1 = x0 + ag.width * k, y1 = y0 + ag.height * k;
         ScreenVertex base = vertex({0, 0}, 0, kGlyph, color);
         base.b[0] = k;
         base.b[1] = pass == 0 ? halo : 0.0f;
-        base.b[2] = 128.0f / float(kAtlasPadding);
+        base.b[2] = 128.0f / float(GlGlyphAtlas::kPadding);
         const auto corner = [&](float x, float y, float u, float v) {
           ScreenVertex c = base;
           c.position[0] = x, c.position[1] = y;
@@ -943,11 +691,11 @@ struct GlRenderer::Impl {
     const auto addTexts = [&] {
       for (const FinishedLabel& label : fin.labels) addLabel(label);
     };
-    beginAtlasFrame();
+    atlas->beginFrame();
     try {
       addTexts();
     } catch (const AtlasFull&) {
-      resetAtlas();
+      atlas->reset();
       verts.resize(before_text);
       try {
         addTexts();
@@ -958,7 +706,7 @@ struct GlRenderer::Impl {
       }
     }
     closeBatch(kGlyph);
-    uploadAtlas();
+    atlas->upload();
 
     const Color& bg = list.background;
     const auto clearColor = [&] {
@@ -971,7 +719,7 @@ struct GlRenderer::Impl {
     const auto screenState = [&] {
       gl.BindVertexArray(screen_vao);
       gl.ActiveTexture(GL_TEXTURE0);
-      gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
+      gl.BindTexture(GL_TEXTURE_2D, atlas->texture());
       gl.Disable(GL_CULL_FACE);
       gl.Enable(GL_BLEND);
       gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

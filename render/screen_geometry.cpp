@@ -5,9 +5,9 @@
 #include <limits>
 #include <mutex>
 
-#include "render/gl_meshes.hpp"
 #include "render/label_placement.hpp"
 #include "render/msaa_regions.hpp"
+#include "render/unit_meshes.hpp"
 
 namespace kinviz::render {
 

@@ -51,11 +51,11 @@ ScreenMarker screenMarker(const Marker& marker, const Projector& p);
 /// The footprint of a solid on screen (see ScreenSolid).
 ScreenSolid screenSolid(const Mesh& mesh, const Projector& p);
 
-/// The level of detail (index into kRoundSegments, gl_meshes.hpp) of a solid's round parts:
+/// The level of detail (index into kRoundSegments, unit_meshes.hpp) of a solid's round parts:
 /// from its radius in pixels where it is nearest to the eye.
 int solidDetail(const Mesh& mesh, const Projector& p);
 
-/// One unit mesh (gl_meshes.hpp) placed by a model matrix; a solid is one to three of them.
+/// One unit mesh (unit_meshes.hpp) placed by a model matrix; a solid is one to three of them.
 struct SolidPart {
   enum Unit { Box, Cylinder, Sphere, Cone } unit = Box;
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();

@@ -20,7 +20,7 @@ function(kinviz_add_tests module library)
 endfunction()
 
 kinviz_add_tests(kinematics kinematics)
-kinviz_add_tests(render render)
+kinviz_add_tests(render render_gl)
 kinviz_add_tests(app kinviz_app)
 
 # Command-line tests: shell scripts tests/cli/*.sh run against the built binary.
@@ -37,3 +37,8 @@ find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh
                                           ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
 set_tests_properties(format.clang_format PROPERTIES LABELS format SKIP_RETURN_CODE 77)
+
+# The layers include only downwards and only the GL files include GL (tests/layering_check.sh).
+add_test(NAME layering.includes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh
+                                        ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering.includes PROPERTIES LABELS layering)

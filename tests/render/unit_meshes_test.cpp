@@ -1,4 +1,4 @@
-#include "render/gl_meshes.hpp"
+#include "render/unit_meshes.hpp"
 
 #include <gtest/gtest.h>
 

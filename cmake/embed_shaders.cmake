@@ -1,0 +1,20 @@
+# Writes OUT: a C++ table of the GLSL sources (name, text) from the files in SHADERS, for
+# render/gl_shader_sources.hpp. Like cmake/embed_scenes.cmake for the built-in scenes.
+separate_arguments(SHADERS)
+set(body "")
+foreach(f ${SHADERS})
+  get_filename_component(name ${f} NAME_WE)
+  file(READ ${f} text)
+  string(LENGTH "${text}" len)
+  # Split into raw-string chunks: compilers limit the length of one string literal.
+  set(chunks "")
+  set(pos 0)
+  while(pos LESS len)
+    string(SUBSTRING "${text}" ${pos} 8000 piece)
+    string(APPEND chunks "R\"kvz(${piece})kvz\"\n")
+    math(EXPR pos "${pos} + 8000")
+  endwhile()
+  string(APPEND body "      {\"${name}\", ${chunks}},\n")
+endforeach()
+file(WRITE ${OUT}.tmp "// Generated from render/shaders/*.glsl by cmake/embed_shaders.cmake.\n#include \"render/gl_shader_sources.hpp\"\n\n#include <map>\n#include <stdexcept>\n#include <string>\n\nnamespace kinviz::render {\nstd::string_view glShaderSource(std::string_view name) {\n  static const std::map<std::string, std::string_view, std::less<>> sources = {\n${body}  };\n  const auto it = sources.find(name);\n  if (it == sources.end()) throw std::logic_error(\"no embedded shader \" + std::string(name));\n  return it->second;\n}\n}  // namespace kinviz::render\n")
+file(RENAME ${OUT}.tmp ${OUT})
