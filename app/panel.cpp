@@ -271,7 +271,9 @@ bool drawMotionTab(const Scene& scene, const Data& data, PanelState& state) {
         record(state, "coordinate." + c.name);
       } else {
         ImGui::Text("%s = %.4f (%s)", c.name.c_str(), data.q[i].v,
-                    c.kind == MotionKind::Solved ? "loop closure" : "linked");
+                    c.kind == MotionKind::Solved      ? "loop closure"
+                    : c.kind == MotionKind::Simulated ? "simulated"
+                                                      : "linked");
       }
       ImGui::TextDisabled("  q' %.4f   q'' %.4f", data.q[i].d, data.q[i].dd);
       ImGui::PopID();

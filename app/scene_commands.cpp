@@ -143,7 +143,8 @@ int runCheck(const std::vector<std::string>& words) {
                   m.frames[f.parent_frame].name.c_str());
     }
     std::printf("  coordinates  %zu\n", m.coordinates.size());
-    static const char* kinds[] = {"constant", "expression", "keyframes", "solved", "linked"};
+    static const char* kinds[] = {"constant", "expression", "keyframes",
+                                  "solved",   "linked",     "simulated"};
     for (const Coordinate& c : m.coordinates) {
       std::printf("    %-14s %s%s%s\n", c.name.c_str(), kinds[int(c.kind)],
                   c.expression ? ": " : "",

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "kinematics/mobile_bases.hpp"
+#include "kinematics/simulation.hpp"
 
 namespace kinviz {
 
@@ -26,6 +27,7 @@ void evaluateCoordinates(const Model& model, Data& data, double t) {
       case MotionKind::Solved:
         break;
       case MotionKind::Linked:
+      case MotionKind::Simulated:
         break;
     }
   }
@@ -37,6 +39,8 @@ void evaluateCoordinates(const Model& model, Data& data, double t) {
         c.link.base >= 0 ? signals[c.link.base][c.link.signal] : data.q[c.link.coordinate];
     data.q[i] = c.link.scale * src + Jet::constant(c.link.offset);
   }
+  // Simulated coordinates last of all: the dynamics need every prescribed one.
+  if (hasSimulation(model)) simulateCoordinates(model, data, t);
 }
 
 }  // namespace kinviz

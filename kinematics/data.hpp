@@ -37,6 +37,11 @@ struct Data {
   std::vector<BaseCache> base_cache;
   long loop_step = -1;
   Eigen::VectorXd loop_solution;  ///< Solved coordinates at grid index loop_step
+  struct SimulationCache {
+    long step = -1;         ///< grid index of q and qd, -1: none
+    Eigen::VectorXd q, qd;  ///< the Simulated coordinates, in coordinate order
+  };
+  SimulationCache simulation;
 };
 
 }  // namespace kinviz

@@ -24,8 +24,6 @@ struct MechanicalState {
 using JointForceLaw = std::function<void(double t, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qd, Eigen::VectorXd& tau)>;
 
-enum class Integrator { Rk4, SemiImplicitEuler };
-
 /// qdd at (t, q, qd): aba with tau(t, q, qd) - D qd; an empty law applies no force.
 Eigen::VectorXd accelerations(const Model& model, DynamicsData& data, const JointForceLaw& law,
                               double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);

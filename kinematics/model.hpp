@@ -30,6 +30,13 @@ enum class MotionKind {
   Keyframes,   ///< interpolated keys
   Solved,      ///< unknown of the loop-closure equations
   Linked,      ///< scale * (signal of a mobile base or another coordinate) + offset
+  Simulated,   ///< driven by forward dynamics from an initial value and rate (simulation.hpp)
+};
+
+/// Fixed-step integrators of the equations of motion (dynamics_step.hpp, simulation.hpp).
+enum class Integrator {
+  Rk4,                ///< classical fourth-order Runge-Kutta
+  SemiImplicitEuler,  ///< qd += h qdd, then q += h qd
 };
 
 /// A signal a linked coordinate follows.
@@ -49,8 +56,10 @@ struct Coordinate {
   std::optional<Expression> expression;
   std::optional<Keyframes> keyframes;
   LinkSource link;
-  double damping =
-      0.0;  ///< viscous joint damping: the joint force -damping * qd (N m s/rad, N s/m)
+  double rate = 0.0;                ///< Simulated: qd at the start time (value: q there)
+  std::optional<Expression> force;  ///< Simulated: the applied joint force tau(t), or none
+  /// Viscous joint damping: the joint force -damping * qd (N m s/rad, N s/m).
+  double damping = 0.0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -163,6 +172,8 @@ struct Model {
   double integration_step = 1e-3;            ///< RK4 step of the mobile bases (s)
   double continuation_step = 1e-2;           ///< time grid of the loop solver's continuation (s)
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< I_g, the acceleration of gravity (m/s^2)
+  Integrator integrator = Integrator::Rk4;   ///< of the Simulated coordinates
+  double simulation_step = 1e-3;             ///< their fixed time step (s)
 
   /// Index of the frame with this name, or -1.
   int frameIndex(std::string_view name) const;

@@ -269,6 +269,12 @@ void Builder::applyMotion(Coordinate& c, const MotionDescription& motion, const 
       c.kind = MotionKind::Solved;
       c.value = number(motion.expression, what + " initial guess");
       return;
+    case MotionDescription::Kind::Simulate:
+      c.kind = MotionKind::Simulated;
+      c.value = number(motion.expression, what + " initial value");
+      if (motion.rate) c.rate = number(*motion.rate, what + " rate");
+      if (motion.force) c.force = expression(*motion.force, what + " force");
+      return;
   }
 }
 
@@ -764,9 +770,10 @@ Scene Builder::build() {
   buildLoops();
   buildShow();
   buildCamera();
-  buildSceneDynamics(d_, scene_, [this](const SourceText& text, const std::string& what) {
-    return number(text, what);
-  });
+  buildSceneDynamics(
+      d_, scene_,
+      [this](const SourceText& text, const std::string& what) { return number(text, what); },
+      coordinate_at_);
   for (const Override& o : overrides_) {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();

@@ -64,7 +64,7 @@ struct ColorDescription {
 
 /// The motion of one coordinate.
 struct MotionDescription {
-  enum class Kind { None, Expression, Keyframes, Follow, Solve };
+  enum class Kind { None, Expression, Keyframes, Follow, Solve, Simulate };
   Kind kind = Kind::None;  ///< None: no motion given (constant 0)
   bool given = false;      ///< the key was written (perhaps empty); `at` is its place
   SourceLocation at;
@@ -73,6 +73,7 @@ struct MotionDescription {
   Interpolation interpolation = Interpolation::Cubic;
   SourceText follow;  ///< Follow: the signal or coordinate name
   std::optional<SourceText> scale, offset;
+  std::optional<SourceText> rate, force;  ///< Simulate: initial rate, applied force of t
 };
 
 /// A frame's own mass: inertia: {mass: m, com: [x, y, z], tensor: [...]} (scene_dynamics_yaml).
@@ -203,6 +204,8 @@ struct SceneDescription {
   ShowDescription show;
   CameraDescription camera;
   std::optional<SourceVector> gravity;  ///< (scene_dynamics_yaml)
+  /// simulation: {integrator: rk4 | semi_implicit_euler, step: h} (scene_dynamics_yaml)
+  std::optional<SourceText> integrator, simulation_step;
 };
 
 }  // namespace kinviz

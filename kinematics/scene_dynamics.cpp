@@ -1,7 +1,9 @@
 #include "kinematics/scene_dynamics.hpp"
 
 #include <sstream>
+#include <stdexcept>
 
+#include "kinematics/evaluate.hpp"
 #include "kinematics/shape_inertia.hpp"
 #include "kinematics/spatial_inertia.hpp"
 
@@ -47,9 +49,38 @@ void addInertia(Model& m, int frame, const SpatialInertia& I) {
   if (node >= 0) m.nodes[node].inertia += I;  // mass on the inertial frame never moves
 }
 
+// Simulated coordinates need mass, no loops, no linked coordinates, and forward dynamics that
+// work at the start.
+void checkSimulation(const SceneDescription& d, Scene& scene,
+                     const std::vector<SourceLocation>& coordinate_at) {
+  const Model& m = scene.model;
+  int first = -1;
+  for (std::size_t i = 0; i < m.coordinates.size(); ++i)
+    if (m.coordinates[i].kind == MotionKind::Simulated && first < 0) first = int(i);
+  if (first < 0) return;
+  const std::string what = "coordinate '" + m.coordinates[first].name + "' is simulated, but ";
+  if (!m.hasInertia())
+    fail(d, coordinate_at[first],
+         what + "nothing in the scene has mass (give frames an inertia or bodies a mass)");
+  if (!m.loops.empty())
+    fail(d, coordinate_at[first], what + "the scene has loops (not simulated yet)");
+  for (const Coordinate& c : m.coordinates)
+    if (c.kind == MotionKind::Linked || c.kind == MotionKind::Solved)
+      fail(d, coordinate_at[first],
+           what + "'" + c.name + "' is linked or solved; simulated scenes have only scripted " +
+               "and simulated coordinates");
+  try {
+    Data data(m);
+    evaluate(m, data, m.start_time);
+  } catch (const std::domain_error& e) {
+    fail(d, coordinate_at[first], e.what());
+  }
+}
+
 }  // namespace
 
-void buildSceneDynamics(const SceneDescription& d, Scene& scene, const NumberCompiler& number) {
+void buildSceneDynamics(const SceneDescription& d, Scene& scene, const NumberCompiler& number,
+                        const std::vector<SourceLocation>& coordinate_at) {
   Model& m = scene.model;
   m.gravity = scene.show.planar ? Eigen::Vector3d(0, -kStandardGravity, 0)
                                 : Eigen::Vector3d(0, 0, -kStandardGravity);
@@ -96,6 +127,23 @@ void buildSceneDynamics(const SceneDescription& d, Scene& scene, const NumberCom
     }
     addInertia(m, body.frame, shapeInertia(body, mass));
   }
+
+  if (d.integrator) {
+    if (d.integrator->text == "rk4") {
+      m.integrator = Integrator::Rk4;
+    } else if (d.integrator->text == "semi_implicit_euler") {
+      m.integrator = Integrator::SemiImplicitEuler;
+    } else {
+      fail(d, d.integrator->at,
+           "simulation integrator '" + d.integrator->text +
+               "' is unknown; expected rk4 or semi_implicit_euler");
+    }
+  }
+  if (d.simulation_step) {
+    m.simulation_step = number(*d.simulation_step, "simulation step");
+    if (!(m.simulation_step > 0.0)) fail(d, d.simulation_step->at, "simulation step must be > 0");
+  }
+  checkSimulation(d, scene, coordinate_at);
 }
 
 }  // namespace kinviz

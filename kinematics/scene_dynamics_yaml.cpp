@@ -92,4 +92,27 @@ void readGravity(const YAML::Node& root, SceneDescription& d, const std::string&
   if (const YAML::Node n = root[kSceneDynamicsKey]) d.gravity = vec3(source, n, "gravity");
 }
 
+void readSimulatedMotion(const YAML::Node& motion, MotionDescription& m,
+                         const std::string& source) {
+  m.kind = MotionDescription::Kind::Simulate;
+  m.expression = scalar(source, motion["simulate"], "simulated motion initial value");
+  if (motion["rate"]) m.rate = scalar(source, motion["rate"], "simulated motion rate");
+  if (motion["force"]) m.force = scalar(source, motion["force"], "simulated motion force");
+}
+
+void readSimulation(const YAML::Node& root, SceneDescription& d, const std::string& source) {
+  const YAML::Node n = root[kSimulationKey];
+  if (!n) return;
+  if (!n.IsMap()) fail(source, n, "simulation must be a mapping {integrator, step}");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "integrator" && key != "step")
+      fail(source, kv.first,
+           "unknown key '" + key + "' in simulation" + didYouMean(key, {"integrator", "step"}) +
+               "; expected one of: integrator, step");
+  }
+  if (n["integrator"]) d.integrator = scalar(source, n["integrator"], "simulation integrator");
+  if (n["step"]) d.simulation_step = scalar(source, n["step"], "simulation step");
+}
+
 }  // namespace kinviz

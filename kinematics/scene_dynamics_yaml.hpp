@@ -4,6 +4,8 @@
 //   body:   mass: m  or  density: rho          (the inertia of the body's shape)
 //   joint:  damping: d                          (revolute and prismatic joints)
 //   scene:  gravity: [gx, gy, gz]
+//   motion: {simulate: q0, rate: qd0, force: "tau(t)"}   (a coordinate driven by the dynamics)
+//   scene:  simulation: {integrator: rk4 | semi_implicit_euler, step: h}
 // into the scene description, checking only the structure (the builder gives the numbers
 // meaning, scene_dynamics.hpp). Called by the scene reader (scene_yaml.cpp); errors are
 // SceneError at the offending node.
@@ -21,6 +23,7 @@ inline constexpr const char* kFrameDynamicsKey = "inertia";
 inline constexpr const char* kBodyDynamicsKeys[] = {"mass", "density"};
 inline constexpr const char* kJointDynamicsKey = "damping";
 inline constexpr const char* kSceneDynamicsKey = "gravity";
+inline constexpr const char* kSimulationKey = "simulation";
 
 /// Reads frame["inertia"] into d.inertia.
 void readFrameInertia(const YAML::Node& frame, FrameDescription& d, const std::string& source);
@@ -30,5 +33,9 @@ void readBodyMass(const YAML::Node& body, BodyDescription& d, const std::string&
 void readJointDamping(const YAML::Node& joint, JointDescription& d, const std::string& source);
 /// Reads root["gravity"].
 void readGravity(const YAML::Node& root, SceneDescription& d, const std::string& source);
+/// Reads a motion mapping {simulate, rate, force} (keys already checked).
+void readSimulatedMotion(const YAML::Node& motion, MotionDescription& m, const std::string& source);
+/// Reads root["simulation"].
+void readSimulation(const YAML::Node& root, SceneDescription& d, const std::string& source);
 
 }  // namespace kinviz

@@ -300,7 +300,12 @@ MotionDescription YamlReader::motion(const YAML::Node& node, const std::string& 
     m.expression = scalar(node["solve"], what + " initial guess");
     return m;
   }
-  fail(node, what + " mapping needs one of: keyframes, follow, solve");
+  if (node["simulate"]) {
+    checkKeys(node, {"simulate", "rate", "force"}, what);
+    readSimulatedMotion(node, m, source_);
+    return m;
+  }
+  fail(node, what + " mapping needs one of: keyframes, follow, solve, simulate");
 }
 
 JointDescription YamlReader::joint(const YAML::Node& fnode, const std::string& frame_name) const {
@@ -658,7 +663,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   if (!root.IsMap()) fail(root, "a scene file must be a mapping with frames, points, bodies, ...");
   checkKeys(root,
             {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
-             "bodies", "loops", "show", "camera", kSceneDynamicsKey},
+             "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey},
             "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
@@ -674,6 +679,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   readShow(root["show"]);
   readCamera(root["camera"]);
   readGravity(root, scene_, source_);
+  readSimulation(root, scene_, source_);
   return scene_;
 }
 

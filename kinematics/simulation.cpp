@@ -1,0 +1,132 @@
+#include "kinematics/simulation.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "kinematics/aba.hpp"
+#include "kinematics/crba.hpp"
+#include "kinematics/dynamics_data.hpp"
+#include "kinematics/rnea.hpp"
+
+namespace kinviz {
+
+namespace {
+
+// The equations of motion of the simulated coordinates at one time.
+class Dynamics {
+ public:
+  explicit Dynamics(const Model& model) : m_(model), data_(model) {
+    for (std::size_t i = 0; i < model.coordinates.size(); ++i)
+      if (model.coordinates[i].kind == MotionKind::Simulated) free_.push_back(int(i));
+    const auto n = Eigen::Index(model.coordinates.size());
+    q_ = qd_ = qdd_ = tau_ = Eigen::VectorXd::Zero(n);
+  }
+
+  Eigen::Index size() const { return Eigen::Index(free_.size()); }
+  const std::vector<int>& simulated() const { return free_; }
+
+  // qdd of the simulated coordinates at time s and their state (qs, qds).
+  Eigen::VectorXd accelerations(double s, const Eigen::VectorXd& qs, const Eigen::VectorXd& qds) {
+    for (std::size_t i = 0; i < m_.coordinates.size(); ++i) {
+      const Coordinate& c = m_.coordinates[i];
+      const auto k = Eigen::Index(i);
+      Jet j = Jet::constant(c.value);
+      if (c.kind == MotionKind::Expression) j = c.expression->evaluate(s);
+      if (c.kind == MotionKind::Keyframes) j = c.keyframes->evaluate(s);
+      q_(k) = j.v;
+      qd_(k) = j.d;
+      qdd_(k) = j.dd;
+      tau_(k) = 0.0;
+    }
+    for (Eigen::Index f = 0; f < size(); ++f) {
+      const int k = free_[f];
+      const Coordinate& c = m_.coordinates[k];
+      q_(k) = qs(f);
+      qd_(k) = qds(f);
+      qdd_(k) = 0.0;
+      tau_(k) = (c.force ? c.force->evaluate(s).v : 0.0) - c.damping * qds(f);
+    }
+    Eigen::VectorXd out(size());
+    if (size() == Eigen::Index(m_.coordinates.size())) {
+      const Eigen::VectorXd& qdd = aba(m_, data_, q_, qd_, tau_);
+      for (Eigen::Index f = 0; f < size(); ++f) out(f) = qdd(free_[f]);
+      return out;
+    }
+    const Eigen::VectorXd& bias = rnea(m_, data_, q_, qd_, qdd_);
+    Eigen::VectorXd rhs(size());
+    for (Eigen::Index f = 0; f < size(); ++f) rhs(f) = tau_(free_[f]) - bias(free_[f]);
+    const Eigen::MatrixXd& M = crba(m_, data_, q_);
+    Eigen::MatrixXd Mss(size(), size());
+    for (Eigen::Index a = 0; a < size(); ++a)
+      for (Eigen::Index b = 0; b < size(); ++b) Mss(a, b) = M(free_[a], free_[b]);
+    return Mss.ldlt().solve(rhs);
+  }
+
+  // One step of h (negative: backwards) from time s.
+  void step(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+    if (m_.integrator == Integrator::SemiImplicitEuler) {
+      qd += h * accelerations(s, q, qd);
+      q += h * qd;
+      return;
+    }
+    const Eigen::VectorXd k1q = qd, k1v = accelerations(s, q, qd);
+    const Eigen::VectorXd k2q = qd + 0.5 * h * k1v;
+    const Eigen::VectorXd k2v = accelerations(s + 0.5 * h, q + 0.5 * h * k1q, k2q);
+    const Eigen::VectorXd k3q = qd + 0.5 * h * k2v;
+    const Eigen::VectorXd k3v = accelerations(s + 0.5 * h, q + 0.5 * h * k2q, k3q);
+    const Eigen::VectorXd k4q = qd + h * k3v;
+    const Eigen::VectorXd k4v = accelerations(s + h, q + h * k3q, k4q);
+    q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
+    qd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  }
+
+ private:
+  const Model& m_;
+  DynamicsData data_;
+  std::vector<int> free_;
+  Eigen::VectorXd q_, qd_, qdd_, tau_;
+};
+
+}  // namespace
+
+bool hasSimulation(const Model& model) {
+  return std::any_of(model.coordinates.begin(), model.coordinates.end(),
+                     [](const Coordinate& c) { return c.kind == MotionKind::Simulated; });
+}
+
+void simulateCoordinates(const Model& model, Data& data, double t) {
+  Dynamics dyn(model);
+  const double h = model.simulation_step, t0 = model.start_time;
+  const long target = static_cast<long>(std::floor((t - t0) / h));
+  const long dir = target >= 0 ? 1 : -1;
+  const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
+  Eigen::VectorXd q(dyn.size()), qd(dyn.size());
+  for (Eigen::Index f = 0; f < dyn.size(); ++f) {
+    q(f) = model.coordinates[dyn.simulated()[f]].value;
+    qd(f) = model.coordinates[dyn.simulated()[f]].rate;
+  }
+  long k = 0;
+  Data::SimulationCache& cache = data.simulation;
+  if (cache.step >= 0 && dir > 0 && cache.step <= goal && cache.q.size() == dyn.size()) {
+    k = cache.step;
+    q = cache.q;
+    qd = cache.qd;
+  }
+  while (k != goal) {
+    dyn.step(t0 + double(k) * h, double(dir) * h, q, qd);
+    k += dir;
+  }
+  if (dir > 0) {
+    cache.step = k;
+    cache.q = q;
+    cache.qd = qd;
+  }
+  const double rest = t - (t0 + double(k) * h);
+  if (rest != 0.0) dyn.step(t0 + double(k) * h, rest, q, qd);
+  const Eigen::VectorXd qdd = dyn.accelerations(t, q, qd);
+  for (Eigen::Index f = 0; f < dyn.size(); ++f) data.q[dyn.simulated()[f]] = {q(f), qd(f), qdd(f)};
+}
+
+}  // namespace kinviz
