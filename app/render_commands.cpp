@@ -2,15 +2,18 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
+#include "app/figure_output.hpp"
 #include "app/frame_pipeline.hpp"
 #include "app/hud.hpp"
 #include "app/png.hpp"
@@ -20,6 +23,7 @@
 #include "app/view_args.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
+#include "render/picture.hpp"
 #include "render/scene_view.hpp"
 
 namespace kinviz {
@@ -29,7 +33,7 @@ namespace {
 // Options shared by render and figure.
 void declarePictureOptions(Args& args) {
   args.option("size", "image size WxH in pixels (before --scale)")
-      .flag("transparent", "transparent background (PNG alpha)")
+      .flag("transparent", "transparent background (PNG alpha; no background in SVG/PDF)")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true)
       .flag("hud", "draw the time and each coordinate's q, q', q'' into the picture");
   declareStyleOptions(args);
@@ -57,6 +61,20 @@ PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float 
   applyViewOptions(args, s.view);
   s.hud = args.has("hud");
   return s;
+}
+
+// --scale: multiplies the pixel size, line widths and text; (0, 16].
+std::optional<double> parseScale(const Args& args) {
+  const auto scale = args.number("scale");
+  if (scale && (!(*scale > 0.0) || *scale > 16.0))
+    throw UsageError("--scale must be in (0, 16], got " + *args.get("scale"));
+  return scale;
+}
+
+/// The text and line scale of a render without --scale: grows with the frame height beyond
+/// 720 rows, so labels keep their size relative to the picture (1080p: 1.5).
+float defaultRenderScale(int height) {
+  return std::max(1.0f, float(height) / 720.0f);
 }
 
 std::vector<double> parseTimes(const std::string& text) {
@@ -122,10 +140,17 @@ int renderJob(const RenderJob& job) {
   }
   FramePipeline pipeline(po);
   std::unique_ptr<Hud> hud;
-  std::unique_ptr<Data> hud_data;
-  if (job.setup.hud) {
+  if (job.setup.hud)
     hud = std::make_unique<Hud>(job.setup.view.scale, job.setup.view.theme == render::Theme::Dark);
-    hud_data = std::make_unique<Data>(scene.model);
+  // One evaluation per frame, shared by the draw list and the HUD.
+  Data data(scene.model);
+  // Label placement carries over from frame to frame; a part of a run (--frames A:B) replays
+  // the placement of the frames before it so that its frames are those of the full run.
+  render::LabelHistory history;
+  for (int k = 0; k < first; ++k) {
+    evaluate(scene.model, data, scene.model.start_time + double(k) / fps);
+    render::DrawList list = view.build(data);
+    render::finishPicture(list, &history);
   }
   ProgressBar progress(last - first);
   const auto t0 = std::chrono::steady_clock::now();
@@ -133,13 +158,14 @@ int renderJob(const RenderJob& job) {
   for (int k = first; k < last; ++k) {
     const double t = scene.model.start_time + double(k) / fps;
     const auto b0 = std::chrono::steady_clock::now();
-    const render::DrawList list = view.build(t);
+    evaluate(scene.model, data, t);
+    render::DrawList list = view.build(data);
+    render::finishPicture(list, &history);
     build_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
     render::Image image = pipeline.recycledImage();
     if (hud) {
-      evaluate(scene.model, *hud_data, t);
-      hud->render(renderer, list, scene.model, *hud_data, image);
+      hud->render(renderer, list, scene.model, data, image);
     } else {
       renderer.render(list, image);
     }
@@ -172,24 +198,36 @@ int renderJob(const RenderJob& job) {
 int runRender(const std::vector<std::string>& words) {
   Args args(
       "kinviz render SCENE [-o DIR] [--fps N] [--duration S] [--frames A:B] [--size WxH] "
-      "[--samples N] [--video FILE.mp4|.webm|.gif] [--theme light|dark] [--transparent]");
+      "[--scale K] [--samples N] [--video FILE.mp4|.webm|.gif] [--theme light|dark] "
+      "[--transparent]");
   args.option("o", "output folder for frame_NNNN.png (default out/SCENE)")
       .option("fps", "frames per second (default: the scene's)")
       .option("duration", "seconds to render (default: the scene's time span)")
       .option("frames", "half-open frame range A:B, numbered as in the full run")
       .option("video", "also write a video: .mp4 (H.264), .webm or .gif")
+      .option("scale",
+              "multiplies the pixel size, line widths and text (default: pixel size as given, "
+              "text and lines grown by max(1, height / 720))")
       .flag("quiet", "print nothing but errors");
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
-      std::cout << args.help() << "Renders an animation as a PNG sequence (and a video).\n";
+      std::cout << args.help()
+                << "Renders an animation as a PNG sequence (and a video). Without --scale, text\n"
+                   "and lines grow by max(1, height / 720): a 1920x1080 video is drawn at scale\n"
+                   "1.5, legible on a projector.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("render needs exactly one SCENE");
     RenderJob job;
     job.scene = args.positional()[0];
-    job.setup = pictureSetup(args, 1280, 720, 1.0f);
+    if (const auto scale = parseScale(args)) {
+      job.setup = pictureSetup(args, 1280, 720, float(*scale));
+    } else {
+      job.setup = pictureSetup(args, 1280, 720, 1.0f);
+      job.setup.view.scale = defaultRenderScale(job.setup.view.height);
+    }
     job.overrides = parseOverrides(args.all("set"));
     job.fps = args.number("fps").value_or(0);
     if (args.has("fps") && !(job.fps > 0)) throw UsageError("--fps must be greater than 0");
@@ -217,7 +255,7 @@ int runRender(const std::vector<std::string>& words) {
       try {
         videoFormatForPath(*v);  // rejects an unknown extension before any rendering
       } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--video ") + e.what());
+        throw UsageError(std::string("option --video: ") + e.what());
       }
       job.video = *v;
     }
@@ -232,25 +270,44 @@ int runRender(const std::vector<std::string>& words) {
 
 int runFigure(const std::vector<std::string>& words) {
   Args args(
-      "kinviz figure SCENE -o FILE.png [--time T | --times T1,T2,...] [--size WxH] [--scale K] "
-      "[--transparent]");
-  args.option("o", "output PNG file (required)")
+      "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,...] [--size WxH] "
+      "[--scale K] [--dpi N] [--transparent]");
+  args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("time", "time of the figure (default: the scene's figure time)")
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
-      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)");
+      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
+      .option("dpi",
+              "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
+              "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)");
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
-      std::cout << args.help() << "Renders one print-quality still.\n";
+      std::cout << args.help()
+                << "Renders one print-quality still. The extension of -o picks the format:\n"
+                   ".png (raster, GL), .svg or .pdf (vectors: shaded polygons, real text,\n"
+                   "selectable in the PDF). --dpi sets the printed size without changing the\n"
+                   "picture: a 1600x1000 figure at --dpi 300 is 5.33 x 3.33 inches.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
     const auto out = args.get("o");
-    if (!out) throw UsageError("figure needs -o FILE.png");
-    const double scale = args.number("scale").value_or(1.0);
-    if (!(scale > 0.0) || scale > 16.0) throw UsageError("--scale must be in (0, 16]");
+    if (!out) throw UsageError("figure needs -o FILE.png, FILE.svg or FILE.pdf");
+    FigureFormat format = FigureFormat::Png;
+    try {
+      format = figureFormatForPath(*out);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("option -o: ") + e.what());
+    }
+    const double scale = parseScale(args).value_or(1.0);
+    const auto dpi = args.number("dpi");
+    if (dpi && (!(*dpi >= 1.0) || *dpi > 10000.0))
+      throw UsageError("option --dpi: " + *args.get("dpi") +
+                       " is out of range, expected pixels per inch in 1..10000");
     const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
+    if (setup.hud && format != FigureFormat::Png)
+      throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
+                       std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
     const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
     std::vector<double> times;
     if (const auto ts = args.get("times")) {
@@ -265,18 +322,34 @@ int runFigure(const std::vector<std::string>& words) {
     render::SceneView view(scene, setup.view);
     const double t = times.back();
     times.pop_back();
-    const render::DrawList list = view.buildFigure(t, times);
+    // One evaluation per instant, shared by the draw list and the HUD.
+    Data data(scene.model);
+    evaluate(scene.model, data, t);
+    std::vector<Data> ghost_data(times.size(), Data(scene.model));
+    std::vector<const Data*> ghosts;
+    for (std::size_t g = 0; g < times.size(); ++g) {
+      evaluate(scene.model, ghost_data[g], times[g]);
+      ghosts.push_back(&ghost_data[g]);
+    }
+    render::DrawList list = view.buildFigure(data, ghosts);
+    render::finishPicture(list);
+    if (format != FigureFormat::Png) {
+      writeVectorFigure(*out, list, format, dpi.value_or(96.0));
+      std::printf("kinviz: wrote %s (%dx%d px at %g dpi)\n", out->c_str(), list.width, list.height,
+                  dpi.value_or(96.0));
+      return 0;
+    }
     render::GlRenderer renderer(setup.renderer);
     render::Image image;
     if (setup.hud) {
-      Data data(scene.model);
-      evaluate(scene.model, data, t);
       Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
       hud.render(renderer, list, scene.model, data, image);
     } else {
       renderer.render(list, image);
     }
-    writePng(*out, image);
+    PngOptions png;
+    png.dpi = dpi.value_or(0.0);
+    writePng(*out, image, png);
     std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), image.width, image.height);
     return 0;
   });

@@ -19,6 +19,12 @@
 
 namespace kinviz {
 
+/// Where something was written in the scene file (1-based), for errors found while evaluating.
+struct SourceLocation {
+  int line = 1;
+  int column = 1;
+};
+
 // ---------------------------------------------------------------------------------------------
 // Coordinates and their motion
 // ---------------------------------------------------------------------------------------------
@@ -58,6 +64,7 @@ struct Coordinate {
   LinkSource link;
   double rate = 0.0;                ///< Simulated: qd at the start time (value: q there)
   std::optional<Expression> force;  ///< Simulated: the applied joint force tau(t), or none
+  SourceLocation where;             ///< where its motion (or its joint) is written
   /// Viscous joint damping: the joint force -damping * qd (N m s/rad, N s/m).
   double damping = 0.0;
 };
@@ -134,6 +141,7 @@ struct LoopConstraint {
   int frame_b = 0;
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   std::vector<int> components{0, 1};
+  SourceLocation where;  ///< the scene's list of loops
 };
 
 /// A nonholonomic platform whose planar pose (x, y, theta) and wheel angles are integrated
@@ -153,6 +161,7 @@ struct MobileBase {
   double track = 0.5;                                 ///< DiffDrive: distance between the wheels
   double wheelbase = 1.0;                             ///< Bicycle: rear to front axle
   Eigen::Vector3d initial = Eigen::Vector3d::Zero();  ///< x, y, theta at the start time
+  SourceLocation where;                               ///< its joint in the scene file
   /// Signal names: DiffDrive x y theta left_wheel right_wheel; Bicycle x y theta rear_wheel
   /// front_wheel steer.
   static std::optional<Signal> signalByName(Kind kind, std::string_view name);
@@ -160,6 +169,7 @@ struct MobileBase {
 
 /// The fixed structure of a scene.
 struct Model {
+  std::string source;  ///< the scene file's name, for messages
   std::vector<Coordinate> coordinates;
   std::vector<Node> nodes;
   std::vector<Frame> frames;  ///< frames[0] is the inertial frame

@@ -1,0 +1,507 @@
+#include "render/vector_backend.hpp"
+
+#include <cairo-ft.h>
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "render/font.hpp"
+#include "render/picture.hpp"
+#include "render/solid_polygons.hpp"
+
+namespace kinviz::render {
+namespace {
+
+constexpr int kMaxImageSize = 8192;
+
+void setSource(cairo_t* cr, const Color& c) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
+}
+
+void setSourceOpaque(cairo_t* cr, const Color& c) {
+  cairo_set_source_rgb(cr, c.r, c.g, c.b);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fonts: the DejaVu files the raster picture uses, as cairo font faces (made once per process;
+// cairo keeps the faces it embeds alive until a document is finished).
+// ---------------------------------------------------------------------------------------------
+
+struct CairoFonts {
+  const FontSet* fonts = &defaultFonts();  // the faces of the layout: file names, em size
+  FT_Library library = nullptr;
+  std::array<cairo_font_face_t*, 4> faces{};
+};
+
+const cairo_user_data_key_t kFtFaceKey{};
+
+void doneFace(void* face) {
+  FT_Done_Face(static_cast<FT_Face>(face));
+}
+
+CairoFonts& cairoFonts() {
+  static std::mutex mutex;
+  static CairoFonts* fonts = nullptr;  // lives for the process: cairo may hold its faces
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (fonts) return *fonts;
+  auto made = std::make_unique<CairoFonts>();
+  if (FT_Init_FreeType(&made->library) != 0) throw std::runtime_error("vector: FreeType fails");
+  for (int i = 0; i < 4; ++i) {
+    const std::string& path = made->fonts->face(static_cast<FontStyle>(i)).path();
+    FT_Face face = nullptr;
+    if (FT_New_Face(made->library, path.c_str(), 0, &face) != 0) {
+      throw std::runtime_error("vector: FreeType cannot load '" + path + "'");
+    }
+    cairo_font_face_t* cf = cairo_ft_font_face_create_for_ft_face(face, 0);
+    if (cairo_font_face_set_user_data(cf, &kFtFaceKey, face, doneFace) != CAIRO_STATUS_SUCCESS) {
+      cairo_font_face_destroy(cf);
+      FT_Done_Face(face);
+      throw std::runtime_error("vector: cairo cannot take the font '" + path + "'");
+    }
+    made->faces[std::size_t(i)] = cf;
+  }
+  fonts = made.release();
+  return *fonts;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Polylines: butt caps, miter joins cut at 2.5 half widths, dashes along the whole length, and
+// the fade (alpha from 0 at the first point to the colour's at the last) in steps of 1/64.
+// ---------------------------------------------------------------------------------------------
+
+void drawPolyline(cairo_t* cr, const ScreenPolyline& line) {
+  if (!(line.half_width > 0.0f)) return;
+  cairo_set_line_width(cr, 2.0 * line.half_width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  cairo_set_miter_limit(cr, 2.5);
+  const double dash = line.dash_px;
+  // Strokes points [first, last] of a run, dashes counted from `start` along the line.
+  const auto stroke = [&](const std::vector<Eigen::Vector2f>& px, std::size_t first,
+                          std::size_t last, float start, float alpha) {
+    if (last <= first) return;
+    if (dash > 0) {
+      const double pattern[2] = {dash, dash};
+      cairo_set_dash(cr, pattern, 2, start);
+    } else {
+      cairo_set_dash(cr, nullptr, 0, 0);
+    }
+    cairo_new_path(cr);
+    cairo_move_to(cr, px[first].x(), px[first].y());
+    for (std::size_t i = first + 1; i <= last; ++i) cairo_line_to(cr, px[i].x(), px[i].y());
+    Color c = line.color;
+    c.a = alpha;
+    setSource(cr, c);
+    cairo_stroke(cr);
+  };
+  const float total = line.length;
+  for (const ScreenPolyline::Run& run : line.runs) {
+    const std::size_t n = run.px.size();
+    if (n < 2) continue;
+    if (!line.fade || !(total > 0)) {
+      stroke(run.px, 0, n - 1, run.along[0], line.color.a);
+      continue;
+    }
+    // The fade in pieces of about equal alpha (64 steps); each shares its end with the next.
+    const auto level = [&](std::size_t i) {
+      const float mid = 0.5f * (run.along[i] + run.along[i + 1]);
+      return std::min(63, int(std::floor(64.0f * mid / total)));
+    };
+    std::size_t first = 0;
+    int current = level(0);
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const int l = level(i);
+      if (l == current) continue;
+      stroke(run.px, first, i, run.along[first], line.color.a * (float(current) + 0.5f) / 64.0f);
+      first = i;
+      current = l;
+    }
+    stroke(run.px, first, n - 1, run.along[first], line.color.a * (float(current) + 0.5f) / 64.0f);
+  }
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+void drawLeader(cairo_t* cr, const LeaderLine& leader) {
+  cairo_set_dash(cr, nullptr, 0, 0);
+  cairo_set_line_width(cr, 2.0 * leader.half_width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_new_path(cr);
+  cairo_move_to(cr, leader.from.x(), leader.from.y());
+  cairo_line_to(cr, leader.to.x(), leader.to.y());
+  setSource(cr, leader.color);
+  cairo_stroke(cr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Arrows and markers: the shapes of the GL shaders' distance fields, filled, with the dark
+// outline ring as a stroke under the fill.
+// ---------------------------------------------------------------------------------------------
+
+// Fills the current path with `fill` over a ring `outline` wide around it in `ring`; through
+// a group when translucent, so the overlap is not blended twice.
+void fillWithOutline(cairo_t* cr, const Color& fill, const Color& ring, float outline) {
+  const bool group = fill.a < 1.0f || ring.a < 1.0f;
+  if (group) cairo_push_group(cr);
+  if (outline > 0.0f) {
+    cairo_set_line_width(cr, 2.0 * outline);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    setSourceOpaque(cr, ring);
+    cairo_stroke_preserve(cr);
+  }
+  setSourceOpaque(cr, fill);
+  cairo_fill(cr);
+  if (group) {
+    cairo_pop_group_to_source(cr);
+    cairo_paint_with_alpha(cr, fill.a);
+  }
+}
+
+void drawArrow(cairo_t* cr, const ScreenArrow& arrow) {
+  if (!arrow.visible || arrow.outline.size() < 3) return;
+  cairo_new_path(cr);
+  cairo_move_to(cr, arrow.outline[0].x(), arrow.outline[0].y());
+  for (std::size_t i = 1; i < arrow.outline.size(); ++i) {
+    cairo_line_to(cr, arrow.outline[i].x(), arrow.outline[i].y());
+  }
+  cairo_close_path(cr);
+  fillWithOutline(cr, arrow.fill, arrow.outline_color, arrow.outline_px);
+}
+
+void drawMarker(cairo_t* cr, const ScreenMarker& marker) {
+  if (!marker.visible || !(marker.radius > 0.0f)) return;
+  const float R = marker.radius, lw = marker.line_half_width;
+  const double x = marker.centre.x(), y = marker.centre.y();
+  const auto circle = [&](double r) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+    cairo_close_path(cr);
+  };
+  const auto segment = [&](double dx0, double dy0, double dx1, double dy1) {
+    cairo_move_to(cr, x + dx0, y + dy0);
+    cairo_line_to(cr, x + dx1, y + dy1);
+  };
+  cairo_new_path(cr);
+  if (marker.shape == MarkerShape::Dot) {
+    circle(R);
+    fillWithOutline(cr, marker.fill, marker.outline_color, marker.outline_px);
+    return;
+  }
+  // The strokes as one group, so where they cross they are blended once.
+  const bool group = marker.fill.a < 1.0f;
+  if (group) cairo_push_group(cr);
+  setSourceOpaque(cr, marker.fill);
+  if (marker.shape == MarkerShape::Circle || marker.shape == MarkerShape::Icr) circle(R - lw);
+  if (marker.shape == MarkerShape::Cross) {
+    const double a = 0.7071 * R;
+    segment(-a, -a, a, a);
+    segment(-a, a, a, -a);
+  } else if (marker.shape == MarkerShape::Icr) {
+    const double c = 1.3 * R;
+    segment(-c, 0, c, 0);
+    segment(0, -c, 0, c);
+  }
+  cairo_set_dash(cr, nullptr, 0, 0);
+  cairo_set_line_width(cr, 2.0 * lw);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_stroke(cr);
+  if (group) {
+    cairo_pop_group_to_source(cr);
+    cairo_paint_with_alpha(cr, marker.fill.a);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Text
+// ---------------------------------------------------------------------------------------------
+
+void appendUtf8(std::string& out, char32_t c) {
+  if (c < 0x80) {
+    out += char(c);
+  } else if (c < 0x800) {
+    out += char(0xC0 | (c >> 6));
+    out += char(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += char(0xE0 | (c >> 12));
+    out += char(0x80 | ((c >> 6) & 0x3F));
+    out += char(0x80 | (c & 0x3F));
+  } else {
+    out += char(0xF0 | (c >> 18));
+    out += char(0x80 | ((c >> 12) & 0x3F));
+    out += char(0x80 | ((c >> 6) & 0x3F));
+    out += char(0x80 | (c & 0x3F));
+  }
+}
+
+/// Consecutive glyphs of one face and size: one cairo text call.
+struct GlyphRun {
+  FontStyle style;
+  float size_px;
+  std::vector<cairo_glyph_t> glyphs;
+  std::string utf8;
+  std::vector<cairo_text_cluster_t> clusters;
+};
+
+std::vector<GlyphRun> glyphRuns(const FinishedLabel& label) {
+  std::vector<GlyphRun> runs;
+  for (const FinishedGlyph& g : label.glyphs) {
+    if (runs.empty() || runs.back().style != g.style || runs.back().size_px != g.size_px) {
+      runs.push_back({g.style, g.size_px, {}, {}, {}});
+    }
+    GlyphRun& run = runs.back();
+    run.glyphs.push_back({static_cast<unsigned long>(g.glyph), double(g.x), double(g.y)});
+    const std::size_t before = run.utf8.size();
+    appendUtf8(run.utf8, g.codepoint);
+    run.clusters.push_back({int(run.utf8.size() - before), 1});
+  }
+  return runs;
+}
+
+void selectFont(cairo_t* cr, CairoFonts& fonts, const GlyphRun& run) {
+  cairo_set_font_face(cr, fonts.faces[static_cast<std::size_t>(run.style)]);
+  cairo_set_font_size(cr, fonts.fonts->face(run.style).emSize(run.size_px));
+}
+
+// The halo (the glyphs grown by the halo radius: a stroke of twice its width along their
+// outlines) and the glyphs over it. Translucent text gets its halo filled as one group, so the
+// halo does not show through it.
+void drawLabel(cairo_t* cr, CairoFonts& fonts, const FinishedLabel& label) {
+  const std::vector<GlyphRun> runs = glyphRuns(label);
+  const float halo = label.halo_px;
+  if (halo > 0.0f && label.halo_color.a > 0.0f) {
+    cairo_new_path(cr);
+    for (const GlyphRun& run : runs) {
+      selectFont(cr, fonts, run);
+      cairo_glyph_path(cr, run.glyphs.data(), int(run.glyphs.size()));
+    }
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_line_width(cr, 2.0 * halo);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    if (label.color.a >= 1.0f) {
+      // The glyphs cover the inner half of the stroke and their inside: one stroke suffices.
+      setSource(cr, label.halo_color);
+      cairo_stroke(cr);
+    } else {
+      cairo_push_group(cr);
+      setSourceOpaque(cr, label.halo_color);
+      cairo_fill_preserve(cr);
+      cairo_stroke(cr);
+      cairo_pop_group_to_source(cr);
+      cairo_paint_with_alpha(cr, label.halo_color.a);
+    }
+  }
+  setSource(cr, label.color);
+  for (const GlyphRun& run : runs) {
+    selectFont(cr, fonts, run);
+    cairo_show_text_glyphs(cr, run.utf8.data(), int(run.utf8.size()), run.glyphs.data(),
+                           int(run.glyphs.size()), run.clusters.data(), int(run.clusters.size()),
+                           cairo_text_cluster_flags_t(0));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Solids and the depth-tested lines among them
+// ---------------------------------------------------------------------------------------------
+
+// A convex polygon grown by `delta` pixels on every side (edges moved outwards, corners
+// mitred up to 4 delta). Repeated corners are dropped first.
+std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points, float delta) {
+  std::vector<Eigen::Vector2f> p;
+  for (const Eigen::Vector2f& q : points) {
+    if (p.empty() || (q - p.back()).squaredNorm() > 1e-8f) p.push_back(q);
+  }
+  while (p.size() > 1 && (p.front() - p.back()).squaredNorm() <= 1e-8f) p.pop_back();
+  const std::size_t n = p.size();
+  if (n < 3) return p;
+  float area = 0;  // orientation: the outward normal of an edge is on the side away from it
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2f& a = p[i];
+    const Eigen::Vector2f& b = p[(i + 1) % n];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  const float sign = area >= 0 ? 1.0f : -1.0f;
+  std::vector<Eigen::Vector2f> normals(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2f e = (p[(i + 1) % n] - p[i]).normalized();
+    normals[i] = sign * Eigen::Vector2f(e.y(), -e.x());
+  }
+  std::vector<Eigen::Vector2f> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2f& n1 = normals[(i + n - 1) % n];
+    const Eigen::Vector2f& n2 = normals[i];
+    const float c = 1.0f + n1.dot(n2);
+    Eigen::Vector2f offset =
+        c > 1e-3f ? Eigen::Vector2f((n1 + n2) * (delta / c)) : Eigen::Vector2f(n2 * delta);
+    const float len = offset.norm();
+    if (len > 4.0f * delta) offset *= 4.0f * delta / len;
+    out[i] = p[i] + offset;
+  }
+  return out;
+}
+
+// Fills one face. An opaque face is grown by a third of a pixel, under the faces drawn after
+// it, which closes the anti-aliasing seams between neighbouring faces.
+void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
+  const bool opaque = poly.color.a >= 1.0f;
+  const std::vector<Eigen::Vector2f> points = opaque ? grown(poly.points, 0.33f) : poly.points;
+  if (points.size() < 3) return;
+  cairo_new_path(cr);
+  cairo_move_to(cr, points[0].x(), points[0].y());
+  for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr, points[i].x(), points[i].y());
+  cairo_close_path(cr);
+  if (poly.gradient) {
+    cairo_pattern_t* gradient =
+        cairo_pattern_create_linear(poly.from.x(), poly.from.y(), poly.to.x(), poly.to.y());
+    const Color& a = poly.from_color;
+    const Color& b = poly.to_color;
+    cairo_pattern_add_color_stop_rgba(gradient, 0, a.r, a.g, a.b, a.a);
+    cairo_pattern_add_color_stop_rgba(gradient, 1, b.r, b.g, b.b, b.a);
+    cairo_set_source(cr, gradient);
+    cairo_fill(cr);
+    cairo_pattern_destroy(gradient);
+  } else {
+    setSource(cr, poly.color);
+    cairo_fill(cr);
+  }
+}
+
+// The faces of the solids (in their back-to-front order) and the depth-tested polylines (grid,
+// traces) among them: a polyline goes before the first face nearer to the eye than its middle
+// point, so a grid behind the bodies stays under them, a trace in a body's plane passes under
+// the body's front and an ICR ray lifted towards the eye goes over it.
+void drawSolidsAndLines(cairo_t* cr, const DrawList& list) {
+  const std::vector<ShadedPolygon> polygons = shadedSolids(list);
+  const Eigen::Matrix4f view = list.camera.view();
+  std::vector<std::pair<std::size_t, std::size_t>> lines;  // (before polygon, polyline)
+  for (std::size_t i = 0; i < list.finished.polylines.size() && i < list.polylines.size(); ++i) {
+    const Polyline& line = list.polylines[i];
+    if (list.finished.polylines[i].on_top || line.points.empty()) continue;
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& p : line.points) centre += p;
+    const float depth = -(view * (centre / float(line.points.size())).homogeneous()).z();
+    std::size_t before = 0;
+    while (before < polygons.size() && !(polygons[before].depth < depth)) ++before;
+    lines.emplace_back(before, i);
+  }
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::size_t next = 0;
+  for (std::size_t k = 0; k <= polygons.size(); ++k) {
+    for (; next < lines.size() && lines[next].first == k; ++next) {
+      drawPolyline(cr, list.finished.polylines[lines[next].second]);
+    }
+    if (k < polygons.size()) fillPolygon(cr, polygons[k]);
+  }
+}
+
+cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(closure);
+  out->insert(out->end(), data, data + length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+
+}  // namespace
+
+const char* vectorFormatName(VectorFormat format) {
+  return format == VectorFormat::Svg ? "svg" : "pdf";
+}
+
+std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
+                                       const VectorOptions& options) {
+  // A list that has not been through the finishing pass is finished here, as a still.
+  std::optional<DrawList> finished_copy;
+  if (!unfinished_or_finished.finished.done) {
+    finished_copy = unfinished_or_finished;
+    finishPicture(*finished_copy);
+  }
+  const DrawList& list = finished_copy ? *finished_copy : unfinished_or_finished;
+  const FinishedPicture& fin = list.finished;
+  if (list.width < 1 || list.height < 1 || list.width > kMaxImageSize ||
+      list.height > kMaxImageSize) {
+    throw std::invalid_argument("vector: image size " + std::to_string(list.width) + " x " +
+                                std::to_string(list.height) + " is out of range (expected 1.." +
+                                std::to_string(kMaxImageSize) + " in each direction)");
+  }
+  if (!(list.scale > 0.0f) || !std::isfinite(list.scale)) {
+    throw std::invalid_argument("vector: draw list scale must be a positive number, got " +
+                                std::to_string(list.scale));
+  }
+  if (!(options.dpi > 0.0) || !std::isfinite(options.dpi)) {
+    throw std::invalid_argument("vector: dpi must be a positive number, got " +
+                                std::to_string(options.dpi));
+  }
+  CairoFonts* fonts = fin.labels.empty() ? nullptr : &cairoFonts();
+  std::vector<std::uint8_t> bytes;
+  const double points_per_px = 72.0 / options.dpi;
+  const double w_pt = list.width * points_per_px, h_pt = list.height * points_per_px;
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      options.format == VectorFormat::Svg
+          ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, w_pt, h_pt)
+          : cairo_pdf_surface_create_for_stream(appendBytes, &bytes, w_pt, h_pt));
+  if (options.format == VectorFormat::Svg) {
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+  } else {
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "kinviz");
+  }
+  {
+    std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
+    cairo_t* cr = context.get();
+    cairo_scale(cr, points_per_px, points_per_px);
+    cairo_font_options_t* font_options = cairo_font_options_create();
+    cairo_font_options_set_hint_style(font_options, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(font_options, CAIRO_HINT_METRICS_OFF);
+    cairo_set_font_options(cr, font_options);
+    cairo_font_options_destroy(font_options);
+
+    if (!list.transparent) {
+      setSource(cr, list.background);
+      cairo_rectangle(cr, 0, 0, list.width, list.height);
+      cairo_fill(cr);
+    }
+    // The order of the GL picture: solids with the depth-tested lines among them, then the
+    // lines drawn on top, arrows, markers, leader lines and labels.
+    drawSolidsAndLines(cr, list);
+    for (const ScreenPolyline& p : fin.polylines) {
+      if (p.on_top) drawPolyline(cr, p);
+    }
+    for (const ScreenArrow& a : fin.arrows) drawArrow(cr, a);
+    for (const ScreenMarker& m : fin.markers) drawMarker(cr, m);
+    for (const LeaderLine& l : fin.leaders) drawLeader(cr, l);
+    if (fonts) {
+      for (const FinishedLabel& label : fin.labels) drawLabel(cr, *fonts, label);
+    }
+    const cairo_status_t status = cairo_status(cr);
+    if (status != CAIRO_STATUS_SUCCESS) {
+      throw std::runtime_error(std::string("vector: cairo fails drawing: ") +
+                               cairo_status_to_string(status));
+    }
+  }
+  cairo_surface_finish(surface.get());
+  const cairo_status_t status = cairo_surface_status(surface.get());
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("vector: cairo fails writing the ") +
+                             vectorFormatName(options.format) + ": " +
+                             cairo_status_to_string(status));
+  }
+  return bytes;
+}
+
+}  // namespace kinviz::render
