@@ -6,6 +6,7 @@
 
 #include "kinematics/mobile_bases.hpp"
 #include "kinematics/scene.hpp"
+#include "kinematics/simulation.hpp"
 
 namespace kinviz {
 
@@ -46,6 +47,7 @@ void evaluateCoordinates(const Model& model, Data& data, double t) {
       case MotionKind::Solved:
         break;
       case MotionKind::Linked:
+      case MotionKind::Simulated:
         break;
     }
   }
@@ -57,6 +59,8 @@ void evaluateCoordinates(const Model& model, Data& data, double t) {
         c.link.base >= 0 ? signals[c.link.base][c.link.signal] : data.q[c.link.coordinate];
     data.q[i] = c.link.scale * src + Jet::constant(c.link.offset);
   }
+  // Simulated coordinates last of all: the dynamics need every prescribed one.
+  if (hasSimulation(model)) simulateCoordinates(model, data, t);
   for (std::size_t i = 0; i < model.coordinates.size(); ++i) {
     if (model.coordinates[i].kind != MotionKind::Solved && !isFinite(data.q[i]))
       notFinite(model, model.coordinates[i], data.q[i], t);
