@@ -6,7 +6,7 @@
 #include <map>
 #include <utility>
 
-#include "render/gl_meshes.hpp"
+#include "render/unit_meshes.hpp"
 #include "render/msaa_regions.hpp"
 #include "render/polygon_depth_order.hpp"
 #include "render/screen_geometry.hpp"
