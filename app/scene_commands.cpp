@@ -243,8 +243,8 @@ int runEval(const std::vector<std::string>& words) {
                << jsonVec(pos(icr.I_r_OC)) << "}";
         } else if (i > 0) {
           const ScrewAxis ax = screwAxis(s);
-          os << ",\n      \"screw_axis\": {\"pure_translation\": "
-             << (ax.pure_translation ? "true" : "false")
+          os << ",\n      \"screw_axis\": {\"at_rest\": " << (ax.at_rest ? "true" : "false")
+             << ", \"pure_translation\": " << (ax.pure_translation ? "true" : "false")
              << ", \"point\": " << jsonVec(pos(ax.I_r_OA))
              << ", \"direction\": " << jsonVec(R_FI * ax.direction)
              << ", \"pitch\": " << num(ax.pitch) << "}";

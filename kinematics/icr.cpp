@@ -37,13 +37,16 @@ Icr relativeIcr(const NodeState& i, const NodeState& j) {
 
 ScrewAxis screwAxis(const NodeState& s) {
   ScrewAxis axis;
-  const double w = s.I_omega_IN.norm();
+  const double w = s.I_omega_IN.norm(), v = s.I_v_N.norm();
   axis.angular_speed = w;
-  if (w <= kIcrOmegaEpsilon) {
+  axis.I_r_OA = s.I_r_ON;
+  if (w == 0.0 && v == 0.0) {
+    axis.at_rest = true;
+    return axis;
+  }
+  if (w * (s.I_r_ON.norm() + 1.0) <= kIcrRelativeTolerance * v) {
     axis.pure_translation = true;
-    axis.I_r_OA = s.I_r_ON;
-    const double v = s.I_v_N.norm();
-    axis.direction = v > 0.0 ? Eigen::Vector3d(s.I_v_N / v) : Eigen::Vector3d::Zero();
+    axis.direction = s.I_v_N / v;
     return axis;
   }
   axis.direction = s.I_omega_IN / w;

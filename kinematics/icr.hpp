@@ -20,12 +20,10 @@ struct Icr {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< at infinity: unit, perpendicular to v
 };
 
-/// Angular speeds below this (rad/s) count as zero for the screw axis: a pure translation.
-inline constexpr double kIcrOmegaEpsilon = 1e-9;
-
-/// The planar ICR is at infinity when it would lie farther from P than 1e12 times the scene
-/// scale |r_P| + 1 m: |omega| (|r_P| + 1 m) <= 1e-12 |v_P|. The test scales with the velocities,
-/// so a slowly turning body (5e-10 rad/s about a fixed pivot) still has its ICR at the pivot.
+/// The planar ICR is at infinity (and a screw motion a pure translation) when it would lie farther
+/// from P than 1e12 times the scene scale |r_P| + 1 m: |omega| (|r_P| + 1 m) <= 1e-12 |v_P|. The
+/// test scales with the velocities, so a slowly turning body (5e-10 rad/s about a fixed pivot)
+/// still has its ICR at the pivot.
 inline constexpr double kIcrRelativeTolerance = 1e-12;
 
 /// ICR of a body in planar motion from one of its points: r_ICR = r_P + (omega x v_P) / |omega|^2.
@@ -39,8 +37,10 @@ Icr planarIcr(const NodeState& state);
 Icr relativeIcr(const NodeState& i, const NodeState& j);
 
 /// Instantaneous screw axis of a spatial motion: the points P + (omega x v_P) / |omega|^2 + s
-/// omega, pitch h = omega . v_P / |omega|^2. pure_translation when omega = 0 (direction = v / |v|).
+/// omega, pitch h = omega . v_P / |omega|^2. pure_translation when omega vanishes relative to v
+/// (kIcrRelativeTolerance; direction = v / |v|); at_rest when omega = 0 and v = 0 (no axis).
 struct ScrewAxis {
+  bool at_rest = false;
   bool pure_translation = false;
   Eigen::Vector3d I_r_OA = Eigen::Vector3d::Zero();  ///< a point on the axis
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();

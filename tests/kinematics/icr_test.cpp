@@ -114,7 +114,16 @@ TEST(Icr, ScrewAxisOfAConstructedScrewMotion) {
   sliding.I_v_N = Eigen::Vector3d(0, 0, 2);
   const ScrewAxis t = screwAxis(sliding);
   EXPECT_TRUE(t.pure_translation);
+  EXPECT_FALSE(t.at_rest);
   EXPECT_EIGEN_NEAR(t.direction, Eigen::Vector3d::UnitZ(), 0.0);
+  // A slow turn is still a screw motion; no motion at all is rest, not a translation.
+  NodeState slow;
+  slow.I_omega_IN = Eigen::Vector3d(0, 0, 5e-10);
+  EXPECT_FALSE(screwAxis(slow).pure_translation);
+  EXPECT_FALSE(screwAxis(slow).at_rest);
+  const ScrewAxis rest = screwAxis(NodeState{});
+  EXPECT_TRUE(rest.at_rest);
+  EXPECT_FALSE(rest.pure_translation);
 }
 
 TEST(Icr, RollingWheelCentrodesAreGroundLineAndRim) {
