@@ -1,7 +1,7 @@
 # A pendulum swinging by itself: the angle is not scripted but follows the equation of motion
 # I_O theta'' = -m g l cos(theta) from its initial value and rate (forward dynamics, RK4 with a
 # 1 ms step). A uniform rod of mass m_rod and length l carries a bob of mass m_bob at its end;
-# theta is measured from e1, so the pendulum hangs at theta = -pi/2.
+# theta is measured from e1, so the pendulum hangs at theta = -90 deg; it starts at -40 deg.
 name: pendulum
 title: Pendulum (forward dynamics)
 description: A pendulum released at 50 degrees from the vertical swings under gravity alone
@@ -19,7 +19,7 @@ frames:
       type: revolute
       axis: z
       coordinate: theta
-      motion: {simulate: -pi/2 + 50 deg, rate: 0}
+      motion: {simulate: -40 deg, rate: 0}
 points:
   - {name: O, frame: I}
   - {name: B, frame: P, position: [l, 0, 0]}

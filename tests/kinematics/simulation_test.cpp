@@ -55,7 +55,7 @@ TEST(Simulation, UnforcedExamplesConserveEnergy) {
       evaluate(s.model, data, t);
       worst = std::max(worst, std::abs(mechanicalEnergy(s.model, data).total() - E0));
     }
-    EXPECT_LT(worst, 5e-8 * std::abs(E0)) << name;  // measured: 1.4e-12 and 1.2e-8
+    EXPECT_LT(worst, 5e-8 * std::abs(E0)) << name;  // measured: 1e-13 and 1.2e-8
   }
 }
 
