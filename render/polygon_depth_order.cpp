@@ -46,6 +46,8 @@ struct Node {
 void split(const WorldPolygon& poly, const std::vector<double>& d, double eps, WorldPolygon& front,
            WorldPolygon& back) {
   front.tag = back.tag = poly.tag;
+  front.group = back.group = poly.group;
+  front.layer = back.layer = poly.layer;
   const std::size_t k = poly.points.size();
   const bool flags = poly.inner_edge.size() == k;
   enum { F, B, On };
@@ -108,6 +110,16 @@ std::vector<WorldPolygon> depthOrder(std::vector<WorldPolygon> polygons, const C
   while (!work.empty()) {
     auto [index, list] = std::move(work.back());
     work.pop_back();
+    const std::size_t group = list.front().group;
+    if (std::all_of(list.begin(), list.end(),
+                    [&](const WorldPolygon& p) { return p.group == group; })) {
+      // A leaf: one group, drawn by layer (the node's plane and children stay unused).
+      std::stable_sort(list.begin(), list.end(), [](const WorldPolygon& a, const WorldPolygon& b) {
+        return a.layer < b.layer;
+      });
+      nodes[std::size_t(index)].here = std::move(list);
+      continue;
+    }
     Node node;
     node.plane = planeOf(list.front()).first;
     std::vector<WorldPolygon> front, back;

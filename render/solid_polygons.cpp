@@ -381,6 +381,8 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
       poly.points.reserve(c.size());
       for (const std::uint32_t k : c) poly.points.push_back(world[k]);
       poly.tag = attributes.size();
+      poly.group = index;  // each solid is convex: its faces and its hull's need no cuts
+      poly.layer = hull ? 0 : 1;
       attributes.push_back(a);
       faces.push_back(std::move(poly));
     }

@@ -12,9 +12,11 @@ namespace {
 // A square of half size h in the plane through `centre` spanned by u and v.
 WorldPolygon square(const Eigen::Vector3f& centre, const Eigen::Vector3f& u,
                     const Eigen::Vector3f& v, float h, std::size_t tag) {
-  return {{centre - h * u - h * v, centre + h * u - h * v, centre + h * u + h * v,
-           centre - h * u + h * v},
-          tag};
+  WorldPolygon p{{centre - h * u - h * v, centre + h * u - h * v, centre + h * u + h * v,
+                  centre - h * u + h * v},
+                 tag};
+  p.group = tag;  // a group of its own
+  return p;
 }
 
 // The distance from the eye along the view direction where the ray through the point
@@ -154,6 +156,32 @@ TEST(DepthOrder, CutsKeepEdgeFlagsAndMarkTheCutInner) {
     }
   }
   EXPECT_EQ(inner, 2);  // one square is cut in two: each piece has the cut as an edge
+}
+
+TEST(DepthOrder, OneGroupGoesByLayerWithoutCuts) {
+  // The crossing squares of the first test as one group: by layer, uncut.
+  const Eigen::Vector3f y = Eigen::Vector3f::UnitY();
+  WorldPolygon a = square({0, 0, 0}, Eigen::Vector3f(1, 0, 0.5f).normalized(), y, 1.0f, 0);
+  WorldPolygon b = square({0, 0, 0}, Eigen::Vector3f(1, 0, -0.5f).normalized(), y, 1.0f, 1);
+  a.group = b.group = 5;
+  a.layer = 1;
+  b.layer = 0;
+  const std::vector<WorldPolygon> ordered = depthOrder({a, b}, topCamera());
+  ASSERT_EQ(ordered.size(), 2u);
+  EXPECT_EQ(ordered[0].tag, 1u);
+  EXPECT_EQ(ordered[1].tag, 0u);
+}
+
+TEST(DepthOrder, PiecesOfACutPolygonKeepItsGroupAndLayer) {
+  const Eigen::Vector3f y = Eigen::Vector3f::UnitY();
+  WorldPolygon a = square({0, 0, 0}, Eigen::Vector3f(1, 0, 0.5f).normalized(), y, 1.0f, 0);
+  WorldPolygon b = square({0, 0, 0}, Eigen::Vector3f(1, 0, -0.5f).normalized(), y, 1.0f, 1);
+  a.group = 7, a.layer = 3;
+  b.group = 9, b.layer = 4;
+  for (const WorldPolygon& p : depthOrder({a, b}, topCamera())) {
+    EXPECT_EQ(p.group, p.tag == 0 ? 7u : 9u);
+    EXPECT_EQ(p.layer, p.tag == 0 ? 3 : 4);
+  }
 }
 
 TEST(DepthOrder, DegeneratePolygonsAreDropped) {
