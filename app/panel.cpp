@@ -288,27 +288,11 @@ bool drawViewTab(const Scene& scene, PanelState& state) {
   PanelChanges ch;
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) {
     render::Layers& L = state.view.layers;
-    struct Item {
-      const char* label;
-      const char* name;
-      bool* value;
-    };
-    const Item items[] = {{"frames", "frames", &L.frames},
-                          {"labels", "labels", &L.labels},
-                          {"position vectors", "vectors", &L.vectors},
-                          {"velocity", "velocity", &L.velocity},
-                          {"acceleration", "acceleration", &L.acceleration},
-                          {"angular velocity", "angular_velocity", &L.angular_velocity},
-                          {"traces", "traces", &L.traces},
-                          {"ICR", "icr", &L.icr},
-                          {"centrodes", "centrodes", &L.centrodes},
-                          {"grid", "grid", &L.grid},
-                          {"bodies", "bodies", &L.bodies},
-                          {"legend", "legend", &L.legend}};
     int k = 0;
-    for (const Item& it : items) {
-      if (k % 2 == 1) ImGui::SameLine(kPanelWidth * 0.5f);
-      if (checkbox(state, it.label, std::string("layer.") + it.name, *it.value)) ch.view = true;
+    for (const render::LayerInfo& it : render::layerTable()) {
+      // Three to a row, so the panel's lower sections stay in view.
+      if (k % 3 != 0) ImGui::SameLine(kPanelWidth * float(k % 3) / 3.0f);
+      if (checkbox(state, it.label, std::string("layer.") + it.name, L.*it.member)) ch.view = true;
       ++k;
     }
   }

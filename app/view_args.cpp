@@ -9,19 +9,8 @@ namespace kinviz {
 namespace {
 
 bool* layerFlag(render::Layers& layers, const std::string& name) {
-  if (name == "bodies") return &layers.bodies;
-  if (name == "frames") return &layers.frames;
-  if (name == "labels") return &layers.labels;
-  if (name == "points") return &layers.points;
-  if (name == "vectors") return &layers.vectors;
-  if (name == "velocity") return &layers.velocity;
-  if (name == "acceleration") return &layers.acceleration;
-  if (name == "angular_velocity") return &layers.angular_velocity;
-  if (name == "traces") return &layers.traces;
-  if (name == "icr") return &layers.icr;
-  if (name == "centrodes") return &layers.centrodes;
-  if (name == "grid") return &layers.grid;
-  if (name == "legend") return &layers.legend;
+  for (const render::LayerInfo& l : render::layerTable())
+    if (name == l.name) return &(layers.*l.member);
   return nullptr;
 }
 
@@ -62,16 +51,19 @@ double positive(const Args& args, const std::string& option) {
 }  // namespace
 
 const std::vector<std::string>& layerNames() {
-  static const std::vector<std::string> names = {
-      "bodies",           "frames", "labels", "points",    "vectors", "velocity", "acceleration",
-      "angular_velocity", "traces", "icr",    "centrodes", "grid",    "legend"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const render::LayerInfo& l : render::layerTable()) n.push_back(l.name);
+    return n;
+  }();
   return names;
 }
 
 void declareViewOptions(Args& args) {
-  args.option("hide",
-              "layers to leave out, comma-separated: bodies,frames,labels,points,vectors,"
-              "velocity,acceleration,angular_velocity,traces,icr,centrodes,grid,legend")
+  std::string hide_help = "layers to leave out, comma-separated: ";
+  for (const std::string& n : layerNames())
+    hide_help += (&n == &layerNames().front() ? "" : ",") + n;
+  args.option("hide", hide_help)
       .option("velocity-scale", "multiplies the scene's velocity arrow scale (default 1)")
       .option("acceleration-scale", "multiplies the scene's acceleration arrow scale (default 1)")
       .option("angular-velocity-scale",

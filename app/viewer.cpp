@@ -339,12 +339,8 @@ std::string ViewerCore::stateDump() const {
      << "loop=" << state_.loop << "\n"
      << "frames=" << frames_ << "\n"
      << "size=" << options_.width << "x" << options_.height << "\n";
-  const bool* flags[] = {&L.bodies,  &L.frames,   &L.labels,       &L.points,
-                         &L.vectors, &L.velocity, &L.acceleration, &L.angular_velocity,
-                         &L.traces,  &L.icr,      &L.centrodes,    &L.grid,
-                         &L.legend};
-  for (std::size_t i = 0; i < layerNames().size(); ++i)
-    os << "layer." << layerNames()[i] << "=" << *flags[i] << "\n";
+  for (const render::LayerInfo& l : render::layerTable())
+    os << "layer." << l.name << "=" << L.*l.member << "\n";
   os << "orbit=" << exactNumber(state_.view.orbit_azimuth_deg) << ","
      << exactNumber(state_.view.orbit_elevation_deg) << "\n"
      << "zoom=" << exactNumber(state_.view.zoom) << "\n"

@@ -31,6 +31,19 @@ struct Layers {
   bool legend = true;
 };
 
+/// One layer of a picture: its name (for --hide, the viewer's state), the Layers member that
+/// switches it, its label in the viewer's panel and what it shows.
+struct LayerInfo {
+  const char* name;
+  bool Layers::*member;
+  const char* label;
+  const char* description;
+};
+
+/// Every layer, in a fixed order: the one table the command line, the viewer's panel and its
+/// state dump use.
+const std::vector<LayerInfo>& layerTable();
+
 /// Picture options that do not come from the scene.
 struct ViewOptions {
   int width = 1280;

@@ -95,6 +95,18 @@ TEST(PanelGl, VelocityCheckboxTurnsTheLayerOffAndItsArrowsDisappear) {
   EXPECT_GT(countColour(core.image(), 0xe0, 0x7b, 0x00, 40, sceneWidth()), 150);
 }
 
+// Every layer of the one layer table has its checkbox (points was missing once).
+TEST(PanelGl, EveryLayerHasACheckboxAndPointsTurnsThePointsOff) {
+  ViewerCore core(smallViewer());
+  core.frame(1.0 / 60);
+  for (const render::LayerInfo& l : render::layerTable())
+    EXPECT_TRUE(core.state().widgets.count(std::string("layer.") + l.name)) << l.name;
+  ASSERT_TRUE(core.state().view.layers.points);
+  click(core, "layer.points");
+  EXPECT_FALSE(core.state().view.layers.points);
+  EXPECT_TRUE(core.state().view.layers.frames) << "only the clicked layer changes";
+}
+
 TEST(PanelGl, PanelPixelsArePresentInTheFrame) {
   ViewerCore core(smallViewer());
   core.frame(1.0 / 60);
