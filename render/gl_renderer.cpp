@@ -15,6 +15,7 @@
 #include "render/font.hpp"
 #include "render/gl_glyph_atlas.hpp"
 #include "render/gl_loader.hpp"
+#include "render/gl_screen_vertices.hpp"
 #include "render/gl_shader_sources.hpp"
 #include "render/picture.hpp"
 #include "render/screen_geometry.hpp"
@@ -32,19 +33,6 @@ constexpr int kMaxImageSize = 8192;
 // Helpers
 // ---------------------------------------------------------------------------------------------
 
-// One fragment shader per kind (llvmpipe runs every branch of an uber-shader).
-enum Kind { kLine = 0, kArrow = 1, kMarker = 2, kGlyph = 3 };
-constexpr int kKinds = 4;
-
-/// One vertex of the screen-space items (20 floats).
-struct ScreenVertex {
-  float position[4];  // px x, px y, NDC depth, kind
-  float color[4];
-  float a[4];
-  float b[4];
-  float c[4];
-};
-
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -53,10 +41,6 @@ std::string hex(unsigned v) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%04x", v);
   return buf;
-}
-
-void setColor(float dst[4], const Color& c) {
-  dst[0] = c.r, dst[1] = c.g, dst[2] = c.b, dst[3] = c.a;
 }
 
 }  // namespace
@@ -75,16 +59,11 @@ struct GlRenderer::Impl {
   RenderTimings timings;
 
   GLuint mesh_program = 0;
-  std::array<GLuint, kKinds> screen_programs{};
+  std::array<GLuint, kScreenKinds> screen_programs{};
   struct {
     GLint model, view_proj, normal_matrix, color, light_dir, ambient, eye, view_dir, ortho, mode;
   } mu{};
-  std::array<GLint, kKinds> su_viewport{}, su_atlas{};
-  struct Batch {
-    Kind kind;
-    std::size_t first, count;
-  };
-  std::vector<Batch> batches;  // consecutive vertex ranges of one kind, in drawing order
+  std::array<GLint, kScreenKinds> su_viewport{}, su_atlas{};
 
   GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0;
   struct Range {
@@ -98,7 +77,7 @@ struct GlRenderer::Impl {
 
   GLuint screen_vao = 0, screen_vbo = 0;
   std::size_t screen_capacity = 0;  // vertices
-  std::vector<ScreenVertex> verts;
+  ScreenVertices screen;            // this frame's screen-space vertices (gl_screen_vertices.hpp)
 
   int fb_width = 0, fb_height = 0;
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
@@ -211,8 +190,8 @@ struct GlRenderer::Impl {
     const auto m = [&](const char* n) { return gl.GetUniformLocation(mesh_program, n); };
     mu = {m("uModel"),   m("uViewProj"), m("uNormalMatrix"), m("uColor"), m("uLightDir"),
           m("uAmbient"), m("uEye"),      m("uViewDir"),      m("uOrtho"), m("uMode")};
-    const char* names[kKinds] = {"line", "arrow", "marker", "glyph"};
-    for (int k = 0; k < kKinds; ++k) {
+    const char* names[kScreenKinds] = {"line", "arrow", "marker", "glyph"};
+    for (int k = 0; k < kScreenKinds; ++k) {
       const std::string fragment =
           "#version 330 core\n#define KIND " + std::to_string(k) + "\n" + screen_fragment;
       screen_programs[k] = link(screen_vertex.c_str(), fragment.c_str(), names[k]);
@@ -343,151 +322,6 @@ struct GlRenderer::Impl {
     fb_height = height;
   }
 
-  ScreenVertex vertex(const Eigen::Vector2f& px, float depth, Kind kind, const Color& color) const {
-    ScreenVertex v{};
-    v.position[0] = px.x(), v.position[1] = px.y(), v.position[2] = depth;
-    v.position[3] = float(kind);
-    setColor(v.color, color);
-    return v;
-  }
-
-  // Two triangles from four corners (in order around the quad).
-  void quad(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c,
-            const ScreenVertex& d) {
-    verts.insert(verts.end(), {a, b, c, a, c, d});
-  }
-
-  // --- polylines -----------------------------------------------------------------------------
-
-  void addPolyline(const ScreenPolyline& line) {
-    const float hw = line.half_width;
-    if (!(hw > 0.0f)) return;
-    const float total = line.length;
-    const float dash = line.dash_px;
-    const float hwf = hw + 1.0f;  // geometry reaches one pixel beyond the edge for the ramp
-    for (const ScreenPolyline::Run& run : line.runs) {
-      if (run.px.size() < 2) continue;
-      const std::size_t n = run.px.size();
-      std::vector<Eigen::Vector2f> normals(n - 1);
-      for (std::size_t i = 0; i + 1 < n; ++i) {
-        const Eigen::Vector2f d = (run.px[i + 1] - run.px[i]).normalized();
-        normals[i] = {-d.y(), d.x()};
-      }
-      std::vector<ScreenVertex> left(n), right(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        Eigen::Vector2f offset;
-        float across = hwf;
-        if (i == 0 || i == n - 1) {
-          offset = normals[i == 0 ? 0 : n - 2] * hwf;
-        } else {
-          const Eigen::Vector2f sum = normals[i - 1] + normals[i];
-          if (sum.norm() < 1e-3f) {
-            offset = normals[i] * hwf;
-          } else {
-            const Eigen::Vector2f m = sum.normalized();
-            float len = hwf / std::max(m.dot(normals[i]), 1e-3f);
-            const float limit = 2.5f * hwf;  // miter limit: beyond it the corner is cut
-            if (len > limit) {
-              across = hwf * limit / len;
-              len = limit;
-            }
-            offset = m * len;
-          }
-        }
-        const float along = run.along[i];
-        Color c = line.color;
-        if (line.fade) c.a *= total > 0 ? along / total : 1.0f;
-        for (int side = 0; side < 2; ++side) {
-          const float sgn = side == 0 ? 1.0f : -1.0f;
-          ScreenVertex v = vertex(run.px[i] + sgn * offset, run.depth[i], kLine, c);
-          v.a[0] = sgn * across;
-          v.a[1] = along;
-          v.b[0] = hw;
-          v.b[1] = dash;
-          (side == 0 ? left : right)[i] = v;
-        }
-      }
-      for (std::size_t i = 0; i + 1 < n; ++i) quad(left[i], left[i + 1], right[i + 1], right[i]);
-    }
-  }
-
-  // --- arrows --------------------------------------------------------------------------------
-
-  void addArrow(const ScreenArrow& arrow) {
-    if (!arrow.visible) return;
-    const float L = arrow.length, sw = arrow.shaft_half_width, hl = arrow.head_length,
-                hw = arrow.head_half_width, outline = arrow.outline_px;
-    const Eigen::Vector2f e = arrow.dir, nrm{-e.y(), e.x()};
-    const float pad = outline + 1.5f;
-    const float ext = std::max(hw, sw) + pad;
-    ScreenVertex base = vertex({0, 0}, 0, kArrow, arrow.fill);
-    base.a[2] = arrow.heads > 1 ? 1.0f : 0.0f;
-    base.a[3] = outline;
-    base.b[0] = L, base.b[1] = sw, base.b[2] = hl, base.b[3] = hw;
-    setColor(base.c, arrow.outline_color);
-    const auto corner = [&](float u, float v) {
-      ScreenVertex c = base;
-      const Eigen::Vector2f p = arrow.tail + u * e + v * nrm;
-      c.position[0] = p.x(), c.position[1] = p.y();
-      c.a[0] = u, c.a[1] = v;
-      return c;
-    };
-    quad(corner(-pad, -ext), corner(L + pad, -ext), corner(L + pad, ext), corner(-pad, ext));
-  }
-
-  // --- markers -------------------------------------------------------------------------------
-
-  void addMarker(const ScreenMarker& marker) {
-    if (!marker.visible) return;
-    const float R = marker.radius, lw = marker.line_half_width, outline = marker.outline_px;
-    const float ext = 1.3f * R + lw + outline + 1.5f;
-    const Eigen::Vector2f& centre = marker.centre;
-    ScreenVertex base = vertex(centre, 0, kMarker, marker.fill);
-    base.b[0] = R;
-    base.b[1] = float(static_cast<int>(marker.shape));
-    base.b[2] = lw;
-    base.b[3] = outline;
-    setColor(base.c, marker.outline_color);
-    const auto corner = [&](float x, float y) {
-      ScreenVertex c = base;
-      c.position[0] = centre.x() + x, c.position[1] = centre.y() + y;
-      c.a[0] = x, c.a[1] = y;
-      return c;
-    };
-    quad(corner(-ext, -ext), corner(ext, -ext), corner(ext, ext), corner(-ext, ext));
-  }
-
-  // --- text ----------------------------------------------------------------------------------
-
-  // A finished label: its halo pass, then its glyphs, at the pen positions the finishing pass
-  // gave them.
-  void addLabel(const FinishedLabel& label) {
-    const float halo = label.halo_px;
-    for (int pass = halo > 0.0f ? 0 : 1; pass < 2; ++pass) {
-      const Color& color = pass == 0 ? label.halo_color : label.color;
-      for (const FinishedGlyph& pg : label.glyphs) {
-        const AtlasGlyph& ag = atlas->glyph(*fonts, pg.style, pg.glyph);
-        if (ag.width <= 0) continue;
-        const float k = pg.size_px / GlGlyphAtlas::kGlyphPx;
-        const float x0 = pg.x + ag.x_offset * k;
-        const float y0 = pg.y + ag.y_offset * k;
-        const float x1 = x0 + ag.width * k, y1 = y0 + ag.height * k;
-        ScreenVertex base = vertex({0, 0}, 0, kGlyph, color);
-        base.b[0] = k;
-        base.b[1] = pass == 0 ? halo : 0.0f;
-        base.b[2] = 128.0f / float(GlGlyphAtlas::kPadding);
-        const auto corner = [&](float x, float y, float u, float v) {
-          ScreenVertex c = base;
-          c.position[0] = x, c.position[1] = y;
-          c.a[0] = u, c.a[1] = v;
-          return c;
-        };
-        quad(corner(x0, y0, ag.u0, ag.v0), corner(x1, y0, ag.u1, ag.v0),
-             corner(x1, y1, ag.u1, ag.v1), corner(x0, y1, ag.u0, ag.v1));
-      }
-    }
-  }
-
   // --- meshes --------------------------------------------------------------------------------
 
   struct MeshDraw {
@@ -599,25 +433,21 @@ struct GlRenderer::Impl {
 
   // --- frame ---------------------------------------------------------------------------------
 
-  // Records that the vertices added since the last batch are of `kind`.
-  void closeBatch(Kind kind) {
-    const std::size_t first = batches.empty() ? 0 : batches.back().first + batches.back().count;
-    if (verts.size() > first) batches.push_back({kind, first, verts.size() - first});
-  }
-
   // Draws the batches whose vertices lie in [begin, end).
   void drawBatches(std::size_t begin, std::size_t end) {
-    for (const Batch& b : batches) {
+    for (const ScreenBatch& b : screen.batches) {
       if (b.first < begin || b.first >= end) continue;
-      gl.UseProgram(screen_programs[b.kind]);
-      gl.Uniform2f(su_viewport[b.kind], float(width), float(height));
-      if (b.kind == kGlyph) gl.Uniform1i(su_atlas[b.kind], 0);
+      const std::size_t k = std::size_t(b.kind);
+      gl.UseProgram(screen_programs[k]);
+      gl.Uniform2f(su_viewport[k], float(width), float(height));
+      if (b.kind == ScreenKind::Glyph) gl.Uniform1i(su_atlas[k], 0);
       gl.DrawArrays(GL_TRIANGLES, GLint(b.first), GLsizei(b.count));
     }
   }
 
   void uploadScreenVertices() {
     gl.BindBuffer(GL_ARRAY_BUFFER, screen_vbo);
+    const std::vector<ScreenVertex>& verts = screen.verts;
     if (verts.size() > screen_capacity) {
       while (screen_capacity < verts.size()) screen_capacity *= 2;
       gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(screen_capacity * sizeof(ScreenVertex)), nullptr,
@@ -663,40 +493,32 @@ struct GlRenderer::Impl {
     const Eigen::Matrix4f gl_view_proj = flip * view_proj;
 
     // Screen-space geometry: depth-tested polylines first, then everything drawn on top.
-    verts.clear();
-    batches.clear();
+    screen.clear();
     for (const ScreenPolyline& p : fin.polylines) {
-      if (!p.on_top) addPolyline(p);
+      if (!p.on_top) screen.addPolyline(p);
     }
-    closeBatch(kLine);
-    const std::size_t depth_tested = verts.size();
+    screen.closeBatch(ScreenKind::Line);
+    const std::size_t depth_tested = screen.verts.size();
     for (const ScreenPolyline& p : fin.polylines) {
-      if (p.on_top) addPolyline(p);
+      if (p.on_top) screen.addPolyline(p);
     }
-    closeBatch(kLine);
-    for (const ScreenArrow& a : fin.arrows) addArrow(a);
-    closeBatch(kArrow);
-    for (const ScreenMarker& m : fin.markers) addMarker(m);
-    closeBatch(kMarker);
-    for (const LeaderLine& l : fin.leaders) {
-      ScreenPolyline line;
-      line.half_width = l.half_width;
-      line.color = l.color;
-      line.length = (l.to - l.from).norm();
-      line.runs.push_back({{l.from, l.to}, {0.0f, 0.0f}, {0.0f, line.length}});
-      addPolyline(line);
-    }
-    closeBatch(kLine);
-    const std::size_t before_text = verts.size();
+    screen.closeBatch(ScreenKind::Line);
+    for (const ScreenArrow& a : fin.arrows) screen.addArrow(a);
+    screen.closeBatch(ScreenKind::Arrow);
+    for (const ScreenMarker& m : fin.markers) screen.addMarker(m);
+    screen.closeBatch(ScreenKind::Marker);
+    for (const LeaderLine& l : fin.leaders) screen.addLeader(l);
+    screen.closeBatch(ScreenKind::Line);
+    const std::size_t before_text = screen.verts.size();
     const auto addTexts = [&] {
-      for (const FinishedLabel& label : fin.labels) addLabel(label);
+      for (const FinishedLabel& label : fin.labels) screen.addLabel(label, *atlas, *fonts);
     };
     atlas->beginFrame();
     try {
       addTexts();
     } catch (const AtlasFull&) {
       atlas->reset();
-      verts.resize(before_text);
+      screen.truncate(before_text);
       try {
         addTexts();
       } catch (const AtlasFull&) {
@@ -705,7 +527,7 @@ struct GlRenderer::Impl {
             "atlas holds");
       }
     }
-    closeBatch(kGlyph);
+    screen.closeBatch(ScreenKind::Glyph);
     atlas->upload();
 
     const Color& bg = list.background;
@@ -790,7 +612,7 @@ struct GlRenderer::Impl {
     // Everything drawn on top (on_top lines, arrows over the solids, markers, labels).
     screenState();
     gl.Disable(GL_DEPTH_TEST);
-    drawBatches(depth_tested, verts.size());
+    drawBatches(depth_tested, screen.verts.size());
     gl.DepthMask(GL_TRUE);
     translucent_meshes.clear();
 
