@@ -17,6 +17,7 @@
 #include "render/gl_loader.hpp"
 #include "render/gl_screen_vertices.hpp"
 #include "render/gl_shader_sources.hpp"
+#include "render/gl_solid_pass.hpp"
 #include "render/picture.hpp"
 #include "render/screen_geometry.hpp"
 #include "render/unit_meshes.hpp"
@@ -58,22 +59,10 @@ struct GlRenderer::Impl {
   std::vector<std::string> warnings;
   RenderTimings timings;
 
-  GLuint mesh_program = 0;
   std::array<GLuint, kScreenKinds> screen_programs{};
-  struct {
-    GLint model, view_proj, normal_matrix, color, light_dir, ambient, eye, view_dir, ortho, mode;
-  } mu{};
   std::array<GLint, kScreenKinds> su_viewport{}, su_atlas{};
 
-  GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0;
-  struct Range {
-    GLsizei count = 0;
-    std::size_t offset = 0;  // bytes into the index buffer
-  };
-  static constexpr std::size_t kDetails = kRoundSegments.size();
-  Range box_range;
-  // Cylinder, sphere, cone (Shape order without box and capsule), one range per detail level.
-  std::array<std::array<Range, kDetails>, 3> round_ranges{};
+  std::unique_ptr<GlSolidPass> solids;  // the shaded solids (gl_solid_pass.hpp)
 
   GLuint screen_vao = 0, screen_vbo = 0;
   std::size_t screen_capacity = 0;  // vertices
@@ -112,7 +101,6 @@ struct GlRenderer::Impl {
       samples = std::max(1, int(max_samples));
     }
     createPrograms();
-    createMeshes();
     createScreenBuffers();
     atlas = std::make_unique<GlGlyphAtlas>(gl);
     checkGl("initialisation");
@@ -123,14 +111,13 @@ struct GlRenderer::Impl {
       context.makeCurrent();
     } catch (const GlError&) {
       if (atlas) atlas->abandon();
+      if (solids) solids->abandon();
       return;  // the context is gone; its objects went with it
     }
-    gl.DeleteProgram(mesh_program);
+    solids.reset();
     for (const GLuint p : screen_programs) gl.DeleteProgram(p);
-    gl.DeleteVertexArrays(1, &mesh_vao);
     gl.DeleteVertexArrays(1, &screen_vao);
-    const GLuint buffers[] = {mesh_vbo, mesh_ibo, screen_vbo};
-    gl.DeleteBuffers(3, buffers);
+    gl.DeleteBuffers(1, &screen_vbo);
     atlas.reset();
     deleteFramebuffers();
   }
@@ -186,10 +173,8 @@ struct GlRenderer::Impl {
     const std::string mesh_fragment(glShaderSource("mesh_fragment"));
     const std::string screen_vertex(glShaderSource("screen_vertex"));
     const std::string screen_fragment(glShaderSource("screen_fragment"));
-    mesh_program = link(mesh_vertex.c_str(), mesh_fragment.c_str(), "mesh");
-    const auto m = [&](const char* n) { return gl.GetUniformLocation(mesh_program, n); };
-    mu = {m("uModel"),   m("uViewProj"), m("uNormalMatrix"), m("uColor"), m("uLightDir"),
-          m("uAmbient"), m("uEye"),      m("uViewDir"),      m("uOrtho"), m("uMode")};
+    solids =
+        std::make_unique<GlSolidPass>(gl, link(mesh_vertex.c_str(), mesh_fragment.c_str(), "mesh"));
     const char* names[kScreenKinds] = {"line", "arrow", "marker", "glyph"};
     for (int k = 0; k < kScreenKinds; ++k) {
       const std::string fragment =
@@ -198,40 +183,6 @@ struct GlRenderer::Impl {
       su_viewport[k] = gl.GetUniformLocation(screen_programs[k], "uViewport");
       su_atlas[k] = gl.GetUniformLocation(screen_programs[k], "uAtlas");
     }
-  }
-
-  void createMeshes() {
-    std::vector<MeshVertex> vertices;
-    std::vector<std::uint32_t> indices;
-    const auto add = [&](const UnitMesh& mesh, Range& range) {
-      const auto base = static_cast<std::uint32_t>(vertices.size());
-      range = {GLsizei(mesh.indices.size()), indices.size() * sizeof(std::uint32_t)};
-      vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-      for (const std::uint32_t k : mesh.indices) indices.push_back(base + k);
-    };
-    add(unitBox(), box_range);
-    for (std::size_t d = 0; d < kDetails; ++d) {
-      const int n = kRoundSegments[d];
-      add(unitCylinder(n), round_ranges[0][d]);
-      add(unitSphere(n / 2, n), round_ranges[1][d]);
-      add(unitCone(n), round_ranges[2][d]);
-    }
-    gl.GenVertexArrays(1, &mesh_vao);
-    gl.BindVertexArray(mesh_vao);
-    gl.GenBuffers(1, &mesh_vbo);
-    gl.BindBuffer(GL_ARRAY_BUFFER, mesh_vbo);
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(MeshVertex)),
-                  vertices.data(), GL_STATIC_DRAW);
-    gl.GenBuffers(1, &mesh_ibo);
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
-                  indices.data(), GL_STATIC_DRAW);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), nullptr);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                           reinterpret_cast<const void*>(offsetof(MeshVertex, normal)));
-    gl.EnableVertexAttribArray(1);
-    gl.BindVertexArray(0);
   }
 
   void createScreenBuffers() {
@@ -321,117 +272,6 @@ struct GlRenderer::Impl {
     fb_width = width;
     fb_height = height;
   }
-
-  // --- meshes --------------------------------------------------------------------------------
-
-  struct MeshDraw {
-    const Range* range;  // the unit mesh
-    Eigen::Matrix4f model;
-  };
-
-  // The unit-mesh draws that make up one solid (screen_geometry.hpp), grown by `grow` world
-  // units (outline hull), with round parts at the solid's level of detail.
-  std::vector<MeshDraw> meshParts(const Mesh& mesh, float grow, const Projector& p) const {
-    const std::size_t detail = std::size_t(solidDetail(mesh, p));
-    std::vector<MeshDraw> out;
-    for (const SolidPart& part : solidParts(mesh, grow)) {
-      const Range* range =
-          part.unit == SolidPart::Box ? &box_range : &round_ranges[part.unit - 1][detail];
-      out.push_back({range, part.model});
-    }
-    return out;
-  }
-
-  void drawMeshPart(const MeshDraw& part) {
-    const Eigen::Matrix3f normal = part.model.topLeftCorner<3, 3>().inverse().transpose();
-    gl.UniformMatrix4fv(mu.model, 1, GL_FALSE, part.model.data());
-    gl.UniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, normal.data());
-    gl.DrawElements(GL_TRIANGLES, part.range->count, GL_UNSIGNED_INT,
-                    reinterpret_cast<const void*>(part.range->offset));
-  }
-
-  void drawMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
-    const Projector projector(list);
-    std::vector<const Mesh*> opaque, translucent;
-    for (const Mesh& m : list.meshes) {
-      if (!isDrawable(m)) continue;
-      (m.color.a >= 1.0f ? opaque : translucent).push_back(&m);
-    }
-    if (opaque.empty() && translucent.empty()) return;
-    const Camera& cam = list.camera;
-    gl.UseProgram(mesh_program);
-    gl.BindVertexArray(mesh_vao);
-    gl.UniformMatrix4fv(mu.view_proj, 1, GL_FALSE, gl_view_proj.data());
-    const Eigen::Vector3f light = list.light.direction.normalized();
-    gl.Uniform3f(mu.light_dir, light.x(), light.y(), light.z());
-    gl.Uniform1f(mu.ambient, std::clamp(list.light.ambient, 0.0f, 1.0f));
-    gl.Uniform3f(mu.eye, cam.eye.x(), cam.eye.y(), cam.eye.z());
-    const Eigen::Vector3f view_dir = (cam.eye - cam.target).normalized();
-    gl.Uniform3f(mu.view_dir, view_dir.x(), view_dir.y(), view_dir.z());
-    gl.Uniform1i(mu.ortho, cam.projection == Projection::Orthographic ? 1 : 0);
-
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.Enable(GL_CULL_FACE);
-    // The y flip (rows top-down) mirrors the picture, so outward faces wind clockwise.
-    gl.FrontFace(GL_CW);
-    gl.DepthMask(GL_TRUE);
-    gl.Disable(GL_BLEND);
-    for (const Mesh* m : opaque) {
-      gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, 1.0f);
-      gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
-      gl.CullFace(GL_BACK);
-      for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) drawMeshPart(part);
-    }
-    // Outline hulls: the back faces of each solid grown by the outline width, drawn behind it.
-    gl.CullFace(GL_FRONT);
-    gl.Uniform1i(mu.mode, 2);
-    for (const Mesh* m : opaque) {
-      if (!m->outline) continue;
-      const Eigen::Vector3f centre = m->pose.translation();
-      const float grow = 1.25f * scale * cam.worldPerPixel(centre, height);
-      const Color dark = darker(m->color, 0.3f);
-      gl.Uniform4f(mu.color, dark.r, dark.g, dark.b, 1.0f);
-      for (const MeshDraw& part : meshParts(*m, grow, projector)) drawMeshPart(part);
-    }
-    gl.CullFace(GL_BACK);
-    translucent_meshes = std::move(translucent);
-  }
-
-  std::vector<const Mesh*> translucent_meshes;
-
-  void drawTranslucentMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
-    if (translucent_meshes.empty()) return;
-    const Projector projector(list);
-    const Eigen::Matrix4f view = list.camera.view();
-    std::vector<std::pair<float, const Mesh*>> sorted;
-    for (const Mesh* m : translucent_meshes) {
-      const Eigen::Vector4f c = view * m->pose.translation().homogeneous();
-      sorted.emplace_back(c.z(), m);  // more negative = farther
-    }
-    std::stable_sort(sorted.begin(), sorted.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    gl.UseProgram(mesh_program);
-    gl.BindVertexArray(mesh_vao);
-    gl.UniformMatrix4fv(mu.view_proj, 1, GL_FALSE, gl_view_proj.data());
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.DepthMask(GL_FALSE);
-    gl.Enable(GL_CULL_FACE);
-    gl.CullFace(GL_BACK);
-    gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    for (const auto& [z, m] : sorted) {
-      gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, m->color.a);
-      gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
-      for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) {
-        drawMeshPart(part);
-      }
-    }
-    gl.DepthMask(GL_TRUE);
-  }
-
-  // --- frame ---------------------------------------------------------------------------------
 
   // Draws the batches whose vertices lie in [begin, end).
   void drawBatches(std::size_t begin, std::size_t end) {
@@ -549,13 +389,13 @@ struct GlRenderer::Impl {
     // The solids with the depth-tested lines under and between them, then the translucent
     // solids, into the bound framebuffer (cleared by the caller).
     const auto drawSolids = [&] {
-      drawMeshes(list, gl_view_proj);
+      solids->drawOpaque(list, gl_view_proj);
       screenState();
       gl.Enable(GL_DEPTH_TEST);
       gl.DepthFunc(GL_LEQUAL);
       gl.DepthMask(GL_FALSE);
       drawBatches(0, depth_tested);
-      drawTranslucentMeshes(list, gl_view_proj);
+      solids->drawTranslucent(list, gl_view_proj);
     };
     const auto clearColorAndDepth = [&] {
       clearColor();
@@ -614,7 +454,7 @@ struct GlRenderer::Impl {
     gl.Disable(GL_DEPTH_TEST);
     drawBatches(depth_tested, screen.verts.size());
     gl.DepthMask(GL_TRUE);
-    translucent_meshes.clear();
+    solids->endFrame();
 
     if (overlay && *overlay) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
