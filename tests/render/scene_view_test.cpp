@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "tests/eigen_near.hpp"
 
@@ -217,6 +218,38 @@ TEST(SceneView, PointAtAFrameOriginWithTheFramesNameIsLabelledOnce) {
   int dots = 0;
   for (const Marker& mk : list.markers) dots += mk.shape == MarkerShape::Dot && mk.size_px > 5;
   EXPECT_EQ(dots, 2);  // both points are still marked
+}
+
+// build() is a function of its arguments: the same Data gives the same draw list, from any
+// number of threads at once, and building does not change the Data.
+TEST(SceneView, BuildIsAPureFunctionOfTheEvaluatedDataAndSafeFromThreads) {
+  const Scene scene = parseScene(kOneLink, "one_link_test.yaml");
+  const SceneView view(scene, options());
+  const Data a = at(scene, 0.3), b = at(scene, 1.4);
+  const DrawList ref_a = view.build(a), ref_b = view.build(b);
+  const auto same = [](const DrawList& x, const DrawList& y) {
+    if (x.arrows.size() != y.arrows.size() || x.texts.size() != y.texts.size()) return false;
+    for (std::size_t i = 0; i < x.arrows.size(); ++i)
+      if (x.arrows[i].tail != y.arrows[i].tail || x.arrows[i].head != y.arrows[i].head)
+        return false;
+    for (std::size_t i = 0; i < x.texts.size(); ++i)
+      if (x.texts[i].anchor != y.texts[i].anchor || !(x.texts[i].names == y.texts[i].names))
+        return false;
+    return true;
+  };
+  EXPECT_FALSE(same(ref_a, ref_b)) << "two instants should differ";
+  bool ok[2] = {true, true};
+  std::thread t0([&] {
+    for (int k = 0; k < 50; ++k) ok[0] = ok[0] && same(view.build(a), ref_a);
+  });
+  std::thread t1([&] {
+    for (int k = 0; k < 50; ++k) ok[1] = ok[1] && same(view.build(b), ref_b);
+  });
+  t0.join();
+  t1.join();
+  EXPECT_TRUE(ok[0]);
+  EXPECT_TRUE(ok[1]);
+  EXPECT_TRUE(same(view.build(a), ref_a));
 }
 
 }  // namespace
