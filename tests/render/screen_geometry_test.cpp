@@ -1,0 +1,121 @@
+// The screen geometry every backend draws from (no GL): arrows as one outline polygon, dashes,
+// markers, solids' footprints and shaded triangles, and the distance from a label to its item.
+
+#include "render/screen_geometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace kinviz::render {
+namespace {
+
+// A 400 x 300 orthographic view of the xy plane, 100 px per world unit, origin at the centre.
+DrawList planeView() {
+  DrawList list;
+  list.width = 400;
+  list.height = 300;
+  list.camera.projection = Projection::Orthographic;
+  list.camera.half_height = 1.5f;
+  return list;
+}
+
+TEST(ScreenGeometry, ProjectsTheOriginToTheCentreAndYUpToPixelsUp) {
+  const Projector p(planeView());
+  const ScreenPoint o = p.project({0, 0, 0}), up = p.project({0, 1, 0});
+  ASSERT_TRUE(o.valid);
+  EXPECT_NEAR(o.px.x(), 200.0f, 1e-3f);
+  EXPECT_NEAR(o.px.y(), 150.0f, 1e-3f);
+  EXPECT_NEAR(up.px.y(), 50.0f, 1e-3f);
+}
+
+TEST(ScreenGeometry, AnArrowIsOnePolygonFromTailToTip) {
+  const Projector p(planeView());
+  Arrow a;
+  a.tail = {0, 0, 0};
+  a.head = {1, 0, 0};
+  a.width_px = 4;
+  a.head_px = 14;
+  const ScreenArrow s = screenArrow(a, p);
+  ASSERT_TRUE(s.visible);
+  EXPECT_NEAR(s.length, 100.0f, 1e-3f);
+  EXPECT_NEAR(s.head_length, 14.0f, 1e-4f);
+  EXPECT_NEAR(s.shaft_half_width, 2.0f, 1e-4f);
+  ASSERT_EQ(s.outline.size(), 7u);
+  // The tip is the polygon's middle vertex; every vertex lies within the arrow's extent.
+  EXPECT_NEAR((s.outline[3] - s.tip).norm(), 0.0f, 1e-3f);
+  for (const Eigen::Vector2f& q : s.outline) {
+    EXPECT_GE(q.x(), 200.0f - 1e-3f);
+    EXPECT_LE(q.x(), 300.0f + 1e-3f);
+    EXPECT_LE(std::abs(q.y() - 150.0f), s.head_half_width + 1e-3f);
+  }
+  a.double_head = true;
+  EXPECT_EQ(screenArrow(a, p).outline.size(), 11u);
+  a.head = a.tail;
+  EXPECT_FALSE(screenArrow(a, p).visible) << "a zero arrow draws nothing";
+}
+
+TEST(ScreenGeometry, DashesAlternateOnAndOffAlongTheLine) {
+  const Projector p(planeView());
+  Polyline l;
+  l.points = {{-1, 0, 0}, {0, 0, 0}, {1, 0, 0}};  // 200 px
+  l.dashed = true;
+  l.dash_px = 10;
+  const ScreenPolyline s = screenPolyline(l, p);
+  ASSERT_EQ(s.runs.size(), 1u);
+  EXPECT_NEAR(s.length, 200.0f, 1e-3f);
+  const auto pieces = dashes(s);
+  ASSERT_EQ(pieces.size(), 10u);
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    EXPECT_NEAR(pieces[i].along.front(), 20.0f * float(i), 1e-3f);
+    EXPECT_NEAR(pieces[i].along.back() - pieces[i].along.front(), 10.0f, 1e-3f);
+  }
+  l.dashed = false;
+  EXPECT_EQ(dashes(screenPolyline(l, p)).size(), 1u) << "a solid line is its run";
+}
+
+TEST(ScreenGeometry, AMarkerHasItsPixelSizeAtAnyScale) {
+  DrawList list = planeView();
+  list.scale = 2.0f;
+  Marker m;
+  m.size_px = 8;
+  const ScreenMarker s = screenMarker(m, Projector(list));
+  ASSERT_TRUE(s.visible);
+  EXPECT_NEAR(s.radius, 8.0f, 1e-4f);
+  EXPECT_NEAR(s.outline_px, 2.0f, 1e-4f);
+}
+
+TEST(ScreenGeometry, ABoxFacingTheEyeShowsItsFrontFaceOnly) {
+  const DrawList list = planeView();
+  const Projector p(list);
+  Mesh box;
+  box.shape = Shape::Box;
+  box.size = {1, 1, 1};
+  box.color = {0.5f, 0.5f, 1.0f, 1.0f};
+  const ScreenSolid footprint = screenSolid(box, p);
+  EXPECT_EQ(footprint.hull.size(), 4u);
+  const auto tris = projectSolid(box, list.light, p);
+  float area = 0;
+  for (const ScreenTriangle& t : tris) {
+    const Eigen::Vector2f e1 = t.px[1] - t.px[0], e2 = t.px[2] - t.px[0];
+    area += 0.5f * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+    EXPECT_LE(t.color.b, 1.0f);
+  }
+  EXPECT_NEAR(area, 100.0f * 100.0f, 1.0f) << "the front face, 100 x 100 px, once";
+}
+
+TEST(ScreenGeometry, DistanceFromALabelBoxToItsItem) {
+  FinishedPicture f;
+  ScreenMarker m;
+  m.visible = true;
+  m.centre = {100, 100};
+  m.radius = 5;
+  f.markers.push_back(m);
+  EXPECT_NEAR(distanceToItem({110, 90, 130, 110}, f, {ItemKind::Marker, 0}), 5.0f, 1e-4f);
+  EXPECT_EQ(distanceToItem({90, 90, 110, 110}, f, {ItemKind::Marker, 0}), 0.0f);
+  EXPECT_TRUE(std::isinf(distanceToItem({0, 0, 1, 1}, f, {ItemKind::None, -1})));
+  EXPECT_TRUE(std::isinf(distanceToItem({0, 0, 1, 1}, f, {ItemKind::Arrow, 3})));
+}
+
+}  // namespace
+}  // namespace kinviz::render
