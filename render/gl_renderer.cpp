@@ -15,7 +15,9 @@
 #include "render/font.hpp"
 #include "render/gl_glyph_atlas.hpp"
 #include "render/gl_loader.hpp"
+#include "render/gl_screen_vertices.hpp"
 #include "render/gl_shader_sources.hpp"
+#include "render/gl_solid_pass.hpp"
 #include "render/picture.hpp"
 #include "render/screen_geometry.hpp"
 #include "render/unit_meshes.hpp"
@@ -32,19 +34,6 @@ constexpr int kMaxImageSize = 8192;
 // Helpers
 // ---------------------------------------------------------------------------------------------
 
-// One fragment shader per kind (llvmpipe runs every branch of an uber-shader).
-enum Kind { kLine = 0, kArrow = 1, kMarker = 2, kGlyph = 3 };
-constexpr int kKinds = 4;
-
-/// One vertex of the screen-space items (20 floats).
-struct ScreenVertex {
-  float position[4];  // px x, px y, NDC depth, kind
-  float color[4];
-  float a[4];
-  float b[4];
-  float c[4];
-};
-
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -53,10 +42,6 @@ std::string hex(unsigned v) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%04x", v);
   return buf;
-}
-
-void setColor(float dst[4], const Color& c) {
-  dst[0] = c.r, dst[1] = c.g, dst[2] = c.b, dst[3] = c.a;
 }
 
 }  // namespace
@@ -74,31 +59,14 @@ struct GlRenderer::Impl {
   std::vector<std::string> warnings;
   RenderTimings timings;
 
-  GLuint mesh_program = 0;
-  std::array<GLuint, kKinds> screen_programs{};
-  struct {
-    GLint model, view_proj, normal_matrix, color, light_dir, ambient, eye, view_dir, ortho, mode;
-  } mu{};
-  std::array<GLint, kKinds> su_viewport{}, su_atlas{};
-  struct Batch {
-    Kind kind;
-    std::size_t first, count;
-  };
-  std::vector<Batch> batches;  // consecutive vertex ranges of one kind, in drawing order
+  std::array<GLuint, kScreenKinds> screen_programs{};
+  std::array<GLint, kScreenKinds> su_viewport{}, su_atlas{};
 
-  GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0;
-  struct Range {
-    GLsizei count = 0;
-    std::size_t offset = 0;  // bytes into the index buffer
-  };
-  static constexpr std::size_t kDetails = kRoundSegments.size();
-  Range box_range;
-  // Cylinder, sphere, cone (Shape order without box and capsule), one range per detail level.
-  std::array<std::array<Range, kDetails>, 3> round_ranges{};
+  std::unique_ptr<GlSolidPass> solids;  // the shaded solids (gl_solid_pass.hpp)
 
   GLuint screen_vao = 0, screen_vbo = 0;
   std::size_t screen_capacity = 0;  // vertices
-  std::vector<ScreenVertex> verts;
+  ScreenVertices screen;            // this frame's screen-space vertices (gl_screen_vertices.hpp)
 
   int fb_width = 0, fb_height = 0;
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
@@ -133,7 +101,6 @@ struct GlRenderer::Impl {
       samples = std::max(1, int(max_samples));
     }
     createPrograms();
-    createMeshes();
     createScreenBuffers();
     atlas = std::make_unique<GlGlyphAtlas>(gl);
     checkGl("initialisation");
@@ -144,14 +111,13 @@ struct GlRenderer::Impl {
       context.makeCurrent();
     } catch (const GlError&) {
       if (atlas) atlas->abandon();
+      if (solids) solids->abandon();
       return;  // the context is gone; its objects went with it
     }
-    gl.DeleteProgram(mesh_program);
+    solids.reset();
     for (const GLuint p : screen_programs) gl.DeleteProgram(p);
-    gl.DeleteVertexArrays(1, &mesh_vao);
     gl.DeleteVertexArrays(1, &screen_vao);
-    const GLuint buffers[] = {mesh_vbo, mesh_ibo, screen_vbo};
-    gl.DeleteBuffers(3, buffers);
+    gl.DeleteBuffers(1, &screen_vbo);
     atlas.reset();
     deleteFramebuffers();
   }
@@ -207,52 +173,16 @@ struct GlRenderer::Impl {
     const std::string mesh_fragment(glShaderSource("mesh_fragment"));
     const std::string screen_vertex(glShaderSource("screen_vertex"));
     const std::string screen_fragment(glShaderSource("screen_fragment"));
-    mesh_program = link(mesh_vertex.c_str(), mesh_fragment.c_str(), "mesh");
-    const auto m = [&](const char* n) { return gl.GetUniformLocation(mesh_program, n); };
-    mu = {m("uModel"),   m("uViewProj"), m("uNormalMatrix"), m("uColor"), m("uLightDir"),
-          m("uAmbient"), m("uEye"),      m("uViewDir"),      m("uOrtho"), m("uMode")};
-    const char* names[kKinds] = {"line", "arrow", "marker", "glyph"};
-    for (int k = 0; k < kKinds; ++k) {
+    solids =
+        std::make_unique<GlSolidPass>(gl, link(mesh_vertex.c_str(), mesh_fragment.c_str(), "mesh"));
+    const char* names[kScreenKinds] = {"line", "arrow", "marker", "glyph"};
+    for (int k = 0; k < kScreenKinds; ++k) {
       const std::string fragment =
           "#version 330 core\n#define KIND " + std::to_string(k) + "\n" + screen_fragment;
       screen_programs[k] = link(screen_vertex.c_str(), fragment.c_str(), names[k]);
       su_viewport[k] = gl.GetUniformLocation(screen_programs[k], "uViewport");
       su_atlas[k] = gl.GetUniformLocation(screen_programs[k], "uAtlas");
     }
-  }
-
-  void createMeshes() {
-    std::vector<MeshVertex> vertices;
-    std::vector<std::uint32_t> indices;
-    const auto add = [&](const UnitMesh& mesh, Range& range) {
-      const auto base = static_cast<std::uint32_t>(vertices.size());
-      range = {GLsizei(mesh.indices.size()), indices.size() * sizeof(std::uint32_t)};
-      vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-      for (const std::uint32_t k : mesh.indices) indices.push_back(base + k);
-    };
-    add(unitBox(), box_range);
-    for (std::size_t d = 0; d < kDetails; ++d) {
-      const int n = kRoundSegments[d];
-      add(unitCylinder(n), round_ranges[0][d]);
-      add(unitSphere(n / 2, n), round_ranges[1][d]);
-      add(unitCone(n), round_ranges[2][d]);
-    }
-    gl.GenVertexArrays(1, &mesh_vao);
-    gl.BindVertexArray(mesh_vao);
-    gl.GenBuffers(1, &mesh_vbo);
-    gl.BindBuffer(GL_ARRAY_BUFFER, mesh_vbo);
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(MeshVertex)),
-                  vertices.data(), GL_STATIC_DRAW);
-    gl.GenBuffers(1, &mesh_ibo);
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
-                  indices.data(), GL_STATIC_DRAW);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), nullptr);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                           reinterpret_cast<const void*>(offsetof(MeshVertex, normal)));
-    gl.EnableVertexAttribArray(1);
-    gl.BindVertexArray(0);
   }
 
   void createScreenBuffers() {
@@ -343,281 +273,21 @@ struct GlRenderer::Impl {
     fb_height = height;
   }
 
-  ScreenVertex vertex(const Eigen::Vector2f& px, float depth, Kind kind, const Color& color) const {
-    ScreenVertex v{};
-    v.position[0] = px.x(), v.position[1] = px.y(), v.position[2] = depth;
-    v.position[3] = float(kind);
-    setColor(v.color, color);
-    return v;
-  }
-
-  // Two triangles from four corners (in order around the quad).
-  void quad(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c,
-            const ScreenVertex& d) {
-    verts.insert(verts.end(), {a, b, c, a, c, d});
-  }
-
-  // --- polylines -----------------------------------------------------------------------------
-
-  void addPolyline(const ScreenPolyline& line) {
-    const float hw = line.half_width;
-    if (!(hw > 0.0f)) return;
-    const float total = line.length;
-    const float dash = line.dash_px;
-    const float hwf = hw + 1.0f;  // geometry reaches one pixel beyond the edge for the ramp
-    for (const ScreenPolyline::Run& run : line.runs) {
-      if (run.px.size() < 2) continue;
-      const std::size_t n = run.px.size();
-      std::vector<Eigen::Vector2f> normals(n - 1);
-      for (std::size_t i = 0; i + 1 < n; ++i) {
-        const Eigen::Vector2f d = (run.px[i + 1] - run.px[i]).normalized();
-        normals[i] = {-d.y(), d.x()};
-      }
-      std::vector<ScreenVertex> left(n), right(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        Eigen::Vector2f offset;
-        float across = hwf;
-        if (i == 0 || i == n - 1) {
-          offset = normals[i == 0 ? 0 : n - 2] * hwf;
-        } else {
-          const Eigen::Vector2f sum = normals[i - 1] + normals[i];
-          if (sum.norm() < 1e-3f) {
-            offset = normals[i] * hwf;
-          } else {
-            const Eigen::Vector2f m = sum.normalized();
-            float len = hwf / std::max(m.dot(normals[i]), 1e-3f);
-            const float limit = 2.5f * hwf;  // miter limit: beyond it the corner is cut
-            if (len > limit) {
-              across = hwf * limit / len;
-              len = limit;
-            }
-            offset = m * len;
-          }
-        }
-        const float along = run.along[i];
-        Color c = line.color;
-        if (line.fade) c.a *= total > 0 ? along / total : 1.0f;
-        for (int side = 0; side < 2; ++side) {
-          const float sgn = side == 0 ? 1.0f : -1.0f;
-          ScreenVertex v = vertex(run.px[i] + sgn * offset, run.depth[i], kLine, c);
-          v.a[0] = sgn * across;
-          v.a[1] = along;
-          v.b[0] = hw;
-          v.b[1] = dash;
-          (side == 0 ? left : right)[i] = v;
-        }
-      }
-      for (std::size_t i = 0; i + 1 < n; ++i) quad(left[i], left[i + 1], right[i + 1], right[i]);
-    }
-  }
-
-  // --- arrows --------------------------------------------------------------------------------
-
-  void addArrow(const ScreenArrow& arrow) {
-    if (!arrow.visible) return;
-    const float L = arrow.length, sw = arrow.shaft_half_width, hl = arrow.head_length,
-                hw = arrow.head_half_width, outline = arrow.outline_px;
-    const Eigen::Vector2f e = arrow.dir, nrm{-e.y(), e.x()};
-    const float pad = outline + 1.5f;
-    const float ext = std::max(hw, sw) + pad;
-    ScreenVertex base = vertex({0, 0}, 0, kArrow, arrow.fill);
-    base.a[2] = arrow.heads > 1 ? 1.0f : 0.0f;
-    base.a[3] = outline;
-    base.b[0] = L, base.b[1] = sw, base.b[2] = hl, base.b[3] = hw;
-    setColor(base.c, arrow.outline_color);
-    const auto corner = [&](float u, float v) {
-      ScreenVertex c = base;
-      const Eigen::Vector2f p = arrow.tail + u * e + v * nrm;
-      c.position[0] = p.x(), c.position[1] = p.y();
-      c.a[0] = u, c.a[1] = v;
-      return c;
-    };
-    quad(corner(-pad, -ext), corner(L + pad, -ext), corner(L + pad, ext), corner(-pad, ext));
-  }
-
-  // --- markers -------------------------------------------------------------------------------
-
-  void addMarker(const ScreenMarker& marker) {
-    if (!marker.visible) return;
-    const float R = marker.radius, lw = marker.line_half_width, outline = marker.outline_px;
-    const float ext = 1.3f * R + lw + outline + 1.5f;
-    const Eigen::Vector2f& centre = marker.centre;
-    ScreenVertex base = vertex(centre, 0, kMarker, marker.fill);
-    base.b[0] = R;
-    base.b[1] = float(static_cast<int>(marker.shape));
-    base.b[2] = lw;
-    base.b[3] = outline;
-    setColor(base.c, marker.outline_color);
-    const auto corner = [&](float x, float y) {
-      ScreenVertex c = base;
-      c.position[0] = centre.x() + x, c.position[1] = centre.y() + y;
-      c.a[0] = x, c.a[1] = y;
-      return c;
-    };
-    quad(corner(-ext, -ext), corner(ext, -ext), corner(ext, ext), corner(-ext, ext));
-  }
-
-  // --- text ----------------------------------------------------------------------------------
-
-  // A finished label: its halo pass, then its glyphs, at the pen positions the finishing pass
-  // gave them.
-  void addLabel(const FinishedLabel& label) {
-    const float halo = label.halo_px;
-    for (int pass = halo > 0.0f ? 0 : 1; pass < 2; ++pass) {
-      const Color& color = pass == 0 ? label.halo_color : label.color;
-      for (const FinishedGlyph& pg : label.glyphs) {
-        const AtlasGlyph& ag = atlas->glyph(*fonts, pg.style, pg.glyph);
-        if (ag.width <= 0) continue;
-        const float k = pg.size_px / GlGlyphAtlas::kGlyphPx;
-        const float x0 = pg.x + ag.x_offset * k;
-        const float y0 = pg.y + ag.y_offset * k;
-        const float x1 = x0 + ag.width * k, y1 = y0 + ag.height * k;
-        ScreenVertex base = vertex({0, 0}, 0, kGlyph, color);
-        base.b[0] = k;
-        base.b[1] = pass == 0 ? halo : 0.0f;
-        base.b[2] = 128.0f / float(GlGlyphAtlas::kPadding);
-        const auto corner = [&](float x, float y, float u, float v) {
-          ScreenVertex c = base;
-          c.position[0] = x, c.position[1] = y;
-          c.a[0] = u, c.a[1] = v;
-          return c;
-        };
-        quad(corner(x0, y0, ag.u0, ag.v0), corner(x1, y0, ag.u1, ag.v0),
-             corner(x1, y1, ag.u1, ag.v1), corner(x0, y1, ag.u0, ag.v1));
-      }
-    }
-  }
-
-  // --- meshes --------------------------------------------------------------------------------
-
-  struct MeshDraw {
-    const Range* range;  // the unit mesh
-    Eigen::Matrix4f model;
-  };
-
-  // The unit-mesh draws that make up one solid (screen_geometry.hpp), grown by `grow` world
-  // units (outline hull), with round parts at the solid's level of detail.
-  std::vector<MeshDraw> meshParts(const Mesh& mesh, float grow, const Projector& p) const {
-    const std::size_t detail = std::size_t(solidDetail(mesh, p));
-    std::vector<MeshDraw> out;
-    for (const SolidPart& part : solidParts(mesh, grow)) {
-      const Range* range =
-          part.unit == SolidPart::Box ? &box_range : &round_ranges[part.unit - 1][detail];
-      out.push_back({range, part.model});
-    }
-    return out;
-  }
-
-  void drawMeshPart(const MeshDraw& part) {
-    const Eigen::Matrix3f normal = part.model.topLeftCorner<3, 3>().inverse().transpose();
-    gl.UniformMatrix4fv(mu.model, 1, GL_FALSE, part.model.data());
-    gl.UniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, normal.data());
-    gl.DrawElements(GL_TRIANGLES, part.range->count, GL_UNSIGNED_INT,
-                    reinterpret_cast<const void*>(part.range->offset));
-  }
-
-  void drawMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
-    const Projector projector(list);
-    std::vector<const Mesh*> opaque, translucent;
-    for (const Mesh& m : list.meshes) {
-      if (!isDrawable(m)) continue;
-      (m.color.a >= 1.0f ? opaque : translucent).push_back(&m);
-    }
-    if (opaque.empty() && translucent.empty()) return;
-    const Camera& cam = list.camera;
-    gl.UseProgram(mesh_program);
-    gl.BindVertexArray(mesh_vao);
-    gl.UniformMatrix4fv(mu.view_proj, 1, GL_FALSE, gl_view_proj.data());
-    const Eigen::Vector3f light = list.light.direction.normalized();
-    gl.Uniform3f(mu.light_dir, light.x(), light.y(), light.z());
-    gl.Uniform1f(mu.ambient, std::clamp(list.light.ambient, 0.0f, 1.0f));
-    gl.Uniform3f(mu.eye, cam.eye.x(), cam.eye.y(), cam.eye.z());
-    const Eigen::Vector3f view_dir = (cam.eye - cam.target).normalized();
-    gl.Uniform3f(mu.view_dir, view_dir.x(), view_dir.y(), view_dir.z());
-    gl.Uniform1i(mu.ortho, cam.projection == Projection::Orthographic ? 1 : 0);
-
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.Enable(GL_CULL_FACE);
-    // The y flip (rows top-down) mirrors the picture, so outward faces wind clockwise.
-    gl.FrontFace(GL_CW);
-    gl.DepthMask(GL_TRUE);
-    gl.Disable(GL_BLEND);
-    for (const Mesh* m : opaque) {
-      gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, 1.0f);
-      gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
-      gl.CullFace(GL_BACK);
-      for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) drawMeshPart(part);
-    }
-    // Outline hulls: the back faces of each solid grown by the outline width, drawn behind it.
-    gl.CullFace(GL_FRONT);
-    gl.Uniform1i(mu.mode, 2);
-    for (const Mesh* m : opaque) {
-      if (!m->outline) continue;
-      const Eigen::Vector3f centre = m->pose.translation();
-      const float grow = 1.25f * scale * cam.worldPerPixel(centre, height);
-      const Color dark = darker(m->color, 0.3f);
-      gl.Uniform4f(mu.color, dark.r, dark.g, dark.b, 1.0f);
-      for (const MeshDraw& part : meshParts(*m, grow, projector)) drawMeshPart(part);
-    }
-    gl.CullFace(GL_BACK);
-    translucent_meshes = std::move(translucent);
-  }
-
-  std::vector<const Mesh*> translucent_meshes;
-
-  void drawTranslucentMeshes(const DrawList& list, const Eigen::Matrix4f& gl_view_proj) {
-    if (translucent_meshes.empty()) return;
-    const Projector projector(list);
-    const Eigen::Matrix4f view = list.camera.view();
-    std::vector<std::pair<float, const Mesh*>> sorted;
-    for (const Mesh* m : translucent_meshes) {
-      const Eigen::Vector4f c = view * m->pose.translation().homogeneous();
-      sorted.emplace_back(c.z(), m);  // more negative = farther
-    }
-    std::stable_sort(sorted.begin(), sorted.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    gl.UseProgram(mesh_program);
-    gl.BindVertexArray(mesh_vao);
-    gl.UniformMatrix4fv(mu.view_proj, 1, GL_FALSE, gl_view_proj.data());
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.DepthMask(GL_FALSE);
-    gl.Enable(GL_CULL_FACE);
-    gl.CullFace(GL_BACK);
-    gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    for (const auto& [z, m] : sorted) {
-      gl.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, m->color.a);
-      gl.Uniform1i(mu.mode, m->outline ? 1 : 0);
-      for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) {
-        drawMeshPart(part);
-      }
-    }
-    gl.DepthMask(GL_TRUE);
-  }
-
-  // --- frame ---------------------------------------------------------------------------------
-
-  // Records that the vertices added since the last batch are of `kind`.
-  void closeBatch(Kind kind) {
-    const std::size_t first = batches.empty() ? 0 : batches.back().first + batches.back().count;
-    if (verts.size() > first) batches.push_back({kind, first, verts.size() - first});
-  }
-
   // Draws the batches whose vertices lie in [begin, end).
   void drawBatches(std::size_t begin, std::size_t end) {
-    for (const Batch& b : batches) {
+    for (const ScreenBatch& b : screen.batches) {
       if (b.first < begin || b.first >= end) continue;
-      gl.UseProgram(screen_programs[b.kind]);
-      gl.Uniform2f(su_viewport[b.kind], float(width), float(height));
-      if (b.kind == kGlyph) gl.Uniform1i(su_atlas[b.kind], 0);
+      const std::size_t k = std::size_t(b.kind);
+      gl.UseProgram(screen_programs[k]);
+      gl.Uniform2f(su_viewport[k], float(width), float(height));
+      if (b.kind == ScreenKind::Glyph) gl.Uniform1i(su_atlas[k], 0);
       gl.DrawArrays(GL_TRIANGLES, GLint(b.first), GLsizei(b.count));
     }
   }
 
   void uploadScreenVertices() {
     gl.BindBuffer(GL_ARRAY_BUFFER, screen_vbo);
+    const std::vector<ScreenVertex>& verts = screen.verts;
     if (verts.size() > screen_capacity) {
       while (screen_capacity < verts.size()) screen_capacity *= 2;
       gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(screen_capacity * sizeof(ScreenVertex)), nullptr,
@@ -663,40 +333,32 @@ struct GlRenderer::Impl {
     const Eigen::Matrix4f gl_view_proj = flip * view_proj;
 
     // Screen-space geometry: depth-tested polylines first, then everything drawn on top.
-    verts.clear();
-    batches.clear();
+    screen.clear();
     for (const ScreenPolyline& p : fin.polylines) {
-      if (!p.on_top) addPolyline(p);
+      if (!p.on_top) screen.addPolyline(p);
     }
-    closeBatch(kLine);
-    const std::size_t depth_tested = verts.size();
+    screen.closeBatch(ScreenKind::Line);
+    const std::size_t depth_tested = screen.verts.size();
     for (const ScreenPolyline& p : fin.polylines) {
-      if (p.on_top) addPolyline(p);
+      if (p.on_top) screen.addPolyline(p);
     }
-    closeBatch(kLine);
-    for (const ScreenArrow& a : fin.arrows) addArrow(a);
-    closeBatch(kArrow);
-    for (const ScreenMarker& m : fin.markers) addMarker(m);
-    closeBatch(kMarker);
-    for (const LeaderLine& l : fin.leaders) {
-      ScreenPolyline line;
-      line.half_width = l.half_width;
-      line.color = l.color;
-      line.length = (l.to - l.from).norm();
-      line.runs.push_back({{l.from, l.to}, {0.0f, 0.0f}, {0.0f, line.length}});
-      addPolyline(line);
-    }
-    closeBatch(kLine);
-    const std::size_t before_text = verts.size();
+    screen.closeBatch(ScreenKind::Line);
+    for (const ScreenArrow& a : fin.arrows) screen.addArrow(a);
+    screen.closeBatch(ScreenKind::Arrow);
+    for (const ScreenMarker& m : fin.markers) screen.addMarker(m);
+    screen.closeBatch(ScreenKind::Marker);
+    for (const LeaderLine& l : fin.leaders) screen.addLeader(l);
+    screen.closeBatch(ScreenKind::Line);
+    const std::size_t before_text = screen.verts.size();
     const auto addTexts = [&] {
-      for (const FinishedLabel& label : fin.labels) addLabel(label);
+      for (const FinishedLabel& label : fin.labels) screen.addLabel(label, *atlas, *fonts);
     };
     atlas->beginFrame();
     try {
       addTexts();
     } catch (const AtlasFull&) {
       atlas->reset();
-      verts.resize(before_text);
+      screen.truncate(before_text);
       try {
         addTexts();
       } catch (const AtlasFull&) {
@@ -705,7 +367,7 @@ struct GlRenderer::Impl {
             "atlas holds");
       }
     }
-    closeBatch(kGlyph);
+    screen.closeBatch(ScreenKind::Glyph);
     atlas->upload();
 
     const Color& bg = list.background;
@@ -727,13 +389,13 @@ struct GlRenderer::Impl {
     // The solids with the depth-tested lines under and between them, then the translucent
     // solids, into the bound framebuffer (cleared by the caller).
     const auto drawSolids = [&] {
-      drawMeshes(list, gl_view_proj);
+      solids->drawOpaque(list, gl_view_proj);
       screenState();
       gl.Enable(GL_DEPTH_TEST);
       gl.DepthFunc(GL_LEQUAL);
       gl.DepthMask(GL_FALSE);
       drawBatches(0, depth_tested);
-      drawTranslucentMeshes(list, gl_view_proj);
+      solids->drawTranslucent(list, gl_view_proj);
     };
     const auto clearColorAndDepth = [&] {
       clearColor();
@@ -790,9 +452,9 @@ struct GlRenderer::Impl {
     // Everything drawn on top (on_top lines, arrows over the solids, markers, labels).
     screenState();
     gl.Disable(GL_DEPTH_TEST);
-    drawBatches(depth_tested, verts.size());
+    drawBatches(depth_tested, screen.verts.size());
     gl.DepthMask(GL_TRUE);
-    translucent_meshes.clear();
+    solids->endFrame();
 
     if (overlay && *overlay) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
