@@ -38,14 +38,14 @@ void Args::parse(const std::vector<std::string>& words) {
       inline_value = name.substr(eq + 1);
       name = name.substr(0, eq);
     }
-    // Short aliases used by the commands: -o for --output.
-    if (w == "-o") name = "o";
     const auto it = specs_.find(name);
     if (it == specs_.end()) {
-      throw UsageError("unknown option '" + w + "'" + didYouMean(name, order_));
+      const auto best = closestName(name, order_);
+      throw UsageError("unknown option '" + w + "'" +
+                       (best ? " (did you mean '" + optionSpelling(*best) + "'?)" : ""));
     }
     if (!it->second.takes_value) {
-      if (inline_value) throw UsageError("option --" + name + " takes no value");
+      if (inline_value) throw UsageError("option " + optionSpelling(name) + " takes no value");
       values_[name].push_back("");
       continue;
     }
@@ -53,7 +53,8 @@ void Args::parse(const std::vector<std::string>& words) {
     if (inline_value) {
       value = *inline_value;
     } else {
-      if (i + 1 >= words.size()) throw UsageError("option --" + name + " needs a value");
+      if (i + 1 >= words.size())
+        throw UsageError("option " + optionSpelling(name) + " needs a value");
       value = words[++i];
     }
     if (!it->second.repeatable) values_[name].clear();
@@ -79,10 +80,23 @@ std::vector<std::string> Args::all(const std::string& name) const {
 std::optional<double> Args::number(const std::string& name) const {
   const auto v = get(name);
   if (!v) return std::nullopt;
-  double out = 0.0;
-  const auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
-  if (ec != std::errc() || ptr != v->data() + v->size() || !std::isfinite(out))
-    throw UsageError("option --" + name + " needs a number, got '" + *v + "'");
+  const std::optional<double> out = parseDecimal(*v);
+  if (!out)
+    throw UsageError("option " + optionSpelling(name) + ": '" + *v +
+                     "' is not a number, expected a decimal number such as 2, 0.5 or 1e-3");
+  return out;
+}
+
+std::optional<double> Args::number(const std::string& name, double lo, double hi,
+                                   bool lo_open) const {
+  const std::optional<double> out = number(name);
+  if (out && ((lo_open ? !(*out > lo) : !(*out >= lo)) || !(*out <= hi))) {
+    std::ostringstream range;
+    range << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+    throw UsageError("option " + optionSpelling(name) + ": " + *get(name) +
+                     " is out of range, expected a number in " + range.str() +
+                     " (see docs/limits.md)");
+  }
   return out;
 }
 
@@ -91,8 +105,9 @@ std::optional<int> Args::integer(const std::string& name) const {
   if (!v) return std::nullopt;
   int out = 0;
   const auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
-  if (ec != std::errc() || ptr != v->data() + v->size())
-    throw UsageError("option --" + name + " needs a whole number, got '" + *v + "'");
+  if (v->empty() || ec != std::errc() || ptr != v->data() + v->size())
+    throw UsageError("option " + optionSpelling(name) + ": '" + *v +
+                     "' is not a whole number, expected digits such as 4");
   return out;
 }
 
@@ -109,6 +124,38 @@ std::string Args::help() const {
   return os.str();
 }
 
+std::string optionSpelling(const std::string& name) {
+  return (name.size() == 1 ? "-" : "--") + name;
+}
+
+std::optional<double> parseDecimal(std::string_view text) {
+  const auto digit = [&](std::size_t i) {
+    return i < text.size() && text[i] >= '0' && text[i] <= '9';
+  };
+  std::size_t i = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t digits = 0;
+  while (digit(i)) ++i, ++digits;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    while (digit(i)) ++i, ++digits;
+  }
+  if (digits == 0) return std::nullopt;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (!digit(i)) return std::nullopt;
+    while (digit(i)) ++i;
+  }
+  if (i != text.size()) return std::nullopt;
+  const std::string_view body = text.front() == '+' ? text.substr(1) : text;
+  double out = 0.0;
+  const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), out);
+  if (ec != std::errc() || ptr != body.data() + body.size() || !std::isfinite(out))
+    return std::nullopt;
+  return out;
+}
+
 std::pair<int, int> parseSize(const std::string& text, const std::string& option) {
   const auto x = text.find('x');
   int w = 0, h = 0;
@@ -120,10 +167,11 @@ std::pair<int, int> parseSize(const std::string& text, const std::string& option
          r2.ptr == text.data() + text.size();
   }
   if (!ok)
-    throw UsageError("option --" + option + " needs WIDTHxHEIGHT, e.g. 1920x1080, got '" + text +
-                     "'");
+    throw UsageError("option --" + option + ": '" + text +
+                     "' is not a size, expected WIDTHxHEIGHT such as 1920x1080");
   if (w < 1 || h < 1 || w > 8192 || h > 8192)
-    throw UsageError("option --" + option + ": size " + text + " is outside 1x1 .. 8192x8192");
+    throw UsageError("option --" + option + ": size " + text +
+                     " is out of range, expected 1x1 .. 8192x8192 (see docs/limits.md)");
   return {w, h};
 }
 

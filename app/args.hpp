@@ -5,9 +5,11 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kinviz {
@@ -37,8 +39,14 @@ class Args {
   std::optional<std::string> get(const std::string& name) const;
   /// Every value of a repeatable option, in order.
   std::vector<std::string> all(const std::string& name) const;
-  /// A value parsed as a number; throws UsageError naming the option when it is not one.
+  /// A value parsed as a plain decimal number (parseDecimal); throws UsageError naming the
+  /// option when it is not one.
   std::optional<double> number(const std::string& name) const;
+  /// A number within [lo, hi] (within (lo, hi] when lo_open); throws UsageError naming the
+  /// option and the range otherwise.
+  std::optional<double> number(const std::string& name, double lo, double hi,
+                               bool lo_open = false) const;
+  /// A value parsed as a whole decimal number; throws UsageError naming the option otherwise.
   std::optional<int> integer(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
   bool helpRequested() const { return help_; }
@@ -71,12 +79,23 @@ int runCommand(const Args& args, Body&& body) {
   } catch (const UsageError& e) {
     std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kinviz: out of memory (see docs/limits.md for the sizes kinviz accepts)\n";
+    return 1;
   } catch (const std::exception& e) {
     const bool input = (... || (dynamic_cast<const InputErrors*>(&e) != nullptr));
     std::cerr << (input ? "" : "kinviz: ") << e.what() << "\n";
     return input ? 2 : 1;
   }
 }
+
+/// "--name", or "-o" for a one-letter name: the option as it is spelled on the command line.
+std::string optionSpelling(const std::string& name);
+
+/// Parses a plain decimal number: an optional sign, digits with an optional fraction and an
+/// optional exponent ("12", "-0.5", ".5", "1e-3"). Anything else (hexadecimal "0x10", "inf",
+/// "nan", spaces, a trailing unit) and values that overflow to infinity give std::nullopt.
+std::optional<double> parseDecimal(std::string_view text);
 
 /// Parses "WxH" (e.g. 1920x1080, each 1..8192). Throws UsageError.
 std::pair<int, int> parseSize(const std::string& text, const std::string& option);

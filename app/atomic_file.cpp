@@ -1,12 +1,15 @@
 #include "app/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+
+#include "app/temp_cleanup.hpp"
 
 namespace kinviz {
 
@@ -32,7 +35,24 @@ void syncFolder(const std::filesystem::path& dir, const std::filesystem::path& f
   }
 }
 
+// What a non-regular file is, for messages.
+const char* kindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
 }  // namespace
+
+void checkReplaceable(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return;
+  throw IoError(path.string() + ": is " + kindOf(st.st_mode) +
+                ", not a regular file: not replaced");
+}
 
 std::string ioErrorMessage(const std::filesystem::path& path, const std::string& what, int err) {
   return path.string() + ": " + what + ": " + std::strerror(err);
@@ -47,12 +67,30 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
   return path.parent_path() / name;
 }
 
-AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), tempPath_(temporaryPathFor(path_)) {
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (!S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode)) checkReplaceable(path_);
+    // Written in place: O_NONBLOCK makes opening a FIFO without a reader fail (ENXIO) instead
+    // of waiting for one.
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd_ < 0) {
+      const int err = errno;
+      throw IoError(err == ENXIO ? path_.string() + ": cannot write: no process reads the FIFO"
+                                 : ioErrorMessage(path_, "cannot open for writing", err));
+    }
+    ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
+    return;
+  }
+  tempPath_ = temporaryPathFor(path_);
+  cleanupSlot_ = registerTemporaryFile(tempPath_.c_str());
   fd_ = ::open(tempPath_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd_ < 0) {
+    const int err = errno;
+    unregisterTemporaryFile(cleanupSlot_);
+    cleanupSlot_ = -1;
     throw IoError(ioErrorMessage(
-        path_, "cannot create file in folder '" + folderOf(path_).string() + "'", errno));
+        path_, "cannot create file in folder '" + folderOf(path_).string() + "'", err));
   }
 }
 
@@ -66,6 +104,8 @@ void AtomicFile::discard() noexcept {
     fd_ = -1;
   }
   if (!tempPath_.empty()) ::unlink(tempPath_.c_str());
+  unregisterTemporaryFile(cleanupSlot_);
+  cleanupSlot_ = -1;
 }
 
 void AtomicFile::write(std::span<const std::uint8_t> bytes) {
@@ -87,6 +127,13 @@ void AtomicFile::write(std::span<const std::uint8_t> bytes) {
 
 void AtomicFile::commit() {
   if (fd_ < 0) throw IoError(path_.string() + ": commit after failure");
+  if (tempPath_.empty()) {  // a device or FIFO, written in place
+    const int rc = ::close(fd_);
+    fd_ = -1;
+    if (rc != 0) throw IoError(ioErrorMessage(path_, "cannot close", errno));
+    committed_ = true;
+    return;
+  }
   if (::fsync(fd_) != 0) {
     int err = errno;
     discard();
@@ -99,11 +146,19 @@ void AtomicFile::commit() {
     discard();
     throw IoError(ioErrorMessage(path_, "cannot close", err));
   }
+  try {
+    checkReplaceable(path_);  // it may have become a folder or device meanwhile
+  } catch (const IoError&) {
+    discard();
+    throw;
+  }
   if (::rename(tempPath_.c_str(), path_.c_str()) != 0) {
     int err = errno;
     discard();
     throw IoError(ioErrorMessage(path_, "cannot rename temporary file into place", err));
   }
+  unregisterTemporaryFile(cleanupSlot_);
+  cleanupSlot_ = -1;
   committed_ = true;
   syncFolder(folderOf(path_), path_);
 }
@@ -115,6 +170,7 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uin
 }
 
 void renameAtomic(const std::filesystem::path& from, const std::filesystem::path& to) {
+  checkReplaceable(to);
   if (::rename(from.c_str(), to.c_str()) != 0) {
     throw IoError(ioErrorMessage(to, "cannot rename temporary file into place", errno));
   }

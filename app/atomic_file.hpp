@@ -1,7 +1,10 @@
 #pragma once
 // Atomic file output: write under a temporary name in the destination folder, flush it to disk,
 // then rename it over the final name. A reader never sees a half-written file, and a failure
-// (full disk, unwritable folder) leaves neither the final file nor the temporary behind.
+// (full disk, unwritable folder) leaves neither the final file nor the temporary behind; nor
+// does a SIGINT/SIGTERM (app/temp_cleanup.hpp). A destination that exists and is not a regular
+// file is never replaced: a character device or FIFO (/dev/stdout, /dev/null, a pipe) is
+// written into directly, a folder, block device or socket is refused.
 
 #include <cstddef>
 #include <cstdint>
@@ -26,9 +29,14 @@ std::string ioErrorMessage(const std::filesystem::path& path, const std::string&
 /// call, keeping the extension), e.g. "out/.frame_0001.png.tmp-1234-7.png".
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
 
+/// Throws IoError naming `path` when it exists and is neither a regular file nor a link to one
+/// ("is a folder", "is a block device, not a regular file: not replaced", ...).
+void checkReplaceable(const std::filesystem::path& path);
+
 /// A file being written atomically: bytes go to a temporary file in the destination folder;
 /// commit() fsyncs, closes and renames it to the final path. Destroying an uncommitted
-/// AtomicFile removes the temporary.
+/// AtomicFile removes the temporary. An existing character device or FIFO at `path` is written
+/// directly instead (no temporary, no rename).
 class AtomicFile {
  public:
   /// Creates the temporary next to `path`; throws IoError if the folder is not writable.
@@ -44,7 +52,7 @@ class AtomicFile {
 
   /// The final path.
   const std::filesystem::path& path() const { return path_; }
-  /// The temporary path (exists until commit() or destruction).
+  /// The temporary path (exists until commit() or destruction); empty when writing directly.
   const std::filesystem::path& temporaryPath() const { return tempPath_; }
 
  private:
@@ -53,6 +61,7 @@ class AtomicFile {
   std::filesystem::path path_;
   std::filesystem::path tempPath_;
   int fd_ = -1;
+  int cleanupSlot_ = -1;  // app/temp_cleanup.hpp
   bool committed_ = false;
 };
 

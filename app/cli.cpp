@@ -8,6 +8,7 @@
 #include "app/compare_command.hpp"
 #include "app/render_commands.hpp"
 #include "app/scene_commands.hpp"
+#include "app/temp_cleanup.hpp"
 #include "app/viewer.hpp"
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/version.hpp"
@@ -33,9 +34,23 @@ const char* kUsage =
     "SCENE is a built-in example name (see 'kinviz examples') or a path to a YAML file.\n"
     "Every command has --help.\n";
 
+int runCliCommand(int argc, char** argv);
+
 }  // namespace
 
 int runCli(int argc, char** argv) {
+  installTemporaryFileCleanup();
+  try {
+    return runCliCommand(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kinviz: out of memory (see docs/limits.md for the sizes kinviz accepts)\n";
+    return 1;
+  }
+}
+
+namespace {
+
+int runCliCommand(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty()) return runMainJob();
   const std::string command = words.front();
@@ -62,5 +77,7 @@ int runCli(int argc, char** argv) {
             << kUsage;
   return 2;
 }
+
+}  // namespace
 
 }  // namespace kinviz

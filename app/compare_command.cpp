@@ -7,8 +7,10 @@
 #include <optional>
 #include <stdexcept>
 
+#include "app/args.hpp"
 #include "app/atomic_file.hpp"
 #include "app/image_compare.hpp"
+#include "app/output_path.hpp"
 #include "app/png.hpp"
 
 namespace kinviz {
@@ -24,14 +26,11 @@ struct BadUsage : std::invalid_argument {
 };
 
 double parseTolerance(const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || errno != 0 || !std::isfinite(v) || v < 0) {
-    throw BadUsage("--tol: expected a non-negative number, got '" + text + "'");
-  }
-  return v;
+  const std::optional<double> v = parseDecimal(text);
+  if (!v || *v < 0)
+    throw BadUsage("option --tol: '" + text +
+                   "' is not a non-negative decimal number, expected e.g. 0, 2 or 0.5");
+  return *v;
 }
 
 }  // namespace
@@ -65,7 +64,8 @@ int runCompare(const std::vector<std::string>& args, std::ostream& out, std::ost
     for (std::size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
       auto value = [&](const char* option) -> const std::string& {
-        if (i + 1 >= args.size()) throw BadUsage(std::string(option) + ": missing value");
+        if (i + 1 >= args.size())
+          throw BadUsage("option " + std::string(option) + " needs a value");
         return args[++i];
       };
       if (a == "--help" || a == "-h") {
@@ -83,6 +83,11 @@ int runCompare(const std::vector<std::string>& args, std::ostream& out, std::ost
         tolerance = parseTolerance(value("--tol"));
       } else if (a == "--diff") {
         diffPath = value("--diff");
+        try {
+          checkOutputFile(*diffPath, "diff");
+        } catch (const UsageError& e) {
+          throw BadUsage(e.what());
+        }
       } else if (a.size() > 1 && a[0] == '-') {
         throw BadUsage("unknown option '" + a + "'");
       } else {

@@ -2,6 +2,7 @@
 
 #include <libdeflate.h>
 #include <png.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -179,11 +180,23 @@ const char* decodeInto(const std::uint8_t* data, std::size_t size, render::Image
     return sink.message;
   }
   png_set_read_fn(png, &reader, readFromMemory);
-  png_set_user_limits(png, 1u << 16, 1u << 16);
+  // Every allocation libpng makes is bounded: the image size (checked below, before the pixel
+  // buffer exists), ancillary chunks (text, ICC profiles, unknown chunks) and their number.
+  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
+  png_set_chunk_malloc_max(png, kMaxPngChunkBytes);
+  png_set_chunk_cache_max(png, 1000);
   png_read_info(png, info);
 
   const png_uint_32 width = png_get_image_width(png, info);
   const png_uint_32 height = png_get_image_height(png, info);
+  if (std::uint64_t(width) * height > kMaxPngPixels) {
+    std::snprintf(sink.message, sizeof(sink.message),
+                  "the image is %ux%u pixels, more than the limit of %llu pixels (8192x8192)",
+                  unsigned(width), unsigned(height),
+                  static_cast<unsigned long long>(kMaxPngPixels));
+    png_destroy_read_struct(&png, &info, nullptr);
+    return sink.message;
+  }
   const int colorType = png_get_color_type(png, info);
   const int bitDepth = png_get_bit_depth(png, info);
 
@@ -213,6 +226,34 @@ const char* decodeInto(const std::uint8_t* data, std::size_t size, render::Image
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
+  return nullptr;
+}
+
+// Walks the chunk list and returns an error text when a chunk claims more bytes than the file
+// holds: libpng would allocate the claimed size before finding that out (up to 2 GB).
+const char* checkChunkLengths(std::span<const std::uint8_t> bytes, char* message,
+                              std::size_t size) {
+  std::size_t pos = 8;
+  while (bytes.size() - pos >= 8) {
+    const std::uint8_t* c = bytes.data() + pos;
+    const std::uint32_t length = (std::uint32_t(c[0]) << 24) | (std::uint32_t(c[1]) << 16) |
+                                 (std::uint32_t(c[2]) << 8) | std::uint32_t(c[3]);
+    const std::size_t left = bytes.size() - pos - 8;
+    if (length > left) {
+      char type[5] = {};
+      for (int i = 0; i < 4; ++i) {
+        const char ch = static_cast<char>(c[4 + i]);
+        type[i] = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') ? ch : '?';
+      }
+      std::snprintf(message, size,
+                    "chunk '%s' at byte %zu claims %u bytes but only %zu follow (truncated or "
+                    "corrupt file)",
+                    type, pos, unsigned(length), left);
+      return message;
+    }
+    if (std::memcmp(c + 4, "IEND", 4) == 0) break;
+    pos += 8 + std::size_t(length) + std::min<std::size_t>(4, left - length);
+  }
   return nullptr;
 }
 
@@ -333,6 +374,8 @@ render::Image decodePng(std::span<const std::uint8_t> bytes, const std::string& 
   render::Image image;
   std::vector<png_bytep> rows;
   ErrorSink sink{};
+  if (const char* e = checkChunkLengths(bytes, sink.message, sizeof(sink.message)))
+    throw PngFormatError(name + ": invalid PNG: " + e);
   const char* error = decodeInto(bytes.data(), bytes.size(), image, rows, sink);
   if (error != nullptr) throw PngFormatError(name + ": invalid PNG: " + error);
   return image;
@@ -341,10 +384,22 @@ render::Image decodePng(std::span<const std::uint8_t> bytes, const std::string& 
 render::Image readPng(const std::filesystem::path& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) throw PngFormatError(ioErrorMessage(path, "cannot read", errno));
+  struct stat st {};
+  if (::fstat(::fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+    std::fclose(f);
+    throw PngFormatError(path.string() + ": not a regular file, expected a PNG file");
+  }
+  if (std::uint64_t(st.st_size) > kMaxPngFileBytes) {
+    std::fclose(f);
+    throw PngFormatError(path.string() + ": " + std::to_string(st.st_size) +
+                         " bytes, more than the limit of " + std::to_string(kMaxPngFileBytes) +
+                         " bytes for a PNG file");
+  }
   std::vector<std::uint8_t> bytes;
+  bytes.reserve(static_cast<std::size_t>(st.st_size));
   std::uint8_t buffer[1 << 16];
   std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
+  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0 && bytes.size() <= kMaxPngFileBytes) {
     bytes.insert(bytes.end(), buffer, buffer + n);
   }
   const bool failed = std::ferror(f) != 0;

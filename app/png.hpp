@@ -14,6 +14,14 @@
 
 namespace kinviz {
 
+/// Largest image the decoder accepts: width x height pixels (8192 x 8192, the largest image
+/// kinviz renders), each side at most kMaxPngSide. Checked from the header, before allocating.
+inline constexpr std::uint64_t kMaxPngPixels = 8192ull * 8192ull;
+inline constexpr std::uint32_t kMaxPngSide = 65535;
+/// Largest PNG file readPng() reads, and largest ancillary chunk the decoder keeps in memory.
+inline constexpr std::uint64_t kMaxPngFileBytes = 512ull << 20;
+inline constexpr std::uint64_t kMaxPngChunkBytes = 16ull << 20;
+
 /// A file that is not a valid PNG (or cannot be read); the message starts with the file name.
 class PngFormatError : public std::runtime_error {
  public:

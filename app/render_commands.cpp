@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,8 +12,10 @@
 
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
+#include "app/frame_count.hpp"
 #include "app/frame_pipeline.hpp"
 #include "app/hud.hpp"
+#include "app/output_path.hpp"
 #include "app/png.hpp"
 #include "app/progress.hpp"
 #include "app/scene_source.hpp"
@@ -97,7 +100,17 @@ int renderJob(const RenderJob& job) {
   const double fps = job.fps > 0 ? job.fps : scene.fps;
   const double duration =
       job.duration > 0 ? job.duration : scene.model.end_time - scene.model.start_time;
-  const int total = std::max(1, int(std::floor(duration * fps + 1e-9)));
+  const std::optional<int> count = animationFrameCount(duration, fps);
+  if (!count) {
+    std::ostringstream os;
+    os << duration << " s at " << fps << " frames/s is more than " << kMaxFrames
+       << " frames, expected at most " << kMaxFrames << " frames (see docs/limits.md)";
+    if (job.duration > 0) throw UsageError("option --duration: " + os.str());
+    if (job.fps > 0) throw UsageError("option --fps: " + os.str());
+    throw SceneError(scene.source, 1, 1,
+                     "the scene's time span, " + os.str() + "; choose --duration or --fps");
+  }
+  const int total = *count;
   int first = 0, last = total;
   if (job.range) {
     first = job.range->first;
@@ -191,29 +204,26 @@ int runRender(const std::vector<std::string>& words) {
     job.scene = args.positional()[0];
     job.setup = pictureSetup(args, 1280, 720, 1.0f);
     job.overrides = parseOverrides(args.all("set"));
-    job.fps = args.number("fps").value_or(0);
-    if (args.has("fps") && !(job.fps > 0)) throw UsageError("--fps must be greater than 0");
-    job.duration = args.number("duration").value_or(0);
-    if (args.has("duration") && !(job.duration > 0))
-      throw UsageError("--duration must be greater than 0");
+    job.fps = args.number("fps", 0.0, kMaxFps, true).value_or(0);
+    job.duration = args.number("duration", 0.0, kMaxDuration, true).value_or(0);
     if (const auto r = args.get("frames")) {
       const auto colon = r->find(':');
-      Args tmp("");
-      try {
-        if (colon == std::string::npos) throw std::invalid_argument("");
-        std::size_t u1 = 0, u2 = 0;
-        const int a = std::stoi(r->substr(0, colon), &u1);
-        const int b = std::stoi(r->substr(colon + 1), &u2);
-        if (u1 != colon || u2 != r->size() - colon - 1 || a < 0 || b <= a)
-          throw std::invalid_argument("");
-        job.range = {a, b};
-      } catch (const std::exception&) {
-        throw UsageError("--frames needs A:B with 0 <= A < B (half-open), got '" + *r + "'");
-      }
+      const auto whole = [](std::string_view text, int& out) {
+        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+        return !text.empty() && ec == std::errc() && ptr == text.data() + text.size();
+      };
+      int a = 0, b = 0;
+      if (colon == std::string::npos || !whole(std::string_view(*r).substr(0, colon), a) ||
+          !whole(std::string_view(*r).substr(colon + 1), b) || a < 0 || b <= a)
+        throw UsageError("option --frames: '" + *r +
+                         "' is not a frame range, expected A:B with 0 <= A < B (half-open)");
+      job.range = {a, b};
     }
     const std::string name = std::filesystem::path(job.scene).stem().string();
     job.out_dir = args.get("o").value_or("out/" + name);
+    checkOutputFolder(job.out_dir.string(), "o");
     if (const auto v = args.get("video")) {
+      checkOutputFile(*v, "video");
       try {
         videoFormatForPath(*v);  // rejects an unknown extension before any rendering
       } catch (const std::invalid_argument& e) {
@@ -248,8 +258,8 @@ int runFigure(const std::vector<std::string>& words) {
     if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
     const auto out = args.get("o");
     if (!out) throw UsageError("figure needs -o FILE.png");
-    const double scale = args.number("scale").value_or(1.0);
-    if (!(scale > 0.0) || scale > 16.0) throw UsageError("--scale must be in (0, 16]");
+    checkOutputFile(*out, "o");
+    const double scale = args.number("scale", 0.25, 16.0).value_or(1.0);
     const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
     const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
     std::vector<double> times;

@@ -8,6 +8,7 @@
 
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
+#include "app/frame_count.hpp"
 #include "app/scene_source.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/icr.hpp"
@@ -86,7 +87,15 @@ int runCheck(const std::vector<std::string>& words) {
     // Every animation frame must evaluate: a loop that cannot close is a scene error.
     {
       Data data(m);
-      const int frames = std::max(1, int((m.end_time - m.start_time) * scene.fps));
+      const std::optional<int> count = animationFrameCount(m.end_time - m.start_time, scene.fps);
+      if (!count) {
+        std::ostringstream os;
+        os << "the time span " << m.start_time << " .. " << m.end_time << " s at " << scene.fps
+           << " frames/s is more than " << kMaxFrames << " frames, expected at most " << kMaxFrames
+           << " (see docs/limits.md)";
+        throw SceneError(scene.source, 1, 1, os.str());
+      }
+      const int frames = *count;
       for (int k = 0; k <= frames; ++k) {
         try {
           evaluate(m, data, m.start_time + (m.end_time - m.start_time) * k / frames);

@@ -1,5 +1,10 @@
 #include "app/scene_source.hpp"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 
 #include "app/args.hpp"
@@ -7,6 +12,25 @@
 #include "kinematics/did_you_mean.hpp"
 
 namespace kinviz {
+
+namespace {
+
+const char* fileKind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+}  // namespace
+
+std::string shortName(const std::string& path) {
+  if (path.size() <= 80) return path;
+  return path.substr(0, 40) + "..." + path.substr(path.size() - 30) + " (" +
+         std::to_string(path.size()) + " bytes)";
+}
 
 Scene loadScene(const std::string& name_or_path, const std::vector<Override>& overrides) {
   for (const EmbeddedScene& s : embeddedScenes()) {
@@ -16,13 +40,33 @@ Scene loadScene(const std::string& name_or_path, const std::vector<Override>& ov
       return scene;
     }
   }
-  if (!std::filesystem::exists(name_or_path)) {
+  struct stat st {};
+  if (::stat(name_or_path.c_str(), &st) != 0) {
+    const int err = errno;
+    if (err == ENAMETOOLONG)
+      throw SceneError(shortName(name_or_path), 1, 1,
+                       "the path is " + std::to_string(name_or_path.size()) +
+                           " bytes long, longer than the system allows (" + std::strerror(err) +
+                           ")");
+    if (err != ENOENT && err != ENOTDIR)
+      throw SceneError(name_or_path, 1, 1,
+                       std::string("cannot read the scene file: ") + std::strerror(err));
     std::vector<std::string> names;
     for (const EmbeddedScene& s : embeddedScenes()) names.emplace_back(s.name);
     throw SceneError(name_or_path, 1, 1,
                      "no such scene file, and not a built-in example" +
                          didYouMean(name_or_path, names) + " (see 'kinviz examples')");
   }
+  // A FIFO or device would be read until it ends, which may be never.
+  if (!S_ISREG(st.st_mode))
+    throw SceneError(name_or_path, 1, 1,
+                     std::string("the scene is ") + fileKind(st.st_mode) +
+                         ", not a regular file, expected a YAML scene file");
+  if (std::uint64_t(st.st_size) > kMaxSceneFileBytes)
+    throw SceneError(name_or_path, 1, 1,
+                     "the scene file has " + std::to_string(st.st_size) +
+                         " bytes, more than the limit of " + std::to_string(kMaxSceneFileBytes) +
+                         " (see docs/limits.md)");
   Scene scene = loadSceneFile(name_or_path, overrides);
   if (scene.name.empty()) scene.name = std::filesystem::path(name_or_path).stem().string();
   return scene;

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "app/atomic_file.hpp"
+#include "app/temp_cleanup.hpp"
 
 extern char** environ;
 
@@ -155,7 +156,9 @@ VideoWriter::VideoWriter(std::filesystem::path path, int width, int height, Vide
     }
     throw IoError(options.ffmpeg + " not found on PATH: install the Debian package ffmpeg");
   }
+  checkReplaceable(path_);
   tempPath_ = temporaryPathFor(path_);
+  cleanupSlot_ = registerTemporaryFile(tempPath_.c_str());
 
   // ffmpeg's stderr goes to an anonymous temporary file, read back on failure.
   std::string errTemplate =
@@ -209,6 +212,7 @@ VideoWriter::VideoWriter(std::filesystem::path path, int width, int height, Vide
 VideoWriter::~VideoWriter() {
   if (!done_) abort();
   if (stderrFd_ >= 0) ::close(stderrFd_);
+  unregisterTemporaryFile(cleanupSlot_);
 }
 
 void VideoWriter::abort() noexcept {

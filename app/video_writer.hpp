@@ -74,6 +74,7 @@ class VideoWriter {
   int pipeFd_ = -1;
   int stderrFd_ = -1;
   int pid_ = -1;
+  int cleanupSlot_ = -1;  // app/temp_cleanup.hpp
   bool done_ = false;
 };
 

@@ -15,8 +15,10 @@
 
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
+#include "app/frame_count.hpp"
 #include "app/frame_pipeline.hpp"
 #include "app/imgui_gl.hpp"
+#include "app/output_path.hpp"
 #include "app/png.hpp"
 #include "app/render_commands.hpp"
 #include "app/scene_source.hpp"
@@ -279,7 +281,13 @@ void ViewerCore::runRequests() {
     const double duration = options_.sequence_duration > 0
                                 ? options_.sequence_duration
                                 : scene_.model.end_time - scene_.model.start_time;
-    s->total = std::max(1, int(std::floor(duration * s->fps + 1e-9)));
+    const std::optional<int> total = animationFrameCount(duration, s->fps);
+    if (!total) {
+      message("not rendered: more than " + std::to_string(kMaxFrames) +
+              " frames (see docs/limits.md)");
+      return;
+    }
+    s->total = *total;
     s->view = std::make_unique<render::SceneView>(s->scene, exportView());
     std::filesystem::create_directories(s->dir);
     FramePipelineOptions po;
@@ -433,11 +441,12 @@ int runView(const std::vector<std::string>& words) {
     vo.start_time = args.number("time");
     vo.playing = args.has("play");
     vo.out_dir = args.get("o").value_or("");
-    vo.sequence_duration = args.number("duration").value_or(0);
-    if (args.has("duration") && !(vo.sequence_duration > 0))
-      throw UsageError("--duration must be greater than 0");
+    if (args.has("o")) checkOutputFolder(vo.out_dir, "o");
+    vo.sequence_duration = args.number("duration", 0.0, kMaxDuration, true).value_or(0);
     const std::optional<int> exit_after = args.integer("exit-after-frames");
-    if (exit_after && *exit_after < 1) throw UsageError("--exit-after-frames must be at least 1");
+    if (exit_after && *exit_after < 1)
+      throw UsageError("option --exit-after-frames: " + std::to_string(*exit_after) +
+                       " is out of range, expected at least 1");
 
     ViewerCore core(vo);
     SdlWindow window("kinviz view " + core.scene().name, vo.width, vo.height);

@@ -41,9 +41,12 @@ std::optional<std::string> closestName(std::string_view name,
                                        const std::vector<std::string>& candidates) {
   const int limit = name.size() <= 3 ? 1 : 2;
   std::optional<std::string> best;
-  int best_distance = limit + 1;
+  int best_distance = limit;
   for (const std::string& c : candidates) {
     if (c == name) continue;
+    // The distance is at least the difference in length; skip the quadratic table then.
+    const std::size_t longer = std::max(name.size(), c.size());
+    if (longer - std::min(name.size(), c.size()) > static_cast<std::size_t>(limit)) continue;
     const int dist = editDistance(name, c);
     if (dist >= static_cast<int>(name.size()) || dist > best_distance) continue;
     // Ties go to the candidate sharing the longer prefix ("sinn": "sin" before "sign").

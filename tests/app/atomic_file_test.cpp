@@ -2,6 +2,7 @@
 #include "tests/temp_dir.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -48,6 +49,56 @@ TEST(AtomicFile, UncommittedFileLeavesNothing) {
     EXPECT_FALSE(fs::exists(f.path()));
   }
   EXPECT_EQ(dir.fileCount(), 0u);
+}
+
+TEST(AtomicFile, DeviceIsWrittenInPlaceAndItsErrorReported) {
+  // /dev/full: every write fails with ENOSPC; the device must stay a device (not be replaced
+  // by a regular file, as a rename would do when running as root).
+  const std::uint8_t b[3] = {1, 2, 3};
+  try {
+    writeFileAtomic("/dev/full", b);
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/full: cannot write: No space left on device");
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  writeFileAtomic("/dev/null", b);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+}
+
+TEST(AtomicFile, FifoWithoutReaderFailsAtOnceAndFolderIsRefused) {
+  TempDir dir;
+  const fs::path fifo = dir.path() / "pipe.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::uint8_t b[1] = {0};
+  try {
+    writeFileAtomic(fifo, b);
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("no process reads the FIFO"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  fs::create_directory(dir.path() / "folder.png");
+  try {
+    writeFileAtomic(dir.path() / "folder.png", b);
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("folder.png: is a folder, not a regular file"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_directory(dir.path() / "folder.png"));
+  EXPECT_EQ(dir.fileCount(), 2u);  // no temporary left
+}
+
+TEST(AtomicFile, RenameNeverReplacesANonRegularFile) {
+  TempDir dir;
+  const std::uint8_t b[1] = {0};
+  writeFileAtomic(dir.path() / "a.bin", b);
+  EXPECT_THROW(renameAtomic(dir.path() / "a.bin", "/dev/null"), IoError);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_TRUE(fs::exists(dir.path() / "a.bin"));
 }
 
 TEST(AtomicFile, TemporaryNamesAreUniqueAndInSameFolder) {

@@ -85,7 +85,7 @@ TEST_F(CompareCommand, BadInputExitsTwo) {
   EXPECT_EQ(run({path("white.png"), path("line.png"), "--tol", "abc"}), 2);
   EXPECT_EQ(run({path("white.png"), path("line.png"), "--tol", "-1"}), 2);
   EXPECT_EQ(run({path("white.png"), path("line.png"), "--tol"}), 2);
-  EXPECT_NE(err_.str().find("--tol: missing value"), std::string::npos);
+  EXPECT_NE(err_.str().find("option --tol needs a value"), std::string::npos);
 }
 
 TEST_F(CompareCommand, HelpDocumentsDefaults) {

@@ -5,6 +5,7 @@
 #include <png.h>
 #include <sys/resource.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <csignal>
 #include <filesystem>
@@ -229,6 +230,66 @@ TEST(PngDecode, RejectsNonPngAndTruncated) {
     FAIL() << "no exception";
   } catch (const PngFormatError& e) {
     EXPECT_NE(std::string(e.what()).find("b.png: invalid PNG"), std::string::npos) << e.what();
+  }
+}
+
+// A PNG chunk: length, type, data, CRC (the length may lie).
+void appendChunk(std::vector<std::uint8_t>& out, const char* type,
+                 const std::vector<std::uint8_t>& data, std::uint32_t length) {
+  for (int s = 24; s >= 0; s -= 8) out.push_back(std::uint8_t(length >> s));
+  std::vector<std::uint8_t> body(type, type + 4);
+  body.insert(body.end(), data.begin(), data.end());
+  out.insert(out.end(), body.begin(), body.end());
+  const std::uint32_t crc = std::uint32_t(::crc32(0, body.data(), unsigned(body.size())));
+  for (int s = 24; s >= 0; s -= 8) out.push_back(std::uint8_t(crc >> s));
+}
+
+// The signature and an RGBA8 IHDR of the given size, then a small IDAT and IEND.
+std::vector<std::uint8_t> headerClaiming(std::uint32_t w, std::uint32_t h) {
+  std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::vector<std::uint8_t> ihdr;
+  for (std::uint32_t v : {w, h})
+    for (int s = 24; s >= 0; s -= 8) ihdr.push_back(std::uint8_t(v >> s));
+  ihdr.insert(ihdr.end(), {8, 6, 0, 0, 0});
+  appendChunk(out, "IHDR", ihdr, 13);
+  const std::vector<std::uint8_t> idat = {0x78, 0x9c, 0x63, 0x60, 0, 0, 0, 2, 0, 1};
+  appendChunk(out, "IDAT", idat, std::uint32_t(idat.size()));
+  appendChunk(out, "IEND", {}, 0);
+  return out;
+}
+
+std::string decodeError(const std::vector<std::uint8_t>& bytes) {
+  try {
+    decodePng(bytes, "x.png");
+  } catch (const PngFormatError& e) {
+    return e.what();
+  }
+  return "(decoded)";
+}
+
+TEST(PngDecode, HugeClaimedSizesAreRejectedBeforeAllocating) {
+  // 30000x30000 would need 3.6 GB of pixels; 65536x65536 is past libpng's user limit.
+  EXPECT_EQ(decodeError(headerClaiming(30000, 30000)),
+            "x.png: invalid PNG: the image is 30000x30000 pixels, more than the limit of "
+            "67108864 pixels (8192x8192)");
+  EXPECT_NE(decodeError(headerClaiming(65536, 65536)).find("x.png: invalid PNG: "),
+            std::string::npos);
+  EXPECT_NE(decodeError(headerClaiming(100000, 1)).find("x.png: invalid PNG: "), std::string::npos);
+  // A chunk that claims 2 GB in a 45-byte file.
+  std::vector<std::uint8_t> bytes = headerClaiming(1, 1);
+  bytes.resize(33);
+  appendChunk(bytes, "tEXt", {'a', 'b', 'c', 'd'}, 0x7ffffff0u);
+  EXPECT_EQ(decodeError(bytes),
+            "x.png: invalid PNG: chunk 'tEXt' at byte 33 claims 2147483632 bytes but only 8 "
+            "follow (truncated or corrupt file)");
+}
+
+TEST(PngFile, NonRegularFilesAreNotRead) {
+  try {
+    readPng("/dev/zero");
+    FAIL() << "no exception";
+  } catch (const PngFormatError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero: not a regular file, expected a PNG file");
   }
 }
 
