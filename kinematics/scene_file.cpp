@@ -1,4 +1,5 @@
 // YAML scene files -> Scene. Every error names file:line:col (1-based) of the offending node.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
@@ -13,18 +14,58 @@
 #include "kinematics/evaluate.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene.hpp"
+#include "kinematics/yaml_nesting.hpp"
 
 namespace kinviz {
 
+namespace {
+
+// Control characters (a newline or NUL byte inside a quoted name) written as escapes, so that
+// every error stays one line of text.
+std::string oneLine(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 SceneError::SceneError(std::string file, int line, int column, std::string message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                         message),
+    : std::runtime_error(oneLine(file) + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": " + oneLine(message)),
       file_(std::move(file)),
       line_(line),
       column_(column),
       message_(std::move(message)) {}
 
 namespace {
+
+// Longest name or label (frames, points, vectors, bodies, coordinates, parameters) and longest
+// title or description, in bytes (docs/limits.md).
+constexpr std::size_t kMaxNameLength = 256;
+constexpr std::size_t kMaxTextLength = 4096;
+// Deepest nesting of lists and mappings in a scene file (docs/limits.md).
+constexpr int kMaxNesting = 64;
+
+// `text` for a one-line message: at most 60 characters, the rest replaced by "...".
+std::string excerpt(const std::string& text) {
+  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -47,14 +88,26 @@ class Reader {
                  const std::string& what) const {
     if (!map.IsMap()) fail(map, what + " must be a mapping of keys to values");
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyName(kv.first, what);
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, "unknown key '" + key + "' in " + what + didYouMean(key, allowed) +
+        fail(kv.first, "unknown key '" + excerpt(key) + "' in " + what + didYouMean(key, allowed) +
                            "; expected one of: " + list);
       }
     }
+  }
+
+  // A mapping key: a plain name, not a list or mapping (which yaml-cpp would only call a "bad
+  // conversion").
+  std::string keyName(const YAML::Node& key, const std::string& what) const {
+    if (!key.IsScalar())
+      fail(key, std::string("a key in ") + what + " is a " +
+                    (key.IsSequence() ? "list"
+                     : key.IsMap()    ? "mapping"
+                                      : "null") +
+                    ", expected a name");
+    return key.Scalar();
   }
 
   YAML::Node require(const YAML::Node& map, const char* key, const std::string& what) const {
@@ -63,9 +116,20 @@ class Reader {
     return n;
   }
 
-  std::string text(const YAML::Node& node, const std::string& what) const {
+  std::string text(const YAML::Node& node, const std::string& what,
+                   std::size_t max_length = kMaxNameLength) const {
     if (!node.IsScalar()) fail(node, what + " must be a text value");
+    if (node.Scalar().size() > max_length)
+      fail(node, what + " is " + std::to_string(node.Scalar().size()) +
+                     " bytes long, expected at most " + std::to_string(max_length) +
+                     " (see docs/limits.md)");
     return node.Scalar();
+  }
+
+  // An error in the value of `--set NAME=VALUE`, placed at its column in "NAME=VALUE" (the
+  // value's column when the error has none of its own).
+  static SceneError overrideError(const std::string& name, const SceneError& e) {
+    return SceneError("--set", 1, int(name.size()) + 1 + std::max(1, e.column()), e.message());
   }
 
   std::vector<std::string> parameterNames() const {
@@ -223,6 +287,7 @@ class Reader {
   std::string source_;
   const std::vector<Override>& overrides_;
   std::set<std::string> used_overrides_;
+  std::set<int> overridden_;  ///< coordinates whose motion comes from --set
   Scene scene_;
   struct PendingFollow {
     int coordinate;
@@ -291,7 +356,8 @@ void Reader::readParameters(const YAML::Node& node) {
   if (!node) return;
   if (!node.IsMap()) fail(node, "parameters must be a mapping of names to numbers");
   for (const auto& kv : node) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = keyName(kv.first, "parameters");
+    if (name.size() > kMaxNameLength) text(kv.first, "parameter name");
     if (name == "t" || name == "pi" || name == "e")
       fail(kv.first, "parameter name '" + name + "' is reserved (t, pi and e are built in)");
     const auto over = std::find_if(overrides_.begin(), overrides_.end(),
@@ -303,7 +369,7 @@ void Reader::readParameters(const YAML::Node& node) {
       try {
         v = number(n, "--set " + name);
       } catch (const SceneError& e) {
-        throw SceneError("--set", 1, e.column(), e.message());
+        throw overrideError(name, e);
       }
     } else {
       v = number(kv.second, "parameter '" + name + "'");
@@ -391,10 +457,11 @@ int Reader::addCoordinate(const std::string& name, const YAML::Node& motion,
   if (over != overrides_.end()) {
     used_overrides_.insert(name);
     YAML::Node n(over->value);
+    overridden_.insert(int(scene_.model.coordinates.size()) - 1);
     try {
       applyMotion(c, n, "--set " + name);
     } catch (const SceneError& e) {
-      throw SceneError("--set", 1, e.column(), e.message());
+      throw overrideError(name, e);
     }
   } else {
     applyMotion(c, motion, what);
@@ -953,6 +1020,8 @@ void Reader::checkMotions(const YAML::Node&) {
         std::ostringstream os;
         os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v
            << ", rate " << q.d << ", acceleration " << q.dd << ")";
+        if (overridden_.count(int(i)))
+          throw SceneError("--set", 1, int(c.name.size()) + 2, os.str());
         fail(coordinate_nodes_[i], os.str());
       }
     }
@@ -979,8 +1048,9 @@ Scene Reader::read(const YAML::Node& root) {
             "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
-  if (root["title"]) scene_.title = text(root["title"], "title");
-  if (root["description"]) scene_.description = text(root["description"], "description");
+  if (root["title"]) scene_.title = text(root["title"], "title", kMaxTextLength);
+  if (root["description"])
+    scene_.description = text(root["description"], "description", kMaxTextLength);
   readParameters(root["parameters"]);
   readTime(root["time"]);
   readFrames(root["frames"]);
@@ -995,6 +1065,22 @@ Scene Reader::read(const YAML::Node& root) {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();
       for (const auto& c : scene_.model.coordinates) names.push_back(c.name);
+      // Coordinates computed from others (a mobile base's x, y, theta, a rolling joint's
+      // travel) are listed by check but have no motion of their own to replace.
+      if (const int c = scene_.model.coordinateIndex(o.name); c >= 0) {
+        const Coordinate& coord = scene_.model.coordinates[std::size_t(c)];
+        std::string from = "is computed from other coordinates";
+        if (coord.link.base >= 0)
+          from = "is integrated from the inputs of mobile base '" +
+                 scene_.model.bases[std::size_t(coord.link.base)].name + "'";
+        else if (coord.link.coordinate >= 0)
+          from = "follows coordinate '" +
+                 scene_.model.coordinates[std::size_t(coord.link.coordinate)].name + "'";
+        throw SceneError("--set", 1, 1,
+                         "'" + o.name + "' " + from +
+                             " and cannot be set; expected a parameter or a coordinate with "
+                             "its own motion");
+      }
       throw SceneError("--set", 1, 1,
                        "'" + o.name + "' is neither a parameter nor a coordinate of the scene" +
                            didYouMean(o.name, names));
@@ -1015,18 +1101,48 @@ Scene Reader::read(const YAML::Node& root) {
 
 }  // namespace
 
+namespace {
+
+// A SceneError at yaml-cpp's mark, moved onto the text (yaml-cpp may point one past the end).
+SceneError errorAt(const std::string& yaml, const std::string& source, const YAML::Mark& mark,
+                   const std::string& message) {
+  const TextPosition p = clampToText(yaml, {mark.line + 1, mark.column + 1});
+  return SceneError(source, p.line, p.column, message);
+}
+
+std::string nestingMessage() {
+  return "lists and mappings nested more than " + std::to_string(kMaxNesting) +
+         " levels deep, expected at most " + std::to_string(kMaxNesting) + " (see docs/limits.md)";
+}
+
+}  // namespace
+
 Scene parseScene(const std::string& yaml, const std::string& source,
                  const std::vector<Override>& overrides) {
+  if (const auto deep = findExcessNesting(yaml, kMaxNesting))
+    throw SceneError(source, deep->line, deep->column, nestingMessage());
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
+  } catch (const YAML::DeepRecursion& e) {
+    throw errorAt(yaml, source, e.mark, nestingMessage());
   } catch (const YAML::ParserException& e) {
-    throw SceneError(source, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
+    throw errorAt(yaml, source, e.mark, "YAML syntax error: " + e.msg);
   }
   try {
-    return Reader(source, overrides).read(root);
+    Scene scene = Reader(source, overrides).read(root);
+    return scene;
+  } catch (const SceneError& e) {
+    if (e.file() != source) throw;
+    const TextPosition p = clampToText(yaml, {e.line(), e.column()});
+    if (p.line == e.line() && p.column == e.column()) throw;
+    throw SceneError(source, p.line, p.column, e.message());
+  } catch (const YAML::BadConversion& e) {
+    throw errorAt(yaml, source, e.mark,
+                  "a value of the wrong kind here (a list or mapping where a single value was "
+                  "expected, or the other way round)");
   } catch (const YAML::Exception& e) {
-    throw SceneError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
+    throw errorAt(yaml, source, e.mark, e.msg);
   }
 }
 

@@ -290,9 +290,53 @@ TEST(SceneFile, BadOverrides) {
   expectError(kOneLink, 1, 1,
               {"'a11' is neither a parameter nor a coordinate of the scene", "did you mean 'a1'"},
               {{"a11", "2"}}, "--set");
-  // The column points inside the --set value: 't' of 'tt' is the 5th character.
-  expectError(kOneLink, 1, 5, {"'tt'"}, {{"theta1", "0.3*tt"}}, "--set");
-  expectError(kOneLink, 1, 1, {"must not depend on time"}, {{"a1", "t"}}, "--set");
+  // The column points into the --set argument NAME=VALUE: 't' of 'tt' in "theta1=0.3*tt" is
+  // the 12th character; an error about the whole value points at its first character.
+  expectError(kOneLink, 1, 12, {"'tt'"}, {{"theta1", "0.3*tt"}}, "--set");
+  expectError(kOneLink, 1, 4, {"must not depend on time"}, {{"a1", "t"}}, "--set");
+  // A motion that --set makes non-finite is reported at --set, not in the scene file.
+  expectError(kOneLink, 1, 8, {"motion of 'theta1' is not finite at t = 0"}, {{"theta1", "log(t)"}},
+              "--set");
+}
+
+TEST(SceneFile, DerivedCoordinatesCannotBeSetAndSaySo) {
+  const std::string scene =
+      "frames:\n"
+      "  - name: robot\n"
+      "    joint: {type: diff_drive, wheel_radius: 0.1, track: 0.5, left: 1, right: 2}\n";
+  expectError(scene, 1, 1,
+              {"'robot.x' is integrated from the inputs of mobile base 'robot' and cannot be set"},
+              {{"robot.x", "1"}}, "--set");
+}
+
+TEST(SceneFile, KeysMustBeNames) {
+  expectError("[a, b]: 1\n", 1, 1, {"a key in the scene is a list, expected a name"});
+  expectError("parameters:\n  {a: 1}: 2\n", 2, 3,
+              {"a key in parameters is a mapping, expected a name"});
+}
+
+TEST(SceneFile, NamesAndLabelsAreBounded) {
+  const std::string label(257, 'W');
+  expectError("frames:\n  - name: A\n    label: " + label + "\n", 3, 12,
+              {"frame label is 257 bytes long, expected at most 256"});
+}
+
+TEST(SceneFile, DeepNestingIsRefusedBeforeParsing) {
+  expectError("a: " + std::string(5000, '[') + "\n", 1, 67,
+              {"nested more than 64 levels deep, expected at most 64"});
+}
+
+TEST(SceneFile, PositionsStayInsideTheText) {
+  // yaml-cpp places this error one past the end of the one-byte file.
+  expectError("&", 1, 1, {"YAML syntax error: anchor not found after &"});
+  // Control characters in messages are escaped: the error stays one line.
+  try {
+    parseScene("\"a\\nb\": 1\n", "s.yaml");
+    ADD_FAILURE() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown key 'a\\nb'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SceneFile, MissingFileNamesThePath) {
