@@ -24,8 +24,11 @@ if(KINVIZ_WERROR)
   add_compile_options(-Werror)
 endif()
 if(KINVIZ_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow (not part of "undefined" in GCC): a double too large for the integer it
+  # is converted to, e.g. int(std::floor(duration * fps)).
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

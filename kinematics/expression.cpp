@@ -7,6 +7,7 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <set>
@@ -717,6 +718,12 @@ class ExpressionParser {
   [[noreturn]] void failCharacter() {
     std::size_t end = pos_ + 1;
     while (end < text_.size() && (static_cast<unsigned char>(text_[end]) & 0xC0) == 0x80) ++end;
+    const auto byte = static_cast<unsigned char>(text_[pos_]);
+    if (byte < 0x20 || byte == 0x7f) {  // a control character: named by its code, one line
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", unsigned(byte));
+      fail(pos_, std::string("unexpected control character ") + code);
+    }
     fail(pos_, "unexpected character '" + std::string(text_.substr(pos_, end - pos_)) + "'");
   }
 

@@ -170,7 +170,7 @@ class Reader {
       const int col = (m.column >= 0 ? m.column + 1 : 1) + quote +
                       (had_degrees ? std::max(0, e.column() - 2) : e.column() - 1);
       throw SceneError(source_, m.line + 1, col,
-                       "in " + what + " '" + node.Scalar() + "': " + e.detail());
+                       "in " + what + " '" + excerpt(node.Scalar()) + "': " + e.detail());
     }
   }
 

@@ -31,6 +31,34 @@ foreach(script ${cli_tests})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
 
+# Fuzzing: a deterministic mutation driver over the scene parser and evaluator, the expression
+# compiler and the PNG decoder (tests/fuzz/fuzz_driver.cpp). fuzz_smoke runs it with a fixed
+# seed for a fixed time: 60 s in the sanitizer build (ASan+UBSan, the CI's second stage), 15 s
+# otherwise. Findings are written to BUILD/fuzz-findings, the input being run to
+# BUILD/fuzz-current.bin (what a crash leaves behind).
+add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp)
+target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
+# An input slower than fuzz_max_ms is a finding (the sanitizers make everything ~10x slower).
+if(KINVIZ_SANITIZE)
+  set(fuzz_seconds 60)
+  set(fuzz_max_ms 20000)
+else()
+  set(fuzz_seconds 15)
+  set(fuzz_max_ms 2000)
+endif()
+add_test(NAME fuzz_smoke
+         COMMAND kinviz_fuzz --source ${PROJECT_SOURCE_DIR} --seed 1 --seconds ${fuzz_seconds}
+                 --max-ms ${fuzz_max_ms}
+                 --findings ${PROJECT_BINARY_DIR}/fuzz-findings
+                 --current ${PROJECT_BINARY_DIR}/fuzz-current.bin)
+set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 600)
+if(KINVIZ_SANITIZE)
+  # An allocation over 2 GiB is a finding (ASan reports it and aborts) rather than swapping.
+  set_tests_properties(
+    fuzz_smoke PROPERTIES ENVIRONMENT
+                          "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:max_allocation_size_mb=2048")
+endif()
+
 # The tracked C++ sources are formatted by the project's .clang-format (clang-format from
 # packages.txt; Debian 12 ships version 14, whose output this tree follows).
 find_program(CLANG_FORMAT clang-format REQUIRED)

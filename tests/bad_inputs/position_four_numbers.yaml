@@ -1,0 +1,3 @@
+frames:
+  - name: A
+    position: [1, 2, 3, 4]

@@ -1,0 +1,2 @@
+parameters:
+  t: 1

@@ -1,0 +1,5 @@
+parameters:
+  l: 1
+frames:
+  - name: A
+    joint: {type: revolute, coordinate: theta1, motion: "0.3*t"}

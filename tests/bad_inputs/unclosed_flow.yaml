@@ -1,0 +1,2 @@
+frames:
+  - {name: A, joint: {type: revolute}

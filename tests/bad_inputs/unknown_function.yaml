@@ -1,0 +1,3 @@
+frames:
+  - name: A
+    joint: {type: revolute, motion: "0.5*sinn(t)"}

@@ -1,0 +1,3 @@
+frames:
+  - name: A
+    joint: {type: revolut}

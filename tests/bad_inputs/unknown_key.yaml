@@ -1,0 +1,3 @@
+name: k
+frmes:
+  - name: A

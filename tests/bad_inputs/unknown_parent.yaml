@@ -1,0 +1,3 @@
+frames:
+  - name: A
+    parent: B
