@@ -24,6 +24,17 @@ expect 2 "kinviz: option --duration: 1e308 is out of range, expected a number in
 expect 2 "kinviz: option --duration: 1e+06 s at 1000 frames/s is more than 1000000 frames, expected at most 1000000 frames (see docs/limits.md)" \
   render two_link --duration 1e6 --fps 1000 -o "$tmp/r"
 [ ! -e "$tmp/r" ] || fail "a rejected render created its output folder"
+expect 2 "kinviz: option --frames: '0x1:5' is not a frame range, expected A:B with 0 <= A < B (half-open)" \
+  render two_link --frames 0x1:5 -o "$tmp/r"
+expect 2 "kinviz: option --duration: 1e308 is out of range, expected a number in (0, 1e+06] (see docs/limits.md)" \
+  view two_link --duration 1e308
+# A scene whose own time span has too many frames: one line, exit 2, at once (not 1e9 frames).
+printf 'time: {start: 0, end: 1000, fps: 1000000}\n' >"$tmp/long.yaml"
+timeout 20 "$kinviz" check "$tmp/long.yaml" >/dev/null 2>"$tmp/err"
+status=$?
+[ $status -eq 2 ] || fail "check of a 1e9-frame scene: exit status $status, expected 2"
+[ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "check of a 1e9-frame scene: '$(cat "$tmp/err")'"
+rm -f "$tmp/long.yaml"
 
 # Options: spelled as written, close suggestions only, strict decimal numbers, ranges up front.
 expect 2 "kinviz: option -o needs a value" figure two_link -o
