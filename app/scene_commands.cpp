@@ -100,8 +100,10 @@ int runCheck(const std::vector<std::string>& words) {
         try {
           evaluate(m, data, m.start_time + (m.end_time - m.start_time) * k / frames);
         } catch (const LoopError& e) {
+          std::string sets;
+          for (const std::string& set : args.all("set")) sets += ", --set " + set;
           throw SceneError(scene.source, 1, 1,
-                           std::string(e.what()) + " (within the scene's time span)");
+                           std::string(e.what()) + " (within the scene's time span" + sets + ")");
         }
       }
     }

@@ -132,6 +132,15 @@ class Reader {
     return SceneError("--set", 1, int(name.size()) + 1 + std::max(1, e.column()), e.message());
   }
 
+  // " (with --set a=1, --set b=2)" when the scene was changed by overrides: an error found in
+  // the file may be caused by them.
+  std::string overridesNote() const {
+    std::string note;
+    for (const Override& o : overrides_)
+      note += (note.empty() ? " (with --set " : ", --set ") + excerpt(o.name + "=" + o.value);
+    return note.empty() ? note : note + ")";
+  }
+
   std::vector<std::string> parameterNames() const {
     std::vector<std::string> names;
     for (const auto& [k, v] : scene_.parameters) names.push_back(k);
@@ -1093,7 +1102,7 @@ Scene Reader::read(const YAML::Node& root) {
     try {
       evaluate(scene_.model, data, scene_.model.start_time);
     } catch (const LoopError& e) {
-      fail(root["loops"], e.what());
+      fail(root["loops"], e.what() + overridesNote());
     }
   }
   return scene_;
