@@ -242,6 +242,11 @@ TEST(SceneFile, LoopThatCannotClose) {
   EXPECT_NO_THROW(parseScene(linkage("1.0", "{solve: 2.0}"), "test.yaml"));
   expectError(linkage("3.0", "{solve: 2.0}"), 13, 3,
               {"loop 'closing_loop' at t = 0 s", "cannot close"});
+  // When --set made it so, the message says which overrides were in force.
+  std::string scene = linkage("ground", "{solve: 2.0}");
+  scene.insert(0, "parameters: {ground: 1.0}\n");
+  EXPECT_NO_THROW(parseScene(scene, "test.yaml"));
+  expectError(scene, 14, 3, {"cannot close", "(with --set ground=3)"}, {{"ground", "3"}});
 }
 
 TEST(SceneFile, LoopEquationsMustEqualSolvedUnknowns) {
