@@ -7,6 +7,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -449,6 +450,10 @@ int runView(const std::vector<std::string>& words) {
                        " is out of range, expected at least 1");
 
     ViewerCore core(vo);
+    // SDL turns SIGINT and SIGTERM into a quit event (a clean exit that removes temporaries)
+    // only when they have their default action: hand them back from app/temp_cleanup.
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     SdlWindow window("kinviz view " + core.scene().name, vo.width, vo.height);
     bool running = true;
     auto last = std::chrono::steady_clock::now();
