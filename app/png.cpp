@@ -229,15 +229,23 @@ const char* decodeInto(const std::uint8_t* data, std::size_t size, render::Image
   return nullptr;
 }
 
+std::uint32_t readU32(const std::uint8_t* p) {
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+         std::uint32_t(p[3]);
+}
+
 // Walks the chunk list and returns an error text when a chunk claims more bytes than the file
-// holds: libpng would allocate the claimed size before finding that out (up to 2 GB).
+// holds (libpng would allocate the claimed size first, up to 2 GB), or when the image data
+// cannot hold the image the header declares: deflate expands at most 1032 times, so a 100-byte
+// file cannot be a valid 8192x8192 image, and its pixels need not be allocated to find out.
 const char* checkChunkLengths(std::span<const std::uint8_t> bytes, char* message,
                               std::size_t size) {
   std::size_t pos = 8;
+  std::uint64_t idat = 0;
+  std::uint64_t needed = 0;  // uncompressed image data the header asks for (0: unknown)
   while (bytes.size() - pos >= 8) {
     const std::uint8_t* c = bytes.data() + pos;
-    const std::uint32_t length = (std::uint32_t(c[0]) << 24) | (std::uint32_t(c[1]) << 16) |
-                                 (std::uint32_t(c[2]) << 8) | std::uint32_t(c[3]);
+    const std::uint32_t length = readU32(c);
     const std::size_t left = bytes.size() - pos - 8;
     if (length > left) {
       char type[5] = {};
@@ -251,8 +259,29 @@ const char* checkChunkLengths(std::span<const std::uint8_t> bytes, char* message
                     type, pos, unsigned(length), left);
       return message;
     }
+    if (pos == 8 && length == 13 && std::memcmp(c + 4, "IHDR", 4) == 0) {
+      const std::uint64_t w = readU32(c + 8), h = readU32(c + 12);
+      const unsigned depth = c[16], colour = c[17], interlace = c[20];
+      const unsigned channels = colour == 0 || colour == 3 ? 1
+                                : colour == 2              ? 3
+                                : colour == 4              ? 2
+                                : colour == 6              ? 4
+                                                           : 0;
+      // Adam7 splits the rows into 7 passes; halving keeps the bound below every layout.
+      // (An image over the pixel limit is left to that clearer message.)
+      if (channels != 0 && depth >= 1 && depth <= 16 && w * h <= kMaxPngPixels)
+        needed = h * ((w * channels * depth + 7) / 8 + 1) / (interlace ? 2 : 1);
+    }
+    if (std::memcmp(c + 4, "IDAT", 4) == 0) idat += length;
     if (std::memcmp(c + 4, "IEND", 4) == 0) break;
     pos += 8 + std::size_t(length) + std::min<std::size_t>(4, left - length);
+  }
+  if (idat > 0 && idat * 1032 + 64 < needed) {
+    std::snprintf(message, size,
+                  "%llu bytes of image data cannot hold the %llu bytes the header asks for "
+                  "(truncated or corrupt file)",
+                  static_cast<unsigned long long>(idat), static_cast<unsigned long long>(needed));
+    return message;
   }
   return nullptr;
 }

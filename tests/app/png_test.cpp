@@ -275,6 +275,10 @@ TEST(PngDecode, HugeClaimedSizesAreRejectedBeforeAllocating) {
   EXPECT_NE(decodeError(headerClaiming(65536, 65536)).find("x.png: invalid PNG: "),
             std::string::npos);
   EXPECT_NE(decodeError(headerClaiming(100000, 1)).find("x.png: invalid PNG: "), std::string::npos);
+  // 8192x8192 is allowed, but not from 10 bytes of image data (deflate expands at most 1032x).
+  EXPECT_EQ(decodeError(headerClaiming(8192, 8192)),
+            "x.png: invalid PNG: 10 bytes of image data cannot hold the 268443648 bytes the "
+            "header asks for (truncated or corrupt file)");
   // A chunk that claims 2 GB in a 45-byte file.
   std::vector<std::uint8_t> bytes = headerClaiming(1, 1);
   bytes.resize(33);
