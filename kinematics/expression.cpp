@@ -62,7 +62,7 @@ using Instruction = Expression::Instruction;
 
 constexpr int kMaxStack = 64;     // evaluation stack slots (on the C++ stack, no allocation)
 constexpr int kMaxNesting = 200;  // parser recursion depth
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDegree = std::numbers::pi / 180.0;  // the unit deg, in rad
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool isLeaf(Op op) {
@@ -73,40 +73,8 @@ bool isBinary(Op op) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Jet arithmetic for the operations with singular points.
-
-// Chain rule for functions with a singular point (g' or g'' infinite there), never forming
-// 0 * inf. An infinite g' with a moving argument (u' != 0) gives the one-sided +-inf
-// derivatives, the g'' term dominating the g' term in q''. An infinite g' with u' = 0 leaves the
-// derivatives undetermined by u', u'' (sqrt(t^2) has a kink at 0): they are reported as +inf.
-// A finite g' with an infinite g'' and u' = 0 has the finite limit, as for (t^2)^1.5 at 0.
-Jet chainSingular(Jet a, double g, double g1, double g2) {
-  if (std::isinf(g1)) {
-    if (a.d == 0.0) return {g, kInf, kInf};
-    const double s2 = g2 * a.d * a.d;
-    const double s1 = a.dd == 0.0 ? 0.0 : g1 * a.dd;
-    return {g, g1 * a.d, std::isinf(s2) ? s2 : s2 + s1};
-  }
-  const double s2 = a.d == 0.0 ? 0.0 : g2 * a.d * a.d;
-  return {g, g1 * a.d, s2 + g1 * a.dd};
-}
-
-Jet sqrtJet(Jet a) {
-  const double u = a.v + 0.0;  // -0 becomes +0, so that 1/sqrt(u) is +inf there
-  const double r = std::sqrt(u);
-  const double g1 = 0.5 / r;
-  return chainSingular(a, r, g1, -0.5 * g1 / u);
-}
-
-Jet asinJet(Jet a) {
-  const double g1 = 1.0 / std::sqrt(1.0 - a.v * a.v);
-  return chainSingular(a, std::asin(a.v), g1, a.v * g1 * g1 * g1);
-}
-
-Jet acosJet(Jet a) {
-  const double g1 = 1.0 / std::sqrt(1.0 - a.v * a.v);
-  return chainSingular(a, std::acos(a.v), -g1, -a.v * g1 * g1 * g1);
-}
+// Jet arithmetic beyond jet.hpp (whose sqrt, asin, acos, pow and atan2 handle the singular
+// points): the piecewise and integer-power operations of the language.
 
 // u^n by repeated squaring, n >= 0.
 double integerPower(double u, long long n) {
@@ -133,12 +101,6 @@ Jet powIntJet(Jet a, double exponent) {
                exponent * (exponent - 1.0) * std::pow(a.v, exponent - 2.0));
 }
 
-// a^c for a constant non-integer c: needs a >= 0.
-Jet powConstJet(Jet a, double c) {
-  return chainSingular(a, std::pow(a.v, c), c * std::pow(a.v, c - 1.0),
-                       c * (c - 1.0) * std::pow(a.v, c - 2.0));
-}
-
 // a^b = exp(b log a) for a non-constant exponent: needs a > 0.
 Jet powJet(Jet a, Jet b) {
   if (!(a.v > 0.0)) return {kNaN, kNaN, kNaN};
@@ -146,11 +108,6 @@ Jet powJet(Jet a, Jet b) {
   const Jet log_a = chain(a, std::log(a.v), inv, -inv * inv);
   const double g = std::pow(a.v, b.v);
   return chain(b * log_a, g, g, g);
-}
-
-Jet atan2Jet(Jet y, Jet x) {
-  if (x.v == 0.0 && y.v == 0.0) return {std::atan2(y.v, x.v), kInf, kInf};
-  return atan2(y, x);
 }
 
 Jet absJet(Jet a) {
@@ -208,7 +165,7 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kPowInt:
       return powIntJet(a, imm);
     case Op::kPowC:
-      return powConstJet(a, imm);
+      return pow(a, imm);
     case Op::kSin:
       return sin(a);
     case Op::kCos:
@@ -216,9 +173,9 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kTan:
       return tan(a);
     case Op::kAsin:
-      return asinJet(a);
+      return asin(a);
     case Op::kAcos:
-      return acosJet(a);
+      return acos(a);
     case Op::kAtan:
       return atan(a);
     case Op::kSinh:
@@ -228,7 +185,7 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kTanh:
       return tanh(a);
     case Op::kSqrt:
-      return sqrtJet(a);
+      return sqrt(a);
     case Op::kExp:
       return exp(a);
     case Op::kLog:
@@ -260,7 +217,7 @@ Jet maxJet(Jet a, Jet b) {
     case Op::kPow:
       return powJet(a, b);
     case Op::kAtan2:
-      return atan2Jet(a, b);
+      return atan2(a, b);
     case Op::kMin:
       return minJet(a, b);
     case Op::kMax:
@@ -306,7 +263,7 @@ const FunctionInfo* findFunction(std::string_view name) {
 }
 
 bool isReservedName(std::string_view name) {
-  return name == "t" || name == "pi" || name == "e";
+  return name == "t" || name == "pi" || name == "e" || name == "deg";
 }
 
 std::string_view opName(Op op) {
@@ -452,8 +409,9 @@ class ExpressionParser {
   Expression parse() {
     skipSpace();
     if (pos_ == text_.size()) fail(pos_, "empty expression, expected a number, name or '('");
-    parseSum();
+    const std::size_t start = parseSum();
     skipSpace();
+    parseDegreeSuffix(start);
     if (pos_ != text_.size()) failTrailing();
 
     Expression e;
@@ -481,6 +439,20 @@ class ExpressionParser {
  private:
   // Every parse function emits the code of one sub-expression at the end of code_ and returns
   // the index where it starts.
+
+  // A trailing unit "deg" or "°" after the whole expression: multiply it by pi/180.
+  void parseDegreeSuffix(std::size_t start) {
+    const std::string_view rest = text_.substr(pos_);
+    std::size_t length = 0;
+    if (rest.substr(0, 3) == "deg" && (rest.size() == 3 || !isNameChar(rest[3]))) length = 3;
+    if (rest.substr(0, 2) == "\xC2\xB0") length = 2;  // U+00B0 DEGREE SIGN in UTF-8
+    if (length == 0) return;
+    const int column = columnAt(pos_);
+    pos_ += length;
+    skipSpace();
+    emitConst(kDegree, column);
+    emitBinary(Op::kMul, start, code_.size() - 1, column);
+  }
 
   std::size_t parseSum() {
     const std::size_t start = parseProduct();
@@ -605,14 +577,18 @@ class ExpressionParser {
     }
     if (isReservedName(name)) {
       if (lookup_ && lookup_(name).has_value()) {
-        fail(begin, "'" + std::string(name) +
-                        "' is reserved (t is time, pi and e are constants) but is also a scene "
-                        "parameter; rename the parameter");
+        fail(begin,
+             "'" + std::string(name) +
+                 "' is reserved (t is time, pi, e and deg are constants) but is also a scene "
+                 "parameter; rename the parameter");
       }
       if (name == "t") {
         code_.push_back({0.0, column, Op::kTime});
       } else {
-        emitConst(name == "pi" ? std::numbers::pi : std::numbers::e, column);
+        emitConst(name == "pi"  ? std::numbers::pi
+                  : name == "e" ? std::numbers::e
+                                : kDegree,
+                  column);
       }
       return;
     }
@@ -633,6 +609,8 @@ class ExpressionParser {
     }
     std::vector<std::string> candidates = knownNames_;
     candidates.insert(candidates.end(), {"t", "pi", "e"});
+    if (std::find(candidates.begin(), candidates.end(), "deg") == candidates.end())
+      candidates.emplace_back("deg");
     const std::string suggestion = closestName(name, candidates).value_or("");
     if (!suggestion.empty()) {
       fail(begin, "unknown name '" + std::string(name) + "' (did you mean '" + suggestion + "'?)");

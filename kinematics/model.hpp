@@ -15,8 +15,15 @@
 
 #include "kinematics/expression.hpp"
 #include "kinematics/keyframes.hpp"
+#include "kinematics/spatial_inertia.hpp"
 
 namespace kinviz {
+
+/// Where something was written in the scene file (1-based), for errors found while evaluating.
+struct SourceLocation {
+  int line = 1;
+  int column = 1;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Coordinates and their motion
@@ -48,6 +55,9 @@ struct Coordinate {
   std::optional<Expression> expression;
   std::optional<Keyframes> keyframes;
   LinkSource link;
+  SourceLocation where;  ///< where its motion (or its joint) is written
+  /// Viscous joint damping: the joint force -damping * qd (N m s/rad, N s/m).
+  double damping = 0.0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -66,8 +76,26 @@ struct Node {
   AxisJoint joint = AxisJoint::Fixed;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   int coordinate = -1;
-  bool is_frame = true;  ///< false for the hidden intermediate nodes of multi-axis joints
+  bool is_frame = true;    ///< false for the hidden intermediate nodes of multi-axis joints
+  SpatialInertia inertia;  ///< the mass this node carries, in its own frame (none by default)
 };
+
+/// Joint types of the scene format (how a frame moves on its parent).
+enum class JointType {
+  Fixed,
+  Revolute,
+  Prismatic,
+  Planar,
+  Spherical,
+  Free,
+  Rolling,
+  DiffDrive,
+  Bicycle,
+  Intermediate,  ///< not written: an intermediate frame of a spherical or free joint
+};
+
+/// The name of a joint type as written in scene files ("diff_drive", ...; "intermediate").
+const char* jointTypeName(JointType type);
 
 /// A frame of the scene: a name and the node that carries it. Index 0 is the inertial frame.
 struct Frame {
@@ -75,7 +103,7 @@ struct Frame {
   std::string label;  ///< label markup for pictures ("I", "B'"), defaults to the name
   int node = -1;      ///< -1 for the inertial frame
   int parent_frame = -1;
-  std::string joint_type;  ///< "fixed", "revolute", ... as written in the scene
+  JointType joint_type = JointType::Fixed;
 };
 
 /// A point fixed to a frame.
@@ -104,6 +132,7 @@ struct LoopConstraint {
   int frame_b = 0;
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   std::vector<int> components{0, 1};
+  SourceLocation where;  ///< the scene's list of loops
 };
 
 /// A nonholonomic platform whose planar pose (x, y, theta) and wheel angles are integrated
@@ -123,6 +152,7 @@ struct MobileBase {
   double track = 0.5;                                 ///< DiffDrive: distance between the wheels
   double wheelbase = 1.0;                             ///< Bicycle: rear to front axle
   Eigen::Vector3d initial = Eigen::Vector3d::Zero();  ///< x, y, theta at the start time
+  SourceLocation where;                               ///< its joint in the scene file
   /// Signal names: DiffDrive x y theta left_wheel right_wheel; Bicycle x y theta rear_wheel
   /// front_wheel steer.
   static std::optional<Signal> signalByName(Kind kind, std::string_view name);
@@ -130,6 +160,7 @@ struct MobileBase {
 
 /// The fixed structure of a scene.
 struct Model {
+  std::string source;  ///< the scene file's name, for messages
   std::vector<Coordinate> coordinates;
   std::vector<Node> nodes;
   std::vector<Frame> frames;  ///< frames[0] is the inertial frame
@@ -139,8 +170,9 @@ struct Model {
   std::vector<MobileBase> bases;
   double start_time = 0.0;
   double end_time = 5.0;
-  double integration_step = 1e-3;   ///< RK4 step of the mobile bases (s)
-  double continuation_step = 1e-2;  ///< time grid of the loop solver's continuation (s)
+  double integration_step = 1e-3;            ///< RK4 step of the mobile bases (s)
+  double continuation_step = 1e-2;           ///< time grid of the loop solver's continuation (s)
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< I_g, the acceleration of gravity (m/s^2)
 
   /// Index of the frame with this name, or -1.
   int frameIndex(std::string_view name) const;
@@ -154,6 +186,8 @@ struct Model {
   int loopEquationCount() const;
   /// Degrees of freedom: coordinates minus independent loop equations (assumed independent).
   int degreesOfFreedom() const;
+  /// True if some node carries mass (the scene has dynamics).
+  bool hasInertia() const;
 };
 
 }  // namespace kinviz

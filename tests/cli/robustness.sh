@@ -28,12 +28,11 @@ expect 2 "kinviz: option --frames: '0x1:5' is not a frame range, expected A:B wi
   render two_link --frames 0x1:5 -o "$tmp/r"
 expect 2 "kinviz: option --duration: 1e308 is out of range, expected a number in (0, 1e+06] (see docs/limits.md)" \
   view two_link --duration 1e308
-# A scene whose own time span has too many frames: one line, exit 2, at once (not 1e9 frames).
+# A scene whose own time span has too many frames: render says so at once (not 1e9 frames).
 printf 'time: {start: 0, end: 1000, fps: 1000000}\n' >"$tmp/long.yaml"
-timeout 20 "$kinviz" check "$tmp/long.yaml" >/dev/null 2>"$tmp/err"
-status=$?
-[ $status -eq 2 ] || fail "check of a 1e9-frame scene: exit status $status, expected 2"
-[ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "check of a 1e9-frame scene: '$(cat "$tmp/err")'"
+expect 2 "$tmp/long.yaml:1:1: the scene's time span, 1000 s at 1e+06 frames/s is more than 1000000 frames, expected at most 1000000 frames (see docs/limits.md); choose --duration or --fps" \
+  render "$tmp/long.yaml" -o "$tmp/r"
+[ ! -e "$tmp/r" ] || fail "a rejected render created its output folder"
 rm -f "$tmp/long.yaml"
 
 # Options: spelled as written, close suggestions only, strict decimal numbers, ranges up front.
@@ -61,8 +60,12 @@ expect 2 "$tmp/scene.yaml:1:1: the scene is a FIFO, not a regular file, expected
 rm -f "$tmp/scene.yaml"
 
 # A device as output is written in place (never replaced) and its error reported.
-expect 1 "kinviz: /dev/full: cannot write: No space left on device" figure two_link -o /dev/full --size 64x40
+# (figure wants an extension: full.png is a symbolic link to /dev/full.)
+ln -s /dev/full "$tmp/full.png"
+expect 1 "kinviz: $tmp/full.png: cannot write: No space left on device" figure two_link -o "$tmp/full.png" --size 64x40
 [ -c /dev/full ] || fail "/dev/full is no longer a character device"
+[ -L "$tmp/full.png" ] || fail "the link to /dev/full was replaced"
+rm -f "$tmp/full.png"
 
 # The file size limit: an error, not death by SIGXFSZ, and no temporary left.
 mkdir "$tmp/small"
