@@ -338,20 +338,14 @@ Outcome runScene(const Bytes& input) {
     const Scene scene = parseScene(input, file);
     const Model& m = scene.model;
     Data data(m);
-    // The evaluator as check and figure use it: the start, the end and points in between.
-    // Known limits of the evaluator, tracked in issue 14 (its cost grows with the time from the
-    // start over the integration step, and grid indices are longs): only the first 100 s of a
-    // span are evaluated, and scenes with |start| > 1e6 s or more than 1e5 integration steps
-    // are parsed but not evaluated.
-    const double span = std::min(m.end_time - m.start_time, 100.0);
-    if (!(std::abs(m.start_time) <= 1e6) || !(span / m.integration_step <= 1e5)) {
-      o.signature = "ok, not evaluated";
-      return o;
-    }
+    // The evaluator as check and figure use it: the start, the end and points in between, and
+    // far outside the span (a state at any time must cost bounded work or be a clear error).
+    const double span = m.end_time - m.start_time;
     std::string loop_error;
-    for (int k = 0; k <= 8; ++k) {
+    for (int k = 0; k <= 10; ++k) {
       try {
-        evaluate(m, data, m.start_time + span * k / 8);
+        const double t = k <= 8 ? m.start_time + span * k / 8 : k == 9 ? 1e300 : -1e300;
+        evaluate(m, data, t);
         for (std::size_t f = 0; f < m.frames.size(); ++f) frameState(m, data, int(f));
         for (std::size_t p = 0; p < m.points.size(); ++p) pointState(m, data, int(p));
       } catch (const LoopError& e) {
