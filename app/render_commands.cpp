@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,8 +15,10 @@
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
 #include "app/figure_output.hpp"
+#include "app/frame_count.hpp"
 #include "app/frame_pipeline.hpp"
 #include "app/hud.hpp"
+#include "app/output_path.hpp"
 #include "app/png.hpp"
 #include "app/progress.hpp"
 #include "app/scene_source.hpp"
@@ -63,12 +66,9 @@ PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float 
   return s;
 }
 
-// --scale: multiplies the pixel size, line widths and text; (0, 16].
+// --scale: multiplies the pixel size, line widths and text; 0.25 .. 16 (docs/limits.md).
 std::optional<double> parseScale(const Args& args) {
-  const auto scale = args.number("scale");
-  if (scale && (!(*scale > 0.0) || *scale > 16.0))
-    throw UsageError("--scale must be in (0, 16], got " + *args.get("scale"));
-  return scale;
+  return args.number("scale", 0.25, 16.0);
 }
 
 /// The text and line scale of a render without --scale: grows with the frame height beyond
@@ -115,7 +115,17 @@ int renderJob(const RenderJob& job) {
   const double fps = job.fps > 0 ? job.fps : scene.fps;
   const double duration =
       job.duration > 0 ? job.duration : scene.model.end_time - scene.model.start_time;
-  const int total = std::max(1, int(std::floor(duration * fps + 1e-9)));
+  const std::optional<int> count = animationFrameCount(duration, fps);
+  if (!count) {
+    std::ostringstream os;
+    os << duration << " s at " << fps << " frames/s is more than " << kMaxFrames
+       << " frames, expected at most " << kMaxFrames << " frames (see docs/limits.md)";
+    if (job.duration > 0) throw UsageError("option --duration: " + os.str());
+    if (job.fps > 0) throw UsageError("option --fps: " + os.str());
+    throw SceneError(scene.source, 1, 1,
+                     "the scene's time span, " + os.str() + "; choose --duration or --fps");
+  }
+  const int total = *count;
   int first = 0, last = total;
   if (job.range) {
     first = job.range->first;
@@ -229,29 +239,26 @@ int runRender(const std::vector<std::string>& words) {
       job.setup.view.scale = defaultRenderScale(job.setup.view.height);
     }
     job.overrides = parseOverrides(args.all("set"));
-    job.fps = args.number("fps").value_or(0);
-    if (args.has("fps") && !(job.fps > 0)) throw UsageError("--fps must be greater than 0");
-    job.duration = args.number("duration").value_or(0);
-    if (args.has("duration") && !(job.duration > 0))
-      throw UsageError("--duration must be greater than 0");
+    job.fps = args.number("fps", 0.0, kMaxFps, true).value_or(0);
+    job.duration = args.number("duration", 0.0, kMaxDuration, true).value_or(0);
     if (const auto r = args.get("frames")) {
       const auto colon = r->find(':');
-      Args tmp("");
-      try {
-        if (colon == std::string::npos) throw std::invalid_argument("");
-        std::size_t u1 = 0, u2 = 0;
-        const int a = std::stoi(r->substr(0, colon), &u1);
-        const int b = std::stoi(r->substr(colon + 1), &u2);
-        if (u1 != colon || u2 != r->size() - colon - 1 || a < 0 || b <= a)
-          throw std::invalid_argument("");
-        job.range = {a, b};
-      } catch (const std::exception&) {
-        throw UsageError("--frames needs A:B with 0 <= A < B (half-open), got '" + *r + "'");
-      }
+      const auto whole = [](std::string_view text, int& out) {
+        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+        return !text.empty() && ec == std::errc() && ptr == text.data() + text.size();
+      };
+      int a = 0, b = 0;
+      if (colon == std::string::npos || !whole(std::string_view(*r).substr(0, colon), a) ||
+          !whole(std::string_view(*r).substr(colon + 1), b) || a < 0 || b <= a)
+        throw UsageError("option --frames: '" + *r +
+                         "' is not a frame range, expected A:B with 0 <= A < B (half-open)");
+      job.range = {a, b};
     }
     const std::string name = std::filesystem::path(job.scene).stem().string();
     job.out_dir = args.get("o").value_or("out/" + name);
+    checkOutputFolder(job.out_dir.string(), "o");
     if (const auto v = args.get("video")) {
+      checkOutputFile(*v, "video");
       try {
         videoFormatForPath(*v);  // rejects an unknown extension before any rendering
       } catch (const std::invalid_argument& e) {
@@ -293,6 +300,7 @@ int runFigure(const std::vector<std::string>& words) {
     if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
     const auto out = args.get("o");
     if (!out) throw UsageError("figure needs -o FILE.png, FILE.svg or FILE.pdf");
+    checkOutputFile(*out, "o");
     FigureFormat format = FigureFormat::Png;
     try {
       format = figureFormatForPath(*out);
@@ -300,10 +308,7 @@ int runFigure(const std::vector<std::string>& words) {
       throw UsageError(std::string("option -o: ") + e.what());
     }
     const double scale = parseScale(args).value_or(1.0);
-    const auto dpi = args.number("dpi");
-    if (dpi && (!(*dpi >= 1.0) || *dpi > 10000.0))
-      throw UsageError("option --dpi: " + *args.get("dpi") +
-                       " is out of range, expected pixels per inch in 1..10000");
+    const auto dpi = args.number("dpi", 1.0, 10000.0);
     const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
     if (setup.hud && format != FigureFormat::Png)
       throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +

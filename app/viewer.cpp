@@ -7,6 +7,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,8 +16,10 @@
 
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
+#include "app/frame_count.hpp"
 #include "app/frame_pipeline.hpp"
 #include "app/imgui_gl.hpp"
+#include "app/output_path.hpp"
 #include "app/png.hpp"
 #include "app/render_commands.hpp"
 #include "app/scene_source.hpp"
@@ -287,7 +290,13 @@ void ViewerCore::runRequests() {
     const double duration = options_.sequence_duration > 0
                                 ? options_.sequence_duration
                                 : scene_.model.end_time - scene_.model.start_time;
-    s->total = std::max(1, int(std::floor(duration * s->fps + 1e-9)));
+    const std::optional<int> total = animationFrameCount(duration, s->fps);
+    if (!total) {
+      message("not rendered: more than " + std::to_string(kMaxFrames) +
+              " frames (see docs/limits.md)");
+      return;
+    }
+    s->total = *total;
     s->view = std::make_unique<render::SceneView>(s->scene, exportView());
     s->data.emplace(s->scene.model);
     std::filesystem::create_directories(s->dir);
@@ -441,13 +450,18 @@ int runView(const std::vector<std::string>& words) {
     vo.start_time = args.number("time");
     vo.playing = args.has("play");
     vo.out_dir = args.get("o").value_or("");
-    vo.sequence_duration = args.number("duration").value_or(0);
-    if (args.has("duration") && !(vo.sequence_duration > 0))
-      throw UsageError("--duration must be greater than 0");
+    if (args.has("o")) checkOutputFolder(vo.out_dir, "o");
+    vo.sequence_duration = args.number("duration", 0.0, kMaxDuration, true).value_or(0);
     const std::optional<int> exit_after = args.integer("exit-after-frames");
-    if (exit_after && *exit_after < 1) throw UsageError("--exit-after-frames must be at least 1");
+    if (exit_after && *exit_after < 1)
+      throw UsageError("option --exit-after-frames: " + std::to_string(*exit_after) +
+                       " is out of range, expected at least 1");
 
     ViewerCore core(vo);
+    // SDL turns SIGINT and SIGTERM into a quit event (a clean exit that removes temporaries)
+    // only when they have their default action: hand them back from app/temp_cleanup.
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     SdlWindow window("kinviz view " + core.scene().name, vo.width, vo.height);
     bool running = true;
     auto last = std::chrono::steady_clock::now();

@@ -40,6 +40,21 @@ class Builder {
     return names;
   }
 
+  // An error in the value of `--set NAME=VALUE`, placed at its column in "NAME=VALUE" (the
+  // value's first column when the error has none of its own).
+  static SceneError overrideError(const std::string& name, const SceneError& e) {
+    return SceneError("--set", 1, int(name.size()) + 1 + std::max(1, e.column()), e.message());
+  }
+
+  // " (with --set a=1, --set b=2)" when the scene was changed by overrides: an error found in
+  // the file may be caused by them.
+  std::string overridesNote() const {
+    std::string note;
+    for (const Override& o : overrides_)
+      note += (note.empty() ? " (with --set " : ", --set ") + excerpt(o.name + "=" + o.value);
+    return note.empty() ? note : note + ")";
+  }
+
   const Override* findOverride(const std::string& name) const {
     const auto over = std::find_if(overrides_.begin(), overrides_.end(),
                                    [&](const Override& o) { return o.name == name; });
@@ -62,7 +77,7 @@ class Builder {
       const int quote = node.quoted ? 1 : 0;  // quoted scalars start one column later
       const int col = node.at.column + quote + e.column() - 1;
       throw SceneError(source_, node.at.line, col,
-                       "in " + what + " '" + node.text + "': " + e.detail());
+                       "in " + what + " '" + excerpt(node.text) + "': " + e.detail());
     }
   }
 
@@ -178,6 +193,7 @@ class Builder {
   std::string source_;
   const std::vector<Override>& overrides_;
   std::set<std::string> used_overrides_;
+  std::set<int> overridden_;  ///< coordinates whose motion comes from --set
   Scene scene_;
   struct PendingFollow {
     int coordinate;
@@ -198,7 +214,7 @@ void Builder::buildParameters() {
       try {
         v = number(SourceText{over->value, {1, 1}, false}, "--set " + name);
       } catch (const SceneError& e) {
-        throw SceneError("--set", 1, e.column(), e.message());
+        throw overrideError(name, e);
       }
     } else {
       v = number(value, "parameter '" + name + "'");
@@ -281,10 +297,11 @@ int Builder::addCoordinate(const std::string& name, const MotionDescription& mot
     m.kind = MotionDescription::Kind::Expression;
     m.given = true;
     m.expression = SourceText{over->value, {1, 1}, false};
+    overridden_.insert(int(scene_.model.coordinates.size()) - 1);
     try {
       applyMotion(c, m, "--set " + name);
     } catch (const SceneError& e) {
-      throw SceneError("--set", 1, e.column(), e.message());
+      throw overrideError(name, e);
     }
   } else {
     applyMotion(c, motion, what);
@@ -838,6 +855,8 @@ void Builder::checkMotions() {
         std::ostringstream os;
         os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v
            << ", rate " << q.d << ", acceleration " << q.dd << ")";
+        if (overridden_.count(int(i)))
+          throw SceneError("--set", 1, int(c.name.size()) + 2, os.str());
         fail(coordinate_at_[i], os.str());
       }
     }
@@ -879,6 +898,22 @@ Scene Builder::build() {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();
       for (const auto& c : scene_.model.coordinates) names.push_back(c.name);
+      // Coordinates computed from others (a mobile base's x, y, theta, a rolling joint's
+      // travel) are listed by check but have no motion of their own to replace.
+      if (const int c = scene_.model.coordinateIndex(o.name); c >= 0) {
+        const Coordinate& coord = scene_.model.coordinates[std::size_t(c)];
+        std::string from = "is computed from other coordinates";
+        if (coord.link.base >= 0)
+          from = "is integrated from the inputs of mobile base '" +
+                 scene_.model.bases[std::size_t(coord.link.base)].name + "'";
+        else if (coord.link.coordinate >= 0)
+          from = "follows coordinate '" +
+                 scene_.model.coordinates[std::size_t(coord.link.coordinate)].name + "'";
+        throw SceneError("--set", 1, 1,
+                         "'" + o.name + "' " + from +
+                             " and cannot be set; expected a parameter or a coordinate with "
+                             "its own motion");
+      }
       throw SceneError("--set", 1, 1,
                        "'" + o.name + "' is neither a parameter nor a coordinate of the scene" +
                            didYouMean(o.name, names));
@@ -896,7 +931,7 @@ Scene Builder::build() {
     try {
       evaluate(scene_.model, data, scene_.model.start_time);
     } catch (const LoopError& e) {
-      fail(d_.loops_at, e.what());
+      fail(d_.loops_at, e.what() + overridesNote());
     }
   }
   return scene_;

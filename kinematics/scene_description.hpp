@@ -19,6 +19,16 @@
 
 namespace kinviz {
 
+/// Longest name or label (frames, points, vectors, bodies, loops, coordinates, parameters) and
+/// longest title or description, in bytes (docs/limits.md).
+inline constexpr std::size_t kMaxNameLength = 256;
+inline constexpr std::size_t kMaxTextLength = 4096;
+
+/// `text` for a one-line message: itself up to 60 bytes, else its first 57 and "...".
+inline std::string excerpt(const std::string& text) {
+  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
+
 /// A scalar as written: a number or expression (compiled by the builder) or a name.
 struct SourceText {
   std::string text;

@@ -1,6 +1,7 @@
 // YAML text -> SceneDescription. Every error names file:line:col (1-based) of the offending node.
 #include "kinematics/scene_yaml.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -55,14 +56,26 @@ class YamlReader {
                  const std::string& what) const {
     if (!map.IsMap()) fail(map, what + " must be a mapping of keys to values");
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyName(kv.first, what);
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, "unknown key '" + key + "' in " + what + didYouMean(key, allowed) +
+        fail(kv.first, "unknown key '" + excerpt(key) + "' in " + what + didYouMean(key, allowed) +
                            "; expected one of: " + list);
       }
     }
+  }
+
+  // A mapping key: a plain name, not a list or mapping (which yaml-cpp would only call a "bad
+  // conversion").
+  std::string keyName(const YAML::Node& key, const std::string& what) const {
+    if (!key.IsScalar())
+      fail(key, std::string("a key in ") + what + " is a " +
+                    (key.IsSequence() ? "list"
+                     : key.IsMap()    ? "mapping"
+                                      : "null") +
+                    ", expected a name");
+    return key.Scalar();
   }
 
   YAML::Node require(const YAML::Node& map, const char* key, const std::string& what) const {
@@ -71,8 +84,13 @@ class YamlReader {
     return n;
   }
 
-  std::string text(const YAML::Node& node, const std::string& what) const {
+  std::string text(const YAML::Node& node, const std::string& what,
+                   std::size_t max_length = kMaxNameLength) const {
     if (!node.IsScalar()) fail(node, what + " must be a text value");
+    if (node.Scalar().size() > max_length)
+      fail(node, what + " is " + std::to_string(node.Scalar().size()) +
+                     " bytes long, expected at most " + std::to_string(max_length) +
+                     " (see docs/limits.md)");
     return node.Scalar();
   }
 
@@ -419,7 +437,8 @@ void YamlReader::readParameters(const YAML::Node& node) {
   if (!node) return;
   if (!node.IsMap()) fail(node, "parameters must be a mapping of names to numbers");
   for (const auto& kv : node) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = keyName(kv.first, "parameters");
+    if (name.size() > kMaxNameLength) text(kv.first, "parameter name");
     if (name == "t" || name == "pi" || name == "e" || name == "deg")
       fail(kv.first, "parameter name '" + name + "' is reserved (t, pi, e and deg are built in)");
     scene_.parameters.push_back({SourceText{name, location(kv.first), kv.first.Tag() == "!"},
@@ -667,8 +686,9 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
             "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
-  if (root["title"]) scene_.title = text(root["title"], "title");
-  if (root["description"]) scene_.description = text(root["description"], "description");
+  if (root["title"]) scene_.title = text(root["title"], "title", kMaxTextLength);
+  if (root["description"])
+    scene_.description = text(root["description"], "description", kMaxTextLength);
   readParameters(root["parameters"]);
   readTime(root["time"]);
   readFrames(root["frames"]);
@@ -689,11 +709,18 @@ SceneDescription readSceneYaml(const std::string& yaml, const std::string& sourc
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
+  } catch (const YAML::DeepRecursion& e) {  // parse_scene's own limit normally comes first
+    throw SceneError(source, e.mark.line + 1, e.mark.column + 1,
+                     "lists and mappings nested too deeply (see docs/limits.md)");
   } catch (const YAML::ParserException& e) {
     throw SceneError(source, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
   }
   try {
     return YamlReader(source).read(root);
+  } catch (const YAML::BadConversion& e) {
+    throw SceneError(source, e.mark.line + 1, e.mark.column + 1,
+                     "a value of the wrong kind here (a list or mapping where a single value was "
+                     "expected, or the other way round)");
   } catch (const YAML::Exception& e) {
     throw SceneError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
   }
