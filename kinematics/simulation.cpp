@@ -3,12 +3,14 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "kinematics/aba.hpp"
 #include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
 #include "kinematics/rnea.hpp"
+#include "kinematics/scene.hpp"
 
 namespace kinviz {
 
@@ -99,7 +101,17 @@ bool hasSimulation(const Model& model) {
 void simulateCoordinates(const Model& model, Data& data, double t) {
   Dynamics dyn(model);
   const double h = model.simulation_step, t0 = model.start_time;
-  const long target = static_cast<long>(std::floor((t - t0) / h));
+  const double steps = std::floor((t - t0) / h);
+  if (!(std::abs(steps) <= double(kMaxSimulationSteps))) {
+    const Coordinate& c = model.coordinates[dyn.simulated().front()];
+    std::ostringstream os;
+    os << "simulated coordinate '" << c.name << "' cannot be evaluated at t = " << t
+       << " s: it is integrated in steps of " << h << " s from the start time " << t0
+       << " s, at most " << double(kMaxSimulationSteps) << " steps ("
+       << double(kMaxSimulationSteps) * h << " s, see docs/limits.md)";
+    throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
+  }
+  const long target = static_cast<long>(steps);
   const long dir = target >= 0 ? 1 : -1;
   const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
   Eigen::VectorXd q(dyn.size()), qd(dyn.size());

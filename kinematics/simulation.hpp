@@ -15,6 +15,11 @@
 
 namespace kinviz {
 
+/// Most integration steps one evaluation of simulated coordinates may take from the start time
+/// (200 s at the default 1 ms step); beyond it evaluation throws EvaluationError
+/// (docs/limits.md).
+inline constexpr long kMaxSimulationSteps = 200'000;
+
 /// True if some coordinate is Simulated.
 bool hasSimulation(const Model& model);
 

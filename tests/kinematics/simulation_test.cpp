@@ -115,6 +115,26 @@ void expectError(const std::string& yaml, int line, int column, const std::strin
   }
 }
 
+// A state far from the start would take unbounded work: beyond kMaxSimulationSteps it is a
+// clear error at the simulated coordinate's motion (found by the fuzz driver at t = 1e300).
+TEST(Simulation, StatesBeyondTheStepLimitAreAnErrorAtTheCoordinate) {
+  const Scene s = load("pendulum");
+  Data data(s.model);
+  const double limit = double(kMaxSimulationSteps) * s.model.simulation_step;
+  for (const double t : {limit + 1.0, -limit - 1.0, 1e300, -1e300}) {
+    try {
+      evaluate(s.model, data, t);
+      FAIL() << "no error at t = " << t;
+    } catch (const EvaluationError& e) {
+      EXPECT_NE(std::string(e.what()).find("simulated coordinate 'theta' cannot be evaluated"),
+                std::string::npos)
+          << e.what();
+      EXPECT_GT(e.line(), 1) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(evaluate(s.model, data, 10.0));
+}
+
 TEST(Simulation, SceneErrors) {
   expectError("frames:\n  - {name: A, joint: {type: revolute, motion: {simulate: 0}}}\n", 2, 47,
               "nothing in the scene has mass");
