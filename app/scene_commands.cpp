@@ -4,17 +4,26 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
 #include "app/scene_source.hpp"
+#include "kinematics/crba.hpp"
+#include "kinematics/dynamics_data.hpp"
+#include "kinematics/energy.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/icr.hpp"
+#include "kinematics/rnea.hpp"
 
 namespace kinviz {
 
 namespace {
+
+// check evaluates every animation frame of the time span, but at most this many evenly spaced
+// instants (docs/limits.md).
+constexpr double kMaxCheckInstants = 100'000;
 
 // Shortest text that reads back as the same double ("-0" printed as "0").
 std::string num(double v) {
@@ -35,11 +44,22 @@ std::string jsonMat(const Eigen::Matrix3d& R) {
   return s + "]";
 }
 
+// A JSON string literal: '"' and '\\' escaped, every control character (NUL included) as
+// \u00XX, other bytes (UTF-8) as they are.
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04X", unsigned(u));
+      out += buf;
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
@@ -49,6 +69,33 @@ std::string textVec(const Eigen::Vector3d& v) {
   std::snprintf(buf, sizeof buf, "(%12.6f %12.6f %12.6f)", v.x() == 0 ? 0.0 : v.x(),
                 v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
   return buf;
+}
+
+// The dynamics of the evaluated motion: tau = M qdd + h + D qd (the joint forces the scripted
+// motion needs, damping included), M, h and the energy. Scenes with inertia and no loops.
+struct DynamicsAtT {
+  Eigen::VectorXd tau, bias;
+  Eigen::MatrixXd M;
+  Energy energy;
+};
+
+std::optional<DynamicsAtT> dynamicsAt(const Model& m, const Data& data) {
+  if (!m.hasInertia() || !m.loops.empty()) return std::nullopt;
+  const auto n = Eigen::Index(m.coordinates.size());
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    q(i) = data.q[i].v;
+    qd(i) = data.q[i].d;
+    qdd(i) = data.q[i].dd;
+  }
+  DynamicsData dd(m);
+  DynamicsAtT out;
+  out.tau = rnea(m, dd, q, qd, qdd);
+  for (Eigen::Index i = 0; i < n; ++i) out.tau(i) += m.coordinates[i].damping * qd(i);
+  out.bias = biasForces(m, dd, q, qd);
+  out.M = crba(m, dd, q);
+  out.energy = mechanicalEnergy(m, data);
+  return out;
 }
 
 }  // namespace
@@ -86,7 +133,10 @@ int runCheck(const std::vector<std::string>& words) {
     // Every animation frame must evaluate: a loop that cannot close is a scene error.
     {
       Data data(m);
-      const int frames = std::max(1, int((m.end_time - m.start_time) * scene.fps));
+      // In double first: a long span times the frame rate may not fit an int.
+      const double wanted = (m.end_time - m.start_time) * scene.fps;
+      const int frames =
+          wanted >= kMaxCheckInstants ? int(kMaxCheckInstants) : std::max(1, int(wanted));
       for (int k = 0; k <= frames; ++k) {
         try {
           evaluate(m, data, m.start_time + (m.end_time - m.start_time) * k / frames);
@@ -98,18 +148,21 @@ int runCheck(const std::vector<std::string>& words) {
     }
     int joints = 0;
     for (std::size_t i = 1; i < m.frames.size(); ++i)
-      if (m.frames[i].joint_type != "fixed" && m.frames[i].joint_type != "intermediate") ++joints;
+      if (m.frames[i].joint_type != JointType::Fixed &&
+          m.frames[i].joint_type != JointType::Intermediate)
+        ++joints;
     std::printf("%s: ok\n", scene.source.c_str());
     std::printf("  title        %s\n", scene.title.c_str());
     std::printf("  frames       %zu (including I)\n", m.frames.size());
     std::printf("  joints       %d\n", joints);
     for (std::size_t i = 1; i < m.frames.size(); ++i) {
       const Frame& f = m.frames[i];
-      std::printf("    %-12s %-12s parent %s\n", f.name.c_str(), f.joint_type.c_str(),
+      std::printf("    %-12s %-12s parent %s\n", f.name.c_str(), jointTypeName(f.joint_type),
                   m.frames[f.parent_frame].name.c_str());
     }
     std::printf("  coordinates  %zu\n", m.coordinates.size());
-    static const char* kinds[] = {"constant", "expression", "keyframes", "solved", "linked"};
+    static const char* kinds[] = {"constant", "expression", "keyframes",
+                                  "solved",   "linked",     "simulated"};
     for (const Coordinate& c : m.coordinates) {
       std::printf("    %-14s %s%s%s\n", c.name.c_str(), kinds[int(c.kind)],
                   c.expression ? ": " : "",
@@ -181,10 +234,14 @@ int runEval(const std::vector<std::string>& words) {
         const Icr icr = planarIcr(s);
         if (scene.show.planar && i > 0) {
           os << ",\n      \"icr\": ";
-          if (icr.at_infinity)
-            os << "{\"at_infinity\": true, \"direction\": " << jsonVec(R_FI * icr.direction) << "}";
+          if (icr.at_rest)
+            os << "{\"at_rest\": true, \"at_infinity\": false}";
+          else if (icr.at_infinity)
+            os << "{\"at_rest\": false, \"at_infinity\": true, \"direction\": "
+               << jsonVec(R_FI * icr.direction) << "}";
           else
-            os << "{\"at_infinity\": false, \"position\": " << jsonVec(pos(icr.I_r_OC)) << "}";
+            os << "{\"at_rest\": false, \"at_infinity\": false, \"position\": "
+               << jsonVec(pos(icr.I_r_OC)) << "}";
         } else if (i > 0) {
           const ScrewAxis ax = screwAxis(s);
           os << ",\n      \"screw_axis\": {\"pure_translation\": "
@@ -216,7 +273,29 @@ int runEval(const std::vector<std::string>& words) {
            << ", \"in\": " << jsonString(m.frames[frame].name) << ", \"components\": " << jsonVec(c)
            << "}";
       }
-      os << "\n  }\n}\n";
+      os << "\n  }";
+      if (const auto dyn = dynamicsAt(m, data)) {
+        const auto perCoordinate = [&](const Eigen::VectorXd& x) {
+          std::string out = "{";
+          for (std::size_t i = 0; i < m.coordinates.size(); ++i)
+            out += (i ? ", " : "") + jsonString(m.coordinates[i].name) + ": " +
+                   num(x(Eigen::Index(i)));
+          return out + "}";
+        };
+        os << ",\n  \"dynamics\": {\n    \"tau\": " << perCoordinate(dyn->tau)
+           << ",\n    \"mass_matrix\": [";
+        for (Eigen::Index r = 0; r < dyn->M.rows(); ++r) {
+          os << (r ? ", [" : "[");
+          for (Eigen::Index c = 0; c < dyn->M.cols(); ++c)
+            os << (c ? ", " : "") << num(dyn->M(r, c));
+          os << "]";
+        }
+        os << "],\n    \"bias\": " << perCoordinate(dyn->bias)
+           << ",\n    \"energy\": {\"kinetic\": " << num(dyn->energy.kinetic)
+           << ", \"potential\": " << num(dyn->energy.potential)
+           << ", \"total\": " << num(dyn->energy.total()) << "}\n  }";
+      }
+      os << "\n}\n";
     } else {
       os << scene.name << " at t = " << t << " s, vectors expressed in " << m.frames[in].name
          << "\n\ncoordinates" << std::string(12, ' ') << "q            q'           q''\n";
@@ -248,7 +327,9 @@ int runEval(const std::vector<std::string>& words) {
         if (scene.show.planar) {
           const Icr icr = planarIcr(s);
           os << "    ICR                   "
-             << (icr.at_infinity ? "at infinity (pure translation)" : textVec(pos(icr.I_r_OC)))
+             << (icr.at_rest       ? "none (at rest)"
+                 : icr.at_infinity ? "at infinity (pure translation)"
+                                   : textVec(pos(icr.I_r_OC)))
              << "\n";
         }
       }
@@ -271,6 +352,19 @@ int runEval(const std::vector<std::string>& words) {
         std::snprintf(buf, sizeof buf, "  %-10s in %-6s", v.name.c_str(),
                       m.frames[frame].name.c_str());
         os << buf << textVec(frameState(m, data, frame).R_IN.transpose() * I_r) << "\n";
+      }
+      if (const auto dyn = dynamicsAt(m, data)) {
+        os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
+        for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n", m.coordinates[i].name.c_str(),
+                        dyn->tau(Eigen::Index(i)), dyn->bias(Eigen::Index(i)));
+          os << buf;
+        }
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "  energy  T %.6f  V %.6f  E %.6f\n", dyn->energy.kinetic,
+                      dyn->energy.potential, dyn->energy.total());
+        os << buf;
       }
     }
     std::cout << os.str();

@@ -6,7 +6,8 @@
 #              embedded at build time. Only gl_* files include GL headers (a test checks).
 # GL entry points are loaded at run time through OSMesaGetProcAddress / eglGetProcAddress
 # (render/gl_loader.cpp): libGL's dispatch (glvnd) does not reach an OSMesa context, so libGL
-# is deliberately not linked. stb_truetype comes from Debian's prebuilt libstb.
+# is deliberately not linked. stb_truetype comes from Debian's prebuilt libstb. The vector
+# backend (vector_backend.cpp) draws through cairo and FreeType, without GL.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 file(GLOB RENDER_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB RENDER_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl_*.cpp)
@@ -15,7 +16,7 @@ list(REMOVE_ITEM RENDER_SOURCES ${RENDER_GL_SOURCES})
 
 add_library(render STATIC ${RENDER_SOURCES})
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::STB)
+target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::STB PkgConfig::CAIRO)
 
 # GLSL sources compiled into the binary (as the built-in scenes are).
 file(GLOB KINVIZ_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)

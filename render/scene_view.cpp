@@ -190,7 +190,7 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
       const auto [frame, rel] = show.centrodes[i];
       const NodeState ref = frameState(m, data, rel), body = frameState(m, data, frame);
       const Icr icr = relativeIcr(ref, body);
-      centrode_valid[i].push_back(!icr.at_infinity);
+      centrode_valid[i].push_back(!icr.at_infinity && !icr.at_rest);
       centrode_fixed[i].push_back(ref.R_IN.transpose() * (icr.I_r_OC - ref.I_r_ON));
       centrode_moving[i].push_back(body.R_IN.transpose() * (icr.I_r_OC - body.I_r_ON));
     }
@@ -206,14 +206,15 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
     }
     for (const BodySpec& b : scene.bodies) {
       const NodeState s = frameState(m, data, b.frame);
-      if (b.shape == "link") {
+      if (b.shape == BodyShape::Link) {
         const Eigen::Vector3d from = s.I_r_ON + s.R_IN * (b.offset + b.R * b.from);
         const Eigen::Vector3d to = s.I_r_ON + s.R_IN * (b.offset + b.R * b.to);
         ms.bounds.extend(from);
         ms.bounds.extend(to);
         for (int u = 0; u <= 4; ++u) ms.body_places.push_back(f3(from + (to - from) * (u / 4.0)));
       } else {
-        const double r = b.shape == "box" ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());
+        const double r =
+            b.shape == BodyShape::Box ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());
         const Eigen::Vector3d c = s.I_r_ON + s.R_IN * b.offset;
         ms.body_places.push_back(f3(c));
         ms.bounds.extend(c + Eigen::Vector3d::Constant(r));
@@ -390,7 +391,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
     pose.translation() = s.I_r_ON + s.R_IN * b.offset;
     Mesh mesh;
     mesh.color = {b.color[0], b.color[1], b.color[2], b.color[3] * alpha};
-    if (b.shape == "link") {
+    if (b.shape == BodyShape::Link) {
       const Eigen::Vector3d from = pose * b.from, to = pose * b.to;
       const Eigen::Vector3d d = to - from;
       const double len = d.norm();
@@ -402,14 +403,14 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
       mesh.shape = Shape::Capsule;
       mesh.size = Eigen::Vector3f(float(b.width / 2), float(b.width / 2), float(len));
       pose = lp;
-    } else if (b.shape == "box") {
+    } else if (b.shape == BodyShape::Box) {
       mesh.shape = Shape::Box;
       mesh.size = b.size.cast<float>();
     } else {
-      mesh.shape = b.shape == "cylinder"  ? Shape::Cylinder
-                   : b.shape == "sphere"  ? Shape::Sphere
-                   : b.shape == "capsule" ? Shape::Capsule
-                                          : Shape::Cone;
+      mesh.shape = b.shape == BodyShape::Cylinder  ? Shape::Cylinder
+                   : b.shape == BodyShape::Sphere  ? Shape::Sphere
+                   : b.shape == BodyShape::Capsule ? Shape::Capsule
+                                                   : Shape::Cone;
       mesh.size = b.size.cast<float>();
     }
     // Planar figures: later bodies lie a little above earlier ones (no z-fighting).
@@ -421,7 +422,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
   if (planar && alpha >= 1.0f) {
     const Palette& pal = palette(options_.theme);
     for (std::size_t f = 1; f < m.frames.size(); ++f) {
-      if (m.frames[f].joint_type != "revolute") continue;
+      if (m.frames[f].joint_type != JointType::Revolute) continue;
       Marker pin;
       pin.position = f3(frameState(m, data, int(f)).I_r_ON);
       pin.position.z() += float(0.02 * motion_.characteristic);
@@ -715,7 +716,9 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
     for (int f : show.icr) {
       const NodeState s = frameState(m, data, f);
       const Icr icr = planarIcr(s);
-      if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far || !onScreen(icr.I_r_OC)) continue;
+      if (icr.at_infinity || icr.at_rest || (icr.I_r_OC - centre).norm() > far ||
+          !onScreen(icr.I_r_OC))
+        continue;
       Marker mk;
       mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);
       mk.color = pal.icr;
@@ -745,7 +748,8 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       for (std::size_t j = i + 1; j < bodies.size(); ++j) {
         const Icr icr = relativeIcr(frameState(m, data, bodies[i]), frameState(m, data, bodies[j]));
-        if (icr.at_infinity || (icr.I_r_OC - centre).norm() > far || !onScreen(icr.I_r_OC))
+        if (icr.at_infinity || icr.at_rest || (icr.I_r_OC - centre).norm() > far ||
+            !onScreen(icr.I_r_OC))
           continue;
         Marker mk;
         mk.position = f3(icr.I_r_OC) + Eigen::Vector3f(0, 0, lift);

@@ -45,10 +45,77 @@ t2 = math.pi / 3 + 0.6 * math.sin(1.4 * t)
 q = d["points"]["Q"]["position"]
 assert abs(q[0] - (math.cos(t1) + 0.75 * math.cos(t1 + t2))) < 1e-12, q
 assert abs(q[1] - (math.sin(t1) + 0.75 * math.sin(t1 + t2))) < 1e-12, q
+# The dynamics block: the seed's two-link equations of motion in closed form (uniform bars).
+dyn = d["dynamics"]
+assert set(dyn) == {"tau", "mass_matrix", "bias", "energy"}, dyn.keys()
+a1, a2, m1, m2, g = 1.0, 0.75, 2.0, 1.5, 9.81
+l1, l2, I1, I2 = a1 / 2, a2 / 2, m1 * a1 * a1 / 12, m2 * a2 * a2 / 12
+c = d["coordinates"]
+td1, td2 = c["theta1"]["qd"], c["theta2"]["qd"]
+tdd1, tdd2 = c["theta1"]["qdd"], c["theta2"]["qdd"]
+c2, s2 = math.cos(t2), math.sin(t2)
+M11 = m1 * l1 * l1 + I1 + m2 * (a1 * a1 + l2 * l2 + 2 * a1 * l2 * c2) + I2
+M12 = m2 * (l2 * l2 + a1 * l2 * c2) + I2
+M22 = m2 * l2 * l2 + I2
+h = m2 * a1 * l2 * s2
+G1 = (m1 * l1 + m2 * a1) * g * math.cos(t1) + m2 * l2 * g * math.cos(t1 + t2)
+G2 = m2 * l2 * g * math.cos(t1 + t2)
+b1, b2 = -h * (2 * td1 * td2 + td2 * td2) + G1, h * td1 * td1 + G2
+M = dyn["mass_matrix"]
+for (r, col, v) in ((0, 0, M11), (0, 1, M12), (1, 0, M12), (1, 1, M22)):
+    assert abs(M[r][col] - v) < 1e-12, (r, col, M)
+assert abs(dyn["bias"]["theta1"] - b1) < 1e-12 and abs(dyn["bias"]["theta2"] - b2) < 1e-12
+assert abs(dyn["tau"]["theta1"] - (M11 * tdd1 + M12 * tdd2 + b1)) < 1e-12, dyn["tau"]
+assert abs(dyn["tau"]["theta2"] - (M12 * tdd1 + M22 * tdd2 + b2)) < 1e-12, dyn["tau"]
+T = 0.5 * (M11 * td1 * td1 + 2 * M12 * td1 * td2 + M22 * td2 * td2)
+V = (m1 * l1 + m2 * a1) * g * math.sin(t1) + m2 * l2 * g * math.sin(t1 + t2)
+e = dyn["energy"]
+assert abs(e["kinetic"] - T) < 1e-12 and abs(e["potential"] - V) < 1e-12, e
+assert abs(e["total"] - (T + V)) < 1e-12, e
 PY
 else
   fail "eval two_link --json exited $?: $(cat "$tmp/err")"
 fi
+# Names with control characters (newline, tab, NUL, 0x01, 0x7f) and quotes stay valid JSON.
+printf '%s\n' 'name: "a\nb\tc\0d\x01e\x7f\"q\\"' 'frames:' '  - name: "F\nG"' \
+  'points:' '  - {name: "P\0", frame: "F\nG"}' >"$tmp/names.yaml"
+"$kinviz" eval "$tmp/names.yaml" --json >"$tmp/names.json" 2>"$tmp/err" ||
+  fail "eval --json of control-character names exited $?: $(cat "$tmp/err")"
+python3 - "$tmp/names.json" <<'PY' || fail "eval --json with control characters: $(cat "$tmp/names.json")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["scene"] == "a\nb\tc\0d\x01e\x7f\"q\\", repr(d["scene"])
+assert "F\nG" in d["frames"] and "P\0" in d["points"], (d["frames"].keys(), d["points"].keys())
+PY
+# A motion that is not finite where it is evaluated (a pole between check's samples, keyframes
+# that overflow) is one line at the motion and exit status 2, for eval, figure and check.
+printf '%s\n' 'name: pole' 'time: {start: 0, end: 2}' 'frames:' '  - name: A' \
+  '    joint: {type: revolute, coordinate: q, motion: "1/(t-1.01)"}' >"$tmp/pole.yaml"
+for args in "eval $tmp/pole.yaml --time 1.01" "figure $tmp/pole.yaml --time 1.01 -o $tmp/pole.png"; do
+  "$kinviz" $args >/dev/null 2>"$tmp/err"
+  status=$?
+  [ "$status" -eq 2 ] || fail "'$args': exit status $status, expected 2"
+  grep -q "^$tmp/pole.yaml:5:52: motion of 'q' is not finite at t = 1.01" "$tmp/err" ||
+    fail "'$args': stderr is '$(cat "$tmp/err")'"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "'$args': more than one line on stderr"
+done
+[ ! -e "$tmp/pole.png" ] || fail "figure at a pole wrote a file"
+printf '%s\n' 'name: big' 'frames:' '  - name: A' \
+  '    joint: {type: revolute, motion: {keyframes: [[0, -1e308], [0.001, 1e308], [1, 0]]}}' \
+  >"$tmp/big.yaml"
+"$kinviz" check "$tmp/big.yaml" >/dev/null 2>"$tmp/err"
+status=$?
+[ "$status" -eq 2 ] || fail "check of overflowing keyframes: exit status $status, expected 2"
+grep -q "^$tmp/big.yaml:4:37: motion of 'A.angle' is not finite" "$tmp/err" ||
+  fail "check of overflowing keyframes: '$(cat "$tmp/err")'"
+# Times beyond the documented limits answer at once with the limit, exit status 2.
+for args in "diff_drive --time 1e6" "diff_drive --time 1e308" "diff_drive --time -1e20" \
+  "four_bar --time 1e5"; do
+  "$kinviz" eval $args >/dev/null 2>"$tmp/err"
+  status=$?
+  [ "$status" -eq 2 ] || fail "eval $args: exit status $status, expected 2"
+  grep -q "docs/limits.md" "$tmp/err" || fail "eval $args: '$(cat "$tmp/err")'"
+done
 "$kinviz" eval two_link --time 0.5 >"$tmp/eval.txt" 2>"$tmp/err" || fail "eval text exited $?"
 grep -q "theta1" "$tmp/eval.txt" || fail "eval text lacks the coordinates"
 
