@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/compare_command.hpp"
+#include "app/plot_command.hpp"
 #include "app/render_commands.hpp"
 #include "app/scene_commands.hpp"
 #include "app/viewer.hpp"
@@ -24,9 +25,11 @@ const char* kUsage =
     "commands:\n"
     "  examples                 list the built-in example scenes\n"
     "  check SCENE              validate a scene and summarise it\n"
-    "  eval SCENE --time T      print the state at time T (--json for JSON)\n"
+    "  eval SCENE --time T      print the state at time T (--json for JSON; --times A:B:STEP\n"
+    "                           with --json or --csv for a table)\n"
     "  render SCENE             render an animation (PNG frames, --video for MP4/WebM/GIF)\n"
     "  figure SCENE -o F.png    render one print-quality still (--times for a stroboscope)\n"
+    "  plot SCENE -o F.png      plot quantities (--y Q1,Q2) over time or against another\n"
     "  compare A.png B.png      compare two images (rms, max, perceptual)\n"
     "  view SCENE               open the interactive viewer (window with a control panel)\n"
     "\n"
@@ -54,9 +57,10 @@ int runCli(int argc, char** argv) {
   if (command == "compare") return runCompare(rest);
   if (command == "render") return runRender(rest);
   if (command == "figure") return runFigure(rest);
+  if (command == "plot") return runPlot(rest);
   if (command == "view") return runView(rest);
   const std::vector<std::string> commands = {"examples", "check",  "eval", "compare",
-                                             "render",   "figure", "view"};
+                                             "render",   "figure", "plot", "view"};
   std::cerr << "kinviz: unknown command '" << command << "'" << didYouMean(command, commands)
             << "\n"
             << kUsage;

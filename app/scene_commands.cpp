@@ -4,45 +4,21 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
+#include "app/eval_table.hpp"
+#include "app/quantities.hpp"
 #include "app/scene_source.hpp"
+#include "app/time_list.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/icr.hpp"
 
 namespace kinviz {
 
 namespace {
-
-// Shortest text that reads back as the same double ("-0" printed as "0").
-std::string num(double v) {
-  if (v == 0.0) v = 0.0;
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string jsonVec(const Eigen::Vector3d& v) {
-  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
-}
-
-std::string jsonMat(const Eigen::Matrix3d& R) {
-  std::string s = "[";
-  for (int i = 0; i < 3; ++i) s += (i ? ", " : "") + jsonVec(R.row(i).transpose());
-  return s + "]";
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string textVec(const Eigen::Vector3d& v) {
   char buf[96];
@@ -129,10 +105,16 @@ int runCheck(const std::vector<std::string>& words) {
 }
 
 int runEval(const std::vector<std::string>& words) {
-  Args args("kinviz eval SCENE --time T [--in FRAME] [--json] [--set NAME=VALUE ...]");
+  Args args(
+      "kinviz eval SCENE [--time T | --times A:B:STEP|T1,T2,...] [--in FRAME] [--json | --csv] "
+      "[--set NAME=VALUE ...]");
   args.option("time", "time in seconds (default: the scene's start time)")
+      .option("times",
+              "a table of instants: A:B:STEP (A, A+STEP, ... up to B) or T1,T2,...; with --json "
+              "one JSON object per line, with --csv one row per instant")
       .option("in", "express every vector in this frame (default I)")
       .flag("json", "print JSON (schema in docs/eval-json.md)")
+      .flag("csv", "print CSV: a header of quantity names (docs/plot.md), one row per instant")
       .option("set", "override a parameter or a coordinate's motion", true);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -144,13 +126,38 @@ int runEval(const std::vector<std::string>& words) {
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("eval needs exactly one SCENE");
+    if (args.has("json") && args.has("csv"))
+      throw UsageError("option --csv: cannot be combined with --json, expected one of them");
+    if (args.has("time") && args.has("times"))
+      throw UsageError("option --times: cannot be combined with --time, expected one of them");
+    std::optional<std::vector<double>> times;
+    if (const auto ts = args.get("times")) {
+      times = parseTimeList(*ts, "times");
+      if (!args.has("json") && !args.has("csv"))
+        throw UsageError("option --times: prints a table, expected --json or --csv with it");
+    }
     const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
     const Model& m = scene.model;
-    const double t = args.number("time").value_or(m.start_time);
     int in = 0;
     if (const auto f = args.get("in")) {
       in = m.frameIndex(*f);
       if (in < 0) throw UsageError("--in '" + *f + "' is not a frame of the scene");
+    }
+    if (times || args.has("csv")) {
+      if (!times) times = std::vector<double>{args.number("time").value_or(m.start_time)};
+      writeEvalTable(scene, in, args.has("in"), *times,
+                     args.has("csv") ? TableFormat::Csv : TableFormat::JsonLines, stdout);
+      return 0;
+    }
+    const double t = args.number("time").value_or(m.start_time);
+    if (args.has("json")) {
+      QuantitySet quantities(scene, in, args.has("in"));
+      std::vector<double> values;
+      quantities.evaluate(t, values);
+      std::string out;
+      quantities.appendJson(out, values, true);
+      std::cout << out;
+      return 0;
     }
     Data data(m);
     evaluate(m, data, t);
@@ -159,67 +166,8 @@ int runEval(const std::vector<std::string>& words) {
     const auto pos = [&](const Eigen::Vector3d& I_r) -> Eigen::Vector3d {
       return R_FI * (I_r - F.I_r_ON);
     };
-    const bool json = args.has("json");
     std::ostringstream os;
-    if (json) {
-      os << "{\n  \"scene\": " << jsonString(scene.name) << ",\n  \"time\": " << num(t)
-         << ",\n  \"expressed_in\": " << jsonString(m.frames[in].name) << ",\n  \"coordinates\": {";
-      for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
-        const Jet& q = data.q[i];
-        os << (i ? ",\n" : "\n") << "    " << jsonString(m.coordinates[i].name)
-           << ": {\"q\": " << num(q.v) << ", \"qd\": " << num(q.d) << ", \"qdd\": " << num(q.dd)
-           << "}";
-      }
-      os << "\n  },\n  \"frames\": {";
-      for (std::size_t i = 0; i < m.frames.size(); ++i) {
-        const NodeState s = frameState(m, data, int(i));
-        os << (i ? ",\n" : "\n") << "    " << jsonString(m.frames[i].name) << ": {\n"
-           << "      \"position\": " << jsonVec(pos(s.I_r_ON)) << ",\n"
-           << "      \"rotation\": " << jsonMat(R_FI * s.R_IN) << ",\n"
-           << "      \"angular_velocity\": " << jsonVec(R_FI * s.I_omega_IN) << ",\n"
-           << "      \"angular_acceleration\": " << jsonVec(R_FI * s.I_alpha_IN) << ",\n"
-           << "      \"velocity\": " << jsonVec(R_FI * s.I_v_N) << ",\n"
-           << "      \"acceleration\": " << jsonVec(R_FI * s.I_a_N);
-        const Icr icr = planarIcr(s);
-        if (scene.show.planar && i > 0) {
-          os << ",\n      \"icr\": ";
-          if (icr.at_infinity)
-            os << "{\"at_infinity\": true, \"direction\": " << jsonVec(R_FI * icr.direction) << "}";
-          else
-            os << "{\"at_infinity\": false, \"position\": " << jsonVec(pos(icr.I_r_OC)) << "}";
-        } else if (i > 0) {
-          const ScrewAxis ax = screwAxis(s);
-          os << ",\n      \"screw_axis\": {\"pure_translation\": "
-             << (ax.pure_translation ? "true" : "false")
-             << ", \"point\": " << jsonVec(pos(ax.I_r_OA))
-             << ", \"direction\": " << jsonVec(R_FI * ax.direction)
-             << ", \"pitch\": " << num(ax.pitch) << "}";
-        }
-        os << "\n    }";
-      }
-      os << "\n  },\n  \"points\": {";
-      for (std::size_t i = 0; i < m.points.size(); ++i) {
-        const PointState p = pointState(m, data, int(i));
-        os << (i ? ",\n" : "\n") << "    " << jsonString(m.points[i].name)
-           << ": {\"position\": " << jsonVec(pos(p.I_r_OP))
-           << ", \"velocity\": " << jsonVec(R_FI * p.I_v_P)
-           << ", \"acceleration\": " << jsonVec(R_FI * p.I_a_P) << "}";
-      }
-      os << "\n  },\n  \"vectors\": {";
-      for (std::size_t i = 0; i < m.vectors.size(); ++i) {
-        const VectorSpec& v = m.vectors[i];
-        const int frame = args.get("in") ? in : v.expressed_in;
-        const Eigen::Vector3d I_r =
-            pointState(m, data, v.to).I_r_OP - pointState(m, data, v.from).I_r_OP;
-        const Eigen::Vector3d c = frameState(m, data, frame).R_IN.transpose() * I_r;
-        os << (i ? ",\n" : "\n") << "    " << jsonString(v.name)
-           << ": {\"from\": " << jsonString(m.points[v.from].name)
-           << ", \"to\": " << jsonString(m.points[v.to].name)
-           << ", \"in\": " << jsonString(m.frames[frame].name) << ", \"components\": " << jsonVec(c)
-           << "}";
-      }
-      os << "\n  }\n}\n";
-    } else {
+    {
       os << scene.name << " at t = " << t << " s, vectors expressed in " << m.frames[in].name
          << "\n\ncoordinates" << std::string(12, ' ') << "q            q'           q''\n";
       for (std::size_t i = 0; i < m.coordinates.size(); ++i) {

@@ -1,0 +1,14 @@
+#pragma once
+// `kinviz plot SCENE -o FILE.png|.svg|.pdf --y QUANTITIES [--x QUANTITY] [--from T --to T]
+// [--samples N]`: time series or phase portraits of the quantities `eval` reports
+// (docs/plot.md), drawn by the figure backends.
+
+#include <string>
+#include <vector>
+
+namespace kinviz {
+
+/// Returns the exit status (0 ok, 1 runtime failure, 2 bad input).
+int runPlot(const std::vector<std::string>& words);
+
+}  // namespace kinviz

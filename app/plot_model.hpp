@@ -1,0 +1,52 @@
+#pragma once
+// What a plot shows, as numbers, before any drawing: the instants, the x quantity (time by
+// default) and one series per y quantity, each value exactly what `eval` reports for that
+// quantity at that instant (both come from QuantitySet, quantities.hpp), with the names,
+// units and labels in the seed's notation that the axes and the legend print.
+
+#include <string>
+#include <vector>
+
+#include "kinematics/scene.hpp"
+
+namespace kinviz {
+
+/// The largest --samples of a plot (docs/limits.md).
+inline constexpr int kMaxPlotSamples = 100000;
+
+/// A request from the command line.
+struct PlotRequest {
+  std::vector<std::string> y;  ///< quantity names (eval --json paths)
+  std::string x = "time";
+  double from = 0, to = 0;  ///< time range (from < to)
+  int samples = 600;        ///< instants, evenly from `from` to `to`
+  int in_frame = 0;
+  bool in_given = false;
+};
+
+/// One quantity on an axis.
+struct PlotQuantity {
+  std::string path;    ///< e.g. "coordinates.theta1.qd"
+  std::string unit;    ///< e.g. "rad/s"
+  std::string markup;  ///< label in the markup of render/label_markup.hpp, e.g. "thetadot_1"
+  std::vector<double> values;  ///< one per instant; NaN where it does not exist
+};
+
+struct PlotModel {
+  std::string title;  ///< the scene's title (or name)
+  std::vector<double> times;
+  PlotQuantity x;
+  std::vector<PlotQuantity> y;
+  bool x_is_time = true;
+};
+
+/// Evaluates the request. Throws UsageError ("option --y: 'points.Q.velocty.x' is not a
+/// quantity of the scene (did you mean 'points.Q.velocity.x'?)") for a bad name.
+PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request);
+
+/// The label markup and the unit of a quantity path (exposed for tests): "coordinates.theta1.q"
+/// -> "theta_1"; ".qd" -> "thetadot_1"; "points.Q.velocity.x" -> "v_{Q,x}";
+/// "frames.B.angular_velocity.z" -> "omega_{IB,z}" (with I the frame of expression).
+std::string quantityMarkup(const std::string& path, const std::string& expressed_in);
+
+}  // namespace kinviz

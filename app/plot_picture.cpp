@@ -1,0 +1,285 @@
+#include "app/plot_picture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "app/plot_ticks.hpp"
+#include "render/font.hpp"
+#include "render/label_markup.hpp"
+#include "render/text_layout.hpp"
+
+namespace kinviz {
+
+namespace {
+
+using render::Align;
+using render::Color;
+using render::TextSpan;
+
+// Sizes in pixels at scale 1.
+constexpr float kTitlePx = 24.0f;
+constexpr float kTickPx = 16.0f;
+constexpr float kLabelPx = 18.0f;
+constexpr float kPadPx = 16.0f;
+constexpr float kTickGapPx = 8.0f;
+constexpr float kLegendLinePx = 30.0f;
+constexpr float kLegendGapPx = 22.0f;
+constexpr float kSeriesWidthPx = 2.5f;
+
+const render::FontSet& fonts() {
+  static const render::FontSet set;
+  return set;
+}
+
+float textWidth(const std::vector<TextSpan>& spans, float size_px) {
+  return render::layoutText(spans, size_px, Align::Left, fonts()).width;
+}
+
+// A tick label as drawn: the typographic minus sign (U+2212) for '-' before a number.
+std::string typeset(const std::string& label) {
+  std::string out;
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    const bool minus = label[i] == '-' && (i == 0 || label[i - 1] != 'e');
+    out += minus ? std::string("\u2212") : std::string(1, label[i]);
+  }
+  return out;
+}
+
+std::vector<TextSpan> plain(const std::string& s) {
+  TextSpan span;
+  span.text = s;
+  return {span};
+}
+
+std::vector<TextSpan> withUnit(const std::string& markup, const std::string& unit) {
+  std::vector<TextSpan> spans = render::parseLabel(markup);
+  if (!unit.empty()) spans.push_back(plain(" [" + unit + "]").front());
+  return spans;
+}
+
+struct Builder {
+  render::DrawList list;
+  float H = 0;
+
+  Eigen::Vector3f at(float x, float y) const { return {x, H - y, 0.0f}; }
+  void line(std::vector<Eigen::Vector2f> pts, const Color& c, float width_px) {
+    render::Polyline p;
+    for (const Eigen::Vector2f& q : pts) p.points.push_back(at(q.x(), q.y()));
+    p.color = c;
+    p.width_px = width_px;
+    p.on_top = true;
+    list.polylines.push_back(std::move(p));
+  }
+  void text(std::vector<TextSpan> spans, float x, float y, float size_px, Align align,
+            const Color& c) {
+    render::Text t;
+    t.spans = std::move(spans);
+    t.anchor = {x, y, 0.0f};
+    t.screen_space = true;
+    t.size_px = size_px;
+    t.color = c;
+    t.halo = false;
+    t.align = align;
+    list.texts.push_back(std::move(t));
+  }
+};
+
+void range(const std::vector<double>& v, double& lo, double& hi) {
+  for (double x : v) {
+    if (!std::isfinite(x)) continue;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+}
+
+}  // namespace
+
+Color seriesColor(render::Theme theme, int k) {
+  const render::Palette& p = render::palette(theme);
+  const Color colors[] = {p.relative_velocity,
+                          p.velocity,
+                          p.angular_velocity,
+                          p.acceleration,
+                          p.icr,
+                          p.position,
+                          p.axis_y,
+                          p.trace};
+  return colors[k % 8];
+}
+
+render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, PlotArea* area_out) {
+  const render::Palette& pal = render::palette(style.theme);
+  const float s = style.scale;
+  Builder b;
+  b.H = float(style.height);
+  render::DrawList& list = b.list;
+  list.width = style.width;
+  list.height = style.height;
+  list.scale = s;
+  list.background = pal.background;
+  list.transparent = style.transparent;
+  list.camera.projection = render::Projection::Orthographic;
+  list.camera.target = {0.5f * float(style.width), 0.5f * float(style.height), 0.0f};
+  list.camera.eye = list.camera.target + Eigen::Vector3f(0, 0, 10);
+  list.camera.up = {0, 1, 0};
+  list.camera.half_height = 0.5f * float(style.height);
+  list.camera.near_plane = 0.1f;
+  list.camera.far_plane = 100.0f;
+
+  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+  range(model.x.values, xlo, xhi);
+  for (const PlotQuantity& q : model.y) range(q.values, ylo, yhi);
+  if (!(xlo <= xhi) || !(ylo <= yhi))
+    throw std::invalid_argument("plot: no finite value to draw in the chosen time range");
+  AxisTicks xt = niceTicks(xlo, xhi, 8);
+  if (model.x_is_time && xlo < xhi) {
+    // A time axis spans exactly the plotted times, with the ticks that fall inside.
+    AxisTicks inside = xt;
+    inside.values.clear();
+    inside.labels.clear();
+    for (std::size_t k = 0; k < xt.values.size(); ++k) {
+      if (xt.values[k] < xlo - 1e-9 * xt.step || xt.values[k] > xhi + 1e-9 * xt.step) continue;
+      inside.values.push_back(xt.values[k]);
+      inside.labels.push_back(xt.labels[k]);
+    }
+    inside.lo = xlo;
+    inside.hi = xhi;
+    if (inside.values.size() >= 2) xt = inside;
+  }
+  const AxisTicks yt = niceTicks(ylo, yhi, 8);
+
+  // Labels: the y axis names the quantity when there is one (or the shared unit), the legend
+  // names each series when there are several (with its unit when the units differ).
+  bool same_unit = true;
+  for (const PlotQuantity& q : model.y) same_unit = same_unit && q.unit == model.y[0].unit;
+  std::vector<TextSpan> ylabel;
+  if (model.y.size() == 1) {
+    ylabel = withUnit(model.y[0].markup, model.y[0].unit);
+  } else if (same_unit && !model.y[0].unit.empty()) {
+    ylabel = plain("[" + model.y[0].unit + "]");
+  }
+  const std::vector<TextSpan> xlabel = withUnit(model.x.markup, model.x.unit);
+
+  // Margins from the text sizes.
+  float ytick_w = 0;
+  for (const std::string& l : yt.labels)
+    ytick_w = std::max(ytick_w, textWidth(plain(typeset(l)), kTickPx * s));
+  const float last_xtick_w = textWidth(plain(typeset(xt.labels.back())), kTickPx * s);
+  PlotArea a;
+  a.x0 = (kPadPx + kTickGapPx) * s + ytick_w + 6 * s;
+  a.x1 = float(style.width) - std::max(kPadPx * 1.5f * s, 0.5f * last_xtick_w + kPadPx * s);
+  const float title_base = (kPadPx + 0.8f * kTitlePx) * s;
+  const float row_h = 1.5f * kLabelPx * s;
+  // Legend entries, right-aligned in rows under the title; the y label at the left of row 1.
+  struct Entry {
+    std::vector<TextSpan> spans;
+    float width;
+    int series;
+  };
+  std::vector<Entry> entries;
+  if (model.y.size() > 1) {
+    for (std::size_t i = 0; i < model.y.size(); ++i) {
+      std::vector<TextSpan> spans = same_unit ? render::parseLabel(model.y[i].markup)
+                                              : withUnit(model.y[i].markup, model.y[i].unit);
+      const float w = (kLegendLinePx + 8) * s + textWidth(spans, kLabelPx * s);
+      entries.push_back({std::move(spans), w, int(i)});
+    }
+  }
+  const float ylabel_w = ylabel.empty() ? 0.0f : textWidth(ylabel, kLabelPx * s);
+  const float row1_left = kPadPx * s + ylabel_w + kLegendGapPx * s;
+  std::vector<int> entry_row(entries.size(), 0);
+  std::vector<float> entry_x(entries.size(), 0);
+  int rows = 1;
+  {
+    // Fill rows from the left end of the space, then right-align each row at a.x1.
+    std::vector<std::vector<int>> row_items(1);
+    float used = 0;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const float left = rows == 1 ? row1_left : kPadPx * s;
+      const float avail = a.x1 - left;
+      const float need = used + (used > 0 ? kLegendGapPx * s : 0) + entries[i].width;
+      if (used > 0 && need > avail) {
+        row_items.emplace_back();
+        ++rows;
+        used = 0;
+      }
+      used += (used > 0 ? kLegendGapPx * s : 0) + entries[i].width;
+      row_items.back().push_back(int(i));
+      entry_row[i] = rows - 1;
+    }
+    for (const std::vector<int>& items : row_items) {
+      float total = 0;
+      for (int i : items) total += entries[std::size_t(i)].width;
+      total += kLegendGapPx * s * float(std::max<std::size_t>(items.size(), 1) - 1);
+      float x = a.x1 - total;
+      for (int i : items) {
+        entry_x[std::size_t(i)] = x;
+        x += entries[std::size_t(i)].width + kLegendGapPx * s;
+      }
+    }
+  }
+  const float row1_base = title_base + 0.5f * kTitlePx * s + row_h;
+  a.y0 = row1_base + float(rows - 1) * row_h + 0.9f * kLabelPx * s;
+  a.y1 = float(style.height) -
+         (kPadPx + kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 1.0f * kLabelPx) * s;
+  a.xlo = xt.lo;
+  a.xhi = xt.hi;
+  a.ylo = yt.lo;
+  a.yhi = yt.hi;
+
+  // Grid, zero lines, frame.
+  for (double v : xt.values)
+    b.line({{a.px(v), a.y0}, {a.px(v), a.y1}}, v == 0.0 ? pal.grid_axis : pal.grid, 1.0f);
+  for (double v : yt.values)
+    b.line({{a.x0, a.py(v)}, {a.x1, a.py(v)}}, v == 0.0 ? pal.grid_axis : pal.grid, 1.0f);
+  b.line({{a.x0, a.y0}, {a.x1, a.y0}, {a.x1, a.y1}, {a.x0, a.y1}, {a.x0, a.y0}}, pal.grid_axis,
+         1.5f);
+
+  // Series: one polyline per run of finite values.
+  for (std::size_t i = 0; i < model.y.size(); ++i) {
+    const Color c = seriesColor(style.theme, int(i));
+    std::vector<Eigen::Vector2f> run;
+    const auto flush = [&] {
+      if (run.size() >= 2) b.line(run, c, kSeriesWidthPx);
+      run.clear();
+    };
+    for (std::size_t k = 0; k < model.times.size(); ++k) {
+      const double x = model.x.values[k], y = model.y[i].values[k];
+      if (!std::isfinite(x) || !std::isfinite(y)) {
+        flush();
+        continue;
+      }
+      run.push_back({a.px(x), a.py(y)});
+    }
+    flush();
+  }
+
+  // Tick labels.
+  for (std::size_t k = 0; k < xt.values.size(); ++k)
+    b.text(plain(typeset(xt.labels[k])), a.px(xt.values[k]),
+           a.y1 + (kTickGapPx + 0.8f * kTickPx) * s, kTickPx, Align::Center, pal.text);
+  for (std::size_t k = 0; k < yt.values.size(); ++k)
+    b.text(plain(typeset(yt.labels[k])), a.x0 - kTickGapPx * s,
+           a.py(yt.values[k]) + 0.36f * kTickPx * s, kTickPx, Align::Right, pal.text);
+  // Axis labels, title, legend.
+  b.text(xlabel, 0.5f * (a.x0 + a.x1),
+         a.y1 + (kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 0.8f * kLabelPx) * s, kLabelPx,
+         Align::Center, pal.text);
+  if (!ylabel.empty()) b.text(ylabel, kPadPx * s, row1_base, kLabelPx, Align::Left, pal.text);
+  std::vector<TextSpan> title = plain(model.title);
+  title.front().bold = true;
+  b.text(title, 0.5f * float(style.width), title_base, kTitlePx, Align::Center, pal.text);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const float base = row1_base + float(entry_row[i]) * row_h;
+    const float mid = base - 0.35f * kLabelPx * s;
+    const float x = entry_x[i];
+    b.line({{x, mid}, {x + kLegendLinePx * s, mid}}, seriesColor(style.theme, entries[i].series),
+           kSeriesWidthPx);
+    b.text(entries[i].spans, x + (kLegendLinePx + 8) * s, base, kLabelPx, Align::Left, pal.text);
+  }
+  if (area_out) *area_out = a;
+  return std::move(b.list);
+}
+
+}  // namespace kinviz

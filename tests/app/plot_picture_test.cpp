@@ -1,0 +1,118 @@
+#include "app/plot_picture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/scene_source.hpp"
+#include "render/font.hpp"
+#include "render/label_markup.hpp"
+#include "render/text_layout.hpp"
+
+namespace kinviz {
+namespace {
+
+PlotModel model(std::vector<std::string> y, std::string x = "time") {
+  PlotRequest r;
+  r.y = std::move(y);
+  r.x = std::move(x);
+  r.from = 0.0;
+  r.to = 4.0;
+  r.samples = 200;
+  return buildPlotModel(loadScene("two_link"), r);
+}
+
+struct Box {
+  float x0, y0, x1, y1;
+};
+
+std::vector<Box> textBoxes(const render::DrawList& list) {
+  static const render::FontSet fonts;
+  std::vector<Box> boxes;
+  for (const render::Text& t : list.texts) {
+    const render::TextLayout l =
+        render::layoutText(t.spans, t.size_px * list.scale, t.align, fonts);
+    boxes.push_back({t.anchor.x() + l.ink_x0, t.anchor.y() + l.ink_y0, t.anchor.x() + l.ink_x1,
+                     t.anchor.y() + l.ink_y1});
+  }
+  return boxes;
+}
+
+// The polylines of the series map back to exactly the model's values (float pixels).
+TEST(PlotPicture, SeriesLinesAreTheModelData) {
+  const PlotModel m = model({"coordinates.theta1.q", "coordinates.theta2.q"});
+  PlotArea area;
+  const render::DrawList list = plotDrawList(m, PlotStyle{}, &area);
+  int found = 0;
+  for (const render::Polyline& p : list.polylines) {
+    if (p.points.size() != m.times.size()) continue;
+    const PlotQuantity& q = m.y[std::size_t(found++)];
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const double x =
+          area.xlo + (p.points[k].x() - area.x0) / (area.x1 - area.x0) * (area.xhi - area.xlo);
+      const double y = area.ylo + (area.y1 - (float(list.height) - p.points[k].y())) /
+                                      (area.y1 - area.y0) * (area.yhi - area.ylo);
+      EXPECT_NEAR(x, m.times[k], 1e-4 * (area.xhi - area.xlo));
+      EXPECT_NEAR(y, q.values[k], 1e-4 * (area.yhi - area.ylo));
+      // Inside the axes: the ticks cover the data.
+      EXPECT_GE(q.values[k], area.ylo);
+      EXPECT_LE(q.values[k], area.yhi);
+    }
+  }
+  EXPECT_EQ(found, 2);
+}
+
+// No text overlaps another, every text is inside the image, and the legend (the texts above
+// the axes' top edge other than the title and the y label) is outside the plot area.
+TEST(PlotPicture, TextsDoNotOverlapAndStayOffTheData) {
+  for (const auto& ys : std::vector<std::vector<std::string>>{
+           {"points.Q.velocity.x", "points.Q.velocity.y", "coordinates.theta1.qd",
+            "coordinates.theta2.qd", "points.P.acceleration.x"},
+           {"coordinates.theta1.q"}}) {
+    for (float scale : {1.0f, 2.0f}) {
+      PlotStyle style;
+      style.scale = scale;
+      style.width = int(1200 * scale);
+      style.height = int(750 * scale);
+      PlotArea area;
+      const render::DrawList list = plotDrawList(model(ys), style, &area);
+      const std::vector<Box> b = textBoxes(list);
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        EXPECT_GE(b[i].x0, 0);
+        EXPECT_GE(b[i].y0, 0);
+        EXPECT_LE(b[i].x1, list.width);
+        EXPECT_LE(b[i].y1, list.height);
+        const bool inside_area =
+            b[i].x1 > area.x0 && b[i].x0 < area.x1 && b[i].y1 > area.y0 && b[i].y0 < area.y1;
+        EXPECT_FALSE(inside_area) << render::plainText(list.texts[i].spans);
+        for (std::size_t j = i + 1; j < b.size(); ++j) {
+          const bool overlap =
+              b[i].x0 < b[j].x1 && b[j].x0 < b[i].x1 && b[i].y0 < b[j].y1 && b[j].y0 < b[i].y1;
+          EXPECT_FALSE(overlap) << render::plainText(list.texts[i].spans) << " / "
+                                << render::plainText(list.texts[j].spans);
+        }
+      }
+    }
+  }
+}
+
+TEST(PlotPicture, LabelsCarryUnitsAndNotation) {
+  const render::DrawList list = plotDrawList(model({"coordinates.theta1.qd"}), PlotStyle{});
+  bool y = false, x = false;
+  for (const render::Text& t : list.texts) {
+    const std::string s = render::plainText(t.spans);
+    y = y || s == "θ\u0307_1 [rad/s]";
+    x = x || s == "t [s]";
+  }
+  EXPECT_TRUE(y);
+  EXPECT_TRUE(x);
+}
+
+TEST(PlotPicture, NoFiniteDataIsAnError) {
+  PlotModel m = model({"coordinates.theta1.q"});
+  for (double& v : m.y[0].values) v = NAN;
+  EXPECT_THROW(plotDrawList(m, PlotStyle{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace kinviz
