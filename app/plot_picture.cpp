@@ -93,6 +93,29 @@ void range(const std::vector<double>& v, double& lo, double& hi) {
   }
 }
 
+// Ticks for [lo, hi]: nice ticks covering it, or with `exact` the range itself with the nice
+// ticks inside it (a time axis spans exactly the plotted times).
+AxisTicks axisTicks(double lo, double hi, int max_ticks, bool exact) {
+  if (!exact || !(lo < hi)) return niceTicks(lo, hi, max_ticks);
+  // The covering ticks have up to two outside the range: ask for up to two more, and keep the
+  // densest choice with at most max_ticks inside.
+  for (int m = max_ticks + 2; m >= 2; --m) {
+    const AxisTicks t = niceTicks(lo, hi, m);
+    AxisTicks inside = t;
+    inside.values.clear();
+    inside.labels.clear();
+    for (std::size_t k = 0; k < t.values.size(); ++k) {
+      if (t.values[k] < lo - 1e-9 * t.step || t.values[k] > hi + 1e-9 * t.step) continue;
+      inside.values.push_back(t.values[k]);
+      inside.labels.push_back(t.labels[k]);
+    }
+    inside.lo = lo;
+    inside.hi = hi;
+    if (int(inside.values.size()) <= max_ticks && inside.values.size() >= 2) return inside;
+  }
+  return niceTicks(lo, hi, max_ticks);
+}
+
 }  // namespace
 
 Color seriesColor(render::Theme theme, int k) {
@@ -132,23 +155,8 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
   for (const PlotQuantity& q : model.y) range(q.values, ylo, yhi);
   if (!(xlo <= xhi) || !(ylo <= yhi))
     throw std::invalid_argument("plot: no finite value to draw in the chosen time range");
-  AxisTicks xt = niceTicks(xlo, xhi, 8);
-  if (model.x_is_time && xlo < xhi) {
-    // A time axis spans exactly the plotted times, with the ticks that fall inside.
-    AxisTicks inside = xt;
-    inside.values.clear();
-    inside.labels.clear();
-    for (std::size_t k = 0; k < xt.values.size(); ++k) {
-      if (xt.values[k] < xlo - 1e-9 * xt.step || xt.values[k] > xhi + 1e-9 * xt.step) continue;
-      inside.values.push_back(xt.values[k]);
-      inside.labels.push_back(xt.labels[k]);
-    }
-    inside.lo = xlo;
-    inside.hi = xhi;
-    if (inside.values.size() >= 2) xt = inside;
-  }
-  const AxisTicks yt = niceTicks(ylo, yhi, 8);
-
+  // First x ticks: only for the right margin (half the last label) before the layout is known.
+  const AxisTicks xt0 = axisTicks(xlo, xhi, 8, model.x_is_time);
   // Labels: the y axis names the quantity when there is one (or the shared unit), the legend
   // names each series when there are several (with its unit when the units differ).
   bool same_unit = true;
@@ -162,12 +170,11 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
   const std::vector<TextSpan> xlabel = withUnit(model.x.markup, model.x.unit);
 
   // Margins from the text sizes.
-  float ytick_w = 0;
-  for (const std::string& l : yt.labels)
-    ytick_w = std::max(ytick_w, textWidth(plain(typeset(l)), kTickPx * s));
-  const float last_xtick_w = textWidth(plain(typeset(xt.labels.back())), kTickPx * s);
+  float xtick_w = 0;
+  for (const std::string& l : xt0.labels)
+    xtick_w = std::max(xtick_w, textWidth(plain(typeset(l)), kTickPx * s));
+  const float last_xtick_w = textWidth(plain(typeset(xt0.labels.back())), kTickPx * s);
   PlotArea a;
-  a.x0 = (kPadPx + kTickGapPx) * s + ytick_w + 6 * s;
   a.x1 = float(style.width) - std::max(kPadPx * 1.5f * s, 0.5f * last_xtick_w + kPadPx * s);
   const float title_base = (kPadPx + 0.8f * kTitlePx) * s;
   const float row_h = 1.5f * kLabelPx * s;
@@ -223,6 +230,30 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
   a.y0 = row1_base + float(rows - 1) * row_h + 0.9f * kLabelPx * s;
   a.y1 = float(style.height) -
          (kPadPx + kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 1.0f * kLabelPx) * s;
+  // Ticks as dense as the axis lengths allow (at most 8): y labels 2.2 text heights apart,
+  // x labels at least 2.5 text heights apart beyond their width.
+  const int y_max = std::clamp(int((a.y1 - a.y0) / (2.2f * kTickPx * s)) + 1, 3, 8);
+  AxisTicks yt = axisTicks(ylo, yhi, y_max, false);
+  float ytick_w = 0;
+  for (const std::string& l : yt.labels)
+    ytick_w = std::max(ytick_w, textWidth(plain(typeset(l)), kTickPx * s));
+  a.x0 = (kPadPx + kTickGapPx) * s + ytick_w + 6 * s;
+  const int x_max = std::clamp(int((a.x1 - a.x0) / (xtick_w + 2.5f * kTickPx * s)) + 1, 3, 8);
+  AxisTicks xt = axisTicks(xlo, xhi, x_max, model.x_is_time);
+  // Lengths against lengths (a coupler curve, a path): one metre is as long on both axes, the
+  // axis with room to spare spans more than its ticks.
+  bool equal = !model.x_is_time && model.x.unit == "m";
+  for (const PlotQuantity& q : model.y) equal = equal && q.unit == "m";
+  if (equal) {
+    const double ppx = (a.x1 - a.x0) / (xt.hi - xt.lo), ppy = (a.y1 - a.y0) / (yt.hi - yt.lo);
+    if (ppx > ppy) {
+      const double half = 0.5 * (a.x1 - a.x0) / ppy, mid = 0.5 * (xt.lo + xt.hi);
+      xt = axisTicks(mid - half, mid + half, x_max, true);
+    } else {
+      const double half = 0.5 * (a.y1 - a.y0) / ppx, mid = 0.5 * (yt.lo + yt.hi);
+      yt = axisTicks(mid - half, mid + half, y_max, true);
+    }
+  }
   a.xlo = xt.lo;
   a.xhi = xt.hi;
   a.ylo = yt.lo;
@@ -269,7 +300,11 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
   if (!ylabel.empty()) b.text(ylabel, kPadPx * s, row1_base, kLabelPx, Align::Left, pal.text);
   std::vector<TextSpan> title = plain(model.title);
   title.front().bold = true;
-  b.text(title, 0.5f * float(style.width), title_base, kTitlePx, Align::Center, pal.text);
+  // A title wider than the image is set smaller to fit.
+  const float title_w = textWidth(title, kTitlePx * s);
+  const float title_room = float(style.width) - 2 * kPadPx * s;
+  const float title_px = title_w > title_room ? kTitlePx * title_room / title_w : kTitlePx;
+  b.text(title, 0.5f * float(style.width), title_base, title_px, Align::Center, pal.text);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const float base = row1_base + float(entry_row[i]) * row_h;
     const float mid = base - 0.35f * kLabelPx * s;

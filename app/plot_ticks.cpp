@@ -49,7 +49,7 @@ std::string tickLabel(long index, int mantissa, int exponent, double largest_mag
 AxisTicks niceTicks(double lo, double hi, int max_ticks) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
     throw std::invalid_argument("niceTicks: the range must be finite with lo <= hi");
-  if (max_ticks < 4) max_ticks = 4;
+  if (max_ticks < 2) max_ticks = 2;
   const double magnitude = std::max(std::abs(lo), std::abs(hi));
   if (hi - lo <= 1e-9 * magnitude || hi - lo < 1e-300) {
     const double mid = 0.5 * (lo + hi);

@@ -18,9 +18,9 @@ struct AxisTicks {
 };
 
 /// Ticks for data in [lo, hi] (lo <= hi, finite): the smallest nice step that needs at most
-/// max_ticks ticks. A range that is one value (or only rounding noise wide) is widened around
-/// it first: +-1 around 0, else +-10% of the value. Throws std::invalid_argument for
-/// non-finite input or lo > hi.
+/// max_ticks ticks (at least 2); with the default 8 that gives 4 to 8 ticks. A range that is one
+/// value (or only rounding noise wide) is widened around it first: +-1 around 0, else +-10% of the
+/// value. Throws std::invalid_argument for non-finite input or lo > hi.
 AxisTicks niceTicks(double lo, double hi, int max_ticks = 8);
 
 /// The label of `index * step` for step = mantissa * 10^exponent: fixed notation with the

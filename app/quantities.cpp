@@ -107,6 +107,15 @@ void walk(const Scene& scene, const Data& data, int in, bool in_given, double t,
   sink.end();
 }
 
+void appendString(std::string& out, const std::string& s) {
+  out += '"';
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  out += '"';
+}
+
 // Records the tree and the columns.
 struct BuildSink {
   QuantityNode root;
@@ -121,6 +130,8 @@ struct BuildSink {
     QuantityNode& n = parent.children.back();
     n.kind = kind;
     n.key = key;
+    appendString(n.json_key, n.key);
+    n.json_key += ": ";
     return n;
   }
   std::string dotted(std::string_view key) const {
@@ -158,7 +169,9 @@ struct BuildSink {
     return leaf(key, QuantityNode::Kind::Bool, "", dotted(key));
   }
   void text(std::string_view key, const std::string& s) {
-    add(key, QuantityNode::Kind::String).text = s;
+    QuantityNode& n = add(key, QuantityNode::Kind::String);
+    n.text = s;
+    appendString(n.json_text, s);
   }
   void vec(std::string_view key, const Eigen::Vector3d&, std::string_view unit, int when_slot = -1,
            double when_value = 0.0) {
@@ -222,15 +235,6 @@ struct FillSink {
   }
 };
 
-void appendString(std::string& out, const std::string& s) {
-  out += '"';
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  out += '"';
-}
-
 bool present(const QuantityNode& n, const std::vector<double>& values) {
   return n.when_slot < 0 || values[std::size_t(n.when_slot)] == n.when_value;
 }
@@ -245,7 +249,7 @@ void appendNode(std::string& out, const QuantityNode& n, const std::vector<doubl
       out += values[std::size_t(n.slot)] != 0.0 ? "true" : "false";
       return;
     case QuantityNode::Kind::String:
-      appendString(out, n.text);
+      out += n.json_text;
       return;
     case QuantityNode::Kind::Array:
       out += '[';
@@ -270,8 +274,7 @@ void appendNode(std::string& out, const QuantityNode& n, const std::vector<doubl
       out.append(std::size_t(2 * (depth + 1)), ' ');
     }
     first = false;
-    appendString(out, c.key);
-    out += ": ";
+    out += c.json_key;
     appendNode(out, c, values, flat, depth + 1);
   }
   if (!flat) {
@@ -288,7 +291,10 @@ void appendNumber(std::string& out, double v) {
     out += "null";
     return;
   }
-  if (v == 0.0) v = 0.0;
+  if (v == 0.0) {  // also -0; zeros are common (planar z components, the frame I)
+    out += '0';
+    return;
+  }
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);

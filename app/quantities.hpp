@@ -40,6 +40,8 @@ struct QuantityNode {
   std::vector<QuantityNode> children;
   int slot = -1;          ///< Number, Bool: index into the values
   std::string text;       ///< String: the constant text
+  std::string json_key;   ///< the key as JSON with ": " (made once, written per instant)
+  std::string json_text;  ///< String: the text as JSON
   bool one_line = false;  ///< Object: printed on one line in the pretty JSON
   int when_slot = -1;     ///< >= 0: present only when values[when_slot] == when_value
   double when_value = 0.0;

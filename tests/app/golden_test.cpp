@@ -1,8 +1,8 @@
 // Golden-image tests (GL: real OSMesa/llvmpipe): two animation frames of every built-in example
-// and a few figure stills, rendered in-process exactly as `kinviz render` / `kinviz figure` do
-// (SceneView -> GlRenderer, 4x MSAA), compared with tests/golden/NAME.png at the tolerances of
-// tests/app/golden.hpp. On a mismatch the actual image and a diff image are written to
-// BUILD/golden-failures/ and their paths printed.
+// and a few figure stills and plots, rendered in-process exactly as `kinviz render` / `kinviz
+// figure` do (SceneView -> GlRenderer, 4x MSAA), compared with tests/golden/NAME.png at the
+// tolerances of tests/app/golden.hpp. On a mismatch the actual image and a diff image are written
+// to BUILD/golden-failures/ and their paths printed.
 //
 // With KINVIZ_UPDATE_GOLDEN=1 (tools/update-golden) the cases write their image into
 // tests/golden/ instead and print "golden: NAME new|unchanged|changed ..." with the figures.
@@ -21,6 +21,8 @@
 
 #include "app/embedded_scenes.hpp"
 #include "app/image_compare.hpp"
+#include "app/plot_model.hpp"
+#include "app/plot_picture.hpp"
 #include "app/png.hpp"
 #include "app/scene_source.hpp"
 #include "render/gl_renderer.hpp"
@@ -43,6 +45,8 @@ struct GoldenCase {
   float scale = 1.0f;
   render::Theme theme = render::Theme::Light;
   std::string load_error;  ///< set when the scene could not be loaded while listing the cases
+  std::vector<std::string> plot_y;  ///< a plot (`kinviz plot --y`) instead of a picture
+  std::string plot_x = "time";
 };
 
 // Frame count of the scene's own animation, as renderJob() computes it.
@@ -99,6 +103,24 @@ std::vector<GoldenCase> goldenCases() {
   four_bar.scale = 2.0f;
   four_bar.theme = render::Theme::Dark;
   cases.push_back(four_bar);
+  // Plots (kinviz plot): time series of quantities with different units (the legend names
+  // them with units), and a coupler curve x against y in the dark theme at print scale 2.
+  GoldenCase plot = two_link;
+  plot.name = "two_link_plot";
+  plot.figure = false;
+  plot.plot_y = {"coordinates.theta1.q", "coordinates.theta2.q", "coordinates.theta1.qd",
+                 "points.Q.velocity.x"};
+  cases.push_back(plot);
+  GoldenCase coupler = plot;
+  coupler.name = "four_bar_coupler_plot_dark_scale2";
+  coupler.scene = "four_bar";
+  coupler.plot_x = "points.K.position.x";
+  coupler.plot_y = {"points.K.position.y"};
+  coupler.width = 400;
+  coupler.height = 250;
+  coupler.scale = 2.0f;
+  coupler.theme = render::Theme::Dark;
+  cases.push_back(coupler);
   return cases;
 }
 
@@ -112,6 +134,22 @@ render::GlRenderer& renderer() {
 
 render::Image renderCase(const GoldenCase& c) {
   const Scene scene = loadScene(c.scene);
+  if (!c.plot_y.empty()) {
+    // As `kinviz plot SCENE --y ... [--x ...] --size WxH --scale K --theme ...` draws it.
+    PlotRequest request;
+    request.y = c.plot_y;
+    request.x = c.plot_x;
+    request.from = scene.model.start_time;
+    request.to = scene.model.end_time;
+    PlotStyle style;
+    style.width = int(std::lround(c.width * c.scale));
+    style.height = int(std::lround(c.height * c.scale));
+    style.scale = c.scale;
+    style.theme = c.theme;
+    render::Image image;
+    renderer().render(plotDrawList(buildPlotModel(scene, request), style), image);
+    return image;
+  }
   render::ViewOptions options;
   options.width = int(std::lround(c.width * c.scale));
   options.height = int(std::lround(c.height * c.scale));
@@ -228,7 +266,7 @@ TEST(GoldenFiles, EveryImageBelongsToACaseAndEveryExampleIsCovered) {
   }
   for (const EmbeddedScene& e : embeddedScenes()) {
     const auto frames = std::count_if(cases.begin(), cases.end(), [&](const GoldenCase& c) {
-      return c.scene == e.name && !c.figure;
+      return c.scene == e.name && !c.figure && c.plot_y.empty();
     });
     EXPECT_EQ(frames, 2) << e.name;
   }
