@@ -53,6 +53,13 @@ std::string quantityMarkup(const std::string& path, const std::string& expressed
   };
   const std::size_t k = p.size();
   const std::string& last = p.back();
+  if (p[0] == "dynamics" && k >= 3) {
+    if (p[1] == "energy") return last == "kinetic" ? "T" : last == "potential" ? "V" : "E";
+    if (p[1] == "tau") return "tau" + sub(name(0).substr(4));
+    if (p[1] == "bias") return "h" + sub(name(0).substr(5));
+    if (p[1] == "mass_matrix" && k == 4)
+      return "M" + sub(std::to_string(std::stoi(p[2]) + 1) + std::to_string(std::stoi(p[3]) + 1));
+  }
   if (p[0] == "coordinates" && k >= 3) {
     const auto [symbol, index] = symbolAndIndex(name(1));
     const std::string dots = last == "qd" ? "dot" : last == "qdd" ? "ddot" : "";

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
 #include <limits>
 
+#include "app/eval_dynamics.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/icr.hpp"
@@ -21,11 +24,13 @@ constexpr const char* kXyz[3] = {"x", "y", "z"};
 //   number(key, v, unit)                a number
 //   boolean(key, b) -> slot             a boolean; its slot conditions later members
 //   text(key, s)                        constant text
-//   vec(key, v, unit[, slot, value])    three numbers as an array
+//   vec(key, v, unit[, conditions])     three numbers as an array
 //   mat(key, R)                         three rows of three
+//   matrix(key, M)                      n rows of n (elements named 0, 1, ...)
 // The builder sink records the tree and the columns; the filling sink only stores values.
 template <typename Sink>
-void walk(const Scene& scene, const Data& data, int in, bool in_given, double t, Sink& sink) {
+void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, bool in_given,
+          double t, Sink& sink) {
   const Model& m = scene.model;
   const NodeState F = frameState(m, data, in);
   const Eigen::Matrix3d R_FI = F.R_IN.transpose();
@@ -65,9 +70,10 @@ void walk(const Scene& scene, const Data& data, int in, bool in_given, double t,
     if (i > 0 && scene.show.planar) {
       const Icr icr = planarIcr(s);
       sink.begin("icr", true);
+      const int rest = sink.boolean("at_rest", icr.at_rest);
       const int inf = sink.boolean("at_infinity", icr.at_infinity);
-      sink.vec("direction", R_FI * icr.direction, "", inf, 1.0);
-      sink.vec("position", pos(icr.I_r_OC), "m", inf, 0.0);
+      sink.vec("direction", R_FI * icr.direction, "", {{rest, 0.0}, {inf, 1.0}});
+      sink.vec("position", pos(icr.I_r_OC), "m", {{rest, 0.0}, {inf, 0.0}});
       sink.end();
     } else if (i > 0) {
       const ScrewAxis ax = screwAxis(s);
@@ -104,14 +110,50 @@ void walk(const Scene& scene, const Data& data, int in, bool in_given, double t,
     sink.end();
   }
   sink.end();
+  if (dyn) {
+    // Joint forces: N m about a revolute axis, N along a prismatic one.
+    const auto perCoordinate = [&](std::string_view key, const Eigen::VectorXd& x) {
+      sink.begin(key, true);
+      for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+        std::string_view unit;
+        for (const Node& n : m.nodes) {
+          if (n.coordinate == int(i) && n.joint != AxisJoint::Fixed)
+            unit = n.joint == AxisJoint::Revolute ? "N m" : "N";
+        }
+        sink.number(m.coordinates[i].name, x(Eigen::Index(i)), unit);
+      }
+      sink.end();
+    };
+    sink.begin("dynamics", false);
+    perCoordinate("tau", dyn->tau);
+    sink.matrix("mass_matrix", dyn->M);
+    perCoordinate("bias", dyn->bias);
+    sink.begin("energy", true);
+    sink.number("kinetic", dyn->energy.kinetic, "J");
+    sink.number("potential", dyn->energy.potential, "J");
+    sink.number("total", dyn->energy.total(), "J");
+    sink.end();
+    sink.end();
+  }
   sink.end();
 }
 
+// A JSON string literal: '"' and '\\' escaped, every control character (NUL included) as
+// \u00XX, other bytes (UTF-8) as they are.
 void appendString(std::string& out, const std::string& s) {
   out += '"';
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04X", unsigned(u));
+      out += buf;
+    } else {
+      out += c;
+    }
   }
   out += '"';
 }
@@ -173,11 +215,10 @@ struct BuildSink {
     n.text = s;
     appendString(n.json_text, s);
   }
-  void vec(std::string_view key, const Eigen::Vector3d&, std::string_view unit, int when_slot = -1,
-           double when_value = 0.0) {
+  void vec(std::string_view key, const Eigen::Vector3d&, std::string_view unit,
+           std::initializer_list<QuantityCondition> when = {}) {
     QuantityNode& a = add(key, QuantityNode::Kind::Array);
-    a.when_slot = when_slot;
-    a.when_value = when_value;
+    a.when = when;
     const std::string base = dotted(key);
     for (int k = 0; k < 3; ++k) {
       a.children.push_back({});
@@ -203,40 +244,60 @@ struct BuildSink {
       }
     }
   }
+  void matrix(std::string_view key, const Eigen::MatrixXd& M) {
+    QuantityNode& a = add(key, QuantityNode::Kind::Array);
+    const std::string base = dotted(key);
+    for (Eigen::Index r = 0; r < M.rows(); ++r) {
+      a.children.push_back({});
+      QuantityNode& row = a.children.back();
+      row.kind = QuantityNode::Kind::Array;
+      for (Eigen::Index c = 0; c < M.cols(); ++c) {
+        row.children.push_back({});
+        QuantityNode& e = row.children.back();
+        e.kind = QuantityNode::Kind::Number;
+        e.slot = slots++;
+        columns.push_back(
+            {base + "." + std::to_string(r) + "." + std::to_string(c), e.slot, "", false});
+      }
+    }
+  }
 };
 
 // Stores the values in walk order.
 struct FillSink {
+  double* begin_values;
   double* out;
   void begin(std::string_view, bool) {}
   void end() {}
   void number(std::string_view, double v, std::string_view) { *out++ = v; }
   int boolean(std::string_view, bool b) {
     *out++ = b ? 1.0 : 0.0;
-    return int(out[-1]);  // the value itself: the condition below is checked on it
+    return int(out - begin_values) - 1;
   }
   void text(std::string_view, const std::string&) {}
-  void vec(std::string_view, const Eigen::Vector3d& v, std::string_view) { put(v); }
-  void vec(std::string_view, const Eigen::Vector3d& v, std::string_view, int when, double value) {
-    if (double(when) == value) {
-      put(v);
-    } else {
-      for (int k = 0; k < 3; ++k) *out++ = kNaN;
-    }
+  void vec(std::string_view, const Eigen::Vector3d& v, std::string_view,
+           std::initializer_list<QuantityCondition> when = {}) {
+    bool present = true;
+    for (const QuantityCondition& c : when)
+      present = present && begin_values[std::size_t(c.slot)] == c.value;
+    *out++ = present ? v.x() : kNaN;
+    *out++ = present ? v.y() : kNaN;
+    *out++ = present ? v.z() : kNaN;
   }
   void mat(std::string_view, const Eigen::Matrix3d& R) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) *out++ = R(r, c);
   }
-  void put(const Eigen::Vector3d& v) {
-    *out++ = v.x();
-    *out++ = v.y();
-    *out++ = v.z();
+  void matrix(std::string_view, const Eigen::MatrixXd& M) {
+    for (Eigen::Index r = 0; r < M.rows(); ++r)
+      for (Eigen::Index c = 0; c < M.cols(); ++c) *out++ = M(r, c);
   }
 };
 
 bool present(const QuantityNode& n, const std::vector<double>& values) {
-  return n.when_slot < 0 || values[std::size_t(n.when_slot)] == n.when_value;
+  for (const QuantityCondition& c : n.when)
+    if (values[std::size_t(c.slot)] != c.value) return false;
+  return true;
 }
 
 void appendNode(std::string& out, const QuantityNode& n, const std::vector<double>& values,
@@ -308,9 +369,12 @@ std::string jsonNumber(double v) {
 
 QuantitySet::QuantitySet(const Scene& scene, int in_frame, bool in_given)
     : scene_(scene), in_(in_frame), in_given_(in_given), data_(scene.model) {
+  if (hasEvalDynamics(scene.model)) dynamics_.emplace(scene.model);
   // The structure does not depend on the state: walk the (zero) initial state once.
   BuildSink b;
-  walk(scene_, data_, in_, in_given_, scene.model.start_time, b);
+  const std::optional<DynamicsAtT> dyn =
+      dynamics_ ? dynamicsAt(scene.model, data_, *dynamics_) : std::nullopt;
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, scene.model.start_time, b);
   root_ = std::move(b.root);
   columns_ = std::move(b.columns);
   slot_count_ = b.slots;
@@ -332,8 +396,10 @@ std::vector<std::string> QuantitySet::paths() const {
 void QuantitySet::evaluate(double t, std::vector<double>& values) {
   kinviz::evaluate(scene_.model, data_, t);
   values.resize(std::size_t(slot_count_));
-  FillSink f{values.data()};
-  walk(scene_, data_, in_, in_given_, t, f);
+  FillSink f{values.data(), values.data()};
+  const std::optional<DynamicsAtT> dyn =
+      dynamics_ ? dynamicsAt(scene_.model, data_, *dynamics_) : std::nullopt;
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, t, f);
 }
 
 void QuantitySet::appendJson(std::string& out, const std::vector<double>& values,

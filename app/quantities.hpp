@@ -6,19 +6,22 @@
 //
 // A quantity's name is its path in the JSON joined with dots, three-element arrays naming
 // their elements x, y, z: "time", "coordinates.theta1.qd", "points.Q.velocity.x",
-// "frames.B.rotation.x.y" (row x, column y). Strings (the scene's and frames' names) are
+// "frames.B.rotation.x.y" (row x, column y); other arrays name their elements 0, 1, ...
+// ("dynamics.mass_matrix.0.1"). Strings (the scene's and frames' names) are
 // constant text, not quantities; booleans are quantities with the values 0 and 1.
 //
 // The structure is fixed per scene and frame of expression: members that exist only in one
 // case (an ICR's "position" when finite, its "direction" at infinity) are kept in the tree
-// with a condition on a boolean slot; when the condition does not hold they are left out of
+// with conditions on boolean slots; when a condition does not hold they are left out of
 // the JSON and their values are NaN (an empty CSV field).
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "kinematics/data.hpp"
+#include "kinematics/dynamics_data.hpp"
 #include "kinematics/scene.hpp"
 
 namespace kinviz {
@@ -32,6 +35,12 @@ struct QuantityColumn {
   bool boolean = false;
 };
 
+/// A member present only when values[slot] == value.
+struct QuantityCondition {
+  int slot = -1;
+  double value = 0.0;
+};
+
 /// A node of the JSON tree.
 struct QuantityNode {
   enum class Kind { Object, Array, Number, Bool, String };
@@ -43,8 +52,7 @@ struct QuantityNode {
   std::string json_key;   ///< the key as JSON with ": " (made once, written per instant)
   std::string json_text;  ///< String: the text as JSON
   bool one_line = false;  ///< Object: printed on one line in the pretty JSON
-  int when_slot = -1;     ///< >= 0: present only when values[when_slot] == when_value
-  double when_value = 0.0;
+  std::vector<QuantityCondition> when;  ///< present only when every condition holds
 };
 
 /// Every quantity of a scene, evaluated instant by instant.
@@ -80,6 +88,7 @@ class QuantitySet {
   int in_;
   bool in_given_;
   Data data_;
+  std::optional<DynamicsData> dynamics_;  ///< scratch of the dynamics block, when the scene has one
   QuantityNode root_;
   std::vector<QuantityColumn> columns_;
   int slot_count_ = 0;

@@ -9,16 +9,25 @@
 
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
+#include "app/eval_dynamics.hpp"
 #include "app/eval_table.hpp"
 #include "app/quantities.hpp"
 #include "app/scene_source.hpp"
 #include "app/time_list.hpp"
+#include "kinematics/crba.hpp"
+#include "kinematics/dynamics_data.hpp"
+#include "kinematics/energy.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/icr.hpp"
+#include "kinematics/rnea.hpp"
 
 namespace kinviz {
 
 namespace {
+
+// check evaluates every animation frame of the time span, but at most this many evenly spaced
+// instants (docs/limits.md).
+constexpr double kMaxCheckInstants = 100'000;
 
 std::string textVec(const Eigen::Vector3d& v) {
   char buf[96];
@@ -62,7 +71,10 @@ int runCheck(const std::vector<std::string>& words) {
     // Every animation frame must evaluate: a loop that cannot close is a scene error.
     {
       Data data(m);
-      const int frames = std::max(1, int((m.end_time - m.start_time) * scene.fps));
+      // In double first: a long span times the frame rate may not fit an int.
+      const double wanted = (m.end_time - m.start_time) * scene.fps;
+      const int frames =
+          wanted >= kMaxCheckInstants ? int(kMaxCheckInstants) : std::max(1, int(wanted));
       for (int k = 0; k <= frames; ++k) {
         try {
           evaluate(m, data, m.start_time + (m.end_time - m.start_time) * k / frames);
@@ -198,7 +210,9 @@ int runEval(const std::vector<std::string>& words) {
         if (scene.show.planar) {
           const Icr icr = planarIcr(s);
           os << "    ICR                   "
-             << (icr.at_infinity ? "at infinity (pure translation)" : textVec(pos(icr.I_r_OC)))
+             << (icr.at_rest       ? "none (at rest)"
+                 : icr.at_infinity ? "at infinity (pure translation)"
+                                   : textVec(pos(icr.I_r_OC)))
              << "\n";
         }
       }
@@ -221,6 +235,19 @@ int runEval(const std::vector<std::string>& words) {
         std::snprintf(buf, sizeof buf, "  %-10s in %-6s", v.name.c_str(),
                       m.frames[frame].name.c_str());
         os << buf << textVec(frameState(m, data, frame).R_IN.transpose() * I_r) << "\n";
+      }
+      if (const auto dyn = dynamicsAt(m, data)) {
+        os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
+        for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n", m.coordinates[i].name.c_str(),
+                        dyn->tau(Eigen::Index(i)), dyn->bias(Eigen::Index(i)));
+          os << buf;
+        }
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "  energy  T %.6f  V %.6f  E %.6f\n", dyn->energy.kinetic,
+                      dyn->energy.potential, dyn->energy.total());
+        os << buf;
       }
     }
     std::cout << os.str();

@@ -113,6 +113,9 @@ TEST(PlotModel, LabelsUseTheSeedNotation) {
   EXPECT_EQ(quantityMarkup("frames.B.angular_velocity.z", "I"), "omega_{IB,z}");
   EXPECT_EQ(quantityMarkup("frames.B.rotation.x.y", "I"), "R_{IB,xy}");
   EXPECT_EQ(quantityMarkup("frames.B.icr.position.x", "I"), "x_{C,B}");
+  EXPECT_EQ(quantityMarkup("dynamics.tau.theta1", "I"), "tau_{theta1}");
+  EXPECT_EQ(quantityMarkup("dynamics.mass_matrix.0.1", "I"), "M_{12}");
+  EXPECT_EQ(quantityMarkup("dynamics.energy.kinetic", "I"), "T");
   EXPECT_EQ(quantityMarkup("coordinates.W.travel.qd", "I"), "W.traveldot");
   EXPECT_EQ(quantityMarkup("points.W.c.velocity.y", "I"), "v_{W.c,y}");
   EXPECT_EQ(quantityMarkup("vectors.r_OP.components.x", "I"), "r_{OP,x}");

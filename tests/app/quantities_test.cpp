@@ -15,15 +15,20 @@ namespace kinviz {
 namespace {
 
 // The JSON node a dotted column path names: object keys (a scene's names may contain dots, so
-// the longest key that starts the rest of the path), and x/y/z for array elements.
+// the longest key that starts the rest of the path), x/y/z for the elements of vectors and
+// rotations, 0, 1, ... for other arrays.
 YAML::Node at(const YAML::Node& root, const std::string& path) {
   YAML::Node n = YAML::Clone(root);
   std::string rest = path;
   while (!rest.empty()) {
     std::string key;
     if (n.IsSequence()) {
-      key = rest.substr(0, 1);
-      n = n[std::size_t(key == "x" ? 0 : key == "y" ? 1 : 2)];
+      key = rest.substr(0, rest.find('.'));
+      const std::size_t index = key == "x"   ? 0
+                                : key == "y" ? 1
+                                : key == "z" ? 2
+                                             : std::size_t(std::stoul(key));
+      n = n[index];
     } else if (n.IsMap()) {
       for (const auto& kv : n) {
         const std::string k = kv.first.as<std::string>();
@@ -131,7 +136,8 @@ TEST(Quantities, JsonLineIsThePrettyObjectOnOneLine) {
   // The pretty layout of `eval --json`: coordinates one per line, frames over several lines.
   EXPECT_EQ(pretty.rfind("{\n  \"scene\": \"four_bar\",\n  \"time\": 0.8,\n", 0), 0u) << pretty;
   EXPECT_NE(pretty.find("\n      \"position\": ["), std::string::npos);
-  EXPECT_NE(pretty.find("\"icr\": {\"at_infinity\": false, \"position\": ["), std::string::npos);
+  EXPECT_NE(pretty.find("\"icr\": {\"at_rest\": false, \"at_infinity\": false, \"position\": ["),
+            std::string::npos);
 }
 
 TEST(Quantities, CsvHeaderNamesEveryColumnAndRowsRoundTrip) {
