@@ -78,6 +78,7 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
     } else if (i > 0) {
       const ScrewAxis ax = screwAxis(s);
       sink.begin("screw_axis", true);
+      sink.boolean("at_rest", ax.at_rest);
       sink.boolean("pure_translation", ax.pure_translation);
       sink.vec("point", pos(ax.I_r_OA), "m");
       sink.vec("direction", R_FI * ax.direction, "");

@@ -3,7 +3,7 @@
 // algorithm), for backends that draw vectors instead of rasterising with a depth buffer.
 //
 // The solids are tessellated from the same unit meshes and levels of detail as the GL picture
-// (gl_meshes.hpp; parts and level of detail from screen_geometry.hpp), back faces are dropped, and
+// (unit_meshes.hpp; parts and level of detail from screen_geometry.hpp), back faces are dropped, and
 // each face gets the colour the GL mesh shader gives its middle: ambient plus diffuse light,
 // darkened towards the silhouette for outlined solids. The dark outline the GL picture draws with
 // grown back-face hulls becomes the back faces of the same grown hull here, ordered with the rest,
@@ -22,6 +22,10 @@ namespace kinviz::render {
 struct ShadedPolygon {
   std::vector<Eigen::Vector2f> points;
   Color color;
+  /// Per edge (points[i] -> points[i + 1]): shared with a neighbouring face of the same
+  /// surface (a backend may grow the polygon there to close anti-aliasing seams) or on the
+  /// outline (left exactly where it is).
+  std::vector<char> inner_edge;
   bool gradient = false;
   Eigen::Vector2f from{0, 0}, to{0, 0};
   Color from_color, to_color;

@@ -12,9 +12,11 @@ namespace {
 // A square of half size h in the plane through `centre` spanned by u and v.
 WorldPolygon square(const Eigen::Vector3f& centre, const Eigen::Vector3f& u,
                     const Eigen::Vector3f& v, float h, std::size_t tag) {
-  return {{centre - h * u - h * v, centre + h * u - h * v, centre + h * u + h * v,
-           centre - h * u + h * v},
-          tag};
+  WorldPolygon p{{centre - h * u - h * v, centre + h * u - h * v, centre + h * u + h * v,
+                  centre - h * u + h * v},
+                 tag};
+  p.group = tag;  // a group of its own
+  return p;
 }
 
 // The distance from the eye along the view direction where the ray through the point
@@ -131,6 +133,55 @@ TEST(DepthOrder, PerspectiveUsesTheEyePosition) {
   ASSERT_EQ(ordered.size(), 2u);
   EXPECT_EQ(ordered[0].tag, 1u);
   EXPECT_EQ(ordered[1].tag, 0u);
+}
+
+TEST(DepthOrder, CutsKeepEdgeFlagsAndMarkTheCutInner) {
+  const Eigen::Vector3f y = Eigen::Vector3f::UnitY();
+  WorldPolygon a = square({0, 0, 0}, Eigen::Vector3f(1, 0, 0.5f).normalized(), y, 1.0f, 0);
+  WorldPolygon b = square({0, 0, 0}, Eigen::Vector3f(1, 0, -0.5f).normalized(), y, 1.0f, 1);
+  a.inner_edge.assign(4, 0);  // all four sides on the outline
+  b.inner_edge.assign(4, 0);
+  const std::vector<WorldPolygon> ordered = depthOrder({a, b}, topCamera());
+  int inner = 0;
+  for (const WorldPolygon& p : ordered) {
+    ASSERT_EQ(p.inner_edge.size(), p.points.size());
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+      if (!p.inner_edge[i]) continue;
+      ++inner;
+      // An inner edge is the cut: both ends on the line x = 0, z = 0.
+      const Eigen::Vector3f& e0 = p.points[i];
+      const Eigen::Vector3f& e1 = p.points[(i + 1) % p.points.size()];
+      EXPECT_NEAR(e0.x(), 0.0f, 1e-5f);
+      EXPECT_NEAR(e1.x(), 0.0f, 1e-5f);
+    }
+  }
+  EXPECT_EQ(inner, 2);  // one square is cut in two: each piece has the cut as an edge
+}
+
+TEST(DepthOrder, OneGroupGoesByLayerWithoutCuts) {
+  // The crossing squares of the first test as one group: by layer, uncut.
+  const Eigen::Vector3f y = Eigen::Vector3f::UnitY();
+  WorldPolygon a = square({0, 0, 0}, Eigen::Vector3f(1, 0, 0.5f).normalized(), y, 1.0f, 0);
+  WorldPolygon b = square({0, 0, 0}, Eigen::Vector3f(1, 0, -0.5f).normalized(), y, 1.0f, 1);
+  a.group = b.group = 5;
+  a.layer = 1;
+  b.layer = 0;
+  const std::vector<WorldPolygon> ordered = depthOrder({a, b}, topCamera());
+  ASSERT_EQ(ordered.size(), 2u);
+  EXPECT_EQ(ordered[0].tag, 1u);
+  EXPECT_EQ(ordered[1].tag, 0u);
+}
+
+TEST(DepthOrder, PiecesOfACutPolygonKeepItsGroupAndLayer) {
+  const Eigen::Vector3f y = Eigen::Vector3f::UnitY();
+  WorldPolygon a = square({0, 0, 0}, Eigen::Vector3f(1, 0, 0.5f).normalized(), y, 1.0f, 0);
+  WorldPolygon b = square({0, 0, 0}, Eigen::Vector3f(1, 0, -0.5f).normalized(), y, 1.0f, 1);
+  a.group = 7, a.layer = 3;
+  b.group = 9, b.layer = 4;
+  for (const WorldPolygon& p : depthOrder({a, b}, topCamera())) {
+    EXPECT_EQ(p.group, p.tag == 0 ? 7u : 9u);
+    EXPECT_EQ(p.layer, p.tag == 0 ? 3 : 4);
+  }
 }
 
 TEST(DepthOrder, DegeneratePolygonsAreDropped) {
