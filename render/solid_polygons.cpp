@@ -6,10 +6,10 @@
 #include <map>
 #include <utility>
 
-#include "render/unit_meshes.hpp"
 #include "render/msaa_regions.hpp"
 #include "render/polygon_depth_order.hpp"
 #include "render/screen_geometry.hpp"
+#include "render/unit_meshes.hpp"
 
 namespace kinviz::render {
 namespace {

@@ -3,8 +3,8 @@
 // algorithm), for backends that draw vectors instead of rasterising with a depth buffer.
 //
 // The solids are tessellated from the same unit meshes and levels of detail as the GL picture
-// (unit_meshes.hpp; parts and level of detail from screen_geometry.hpp), back faces are dropped, and
-// each face gets the colour the GL mesh shader gives its middle: ambient plus diffuse light,
+// (unit_meshes.hpp; parts and level of detail from screen_geometry.hpp), back faces are dropped,
+// and each face gets the colour the GL mesh shader gives its middle: ambient plus diffuse light,
 // darkened towards the silhouette for outlined solids. The dark outline the GL picture draws with
 // grown back-face hulls becomes the back faces of the same grown hull here, ordered with the rest,
 // so the solid in front covers all but a rim of it. The order is exact, also where solids cross
