@@ -9,7 +9,11 @@
 
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
+#include "app/eval_dynamics.hpp"
+#include "app/eval_table.hpp"
+#include "app/quantities.hpp"
 #include "app/scene_source.hpp"
+#include "app/time_list.hpp"
 #include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
 #include "kinematics/energy.hpp"
@@ -25,77 +29,11 @@ namespace {
 // instants (docs/limits.md).
 constexpr double kMaxCheckInstants = 100'000;
 
-// Shortest text that reads back as the same double ("-0" printed as "0").
-std::string num(double v) {
-  if (v == 0.0) v = 0.0;
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string jsonVec(const Eigen::Vector3d& v) {
-  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
-}
-
-std::string jsonMat(const Eigen::Matrix3d& R) {
-  std::string s = "[";
-  for (int i = 0; i < 3; ++i) s += (i ? ", " : "") + jsonVec(R.row(i).transpose());
-  return s + "]";
-}
-
-// A JSON string literal: '"' and '\\' escaped, every control character (NUL included) as
-// \u00XX, other bytes (UTF-8) as they are.
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7F) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04X", unsigned(u));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string textVec(const Eigen::Vector3d& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%12.6f %12.6f %12.6f)", v.x() == 0 ? 0.0 : v.x(),
                 v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
   return buf;
-}
-
-// The dynamics of the evaluated motion: tau = M qdd + h + D qd (the joint forces the scripted
-// motion needs, damping included), M, h and the energy. Scenes with inertia and no loops.
-struct DynamicsAtT {
-  Eigen::VectorXd tau, bias;
-  Eigen::MatrixXd M;
-  Energy energy;
-};
-
-std::optional<DynamicsAtT> dynamicsAt(const Model& m, const Data& data) {
-  if (!m.hasInertia() || !m.loops.empty()) return std::nullopt;
-  const auto n = Eigen::Index(m.coordinates.size());
-  Eigen::VectorXd q(n), qd(n), qdd(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    q(i) = data.q[i].v;
-    qd(i) = data.q[i].d;
-    qdd(i) = data.q[i].dd;
-  }
-  DynamicsData dd(m);
-  DynamicsAtT out;
-  out.tau = rnea(m, dd, q, qd, qdd);
-  for (Eigen::Index i = 0; i < n; ++i) out.tau(i) += m.coordinates[i].damping * qd(i);
-  out.bias = biasForces(m, dd, q, qd);
-  out.M = crba(m, dd, q);
-  out.energy = mechanicalEnergy(m, data);
-  return out;
 }
 
 }  // namespace
@@ -182,10 +120,16 @@ int runCheck(const std::vector<std::string>& words) {
 }
 
 int runEval(const std::vector<std::string>& words) {
-  Args args("kinviz eval SCENE --time T [--in FRAME] [--json] [--set NAME=VALUE ...]");
+  Args args(
+      "kinviz eval SCENE [--time T | --times A:B:STEP|T1,T2,...] [--in FRAME] [--json | --csv] "
+      "[--set NAME=VALUE ...]");
   args.option("time", "time in seconds (default: the scene's start time)")
+      .option("times",
+              "a table of instants: A:B:STEP (A, A+STEP, ... up to B) or T1,T2,...; with --json "
+              "one JSON object per line, with --csv one row per instant")
       .option("in", "express every vector in this frame (default I)")
       .flag("json", "print JSON (schema in docs/eval-json.md)")
+      .flag("csv", "print CSV: a header of quantity names (docs/plot.md), one row per instant")
       .option("set", "override a parameter or a coordinate's motion", true);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -197,13 +141,38 @@ int runEval(const std::vector<std::string>& words) {
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("eval needs exactly one SCENE");
+    if (args.has("json") && args.has("csv"))
+      throw UsageError("option --csv: cannot be combined with --json, expected one of them");
+    if (args.has("time") && args.has("times"))
+      throw UsageError("option --times: cannot be combined with --time, expected one of them");
+    std::optional<std::vector<double>> times;
+    if (const auto ts = args.get("times")) {
+      times = parseTimeList(*ts, "times");
+      if (!args.has("json") && !args.has("csv"))
+        throw UsageError("option --times: prints a table, expected --json or --csv with it");
+    }
     const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
     const Model& m = scene.model;
-    const double t = args.number("time").value_or(m.start_time);
     int in = 0;
     if (const auto f = args.get("in")) {
       in = m.frameIndex(*f);
       if (in < 0) throw UsageError("--in '" + *f + "' is not a frame of the scene");
+    }
+    if (times || args.has("csv")) {
+      if (!times) times = std::vector<double>{args.number("time").value_or(m.start_time)};
+      writeEvalTable(scene, in, args.has("in"), *times,
+                     args.has("csv") ? TableFormat::Csv : TableFormat::JsonLines, stdout);
+      return 0;
+    }
+    const double t = args.number("time").value_or(m.start_time);
+    if (args.has("json")) {
+      QuantitySet quantities(scene, in, args.has("in"));
+      std::vector<double> values;
+      quantities.evaluate(t, values);
+      std::string out;
+      quantities.appendJson(out, values, true);
+      std::cout << out;
+      return 0;
     }
     Data data(m);
     evaluate(m, data, t);
@@ -212,93 +181,8 @@ int runEval(const std::vector<std::string>& words) {
     const auto pos = [&](const Eigen::Vector3d& I_r) -> Eigen::Vector3d {
       return R_FI * (I_r - F.I_r_ON);
     };
-    const bool json = args.has("json");
     std::ostringstream os;
-    if (json) {
-      os << "{\n  \"scene\": " << jsonString(scene.name) << ",\n  \"time\": " << num(t)
-         << ",\n  \"expressed_in\": " << jsonString(m.frames[in].name) << ",\n  \"coordinates\": {";
-      for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
-        const Jet& q = data.q[i];
-        os << (i ? ",\n" : "\n") << "    " << jsonString(m.coordinates[i].name)
-           << ": {\"q\": " << num(q.v) << ", \"qd\": " << num(q.d) << ", \"qdd\": " << num(q.dd)
-           << "}";
-      }
-      os << "\n  },\n  \"frames\": {";
-      for (std::size_t i = 0; i < m.frames.size(); ++i) {
-        const NodeState s = frameState(m, data, int(i));
-        os << (i ? ",\n" : "\n") << "    " << jsonString(m.frames[i].name) << ": {\n"
-           << "      \"position\": " << jsonVec(pos(s.I_r_ON)) << ",\n"
-           << "      \"rotation\": " << jsonMat(R_FI * s.R_IN) << ",\n"
-           << "      \"angular_velocity\": " << jsonVec(R_FI * s.I_omega_IN) << ",\n"
-           << "      \"angular_acceleration\": " << jsonVec(R_FI * s.I_alpha_IN) << ",\n"
-           << "      \"velocity\": " << jsonVec(R_FI * s.I_v_N) << ",\n"
-           << "      \"acceleration\": " << jsonVec(R_FI * s.I_a_N);
-        const Icr icr = planarIcr(s);
-        if (scene.show.planar && i > 0) {
-          os << ",\n      \"icr\": ";
-          if (icr.at_rest)
-            os << "{\"at_rest\": true, \"at_infinity\": false}";
-          else if (icr.at_infinity)
-            os << "{\"at_rest\": false, \"at_infinity\": true, \"direction\": "
-               << jsonVec(R_FI * icr.direction) << "}";
-          else
-            os << "{\"at_rest\": false, \"at_infinity\": false, \"position\": "
-               << jsonVec(pos(icr.I_r_OC)) << "}";
-        } else if (i > 0) {
-          const ScrewAxis ax = screwAxis(s);
-          os << ",\n      \"screw_axis\": {\"at_rest\": " << (ax.at_rest ? "true" : "false")
-             << ", \"pure_translation\": " << (ax.pure_translation ? "true" : "false")
-             << ", \"point\": " << jsonVec(pos(ax.I_r_OA))
-             << ", \"direction\": " << jsonVec(R_FI * ax.direction)
-             << ", \"pitch\": " << num(ax.pitch) << "}";
-        }
-        os << "\n    }";
-      }
-      os << "\n  },\n  \"points\": {";
-      for (std::size_t i = 0; i < m.points.size(); ++i) {
-        const PointState p = pointState(m, data, int(i));
-        os << (i ? ",\n" : "\n") << "    " << jsonString(m.points[i].name)
-           << ": {\"position\": " << jsonVec(pos(p.I_r_OP))
-           << ", \"velocity\": " << jsonVec(R_FI * p.I_v_P)
-           << ", \"acceleration\": " << jsonVec(R_FI * p.I_a_P) << "}";
-      }
-      os << "\n  },\n  \"vectors\": {";
-      for (std::size_t i = 0; i < m.vectors.size(); ++i) {
-        const VectorSpec& v = m.vectors[i];
-        const int frame = args.get("in") ? in : v.expressed_in;
-        const Eigen::Vector3d I_r =
-            pointState(m, data, v.to).I_r_OP - pointState(m, data, v.from).I_r_OP;
-        const Eigen::Vector3d c = frameState(m, data, frame).R_IN.transpose() * I_r;
-        os << (i ? ",\n" : "\n") << "    " << jsonString(v.name)
-           << ": {\"from\": " << jsonString(m.points[v.from].name)
-           << ", \"to\": " << jsonString(m.points[v.to].name)
-           << ", \"in\": " << jsonString(m.frames[frame].name) << ", \"components\": " << jsonVec(c)
-           << "}";
-      }
-      os << "\n  }";
-      if (const auto dyn = dynamicsAt(m, data)) {
-        const auto perCoordinate = [&](const Eigen::VectorXd& x) {
-          std::string out = "{";
-          for (std::size_t i = 0; i < m.coordinates.size(); ++i)
-            out += (i ? ", " : "") + jsonString(m.coordinates[i].name) + ": " +
-                   num(x(Eigen::Index(i)));
-          return out + "}";
-        };
-        os << ",\n  \"dynamics\": {\n    \"tau\": " << perCoordinate(dyn->tau)
-           << ",\n    \"mass_matrix\": [";
-        for (Eigen::Index r = 0; r < dyn->M.rows(); ++r) {
-          os << (r ? ", [" : "[");
-          for (Eigen::Index c = 0; c < dyn->M.cols(); ++c)
-            os << (c ? ", " : "") << num(dyn->M(r, c));
-          os << "]";
-        }
-        os << "],\n    \"bias\": " << perCoordinate(dyn->bias)
-           << ",\n    \"energy\": {\"kinetic\": " << num(dyn->energy.kinetic)
-           << ", \"potential\": " << num(dyn->energy.potential)
-           << ", \"total\": " << num(dyn->energy.total()) << "}\n  }";
-      }
-      os << "\n}\n";
-    } else {
+    {
       os << scene.name << " at t = " << t << " s, vectors expressed in " << m.frames[in].name
          << "\n\ncoordinates" << std::string(12, ' ') << "q            q'           q''\n";
       for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
