@@ -1,18 +1,19 @@
 # app: command line, image and video writers, image comparison, ImGui panel and viewer.
 # Built-in scenes: assets/scenes/*.yaml compiled into the binary.
 file(GLOB KINVIZ_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.yaml)
-set(EMBEDDED_SCENES_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp)
+set(EMBEDDED_SCENES_INC ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.inc)
 add_custom_command(
-  OUTPUT ${EMBEDDED_SCENES_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED_SCENES_CPP} -DSCENES="${KINVIZ_SCENES}"
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenes.cmake
-  DEPENDS ${KINVIZ_SCENES} ${PROJECT_SOURCE_DIR}/cmake/embed_scenes.cmake
+  OUTPUT ${EMBEDDED_SCENES_INC}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED_SCENES_INC} -DFILES="${KINVIZ_SCENES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
+  DEPENDS ${KINVIZ_SCENES} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
   COMMENT "Embedding built-in scenes")
 
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(kinviz_app STATIC ${APP_SOURCES} ${EMBEDDED_SCENES_CPP})
+add_library(kinviz_app STATIC ${APP_SOURCES} ${EMBEDDED_SCENES_INC})
 target_include_directories(kinviz_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(kinviz_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(kinviz_app PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(kinviz_app PUBLIC kinematics render render_gl PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
                       PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)

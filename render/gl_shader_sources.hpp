@@ -1,6 +1,6 @@
 #pragma once
 // The GLSL sources of the GL renderer: render/shaders/NAME.glsl, compiled into the binary by
-// cmake/embed_shaders.cmake (as the built-in scenes are). No GL here.
+// cmake/embed_text_files.cmake (as the built-in scenes are). No GL here.
 
 #include <string_view>
 
