@@ -25,6 +25,7 @@
 #include "render/gl_renderer.hpp"
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
+#include "render/vector_backend.hpp"
 
 namespace kinviz {
 
@@ -271,7 +272,7 @@ int runRender(const std::vector<std::string>& words) {
 int runFigure(const std::vector<std::string>& words) {
   Args args(
       "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,...] [--size WxH] "
-      "[--scale K] [--dpi N] [--transparent]");
+      "[--scale K] [--dpi N] [--transparent] [--gl osmesa|egl]");
   args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("time", "time of the figure (default: the scene's figure time)")
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
@@ -285,9 +286,13 @@ int runFigure(const std::vector<std::string>& words) {
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Renders one print-quality still. The extension of -o picks the format:\n"
-                   ".png (raster, GL), .svg or .pdf (vectors: shaded polygons, real text,\n"
+                   ".png (raster), .svg or .pdf (vectors: shaded polygons, real text,\n"
                    "selectable in the PDF). --dpi sets the printed size without changing the\n"
-                   "picture: a 1600x1000 figure at --dpi 300 is 5.33 x 3.33 inches.\n";
+                   "picture: a 1600x1000 figure at --dpi 300 is 5.33 x 3.33 inches.\n"
+                   "A .png is drawn by the vector backend's drawing rasterised on the CPU\n"
+                   "(cairo, no GL); with --hud (the overlay needs GL) or an explicit --gl it is\n"
+                   "drawn by the GL renderer, as `render` draws frames. --samples applies to the\n"
+                   "GL path only.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
@@ -339,13 +344,19 @@ int runFigure(const std::vector<std::string>& words) {
                   dpi.value_or(96.0));
       return 0;
     }
-    render::GlRenderer renderer(setup.renderer);
     render::Image image;
-    if (setup.hud) {
-      Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
-      hud.render(renderer, list, scene.model, data, image);
+    if (!setup.hud && !args.has("gl")) {
+      // A still without HUD: the vector backend's drawing rasterised by cairo on the CPU, no
+      // GL context (a fraction of the time and memory of the GL path).
+      image = render::renderRaster(list);
     } else {
-      renderer.render(list, image);
+      render::GlRenderer renderer(setup.renderer);
+      if (setup.hud) {
+        Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
+        hud.render(renderer, list, scene.model, data, image);
+      } else {
+        renderer.render(list, image);
+      }
     }
     PngOptions png;
     png.dpi = dpi.value_or(0.0);

@@ -443,16 +443,16 @@ const char* vectorFormatName(VectorFormat format) {
   return format == VectorFormat::Svg ? "svg" : "pdf";
 }
 
-std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
-                                       const VectorOptions& options) {
-  // A list that has not been through the finishing pass is finished here, as a still.
-  std::optional<DrawList> finished_copy;
-  if (!unfinished_or_finished.finished.done) {
-    finished_copy = unfinished_or_finished;
-    finishPicture(*finished_copy);
+namespace {
+
+// The list to draw: `given` when it has been through the finishing pass, else a finished copy
+// (as a still). Throws std::invalid_argument for a size or scale out of range.
+const DrawList& finishedList(const DrawList& given, std::optional<DrawList>& copy) {
+  if (!given.finished.done) {
+    copy = given;
+    finishPicture(*copy);
   }
-  const DrawList& list = finished_copy ? *finished_copy : unfinished_or_finished;
-  const FinishedPicture& fin = list.finished;
+  const DrawList& list = copy ? *copy : given;
   if (list.width < 1 || list.height < 1 || list.width > kMaxImageSize ||
       list.height > kMaxImageSize) {
     throw std::invalid_argument("vector: image size " + std::to_string(list.width) + " x " +
@@ -463,11 +463,64 @@ std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
     throw std::invalid_argument("vector: draw list scale must be a positive number, got " +
                                 std::to_string(list.scale));
   }
+  return list;
+}
+
+// Draws the finished picture of `list` onto `surface`, `units_per_px` surface units per pixel
+// of the draw list. The one drawing code of every cairo surface, document or image (`raster`:
+// sets the anti-aliasing of the pixels; documents keep cairo's defaults and stay vectors).
+void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_per_px, bool raster) {
+  const FinishedPicture& fin = list.finished;
+  CairoFonts* fonts = fin.labels.empty() ? nullptr : &cairoFonts();
+  std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface));
+  cairo_t* cr = context.get();
+  cairo_scale(cr, units_per_px, units_per_px);
+  // Text: unhinted outlines at their exact positions; in pixels with grey coverage (no
+  // sub-pixel colour), shapes with cairo's analytic coverage anti-aliasing.
+  cairo_font_options_t* font_options = cairo_font_options_create();
+  cairo_font_options_set_hint_style(font_options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(font_options, CAIRO_HINT_METRICS_OFF);
+  if (raster) {
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+    cairo_font_options_set_antialias(font_options, CAIRO_ANTIALIAS_GRAY);
+  }
+  cairo_set_font_options(cr, font_options);
+  cairo_font_options_destroy(font_options);
+
+  if (!list.transparent) {
+    setSource(cr, list.background);
+    cairo_rectangle(cr, 0, 0, list.width, list.height);
+    cairo_fill(cr);
+  }
+  // The order of the GL picture: solids with the depth-tested lines among them, then the
+  // lines drawn on top, arrows, markers, leader lines and labels.
+  drawSolidsAndLines(cr, list);
+  for (const ScreenPolyline& p : fin.polylines) {
+    if (p.on_top) drawPolyline(cr, p);
+  }
+  for (const ScreenArrow& a : fin.arrows) drawArrow(cr, a);
+  for (const ScreenMarker& m : fin.markers) drawMarker(cr, m);
+  for (const LeaderLine& l : fin.leaders) drawLeader(cr, l);
+  if (fonts) {
+    for (const FinishedLabel& label : fin.labels) drawLabel(cr, *fonts, label);
+  }
+  const cairo_status_t status = cairo_status(cr);
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("vector: cairo fails drawing: ") +
+                             cairo_status_to_string(status));
+  }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
+                                       const VectorOptions& options) {
+  std::optional<DrawList> finished_copy;
+  const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
   if (!(options.dpi > 0.0) || !std::isfinite(options.dpi)) {
     throw std::invalid_argument("vector: dpi must be a positive number, got " +
                                 std::to_string(options.dpi));
   }
-  CairoFonts* fonts = fin.labels.empty() ? nullptr : &cairoFonts();
   std::vector<std::uint8_t> bytes;
   const double points_per_px = 72.0 / options.dpi;
   const double w_pt = list.width * points_per_px, h_pt = list.height * points_per_px;
@@ -480,39 +533,7 @@ std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
   } else {
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "kinviz");
   }
-  {
-    std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
-    cairo_t* cr = context.get();
-    cairo_scale(cr, points_per_px, points_per_px);
-    cairo_font_options_t* font_options = cairo_font_options_create();
-    cairo_font_options_set_hint_style(font_options, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(font_options, CAIRO_HINT_METRICS_OFF);
-    cairo_set_font_options(cr, font_options);
-    cairo_font_options_destroy(font_options);
-
-    if (!list.transparent) {
-      setSource(cr, list.background);
-      cairo_rectangle(cr, 0, 0, list.width, list.height);
-      cairo_fill(cr);
-    }
-    // The order of the GL picture: solids with the depth-tested lines among them, then the
-    // lines drawn on top, arrows, markers, leader lines and labels.
-    drawSolidsAndLines(cr, list);
-    for (const ScreenPolyline& p : fin.polylines) {
-      if (p.on_top) drawPolyline(cr, p);
-    }
-    for (const ScreenArrow& a : fin.arrows) drawArrow(cr, a);
-    for (const ScreenMarker& m : fin.markers) drawMarker(cr, m);
-    for (const LeaderLine& l : fin.leaders) drawLeader(cr, l);
-    if (fonts) {
-      for (const FinishedLabel& label : fin.labels) drawLabel(cr, *fonts, label);
-    }
-    const cairo_status_t status = cairo_status(cr);
-    if (status != CAIRO_STATUS_SUCCESS) {
-      throw std::runtime_error(std::string("vector: cairo fails drawing: ") +
-                               cairo_status_to_string(status));
-    }
-  }
+  drawPicture(surface.get(), list, points_per_px, false);
   cairo_surface_finish(surface.get());
   const cairo_status_t status = cairo_surface_status(surface.get());
   if (status != CAIRO_STATUS_SUCCESS) {
@@ -521,6 +542,40 @@ std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
                              cairo_status_to_string(status));
   }
   return bytes;
+}
+
+Image renderRaster(const DrawList& unfinished_or_finished) {
+  std::optional<DrawList> finished_copy;
+  const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, list.width, list.height));
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("vector: cairo cannot make a raster image: ") +
+                             cairo_status_to_string(cairo_surface_status(surface.get())));
+  }
+  drawPicture(surface.get(), list, 1.0, true);
+  cairo_surface_flush(surface.get());
+  // cairo's ARGB32: one native-endian 32-bit word per pixel, alpha in the top byte, colour
+  // premultiplied -> straight-alpha RGBA bytes, as the GL path reads back (alpha 0: black).
+  Image out(list.width, list.height);
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  for (int y = 0; y < list.height; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::size_t(y) * stride);
+    std::uint8_t* p = out.pixel(0, y);
+    for (int x = 0; x < list.width; ++x, p += 4) {
+      const std::uint32_t argb = row[x];
+      const unsigned a = argb >> 24;
+      const unsigned c[3] = {(argb >> 16) & 0xFFu, (argb >> 8) & 0xFFu, argb & 0xFFu};
+      p[3] = std::uint8_t(a);
+      if (a == 255) {
+        for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(c[k]);
+      } else if (a != 0) {
+        for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(std::min(255u, (c[k] * 255u + a / 2) / a));
+      }  // a == 0: Image starts as zeros
+    }
+  }
+  return out;
 }
 
 }  // namespace kinviz::render

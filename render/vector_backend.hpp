@@ -4,13 +4,16 @@
 // (solid_polygons.hpp); lines, arrows, markers and labels are drawn as the GL shaders draw
 // them, in pixels of the draw list, and the page is width x height pixels at `dpi` (points =
 // pixels * 72 / dpi). Text is real text in the DejaVu faces the raster picture uses, embedded
-// as subsets; in a PDF it can be selected and searched. No GL.
+// as subsets; in a PDF it can be selected and searched. The same drawing onto a cairo image
+// surface is the CPU raster of a still figure (renderRaster; the analogue of matplotlib's Agg):
+// no GL context, no shader compiles, a fraction of the GL path's memory. No GL.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "render/draw_list.hpp"
+#include "render/image.hpp"
 
 namespace kinviz::render {
 
@@ -27,6 +30,12 @@ struct VectorOptions {
 /// range or a dpi that is not positive, std::runtime_error when cairo fails or a font is
 /// missing.
 std::vector<std::uint8_t> renderVector(const DrawList& list, const VectorOptions& options);
+
+/// The picture of `list` rasterised on the CPU by cairo (an ARGB32 image surface, anti-aliased
+/// shapes, grey-anti-aliased unhinted glyph outlines), as straight-alpha RGBA of the list's
+/// pixel size: a transparent background has alpha 0 (colour 0), as in the GL read-back.
+/// Throws as renderVector does.
+Image renderRaster(const DrawList& list);
 
 /// "svg" / "pdf".
 const char* vectorFormatName(VectorFormat format);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# kinviz figure -o .svg / .pdf: every built-in example's SVG and PDF, rasterised by real
-# renderers (rsvg-convert from librsvg2-bin, pdftoppm from poppler-utils), agree with its PNG
-# by `kinviz compare --metric perceptual` within the tolerance documented in docs/testing.md;
-# the PDF's text is selectable and its fonts are embedded subsets.
+# kinviz figure -o .svg / .pdf / .png: every built-in example's SVG and PDF, rasterised by real
+# renderers (rsvg-convert from librsvg2-bin, pdftoppm from poppler-utils), and its default PNG
+# (the vector backend's drawing rasterised by cairo on the CPU) agree with its GL PNG
+# (--gl osmesa) by `kinviz compare --metric perceptual` within the tolerance documented in
+# docs/testing.md; the PDF's text is selectable and its fonts are embedded subsets.
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
@@ -14,20 +15,26 @@ for tool in rsvg-convert pdftoppm pdftotext pdffonts; do
 done
 W=800 H=500
 # Differing pixels allowed per image (anti-aliasing is ignored by the metric): 0.25% for the
-# SVG, 1% for the PDF (poppler anti-aliases edges further from llvmpipe's 4x MSAA than librsvg).
-declare -A tol=([svg]=$((W * H / 400)) [pdf]=$((W * H / 100)))
+# SVG, 1% for the PDF (poppler anti-aliases edges further from llvmpipe's 4x MSAA than librsvg),
+# 0.5% for the CPU-raster PNG (cairo's exact coverage against 4x MSAA; measured at most 0.34%).
+declare -A tol=([svg]=$((W * H / 400)) [pdf]=$((W * H / 100)) [cpu.png]=$((W * H / 200)))
 examples=$("$kinviz" examples | awk '{print $1}')
 [ -n "$examples" ] || fail "kinviz examples lists nothing"
 for e in $examples; do
-  for ext in png svg pdf; do
+  # The reference: the GL raster, asked for explicitly (without --gl a PNG is the CPU raster).
+  run "$e.png" figure "$e" --size ${W}x$H --gl osmesa -o "$tmp/$e.png" ||
+    fail "figure $e --gl osmesa -o $e.png exited $?: $(cat "$tmp/$e.png.err")"
+  for ext in cpu.png svg pdf; do
     run "$e.$ext" figure "$e" --size ${W}x$H -o "$tmp/$e.$ext" ||
       fail "figure $e -o $e.$ext exited $?: $(cat "$tmp/$e.$ext.err")"
   done
   rsvg-convert -w $W -h $H -b white "$tmp/$e.svg" -o "$tmp/$e.svg.png" || fail "rsvg-convert fails on $e.svg"
   pdftoppm -r 96 -scale-to-x $W -scale-to-y $H -png -singlefile "$tmp/$e.pdf" "$tmp/$e.pdf" ||
     fail "pdftoppm fails on $e.pdf"
-  for ext in svg pdf; do
-    run "cmp_$e.$ext" compare "$tmp/$e.png" "$tmp/$e.$ext.png" --metric perceptual --tol ${tol[$ext]} ||
+  for ext in cpu.png svg pdf; do
+    raster=$tmp/$e.$ext.png # the SVG's and PDF's rasterisation; the CPU raster is itself one
+    [ "$ext" = cpu.png ] && raster=$tmp/$e.cpu.png
+    run "cmp_$e.$ext" compare "$tmp/$e.png" "$raster" --metric perceptual --tol ${tol[$ext]} ||
       fail "$e.$ext differs from $e.png by more than ${tol[$ext]} pixels: $(grep perceptual "$tmp/cmp_$e.$ext.out")"
     echo "$e.$ext: $(grep perceptual "$tmp/cmp_$e.$ext.out" | head -1)"
   done
