@@ -153,8 +153,9 @@ std::string shellCommand(const std::vector<std::string>& words) {
 void declareStyleOptions(Args& args) {
   args.option("theme", "light or dark (default light)")
       .option("projection", "orthographic or perspective (default: the scene's)")
-      .option("samples", "MSAA samples (default 4)")
-      .option("gl", "osmesa or egl (default osmesa)");
+      .option("samples",
+              "MSAA samples of the GL renderer (default 4; not used by CPU-raster figures)")
+      .option("gl", "GL backend, osmesa or egl (default osmesa); a figure PNG then uses GL");
 }
 
 void applyStyleOptions(const Args& args, render::ViewOptions& view,

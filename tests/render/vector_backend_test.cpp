@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <string>
+#include <vector>
 
 namespace kinviz::render {
 namespace {
@@ -70,6 +73,50 @@ TEST(VectorBackend, RejectsBadSizesScalesAndDpi) {
   list.width = 9000;
   EXPECT_THROW(renderVector(list, {}), std::invalid_argument);
   EXPECT_STREQ(vectorFormatName(VectorFormat::Pdf), "pdf");
+  EXPECT_THROW(renderRaster(list), std::invalid_argument);
+}
+
+// Counts the pixels of `image` that are not `rgba`.
+int pixelsOtherThan(const Image& image, std::array<std::uint8_t, 4> rgba) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      n += !std::equal(rgba.begin(), rgba.end(), p);
+    }
+  }
+  return n;
+}
+
+TEST(VectorBackend, RasterHasTheListsSizeBackgroundAndDrawing) {
+  const Image image = renderRaster(figure());
+  ASSERT_EQ(image.width, 320);
+  ASSERT_EQ(image.height, 200);
+  ASSERT_EQ(image.rgba.size(), 320u * 200u * 4u);
+  const std::uint8_t* corner = image.pixel(0, 0);
+  EXPECT_EQ(std::vector<int>(corner, corner + 4), (std::vector<int>{255, 0, 0, 255}));
+  // The box, arrow, marker and label cover a good part of the picture.
+  EXPECT_GT(pixelsOtherThan(image, {255, 0, 0, 255}), 320 * 200 / 50);
+}
+
+TEST(VectorBackend, RasterIsStraightAlpha) {
+  DrawList list = figure();
+  list.transparent = true;
+  const Image clear = renderRaster(list);
+  const std::uint8_t* corner = clear.pixel(0, 0);
+  EXPECT_EQ(std::vector<int>(corner, corner + 4), (std::vector<int>{0, 0, 0, 0}));
+  int opaque = 0;
+  for (std::size_t i = 3; i < clear.rgba.size(); i += 4) opaque += clear.rgba[i] == 255;
+  EXPECT_GT(opaque, 320 * 200 / 50) << "the opaque box is not opaque";
+  // A half-transparent background keeps its colour, not the colour times its alpha.
+  list.transparent = false;
+  list.background = {1, 0.5f, 0, 0.5f};
+  const Image half = renderRaster(list);
+  const std::uint8_t* p = half.pixel(0, 0);
+  EXPECT_EQ(p[0], 255);
+  EXPECT_NEAR(p[1], 128, 2);
+  EXPECT_EQ(p[2], 0);
+  EXPECT_NEAR(p[3], 128, 1);
 }
 
 }  // namespace
