@@ -168,7 +168,8 @@ std::vector<std::uint8_t> readBytes(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// llvmpipe reads LP_NUM_THREADS once per process, so each count runs the CLI as a child.
+// llvmpipe reads LP_NUM_THREADS once per process, so each count runs the CLI as a child (with
+// --gl osmesa: without it a figure PNG is the CPU raster, which uses no llvmpipe threads).
 TEST(CompareUsefulness, ThreadCountGivesByteIdenticalImages) {
   const fs::path kinviz = fs::path(KINVIZ_BINARY_DIR) / "app" / "kinviz";
   ASSERT_TRUE(fs::exists(kinviz)) << kinviz << " not found: build the kinviz target";
@@ -179,7 +180,7 @@ TEST(CompareUsefulness, ThreadCountGivesByteIdenticalImages) {
   for (const int threads : {1, 2}) {
     const fs::path out = dir / ("threads" + std::to_string(threads) + ".png");
     const std::string command = "LP_NUM_THREADS=" + std::to_string(threads) + " '" +
-                                kinviz.string() + "' figure two_link --size " +
+                                kinviz.string() + "' figure two_link --gl osmesa --size " +
                                 std::to_string(kWidth) + "x" + std::to_string(kHeight) + " -o '" +
                                 out.string() + "' > /dev/null";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
