@@ -244,8 +244,8 @@ struct ScreenMarker {
 };
 
 /// A solid's footprint in pixels: the convex hull of its projected bounding box (what labels
-/// keep off; the shaded polygons of a vector backend come from projectSolid in
-/// screen_geometry.hpp). Empty when not drawable or behind the eye.
+/// keep off; the vector backend's shaded polygons come from solid_polygons.hpp). Empty when not
+/// drawable or behind the eye.
 struct ScreenSolid {
   std::vector<Eigen::Vector2f> hull{};
 };

@@ -254,58 +254,7 @@ const UnitMesh& unitMesh(SolidPart::Unit unit, int detail) {
   return meshes.round[std::size_t(unit) - 1][std::size_t(detail)];
 }
 
-float smoothstep(float e0, float e1, float x) {
-  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
-
 }  // namespace
-
-std::vector<ScreenTriangle> projectSolid(const Mesh& mesh, const Light& light, const Projector& p) {
-  std::vector<ScreenTriangle> out;
-  if (!isDrawable(mesh)) return out;
-  const Camera& cam = p.camera();
-  const int detail = solidDetail(mesh, p);
-  const Eigen::Vector3f l = light.direction.normalized();
-  const float ambient = std::clamp(light.ambient, 0.0f, 1.0f);
-  const Eigen::Vector3f view_dir = (cam.eye - cam.target).normalized();
-  const bool ortho = cam.projection == Projection::Orthographic;
-  for (const SolidPart& part : solidParts(mesh)) {
-    const UnitMesh& unit = unitMesh(part.unit, detail);
-    const Eigen::Matrix3f normal_matrix = part.model.topLeftCorner<3, 3>().inverse().transpose();
-    std::vector<ScreenPoint> px(unit.vertices.size());
-    std::vector<Eigen::Vector3f> world(unit.vertices.size()), normal(unit.vertices.size());
-    for (std::size_t i = 0; i < unit.vertices.size(); ++i) {
-      const MeshVertex& v = unit.vertices[i];
-      world[i] =
-          (part.model * Eigen::Vector4f(v.position[0], v.position[1], v.position[2], 1)).head<3>();
-      normal[i] =
-          (normal_matrix * Eigen::Vector3f(v.normal[0], v.normal[1], v.normal[2])).normalized();
-      px[i] = p.project(world[i]);
-    }
-    for (std::size_t k = 0; k + 2 < unit.indices.size(); k += 3) {
-      const std::uint32_t a = unit.indices[k], b = unit.indices[k + 1], c = unit.indices[k + 2];
-      if (!px[a].valid || !px[b].valid || !px[c].valid) continue;
-      // Counter-clockwise from outside in world terms; y down on screen flips the sign.
-      const Eigen::Vector2f e1 = px[b].px - px[a].px, e2 = px[c].px - px[a].px;
-      if (e1.x() * e2.y() - e1.y() * e2.x() >= 0.0f) continue;  // back face
-      const Eigen::Vector3f n = (normal[a] + normal[b] + normal[c]).normalized();
-      const Eigen::Vector3f centre = (world[a] + world[b] + world[c]) / 3.0f;
-      float shade = ambient + (1.0f - ambient) * std::max(n.dot(l), 0.0f);
-      if (mesh.outline) {
-        const Eigen::Vector3f v =
-            ortho ? view_dir : Eigen::Vector3f((cam.eye - centre).normalized());
-        shade *= 0.75f + 0.25f * smoothstep(0.0f, 0.5f, std::abs(n.dot(v)));
-      }
-      ScreenTriangle t;
-      t.px = {px[a].px, px[b].px, px[c].px};
-      t.depth = (px[a].depth + px[b].depth + px[c].depth) / 3.0f;
-      t.color = {mesh.color.r * shade, mesh.color.g * shade, mesh.color.b * shade, mesh.color.a};
-      out.push_back(t);
-    }
-  }
-  return out;
-}
 
 float distanceToSegment(const Eigen::Vector2f& q, const Eigen::Vector2f& a,
                         const Eigen::Vector2f& b) {

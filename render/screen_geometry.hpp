@@ -64,18 +64,6 @@ struct SolidPart {
 /// The unit-mesh parts of a solid, grown by `grow` world units (the outline hull).
 std::vector<SolidPart> solidParts(const Mesh& mesh, float grow = 0.0f);
 
-/// One shaded triangle of a solid in pixels, with its mean NDC depth, for backends that draw
-/// solids as polygons (painter's order: draw larger depth first).
-struct ScreenTriangle {
-  std::array<Eigen::Vector2f, 3> px;
-  float depth = 0;
-  Color color;  ///< shaded like the raster picture (Lambert + ambient + edge darkening)
-};
-
-/// The front-facing triangles of a solid (tessellated as the raster backend does at this
-/// size), shaded with `light` as the GL mesh shader shades them.
-std::vector<ScreenTriangle> projectSolid(const Mesh& mesh, const Light& light, const Projector& p);
-
 /// The distance in pixels from point q to the segment ab.
 float distanceToSegment(const Eigen::Vector2f& q, const Eigen::Vector2f& a,
                         const Eigen::Vector2f& b);

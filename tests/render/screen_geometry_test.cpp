@@ -94,14 +94,13 @@ TEST(ScreenGeometry, ABoxFacingTheEyeShowsItsFrontFaceOnly) {
   box.color = {0.5f, 0.5f, 1.0f, 1.0f};
   const ScreenSolid footprint = screenSolid(box, p);
   EXPECT_EQ(footprint.hull.size(), 4u);
-  const auto tris = projectSolid(box, list.light, p);
   float area = 0;
-  for (const ScreenTriangle& t : tris) {
-    const Eigen::Vector2f e1 = t.px[1] - t.px[0], e2 = t.px[2] - t.px[0];
-    area += 0.5f * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
-    EXPECT_LE(t.color.b, 1.0f);
+  for (std::size_t i = 0; i < footprint.hull.size(); ++i) {
+    const Eigen::Vector2f& a = footprint.hull[i];
+    const Eigen::Vector2f& b = footprint.hull[(i + 1) % footprint.hull.size()];
+    area += 0.5f * (a.x() * b.y() - b.x() * a.y());
   }
-  EXPECT_NEAR(area, 100.0f * 100.0f, 1.0f) << "the front face, 100 x 100 px, once";
+  EXPECT_NEAR(std::abs(area), 100.0f * 100.0f, 1.0f) << "the front face, 100 x 100 px";
 }
 
 TEST(ScreenGeometry, DistanceFromALabelBoxToItsItem) {
