@@ -231,31 +231,6 @@ std::vector<SolidPart> solidParts(const Mesh& mesh, float grow) {
   return {};
 }
 
-namespace {
-
-// The unit meshes at every level of detail, made once (thread-safe static initialisation).
-const UnitMesh& unitMesh(SolidPart::Unit unit, int detail) {
-  struct Meshes {
-    UnitMesh box;
-    std::array<std::array<UnitMesh, kRoundSegments.size()>, 3> round;
-  };
-  static const Meshes meshes = [] {
-    Meshes m;
-    m.box = unitBox();
-    for (std::size_t d = 0; d < kRoundSegments.size(); ++d) {
-      const int n = kRoundSegments[d];
-      m.round[0][d] = unitCylinder(n);
-      m.round[1][d] = unitSphere(n / 2, n);
-      m.round[2][d] = unitCone(n);
-    }
-    return m;
-  }();
-  if (unit == SolidPart::Box) return meshes.box;
-  return meshes.round[std::size_t(unit) - 1][std::size_t(detail)];
-}
-
-}  // namespace
-
 float distanceToSegment(const Eigen::Vector2f& q, const Eigen::Vector2f& a,
                         const Eigen::Vector2f& b) {
   const Eigen::Vector2f ab = b - a;
