@@ -24,6 +24,11 @@ if(KINVIZ_WERROR)
   add_compile_options(-Werror)
 endif()
 if(KINVIZ_SANITIZE)
+  # GCC's -Wmaybe-uninitialized gives false positives under the sanitizers' instrumentation
+  # (e.g. moving a std::optional<Eigen::Vector2f> member); the Release build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   # float-cast-overflow (not part of "undefined" in GCC): a double too large for the integer it
   # is converted to, e.g. int(std::floor(duration * fps)).
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
