@@ -110,7 +110,11 @@ void buildSceneDynamics(const SceneDescription& d, Scene& scene, const NumberCom
     const Eigen::Matrix3d I = tensor(in, number, "inertia of " + what);
     if (const auto problem = inertiaProblem(mass, I))
       fail(d, in.tensor.empty() ? in.at : in.tensor_at, "inertia of " + what + ": " + *problem);
-    addInertia(m, frame, SpatialInertia(mass, c, I));
+    try {
+      addInertia(m, frame, SpatialInertia(mass, c, I));
+    } catch (const std::invalid_argument& e) {
+      fail(d, in.at, "inertia of " + what + ": " + e.what());
+    }
   }
 
   for (std::size_t i = 0; i < d.bodies.size() && i < scene.bodies.size(); ++i) {
@@ -118,14 +122,24 @@ void buildSceneDynamics(const SceneDescription& d, Scene& scene, const NumberCom
     const BodySpec& body = scene.bodies[i];
     const std::string what = "body '" + body.name + "'";
     double mass = 0.0;
+    SourceLocation at;
     if (b.mass) {
       mass = nonNegative(d, number, *b.mass, "mass of " + what, "kg");
+      at = b.mass->at;
     } else if (b.density) {
       mass = nonNegative(d, number, *b.density, "density of " + what, "kg/m^3") * shapeVolume(body);
+      at = b.density->at;
     } else {
       continue;
     }
-    addInertia(m, body.frame, shapeInertia(body, mass));
+    // Huge dimensions (a link 1e308 long) overflow the inertia computed from the shape.
+    try {
+      addInertia(m, body.frame, shapeInertia(body, mass));
+    } catch (const std::invalid_argument& e) {
+      fail(d, at,
+           "inertia of " + what + " from its shape and mass: " + e.what() +
+               ", expected a mass and dimensions whose inertia is finite");
+    }
   }
 
   if (d.integrator) {

@@ -93,9 +93,16 @@ w = h = 8192  # valid, 1-bit grey: 8 kB on disk, 256 MiB as RGBA
 raw = (b'\0' + b'\0' * (w // 8)) * h
 open(sys.argv[1] + '/8k.png', 'wb').write(sig + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 1, 0, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw, 9)) + chunk(b'IEND', b''))
 PY
+# AddressSanitizer reserves terabytes of shadow address space at start, so a sanitizer build
+# cannot run under `ulimit -v`: there the limits are left out (the decoder must still refuse the
+# files before allocating, which ASan's own allocation limit then checks) and the out-of-memory
+# case, which needs the limit, is run by the Release build only.
+asan=0
+if ldd "$kinviz" 2>/dev/null | grep -q libasan; then asan=1; fi
+vlimit() { [ "$asan" = 1 ] || ulimit -v "$1"; }
 for f in 30000 65536 chunk; do
   (
-    ulimit -v 1000000
+    vlimit 1000000
     "$kinviz" compare "$tmp/$f.png" "$tmp/$f.png" >"$tmp/out" 2>"$tmp/err"
     echo $? >"$tmp/status"
   )
@@ -103,13 +110,15 @@ for f in 30000 65536 chunk; do
   grep -q "^kinviz compare: $tmp/$f.png: invalid PNG: " "$tmp/err" || fail "compare $f.png: '$(cat "$tmp/err")'"
 done
 # Out of memory is a clear error (exit 1), not an uncaught std::bad_alloc.
-(
-  ulimit -v 400000
-  "$kinviz" compare "$tmp/8k.png" "$tmp/8k.png" >"$tmp/out" 2>"$tmp/err"
-  echo $? >"$tmp/status"
-)
-[ "$(cat "$tmp/status")" = 1 ] || fail "out of memory: exit status $(cat "$tmp/status"), expected 1"
-grep -q "^kinviz: out of memory" "$tmp/err" || fail "out of memory: '$(cat "$tmp/err")'"
+if [ "$asan" = 0 ]; then
+  (
+    ulimit -v 400000
+    "$kinviz" compare "$tmp/8k.png" "$tmp/8k.png" >"$tmp/out" 2>"$tmp/err"
+    echo $? >"$tmp/status"
+  )
+  [ "$(cat "$tmp/status")" = 1 ] || fail "out of memory: exit status $(cat "$tmp/status"), expected 1"
+  grep -q "^kinviz: out of memory" "$tmp/err" || fail "out of memory: '$(cat "$tmp/err")'"
+fi
 
 # SIGTERM and SIGINT during a render leave no .NAME.tmp-PID files behind.
 for sig in TERM INT; do
