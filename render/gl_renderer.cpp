@@ -304,11 +304,7 @@ struct GlRenderer::Impl {
     const auto t0 = std::chrono::steady_clock::now();
     // A list that has not been through the finishing pass is finished here, as a still.
     std::optional<DrawList> finished_copy;
-    if (!unfinished_or_finished.finished.done) {
-      finished_copy = unfinished_or_finished;
-      finishPicture(*finished_copy);
-    }
-    const DrawList& list = finished_copy ? *finished_copy : unfinished_or_finished;
+    const DrawList& list = finishedOrCopy(unfinished_or_finished, finished_copy);
     const FinishedPicture& fin = list.finished;
     if (list.width < 1 || list.height < 1 || list.width > max_size || list.height > max_size) {
       throw std::invalid_argument("renderer: image size " + std::to_string(list.width) + " x " +

@@ -204,4 +204,11 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
   f.done = true;
 }
 
+const DrawList& finishedOrCopy(const DrawList& given, std::optional<DrawList>& storage) {
+  if (given.finished.done) return given;
+  storage = given;
+  finishPicture(*storage);
+  return *storage;
+}
+
 }  // namespace kinviz::render

@@ -10,6 +10,7 @@
 // few pixels per frame (kMaxLabelStepPx), so labels move continuously. No GL.
 
 #include <map>
+#include <optional>
 #include <string>
 
 #include "render/draw_list.hpp"
@@ -45,6 +46,11 @@ const FontSet& defaultFonts();
 void finishPicture(DrawList& list, LabelHistory* history = nullptr);
 /// The same with explicit fonts.
 void finishPicture(DrawList& list, const FontSet& fonts, LabelHistory* history = nullptr);
+
+/// The list a backend draws: `given` when it has been through finishPicture, else a finished
+/// copy of it kept in `storage` (finished as a still). Backends call this instead of finishing a
+/// list themselves.
+const DrawList& finishedOrCopy(const DrawList& given, std::optional<DrawList>& storage);
 
 /// A label's key in a LabelHistory (exposed for tests and the jump measurement).
 std::string labelKey(const DrawList& list, int text);

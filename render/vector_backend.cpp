@@ -448,11 +448,7 @@ namespace {
 // The list to draw: `given` when it has been through the finishing pass, else a finished copy
 // (as a still). Throws std::invalid_argument for a size or scale out of range.
 const DrawList& finishedList(const DrawList& given, std::optional<DrawList>& copy) {
-  if (!given.finished.done) {
-    copy = given;
-    finishPicture(*copy);
-  }
-  const DrawList& list = copy ? *copy : given;
+  const DrawList& list = finishedOrCopy(given, copy);
   if (list.width < 1 || list.height < 1 || list.width > kMaxImageSize ||
       list.height > kMaxImageSize) {
     throw std::invalid_argument("vector: image size " + std::to_string(list.width) + " x " +
