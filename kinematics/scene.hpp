@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "kinematics/annotation.hpp"
 #include "kinematics/model.hpp"
 
 namespace kinviz {
@@ -118,7 +119,8 @@ struct Scene {
   DisplaySpec show;
   CameraSpec camera;
   double fps = 30.0;
-  std::vector<double> figure_times;  ///< default times of `kinviz figure`
+  std::vector<double> figure_times;     ///< default times of `kinviz figure`
+  std::vector<Annotation> annotations;  ///< the figure's annotations (annotation.hpp)
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.

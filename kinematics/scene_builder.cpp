@@ -14,6 +14,7 @@
 #include "kinematics/euler.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/rotation.hpp"
+#include "kinematics/scene_annotations.hpp"
 #include "kinematics/scene_dynamics.hpp"
 
 namespace kinviz {
@@ -894,6 +895,9 @@ Scene Builder::build() {
       d_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); },
       coordinate_at_);
+  buildAnnotations(
+      d_.annotations, source_, scene_,
+      [this](const SourceText& text, const std::string& what) { return number(text, what); });
   for (const Override& o : overrides_) {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "kinematics/annotation_description.hpp"
 #include "kinematics/euler.hpp"
 #include "kinematics/keyframes.hpp"
 #include "kinematics/rotation.hpp"
@@ -210,6 +211,7 @@ struct SceneDescription {
   std::optional<SourceVector> gravity;  ///< (scene_dynamics_yaml)
   /// simulation: {integrator: rk4 | semi_implicit_euler, step: h} (scene_dynamics_yaml)
   std::optional<SourceText> integrator, simulation_step;
+  std::vector<AnnotationDescription> annotations;  ///< (scene_annotations_yaml)
 };
 
 }  // namespace kinviz

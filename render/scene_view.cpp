@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "kinematics/icr.hpp"
+#include "render/annotation_view.hpp"
 #include "render/label_markup.hpp"
 
 namespace kinviz::render {
@@ -114,7 +115,9 @@ const std::vector<LayerInfo>& layerTable() {
       {"icr", &Layers::icr, "ICR", "instantaneous centres of rotation"},
       {"centrodes", &Layers::centrodes, "centrodes", "fixed and moving centrodes"},
       {"grid", &Layers::grid, "grid", "the ground grid"},
-      {"legend", &Layers::legend, "legend", "the legend of colours"}};
+      {"legend", &Layers::legend, "legend", "the legend of colours"},
+      {"annotations", &Layers::annotations, "annotations",
+       "angle arcs, dimensions, supports, free text, title and caption"}};
   return table;
 }
 
@@ -184,6 +187,12 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
   ms.bounds.setEmpty();
   for (std::size_t k = 0; k < ms.times.size(); ++k) {
     evaluate(m, data, ms.times[k]);
+    ms.coordinate_ranges.resize(data.q.size());
+    for (std::size_t i = 0; i < data.q.size(); ++i) {
+      auto& [lo, hi] = ms.coordinate_ranges[i];
+      lo = k == 0 ? data.q[i].v : std::min(lo, data.q[i].v);
+      hi = k == 0 ? data.q[i].v : std::max(hi, data.q[i].v);
+    }
     for (std::size_t i = 0; i < show.traces.size(); ++i)
       ms.traces[i].push_back(f3(pointState(m, data, show.traces[i]).I_r_OP));
     for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
@@ -371,6 +380,7 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
   addPointsAndVectors(list, now);
   addArrows(list, now);
   addIcr(list, now);
+  if (options_.layers.annotations) addAnnotations(list, scene_, now, motion_, pal);
   removeRepeatedLabels(list.texts);
   if (options_.layers.legend) addLegend(list, grid_lines, still);
   if (!options_.layers.labels)

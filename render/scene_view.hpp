@@ -29,6 +29,7 @@ struct Layers {
   bool centrodes = true;
   bool grid = true;
   bool legend = true;
+  bool annotations = true;
 };
 
 /// One layer of a picture: its name (for --hide, the viewer's state), the Layers member that
@@ -93,6 +94,7 @@ struct MotionSamples {
   double characteristic = 1.0;               ///< size of the mechanism (world units)
   std::vector<Eigen::Vector3f> places;       ///< frame origins, points, velocity arrows over time
   std::vector<Eigen::Vector3f> body_places;  ///< along the bodies (link bars, centres) over time
+  std::vector<std::pair<double, double>> coordinate_ranges;  ///< per coordinate: min, max of q
 };
 
 /// Samples the motion over the scene's time span (one evaluation per sample). Throws LoopError
