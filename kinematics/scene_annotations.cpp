@@ -234,7 +234,10 @@ Annotation AnnotationBuilder::build(const AnnotationDescription& d) const {
       a.size = number(*d.size, what + " offset");
       if (a.size == 0.0) fail(d.size->at, what + " offset must not be 0");
     } else {
-      a.size = positive(*d.size, what + " size");
+      const char* key = d.type == AnnotationType::Angle         ? " radius"
+                        : d.type == AnnotationType::SliderGuide ? " width"
+                                                                : " size";
+      a.size = positive(*d.size, what + key);
     }
   }
   switch (d.type) {

@@ -51,9 +51,10 @@ void drawArc(DrawList& list, const AnnotationContext& c, const Eigen::Vector3d& 
     const double half = 0.5 * angle;
     const Eigen::Vector3d mid_dir = std::cos(half) * start + std::sin(half) * normal.cross(start);
     const double r = (pts[pts.size() / 2] - centre - c.lift).norm();
-    list.texts.push_back(annotationText(a.label,
-                                        centre + c.lift + (r + kLabelGapPx * c.px) * mid_dir,
-                                        Eigen::Vector2f(0, 7), c, arc));
+    Text t = annotationText(a.label, centre + c.lift + (r + kLabelGapPx * c.px) * mid_dir,
+                            Eigen::Vector2f(0, 7), c, arc);
+    for (TextSpan& span : t.spans) span.bold = false;  // an angle, not a vector
+    list.texts.push_back(t);
   }
 }
 

@@ -122,6 +122,21 @@ std::vector<GoldenCase> goldenCases() {
   coupler.scale = 2.0f;
   coupler.theme = render::Theme::Dark;
   cases.push_back(coupler);
+  // Annotations: each kind in a small figure, the scenes of the pictures of
+  // docs/scene-format.md (docs/annotations/NAME.yaml).
+  std::vector<fs::path> annotation_scenes;
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(KINVIZ_SOURCE_DIR) / "docs" / "annotations"))
+    if (entry.path().extension() == ".yaml") annotation_scenes.push_back(entry.path());
+  std::sort(annotation_scenes.begin(), annotation_scenes.end());
+  for (const fs::path& path : annotation_scenes) {
+    GoldenCase a = two_link;
+    a.name = "annotation_" + path.stem().string();
+    a.scene = path.string();
+    a.width = 400;
+    a.height = 250;
+    cases.push_back(a);
+  }
   return cases;
 }
 

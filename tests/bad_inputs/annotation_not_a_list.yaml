@@ -1,0 +1,2 @@
+name: bad
+annotations: {type: title, text: "A title"}

@@ -1,0 +1,5 @@
+name: bad
+frames:
+  - {name: F1, joint: {type: revolute, axis: z, coordinate: theta1, motion: "t"}}
+annotations:
+  - {type: angle, coordinate: theta}

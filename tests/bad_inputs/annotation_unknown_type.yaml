@@ -1,0 +1,3 @@
+name: bad
+annotations:
+  - {type: dimention, from: [0, 0], to: [1, 0]}
