@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/atomic_file.hpp"
+#include "app/png.hpp"
 #include "render/vector_backend.hpp"
 
 namespace kinviz {
@@ -33,6 +34,31 @@ void writeVectorFigure(const std::filesystem::path& path, const render::DrawList
       format == FigureFormat::Svg ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
   options.dpi = dpi;
   writeFileAtomic(path, render::renderVector(list, options));
+}
+
+std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
+                                           const render::Composition& composition,
+                                           FigureFormat format, double dpi,
+                                           const render::RendererOptions* gl) {
+  if (format != FigureFormat::Png) {
+    render::VectorOptions options;
+    options.format =
+        format == FigureFormat::Svg ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
+    options.dpi = dpi > 0 ? dpi : 96.0;
+    writeFileAtomic(path, render::renderVector(composition, options));
+    return {composition.width, composition.height};
+  }
+  render::Image image;
+  if (gl) {
+    render::GlRenderer renderer(*gl);
+    renderer.render(composition, image);
+  } else {
+    image = render::renderRaster(composition);
+  }
+  PngOptions png;
+  png.dpi = dpi;
+  writePng(path, image, png);
+  return {image.width, image.height};
 }
 
 }  // namespace kinviz

@@ -4,7 +4,9 @@
 
 #include <filesystem>
 
+#include "render/composition.hpp"
 #include "render/draw_list.hpp"
+#include "render/gl_renderer.hpp"
 
 namespace kinviz {
 
@@ -20,5 +22,14 @@ FigureFormat figureFormatForPath(const std::filesystem::path& path);
 /// std::runtime_error when drawing fails.
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
                        FigureFormat format, double dpi);
+
+/// Writes a composition (render/composition.hpp) as `format` to `path` atomically: SVG / PDF
+/// by the vector backend at `dpi`, PNG by its CPU raster, or by the GL renderer with `gl`
+/// (dpi > 0: the PNG's pHYs chunk). Returns the pixel size written. Throws IoError for the file,
+/// std::runtime_error when drawing fails.
+std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
+                                           const render::Composition& composition,
+                                           FigureFormat format, double dpi,
+                                           const render::RendererOptions* gl = nullptr);
 
 }  // namespace kinviz

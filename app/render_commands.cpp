@@ -19,6 +19,7 @@
 #include "app/frame_pipeline.hpp"
 #include "app/hud.hpp"
 #include "app/output_path.hpp"
+#include "app/plot_panel.hpp"
 #include "app/png.hpp"
 #include "app/progress.hpp"
 #include "app/scene_source.hpp"
@@ -42,6 +43,7 @@ void declarePictureOptions(Args& args) {
       .flag("hud", "draw the time and each coordinate's q, q', q'' into the picture");
   declareStyleOptions(args);
   declareViewOptions(args);
+  declarePlotPanelOptions(args);
 }
 
 struct PictureSetup {
@@ -108,6 +110,7 @@ struct RenderJob {
   std::optional<std::pair<int, int>> range;
   PictureSetup setup;
   std::vector<Override> overrides;
+  PlotPanelRequest plot;  // --plot: a plot panel beside the picture
   bool quiet = false;
 };
 
@@ -136,7 +139,16 @@ int renderJob(const RenderJob& job) {
                        std::to_string(job.range->second) + " selects no frame of the " +
                        std::to_string(total) + " frames");
   }
-  render::SceneView view(scene, job.setup.view);
+  // With --plot the picture is the mechanism's panel of a composition (plot_panel.hpp).
+  std::optional<PlotPanel> plot;
+  render::ViewOptions view_options = job.setup.view;
+  if (!job.plot.y.empty()) {
+    plot.emplace(scene, job.plot, view_options.width, view_options.height, view_options.scale,
+                 view_options.theme, view_options.transparent);
+    view_options.width = plot->mechanismRect().w;
+    view_options.height = plot->mechanismRect().h;
+  }
+  render::SceneView view(scene, view_options);
   render::GlRenderer renderer(job.setup.renderer);
   std::filesystem::create_directories(job.out_dir);
   FramePipelineOptions po;
@@ -175,7 +187,9 @@ int renderJob(const RenderJob& job) {
     build_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
     render::Image image = pipeline.recycledImage();
-    if (hud) {
+    if (plot) {
+      renderer.render(plot->compose(std::move(list), t), image);
+    } else if (hud) {
       hud->render(renderer, list, scene.model, data, image);
     } else {
       renderer.render(list, image);
@@ -268,6 +282,9 @@ int runRender(const std::vector<std::string>& words) {
       job.video = *v;
     }
     job.quiet = args.has("quiet");
+    job.plot = plotPanelRequest(args);
+    if (!job.plot.y.empty() && job.setup.hud)
+      throw UsageError("option --hud: not with --plot, expected one of them");
     try {
       return renderJob(job);
     } catch (const std::invalid_argument& e) {
@@ -329,7 +346,17 @@ int runFigure(const std::vector<std::string>& words) {
     } else {
       times = {scene.model.start_time};
     }
-    render::SceneView view(scene, setup.view);
+    const PlotPanelRequest plot_request = plotPanelRequest(args);
+    std::optional<PlotPanel> plot;
+    render::ViewOptions view_options = setup.view;
+    if (!plot_request.y.empty()) {
+      if (setup.hud) throw UsageError("option --hud: not with --plot, expected one of them");
+      plot.emplace(scene, plot_request, view_options.width, view_options.height, view_options.scale,
+                   view_options.theme, view_options.transparent);
+      view_options.width = plot->mechanismRect().w;
+      view_options.height = plot->mechanismRect().h;
+    }
+    render::SceneView view(scene, view_options);
     const double t = times.back();
     times.pop_back();
     // One evaluation per instant, shared by the draw list and the HUD.
@@ -343,6 +370,13 @@ int runFigure(const std::vector<std::string>& words) {
     }
     render::DrawList list = view.buildFigure(data, ghosts);
     render::finishPicture(list);
+    if (plot) {
+      const auto [w, h] =
+          writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi.value_or(0.0),
+                                 args.has("gl") ? &setup.renderer : nullptr);
+      std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), w, h);
+      return 0;
+    }
     if (format != FigureFormat::Png) {
       writeVectorFigure(*out, list, format, dpi.value_or(96.0));
       std::printf("kinviz: wrote %s (%dx%d px at %g dpi)\n", out->c_str(), list.width, list.height,

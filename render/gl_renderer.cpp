@@ -76,7 +76,8 @@ struct GlRenderer::Impl {
 
   std::unique_ptr<GlGlyphAtlas> atlas;
 
-  // Per frame.
+  // Per frame: the framebuffer's size; per draw list: its size and scale.
+  int frame_width = 0, frame_height = 0;
   int width = 0, height = 0;
   float scale = 1;
 
@@ -213,7 +214,7 @@ struct GlRenderer::Impl {
   void checkFramebuffer(const char* which) {
     const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-      const std::string size = std::to_string(width) + " x " + std::to_string(height);
+      const std::string size = std::to_string(frame_width) + " x " + std::to_string(frame_height);
       deleteFramebuffers();
       throw GlError(std::string("renderer: ") + which + " framebuffer incomplete: status " +
                     hex(status) + " at " + size + " with " + std::to_string(samples) +
@@ -222,15 +223,15 @@ struct GlRenderer::Impl {
   }
 
   void ensureFramebuffers() {
-    if (fb_width == width && fb_height == height) return;
+    if (fb_width == frame_width && fb_height == frame_height) return;
     deleteFramebuffers();
     const auto renderbuffer = [&](GLuint& rb, GLenum format, int n) {
       gl.GenRenderbuffers(1, &rb);
       gl.BindRenderbuffer(GL_RENDERBUFFER, rb);
       if (n > 1) {
-        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, format, width, height);
+        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, format, frame_width, frame_height);
       } else {
-        gl.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+        gl.RenderbufferStorage(GL_RENDERBUFFER, format, frame_width, frame_height);
       }
     };
     gl.GenFramebuffers(1, &resolve_fbo);
@@ -246,8 +247,8 @@ struct GlRenderer::Impl {
     const GLenum oom = gl.GetError();
     if (oom != GL_NO_ERROR) {
       deleteFramebuffers();
-      throw GlError("renderer: cannot allocate a " + std::to_string(width) + " x " +
-                    std::to_string(height) + " framebuffer (GL error " + hex(oom) +
+      throw GlError("renderer: cannot allocate a " + std::to_string(frame_width) + " x " +
+                    std::to_string(frame_height) + " framebuffer (GL error " + hex(oom) +
                     "; out of memory? try a smaller size or fewer --samples)");
     }
     checkFramebuffer("resolve");
@@ -262,15 +263,15 @@ struct GlRenderer::Impl {
       const GLenum err = gl.GetError();
       if (err != GL_NO_ERROR) {
         deleteFramebuffers();
-        throw GlError("renderer: cannot allocate a " + std::to_string(width) + " x " +
-                      std::to_string(height) + " framebuffer with " + std::to_string(samples) +
-                      " samples (GL error " + hex(err) +
+        throw GlError("renderer: cannot allocate a " + std::to_string(frame_width) + " x " +
+                      std::to_string(frame_height) + " framebuffer with " +
+                      std::to_string(samples) + " samples (GL error " + hex(err) +
                       "; out of memory? try a smaller size or fewer --samples)");
       }
       checkFramebuffer("multisample");
     }
-    fb_width = width;
-    fb_height = height;
+    fb_width = frame_width;
+    fb_height = frame_height;
   }
 
   // Draws the batches whose vertices lie in [begin, end).
@@ -299,13 +300,7 @@ struct GlRenderer::Impl {
     }
   }
 
-  void render(const DrawList& unfinished_or_finished, Image& out,
-              const GlOverlay* overlay = nullptr) {
-    const auto t0 = std::chrono::steady_clock::now();
-    // A list that has not been through the finishing pass is finished here, as a still.
-    std::optional<DrawList> finished_copy;
-    const DrawList& list = finishedOrCopy(unfinished_or_finished, finished_copy);
-    const FinishedPicture& fin = list.finished;
+  void checkList(const DrawList& list) const {
     if (list.width < 1 || list.height < 1 || list.width > max_size || list.height > max_size) {
       throw std::invalid_argument("renderer: image size " + std::to_string(list.width) + " x " +
                                   std::to_string(list.height) + " is out of range (expected 1.." +
@@ -315,13 +310,99 @@ struct GlRenderer::Impl {
       throw std::invalid_argument("renderer: draw list scale must be a positive number, got " +
                                   std::to_string(list.scale));
     }
+  }
+
+  // Makes the context current with framebuffers of the frame's size.
+  void beginFrame(int w, int h) {
+    frame_width = w;
+    frame_height = h;
+    context.makeCurrent();
+    ensureFramebuffers();
+  }
+
+  void render(const DrawList& unfinished_or_finished, Image& out,
+              const GlOverlay* overlay = nullptr) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // A list that has not been through the finishing pass is finished here, as a still.
+    std::optional<DrawList> finished_copy;
+    const DrawList& list = finishedOrCopy(unfinished_or_finished, finished_copy);
+    checkList(list);
+    beginFrame(list.width, list.height);
+    drawList(list, 0, 0, true);
+    if (overlay && *overlay) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+      gl.Viewport(0, 0, width, height);
+      gl.Disable(GL_DEPTH_TEST);
+      gl.Disable(GL_CULL_FACE);
+      gl.Enable(GL_BLEND);
+      gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      (*overlay)(gl, width, height);
+      checkGl("overlay");
+    }
+    endFrame(out, list.transparent || list.background.a < 1.0f, t0);
+  }
+
+  void render(const Composition& c, Image& out) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (c.width < 1 || c.height < 1 || c.width > max_size || c.height > max_size)
+      throw std::invalid_argument("renderer: composition size " + std::to_string(c.width) + " x " +
+                                  std::to_string(c.height) + " is out of range");
+    bool translucent = c.transparent || c.background.a < 1.0f;
+    for (const CompositionPanel& p : c.panels) {
+      if (!p.list.finished.done || p.list.width != p.rect.w || p.list.height != p.rect.h)
+        throw std::invalid_argument(
+            "renderer: a composition panel must be a finished list of its rectangle's size");
+      if (p.rect.x < 0 || p.rect.y < 0 || p.rect.x + p.rect.w > c.width ||
+          p.rect.y + p.rect.h > c.height)
+        throw std::invalid_argument("renderer: a composition panel lies outside the image");
+      checkList(p.list);
+      translucent = translucent || p.list.transparent || p.list.background.a < 1.0f;
+    }
+    if (!c.overlay.finished.done || c.overlay.width != c.width || c.overlay.height != c.height)
+      throw std::invalid_argument(
+          "renderer: a composition's overlay must be a finished list of the image's size");
+    checkList(c.overlay);
+    beginFrame(c.width, c.height);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    const Color& bg = c.background;
+    if (c.transparent) {
+      gl.ClearColor(0, 0, 0, 0);
+    } else {
+      gl.ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+    }
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    for (const CompositionPanel& p : c.panels) drawList(p.list, p.rect.x, p.rect.y, true);
+    drawList(c.overlay, 0, 0, false);
+    endFrame(out, translucent, t0);
+  }
+
+  // Waits for the frame and reads it back into `out`.
+  void endFrame(Image& out, bool translucent, std::chrono::steady_clock::time_point t0) {
+    gl.Finish();
+    checkGl("drawing");
+    timings.draw_ms = msSince(t0);
+
+    const auto t1 = std::chrono::steady_clock::now();
+    if (out.width != frame_width || out.height != frame_height)
+      out = Image(frame_width, frame_height);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, frame_width, frame_height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+    checkGl("read-back");
+    if (translucent) unpremultiply(out);
+    timings.readback_ms = msSince(t1);
+  }
+
+  // Draws a finished list into the frame with its top-left pixel at (x, y) (GL row 0 is the top
+  // image row): over the list's own background (clear), or over what is there (!clear: a
+  // composition's overlay, which has no solids).
+  void drawList(const DrawList& list, int x, int y, bool clear) {
+    const FinishedPicture& fin = list.finished;
     width = list.width;
     height = list.height;
     scale = list.scale;
-    context.makeCurrent();
-    ensureFramebuffers();
     if (!fonts && !fin.labels.empty()) fonts = &defaultFonts();
-
     const float aspect = float(width) / float(height);
     const Eigen::Matrix4f view_proj = list.camera.projectionMatrix(aspect) * list.camera.view();
     Eigen::Matrix4f flip = Eigen::Matrix4f::Identity();
@@ -400,10 +481,25 @@ struct GlRenderer::Impl {
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     };
     uploadScreenVertices();
-    gl.Viewport(0, 0, width, height);
+    gl.Viewport(x, y, width, height);
+    // Clears only the list's rectangle of the frame.
+    const auto clearList = [&](auto&& clearing) {
+      gl.Enable(GL_SCISSOR_TEST);
+      gl.Scissor(x, y, width, height);
+      clearing();
+      gl.Disable(GL_SCISSOR_TEST);
+    };
     if (samples == 1) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-      clearColorAndDepth();
+      if (clear) {
+        clearList(clearColorAndDepth);
+      } else {
+        clearList([&] {
+          gl.ClearDepth(1.0);
+          gl.DepthMask(GL_TRUE);
+          gl.Clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        });
+      }
       drawSolids();
     } else {
       // The whole frame single-sampled first (background and depth-tested lines), then the
@@ -412,8 +508,11 @@ struct GlRenderer::Impl {
       // box, and resolve each region over the single-sampled picture. The multisampled buffer
       // outside the regions is never cleared or resolved, so what is drawn there is discarded.
       gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-      clearColor();
-      gl.Clear(GL_COLOR_BUFFER_BIT);
+      if (clear)
+        clearList([&] {
+          clearColor();
+          gl.Clear(GL_COLOR_BUFFER_BIT);
+        });
       screenState();
       gl.Disable(GL_DEPTH_TEST);
       drawBatches(0, depth_tested);
@@ -421,7 +520,7 @@ struct GlRenderer::Impl {
           whole_frame_msaa ? std::vector<PixelRect>{{0, 0, width, height}}
                            : solidRegions(list, width, height, 3.0f * scale + 3.0f);
       if (!regions.empty()) {
-        int x0 = width, y0 = height, x1 = 0, y1 = 0;
+        int x0 = width, y0 = height, x1 = 0, y1 = 0;  // in the list's pixels
         for (const PixelRect& r : regions) {
           x0 = std::min(x0, r.x), y0 = std::min(y0, r.y);
           x1 = std::max(x1, r.x + r.w), y1 = std::max(y1, r.y + r.h);
@@ -429,16 +528,17 @@ struct GlRenderer::Impl {
         gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
         gl.Enable(GL_SCISSOR_TEST);
         for (const PixelRect& r : regions) {
-          gl.Scissor(r.x, r.y, r.w, r.h);
+          gl.Scissor(x + r.x, y + r.y, r.w, r.h);
           clearColorAndDepth();
         }
-        gl.Scissor(x0, y0, x1 - x0, y1 - y0);
+        gl.Scissor(x + x0, y + y0, x1 - x0, y1 - y0);
         drawSolids();
         gl.Disable(GL_SCISSOR_TEST);
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
         for (const PixelRect& r : regions) {
-          gl.BlitFramebuffer(r.x, r.y, r.x + r.w, r.y + r.h, r.x, r.y, r.x + r.w, r.y + r.h,
+          const int bx = x + r.x, by = y + r.y;
+          gl.BlitFramebuffer(bx, by, bx + r.w, by + r.h, bx, by, bx + r.w, by + r.h,
                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
         }
       }
@@ -451,29 +551,6 @@ struct GlRenderer::Impl {
     drawBatches(depth_tested, screen.verts.size());
     gl.DepthMask(GL_TRUE);
     solids->endFrame();
-
-    if (overlay && *overlay) {
-      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-      gl.Viewport(0, 0, width, height);
-      gl.Disable(GL_DEPTH_TEST);
-      gl.Disable(GL_CULL_FACE);
-      gl.Enable(GL_BLEND);
-      gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      (*overlay)(gl, width, height);
-      checkGl("overlay");
-    }
-    gl.Finish();
-    checkGl("drawing");
-    timings.draw_ms = msSince(t0);
-
-    const auto t1 = std::chrono::steady_clock::now();
-    if (out.width != width || out.height != height) out = Image(width, height);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-    checkGl("read-back");
-    if (list.transparent || bg.a < 1.0f) unpremultiply(out);
-    timings.readback_ms = msSince(t1);
   }
 
   // Premultiplied (as blended) -> straight alpha (as PNG wants).
@@ -502,6 +579,9 @@ void GlRenderer::render(const DrawList& list, Image& out) {
 }
 void GlRenderer::render(const DrawList& list, Image& out, const GlOverlay& overlay) {
   impl_->render(list, out, &overlay);
+}
+void GlRenderer::render(const Composition& composition, Image& out) {
+  impl_->render(composition, out);
 }
 RenderTimings GlRenderer::lastTimings() const {
   return impl_->timings;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/composition.hpp"
 #include "render/draw_list.hpp"
 #include "render/gl_context.hpp"
 #include "render/image.hpp"
@@ -56,6 +57,11 @@ class GlRenderer {
   void render(const DrawList& list, Image& out);
   /// Like render(), then runs `overlay` on the same frame before reading it back.
   void render(const DrawList& list, Image& out, const GlOverlay& overlay);
+  /// Draws a composition (composition.hpp) whose lists are finished into `out` (resized to its
+  /// size): its background, each panel's list into its rectangle (as its viewport), the overlay
+  /// over all. Throws as render() does, and std::invalid_argument for an unfinished list, a
+  /// panel list not of its rectangle's size or a rectangle outside the image.
+  void render(const Composition& composition, Image& out);
   /// Timings of the last render().
   RenderTimings lastTimings() const;
   /// The MSAA sample count in use (after clamping).

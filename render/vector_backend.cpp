@@ -462,12 +462,11 @@ const DrawList& finishedList(const DrawList& given, std::optional<DrawList>& cop
   return list;
 }
 
-// Draws the finished picture of `list` onto `surface`, `units_per_px` surface units per pixel
-// of the draw list. The one drawing code of every cairo surface, document or image (`raster`:
-// sets the anti-aliasing of the pixels; documents keep cairo's defaults and stay vectors).
-void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_per_px, bool raster) {
-  const FinishedPicture& fin = list.finished;
-  CairoFonts* fonts = fin.labels.empty() ? nullptr : &cairoFonts();
+// A cairo context on `surface`, `units_per_px` surface units per pixel of the pictures, with
+// the font and anti-aliasing settings of every kinviz drawing (`raster`: sets the
+// anti-aliasing of the pixels; documents keep cairo's defaults and stay vectors).
+std::unique_ptr<cairo_t, ContextDeleter> pictureContext(cairo_surface_t* surface,
+                                                        double units_per_px, bool raster) {
   std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface));
   cairo_t* cr = context.get();
   cairo_scale(cr, units_per_px, units_per_px);
@@ -482,7 +481,22 @@ void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_pe
   }
   cairo_set_font_options(cr, font_options);
   cairo_font_options_destroy(font_options);
+  return context;
+}
 
+void checkStatus(cairo_t* cr) {
+  const cairo_status_t status = cairo_status(cr);
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("vector: cairo fails drawing: ") +
+                             cairo_status_to_string(status));
+  }
+}
+
+// Draws the finished picture of `list` with `cr` (its pixel (0, 0) at the context's origin).
+// The one drawing code of every cairo surface, document or image, and of every panel.
+void drawPicture(cairo_t* cr, const DrawList& list) {
+  const FinishedPicture& fin = list.finished;
+  CairoFonts* fonts = fin.labels.empty() ? nullptr : &cairoFonts();
   if (!list.transparent) {
     setSource(cr, list.background);
     cairo_rectangle(cr, 0, 0, list.width, list.height);
@@ -500,66 +514,63 @@ void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_pe
   if (fonts) {
     for (const FinishedLabel& label : fin.labels) drawLabel(cr, *fonts, label);
   }
-  const cairo_status_t status = cairo_status(cr);
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(std::string("vector: cairo fails drawing: ") +
-                             cairo_status_to_string(status));
-  }
+  checkStatus(cr);
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
-                                       const VectorOptions& options) {
-  std::optional<DrawList> finished_copy;
-  const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
-  if (!(options.dpi > 0.0) || !std::isfinite(options.dpi)) {
-    throw std::invalid_argument("vector: dpi must be a positive number, got " +
-                                std::to_string(options.dpi));
-  }
-  std::vector<std::uint8_t> bytes;
-  const double points_per_px = 72.0 / options.dpi;
-  const double w_pt = list.width * points_per_px, h_pt = list.height * points_per_px;
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
-      options.format == VectorFormat::Svg
-          ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, w_pt, h_pt)
-          : cairo_pdf_surface_create_for_stream(appendBytes, &bytes, w_pt, h_pt));
-  if (options.format == VectorFormat::Svg) {
-    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
-  } else {
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "kinviz");
-  }
-  drawPicture(surface.get(), list, points_per_px, false);
-  cairo_surface_finish(surface.get());
-  const cairo_status_t status = cairo_surface_status(surface.get());
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(std::string("vector: cairo fails writing the ") +
-                             vectorFormatName(options.format) + ": " +
-                             cairo_status_to_string(status));
-  }
-  return bytes;
+void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_per_px, bool raster) {
+  const auto context = pictureContext(surface, units_per_px, raster);
+  drawPicture(context.get(), list);
 }
 
-Image renderRaster(const DrawList& unfinished_or_finished) {
-  std::optional<DrawList> finished_copy;
-  const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, list.width, list.height));
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(std::string("vector: cairo cannot make a raster image: ") +
-                             cairo_status_to_string(cairo_surface_status(surface.get())));
+// The composition: its background, each panel clipped to its rectangle, the overlay.
+void drawComposition(cairo_surface_t* surface, const Composition& c, double units_per_px,
+                     bool raster) {
+  const auto context = pictureContext(surface, units_per_px, raster);
+  cairo_t* cr = context.get();
+  if (!c.transparent) {
+    setSource(cr, c.background);
+    cairo_rectangle(cr, 0, 0, c.width, c.height);
+    cairo_fill(cr);
   }
-  drawPicture(surface.get(), list, 1.0, true);
-  cairo_surface_flush(surface.get());
-  // cairo's ARGB32: one native-endian 32-bit word per pixel, alpha in the top byte, colour
-  // premultiplied -> straight-alpha RGBA bytes, as the GL path reads back (alpha 0: black).
-  Image out(list.width, list.height);
-  const unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  for (int y = 0; y < list.height; ++y) {
+  for (const CompositionPanel& p : c.panels) {
+    cairo_save(cr);
+    cairo_translate(cr, p.rect.x, p.rect.y);
+    cairo_rectangle(cr, 0, 0, p.rect.w, p.rect.h);
+    cairo_clip(cr);
+    drawPicture(cr, p.list);
+    cairo_restore(cr);
+  }
+  drawPicture(cr, c.overlay);
+}
+
+// Checks a composition's size and that its lists are finished; throws std::invalid_argument.
+void checkComposition(const Composition& c) {
+  if (c.width < 1 || c.height < 1 || c.width > kMaxImageSize || c.height > kMaxImageSize)
+    throw std::invalid_argument("vector: composition size " + std::to_string(c.width) + " x " +
+                                std::to_string(c.height) + " is out of range");
+  const auto check = [](const DrawList& l) {
+    if (!l.finished.done)
+      throw std::invalid_argument("vector: a composition's lists must be finished first");
+  };
+  for (const CompositionPanel& p : c.panels) {
+    check(p.list);
+    if (p.list.width != p.rect.w || p.list.height != p.rect.h)
+      throw std::invalid_argument("vector: a panel's list is not the size of its rectangle");
+  }
+  check(c.overlay);
+}
+
+// cairo's ARGB32: one native-endian 32-bit word per pixel, alpha in the top byte, colour
+// premultiplied -> straight-alpha RGBA bytes, as the GL path reads back (alpha 0: black).
+Image imageOf(cairo_surface_t* surface, int width, int height) {
+  cairo_surface_flush(surface);
+  Image out(width, height);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < height; ++y) {
     const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::size_t(y) * stride);
     std::uint8_t* p = out.pixel(0, y);
-    for (int x = 0; x < list.width; ++x, p += 4) {
+    for (int x = 0; x < width; ++x, p += 4) {
       const std::uint32_t argb = row[x];
       const unsigned a = argb >> 24;
       const unsigned c[3] = {(argb >> 16) & 0xFFu, (argb >> 8) & 0xFFu, argb & 0xFFu};
@@ -572,6 +583,82 @@ Image renderRaster(const DrawList& unfinished_or_finished) {
     }
   }
   return out;
+}
+
+std::unique_ptr<cairo_surface_t, SurfaceDeleter> imageSurface(int width, int height) {
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("vector: cairo cannot make a raster image: ") +
+                             cairo_status_to_string(cairo_surface_status(surface.get())));
+  }
+  return surface;
+}
+
+// A document of width x height pixels at options.dpi, drawn by `draw(surface, points_per_px)`.
+template <typename Draw>
+std::vector<std::uint8_t> document(int width, int height, const VectorOptions& options,
+                                   Draw&& draw) {
+  if (!(options.dpi > 0.0) || !std::isfinite(options.dpi)) {
+    throw std::invalid_argument("vector: dpi must be a positive number, got " +
+                                std::to_string(options.dpi));
+  }
+  std::vector<std::uint8_t> bytes;
+  const double points_per_px = 72.0 / options.dpi;
+  const double w_pt = width * points_per_px, h_pt = height * points_per_px;
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      options.format == VectorFormat::Svg
+          ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, w_pt, h_pt)
+          : cairo_pdf_surface_create_for_stream(appendBytes, &bytes, w_pt, h_pt));
+  if (options.format == VectorFormat::Svg) {
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+  } else {
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "kinviz");
+  }
+  draw(surface.get(), points_per_px);
+  cairo_surface_finish(surface.get());
+  const cairo_status_t status = cairo_surface_status(surface.get());
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("vector: cairo fails writing the ") +
+                             vectorFormatName(options.format) + ": " +
+                             cairo_status_to_string(status));
+  }
+  return bytes;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
+                                       const VectorOptions& options) {
+  std::optional<DrawList> finished_copy;
+  const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
+  return document(list.width, list.height, options, [&](cairo_surface_t* surface, double units) {
+    drawPicture(surface, list, units, false);
+  });
+}
+
+std::vector<std::uint8_t> renderVector(const Composition& composition,
+                                       const VectorOptions& options) {
+  checkComposition(composition);
+  return document(composition.width, composition.height, options,
+                  [&](cairo_surface_t* surface, double units) {
+                    drawComposition(surface, composition, units, false);
+                  });
+}
+
+Image renderRaster(const DrawList& unfinished_or_finished) {
+  std::optional<DrawList> finished_copy;
+  const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
+  const auto surface = imageSurface(list.width, list.height);
+  drawPicture(surface.get(), list, 1.0, true);
+  return imageOf(surface.get(), list.width, list.height);
+}
+
+Image renderRaster(const Composition& composition) {
+  checkComposition(composition);
+  const auto surface = imageSurface(composition.width, composition.height);
+  drawComposition(surface.get(), composition, 1.0, true);
+  return imageOf(surface.get(), composition.width, composition.height);
 }
 
 }  // namespace kinviz::render

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "render/composition.hpp"
 #include "render/draw_list.hpp"
 #include "render/image.hpp"
 
@@ -36,6 +37,13 @@ std::vector<std::uint8_t> renderVector(const DrawList& list, const VectorOptions
 /// pixel size: a transparent background has alpha 0 (colour 0), as in the GL read-back.
 /// Throws as renderVector does.
 Image renderRaster(const DrawList& list);
+
+/// The same for a composition (composition.hpp) whose lists are finished: its background, each
+/// panel's picture clipped to its rectangle, the overlay over all. Throws std::invalid_argument
+/// for an unfinished list, a panel list not of its rectangle's size or a size out of range.
+std::vector<std::uint8_t> renderVector(const Composition& composition,
+                                       const VectorOptions& options);
+Image renderRaster(const Composition& composition);
 
 /// "svg" / "pdf".
 const char* vectorFormatName(VectorFormat format);
