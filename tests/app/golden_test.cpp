@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,12 +23,14 @@
 #include "app/embedded_scenes.hpp"
 #include "app/image_compare.hpp"
 #include "app/plot_model.hpp"
+#include "app/plot_panel.hpp"
 #include "app/plot_picture.hpp"
 #include "app/png.hpp"
 #include "app/scene_source.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
+#include "render/vector_backend.hpp"
 #include "tests/app/golden.hpp"
 
 namespace kinviz {
@@ -48,6 +51,7 @@ struct GoldenCase {
   std::string load_error;  ///< set when the scene could not be loaded while listing the cases
   std::vector<std::string> plot_y;  ///< a plot (`kinviz plot --y`) instead of a picture
   std::string plot_x = "time";
+  std::vector<std::string> plot_panel;  ///< `--plot` quantities: a plot panel beside the picture
 };
 
 // Frame count of the scene's own animation, as renderJob() computes it.
@@ -122,6 +126,23 @@ std::vector<GoldenCase> goldenCases() {
   coupler.scale = 2.0f;
   coupler.theme = render::Theme::Dark;
   cases.push_back(coupler);
+  // A plot panel beside the mechanism (render/figure --plot, app/plot_panel.hpp): a render frame
+  // drawn by GL (each panel into its viewport) and a figure by the CPU raster (cairo), each with
+  // the cursor at its time.
+  GoldenCase plot_frame;
+  plot_frame.name = "two_link_frame_0067_plot";
+  plot_frame.scene = "two_link";
+  plot_frame.frame = 67;
+  plot_frame.width = 960;
+  plot_frame.height = 400;
+  plot_frame.plot_panel = {"coordinates.theta1.qd", "points.Q.velocity.x"};
+  cases.push_back(plot_frame);
+  GoldenCase plot_figure = plot_frame;
+  plot_figure.name = "slider_crank_figure_plot";
+  plot_figure.scene = "slider_crank";
+  plot_figure.figure = true;
+  plot_figure.plot_panel = {"points.B.position.x", "points.B.velocity.x"};
+  cases.push_back(plot_figure);
   return cases;
 }
 
@@ -156,13 +177,23 @@ render::Image renderCase(const GoldenCase& c) {
   options.height = int(std::lround(c.height * c.scale));
   options.scale = c.scale;
   options.theme = c.theme;
+  std::optional<PlotPanel> plot;  // as render_commands.cpp makes it for --plot
+  if (!c.plot_panel.empty()) {
+    PlotPanelRequest request;
+    request.y = c.plot_panel;
+    plot.emplace(scene, request, options.width, options.height, options.scale, options.theme,
+                 false);
+    options.width = plot->mechanismRect().w;
+    options.height = plot->mechanismRect().h;
+  }
   const render::SceneView view(scene, options);
+  double t = scene.model.start_time + double(c.frame) / scene.fps;
   render::DrawList list;
   if (c.figure) {
     std::vector<double> times = c.times;
     if (times.empty()) times = scene.figure_times;
     if (times.empty()) times = {scene.model.start_time};
-    const double t = times.back();
+    t = times.back();
     times.pop_back();
     Data now(scene.model);
     evaluate(scene.model, now, t);
@@ -185,6 +216,11 @@ render::Image renderCase(const GoldenCase& c) {
     }
   }
   render::Image image;
+  if (plot && c.figure) return render::renderRaster(plot->compose(std::move(list), t));
+  if (plot) {
+    renderer().render(plot->compose(std::move(list), t), image);
+    return image;
+  }
   renderer().render(list, image);
   return image;
 }
