@@ -319,7 +319,7 @@ TEST(GoldenFiles, EveryImageBelongsToACaseAndEveryExampleIsCovered) {
   }
   for (const EmbeddedScene& e : embeddedScenes()) {
     const auto frames = std::count_if(cases.begin(), cases.end(), [&](const GoldenCase& c) {
-      return c.scene == e.name && !c.figure && c.plot_y.empty();
+      return c.scene == e.name && !c.figure && c.plot_y.empty() && c.plot_panel.empty();
     });
     EXPECT_EQ(frames, 2) << e.name;
   }
