@@ -7,61 +7,93 @@ namespace kinviz {
 
 namespace {
 
-// R * (rotation by q about a unit axis). About a coordinate axis only two columns of R change
-// (R Rz(q) = [c r0 + s r1, c r1 - s r0, r2]); other axes use Rodrigues.
-Eigen::Matrix3d rotateAbout(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double q) {
+// R <- R * (rotation by q about a unit axis), in place. About a coordinate axis only two
+// columns of R change (R Rz(q) = [c r0 + s r1, c r1 - s r0, r2]); other axes use Rodrigues.
+void rotateAbout(Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double q) {
   const double c = std::cos(q), s = std::sin(q);
-  Eigen::Matrix3d out;
+  const auto turn = [&](int i, int j) {
+    const Eigen::Vector3d ri = R.col(i), rj = R.col(j);
+    R.col(i) = c * ri + s * rj;
+    R.col(j) = c * rj - s * ri;
+  };
   if (axis == Eigen::Vector3d::UnitZ()) {
-    out << c * R.col(0) + s * R.col(1), c * R.col(1) - s * R.col(0), R.col(2);
+    turn(0, 1);
   } else if (axis == Eigen::Vector3d::UnitX()) {
-    out << R.col(0), c * R.col(1) + s * R.col(2), c * R.col(2) - s * R.col(1);
+    turn(1, 2);
   } else if (axis == Eigen::Vector3d::UnitY()) {
-    out << c * R.col(0) - s * R.col(2), R.col(1), c * R.col(2) + s * R.col(0);
+    turn(2, 0);
   } else {
-    out = R * Eigen::AngleAxisd(q, axis).toRotationMatrix();
+    R = R * Eigen::AngleAxisd(q, axis).toRotationMatrix();
   }
-  return out;
+}
+
+// R * axis, a column of R for a coordinate axis.
+Eigen::Vector3d rotate(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis) {
+  if (axis == Eigen::Vector3d::UnitZ()) return R.col(2);
+  if (axis == Eigen::Vector3d::UnitX()) return R.col(0);
+  if (axis == Eigen::Vector3d::UnitY()) return R.col(1);
+  return R * axis;
+}
+
+bool isIdentity(const Eigen::Matrix3d& R) {
+  return R(0, 0) == 1.0 && R(1, 1) == 1.0 && R(2, 2) == 1.0 && R(0, 1) == 0.0 && R(0, 2) == 0.0 &&
+         R(1, 0) == 0.0 && R(1, 2) == 0.0 && R(2, 0) == 0.0 && R(2, 1) == 0.0;
 }
 
 }  // namespace
 
+// Each node in two parts, written straight into its state: the placement on the parent
+// (skipped when it is the identity or zero, as on most joint nodes), then the joint. Revolute
+// joints turn N about its own origin, so they change only R_IN, omega and alpha.
 void forwardKinematics(const Model& model, Data& data) {
   static const NodeState kInertial{};
   for (std::size_t i = 0; i < model.nodes.size(); ++i) {
     const Node& n = model.nodes[i];
     const NodeState& p = n.parent >= 0 ? data.nodes[n.parent] : kInertial;
     NodeState& s = data.nodes[i];
-    // Placement on the parent, R_IN0 = R_IP R_PN0 and I_r = R_IP P_r_PN0 (from the parent's
-    // origin to the node's); joint nodes have the identity / zero placement, which costs nothing.
-    const Eigen::Matrix3d R_IN0 = n.R_placement == Eigen::Matrix3d::Identity()
-                                      ? p.R_IN
-                                      : Eigen::Matrix3d(p.R_IN * n.R_placement);
-    Eigen::Vector3d I_r = n.r_placement.isZero(0.0) ? Eigen::Vector3d::Zero()
-                                                    : Eigen::Vector3d(p.R_IN * n.r_placement);
-    const Jet q = n.coordinate >= 0 ? data.q[n.coordinate] : Jet{};
+    // R_IN0 = R_IP R_PN0.
+    if (isIdentity(n.R_placement)) {
+      s.R_IN = p.R_IN;
+    } else {
+      s.R_IN.noalias() = p.R_IN * n.R_placement;
+    }
     s.I_omega_IN = p.I_omega_IN;
     s.I_alpha_IN = p.I_alpha_IN;
-    Eigen::Vector3d I_v_rel = Eigen::Vector3d::Zero(), I_a_rel = Eigen::Vector3d::Zero();
-    if (n.joint == AxisJoint::Revolute) {
-      s.R_IN = rotateAbout(R_IN0, n.axis, q.v);
-      const Eigen::Vector3d I_axis = R_IN0 * n.axis;
-      s.I_omega_IN += I_axis * q.d;
-      s.I_alpha_IN += I_axis * q.dd + p.I_omega_IN.cross(I_axis * q.d);
-    } else if (n.joint == AxisJoint::Prismatic) {
-      s.R_IN = R_IN0;
-      const Eigen::Vector3d I_axis = R_IN0 * n.axis;
-      I_r += I_axis * q.v;
-      I_v_rel = I_axis * q.d;  // velocity relative to the parent frame, in I
-      I_a_rel = I_axis * q.dd;
-    } else {
-      s.R_IN = R_IN0;
+    const bool offset =
+        !(n.r_placement.x() == 0.0 && n.r_placement.y() == 0.0 && n.r_placement.z() == 0.0);
+    const Jet q = n.coordinate >= 0 ? data.q[n.coordinate] : Jet{};
+    if (n.joint == AxisJoint::Prismatic) {
+      // I_r = R_IP P_r_PN0 + R_IN0 axis q from the parent's origin to the node's; the slide
+      // adds its relative velocity and acceleration and the Coriolis term 2 omega x v_rel.
+      const Eigen::Vector3d I_axis = rotate(s.R_IN, n.axis);
+      Eigen::Vector3d I_r = I_axis * q.v;
+      if (offset) I_r.noalias() += p.R_IN * n.r_placement;
+      const Eigen::Vector3d I_v_rel = I_axis * q.d;
+      const Eigen::Vector3d wxr = p.I_omega_IN.cross(I_r);
+      s.I_r_ON = p.I_r_ON + I_r;
+      s.I_v_N = p.I_v_N + wxr + I_v_rel;
+      s.I_a_N = p.I_a_N + p.I_alpha_IN.cross(I_r) + p.I_omega_IN.cross(wxr) +
+                2.0 * p.I_omega_IN.cross(I_v_rel) + I_axis * q.dd;
+      continue;
     }
-    const Eigen::Vector3d wxr = p.I_omega_IN.cross(I_r);
-    s.I_r_ON = p.I_r_ON + I_r;
-    s.I_v_N = p.I_v_N + wxr + I_v_rel;
-    s.I_a_N = p.I_a_N + p.I_alpha_IN.cross(I_r) + p.I_omega_IN.cross(wxr) +
-              2.0 * p.I_omega_IN.cross(I_v_rel) + I_a_rel;
+    if (offset) {
+      const Eigen::Vector3d I_r = p.R_IN * n.r_placement;
+      const Eigen::Vector3d wxr = p.I_omega_IN.cross(I_r);
+      s.I_r_ON = p.I_r_ON + I_r;
+      s.I_v_N = p.I_v_N + wxr;
+      s.I_a_N = p.I_a_N + p.I_alpha_IN.cross(I_r) + p.I_omega_IN.cross(wxr);
+    } else {
+      s.I_r_ON = p.I_r_ON;
+      s.I_v_N = p.I_v_N;
+      s.I_a_N = p.I_a_N;
+    }
+    if (n.joint == AxisJoint::Revolute) {
+      const Eigen::Vector3d I_axis = rotate(s.R_IN, n.axis);
+      rotateAbout(s.R_IN, n.axis, q.v);
+      const Eigen::Vector3d w_rel = I_axis * q.d;
+      s.I_omega_IN += w_rel;
+      s.I_alpha_IN += I_axis * q.dd + p.I_omega_IN.cross(w_rel);
+    }
   }
 }
 
