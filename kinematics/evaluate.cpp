@@ -1,5 +1,7 @@
 #include "kinematics/evaluate.hpp"
 
+#include "kinematics/simulation.hpp"
+
 namespace kinviz {
 
 Data::Data(const Model& model)
@@ -7,7 +9,8 @@ Data::Data(const Model& model)
 
 void evaluate(const Model& model, Data& data, double t) {
   data.time = t;
-  if (!model.loops.empty()) {
+  // Simulated scenes with loops: the dynamics move the solved coordinates too (loop_dynamics).
+  if (!model.loops.empty() && !hasSimulation(model)) {
     closeLoops(model, data, t);  // leaves every coordinate at time t
   } else {
     evaluateCoordinates(model, data, t);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "kinematics/evaluate.hpp"
+#include "kinematics/loop_closure.hpp"
 #include "kinematics/shape_inertia.hpp"
 #include "kinematics/spatial_inertia.hpp"
 
@@ -62,18 +63,18 @@ void checkSimulation(const SceneDescription& d, Scene& scene,
   if (!m.hasInertia())
     fail(d, coordinate_at[first],
          what + "nothing in the scene has mass (give frames an inertia or bodies a mass)");
-  if (!m.loops.empty())
-    fail(d, coordinate_at[first], what + "the scene has loops (not simulated yet)");
   for (const Coordinate& c : m.coordinates)
-    if (c.kind == MotionKind::Linked || c.kind == MotionKind::Solved)
+    if (c.kind == MotionKind::Linked)
       fail(d, coordinate_at[first],
-           what + "'" + c.name + "' is linked or solved; simulated scenes have only scripted " +
-               "and simulated coordinates");
+           what + "'" + c.name + "' is linked; simulated scenes have only scripted, " +
+               "simulated and (with loops) solved coordinates");
   try {
     Data data(m);
     evaluate(m, data, m.start_time);
   } catch (const std::domain_error& e) {
     fail(d, coordinate_at[first], e.what());
+  } catch (const LoopError& e) {
+    fail(d, d.loops_at, e.what());
   }
 }
 

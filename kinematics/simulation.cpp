@@ -3,12 +3,14 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "kinematics/aba.hpp"
 #include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
+#include "kinematics/loop_dynamics.hpp"
 #include "kinematics/rnea.hpp"
 #include "kinematics/scene.hpp"
 
@@ -19,11 +21,15 @@ namespace {
 // The equations of motion of the simulated coordinates at one time.
 class Dynamics {
  public:
+  // With loops, the Solved coordinates move with the dynamics too (under the constraints).
   explicit Dynamics(const Model& model) : m_(model), data_(model) {
-    for (std::size_t i = 0; i < model.coordinates.size(); ++i)
-      if (model.coordinates[i].kind == MotionKind::Simulated) free_.push_back(int(i));
+    for (std::size_t i = 0; i < model.coordinates.size(); ++i) {
+      const MotionKind kind = model.coordinates[i].kind;
+      if (kind == MotionKind::Simulated || kind == MotionKind::Solved) free_.push_back(int(i));
+    }
     const auto n = Eigen::Index(model.coordinates.size());
     q_ = qd_ = qdd_ = tau_ = Eigen::VectorXd::Zero(n);
+    if (!model.loops.empty()) loops_.emplace(model, free_);
   }
 
   Eigen::Index size() const { return Eigen::Index(free_.size()); }
@@ -50,6 +56,7 @@ class Dynamics {
       qdd_(k) = 0.0;
       tau_(k) = (c.force ? c.force->evaluate(s).v : 0.0) - c.damping * qds(f);
     }
+    if (loops_) return constrained();
     Eigen::VectorXd out(size());
     if (size() == Eigen::Index(m_.coordinates.size())) {
       const Eigen::VectorXd& qdd = aba(m_, data_, q_, qd_, tau_);
@@ -66,8 +73,50 @@ class Dynamics {
     return Mss.ldlt().solve(rhs);
   }
 
-  // One step of h (negative: backwards) from time s.
+  // The start state (q, qd) of the simulated coordinates from their initial values and rates;
+  // with loops, the solved coordinates assembled and moving with them.
+  void initialState(Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+    for (Eigen::Index f = 0; f < size(); ++f) {
+      const Coordinate& c = m_.coordinates[free_[f]];
+      q(f) = c.value;
+      qd(f) = c.kind == MotionKind::Simulated ? c.rate : 0.0;
+    }
+    if (!loops_) return;
+    accelerations(m_.start_time, q, qd);  // the prescribed coordinates at the start
+    loops_->assemble(m_.start_time, q_, qd_);
+    for (Eigen::Index f = 0; f < size(); ++f) {
+      q(f) = q_(free_[f]);
+      qd(f) = qd_(free_[f]);
+    }
+  }
+
+  // One step of h (negative: backwards) from time s, then back onto the loop constraints.
   void step(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+    integrate(s, h, q, qd);
+    if (!loops_) return;
+    accelerations(s + h, q, qd);  // q_, qd_ at the new state
+    loops_->project(s + h, q_, qd_);
+    for (Eigen::Index f = 0; f < size(); ++f) {
+      q(f) = q_(free_[f]);
+      qd(f) = qd_(free_[f]);
+    }
+  }
+
+ private:
+  // KKT accelerations at the state in q_, qd_ (qdd_ of the dynamic coordinates zero).
+  Eigen::VectorXd constrained() {
+    const Eigen::VectorXd& bias = rnea(m_, data_, q_, qd_, qdd_);
+    Eigen::VectorXd rhs(size());
+    for (Eigen::Index f = 0; f < size(); ++f) rhs(f) = tau_(free_[f]) - bias(free_[f]);
+    const Eigen::MatrixXd& M = crba(m_, data_, q_);
+    Eigen::MatrixXd Mff(size(), size());
+    for (Eigen::Index a = 0; a < size(); ++a)
+      for (Eigen::Index b = 0; b < size(); ++b) Mff(a, b) = M(free_[a], free_[b]);
+    loops_->evaluate(q_, qd_, qdd_);
+    return loops_->accelerations(Mff, rhs);
+  }
+
+  void integrate(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
     if (m_.integrator == Integrator::SemiImplicitEuler) {
       qd += h * accelerations(s, q, qd);
       q += h * qd;
@@ -84,11 +133,11 @@ class Dynamics {
     qd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
   }
 
- private:
   const Model& m_;
   DynamicsData data_;
   std::vector<int> free_;
   Eigen::VectorXd q_, qd_, qdd_, tau_;
+  std::optional<LoopDynamics> loops_;
 };
 
 }  // namespace
@@ -115,16 +164,14 @@ void simulateCoordinates(const Model& model, Data& data, double t) {
   const long dir = target >= 0 ? 1 : -1;
   const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
   Eigen::VectorXd q(dyn.size()), qd(dyn.size());
-  for (Eigen::Index f = 0; f < dyn.size(); ++f) {
-    q(f) = model.coordinates[dyn.simulated()[f]].value;
-    qd(f) = model.coordinates[dyn.simulated()[f]].rate;
-  }
   long k = 0;
   Data::SimulationCache& cache = data.simulation;
   if (cache.step >= 0 && dir > 0 && cache.step <= goal && cache.q.size() == dyn.size()) {
     k = cache.step;
     q = cache.q;
     qd = cache.qd;
+  } else {
+    dyn.initialState(q, qd);
   }
   while (k != goal) {
     dyn.step(t0 + double(k) * h, double(dir) * h, q, qd);

@@ -1,0 +1,64 @@
+#pragma once
+// Forward dynamics of closed loops: the loop-closure constraints phi(q) = 0 (two points that
+// coincide, in the chosen components of I) taken into the equations of motion with Lagrange
+// multipliers. With f the dynamic coordinates (simulated and solved) and p the prescribed ones,
+//
+//   [ M_ff  J_f^T ] [ qdd_f  ]   [ tau_f - h_f ]
+//   [ J_f   0     ] [ lambda ] = [ -gamma      ]
+//
+// J_f = d phi / d q_f (the point Jacobians of the loop ends), h_f the bias forces with the
+// prescribed accelerations, and gamma = d^2 phi / dt^2 at qdd_f = 0, the exact velocity-product
+// term Jdot qd (plus J_p qdd_p), from the loop ends' accelerations in closed form: no finite
+// differences. -J_f^T lambda is the joint force the loop exerts.
+//
+// The integrator's truncation error lets phi and phidot drift; after every step the state is
+// projected back onto the constraint manifold (Newton's method on phi = 0 with the minimum-norm
+// correction of q_f, then the minimum-norm correction of qd_f that makes phidot = 0), so the
+// constraint residual stays at the solver tolerance however long the run.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kinematics/data.hpp"
+#include "kinematics/model.hpp"
+
+namespace kinviz {
+
+/// The loop constraints of a model as functions of the dynamic coordinates.
+class LoopDynamics {
+ public:
+  /// `dynamic`: indices into model.coordinates of the coordinates the dynamics move.
+  LoopDynamics(const Model& model, std::vector<int> dynamic);
+
+  /// Residual tolerance of the projection, |phi| and |phidot| (m, m/s).
+  static constexpr double kTolerance = 1e-12;
+
+  /// Evaluates the loops at the full state (q, qd, qdd of every coordinate; qdd of the dynamic
+  /// ones should be zero for gamma): fills phi, phidot, gamma and J.
+  void evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
+
+  /// Solves the KKT system for qdd_f and lambda from M_ff, rhs = tau_f - h_f and the last
+  /// evaluate() (gamma, J). Throws std::domain_error when the system is singular.
+  Eigen::VectorXd accelerations(const Eigen::MatrixXd& M_ff, const Eigen::VectorXd& rhs);
+
+  /// Projects the dynamic coordinates (q_f, qd_f) of the full vectors onto phi = 0, phidot = 0
+  /// (Newton's method, minimum-norm steps). Throws LoopError when it cannot.
+  void project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+
+  /// Assembles the mechanism at the start: the Solved coordinates close the loops with the
+  /// others fixed (Newton's method from their initial guesses), and their rates make phidot = 0.
+  void assemble(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+
+  Eigen::VectorXd phi;     ///< position residual (m)
+  Eigen::VectorXd phidot;  ///< velocity residual (m/s)
+  Eigen::VectorXd gamma;   ///< acceleration residual at the given qdd (m/s^2)
+  Eigen::MatrixXd J;       ///< d phi / d q_f (equations x dynamic coordinates)
+  Eigen::VectorXd lambda;  ///< multipliers of the last accelerations() call
+
+ private:
+  const Model& model_;
+  std::vector<int> dynamic_;
+  Data data_;
+};
+
+}  // namespace kinviz

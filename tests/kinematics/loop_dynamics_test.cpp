@@ -1,0 +1,198 @@
+// Closed loops under forward dynamics (the KKT system with projection onto the constraints):
+// the loop stays closed over long runs, the energy of unforced, undamped loops is conserved,
+// the four-bar's accelerations agree with its reduced one-degree-of-freedom Lagrange equation
+// computed from the closed-form position analysis, and the slider-crank (a prismatic joint in
+// the loop) behaves the same.
+#include "kinematics/loop_dynamics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "kinematics/crba.hpp"
+#include "kinematics/dynamics_data.hpp"
+#include "kinematics/energy.hpp"
+#include "kinematics/evaluate.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "kinematics/rnea.hpp"
+#include "kinematics/scene.hpp"
+
+namespace kinviz {
+namespace {
+
+Scene load(const std::string& name) {
+  return loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/" + name + ".yaml");
+}
+
+// The slider-crank of slider_crank.yaml with mass, its crank released from rest.
+const char* kSliderCrank = R"yaml(
+parameters: {r: 0.3, l: 1.0}
+time: {start: 0, end: 20}
+simulation: {integrator: rk4, step: 0.001}
+frames:
+  - name: crank
+    joint: {type: revolute, axis: z, coordinate: theta, motion: {simulate: 1.0, rate: 2.0}}
+  - name: rod
+    parent: crank
+    position: [r, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: phi, motion: {solve: -0.3}}
+  - name: slider
+    joint: {type: prismatic, axis: x, coordinate: s, motion: {solve: 1.2}}
+loops:
+  - name: rod_slider
+    a: {frame: rod, position: [l, 0, 0]}
+    b: {frame: slider}
+bodies:
+  - {frame: crank, shape: link, to: [r, 0, 0], width: 0.07, mass: 0.8}
+  - {frame: rod, shape: link, to: [l, 0, 0], width: 0.05, mass: 1.2}
+  - {frame: slider, shape: box, size: [0.28, 0.16, 0.08], mass: 2.0}
+show: {planar: true}
+)yaml";
+
+// Largest loop residual (position and velocity) and relative energy change over a run.
+struct LoopRun {
+  double phi = 0.0, phidot = 0.0, energy = 0.0;
+};
+
+LoopRun run(const Model& m, double end, double every) {
+  Data data(m);
+  evaluate(m, data, m.start_time);
+  const double E0 = mechanicalEnergy(m, data).total();
+  LoopRun out;
+  for (double t = m.start_time; t <= end + 1e-9; t += every) {
+    evaluate(m, data, t);
+    for (const LoopConstraint& loop : m.loops) {
+      const PointState a = pointState(m, data, loop.frame_a, loop.a);
+      const PointState b = pointState(m, data, loop.frame_b, loop.b);
+      for (const int c : loop.components) {
+        out.phi = std::max(out.phi, std::abs(a.I_r_OP(c) - b.I_r_OP(c)));
+        out.phidot = std::max(out.phidot, std::abs(a.I_v_P(c) - b.I_v_P(c)));
+      }
+    }
+    out.energy =
+        std::max(out.energy, std::abs(mechanicalEnergy(m, data).total() - E0) / std::abs(E0));
+  }
+  return out;
+}
+
+TEST(LoopDynamics, FourBarStaysClosedAndConservesEnergyOverALongRun) {
+  const Scene s = load("four_bar_dynamics");
+  const LoopRun r = run(s.model, 60.0, 0.1);
+  EXPECT_LT(r.phi, 2 * LoopDynamics::kTolerance);
+  EXPECT_LT(r.phidot, 2 * LoopDynamics::kTolerance);
+  EXPECT_LT(r.energy, 5e-9);  // measured: 5e-10 over 60 s (docs/dynamics.md)
+  std::printf("four_bar_dynamics over 60 s: |phi| %.1e m, |phidot| %.1e m/s, |dE/E| %.1e\n", r.phi,
+              r.phidot, r.energy);
+}
+
+TEST(LoopDynamics, SliderCrankStaysClosedAndConservesEnergy) {
+  const Scene s = parseScene(kSliderCrank, "slider_crank_dynamics");
+  const LoopRun r = run(s.model, 20.0, 0.1);
+  EXPECT_LT(r.phi, 2 * LoopDynamics::kTolerance);
+  EXPECT_LT(r.phidot, 2 * LoopDynamics::kTolerance);
+  EXPECT_LT(r.energy, 2e-8);  // measured: 5e-9 over 20 s
+  std::printf("slider-crank over 20 s: |phi| %.1e m, |phidot| %.1e m/s, |dE/E| %.1e\n", r.phi,
+              r.phidot, r.energy);
+}
+
+// The four-bar as one degree of freedom theta2, the other angles from the closed-form
+// position analysis (C where the circles about B and D meet, on the branch of the assembly):
+// with G = dq/dtheta2 (finite differences, oracle only), the reduced mass m = G^T M G and the
+// generalized gravity force Q = -G^T g(q), Lagrange's equation is
+//   m theta2'' + 1/2 m'(theta2) theta2'^2 = Q.
+struct ReducedFourBar {
+  double a = 0.4, b = 1.0, c = 0.8, d = 1.0;
+  double branch = 1.0;  // which of the two intersections
+
+  // q = (theta2, theta3 relative to the crank, theta4) at theta2.
+  Eigen::Vector3d q(double th2) const {
+    const Eigen::Vector2d B(a * std::cos(th2), a * std::sin(th2)), D(d, 0.0);
+    const Eigen::Vector2d BD = D - B;
+    const double L = BD.norm();
+    const double x = (b * b - c * c + L * L) / (2 * L), h = std::sqrt(b * b - x * x);
+    const Eigen::Vector2d e = BD / L, n(-e.y(), e.x());
+    const Eigen::Vector2d C = B + x * e + branch * h * n;
+    const double phi3 = std::atan2(C.y() - B.y(), C.x() - B.x());
+    const double phi4 = std::atan2(C.y() - D.y(), C.x() - D.x());
+    return {th2, std::remainder(phi3 - th2, 2 * M_PI), phi4};
+  }
+  Eigen::Vector3d G(double th2) const {
+    const double e = 1e-3;
+    return (q(th2 - 2 * e) - 8 * q(th2 - e) + 8 * q(th2 + e) - q(th2 + 2 * e)) / (12 * e);
+  }
+};
+
+TEST(LoopDynamics, FourBarAgreesWithItsReducedLagrangeEquation) {
+  const Scene s = load("four_bar_dynamics");
+  const Model& m = s.model;
+  ASSERT_EQ(m.coordinates.size(), 3u);
+  ReducedFourBar red;
+  Data data(m);
+  evaluate(m, data, 0.0);
+  // The branch of the example's assembly.
+  if (std::abs(std::remainder(red.q(data.q[0].v)(2) - data.q[2].v, 2 * M_PI)) > 1e-6)
+    red.branch = -1.0;
+  DynamicsData dd(m);
+  const auto reducedMass = [&](double th2) {
+    const Eigen::Vector3d G = red.G(th2);
+    return G.dot(crba(m, dd, red.q(th2)) * G);
+  };
+  double worst = 0.0;
+  for (double t = 0.0; t <= 8.0; t += 0.37) {
+    evaluate(m, data, t);
+    const double th2 = data.q[0].v, w = data.q[0].d;
+    const Eigen::Vector3d q(data.q[0].v, data.q[1].v, data.q[2].v);
+    for (int i = 0; i < 3; ++i)
+      ASSERT_LT(std::abs(std::remainder(red.q(th2)(i) - q(i), 2 * M_PI)), 1e-9) << "t = " << t;
+    const Eigen::Vector3d G = red.G(th2);
+    // The dependent rates follow from theta2's.
+    EXPECT_NEAR(data.q[1].d, G(1) * w, 1e-6 * (1 + std::abs(w)));
+    EXPECT_NEAR(data.q[2].d, G(2) * w, 1e-6 * (1 + std::abs(w)));
+    const double e = 1e-3;  // five-point differences: error ~ e^4
+    const double mass = reducedMass(th2);
+    const double dmass = (reducedMass(th2 - 2 * e) - 8 * reducedMass(th2 - e) +
+                          8 * reducedMass(th2 + e) - reducedMass(th2 + 2 * e)) /
+                         (12 * e);
+    const double Q = -G.dot(gravityForces(m, dd, q));
+    const double acc = (Q - 0.5 * dmass * w * w) / mass;
+    worst = std::max(worst, std::abs(data.q[0].dd - acc) / (1 + std::abs(acc)));
+  }
+  EXPECT_LT(worst, 1e-7);  // the finite differences' error
+  std::printf("four-bar against its reduced equation: %.1e relative\n", worst);
+}
+
+TEST(LoopDynamics, StateAtTDoesNotDependOnEarlierEvaluations) {
+  const Scene s = load("four_bar_dynamics");
+  Data in_order(s.model), fresh(s.model);
+  for (int f = 0; f <= 90; ++f) evaluate(s.model, in_order, f / 30.0);
+  evaluate(s.model, fresh, 3.0);
+  for (std::size_t i = 0; i < fresh.q.size(); ++i) {
+    EXPECT_EQ(fresh.q[i].v, in_order.q[i].v);
+    EXPECT_EQ(fresh.q[i].d, in_order.q[i].d);
+    EXPECT_EQ(fresh.q[i].dd, in_order.q[i].dd);
+  }
+}
+
+// The accelerations of the KKT system keep the loop ends together to second order.
+TEST(LoopDynamics, AccelerationsSatisfyTheConstraintExactly) {
+  const Scene s = load("four_bar_dynamics");
+  const Model& m = s.model;
+  Data data(m);
+  evaluate(m, data, 1.3);
+  // The acceleration residual of the loop ends is zero with the accelerations of the KKT system.
+  for (const LoopConstraint& loop : m.loops) {
+    const PointState a = pointState(m, data, loop.frame_a, loop.a);
+    const PointState b = pointState(m, data, loop.frame_b, loop.b);
+    for (const int c : loop.components) EXPECT_NEAR(a.I_a_P(c), b.I_a_P(c), 1e-10);
+  }
+}
+
+TEST(LoopDynamics, AssemblyErrorsAreSceneErrors) {
+  std::string text = kSliderCrank;
+  text.replace(text.find("l: 1.0}"), 7, "l: 0.1}");  // the rod cannot reach the slider's line
+  EXPECT_THROW(parseScene(text, "slider_crank_dynamics"), SceneError);
+}
+
+}  // namespace
+}  // namespace kinviz
