@@ -21,8 +21,8 @@ void flush(std::string& buffer, std::FILE* out) {
 }  // namespace
 
 void writeEvalTable(const Scene& scene, int in, bool in_given, const std::vector<double>& times,
-                    TableFormat format, std::FILE* out) {
-  QuantitySet quantities(scene, in, in_given);
+                    TableFormat format, std::FILE* out, JacobianTarget jacobian) {
+  QuantitySet quantities(scene, in, in_given, jacobian);
   std::vector<double> values;
   std::string buffer;
   constexpr std::size_t kChunk = 1 << 20;

@@ -7,15 +7,16 @@
 #include <cstdio>
 #include <vector>
 
+#include "app/eval_extras.hpp"
 #include "kinematics/scene.hpp"
 
 namespace kinviz {
 
 enum class TableFormat { JsonLines, Csv };
 
-/// Writes the table to `out` in chunks as it goes. in / in_given as for QuantitySet. Throws
-/// what evaluation throws and std::runtime_error when writing fails.
+/// Writes the table to `out` in chunks as it goes. in / in_given / jacobian as for QuantitySet.
+/// Throws what evaluation throws and std::runtime_error when writing fails.
 void writeEvalTable(const Scene& scene, int in, bool in_given, const std::vector<double>& times,
-                    TableFormat format, std::FILE* out);
+                    TableFormat format, std::FILE* out, JacobianTarget jacobian = {});
 
 }  // namespace kinviz

@@ -30,7 +30,7 @@ constexpr const char* kXyz[3] = {"x", "y", "z"};
 // The builder sink records the tree and the columns; the filling sink only stores values.
 template <typename Sink>
 void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, bool in_given,
-          double t, Sink& sink) {
+          double t, const EvalExtras& extras, Sink& sink) {
   const Model& m = scene.model;
   const NodeState F = frameState(m, data, in);
   const Eigen::Matrix3d R_FI = F.R_IN.transpose();
@@ -111,6 +111,7 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
     sink.end();
   }
   sink.end();
+  walkEvalExtras(scene, data, extras, in, pos, R_FI, sink);
   if (dyn) {
     // Joint forces: N m about a revolute axis, N along a prismatic one.
     const auto perCoordinate = [&](std::string_view key, const Eigen::VectorXd& x) {
@@ -368,14 +369,18 @@ std::string jsonNumber(double v) {
   return s;
 }
 
-QuantitySet::QuantitySet(const Scene& scene, int in_frame, bool in_given)
-    : scene_(scene), in_(in_frame), in_given_(in_given), data_(scene.model) {
+QuantitySet::QuantitySet(const Scene& scene, int in_frame, bool in_given, JacobianTarget jacobian)
+    : scene_(scene),
+      in_(in_frame),
+      in_given_(in_given),
+      data_(scene.model),
+      extras_(scene, jacobian) {
   if (hasEvalDynamics(scene.model)) dynamics_.emplace(scene.model);
   // The structure does not depend on the state: walk the (zero) initial state once.
   BuildSink b;
   const std::optional<DynamicsAtT> dyn =
       dynamics_ ? dynamicsAt(scene.model, data_, *dynamics_) : std::nullopt;
-  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, scene.model.start_time, b);
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, scene.model.start_time, extras_, b);
   root_ = std::move(b.root);
   columns_ = std::move(b.columns);
   slot_count_ = b.slots;
@@ -400,7 +405,7 @@ void QuantitySet::evaluate(double t, std::vector<double>& values) {
   FillSink f{values.data(), values.data()};
   const std::optional<DynamicsAtT> dyn =
       dynamics_ ? dynamicsAt(scene_.model, data_, *dynamics_) : std::nullopt;
-  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, t, f);
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, t, extras_, f);
 }
 
 void QuantitySet::appendJson(std::string& out, const std::vector<double>& values,

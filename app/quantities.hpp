@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/eval_extras.hpp"
 #include "kinematics/data.hpp"
 #include "kinematics/dynamics_data.hpp"
 #include "kinematics/scene.hpp"
@@ -60,7 +61,9 @@ class QuantitySet {
  public:
   /// in_frame: index of the frame every vector is expressed in; in_given: whether it was asked
   /// for (otherwise each named vector keeps its own frame, as eval does).
-  QuantitySet(const Scene& scene, int in_frame = 0, bool in_given = false);
+  /// jacobian: the point or frame of `eval --jacobian` (eval_extras.hpp), if any.
+  QuantitySet(const Scene& scene, int in_frame = 0, bool in_given = false,
+              JacobianTarget jacobian = {});
 
   const QuantityNode& root() const { return root_; }
   const std::vector<QuantityColumn>& columns() const { return columns_; }
@@ -88,6 +91,7 @@ class QuantitySet {
   int in_;
   bool in_given_;
   Data data_;
+  EvalExtras extras_;
   std::optional<DynamicsData> dynamics_;  ///< scratch of the dynamics block, when the scene has one
   QuantityNode root_;
   std::vector<QuantityColumn> columns_;

@@ -10,6 +10,7 @@
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
 #include "app/eval_dynamics.hpp"
+#include "app/eval_extras.hpp"
 #include "app/eval_table.hpp"
 #include "app/quantities.hpp"
 #include "app/scene_source.hpp"
@@ -122,7 +123,7 @@ int runCheck(const std::vector<std::string>& words) {
 int runEval(const std::vector<std::string>& words) {
   Args args(
       "kinviz eval SCENE [--time T | --times A:B:STEP|T1,T2,...] [--in FRAME] [--json | --csv] "
-      "[--set NAME=VALUE ...]");
+      "[--jacobian POINT|FRAME] [--set NAME=VALUE ...]");
   args.option("time", "time in seconds (default: the scene's start time)")
       .option("times",
               "a table of instants: A:B:STEP (A, A+STEP, ... up to B) or T1,T2,...; with --json "
@@ -130,6 +131,9 @@ int runEval(const std::vector<std::string>& words) {
       .option("in", "express every vector in this frame (default I)")
       .flag("json", "print JSON (schema in docs/eval-json.md)")
       .flag("csv", "print CSV: a header of quantity names (docs/plot.md), one row per instant")
+      .option("jacobian",
+              "also print the Jacobian of this point's velocity or frame's twist with respect to "
+              "the independent coordinates' rates")
       .option("set", "override a parameter or a coordinate's motion", true);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -137,7 +141,8 @@ int runEval(const std::vector<std::string>& words) {
       std::cout << args.help()
                 << "Prints the state at time T: every frame's pose, angular velocity and\n"
                    "acceleration, every point's position, velocity and acceleration, every\n"
-                   "vector, and the ICR of every frame in planar motion.\n";
+                   "vector, the ICR of every frame in planar motion, the relative instant\n"
+                   "centres the scene lists and the singularity flags (docs/eval-json.md).\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("eval needs exactly one SCENE");
@@ -158,15 +163,17 @@ int runEval(const std::vector<std::string>& words) {
       in = m.frameIndex(*f);
       if (in < 0) throw UsageError("--in '" + *f + "' is not a frame of the scene");
     }
+    const JacobianTarget jacobian =
+        args.get("jacobian") ? jacobianTarget(m, *args.get("jacobian")) : JacobianTarget{};
     if (times || args.has("csv")) {
       if (!times) times = std::vector<double>{args.number("time").value_or(m.start_time)};
       writeEvalTable(scene, in, args.has("in"), *times,
-                     args.has("csv") ? TableFormat::Csv : TableFormat::JsonLines, stdout);
+                     args.has("csv") ? TableFormat::Csv : TableFormat::JsonLines, stdout, jacobian);
       return 0;
     }
     const double t = args.number("time").value_or(m.start_time);
     if (args.has("json")) {
-      QuantitySet quantities(scene, in, args.has("in"));
+      QuantitySet quantities(scene, in, args.has("in"), jacobian);
       std::vector<double> values;
       quantities.evaluate(t, values);
       std::string out;
@@ -239,6 +246,7 @@ int runEval(const std::vector<std::string>& words) {
                       m.frames[frame].name.c_str());
         os << buf << textVec(frameState(m, data, frame).R_IN.transpose() * I_r) << "\n";
       }
+      appendEvalExtrasText(os, scene, data, EvalExtras(scene, jacobian), in);
       if (const auto dyn = dynamicsAt(m, data)) {
         os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
         for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
