@@ -1,4 +1,5 @@
 #include "app/atomic_file.hpp"
+#include "app/short_path.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -50,12 +51,19 @@ const char* kindOf(mode_t mode) {
 void checkReplaceable(const std::filesystem::path& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return;
-  throw IoError(path.string() + ": is " + kindOf(st.st_mode) +
+  throw IoError(shortPath(path.string()) + ": is " + kindOf(st.st_mode) +
                 ", not a regular file: not replaced");
 }
 
+bool isStandardOutput(const std::filesystem::path& path) {
+  struct stat file {};
+  struct stat out {};
+  if (::fstat(STDOUT_FILENO, &out) != 0 || ::stat(path.c_str(), &file) != 0) return false;
+  return file.st_dev == out.st_dev && file.st_ino == out.st_ino;
+}
+
 std::string ioErrorMessage(const std::filesystem::path& path, const std::string& what, int err) {
-  return path.string() + ": " + what + ": " + std::strerror(err);
+  return shortPath(path.string()) + ": " + what + ": " + std::strerror(err);
 }
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
@@ -68,6 +76,12 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
 }
 
 AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+  if (isStandardOutput(path_)) {  // in place, at stdout's own offset (a pipe, `>` or `>>`)
+    std::fflush(stdout);
+    fd_ = ::dup(STDOUT_FILENO);
+    if (fd_ < 0) throw IoError(ioErrorMessage(path_, "cannot write to standard output", errno));
+    return;
+  }
   struct stat st {};
   if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     if (!S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode)) checkReplaceable(path_);
@@ -76,8 +90,9 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
     fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd_ < 0) {
       const int err = errno;
-      throw IoError(err == ENXIO ? path_.string() + ": cannot write: no process reads the FIFO"
-                                 : ioErrorMessage(path_, "cannot open for writing", err));
+      throw IoError(err == ENXIO
+                        ? shortPath(path_.string()) + ": cannot write: no process reads the FIFO"
+                        : ioErrorMessage(path_, "cannot open for writing", err));
     }
     ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
     return;
@@ -90,7 +105,7 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
     unregisterTemporaryFile(cleanupSlot_);
     cleanupSlot_ = -1;
     throw IoError(ioErrorMessage(
-        path_, "cannot create file in folder '" + folderOf(path_).string() + "'", err));
+        path_, "cannot create file in folder '" + shortPath(folderOf(path_).string()) + "'", err));
   }
 }
 
@@ -109,7 +124,7 @@ void AtomicFile::discard() noexcept {
 }
 
 void AtomicFile::write(std::span<const std::uint8_t> bytes) {
-  if (fd_ < 0) throw IoError(path_.string() + ": write after commit or failure");
+  if (fd_ < 0) throw IoError(shortPath(path_.string()) + ": write after commit or failure");
   const std::uint8_t* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
@@ -126,7 +141,7 @@ void AtomicFile::write(std::span<const std::uint8_t> bytes) {
 }
 
 void AtomicFile::commit() {
-  if (fd_ < 0) throw IoError(path_.string() + ": commit after failure");
+  if (fd_ < 0) throw IoError(shortPath(path_.string()) + ": commit after failure");
   if (tempPath_.empty()) {  // a device or FIFO, written in place
     const int rc = ::close(fd_);
     fd_ = -1;

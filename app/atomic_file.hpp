@@ -33,6 +33,11 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
 /// ("is a folder", "is a block device, not a regular file: not replaced", ...).
 void checkReplaceable(const std::filesystem::path& path);
 
+/// Whether `path` names the file open as standard output (-o /dev/stdout, /dev/fd/1, or the
+/// file or pipe stdout is redirected to). AtomicFile writes such a path through descriptor 1
+/// (never renaming over /dev/stdout).
+bool isStandardOutput(const std::filesystem::path& path);
+
 /// A file being written atomically: bytes go to a temporary file in the destination folder;
 /// commit() fsyncs, closes and renames it to the final path. Destroying an uncommitted
 /// AtomicFile removes the temporary. An existing character device or FIFO at `path` is written

@@ -12,6 +12,7 @@
 #include "app/image_compare.hpp"
 #include "app/output_path.hpp"
 #include "app/png.hpp"
+#include "app/short_path.hpp"
 
 namespace kinviz {
 
@@ -119,7 +120,8 @@ int runCompare(const std::vector<std::string>& args, std::ostream& out, std::ost
 
   if (diffPath) {
     if (result.sizeMismatch) {
-      err << "kinviz compare: " << *diffPath << ": not written, the image sizes differ\n";
+      err << "kinviz compare: " << shortPath(*diffPath)
+          << ": not written, the image sizes differ\n";
     } else {
       try {
         writePng(*diffPath, diff);

@@ -17,6 +17,7 @@ FigureFormat figureFormatForPath(const std::filesystem::path& path) {
   if (ext == ".png") return FigureFormat::Png;
   if (ext == ".svg") return FigureFormat::Svg;
   if (ext == ".pdf") return FigureFormat::Pdf;
+  if (ext.empty() && isStandardOutput(path)) return FigureFormat::Png;  // -o /dev/stdout
   const std::string what =
       ext.empty() ? std::string("has no extension") : "has the extension '" + ext + "'";
   throw std::invalid_argument("'" + path.string() + "' " + what +

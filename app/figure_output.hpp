@@ -12,7 +12,8 @@ enum class FigureFormat { Png, Svg, Pdf };
 
 /// The format for an output path by its extension (.png, .svg, .pdf, in any case). Throws
 /// std::invalid_argument naming the extension and the accepted ones for anything else,
-/// including no extension: kinviz never writes PNG bytes under another name.
+/// including no extension: kinviz never writes PNG bytes under another name. A path without an
+/// extension that is standard output (-o /dev/stdout) is PNG.
 FigureFormat figureFormatForPath(const std::filesystem::path& path);
 
 /// Draws `list` as an SVG or PDF (format must be one of them) with the page size of its

@@ -11,6 +11,7 @@
 #include "app/plot_picture.hpp"
 #include "app/png.hpp"
 #include "app/scene_source.hpp"
+#include "app/written_message.hpp"
 #include "render/gl_renderer.hpp"
 
 namespace kinviz {
@@ -131,8 +132,7 @@ int runPlot(const std::vector<std::string>& words) {
     const render::DrawList list = plotDrawList(model, style);
     if (format != FigureFormat::Png) {
       writeVectorFigure(*out, list, format, dpi.value_or(96.0));
-      std::printf("kinviz: wrote %s (%dx%d px at %g dpi)\n", out->c_str(), list.width, list.height,
-                  dpi.value_or(96.0));
+      reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi.value_or(96.0)));
       return 0;
     }
     render::GlRenderer renderer;
@@ -141,7 +141,8 @@ int runPlot(const std::vector<std::string>& words) {
     PngOptions png;
     png.dpi = dpi.value_or(0.0);
     writePng(*out, image, png);
-    std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), image.width, image.height);
+    reportWritten(*out,
+                  "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
     return 0;
   });
 }

@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "app/atomic_file.hpp"
+#include "app/short_path.hpp"
 
 namespace kinviz {
 
@@ -430,11 +431,11 @@ render::Image readPng(const std::filesystem::path& path) {
   struct stat st {};
   if (::fstat(::fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
     std::fclose(f);
-    throw PngFormatError(path.string() + ": not a regular file, expected a PNG file");
+    throw PngFormatError(shortPath(path.string()) + ": not a regular file, expected a PNG file");
   }
   if (std::uint64_t(st.st_size) > kMaxPngFileBytes) {
     std::fclose(f);
-    throw PngFormatError(path.string() + ": " + std::to_string(st.st_size) +
+    throw PngFormatError(shortPath(path.string()) + ": " + std::to_string(st.st_size) +
                          " bytes, more than the limit of " + std::to_string(kMaxPngFileBytes) +
                          " bytes for a PNG file");
   }
@@ -449,7 +450,7 @@ render::Image readPng(const std::filesystem::path& path) {
   const int err = errno;
   std::fclose(f);
   if (failed) throw PngFormatError(ioErrorMessage(path, "cannot read", err));
-  return decodePng(bytes, path.string());
+  return decodePng(bytes, shortPath(path.string()));
 }
 
 }  // namespace kinviz

@@ -24,6 +24,7 @@
 #include "app/scene_source.hpp"
 #include "app/video_writer.hpp"
 #include "app/view_args.hpp"
+#include "app/written_message.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/picture.hpp"
@@ -345,8 +346,7 @@ int runFigure(const std::vector<std::string>& words) {
     render::finishPicture(list);
     if (format != FigureFormat::Png) {
       writeVectorFigure(*out, list, format, dpi.value_or(96.0));
-      std::printf("kinviz: wrote %s (%dx%d px at %g dpi)\n", out->c_str(), list.width, list.height,
-                  dpi.value_or(96.0));
+      reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi.value_or(96.0)));
       return 0;
     }
     render::Image image;
@@ -366,7 +366,8 @@ int runFigure(const std::vector<std::string>& words) {
     PngOptions png;
     png.dpi = dpi.value_or(0.0);
     writePng(*out, image, png);
-    std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), image.width, image.height);
+    reportWritten(*out,
+                  "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
     return 0;
   });
 }

@@ -9,6 +9,7 @@
 
 #include "app/args.hpp"
 #include "app/embedded_scenes.hpp"
+#include "app/short_path.hpp"
 #include "kinematics/did_you_mean.hpp"
 
 namespace kinviz {
@@ -27,9 +28,7 @@ const char* fileKind(mode_t mode) {
 }  // namespace
 
 std::string shortName(const std::string& path) {
-  if (path.size() <= 80) return path;
-  return path.substr(0, 40) + "..." + path.substr(path.size() - 30) + " (" +
-         std::to_string(path.size()) + " bytes)";
+  return shortPath(path);
 }
 
 Scene loadScene(const std::string& name_or_path, const std::vector<Override>& overrides) {
