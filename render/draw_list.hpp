@@ -125,12 +125,14 @@ struct Marker {
 enum class Script { Normal, Subscript, Superscript };
 
 /// One run of text with one style. Text is UTF-8; a combining dot above (U+0307) or two dots
-/// (U+0308) after a letter are drawn over it (phi-dot).
+/// (U+0308) after a letter are drawn over it (phi-dot). serif: DejaVu Serif (mathematical
+/// symbols, label_markup.hpp) instead of DejaVu Sans (words).
 struct TextSpan {
   std::string text;
   Script script = Script::Normal;
   bool bold = false;
   bool italic = false;
+  bool serif = false;
 };
 
 enum class Align { Left, Center, Right };
@@ -253,7 +255,7 @@ struct ScreenSolid {
 /// One glyph of a finished label at its absolute pen position (baseline, pixels).
 struct FinishedGlyph {
   FontStyle style = FontStyle::Regular;
-  int glyph = 0;  ///< glyph index in the DejaVu face of `style`
+  int glyph = 0;  ///< glyph index in the DejaVu face of `style` (Sans or Serif)
   char32_t codepoint = 0;
   float x = 0, y = 0;
   float size_px = 0;  ///< output pixels (scale applied)

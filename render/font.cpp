@@ -11,9 +11,13 @@
 
 namespace kinviz::render {
 
-FontStyle fontStyle(bool bold, bool italic) {
-  if (bold) return italic ? FontStyle::BoldItalic : FontStyle::Bold;
-  return italic ? FontStyle::Italic : FontStyle::Regular;
+FontStyle fontStyle(bool bold, bool italic, bool serif) {
+  const int base = serif ? static_cast<int>(FontStyle::SerifRegular) : 0;
+  return static_cast<FontStyle>(base + (bold ? 1 : 0) + (italic ? 2 : 0));
+}
+
+bool isSerif(FontStyle style) {
+  return static_cast<int>(style) >= static_cast<int>(FontStyle::SerifRegular);
 }
 
 struct Font::Impl {
@@ -108,14 +112,18 @@ std::string findFontFile(const std::string& file_name) {
     searched += (searched.empty() ? "" : ", ") + dir;
   }
   throw std::runtime_error("font: " + file_name + " not found in " + searched +
-                           " (install the Debian package fonts-dejavu-core, or set "
-                           "KINVIZ_FONT_DIR to the folder holding it)");
+                           " (install the Debian packages fonts-dejavu-core and "
+                           "fonts-dejavu-extra, or set KINVIZ_FONT_DIR to the folder holding it)");
 }
 
 FontSet::FontSet() {
-  const char* files[4] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf", "DejaVuSans-Oblique.ttf",
-                          "DejaVuSans-BoldOblique.ttf"};
-  for (int i = 0; i < 4; ++i) faces_[i] = std::make_unique<Font>(findFontFile(files[i]));
+  // In FontStyle's order.
+  const char* files[kFontStyleCount] = {"DejaVuSans.ttf",         "DejaVuSans-Bold.ttf",
+                                        "DejaVuSans-Oblique.ttf", "DejaVuSans-BoldOblique.ttf",
+                                        "DejaVuSerif.ttf",        "DejaVuSerif-Bold.ttf",
+                                        "DejaVuSerif-Italic.ttf", "DejaVuSerif-BoldItalic.ttf"};
+  for (int i = 0; i < kFontStyleCount; ++i)
+    faces_[i] = std::make_unique<Font>(findFontFile(files[i]));
 }
 
 }  // namespace kinviz::render

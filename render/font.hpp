@@ -1,6 +1,7 @@
 #pragma once
 // TrueType fonts through stb_truetype: glyph lookup, metrics in pixels and signed distance
-// field bitmaps. No GL. The DejaVu Sans family (fonts-dejavu-core) is located at run time.
+// field bitmaps. No GL. The DejaVu Sans and DejaVu Serif families (Debian's fonts-dejavu-core
+// and fonts-dejavu-extra) are located at run time.
 
 #include <cstdint>
 #include <memory>
@@ -9,11 +10,27 @@
 
 namespace kinviz::render {
 
-/// The four faces of a family.
-enum class FontStyle { Regular, Bold, Italic, BoldItalic };
+/// The faces labels use: DejaVu Sans in four styles (words, the legend) and DejaVu Serif in
+/// four (mathematical symbols: italic variables, upright digits, as a textbook sets them).
+enum class FontStyle {
+  Regular,
+  Bold,
+  Italic,
+  BoldItalic,
+  SerifRegular,
+  SerifBold,
+  SerifItalic,
+  SerifBoldItalic
+};
 
-/// Font style from bold / italic flags.
-FontStyle fontStyle(bool bold, bool italic);
+/// How many FontStyle values there are (the faces of a FontSet).
+inline constexpr int kFontStyleCount = 8;
+
+/// Font style from bold / italic / serif flags.
+FontStyle fontStyle(bool bold, bool italic, bool serif = false);
+
+/// True for the DejaVu Serif faces.
+bool isSerif(FontStyle style);
 
 /// Glyph metrics at one pixel size, y down from the baseline (so y0 < 0 is above it).
 struct GlyphMetrics {
@@ -70,16 +87,17 @@ class Font {
 /// throws std::runtime_error listing the places searched and the package to install.
 std::string findFontFile(const std::string& file_name);
 
-/// DejaVu Sans in its four styles, loaded on first use.
+/// DejaVu Sans and DejaVu Serif in their four styles each, loaded on first use.
 class FontSet {
  public:
-  /// Locates and loads DejaVuSans{,-Bold,-Oblique,-BoldOblique}.ttf; throws when missing.
+  /// Locates and loads DejaVuSans{,-Bold,-Oblique,-BoldOblique}.ttf and
+  /// DejaVuSerif{,-Bold,-Italic,-BoldItalic}.ttf; throws when one is missing.
   FontSet();
   /// The face of a style.
   const Font& face(FontStyle style) const { return *faces_[static_cast<int>(style)]; }
 
  private:
-  std::unique_ptr<Font> faces_[4];
+  std::unique_ptr<Font> faces_[kFontStyleCount];
 };
 
 }  // namespace kinviz::render

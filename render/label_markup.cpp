@@ -3,6 +3,8 @@
 #include <cctype>
 #include <map>
 
+#include "render/text_layout.hpp"
+
 namespace kinviz::render {
 
 namespace {
@@ -22,26 +24,42 @@ bool isVectorSymbol(std::string_view word) {
          word == "e" || word == "n";
 }
 
-// One word: Greek name -> letter, trailing dot/ddot -> combining dots.
-std::string translate(std::string_view word) {
-  const char* accent = "";
-  for (const auto& [suffix, mark] :
-       {std::pair<std::string_view, const char*>{"ddot", "\u0308"}, {"dot", "\u0307"}}) {
-    if (word.size() > suffix.size() && word.substr(word.size() - suffix.size()) == suffix) {
-      word.remove_suffix(suffix.size());
-      accent = mark;
-      break;
-    }
-  }
-  std::string out;
+// Italic: a variable, i.e. one letter or a lower-case Greek name (not an operator such as
+// "times", not an upper-case Greek letter, not a word of several letters).
+bool isVariable(std::string_view word) {
+  if (word.size() == 1) return std::isalpha(static_cast<unsigned char>(word[0])) != 0;
   const auto it = greek().find(word);
-  out = it != greek().end() ? it->second : std::string(word);
-  return out + accent;
+  return it != greek().end() && word != "times" && word != "cdot" &&
+         std::islower(static_cast<unsigned char>(word[0]));
 }
 
-void push(std::vector<TextSpan>& spans, std::string text, Script script, bool bold) {
+// A lower-case Greek letter, or a Latin letter, given as one code point.
+bool isLetterSymbol(char32_t c) {
+  return (c >= 0x03b1 && c <= 0x03c9) || (c < 0x80 && std::isalpha(int(c)));
+}
+
+std::string_view withoutDots(std::string_view word) {
+  for (std::string_view suffix : {"ddot", "dot"})
+    if (word.size() > suffix.size() && word.substr(word.size() - suffix.size()) == suffix)
+      return word.substr(0, word.size() - suffix.size());
+  return word;
+}
+
+// One word: Greek name -> letter, trailing dot/ddot -> combining dots.
+std::string translate(std::string_view word) {
+  const std::string_view base = withoutDots(word);
+  const char* accent = base.size() == word.size()           ? ""
+                       : word.substr(base.size()) == "ddot" ? "\u0308"
+                                                            : "\u0307";
+  const auto it = greek().find(base);
+  return (it != greek().end() ? it->second : std::string(base)) + accent;
+}
+
+void push(std::vector<TextSpan>& spans, std::string text, Script script, bool bold, bool italic,
+          bool serif = true) {
   if (text.empty()) return;
-  if (!spans.empty() && spans.back().script == script && spans.back().bold == bold) {
+  if (!spans.empty() && spans.back().script == script && spans.back().bold == bold &&
+      spans.back().italic == italic && spans.back().serif == serif) {
     spans.back().text += text;
     return;
   }
@@ -49,6 +67,8 @@ void push(std::vector<TextSpan>& spans, std::string text, Script script, bool bo
   s.text = std::move(text);
   s.script = script;
   s.bold = bold;
+  s.italic = italic;
+  s.serif = serif;
   spans.push_back(std::move(s));
 }
 
@@ -68,10 +88,47 @@ std::string_view scriptArgument(std::string_view s, std::size_t& i) {
   return s.substr(start, i - start);
 }
 
-// Subscript text: Greek names inside are translated word by word ("IB" stays "IB").
-std::string scriptText(std::string_view arg) {
+// One UTF-8 character starting at s[i] (advances i).
+std::string_view utf8Char(std::string_view s, std::size_t& i) {
+  const std::size_t start = i;
+  ++i;
+  while (i < s.size() && (static_cast<unsigned char>(s[i]) & 0xC0) == 0x80) ++i;
+  return s.substr(start, i - start);
+}
+
+bool isGreekLetterUtf8(std::string_view ch) {
+  try {
+    const std::u32string cp = decodeUtf8(ch);
+    return cp.size() == 1 && cp[0] >= 0x03b1 && cp[0] <= 0x03c9;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
+
+// Subscript or superscript text. A Greek name is its letter (italic); otherwise names of
+// frames and points ("IB", "OP", "A") are italic letter by letter, a lower-case word of several
+// letters ("max") is upright, digits and signs are upright.
+void pushScript(std::vector<TextSpan>& spans, std::string_view arg, Script script) {
   const auto it = greek().find(arg);
-  return it != greek().end() ? it->second : std::string(arg);
+  if (it != greek().end()) {
+    push(spans, it->second, script, false, isVariable(arg));
+    return;
+  }
+  std::size_t i = 0;
+  while (i < arg.size()) {
+    const auto c = static_cast<unsigned char>(arg[i]);
+    if (std::islower(c)) {
+      const std::size_t start = i;
+      while (i < arg.size() && std::islower(static_cast<unsigned char>(arg[i]))) ++i;
+      const std::string_view word = arg.substr(start, i - start);
+      push(spans, translate(word), script, false, isVariable(withoutDots(word)));
+    } else if (std::isupper(c)) {
+      push(spans, std::string(1, arg[i++]), script, false, true);
+    } else {
+      const std::string_view ch = utf8Char(arg, i);
+      push(spans, std::string(ch), script, false, isGreekLetterUtf8(ch));
+    }
+  }
 }
 
 }  // namespace
@@ -82,41 +139,72 @@ std::vector<TextSpan> parseLabel(std::string_view s) {
   // Leading frame subscript: "_I r_OP".
   if (!s.empty() && s[0] == '_') {
     i = 1;
-    push(spans, scriptText(scriptArgument(s, i)), Script::Subscript, false);
+    pushScript(spans, scriptArgument(s, i), Script::Subscript);
     while (i < s.size() && s[i] == ' ') ++i;
   }
   while (i < s.size()) {
     const char c = s[i];
     if (c == '_' || c == '^') {
       ++i;
-      push(spans, scriptText(scriptArgument(s, i)),
-           c == '_' ? Script::Subscript : Script::Superscript, false);
+      pushScript(spans, scriptArgument(s, i), c == '_' ? Script::Subscript : Script::Superscript);
       continue;
     }
     if (std::isalpha(static_cast<unsigned char>(c))) {
       const std::size_t start = i;
       while (i < s.size() && std::isalpha(static_cast<unsigned char>(s[i]))) ++i;
       const std::string_view word = s.substr(start, i - start);
-      std::string_view base = word;
-      for (std::string_view suffix : {"ddot", "dot"})
-        if (base.size() > suffix.size() && base.substr(base.size() - suffix.size()) == suffix)
-          base.remove_suffix(suffix.size());
-      push(spans, translate(word), Script::Normal, isVectorSymbol(base));
+      const std::string_view base = withoutDots(word);
+      push(spans, translate(word), Script::Normal, isVectorSymbol(base), isVariable(base));
       continue;
     }
-    const std::size_t start = i;
-    ++i;
-    while (i < s.size() && (static_cast<unsigned char>(s[i]) & 0xC0) == 0x80) ++i;  // UTF-8
-    push(spans, std::string(s.substr(start, i - start)), Script::Normal, false);
+    const std::string_view ch = utf8Char(s, i);
+    push(spans, std::string(ch), Script::Normal, false, isGreekLetterUtf8(ch));
+  }
+  return spans;
+}
+
+std::vector<TextSpan> mathSymbol(std::string_view name, std::string_view sub, bool bold) {
+  std::vector<TextSpan> s;
+  const std::u32string cps = decodeUtf8(name);
+  push(s, std::string(name), Script::Normal, bold, cps.size() == 1 && isLetterSymbol(cps[0]));
+  // The subscript names things ("F_A" + "B" -> FAB): markup signs go, letters are names.
+  std::string flat;
+  for (const char c : sub)
+    if (c != '_' && c != '^' && c != '{' && c != '}') flat += c;
+  pushScript(s, flat, Script::Subscript);
+  return s;
+}
+
+std::vector<TextSpan> legendText(std::string_view text) {
+  std::vector<TextSpan> spans;
+  const std::u32string cps = decodeUtf8(text);
+  // Byte offsets of the code points, to cut the UTF-8 text.
+  std::vector<std::size_t> at;
+  for (std::size_t i = 0; i < text.size();) {
+    at.push_back(i);
+    utf8Char(text, i);
+  }
+  at.push_back(text.size());
+  const auto letter = [&](std::size_t k) { return k < cps.size() && isLetterSymbol(cps[k]); };
+  for (std::size_t k = 0; k < cps.size(); ++k) {
+    const bool lone = letter(k) && (k == 0 || !letter(k - 1)) && !letter(k + 1);
+    const std::string ch(text.substr(at[k], at[k + 1] - at[k]));
+    if (lone)
+      push(spans, ch, Script::Normal, true, true, true);
+    else
+      push(spans, ch, Script::Normal, false, false, false);
   }
   return spans;
 }
 
 std::string plainText(const std::vector<TextSpan>& spans) {
   std::string out;
+  Script previous = Script::Normal;
   for (const TextSpan& s : spans) {
-    if (s.script == Script::Subscript) out += "_";
-    if (s.script == Script::Superscript) out += "^";
+    // One '_' or '^' for a script however its letters are set (italic names, upright digits).
+    if (s.script != previous && s.script == Script::Subscript) out += "_";
+    if (s.script != previous && s.script == Script::Superscript) out += "^";
+    previous = s.script;
     out += s.text;
   }
   return out;

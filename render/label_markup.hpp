@@ -7,6 +7,11 @@
 //   "phidot"    a trailing "dot" puts a dot over the letter (ddot: two dots)
 //   "x^2"       superscript; "{...}" groups a subscript of several words: "v_{Q/P}"
 // Vector symbols (r, v, a, omega, alpha, e) written as the main symbol are bold.
+//
+// Typography, as a textbook sets a formula: every span is DejaVu Serif; variables (one letter,
+// or a lower-case Greek name) and the names of frames and points in subscripts are italic, so
+// the frame I, the letter l and the digit 1 differ; digits, punctuation, operators (times,
+// cdot), upper-case Greek and words of several letters ("ICR", "max") are upright.
 
 #include <string>
 #include <string_view>
@@ -19,7 +24,18 @@ namespace kinviz::render {
 /// Spans of a label written in the markup above.
 std::vector<TextSpan> parseLabel(std::string_view markup);
 
-/// The label's plain text (for tests and logs): spans concatenated, subscripts after '_'.
+/// A symbol with a subscript, as the scene view draws quantities: `name` (a letter or a word,
+/// already in Unicode, e.g. "v", "\u03c9", "ICR") in the markup's typography (bold when `bold`),
+/// followed by `sub` (markup, e.g. "F_A" or "Q'") flattened into one subscript whose letters
+/// keep their italics ("FA").
+std::vector<TextSpan> mathSymbol(std::string_view name, std::string_view sub, bool bold);
+
+/// A legend entry's text: words in upright DejaVu Sans, the mathematical symbols in it (a lone
+/// letter, a Greek letter, written in Unicode: "\u03c9 \u00d7 r (relative part)") in bold
+/// italic DejaVu Serif, as they appear on the picture.
+std::vector<TextSpan> legendText(std::string_view text);
+
+/// The label's plain text (for tests and logs): spans concatenated, a subscript after one '_'.
 std::string plainText(const std::vector<TextSpan>& spans);
 
 }  // namespace kinviz::render

@@ -49,8 +49,11 @@ Box2 shifted(const Box2& b, const Eigen::Vector2f& s) {
   return {b.x0 + s.x(), b.y0 + s.y(), b.x1 + s.x(), b.y1 + s.y()};
 }
 
+// A box the finishing pass kept inside (against an edge) counts as inside despite rounding.
 bool insideImage(const Box2& b, int width, int height) {
-  return b.x0 >= 0 && b.y0 >= 0 && b.x1 <= float(width) && b.y1 <= float(height);
+  constexpr float kSlack = 0.01f;
+  return b.x0 >= -kSlack && b.y0 >= -kSlack && b.x1 <= float(width) + kSlack &&
+         b.y1 <= float(height) + kSlack;
 }
 
 // The shift moved as little as needed to keep the shifted box inside the image.

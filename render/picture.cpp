@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/label_halo.hpp"
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
 #include "render/screen_geometry.hpp"
@@ -129,7 +130,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     origin += text.offset_px * scale;
     TextLayout layout = layoutText(text.spans, size, text.align, *fonts);
     if (layout.glyphs.empty()) continue;
-    const float halo = text.halo ? kHaloPerSize * size : 0.0f;
+    const float halo = labelHalo(text, list, size).px;
     // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
     const float margin = halo + 1.0f;
     origin.x() = inside(layout.ink_x0 - margin, layout.ink_x1 + margin, origin.x(), float(width));
@@ -159,8 +160,9 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     label.shift = shifts[k];
     label.origin = plan.origin + shifts[k];
     label.color = text.color;
-    label.halo_color = text.halo_color;
-    label.halo_px = text.halo ? kHaloPerSize * text.size_px * scale : 0.0f;
+    const LabelHalo halo = labelHalo(text, list, text.size_px * scale);
+    label.halo_color = halo.color;
+    label.halo_px = halo.px;
     label.screen_space = text.screen_space;
     const TextLayout& layout = plan.layout;
     label.ink = {label.origin.x() + layout.ink_x0, label.origin.y() + layout.ink_y0,
@@ -191,9 +193,10 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
         if (len > 12.0f * scale) {
           leader.from += d * (2.0f * scale / len);
           leader.to -= d * (3.0f * scale / len);
-          leader.half_width = 0.6f * scale;
+          // Legible at print size: 1.7 px wide, nearly the label's colour.
+          leader.half_width = 0.85f * scale;
           leader.color = text.color;
-          leader.color.a *= 0.7f;
+          leader.color.a *= 0.9f;
           leader.label = int(f.labels.size());
           f.leaders.push_back(leader);
         }

@@ -28,16 +28,13 @@ inline constexpr float kMaxLabelStepPx = 3.0f;
 inline constexpr float kLeaderAfterPx = 8.0f;
 inline constexpr float kLeaderMinPx = 26.0f;
 
-/// Halo radius of a label relative to its text size.
-inline constexpr float kHaloPerSize = 0.12f;
-
 /// What placement remembers from one frame to the next: each label's shift, by label key
 /// (its plain text and how many labels before it in the list had the same text).
 struct LabelHistory {
   std::map<std::string, Eigen::Vector2f> shifts;
 };
 
-/// DejaVu Sans, loaded once per process on first use (thread-safe); throws when missing.
+/// DejaVu Sans and Serif, loaded once per process on first use (thread-safe); throws when missing.
 const FontSet& defaultFonts();
 
 /// Finishes `list` (fills list.finished; list.finished.done afterwards). history: the previous

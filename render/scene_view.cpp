@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "kinematics/icr.hpp"
+#include "render/construction_line.hpp"
 #include "render/label_markup.hpp"
 
 namespace kinviz::render {
@@ -73,17 +74,7 @@ Text label(const std::vector<TextSpan>& spans, const Eigen::Vector3f& anchor,
 }
 
 std::vector<TextSpan> symbol(const std::string& name, const std::string& sub, bool bold = true) {
-  std::vector<TextSpan> s(1);
-  s[0].text = name;
-  s[0].bold = bold;
-  if (!sub.empty()) {
-    // A label written in markup ("F_A") becomes a flat subscript ("FA").
-    TextSpan t;
-    for (const TextSpan& part : parseLabel(sub)) t.text += part.text;
-    t.script = Script::Subscript;
-    s.push_back(t);
-  }
-  return s;
+  return mathSymbol(name, sub, bold);
 }
 
 // How far out an arrow's label sits, as a fraction of its full offset: 1 for arrows longer
@@ -133,8 +124,8 @@ const Palette& palette(Theme theme) {
     p.relative_velocity = rgb(0x2f7fd1);
     p.trace = rgb(0x6c7a89);
     p.icr = rgb(0xc62828);
-    p.fixed_centrode = rgb(0xc62828);
-    p.moving_centrode = rgb(0x1565c0);
+    p.fixed_centrode = rgb(0x2e7d32);
+    p.moving_centrode = rgb(0x3949ab);
     p.point = rgb(0x1c1e22);
     p.pin = rgb(0x1c1e22);
     p.axis_x = rgb(0xd62d20);
@@ -156,8 +147,8 @@ const Palette& palette(Theme theme) {
     p.relative_velocity = rgb(0x64b5f6);
     p.trace = rgb(0x9aa5b1);
     p.icr = rgb(0xff6b6b);
-    p.fixed_centrode = rgb(0xff6b6b);
-    p.moving_centrode = rgb(0x64b5f6);
+    p.fixed_centrode = rgb(0x81c784);
+    p.moving_centrode = rgb(0x8c9eff);
     p.point = rgb(0xeceff4);
     p.pin = rgb(0xeceff4);
     p.axis_x = rgb(0xff5a4e);
@@ -490,6 +481,7 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       std::vector<TextSpan> axis_label(1);
       axis_label[0].text = letters[a];
       axis_label[0].italic = true;
+      axis_label[0].serif = true;
       axis_label.insert(axis_label.end(), spans.begin(), spans.end());
       // Place the letter beyond the tip, along the axis on screen.
       const Eigen::Vector3f p0 = camera_.project(o, list.width, list.height);
@@ -613,7 +605,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
       arrow(Q.I_r_OP, P.I_v_P * vs, pal.velocity, Quantity::Velocity, {});
       const bool copied = list.arrows.size() > arrows_before;
       std::vector<TextSpan> t = symbol("\u03c9", "", true);
-      t.push_back({" \u00d7 ", Script::Normal, false, false});
+      t.push_back({" \u00d7 ", Script::Normal, false, false, true});
       const auto r = symbol("r", pointName(sum.base) + pointName(sum.point));
       t.insert(t.end(), r.begin(), r.end());
       arrow(Q.I_r_OP + P.I_v_P * vs, wxr * vs, pal.relative_velocity, Quantity::Velocity, t, false,
@@ -730,16 +722,12 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
                                  Align::Left));
       names(list, ItemKind::Marker, list.markers.size() - 1);
       // The construction: each velocity is perpendicular to the line from the ICR.
+      const float px = worldPerPixel() * options_.scale;
       for (int p : show.velocity) {
         if (m.points[p].frame != f) continue;
-        Polyline ray;
-        ray.points = {mk.position, f3(pointState(m, data, p).I_r_OP) + Eigen::Vector3f(0, 0, lift)};
-        ray.color = pal.icr;
-        ray.color.a = 0.55f;
-        ray.width_px = 1.4f;
-        ray.dashed = true;
-        ray.dash_px = 7.0f;
-        list.polylines.push_back(ray);
+        const Eigen::Vector3f at = f3(pointState(m, data, p).I_r_OP) + Eigen::Vector3f(0, 0, lift);
+        Polyline ray = icrConstructionLine(mk.position, at, pal.icr, px);
+        if (ray.points.size() == 2) list.polylines.push_back(std::move(ray));
       }
     }
     // Instant centres of every pair of the listed bodies (Kennedy), I counts as body "1".
@@ -974,8 +962,8 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) co
   float y = corners[best].y() + line_px * 0.75f;
   for (const auto& [text, color] : entries) {
     Text t;
-    t.spans = {{"\u2501\u2501 ", Script::Normal, true, false},
-               {text, Script::Normal, false, false}};
+    t.spans = {{"\u2501\u2501 ", Script::Normal, true, false}};
+    for (TextSpan& span : legendText(text)) t.spans.push_back(std::move(span));
     t.screen_space = true;
     t.anchor = Eigen::Vector3f(corners[best].x(), y, 0);
     t.size_px = kSmallPx;

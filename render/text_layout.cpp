@@ -61,7 +61,7 @@ TextLayout layoutText(const std::vector<TextSpan>& spans, float size_px, Align a
   int prev = -1;
   float base_cx = 0, base_top = 0;
   for (const TextSpan& span : spans) {
-    const FontStyle style = fontStyle(span.bold, span.italic);
+    const FontStyle style = fontStyle(span.bold, span.italic, span.serif);
     const Font& font = fonts.face(style);
     float size = size_px, baseline = 0;
     if (span.script == Script::Subscript) size *= kScriptScale, baseline = 0.24f * size_px;

@@ -42,7 +42,7 @@ void setSourceOpaque(cairo_t* cr, const Color& c) {
 struct CairoFonts {
   const FontSet* fonts = &defaultFonts();  // the faces of the layout: file names, em size
   FT_Library library = nullptr;
-  std::array<cairo_font_face_t*, 4> faces{};
+  std::array<cairo_font_face_t*, kFontStyleCount> faces{};
 };
 
 const cairo_user_data_key_t kFtFaceKey{};
@@ -58,7 +58,7 @@ CairoFonts& cairoFonts() {
   if (fonts) return *fonts;
   auto made = std::make_unique<CairoFonts>();
   if (FT_Init_FreeType(&made->library) != 0) throw std::runtime_error("vector: FreeType fails");
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kFontStyleCount; ++i) {
     const std::string& path = made->fonts->face(static_cast<FontStyle>(i)).path();
     FT_Face face = nullptr;
     if (FT_New_Face(made->library, path.c_str(), 0, &face) != 0) {

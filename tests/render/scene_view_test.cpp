@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <thread>
 
@@ -250,6 +251,77 @@ TEST(SceneView, BuildIsAPureFunctionOfTheEvaluatedDataAndSafeFromThreads) {
   EXPECT_TRUE(ok[0]);
   EXPECT_TRUE(ok[1]);
   EXPECT_TRUE(same(view.build(a), ref_a));
+}
+
+// CIE L*a*b* of an sRGB colour (D65), for colour differences as the eye sees them.
+Eigen::Vector3d lab(const Color& c) {
+  const auto linear = [](double v) {
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  const double r = linear(c.r), g = linear(c.g), b = linear(c.b);
+  const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047;
+  const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  const double z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+  const auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
+  return {116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+}
+
+// Every example's legend, in both themes: any two entries differ by a colour difference of at
+// least 20 (CIE76 delta E; 2 is just noticeable). The red ICR and the red fixed centrode of
+// four_bar and rolling_wheel once shared one colour.
+TEST(SceneView, LegendEntriesOfEveryExampleHaveDistinctColours) {
+  namespace fs = std::filesystem;
+  int examples = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scene scene = loadSceneFile(e.path().string());
+    for (const Theme theme : {Theme::Light, Theme::Dark}) {
+      ViewOptions o = options();
+      o.theme = theme;
+      const SceneView view(scene, o);
+      const DrawList list = view.buildFigure(at(scene, scene.model.start_time));
+      std::vector<const Text*> legend;
+      for (const Text& t : list.texts)
+        if (t.screen_space) legend.push_back(&t);
+      ++examples;
+      for (std::size_t i = 0; i < legend.size(); ++i) {
+        for (std::size_t j = i + 1; j < legend.size(); ++j) {
+          const double d = (lab(legend[i]->color) - lab(legend[j]->color)).norm();
+          EXPECT_GE(d, 20.0) << e.path().stem().string() << ": '" << plain(*legend[i]) << "' and '"
+                             << plain(*legend[j]) << "'";
+        }
+      }
+    }
+  }
+  EXPECT_GE(examples, 30);
+}
+
+// The ICR construction of the rolling wheel: one dashed line per velocity point, through the
+// point and the ICR (the contact point), reaching past both.
+TEST(SceneView, IcrConstructionLinesRunThroughThePointsToTheCentreAndPast) {
+  const Scene scene =
+      loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/rolling_wheel.yaml");
+  const SceneView view(scene, options());
+  const DrawList list = view.buildFigure(at(scene, 0.8));
+  const auto icr = std::find_if(list.markers.begin(), list.markers.end(),
+                                [](const Marker& m) { return m.shape == MarkerShape::Icr; });
+  ASSERT_NE(icr, list.markers.end());
+  const Eigen::Vector2f c = icr->position.head<2>();
+  int lines = 0;
+  for (const Polyline& l : list.polylines) {
+    if (!l.dashed || l.points.size() != 2 || l.on_top) continue;
+    const Eigen::Vector2f a = l.points[0].head<2>(), b = l.points[1].head<2>();
+    const Eigen::Vector2f u = (b - a).normalized();
+    // The centre lies on the line, inside it, not at its end.
+    const Eigen::Vector2f ca = c - a;
+    EXPECT_NEAR(ca.x() * u.y() - ca.y() * u.x(), 0.0f, 1e-4f);
+    EXPECT_GT(ca.dot(u), 10.0f * view.camera().worldPerPixel(view.camera().target, 400));
+    EXPECT_GE(l.width_px, 1.8f);
+    EXPECT_GE(l.color.a, 0.85f);
+    ++lines;
+  }
+  // M and T are on the wheel; R is the contact point itself (its line has no direction).
+  EXPECT_GE(lines, 2);
 }
 
 }  // namespace
