@@ -42,6 +42,9 @@ bodies:
   - {frame: coupler, shape: link, from: [0, 0, 0], to: [0.5, 0.35, 0], width: 0.04, color: "#4a78c2"}
   - {frame: coupler, shape: link, from: [b, 0, 0], to: [0.5, 0.35, 0], width: 0.04, color: "#4a78c2"}
   - {frame: rocker, shape: link, to: [c, 0, 0], width: 0.07, color: "#5cb85c"}
+annotations:
+  - {type: pin, at: A}
+  - {type: pin, at: D}
 show:
   frames: []
   points: [A, B, C, D, K]

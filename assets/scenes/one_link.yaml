@@ -21,6 +21,9 @@ vectors:
   - {from: O, to: P, label: "r_OP"}
 bodies:
   - {frame: F1, shape: link, to: [a1, 0, 0], width: 0.09, color: "#4a78c2"}
+annotations:
+  - {type: pin, at: O}
+  - {type: angle, coordinate: theta1, radius: 0.2, reference: false}
 show:
   frames: [I, F1]
   points: [O, P]

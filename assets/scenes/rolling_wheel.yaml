@@ -19,6 +19,8 @@ points:
 bodies:
   - {frame: W, shape: cylinder, radius: r, length: 0.05, color: [0.80, 0.84, 0.90]}
   - {frame: W, shape: link, from: [0, -r, 0], to: [0, r, 0], width: 0.03, position: [0, 0, 0.04], color: grey}
+annotations:
+  - {type: ground, from: [-0.8, 0], to: [4.8, 0]}
 show:
   frames: [I]
   frame_size: 0.25

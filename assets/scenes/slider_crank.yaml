@@ -32,7 +32,10 @@ bodies:
   - {frame: crank, shape: link, to: [r, 0, 0], width: 0.07, color: "#d9534f"}
   - {frame: rod, shape: link, to: [l, 0, 0], width: 0.05, color: "#4a78c2"}
   - {frame: slider, shape: box, size: [0.28, 0.16, 0.08], color: "#5cb85c"}
-  - {frame: I, shape: box, size: [1.6, 0.03, 0.02], position: [0.75, -0.095, 0], color: grey}
+annotations:
+  - {type: slider_guide, frame: slider, hatched: true}
+  - {type: pin, at: O}
+  - {type: angle, coordinate: theta, radius: 0.2}
 show:
   frames: []
   points: [O, A, B]

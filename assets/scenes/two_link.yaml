@@ -33,6 +33,10 @@ vectors:
 bodies:
   - {frame: F1, shape: link, to: [a1, 0, 0], width: 0.09, color: "#4a78c2"}
   - {frame: F2, shape: link, to: [a2, 0, 0], width: 0.07, color: "#8796aa"}
+annotations:
+  - {type: pin, at: O}
+  - {type: angle, coordinate: theta1, radius: 0.22, reference: false}
+  - {type: angle, coordinate: theta2, radius: 0.25}
 show:
   frames: [I]
   frame_size: 0.3
