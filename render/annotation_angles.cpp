@@ -21,6 +21,7 @@ void drawArc(DrawList& list, const AnnotationContext& c, const Eigen::Vector3d& 
              const Eigen::Vector3d& start, const Eigen::Vector3d& normal, double angle,
              double radius, const Annotation& a) {
   std::vector<Eigen::Vector3d> pts = arcPoints(centre + c.lift, start, normal, angle, radius);
+  if (pts.size() < 2) return;
   list.polylines.push_back(annotationLine(pts, c.pal.text, kAnnotationLinePx, true));
   const ItemRef arc{ItemKind::Polyline, int(list.polylines.size() - 1)};
   if (a.reference) {

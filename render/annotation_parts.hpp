@@ -24,6 +24,8 @@ inline constexpr float kGroundLinePx = 2.0f;
 inline constexpr float kHatchLinePx = 1.2f;
 inline constexpr float kHatchSpacingPx = 9.0f;
 inline constexpr float kHatchLengthPx = 9.0f;
+/// Most hatches along one line (a line far longer than the picture gets wider spacing).
+inline constexpr double kMaxHatches = 2000;
 
 /// The instant and picture an annotation is drawn for.
 struct AnnotationContext {
@@ -73,7 +75,8 @@ void addSliderGuide(DrawList& list, const AnnotationContext& c, const Annotation
 
 /// The arc points of angle `angle` (radians, signed) about the unit `normal` at `centre`,
 /// starting on the unit `start` (perpendicular to the normal) at `radius`; more than a full
-/// turn draws a spiral (the radius grows by a tenth per turn) so the turns stay apart.
+/// turn draws a spiral (the radius grows by a tenth per turn) so the turns stay apart; at most
+/// 4000 segments; no points for an angle or radius that is not finite.
 std::vector<Eigen::Vector3d> arcPoints(const Eigen::Vector3d& centre, const Eigen::Vector3d& start,
                                        const Eigen::Vector3d& normal, double angle, double radius);
 

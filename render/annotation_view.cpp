@@ -123,6 +123,7 @@ Polyline annotationLine(const std::vector<Eigen::Vector3d>& points, const Color&
   l.color = color;
   l.width_px = width_px;
   l.on_top = on_top;
+  l.label_obstacle = true;
   return l;
 }
 
@@ -130,12 +131,14 @@ void addHatches(DrawList& list, const AnnotationContext& c, const Eigen::Vector3
                 const Eigen::Vector3d& to, const Eigen::Vector3d& side) {
   const Eigen::Vector3d d = to - from;
   const double length = d.norm();
-  if (!(length > 0.0)) return;
+  if (!(length > 0.0) || !std::isfinite(length) || !(c.px > 0.0)) return;
   const Eigen::Vector3d u = d / length;
-  const double spacing = kHatchSpacingPx * c.px, h = kHatchLengthPx * c.px;
+  // At most kMaxHatches: a line far longer than the picture gets wider spacing.
+  const double spacing = std::max(double(kHatchSpacingPx) * c.px, length / kMaxHatches),
+               h = kHatchLengthPx * c.px;
   // "/////" seen with the side below: each hatch goes back along the line and out to the side.
   const Eigen::Vector3d stroke = (side - u).normalized() * h;
-  const int n = std::max(1, int(std::floor(length / spacing)));
+  const int n = int(std::clamp(std::floor(length / spacing), 1.0, kMaxHatches));
   const double start = 0.5 * (length - (n - 1) * spacing);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = from + u * (start + i * spacing) + c.under;
@@ -161,8 +164,9 @@ Text annotationText(const std::string& markup, const Eigen::Vector3d& anchor,
 std::vector<Eigen::Vector3d> arcPoints(const Eigen::Vector3d& centre, const Eigen::Vector3d& start,
                                        const Eigen::Vector3d& normal, double angle, double radius) {
   constexpr double kTurn = 6.283185307179586;
+  if (!std::isfinite(angle) || !std::isfinite(radius)) return {};
   const Eigen::Vector3d across = normal.cross(start);
-  const int n = std::clamp(int(std::ceil(std::abs(angle) / kTurn * 96.0)), 2, 4000);
+  const int n = int(std::clamp(std::ceil(std::abs(angle) / kTurn * 96.0), 2.0, 4000.0));
   const bool spiral = std::abs(angle) > kTurn;
   std::vector<Eigen::Vector3d> points;
   points.reserve(std::size_t(n) + 1);

@@ -35,6 +35,13 @@ LabelObstacles labelObstacles(const DrawList& list) {
     o.segments.push_back({a.tail, a.tip, a.shaft_half_width + scale, int(k)});
     o.discs.push_back({a.tip - 0.5f * hl * a.dir, 0.5f * hl, int(k)});
   }
+  for (std::size_t k = 0; k < f.polylines.size() && k < list.polylines.size(); ++k) {
+    if (!list.polylines[k].label_obstacle) continue;
+    const ScreenPolyline& l = f.polylines[k];
+    for (const auto& run : l.runs)
+      for (std::size_t i = 1; i < run.px.size(); ++i)
+        o.segments.push_back({run.px[i - 1], run.px[i], l.half_width + scale, -1});
+  }
   for (std::size_t k = 0; k < f.markers.size(); ++k) {
     const ScreenMarker& m = f.markers[k];
     if (m.visible) o.discs.push_back({m.centre, m.radius + scale, int(f.arrows.size() + k)});

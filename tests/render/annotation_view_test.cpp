@@ -281,6 +281,21 @@ TEST(AnnotationView, DegenerateDirectionsDrawNothingOrAHalfTurn) {
   }
 }
 
+TEST(AnnotationView, HugeAndNonFiniteInputStaysBounded) {
+  const Drawn wide = draw("  - {type: ground, from: [-1e6, 0], to: [1e6, 0]}\n");
+  EXPECT_LE(wide.list.polylines.size(), std::size_t(kMaxHatches) + 1);
+  EXPECT_GT(wide.list.polylines.size(), 100u);
+  const Drawn endless = draw("  - {type: ground, from: [-1e308, 0], to: [1e308, 0]}\n");
+  EXPECT_LE(endless.list.polylines.size(), 1u);  // a length beyond double: no hatches
+  EXPECT_TRUE(arcPoints(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
+                        std::nan(""), 1.0)
+                  .empty());
+  EXPECT_EQ(arcPoints(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
+                      1e9, 1.0)
+                .size(),
+            4001u);
+}
+
 TEST(AnnotationView, MoreThanATurnIsASpiral) {
   const auto pts = arcPoints(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
                              Eigen::Vector3d::UnitZ(), 3.0 * 3.141592653589793, 1.0);

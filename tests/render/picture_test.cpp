@@ -309,6 +309,31 @@ TEST(FinishPicture, ALabelMovedAwayFromItsItemGetsALeaderLine) {
   }
 }
 
+TEST(FinishPicture, LabelsKeepOffPolylinesMarkedAsObstacles) {
+  // A free label on a line: it stays put unless the line is a label obstacle (annotations).
+  for (const bool obstacle : {false, true}) {
+    DrawList list;
+    list.width = 400;
+    list.height = 300;
+    list.camera.projection = Projection::Orthographic;
+    list.camera.half_height = 1.5f;
+    Polyline line;
+    line.points = {{-1, 0, 0}, {1, 0, 0}};
+    line.label_obstacle = obstacle;
+    list.polylines.push_back(line);
+    Text t;
+    t.spans = {{"text", Script::Normal, false, false}};
+    t.anchor = {0, 0, 0};
+    t.offset_px = {0, 6};
+    list.texts.push_back(t);
+    finishPicture(list);
+    ASSERT_EQ(list.finished.labels.size(), 1u);
+    const Box2& ink = list.finished.labels[0].ink;
+    const float y = list.finished.polylines[0].runs[0].px[0].y();
+    EXPECT_EQ(ink.y0 <= y && y <= ink.y1, !obstacle) << obstacle;
+  }
+}
+
 TEST(FinishPicture, GlyphsAreAtAbsolutePixelsAndTheSameListGivesTheSamePicture) {
   const Scene scene = example("one_link");
   const SceneView view(scene, smallView());
