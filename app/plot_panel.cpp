@@ -64,7 +64,8 @@ PlotPanel::PlotPanel(const Scene& scene, const PlotPanelRequest& request, int wi
   if (float(r.w) < 320.0f * scale || float(r.h) < 200.0f * scale)
     throw UsageError("option --plot: the plot panel would be " + std::to_string(r.w) + "x" +
                      std::to_string(r.h) + " pixels, expected at least 320x200 at scale 1 (a " +
-                     "larger --size, or --plot-under for a wide picture)");
+                     "larger --size" +
+                     (request.placement == PlotPlacement::Beside ? ", or --plot-under" : "") + ")");
   PlotRequest pr;
   pr.y = request.y;
   pr.from = scene.model.start_time;

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "app/args.hpp"
 #include "app/atomic_file.hpp"
@@ -19,6 +20,7 @@
 #include "app/frame_pipeline.hpp"
 #include "app/hud.hpp"
 #include "app/output_path.hpp"
+#include "app/panels_figure.hpp"
 #include "app/plot_panel.hpp"
 #include "app/png.hpp"
 #include "app/progress.hpp"
@@ -218,6 +220,24 @@ int renderJob(const RenderJob& job) {
   return 0;
 }
 
+// The composition of a scene's panels (panels_figure.hpp): --size is the whole figure, else
+// each panel has the default panel size.
+render::Composition panelsComposition(const Args& args, const Scene& scene,
+                                      render::ViewOptions view, double scale) {
+  if (!args.get("size")) {
+    std::tie(view.width, view.height) = scenePanelsSize(scene, float(scale));
+    if (view.width > 8192 || view.height > 8192)
+      throw UsageError("option --size: the panels need " + std::to_string(view.width) + "x" +
+                       std::to_string(view.height) +
+                       " pixels, larger than 8192x8192; expected a --size or --scale that fits");
+  }
+  try {
+    return scenePanelsComposition(scene, view);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("option --size: ") + e.what());
+  }
+}
+
 }  // namespace
 
 int runRender(const std::vector<std::string>& words) {
@@ -347,6 +367,17 @@ int runFigure(const std::vector<std::string>& words) {
       times = {scene.model.start_time};
     }
     const PlotPanelRequest plot_request = plotPanelRequest(args);
+    if (!scene.panels.panels.empty() && !args.get("time") && !args.get("times")) {
+      if (setup.hud || !plot_request.y.empty())
+        throw UsageError(std::string("option ") + (setup.hud ? "--hud" : "--plot") +
+                         ": not with a figure of panels, expected --time T for one picture");
+      const auto [w, h] =
+          writeCompositionFigure(*out, panelsComposition(args, scene, setup.view, scale), format,
+                                 dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr);
+      std::printf("kinviz: wrote %s (%dx%d, %zu panels)\n", out->c_str(), w, h,
+                  scene.panels.panels.size());
+      return 0;
+    }
     std::optional<PlotPanel> plot;
     render::ViewOptions view_options = setup.view;
     if (!plot_request.y.empty()) {

@@ -106,6 +106,26 @@ struct CameraSpec {
   double margin = 0.12;         ///< auto-framing margin, fraction of the view
 };
 
+/// One panel of a figure made of panels (`panels:` in the scene file, scene_panels.hpp): the
+/// picture at `time` with its own triads, faded triads, layers, camera orbit and caption.
+struct ScenePanel {
+  double time = 0.0;
+  std::optional<std::vector<int>> frames;  ///< triads drawn (default: the scene's show.frames)
+  std::vector<int> ghosts;                 ///< triads drawn faded (e.g. the previous frame)
+  std::string caption;                     ///< label markup under the panel ("" none)
+  std::optional<std::string> arrow;        ///< an arrow from the previous panel, this label
+  /// Layers to leave out (names of --hide, checked by the figure), with their place in the file.
+  std::vector<std::pair<std::string, SourceLocation>> hide;
+  std::optional<double> azimuth_deg, elevation_deg;  ///< camera orbit (default the scene's)
+};
+
+/// The panels of a figure: a title over them and the panels in rows of `columns` (0: one row).
+struct ScenePanels {
+  std::string title;
+  int columns = 0;
+  std::vector<ScenePanel> panels;  ///< empty: the scene's figure is one picture
+};
+
 /// A loaded scene.
 struct Scene {
   std::string name;
@@ -119,6 +139,7 @@ struct Scene {
   CameraSpec camera;
   double fps = 30.0;
   std::vector<double> figure_times;  ///< default times of `kinviz figure`
+  ScenePanels panels;                ///< `kinviz figure` as panels (scene_panels.hpp)
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.

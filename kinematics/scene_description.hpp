@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -193,6 +194,8 @@ struct TimeDescription {
 };
 
 /// A whole scene file as written.
+struct PanelsDescription;  // scene_panels.hpp
+
 struct SceneDescription {
   std::string source;  ///< the file name (or "builtin:NAME") for messages
   std::optional<std::string> name, title, description;
@@ -210,6 +213,7 @@ struct SceneDescription {
   std::optional<SourceVector> gravity;  ///< (scene_dynamics_yaml)
   /// simulation: {integrator: rk4 | semi_implicit_euler, step: h} (scene_dynamics_yaml)
   std::optional<SourceText> integrator, simulation_step;
+  std::shared_ptr<const PanelsDescription> panels;  ///< panels: (scene_panels.hpp)
 };
 
 }  // namespace kinviz

@@ -10,6 +10,7 @@
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/scene.hpp"
 #include "kinematics/scene_dynamics_yaml.hpp"
+#include "kinematics/scene_panels.hpp"
 
 namespace kinviz {
 
@@ -682,7 +683,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   if (!root.IsMap()) fail(root, "a scene file must be a mapping with frames, points, bodies, ...");
   checkKeys(root,
             {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
-             "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey},
+             "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey, kPanelsKey},
             "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
@@ -700,6 +701,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   readCamera(root["camera"]);
   readGravity(root, scene_, source_);
   readSimulation(root, scene_, source_);
+  readScenePanels(root, scene_, source_);
   return scene_;
 }
 

@@ -59,6 +59,21 @@ GridLayout panelGrid(const GridRequest& r) {
   return g;
 }
 
+std::pair<int, int> gridSize(const GridRequest& r, int panel_w, int panel_h) {
+  const float s = r.scale;
+  const int columns = r.columns > 0 ? std::min(r.columns, r.count) : r.count;
+  const int rows = (r.count + columns - 1) / columns;
+  const float margin = kGridMarginPx * s;
+  const float title_h = r.title ? kTitlePx * kTitleBandPerSize * s : 0.0f;
+  const float caption_h = r.captions ? kCaptionPx * kCaptionBandPerSize * s : 0.0f;
+  const float gap = std::max(kGridPlainGapPx * s, r.gap_px);
+  const float lead = r.lead_gap ? gap : 0.0f;
+  const float w = 2 * margin + lead + float(columns * panel_w) + float(columns - 1) * gap;
+  const float h = 2 * margin + title_h + float(rows) * (float(panel_h) + caption_h) +
+                  float(rows - 1) * kGridPlainGapPx * s;
+  return {int(std::ceil(w)), int(std::ceil(h))};
+}
+
 float arrowGapPx(const std::vector<std::string>& labels, float scale) {
   float widest = 0;
   for (const std::string& l : labels) {

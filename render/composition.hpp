@@ -10,6 +10,7 @@
 // Units: pixels of the output (x right, y down, origin top-left), scale applied.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/draw_list.hpp"
@@ -81,6 +82,9 @@ struct GridLayout {
 /// margins, the title band and the caption bands. Throws std::invalid_argument when they do not
 /// fit (a panel smaller than 16 x 16 pixels) or count < 1.
 GridLayout panelGrid(const GridRequest& request);
+
+/// The output size (request.width and height aside) whose grid has panels of panel_w x panel_h.
+std::pair<int, int> gridSize(const GridRequest& request, int panel_w, int panel_h);
 
 /// The smallest total gap (scale applied) that holds an arrow and the widest of `labels` (label
 /// markup of label_markup.hpp): the label's width plus room on both sides.

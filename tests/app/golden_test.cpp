@@ -18,10 +18,12 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/embedded_scenes.hpp"
 #include "app/image_compare.hpp"
+#include "app/panels_figure.hpp"
 #include "app/plot_model.hpp"
 #include "app/plot_panel.hpp"
 #include "app/plot_picture.hpp"
@@ -52,6 +54,7 @@ struct GoldenCase {
   std::vector<std::string> plot_y;  ///< a plot (`kinviz plot --y`) instead of a picture
   std::string plot_x = "time";
   std::vector<std::string> plot_panel;  ///< `--plot` quantities: a plot panel beside the picture
+  bool panels = false;  ///< the figure of the scene's `panels:` (its own size at `scale`)
 };
 
 // Frame count of the scene's own animation, as renderJob() computes it.
@@ -143,6 +146,16 @@ std::vector<GoldenCase> goldenCases() {
   plot_figure.figure = true;
   plot_figure.plot_panel = {"points.B.position.x", "points.B.velocity.x"};
   cases.push_back(plot_figure);
+  // A figure of panels (scene key `panels:`, app/panels_figure.hpp) as `kinviz figure` draws it
+  // (CPU raster): z-x-z Euler angles one rotation per panel, the previous frame faded, arrows
+  // with the rotations between the panels, captions and a title.
+  GoldenCase panels;
+  panels.name = "euler_zxz_panels_figure";
+  panels.scene = "euler_zxz_panels";
+  panels.figure = true;
+  panels.panels = true;
+  panels.scale = 0.75f;
+  cases.push_back(panels);
   return cases;
 }
 
@@ -156,6 +169,12 @@ render::GlRenderer& renderer() {
 
 render::Image renderCase(const GoldenCase& c) {
   const Scene scene = loadScene(c.scene);
+  if (c.panels) {
+    render::ViewOptions v;
+    v.scale = c.scale;
+    std::tie(v.width, v.height) = scenePanelsSize(scene, c.scale);
+    return render::renderRaster(scenePanelsComposition(scene, v));
+  }
   if (!c.plot_y.empty()) {
     // As `kinviz plot SCENE --y ... [--x ...] --size WxH --scale K --theme ...` draws it.
     PlotRequest request;
@@ -273,7 +292,9 @@ TEST_P(Golden, MatchesGoldenImage) {
   const GoldenCase& c = GetParam();
   ASSERT_TRUE(c.load_error.empty()) << c.scene << ": " << c.load_error;
   const render::Image actual = renderCase(c);
-  ASSERT_EQ(actual.width, int(std::lround(c.width * c.scale)));
+  if (!c.panels) {
+    ASSERT_EQ(actual.width, int(std::lround(c.width * c.scale)));
+  }
   if (updating()) {
     updateGolden(c, actual);
     return;

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Compositions on the command line: `figure` of a scene with panels (PNG, SVG, PDF; --time gives
+# one picture), `figure --plot` and `render --plot` (a plot panel beside the picture), and their
+# bad input: usage errors naming the option, scene errors at file:line:col, exit status 2 and no
+# file written. $1: the kinviz binary, $2: the source directory.
+set -u
+source "$(dirname "$0")/common.bash"
+
+# A figure of panels: the whole figure in each format, at the panels' own size.
+for ext in png svg pdf; do
+  run "panels_$ext" figure euler_zxz_panels -o "$tmp/panels.$ext" ||
+    fail "figure euler_zxz_panels -o panels.$ext exited $?: $(cat "$tmp/panels_$ext.err")"
+  grep -q "4 panels" "$tmp/panels_$ext.out" || fail "panels.$ext: $(cat "$tmp/panels_$ext.out")"
+done
+grep -q "Euler angles" "$tmp/panels.svg" 2>/dev/null || grep -q "<svg" "$tmp/panels.svg" ||
+  fail "panels.svg is no SVG"
+head -c 4 "$tmp/panels.pdf" | grep -q "%PDF" || fail "panels.pdf is no PDF"
+# --size is the whole figure; --time draws one picture.
+run sized figure euler_zxz_panels -o "$tmp/sized.png" --size 1200x400 ||
+  fail "figure --size 1200x400 exited $?"
+grep -q "(1200x400, 4 panels)" "$tmp/sized.out" || fail "sized: $(cat "$tmp/sized.out")"
+run single figure euler_zxz_panels -o "$tmp/single.png" --time 1 || fail "figure --time 1 exited $?"
+grep -q "panels" "$tmp/single.out" && fail "figure --time drew panels: $(cat "$tmp/single.out")"
+usage_error figure "option --size: composition: 4 panels" euler_zxz_panels -o "$tmp/no.png" \
+  --size 200x200
+usage_error figure "option --plot: not with a figure of panels" euler_zxz_panels -o "$tmp/no.png" \
+  --plot coordinates.psi.q
+[ -e "$tmp/no.png" ] && fail "a failed figure wrote its file"
+
+# An unknown layer in a panel's hide: one line at its place, exit 2.
+cat >"$tmp/hide.yaml" <<'YAML'
+frames:
+  - name: A
+panels:
+  list:
+    - {time: 0, hide: [gird]}
+YAML
+run hide figure "$tmp/hide.yaml" -o "$tmp/hide.png"
+status=$?
+[ $status -eq 2 ] || fail "figure with hide: [gird] exited $status, expected 2"
+grep -q "hide.yaml:5:24: panel hide: unknown layer 'gird' (did you mean 'grid'?)" "$tmp/hide.err" ||
+  fail "hide: $(cat "$tmp/hide.err")"
+[ -e "$tmp/hide.png" ] && fail "a failed panels figure wrote its file"
+
+# The plot panel: a still and frames of a render.
+run fplot figure two_link -o "$tmp/plot.svg" --plot coordinates.theta1.q,points.Q.velocity.x ||
+  fail "figure --plot exited $?: $(cat "$tmp/fplot.err")"
+run rplot render two_link -o "$tmp/frames" --frames 0:2 --size 800x640 --plot-under \
+  --plot coordinates.theta1.q || fail "render --plot exited $?: $(cat "$tmp/rplot.err")"
+[ -f "$tmp/frames/frame_0001.png" ] || fail "render --plot wrote no frame_0001.png"
+usage_error render "option --plot: 'points.Q.velocty.x' is not a quantity of the scene (did you mean 'points.Q.velocity.x'?)" \
+  two_link -o "$tmp/bad" --plot points.Q.velocty.x
+usage_error render "option --plot: 'a,,b' has an empty quantity name" two_link -o "$tmp/bad" \
+  --plot a,,b
+usage_error render "option --plot-under: needs --plot" two_link -o "$tmp/bad" --plot-under
+usage_error figure "option --hud: not with --plot" two_link -o "$tmp/no.png" --hud \
+  --plot coordinates.theta1.q
+usage_error figure "option --plot: the plot panel would be" two_link -o "$tmp/no.png" \
+  --size 500x300 --plot coordinates.theta1.q
+[ -e "$tmp/bad/frame_0000.png" ] && fail "a failed render wrote frames"
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures failure(s)" >&2
+  exit 1
+fi
+echo "composition commands: ok"
