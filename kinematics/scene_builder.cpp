@@ -16,6 +16,7 @@
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene_annotations.hpp"
 #include "kinematics/scene_dynamics.hpp"
+#include "kinematics/scene_panels.hpp"
 
 namespace kinviz {
 
@@ -898,6 +899,9 @@ Scene Builder::build() {
   buildAnnotations(
       d_.annotations, source_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); });
+  buildScenePanels(d_, scene_, [this](const SourceText& text, const std::string& what) {
+    return number(text, what);
+  });
   for (const Override& o : overrides_) {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();
