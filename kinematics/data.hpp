@@ -32,7 +32,8 @@ struct Data {
   // Caches along the fixed time grids (see evaluate.hpp).
   struct BaseCache {
     long step = -1;  ///< grid index of `state`, -1: none
-    Eigen::Matrix<double, 5, 1> state = Eigen::Matrix<double, 5, 1>::Zero();
+    /// x, y, theta and up to four wheel angles (mobile_bases.cpp)
+    Eigen::Matrix<double, 7, 1> state = Eigen::Matrix<double, 7, 1>::Zero();
   };
   std::vector<BaseCache> base_cache;
   long loop_step = -1;

@@ -9,7 +9,7 @@
 // One algorithm per file, all reachable through this header:
 //   data.hpp                the state at one instant (NodeState, Data)
 //   coordinates.hpp         the coordinates' motion at t
-//   mobile_bases.hpp        diff drive and bicycle integration
+//   mobile_bases.hpp        diff drive, bicycle and Ackermann integration
 //   loop_closure.hpp        the constraint solve and its Jacobian (LoopError)
 //   forward_kinematics.hpp  poses, angular velocity/acceleration, point velocity/acceleration
 //   jacobians.hpp           geometric Jacobians of frames and points

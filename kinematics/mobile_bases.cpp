@@ -3,32 +3,63 @@
 #include <cmath>
 #include <sstream>
 
+#include "kinematics/ackermann.hpp"
 #include "kinematics/scene.hpp"
 
 namespace kinviz {
 
 namespace {
 
-using BaseState = Eigen::Matrix<double, 5, 1>;
+using BaseState = Eigen::Matrix<double, 7, 1>;  // x, y, theta, four wheel angles
 
-// d/dt of (x, y, theta, wheel_a, wheel_b) given the inputs' values at one instant.
-BaseState baseRates(const MobileBase& base, const BaseState& s, double ua, double ub) {
-  BaseState ds;
-  double v = 0.0, omega = 0.0;
-  if (base.kind == MobileBase::Kind::DiffDrive) {
-    v = base.wheel_radius * (ua + ub) / 2.0;
-    omega = base.wheel_radius * (ub - ua) / base.track;
-    ds(3) = ua;
-    ds(4) = ub;
-  } else {
-    v = ua;
-    omega = v * std::tan(ub) / base.wheelbase;
-    ds(3) = v / base.wheel_radius;
-    ds(4) = v / (base.wheel_radius * std::cos(ub));
+// The motion of a base at one instant, exact in its inputs' jets: the speed v of its origin
+// along its heading, its turning rate omega, the wheels' spin rates (entries it has not: 0) and
+// its steering angles (central, left, right; those it has not: 0).
+struct BaseMotion {
+  Jet v, omega;
+  Jet wheel[4];
+  Jet steer[3];
+};
+
+BaseMotion baseMotion(const MobileBase& base, Jet ua, Jet ub) {
+  BaseMotion m;
+  switch (base.kind) {
+    case MobileBase::Kind::DiffDrive:
+      m.v = 0.5 * base.wheel_radius * (ua + ub);
+      m.omega = (base.wheel_radius / base.track) * (ub - ua);
+      m.wheel[0] = ua;
+      m.wheel[1] = ub;
+      break;
+    case MobileBase::Kind::Bicycle:
+      m.v = ua;
+      m.omega = (1.0 / base.wheelbase) * (ua * tan(ub));
+      m.wheel[0] = (1.0 / base.wheel_radius) * ua;
+      m.wheel[1] = (1.0 / base.wheel_radius) * (ua / cos(ub));
+      m.steer[0] = ub;
+      break;
+    case MobileBase::Kind::Ackermann: {
+      const AckermannMotion a =
+          ackermannMotion(base.wheelbase, base.track, base.wheel_radius, ua, ub);
+      m.v = ua;
+      m.omega = a.omega;
+      for (int i = 0; i < 4; ++i) m.wheel[i] = a.wheel_rate[i];
+      m.steer[0] = ub;
+      m.steer[1] = a.steer_left;
+      m.steer[2] = a.steer_right;
+      break;
+    }
   }
-  ds(0) = v * std::cos(s(2));
-  ds(1) = v * std::sin(s(2));
-  ds(2) = omega;
+  return m;
+}
+
+// d/dt of (x, y, theta, wheels) given the inputs' values at one instant.
+BaseState baseRates(const MobileBase& base, const BaseState& s, double ua, double ub) {
+  const BaseMotion m = baseMotion(base, Jet::constant(ua), Jet::constant(ub));
+  BaseState ds;
+  ds(0) = m.v.v * std::cos(s(2));
+  ds(1) = m.v.v * std::sin(s(2));
+  ds(2) = m.omega.v;
+  for (int i = 0; i < 4; ++i) ds(3 + i) = m.wheel[i].v;
   return ds;
 }
 
@@ -54,24 +85,15 @@ double sinc(double x) {
 // v tau sinc(omega tau / 2) along the mean heading theta0 + omega tau / 2.
 BaseState exactBase(const Model& model, const MobileBase& base, double t) {
   const double tau = t - model.start_time;
-  const double ua = base.input_a.value(0.0), ub = base.input_b.value(0.0);
-  double v = 0.0, omega = 0.0, wa = 0.0, wb = 0.0;
-  if (base.kind == MobileBase::Kind::DiffDrive) {
-    v = base.wheel_radius * (ua + ub) / 2.0;
-    omega = base.wheel_radius * (ub - ua) / base.track;
-    wa = ua;
-    wb = ub;
-  } else {
-    v = ua;
-    omega = v * std::tan(ub) / base.wheelbase;
-    wa = v / base.wheel_radius;
-    wb = v / (base.wheel_radius * std::cos(ub));
-  }
+  const BaseMotion m = baseMotion(base, Jet::constant(base.input_a.value(0.0)),
+                                  Jet::constant(base.input_b.value(0.0)));
+  const double v = m.v.v, omega = m.omega.v;
   const double half = 0.5 * omega * tau, chord = v * tau * sinc(half);
   const double heading = base.initial(2) + half;
   BaseState s;
   s << base.initial(0) + chord * std::cos(heading), base.initial(1) + chord * std::sin(heading),
-      base.initial(2) + omega * tau, wa * tau, wb * tau;
+      base.initial(2) + omega * tau, m.wheel[0].v * tau, m.wheel[1].v * tau, m.wheel[2].v * tau,
+      m.wheel[3].v * tau;
   return s;
 }
 
@@ -94,7 +116,7 @@ BaseState integrateBase(const Model& model, const MobileBase& base, Data::BaseCa
   const long dir = target >= 0 ? 1 : -1;
   const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
   BaseState s;
-  s << base.initial(0), base.initial(1), base.initial(2), 0.0, 0.0;
+  s << base.initial(0), base.initial(1), base.initial(2), 0.0, 0.0, 0.0, 0.0;
   long k = 0;
   if (cache.step >= 0 && dir > 0 && cache.step <= goal) {
     k = cache.step;
@@ -121,27 +143,18 @@ void mobileBaseSignals(const Model& model, const MobileBase& base, Data::BaseCac
                        Jet out[MobileBase::SignalCount]) {
   const bool constant = !base.input_a.dependsOnTime() && !base.input_b.dependsOnTime();
   const BaseState s = constant ? exactBase(model, base, t) : integrateBase(model, base, cache, t);
-  const Jet ua = base.input_a.evaluate(t), ub = base.input_b.evaluate(t);
-  Jet v, omega, wa, wb;
-  if (base.kind == MobileBase::Kind::DiffDrive) {
-    v = 0.5 * base.wheel_radius * (ua + ub);
-    omega = (base.wheel_radius / base.track) * (ub - ua);
-    wa = ua;
-    wb = ub;
-  } else {
-    v = ua;
-    omega = (1.0 / base.wheelbase) * (v * tan(ub));
-    wa = (1.0 / base.wheel_radius) * v;
-    wb = (1.0 / base.wheel_radius) * (v / cos(ub));
-  }
-  const Jet theta{s(2), omega.v, omega.d};
-  const Jet vx = v * cos(theta), vy = v * sin(theta);
+  const BaseMotion m = baseMotion(base, base.input_a.evaluate(t), base.input_b.evaluate(t));
+  const Jet theta{s(2), m.omega.v, m.omega.d};
+  const Jet vx = m.v * cos(theta), vy = m.v * sin(theta);
   out[MobileBase::X] = {s(0), vx.v, vx.d};
   out[MobileBase::Y] = {s(1), vy.v, vy.d};
   out[MobileBase::Theta] = theta;
-  out[MobileBase::WheelA] = {s(3), wa.v, wa.d};
-  out[MobileBase::WheelB] = {s(4), wb.v, wb.d};
-  out[MobileBase::Steer] = base.kind == MobileBase::Kind::Bicycle ? ub : Jet{};
+  const MobileBase::Signal wheels[4] = {MobileBase::WheelA, MobileBase::WheelB, MobileBase::WheelC,
+                                        MobileBase::WheelD};
+  for (int i = 0; i < 4; ++i) out[wheels[i]] = {s(3 + i), m.wheel[i].v, m.wheel[i].d};
+  out[MobileBase::Steer] = m.steer[0];
+  out[MobileBase::SteerLeft] = m.steer[1];
+  out[MobileBase::SteerRight] = m.steer[2];
 }
 
 }  // namespace kinviz

@@ -1,6 +1,6 @@
 #pragma once
-// Mobile bases (diff drive, bicycle): the planar pose (x, y, theta) and the wheel angles at
-// time t. With constant inputs (neither depends on t) the state is exact, in closed form (a
+// Mobile bases (diff drive, bicycle, Ackermann): the planar pose (x, y, theta) and the wheel angles
+// at time t. With constant inputs (neither depends on t) the state is exact, in closed form (a
 // circular arc or a line). Otherwise it is integrated from the inputs with RK4 on a fixed step
 // grid from the start time, so a state at time t does not depend on which times were
 // evaluated before, and the work is bounded by kMaxIntegrationSteps. The rates always come

@@ -55,6 +55,14 @@ std::optional<MobileBase::Signal> MobileBase::signalByName(Kind kind, std::strin
   if (kind == Kind::DiffDrive) {
     if (name == "left_wheel") return WheelA;
     if (name == "right_wheel") return WheelB;
+  } else if (kind == Kind::Ackermann) {
+    if (name == "rear_left_wheel") return WheelA;
+    if (name == "rear_right_wheel") return WheelB;
+    if (name == "front_left_wheel") return WheelC;
+    if (name == "front_right_wheel") return WheelD;
+    if (name == "steer") return Steer;
+    if (name == "steer_left") return SteerLeft;
+    if (name == "steer_right") return SteerRight;
   } else {
     if (name == "rear_wheel") return WheelA;
     if (name == "front_wheel") return WheelB;
@@ -79,10 +87,14 @@ const char* jointTypeName(JointType type) {
       return "free";
     case JointType::Rolling:
       return "rolling";
+    case JointType::RollingOnCircle:
+      return "rolling_on_circle";
     case JointType::DiffDrive:
       return "diff_drive";
     case JointType::Bicycle:
       return "bicycle";
+    case JointType::Ackermann:
+      return "ackermann";
     case JointType::Intermediate:
       return "intermediate";
   }

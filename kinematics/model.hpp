@@ -98,8 +98,11 @@ enum class JointType {
   Spherical,
   Free,
   Rolling,
+  RollingOnCircle,  ///< a wheel rolling on a fixed circle, outside or inside
+                    ///< (rolling_on_circle.hpp)
   DiffDrive,
   Bicycle,
+  Ackermann,     ///< car-like base with Ackermann steering (ackermann.hpp)
   Intermediate,  ///< not written: an intermediate frame of a spherical or free joint
 };
 
@@ -147,23 +150,37 @@ struct LoopConstraint {
 /// A nonholonomic platform whose planar pose (x, y, theta) and wheel angles are integrated
 /// over time from its inputs (4th-order Runge-Kutta on a fixed step grid).
 struct MobileBase {
-  enum class Kind { DiffDrive, Bicycle };
-  /// State entries, also the signals a linked coordinate can follow.
-  enum Signal { X = 0, Y = 1, Theta = 2, WheelA = 3, WheelB = 4, Steer = 5, SignalCount = 6 };
+  enum class Kind { DiffDrive, Bicycle, Ackermann };
+  /// State entries, also the signals a linked coordinate can follow. WheelC, WheelD, SteerLeft
+  /// and SteerRight: Ackermann only (front wheels' spin and steering angles).
+  enum Signal {
+    X = 0,
+    Y = 1,
+    Theta = 2,
+    WheelA = 3,
+    WheelB = 4,
+    Steer = 5,
+    WheelC = 6,
+    WheelD = 7,
+    SteerLeft = 8,
+    SteerRight = 9,
+    SignalCount = 10
+  };
 
   std::string name;
   Kind kind = Kind::DiffDrive;
-  /// DiffDrive: left and right wheel speeds (rad/s). Bicycle: rear-axle speed (m/s) and steering
-  /// angle (rad).
+  /// DiffDrive: left and right wheel speeds (rad/s). Bicycle, Ackermann: rear-axle speed (m/s)
+  /// and steering angle (rad; Ackermann: of a virtual wheel at the front axle's centre).
   Expression input_a;
   Expression input_b;
   double wheel_radius = 0.1;
-  double track = 0.5;                                 ///< DiffDrive: distance between the wheels
-  double wheelbase = 1.0;                             ///< Bicycle: rear to front axle
+  double track = 0.5;      ///< DiffDrive, Ackermann: distance between the left and right wheels
+  double wheelbase = 1.0;  ///< Bicycle, Ackermann: rear to front axle
   Eigen::Vector3d initial = Eigen::Vector3d::Zero();  ///< x, y, theta at the start time
   SourceLocation where;                               ///< its joint in the scene file
   /// Signal names: DiffDrive x y theta left_wheel right_wheel; Bicycle x y theta rear_wheel
-  /// front_wheel steer.
+  /// front_wheel steer; Ackermann x y theta rear_left_wheel rear_right_wheel front_left_wheel
+  /// front_right_wheel steer steer_left steer_right.
   static std::optional<Signal> signalByName(Kind kind, std::string_view name);
 };
 

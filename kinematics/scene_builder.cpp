@@ -463,12 +463,46 @@ void Builder::addJoint(const FrameDescription& fd, Frame& frame, int parent_node
       chain.push_back(makeNode(frame.name, -1, AxisJoint::Revolute, axis, angle));
       break;
     }
+    case JointType::RollingOnCircle: {
+      // rolling_on_circle.hpp: the carrier O -> C turns by psi, the wheel on it by phi - psi.
+      RollingOnCircle g;
+      g.radius = positive(j.radius, what + " radius");
+      g.circle_radius = positive(j.circle_radius, what + " circle_radius");
+      g.side = j.side;
+      if (const auto problem = g.problem()) fail(j.radius.at, what + " " + *problem);
+      const std::string cname = j.coordinate ? j.coordinate->text : frame.name + ".angle";
+      const int angle = addCoordinate(cname, j.motion, j.at, what + " motion");
+      const auto linked = [&](const std::string& name, double scale) {
+        Coordinate c;
+        c.name = name;
+        c.kind = MotionKind::Linked;
+        c.link.coordinate = angle;
+        c.link.scale = scale;
+        if (!coordinate_names_.insert(name).second)
+          fail(j.at, "duplicate coordinate name '" + name + "'");
+        m.coordinates.push_back(c);
+        coordinate_at_.push_back(j.at);
+        return int(m.coordinates.size()) - 1;
+      };
+      const int carrier = linked(frame.name + ".carrier", g.carrierScale());
+      const int spin = linked(frame.name + ".spin", g.spinScale());
+      chain.push_back(makeNode(frame.name + ".carrier", -1, AxisJoint::Revolute,
+                               Eigen::Vector3d::UnitZ(), carrier));
+      Node wheel = makeNode(frame.name, -1, AxisJoint::Revolute, Eigen::Vector3d::UnitZ(), spin);
+      wheel.r_placement = Eigen::Vector3d(g.centreDistance(), 0.0, 0.0);
+      chain.push_back(wheel);
+      break;
+    }
     case JointType::DiffDrive:
-    case JointType::Bicycle: {
+    case JointType::Bicycle:
+    case JointType::Ackermann: {
       MobileBase base;
       base.name = frame.name;
       const bool diff = j.type == JointType::DiffDrive;
-      base.kind = diff ? MobileBase::Kind::DiffDrive : MobileBase::Kind::Bicycle;
+      base.kind = diff                           ? MobileBase::Kind::DiffDrive
+                  : j.type == JointType::Bicycle ? MobileBase::Kind::Bicycle
+                                                 : MobileBase::Kind::Ackermann;
+      if (j.type == JointType::Ackermann) base.track = positive(j.track, what + " track");
       if (diff) {
         base.track = positive(j.track, what + " track");
         base.input_a = expression(j.input_a, what + " left wheel speed");
@@ -678,7 +712,11 @@ void Builder::resolveFollows() {
           fail(f.target.at, "'" + signal + "' is not a signal of mobile base '" + base +
                                 (it->kind == MobileBase::Kind::DiffDrive
                                      ? "'; expected x, y, theta, left_wheel, right_wheel"
-                                     : "'; expected x, y, theta, rear_wheel, front_wheel, steer"));
+                                 : it->kind == MobileBase::Kind::Bicycle
+                                     ? "'; expected x, y, theta, rear_wheel, front_wheel, steer"
+                                     : "'; expected x, y, theta, rear_left_wheel, "
+                                       "rear_right_wheel, front_left_wheel, front_right_wheel, "
+                                       "steer, steer_left, steer_right"));
         c.link.base = int(it - m.bases.begin());
         c.link.signal = *s;
         continue;

@@ -14,6 +14,7 @@
 
 #include "kinematics/euler.hpp"
 #include "kinematics/keyframes.hpp"
+#include "kinematics/rolling_on_circle.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene.hpp"
 
@@ -102,10 +103,12 @@ struct JointDescription {
   std::vector<MotionDescription> motions;  ///< one per coordinate (None when not given)
   EulerSequence sequence = kTaitBryanZyx;
   bool intermediate_frames = false;
-  // rolling
+  // rolling, rolling_on_circle
   SourceText radius;
   std::optional<AxisDescription> along;
-  // diff_drive, bicycle
+  SourceText circle_radius;  ///< rolling_on_circle: R of the fixed circle
+  RollingSide side = RollingSide::Outside;
+  // diff_drive, bicycle, ackermann
   SourceText track, wheelbase, wheel_radius;
   SourceText input_a, input_b;  ///< left, right wheel speeds / speed, steering
   std::optional<SourceVector> initial;

@@ -335,9 +335,11 @@ JointDescription YamlReader::joint(const YAML::Node& fnode, const std::string& f
   if (j.IsScalar() && j.Scalar() == "fixed") return d;
   if (!j.IsMap()) fail(j, "joint of frame '" + frame_name + "' must be a mapping with a type");
   const std::string type = text(require(j, "type", "joint"), "joint type");
-  static const JointType types[] = {JointType::Fixed,   JointType::Revolute,  JointType::Prismatic,
-                                    JointType::Planar,  JointType::Spherical, JointType::Free,
-                                    JointType::Rolling, JointType::DiffDrive, JointType::Bicycle};
+  static const JointType types[] = {
+      JointType::Fixed,           JointType::Revolute,  JointType::Prismatic,
+      JointType::Planar,          JointType::Spherical, JointType::Free,
+      JointType::Rolling,         JointType::DiffDrive, JointType::Bicycle,
+      JointType::RollingOnCircle, JointType::Ackermann};
   const auto found = std::find_if(std::begin(types), std::end(types),
                                   [&](JointType t) { return jointTypeName(t) == type; });
   if (found == std::end(types)) {
@@ -345,7 +347,7 @@ JointDescription YamlReader::joint(const YAML::Node& fnode, const std::string& f
     for (const JointType t : types) names.push_back(jointTypeName(t));
     fail(j["type"], "unknown joint type '" + type + "'" + didYouMean(type, names) +
                         "; expected one of: fixed, revolute, prismatic, planar, spherical, free, "
-                        "rolling, diff_drive, bicycle");
+                        "rolling, rolling_on_circle, diff_drive, bicycle, ackermann");
   }
   d.type = *found;
   const std::string what = "joint of frame '" + frame_name + "'";
@@ -411,6 +413,19 @@ JointDescription YamlReader::joint(const YAML::Node& fnode, const std::string& f
       d.coordinate = optionalName(j["coordinate"], what + " coordinate");
       d.motion = motion(j["motion"], what + " motion");
       break;
+    case JointType::RollingOnCircle:
+      checkKeys(j, {"type", "radius", "circle_radius", "side", "coordinate", "motion"}, what);
+      d.radius = scalar(require(j, "radius", what), what + " radius");
+      d.circle_radius = scalar(require(j, "circle_radius", what), what + " circle_radius");
+      if (const YAML::Node side = j["side"]) {
+        const std::string s = text(side, what + " side");
+        if (s != "outside" && s != "inside")
+          fail(side, what + " side must be outside or inside (got '" + excerpt(s) + "')");
+        d.side = s == "inside" ? RollingSide::Inside : RollingSide::Outside;
+      }
+      d.coordinate = optionalName(j["coordinate"], what + " coordinate");
+      d.motion = motion(j["motion"], what + " motion");
+      break;
     case JointType::DiffDrive:
       checkKeys(j, {"type", "wheel_radius", "track", "left", "right", "initial"}, what);
       d.track = scalar(require(j, "track", what), what + " track");
@@ -419,8 +434,14 @@ JointDescription YamlReader::joint(const YAML::Node& fnode, const std::string& f
       d.wheel_radius = scalar(require(j, "wheel_radius", what), what + " wheel_radius");
       d.initial = optionalVec3(j["initial"], what + " initial [x, y, theta]");
       break;
+    case JointType::Ackermann:
+      checkKeys(j, {"type", "wheel_radius", "wheelbase", "track", "speed", "steering", "initial"},
+                what);
+      d.track = scalar(require(j, "track", what), what + " track");
+      [[fallthrough]];
     case JointType::Bicycle:
-      checkKeys(j, {"type", "wheel_radius", "wheelbase", "speed", "steering", "initial"}, what);
+      if (d.type == JointType::Bicycle)
+        checkKeys(j, {"type", "wheel_radius", "wheelbase", "speed", "steering", "initial"}, what);
       d.wheelbase = scalar(require(j, "wheelbase", what), what + " wheelbase");
       d.input_a = scalar(require(j, "speed", what), what + " speed");
       d.input_b = scalar(require(j, "steering", what), what + " steering");
