@@ -583,5 +583,100 @@ TEST(Examples, LeggedWalkerStanceFootIsPivot) {
   EXPECT_GE(checked, 20);
 }
 
+TEST(Examples, WheelInRingRimPointTracesTheDeltoid) {
+  // R = 3 r inside: psi = -r / (R - r) phi = w t / 2, and the rim point P starting at the
+  // contact (R, 0) is at (R - r) e(psi) + r (cos 2 psi, -sin 2 psi), a hypocycloid with three
+  // cusps; the contact point is the ICR.
+  const Scene s = load("wheel_in_ring");
+  const double R = param(s, "R"), r = param(s, "r"), w = param(s, "w");
+  ASSERT_NEAR(R, 3 * r, 1e-15);
+  Data d(s.model);
+  for (const double t : {0.0, 1.0, 2.5, 4.1, 6.0}) {
+    evaluate(s.model, d, t);
+    const double psi = r / (R - r) * w * t, psid = r / (R - r) * w;
+    const PointState p = pointState(s.model, d, pointOf(s, "P"));
+    EXPECT_EIGEN_NEAR(p.I_r_OP,
+                      Eigen::Vector3d((R - r) * std::cos(psi) + r * std::cos(2 * psi),
+                                      (R - r) * std::sin(psi) - r * std::sin(2 * psi), 0),
+                      kTol);
+    EXPECT_EIGEN_NEAR(
+        p.I_v_P,
+        psid * Eigen::Vector3d(-(R - r) * std::sin(psi) - 2 * r * std::sin(2 * psi),
+                               (R - r) * std::cos(psi) - 2 * r * std::cos(2 * psi), 0),
+        kTol);
+    const Icr icr = planarIcr(frameState(s.model, d, frameOf(s, "W")));
+    ASSERT_FALSE(icr.at_infinity || icr.at_rest);
+    EXPECT_EIGEN_NEAR(icr.I_r_OC, Eigen::Vector3d(R * std::cos(psi), R * std::sin(psi), 0), kTol);
+  }
+}
+
+TEST(Examples, WheelOnCircleRimPointTracesTheEpicycloid) {
+  // R = 2 r outside: psi = r / (R + r) phi = w t / 3; P starts at the contact (R, 0).
+  const Scene s = load("wheel_on_circle");
+  const double R = param(s, "R"), r = param(s, "r"), w = param(s, "w");
+  Data d(s.model);
+  for (const double t : {0.0, 1.0, 1.5, 4.4, 6.0}) {
+    evaluate(s.model, d, t);
+    const double psi = r / (R + r) * w * t, k = (R + r) / r;
+    const PointState p = pointState(s.model, d, pointOf(s, "P"));
+    EXPECT_EIGEN_NEAR(p.I_r_OP,
+                      Eigen::Vector3d((R + r) * std::cos(psi) - r * std::cos(k * psi),
+                                      (R + r) * std::sin(psi) - r * std::sin(k * psi), 0),
+                      kTol);
+  }
+}
+
+TEST(Examples, AckermannIcrOnTheRearAxleLineAndWheelVelocitiesPerpendicular) {
+  // Constant steering: the ICR is fixed at the origin (the scene starts the car at
+  // (0, -L / tan(delta))), on the rear axle line, and every wheel moves perpendicular to its
+  // line from the ICR; the front wheels' angles satisfy cot(delta_r) - cot(delta_l) = w / L.
+  const Scene s = load("ackermann");
+  const double L = param(s, "L"), w = param(s, "w");
+  Data d(s.model);
+  for (const double t : {0.0, 1.4, 3.0, 6.0}) {
+    evaluate(s.model, d, t);
+    const NodeState car = frameState(s.model, d, frameOf(s, "car"));
+    const Icr icr = planarIcr(car);
+    ASSERT_FALSE(icr.at_infinity || icr.at_rest);
+    EXPECT_EIGEN_NEAR(icr.I_r_OC, Eigen::Vector3d::Zero(), kTol);
+    EXPECT_NEAR(car.R_IN.col(0).dot(icr.I_r_OC - car.I_r_ON), 0.0, kTol);  // rear axle line
+    for (const char* wheel : {"RL", "RR", "FL", "FR"}) {
+      const PointState p = pointState(s.model, d, pointOf(s, wheel));
+      EXPECT_NEAR(p.I_v_P.dot(p.I_r_OP - icr.I_r_OC), 0.0, kTol) << wheel;
+    }
+    const double dl = coordinate(s, d, "delta_l").v, dr = coordinate(s, d, "delta_r").v;
+    EXPECT_NEAR(1 / std::tan(dr) - 1 / std::tan(dl), w / L, kTol);
+  }
+}
+
+TEST(Examples, ThreeLinkVelocitiesChainLinkByLink) {
+  // v_Q = v_P + omega_F2 x r_PQ, v_E = v_Q + omega_F3 x r_QE, and the closed form of the
+  // tip: v_E = sum_i (sum_{j<=i} theta_j') e_z x (a_i e(theta_1 + ... + theta_i)).
+  const Scene s = load("three_link");
+  const double a[3] = {param(s, "a1"), param(s, "a2"), param(s, "a3")};
+  Data d(s.model);
+  for (const double t : {0.0, 0.6, 2.2, 4.0}) {
+    evaluate(s.model, d, t);
+    const PointState p1 = pointState(s.model, d, pointOf(s, "P"));
+    const PointState p2 = pointState(s.model, d, pointOf(s, "Q"));
+    const PointState p3 = pointState(s.model, d, pointOf(s, "E"));
+    const NodeState f2 = frameState(s.model, d, frameOf(s, "F2"));
+    const NodeState f3 = frameState(s.model, d, frameOf(s, "F3"));
+    EXPECT_EIGEN_NEAR(p2.I_v_P, p1.I_v_P + f2.I_omega_IN.cross(p2.I_r_OP - p1.I_r_OP), kTol);
+    EXPECT_EIGEN_NEAR(p3.I_v_P, p2.I_v_P + f3.I_omega_IN.cross(p3.I_r_OP - p2.I_r_OP), kTol);
+    double angle = 0, rate = 0;
+    Eigen::Vector3d r = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
+    const char* names[3] = {"theta1", "theta2", "theta3"};
+    for (int i = 0; i < 3; ++i) {
+      angle += coordinate(s, d, names[i]).v;
+      rate += coordinate(s, d, names[i]).d;
+      r += a[i] * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+      v += rate * a[i] * Eigen::Vector3d(-std::sin(angle), std::cos(angle), 0);
+    }
+    EXPECT_EIGEN_NEAR(p3.I_r_OP, r, kTol);
+    EXPECT_EIGEN_NEAR(p3.I_v_P, v, kTol);
+  }
+}
+
 }  // namespace
 }  // namespace kinviz

@@ -1,0 +1,44 @@
+# A three-link planar arm: joint angles theta1(t), theta2(t), theta3(t), link lengths a1, a2,
+# a3; P is the elbow, Q the wrist, E the tip. The velocity of each joint follows from the one
+# before it on the same link by the seed's rigid-body formula v_Q = v_P + omega x r_PQ,
+# chained across the links: v_Q = v_P + omega_F2 x r_PQ, then v_E = v_Q + omega_F3 x r_QE, each
+# drawn head to tail.
+name: three_link
+title: Three-link planar arm, velocities link by link
+description: v_Q = v_P + omega x r_PQ chained across three links
+parameters:
+  a1: 1.0
+  a2: 0.8
+  a3: 0.55
+time: {start: 0, end: 5, fps: 30, figure: 0.15}
+frames:
+  - name: F1
+    label: "F_1"
+    joint: {type: revolute, axis: z, coordinate: theta1, motion: "pi/8 + 0.5*sin(0.9*t)"}
+  - name: F2
+    label: "F_2"
+    parent: F1
+    position: [a1, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: theta2, motion: "pi/4 + 0.6*sin(1.2*t)"}
+  - name: F3
+    label: "F_3"
+    parent: F2
+    position: [a2, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: theta3, motion: "-pi/4 + 0.5*sin(1.6*t)"}
+points:
+  - {name: O, frame: I}
+  - {name: P, frame: F1, position: [a1, 0, 0], label: "P"}
+  - {name: Q, frame: F2, position: [a2, 0, 0], label: "Q"}
+  - {name: E, frame: F3, position: [a3, 0, 0], label: "E"}
+bodies:
+  - {frame: F1, shape: link, to: [a1, 0, 0], width: 0.09, color: "#4a78c2"}
+  - {frame: F2, shape: link, to: [a2, 0, 0], width: 0.075, color: "#6c8cbf"}
+  - {frame: F3, shape: link, to: [a3, 0, 0], width: 0.06, color: "#8796aa"}
+show:
+  frames: [I]
+  frame_size: 0.3
+  points: [O, P, Q, E]
+  velocity: [P, Q, E]
+  velocity_sum: [{point: Q, base: P, frame: F2}, {point: E, base: Q, frame: F3}]
+  traces: [E]
+  scale: {velocity: 0.55}
