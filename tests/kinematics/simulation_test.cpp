@@ -11,6 +11,7 @@
 
 #include "kinematics/energy.hpp"
 #include "kinematics/evaluate.hpp"
+#include "kinematics/momentum.hpp"
 #include "kinematics/scene.hpp"
 
 namespace kinviz {
@@ -133,6 +134,86 @@ TEST(Simulation, StatesBeyondTheStepLimitAreAnErrorAtTheCoordinate) {
     }
   }
   EXPECT_NO_THROW(evaluate(s.model, data, 10.0));
+}
+
+// The heavy symmetric top of spinning_top_dynamics (three simulated z-x-z Euler angles): the
+// energy, the angular momentum about the vertical through the tip and about the symmetry axis
+// are constants of its motion.
+struct TopRun {
+  double energy = 0.0, vertical = 0.0, axial = 0.0;
+};
+
+TopRun conservedDrift(const Scene& s) {
+  const Model& m = s.model;
+  Data data(m);
+  const int top = m.frameIndex("top");
+  const auto axial = [&] {
+    return momentum(m, data).I_L_O.dot(data.nodes[m.frames[top].node].R_IN.col(2));
+  };
+  evaluate(m, data, m.start_time);
+  const double E0 = mechanicalEnergy(m, data).total();
+  const double Lz0 = momentum(m, data).I_L_O.z(), L30 = axial();
+  TopRun out;
+  for (double t = m.start_time; t <= m.end_time + 1e-9; t += 0.1) {
+    evaluate(m, data, t);
+    out.energy = std::max(out.energy, std::abs(mechanicalEnergy(m, data).total() - E0) / E0);
+    out.vertical = std::max(out.vertical, std::abs(momentum(m, data).I_L_O.z() - Lz0) / L30);
+    out.axial = std::max(out.axial, std::abs(axial() - L30) / L30);
+  }
+  return out;
+}
+
+TEST(Simulation, HeavyTopConservesEnergyAndTwoAngularMomenta) {
+  const TopRun r = conservedDrift(load("spinning_top_dynamics"));
+  std::printf("heavy top over 8 s: |dE/E| %.1e, |dL_z|/L_3 %.1e, |dL_3/L_3| %.1e\n", r.energy,
+              r.vertical, r.axial);
+  EXPECT_LT(r.energy, 1e-11);  // RK4 at 0.5 ms; measured 2e-14 (docs/dynamics.md)
+  EXPECT_LT(r.vertical, 1e-11);
+  EXPECT_LT(r.axial, 1e-11);
+}
+
+// Steady precession: with the spin rate phi' = ws0 at the tilt theta0, the precession rate
+// Omega of the closed form m g l = Omega (I3 w3 - I1 Omega cos theta0), w3 = phi' + Omega cos
+// theta0 (I1 about the tip), i.e. (I3 - I1) cos theta0 Omega^2 + I3 phi' Omega - m g l = 0 (the
+// slow root), keeps theta constant and psi' = Omega.
+TEST(Simulation, HeavyTopPrecessesSteadilyAtTheClosedFormRate) {
+  const double m = 1.0, r = 0.4, h = 0.9, g = 9.81, theta0 = 30.0 * M_PI / 180.0, spin = 120;
+  const double l = 0.75 * h, I3 = 0.3 * m * r * r;
+  const double I1 = 0.15 * m * r * r + 0.0375 * m * h * h + m * l * l;
+  const double A = (I3 - I1) * std::cos(theta0), B = I3 * spin, C = -m * g * l;
+  const double Omega = (-B + std::sqrt(B * B - 4 * A * C)) / (2 * A);  // the slow root
+  ASSERT_GT(Omega, 0.0);
+  ASSERT_LT(Omega, 2.0);
+  char value[64];
+  std::snprintf(value, sizeof value, "%.17g", Omega);
+  const Scene s =
+      loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/spinning_top_dynamics.yaml",
+                    {{"wp0", value}});
+  ASSERT_NEAR(s.model.gravity.z(), -g, 1e-15);
+  Data data(s.model);
+  double theta_drift = 0.0, rate_drift = 0.0;
+  for (double t = 0.0; t <= s.model.end_time + 1e-9; t += 0.1) {
+    evaluate(s.model, data, t);
+    theta_drift = std::max(theta_drift, std::abs(data.q[1].v - theta0));
+    rate_drift = std::max(rate_drift, std::abs(data.q[0].d - Omega));
+  }
+  std::printf(
+      "steady precession at %.6f rad/s over 8 s: |theta - theta0| %.1e rad, "
+      "|psi' - Omega| %.1e rad/s\n",
+      Omega, theta_drift, rate_drift);
+  EXPECT_LT(theta_drift, 1e-9);
+  EXPECT_LT(rate_drift, 1e-8);
+  // Released without precession it nods: theta leaves theta0 and comes back (nutation).
+  const Scene nodding = load("spinning_top_dynamics");
+  Data free(nodding.model);
+  double lowest = 10.0, highest = 0.0;
+  for (double t = 0.0; t <= 2.0; t += 0.01) {
+    evaluate(nodding.model, free, t);
+    lowest = std::min(lowest, free.q[1].v);
+    highest = std::max(highest, free.q[1].v);
+  }
+  EXPECT_NEAR(lowest, theta0, 1e-6);  // the cusps touch the starting tilt
+  EXPECT_GT(highest, theta0 + 0.05);
 }
 
 TEST(Simulation, SceneErrors) {
