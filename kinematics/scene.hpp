@@ -141,7 +141,6 @@ struct Scene {
   double fps = 30.0;
   std::vector<double> figure_times;     ///< default times of `kinviz figure`
   std::vector<Annotation> annotations;  ///< the figure's annotations (annotation.hpp)
-  std::vector<double> figure_times;     ///< default times of `kinviz figure`
   ScenePanels panels;                   ///< `kinviz figure` as panels (scene_panels.hpp)
 };
 
