@@ -13,6 +13,7 @@ option(KINVIZ_WERROR "Treat warnings as errors" OFF)
 option(KINVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KINVIZ_BUILD_TESTS "Build the test suite" ON)
 option(KINVIZ_BUILD_BENCH "Build the benchmarks" ON)
+option(KINVIZ_LIBFUZZER "Build the libFuzzer entry points (clang only; tests/fuzz/libfuzzer.cmake)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O3 (GCC bug
@@ -33,6 +34,15 @@ if(KINVIZ_SANITIZE)
   # is converted to, e.g. int(std::floor(duration * fps)).
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(KINVIZ_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KINVIZ_LIBFUZZER needs clang (-DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  # Coverage for libFuzzer and ASan+UBSan in every object the entry points link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined,float-cast-overflow)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 

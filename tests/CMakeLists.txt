@@ -36,7 +36,7 @@ endforeach()
 # seed for a fixed time: 60 s in the sanitizer build (ASan+UBSan, the CI's second stage), 15 s
 # otherwise. Findings are written to BUILD/fuzz-findings, the input being run to
 # BUILD/fuzz-current.bin (what a crash leaves behind).
-add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp)
+add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp)
 target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
 # An input slower than fuzz_max_ms is a finding (the sanitizers make everything ~10x slower).
 # The run tries exactly fuzz_runs inputs (fuzz_seconds is then no bound), so a faster or slower
@@ -57,6 +57,9 @@ add_test(NAME fuzz_smoke
                  --findings ${PROJECT_BINARY_DIR}/fuzz-findings
                  --current ${PROJECT_BINARY_DIR}/fuzz-current.bin)
 set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 600)
+if(KINVIZ_LIBFUZZER)
+  include(fuzz/libfuzzer.cmake)
+endif()
 if(KINVIZ_SANITIZE)
   # An allocation over 2 GiB is a finding (ASan reports it and aborts) rather than swapping.
   set_tests_properties(

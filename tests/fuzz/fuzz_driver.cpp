@@ -19,6 +19,9 @@
 //
 //   kinviz_fuzz --source DIR [--seed N] [--runs N] [--seconds S] [--max-ms MS]
 //               [--findings DIR] [--current FILE] [--target scene|expression|png]
+//   kinviz_fuzz --source DIR --write-seeds OUT
+//     writes the seeds to OUT/scene, OUT/expression and OUT/png, one file each (the seed corpora
+//     of the libFuzzer entry points, libfuzzer_*.cpp), and exits.
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -43,16 +46,13 @@
 #include <vector>
 
 #include "app/png.hpp"
-#include "kinematics/evaluate.hpp"
-#include "kinematics/expression.hpp"
-#include "kinematics/scene.hpp"
+#include "tests/fuzz/fuzz_targets.hpp"
 
 namespace kinviz::fuzz {
 
 namespace {
 
 namespace fs = std::filesystem;
-using Bytes = std::string;  // any bytes, also NUL
 
 // ---------------------------------------------------------------------------------------------
 // Deterministic random numbers (splitmix64: the same sequence on every platform and compiler)
@@ -264,186 +264,6 @@ const std::vector<std::string> kExpressionTokens = {
     "sign(",  "min(",     "max(",     "pow(",    "floor(", "mod(",     "clamp(", "deg",   " ",
     "°",      "\t",       "x",        "tt",      "sinn(",  "1e",       "e5",     "--",    "^-",
     "^^",     "((((((((", "))))))))", "t^t^t^t", "0^0",    "(-1)^0.5", "1/0",    "0/0"};
-
-// ---------------------------------------------------------------------------------------------
-// Inputs and their outcomes
-
-enum class Target { Scene, Expression, Png };
-const char* targetName(Target t) {
-  switch (t) {
-    case Target::Scene:
-      return "scene";
-    case Target::Expression:
-      return "expression";
-    case Target::Png:
-      return "png";
-  }
-  return "?";
-}
-
-struct Outcome {
-  bool ok = true;         // success or an accepted error
-  std::string signature;  // the shape of the result (decides corpus membership)
-  std::string problem;    // for a finding: what is wrong
-};
-
-// The shape of a message: quoted text, numbers and the file name removed, so that only new
-// kinds of messages (not new values) grow the corpus.
-std::string shapeOf(const std::string& message) {
-  std::string out;
-  bool quoted = false;
-  for (std::size_t i = 0; i < message.size() && out.size() < 120; ++i) {
-    const char c = message[i];
-    if (c == '\'') {
-      quoted = !quoted;
-      out += c;
-    } else if (quoted) {
-      continue;
-    } else if ((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+') {
-      if (out.empty() || out.back() != '#') out += '#';
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-bool oneLine(const std::string& s) {
-  return !s.empty() && s.find('\n') == std::string::npos && s.find('\r') == std::string::npos &&
-         s.find('\0') == std::string::npos;
-}
-
-// "file:LINE:COL: message" with LINE, COL >= 1 and LINE within the input. (Parsed by hand:
-// std::regex recurses per character and overflows the stack on long messages.)
-bool hasLocation(const std::string& what, const std::string& file, const Bytes& input) {
-  if (what.rfind(file + ":", 0) != 0) return false;
-  std::size_t i = file.size() + 1;
-  long numbers[2] = {0, 0};
-  for (long& n : numbers) {
-    const std::size_t start = i;
-    while (i < what.size() && what[i] >= '0' && what[i] <= '9' && i - start < 9)
-      n = n * 10 + (what[i++] - '0');
-    if (i == start || i >= what.size() || what[i] != ':') return false;
-    ++i;
-  }
-  if (what.compare(i, 1, " ") != 0 || i + 1 >= what.size()) return false;
-  const long lines = 1 + std::count(input.begin(), input.end(), '\n');
-  return numbers[0] >= 1 && numbers[1] >= 1 && numbers[0] <= std::max(1L, lines);
-}
-
-Outcome runScene(const Bytes& input) {
-  Outcome o;
-  const std::string file = "fuzz.yaml";
-  try {
-    const Scene scene = parseScene(input, file);
-    const Model& m = scene.model;
-    Data data(m);
-    // The evaluator as check and figure use it: the start, the end and points in between, and
-    // far outside the span (a state at any time must cost bounded work or be a clear error).
-    const double span = m.end_time - m.start_time;
-    std::string loop_error;
-    for (int k = 0; k <= 10; ++k) {
-      try {
-        const double t = k <= 8 ? m.start_time + span * k / 8 : k == 9 ? 1e300 : -1e300;
-        evaluate(m, data, t);
-        for (std::size_t f = 0; f < m.frames.size(); ++f) frameState(m, data, int(f));
-        for (std::size_t p = 0; p < m.points.size(); ++p) pointState(m, data, int(p));
-      } catch (const LoopError& e) {
-        loop_error = e.what();
-        if (!oneLine(loop_error)) {
-          o.ok = false;
-          o.problem = "LoopError message is not one line: " + loop_error;
-        }
-        break;
-      }
-    }
-    // Accepted scenes are told apart by their structure, so that varied mechanisms stay.
-    o.signature = "ok " + std::to_string(m.frames.size()) + " frames " +
-                  std::to_string(m.coordinates.size()) + " coordinates " +
-                  std::to_string(m.loops.size()) + " loops " + std::to_string(m.bases.size()) +
-                  " bases " + std::to_string(m.points.size()) + " points " +
-                  (loop_error.empty() ? "" : "loop error: " + shapeOf(loop_error));
-  } catch (const SceneError& e) {
-    const std::string what = e.what();
-    o.signature = shapeOf(e.message());
-    if (!oneLine(what) || !hasLocation(what, file, input)) {
-      o.ok = false;
-      o.problem = "SceneError without one line file:line:col: " + what;
-    }
-  } catch (const std::exception& e) {
-    o.ok = false;
-    o.problem = std::string("uncaught exception: ") + e.what();
-  }
-  return o;
-}
-
-Outcome runExpression(const Bytes& input) {
-  Outcome o;
-  const ParameterMap params = {{"a1", 1.0}, {"w", 2.0}, {"deg", 3.14159265358979323846 / 180}};
-  try {
-    const Expression e =
-        Expression::parseWith(input,
-                              [&params](std::string_view name) -> std::optional<double> {
-                                const auto it = params.find(name);
-                                if (it == params.end()) return std::nullopt;
-                                return it->second;
-                              },
-                              {"a1", "w", "deg"});
-    for (double t : {0.0, 1.0, -1.0, 0.5, 1e308, -1e308, 1e-300}) {
-      (void)e.evaluate(t);
-      try {
-        (void)e.evaluateChecked(t);
-      } catch (const ExpressionError& err) {
-        // what() quotes the text as given (newlines too); the detail must be one line.
-        if (!oneLine(err.detail()) || err.column() < 1 || err.column() > int(input.size()) + 1) {
-          o.ok = false;
-          o.problem =
-              "evaluateChecked error without a column inside the text: " + std::string(err.what());
-          return o;
-        }
-      }
-    }
-    o.signature = e.dependsOnTime() ? "ok t" : "ok const";
-  } catch (const ExpressionError& err) {
-    o.signature = shapeOf(err.detail());
-    // what() quotes the text as given (newlines too); the detail must be one line.
-    if (!oneLine(err.detail()) || err.column() < 1 || err.column() > int(input.size()) + 1) {
-      o.ok = false;
-      o.problem = "ExpressionError without one line and a column inside the text (column " +
-                  std::to_string(err.column()) + "): " + err.what();
-    }
-  } catch (const std::exception& e) {
-    o.ok = false;
-    o.problem = std::string("uncaught exception: ") + e.what();
-  }
-  return o;
-}
-
-Outcome runPng(const Bytes& input) {
-  Outcome o;
-  try {
-    const render::Image image =
-        decodePng(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(input.data()),
-                                                input.size()),
-                  "fuzz.png");
-    if (image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4) {
-      o.ok = false;
-      o.problem = "decoded image has a pixel buffer of the wrong size";
-    }
-    o.signature = "ok";
-  } catch (const PngFormatError& e) {
-    const std::string what = e.what();
-    o.signature = shapeOf(what);
-    if (!oneLine(what) || what.rfind("fuzz.png: ", 0) != 0) {
-      o.ok = false;
-      o.problem = "PngFormatError without one line 'name: message': " + what;
-    }
-  } catch (const std::exception& e) {
-    o.ok = false;
-    o.problem = std::string("uncaught exception: ") + e.what();
-  }
-  return o;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Mutations
@@ -708,61 +528,6 @@ Bytes mutate(Rng& rng, Target target, const Bytes& seed, const Bytes& other) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Seeds
-
-Bytes readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<fs::path> sortedFiles(const fs::path& dir, const std::string& ext) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ext) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-// The motion expressions of the scenes: the values of "motion:" keys and quoted scalars that
-// mention t.
-std::vector<Bytes> expressionsIn(const std::vector<Bytes>& scenes) {
-  std::set<Bytes> found = {
-      "pi/4 + 0.5*sin(2*t)", "a1 * cos(w*t)^2", "30 deg",    "-2^2",      "atan2(sin(t), cos(t))",
-      "clamp(t, 0, 1)",      "mod(t, 2) - 1",   "sqrt(t^2)", "(t^2)^1.5", "max(t, 1 - t)",
-      "sign(t - 0.5)*t"};
-  static const std::regex quoted("\"([^\"\\n]*)\"");
-  static const std::regex motion("motion: ([^{\\[\\n#][^\\n#]*)");
-  for (const Bytes& s : scenes) {
-    for (const std::regex* re : {&quoted, &motion}) {
-      for (auto it = std::sregex_iterator(s.begin(), s.end(), *re); it != std::sregex_iterator();
-           ++it) {
-        const std::string e = (*it)[1];
-        if (e.find('t') != std::string::npos && e.size() < 200) found.insert(e);
-      }
-    }
-  }
-  return {found.begin(), found.end()};
-}
-
-std::vector<Bytes> tinyPngs() {
-  std::vector<Bytes> out;
-  for (const auto& [w, h, alpha] : {std::tuple{1, 1, false}, std::tuple{3, 2, true},
-                                    std::tuple{16, 9, false}, std::tuple{5, 5, true}}) {
-    render::Image img;
-    img.width = w;
-    img.height = h;
-    img.rgba.resize(std::size_t(w * h * 4));
-    for (std::size_t i = 0; i < img.rgba.size(); ++i)
-      img.rgba[i] = std::uint8_t(i % 4 == 3 ? (alpha ? i * 37 : 255) : i * 11);
-    const std::vector<std::uint8_t> png = encodePng(img);
-    out.emplace_back(png.begin(), png.end());
-  }
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------------
 // The run
 
 struct Options {
@@ -774,7 +539,23 @@ struct Options {
   std::optional<fs::path> findings;
   std::optional<fs::path> current;
   std::optional<Target> only;
+  std::optional<fs::path> write_seeds;
 };
+
+int writeSeeds(const Options& opt) {
+  for (const Target t : {Target::Scene, Target::Expression, Target::Png}) {
+    const fs::path dir = *opt.write_seeds / targetName(t);
+    fs::create_directories(dir);
+    const std::vector<Bytes> seeds = seedInputs(t, opt.source);
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "seed-%04zu", i);
+      std::ofstream(dir / name, std::ios::binary) << seeds[i];
+    }
+    std::printf("kinviz_fuzz: %zu %s seeds in %s\n", seeds.size(), targetName(t), dir.c_str());
+  }
+  return 0;
+}
 
 struct Corpus {
   std::vector<Bytes> inputs;
@@ -800,14 +581,9 @@ long nowMs() {
 
 int run(const Options& opt) {
   std::map<Target, Corpus> corpus;
-  std::vector<Bytes> scenes;
-  for (const fs::path& p : sortedFiles(opt.source / "assets" / "scenes", ".yaml"))
-    scenes.push_back(readFile(p));
-  corpus[Target::Scene].inputs = scenes;
-  corpus[Target::Expression].inputs = expressionsIn(scenes);
-  corpus[Target::Png].inputs = tinyPngs();
-  for (const fs::path& p : sortedFiles(opt.source / "tests" / "golden", ".png"))
-    corpus[Target::Png].inputs.push_back(readFile(p));
+  for (const Target t : {Target::Scene, Target::Expression, Target::Png})
+    corpus[t].inputs = seedInputs(t, opt.source);
+  const std::vector<Bytes>& scenes = corpus[Target::Scene].inputs;
   if (scenes.empty()) {
     std::fprintf(stderr, "kinviz_fuzz: no scenes under %s/assets/scenes\n", opt.source.c_str());
     return 2;
@@ -855,9 +631,7 @@ int run(const Options& opt) {
     }
     const long start = nowMs();
     g_inputStartMs.store(start);
-    Outcome o = target == Target::Scene        ? runScene(input)
-                : target == Target::Expression ? runExpression(input)
-                                               : runPng(input);
+    Outcome o = runTarget(target, input);
     const double ms = double(nowMs() - start);
     g_inputStartMs.store(-1);
     ++executed[target];
@@ -914,7 +688,7 @@ int run(const Options& opt) {
   std::fprintf(stderr,
                "kinviz_fuzz: %s\nusage: kinviz_fuzz [--source DIR] [--seed N] [--runs N] "
                "[--seconds S] [--max-ms MS] [--findings DIR] [--current FILE] "
-               "[--target scene|expression|png]\n",
+               "[--target scene|expression|png] [--write-seeds DIR]\n",
                why.c_str());
   std::exit(2);
 }
@@ -940,6 +714,8 @@ int fuzzMain(int argc, char** argv) {
         opt.max_ms = std::stod(v);
       } else if (a == "--findings") {
         opt.findings = v;
+      } else if (a == "--write-seeds") {
+        opt.write_seeds = v;
       } else if (a == "--current") {
         opt.current = v;
       } else if (a == "--target") {
@@ -966,6 +742,7 @@ int fuzzMain(int argc, char** argv) {
   };
   ::setrlimit(RLIMIT_AS, &limit);
 #endif
+  if (opt.write_seeds) return writeSeeds(opt);
   return run(opt);
 }
 
