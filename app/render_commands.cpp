@@ -375,7 +375,7 @@ int runFigure(const std::vector<std::string>& words) {
       const auto [w, h] =
           writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi.value_or(0.0),
                                  args.has("gl") ? &setup.renderer : nullptr);
-      std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), w, h);
+      reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ")");
       return 0;
     }
     if (format != FigureFormat::Png) {
