@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "kinematics/annotation.hpp"
 #include "kinematics/model.hpp"
 
 namespace kinviz {
@@ -138,8 +139,9 @@ struct Scene {
   DisplaySpec show;
   CameraSpec camera;
   double fps = 30.0;
-  std::vector<double> figure_times;  ///< default times of `kinviz figure`
-  ScenePanels panels;                ///< `kinviz figure` as panels (scene_panels.hpp)
+  std::vector<double> figure_times;     ///< default times of `kinviz figure`
+  std::vector<Annotation> annotations;  ///< the figure's annotations (annotation.hpp)
+  ScenePanels panels;                   ///< `kinviz figure` as panels (scene_panels.hpp)
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.

@@ -14,6 +14,7 @@
 #include "kinematics/euler.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/rotation.hpp"
+#include "kinematics/scene_annotations.hpp"
 #include "kinematics/scene_dynamics.hpp"
 #include "kinematics/scene_panels.hpp"
 
@@ -895,6 +896,9 @@ Scene Builder::build() {
       d_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); },
       coordinate_at_);
+  buildAnnotations(
+      d_.annotations, source_, scene_,
+      [this](const SourceText& text, const std::string& what) { return number(text, what); });
   buildScenePanels(d_, scene_, [this](const SourceText& text, const std::string& what) {
     return number(text, what);
   });
