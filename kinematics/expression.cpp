@@ -19,6 +19,9 @@ enum class Expression::Op : std::uint8_t {
   // Leaves: push one value.
   kConst,  // imm
   kTime,   // t
+  kVar,    // state variable imm (ExpressionHost::variable)
+  // Host call: pops count - 1 values, replaces the top (ExpressionHost::call, function imm).
+  kHost,
   // Unary: replace the top value.
   kNeg,
   kAddC,    // x + imm
@@ -66,7 +69,7 @@ constexpr double kDegree = std::numbers::pi / 180.0;  // the unit deg, in rad
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool isLeaf(Op op) {
-  return op == Op::kConst || op == Op::kTime;
+  return op == Op::kConst || op == Op::kTime || op == Op::kVar;
 }
 bool isBinary(Op op) {
   return op >= Op::kAdd;
@@ -403,8 +406,9 @@ ExpressionError::ExpressionError(std::string detail, std::string_view text, int 
 class ExpressionParser {
  public:
   ExpressionParser(std::string_view text, const ParameterLookup& lookup,
-                   const std::vector<std::string>& known_names)
-      : text_(text), lookup_(lookup), knownNames_(known_names) {}
+                   const std::vector<std::string>& known_names,
+                   const ExpressionSymbols* symbols = nullptr)
+      : text_(text), lookup_(lookup), knownNames_(known_names), symbols_(symbols) {}
 
   Expression parse() {
     skipSpace();
@@ -423,8 +427,10 @@ class ExpressionParser {
     for (const Instruction& in : e.code_) {
       if (isLeaf(in.op)) ++depth;
       if (isBinary(in.op)) --depth;
+      if (in.op == Op::kHost) depth -= int(in.count) - 1;
       max_depth = std::max(max_depth, depth);
       if (in.op == Op::kTime) e.dependsOnTime_ = true;
+      if (in.op == Op::kVar || in.op == Op::kHost) e.dependsOnState_ = true;
     }
     assert(depth == 1 && "postfix code must leave exactly one value");
     if (max_depth > kMaxStack) {
@@ -565,10 +571,20 @@ class ExpressionParser {
     emitConst(value, columnAt(begin));
   }
 
-  void parseName() {
+  // A name; with symbols also a dotted one ("link1.angle_dot").
+  std::string_view scanName() {
     const std::size_t begin = pos_;
     while (pos_ < text_.size() && isNameChar(text_[pos_])) ++pos_;
-    const std::string_view name = text_.substr(begin, pos_ - begin);
+    while (symbols_ && peek() == '.' && pos_ + 1 < text_.size() && isNameStart(text_[pos_ + 1])) {
+      ++pos_;
+      while (pos_ < text_.size() && isNameChar(text_[pos_])) ++pos_;
+    }
+    return text_.substr(begin, pos_ - begin);
+  }
+
+  void parseName() {
+    const std::size_t begin = pos_;
+    const std::string_view name = scanName();
     const int column = columnAt(begin);
     skipSpace();
     if (peek() == '(') {
@@ -592,6 +608,16 @@ class ExpressionParser {
       }
       return;
     }
+    if (symbols_ && symbols_->variable) {
+      if (const std::optional<int> slot = symbols_->variable(name)) {
+        if (lookup_ && lookup_(name).has_value()) {
+          fail(begin, "'" + std::string(name) + "' is both a scene parameter and " +
+                          symbols_->variableKinds + "; rename the parameter");
+        }
+        code_.push_back({double(*slot), column, Op::kVar});
+        return;
+      }
+    }
     if (lookup_) {
       if (const std::optional<double> value = lookup_(name)) {
         if (!std::isfinite(*value)) {
@@ -609,18 +635,95 @@ class ExpressionParser {
     }
     std::vector<std::string> candidates = knownNames_;
     candidates.insert(candidates.end(), {"t", "pi", "e"});
+    if (symbols_) {
+      candidates.insert(candidates.end(), symbols_->variableNames.begin(),
+                        symbols_->variableNames.end());
+    }
     if (std::find(candidates.begin(), candidates.end(), "deg") == candidates.end())
       candidates.emplace_back("deg");
     const std::string suggestion = closestName(name, candidates).value_or("");
     if (!suggestion.empty()) {
       fail(begin, "unknown name '" + std::string(name) + "' (did you mean '" + suggestion + "'?)");
     }
-    fail(begin, "unknown name '" + std::string(name) +
-                    "', expected t, pi, e, a scene parameter or a function call");
+    fail(begin, "unknown name '" + std::string(name) + "', expected t, pi, e, a scene parameter" +
+                    (symbols_ ? ", " + symbols_->variableKinds : std::string()) +
+                    " or a function call");
+  }
+
+  const ExpressionFunction* findHostFunction(std::string_view name, int& index) const {
+    if (!symbols_) return nullptr;
+    for (std::size_t i = 0; i < symbols_->functions.size(); ++i) {
+      if (symbols_->functions[i].name == name) {
+        index = int(i);
+        return &symbols_->functions[i];
+      }
+    }
+    return nullptr;
+  }
+
+  // A host function call: name arguments become their index, the others expressions.
+  void parseHostCall(const ExpressionFunction& f, int index, std::size_t name_begin, int column) {
+    const std::size_t open = pos_;
+    ++pos_;  // '('
+    enter();
+    int count = 0;
+    skipSpace();
+    if (peek() != ')') {
+      for (;;) {
+        skipSpace();
+        const std::size_t arg_begin = pos_;
+        if (count < f.names) {
+          if (!isNameStart(peek())) {
+            fail(arg_begin, "expected a " + symbols_->nameKind + " name as argument " +
+                                std::to_string(count + 1) + " of " + f.usage);
+          }
+          const std::string_view arg = scanName();
+          const std::optional<int> k = symbols_->name ? symbols_->name(arg) : std::nullopt;
+          if (!k) {
+            fail(arg_begin, "'" + std::string(arg) + "' is not a " + symbols_->nameKind +
+                                " (argument " + std::to_string(count + 1) + " of " + f.usage + ")" +
+                                didYouMean(arg, symbols_->nameCandidates));
+          }
+          emitConst(double(*k), columnAt(arg_begin));
+        } else {
+          const std::size_t start = parseSum();
+          if (f.time_only_from >= 0 && count >= f.time_only_from) {
+            for (std::size_t i = start; i < code_.size(); ++i) {
+              if (code_[i].op == Op::kVar || code_[i].op == Op::kHost) {
+                fail(arg_begin, "argument " + std::to_string(count + 1) + " of " + f.usage +
+                                    " must depend on t and the parameters only (it is "
+                                    "differentiated in time)");
+              }
+            }
+          }
+        }
+        ++count;
+        skipSpace();
+        if (peek() != ',') break;
+        ++pos_;
+      }
+    }
+    leave();
+    expectClose(open, "',' or ')'");
+    if (count != f.arity) {
+      fail(name_begin, "function '" + f.name + "' takes " + std::to_string(f.arity) +
+                           (f.arity == 1 ? " argument" : " arguments") + ", got " +
+                           std::to_string(count) + "; expected " + f.usage);
+    }
+    Instruction in{double(index), column, Op::kHost};
+    in.count = std::uint16_t(count);
+    code_.push_back(in);
   }
 
   void parseCall(std::string_view name, std::size_t name_begin, int column) {
     const FunctionInfo* f = findFunction(name);
+    int host_index = -1;
+    if (f == nullptr) {
+      if (const ExpressionFunction* h = findHostFunction(name, host_index)) {
+        parseHostCall(*h, host_index, name_begin, column);
+        return;
+      }
+    }
     if (f == nullptr) {
       if (isReservedName(name) || (lookup_ && lookup_(name).has_value())) {
         fail(name_begin, "'" + std::string(name) + "' is not a function; write '" +
@@ -628,6 +731,9 @@ class ExpressionParser {
       }
       std::vector<std::string> candidates;
       for (const FunctionInfo& g : kFunctions) candidates.emplace_back(g.name);
+      if (symbols_) {
+        for (const ExpressionFunction& g : symbols_->functions) candidates.push_back(g.name);
+      }
       const std::string suggestion = closestName(name, candidates).value_or("");
       fail(name_begin,
            "unknown function '" + std::string(name) + "'" +
@@ -831,6 +937,7 @@ class ExpressionParser {
   std::string_view text_;
   const ParameterLookup& lookup_;
   const std::vector<std::string>& knownNames_;
+  const ExpressionSymbols* symbols_ = nullptr;
   std::size_t pos_ = 0;
   int nesting_ = 0;
   std::vector<Instruction> code_;
@@ -859,14 +966,20 @@ Expression Expression::parseWith(std::string_view text, const ParameterLookup& l
   return ExpressionParser(text, lookup, knownNames).parse();
 }
 
+Expression Expression::parseWith(std::string_view text, const ParameterLookup& lookup,
+                                 const std::vector<std::string>& knownNames,
+                                 const ExpressionSymbols& symbols) {
+  return ExpressionParser(text, lookup, knownNames, &symbols).parse();
+}
+
 template <bool kChecked>
-Jet Expression::run(double t) const {
+Jet Expression::run(double t, ExpressionHost* host) const {
   // The top of the stack lives in acc, the values below it in uninitialised storage (every slot
   // is written before it is read). The first leaf pushes the empty acc, so the storage holds at
   // most maxStack_ <= kMaxStack slots.
   union Stack {
     Stack() {}
-    Jet slot[kMaxStack];
+    Jet slot[kMaxStack + 1];  // + 1: a host call stores the top after its arguments
   } stack;
   Jet* s = stack.slot;
   int top = -1;
@@ -879,6 +992,23 @@ Jet Expression::run(double t) const {
     } else if (op == Op::kTime) {
       s[++top] = acc;
       acc = Jet::variable(t);
+    } else if (op == Op::kVar) {
+      s[++top] = acc;
+      acc = host ? host->variable(int(in.imm)) : Jet{kNaN, kNaN, kNaN};
+    } else if (op == Op::kHost) {
+      // The arguments in order: the count - 1 values below the top, then the top.
+      const int count = int(in.count);
+      s[top + 1] = acc;
+      const Jet* args = s + top + 2 - count;
+      acc = host ? host->call(int(in.imm), args, count) : Jet{kNaN, kNaN, kNaN};
+      top -= count - 1;
+      if constexpr (kChecked) {
+        if (!std::isfinite(acc.v)) {
+          throw ExpressionError(
+              "at t = " + formatNumber(t) + ": a non-finite value (" + formatNumber(acc.v) + ")",
+              text_, in.column);
+        }
+      }
     } else if (isBinary(op)) {
       const Jet a = s[top--];
       const Jet b = acc;
@@ -907,14 +1037,25 @@ Jet Expression::run(double t) const {
 }
 
 Jet Expression::evaluate(double t) const {
-  return run<false>(t);
+  return run<false>(t, nullptr);
+}
+
+Jet Expression::evaluate(double t, ExpressionHost& host) const {
+  return run<false>(t, &host);
+}
+
+Jet Expression::evaluateChecked(double t, ExpressionHost& host) const {
+  if (!std::isfinite(t)) {
+    throw ExpressionError("time t = " + formatNumber(t) + " is not finite", text_, 1);
+  }
+  return run<true>(t, &host);
 }
 
 Jet Expression::evaluateChecked(double t) const {
   if (!std::isfinite(t)) {
     throw ExpressionError("time t = " + formatNumber(t) + " is not finite", text_, 1);
   }
-  return run<true>(t);
+  return run<true>(t, nullptr);
 }
 
 }  // namespace kinviz

@@ -24,6 +24,12 @@
 // Parameters are bound when parsing and folded into constants together with every constant
 // sub-expression; to change a parameter, parse the text again.
 //
+// Expressions of a state (joint force laws, force_law.hpp) are parsed with ExpressionSymbols:
+// names of state variables (read at evaluation from an ExpressionHost, as constants in t: their
+// Jet derivatives are the partial time derivatives at a fixed state), host functions with a
+// fixed number of arguments (the first ones may be names, passed as their index), and names
+// with dots ("link1.angle"). Without symbols none of that parses.
+//
 // Derivatives at points where a function is not differentiable (a one-sided choice, never NaN):
 //   abs(u) at u = 0        derivatives of +u (the branch u >= 0);
 //   min(a, b), max(a, b)   on a tie, the first argument's derivatives;
@@ -77,6 +83,41 @@ using ParameterMap = std::map<std::string, double, std::less<>>;
 /// Looks a scene parameter up by name; std::nullopt when there is no such parameter.
 using ParameterLookup = std::function<std::optional<double>(std::string_view)>;
 
+/// A function an expression of a state may call, evaluated by the ExpressionHost.
+struct ExpressionFunction {
+  std::string name;
+  int arity = 1;            ///< exact number of arguments
+  int names = 0;            ///< the first `names` arguments are names (ExpressionSymbols::name)
+  int time_only_from = -1;  ///< arguments from this index on may read t and parameters only
+  std::string usage;        ///< how it is called, for messages: "gravity(coordinate)"
+};
+
+/// What an expression of a state may name besides t, the constants and the parameters.
+struct ExpressionSymbols {
+  /// A state variable's slot by name, or std::nullopt.
+  std::function<std::optional<int>(std::string_view)> variable;
+  /// A name argument's index by name (e.g. a coordinate), or std::nullopt.
+  std::function<std::optional<int>(std::string_view)> name;
+  std::vector<std::string> variableNames;   ///< for "did you mean"
+  std::vector<std::string> nameCandidates;  ///< for "did you mean" on name arguments
+  std::string variableKinds;  ///< for "unknown name" messages, e.g. "a coordinate, NAME_dot"
+  std::string nameKind;       ///< what a name argument is, e.g. "coordinate"
+  std::vector<ExpressionFunction> functions;  ///< called by index in this list
+};
+
+/// Supplies the state variables and host functions while an expression of a state runs.
+class ExpressionHost {
+ public:
+  /// The value of state variable `slot`.
+  virtual Jet variable(int slot) = 0;
+  /// Host function `function` (index in ExpressionSymbols::functions) of `count` arguments;
+  /// name arguments arrive as their index (in .v).
+  virtual Jet call(int function, const Jet* args, int count) = 0;
+
+ protected:
+  ~ExpressionHost() = default;
+};
+
 /// A compiled expression of time t; a small copyable value type. Default: the constant 0.
 class Expression {
  public:
@@ -88,6 +129,10 @@ class Expression {
   /// Parses text with parameters from lookup; knownNames feed the "did you mean" suggestions.
   static Expression parseWith(std::string_view text, const ParameterLookup& lookup,
                               const std::vector<std::string>& knownNames = {});
+  /// Parses an expression of a state: also the variables and functions of `symbols`.
+  static Expression parseWith(std::string_view text, const ParameterLookup& lookup,
+                              const std::vector<std::string>& knownNames,
+                              const ExpressionSymbols& symbols);
 
   /// f(t), f'(t), f''(t); never allocates. Non-finite results signal a domain error (see top).
   Jet evaluate(double t) const;
@@ -96,9 +141,15 @@ class Expression {
   Jet evaluateChecked(double t) const;
   /// f(t) alone (the same number as evaluate(t).v).
   double value(double t) const { return evaluate(t).v; }
+  /// An expression of a state at time t: variables and host functions come from `host`.
+  Jet evaluate(double t, ExpressionHost& host) const;
+  /// Like evaluate(t, host) with the checks of evaluateChecked.
+  Jet evaluateChecked(double t, ExpressionHost& host) const;
 
   /// True when the compiled program still reads t (false for constants, e.g. "pi/4 + k").
   bool dependsOnTime() const { return dependsOnTime_; }
+  /// True when the program reads state variables or calls host functions.
+  bool dependsOnState() const { return dependsOnState_; }
   /// The source text as given to parse.
   std::string_view text() const { return text_; }
   /// Names of the scene parameters the text uses, sorted, each once.
@@ -113,18 +164,20 @@ class Expression {
     double imm = 0.0;
     std::int32_t column = 1;
     Op op{};
+    std::uint16_t count = 0;  ///< host calls: the number of arguments
   };
 
  private:
   friend class ExpressionParser;
   template <bool kChecked>
-  Jet run(double t) const;
+  Jet run(double t, ExpressionHost* host) const;
 
   std::string text_;
   std::vector<Instruction> code_;
   std::vector<std::string> parameterNames_;
   int maxStack_ = 1;
   bool dependsOnTime_ = false;
+  bool dependsOnState_ = false;
 };
 
 }  // namespace kinviz

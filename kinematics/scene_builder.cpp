@@ -13,6 +13,7 @@
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/euler.hpp"
 #include "kinematics/evaluate.hpp"
+#include "kinematics/force_law.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene_dynamics.hpp"
 
@@ -61,18 +62,18 @@ class Builder {
     return over != overrides_.end() ? &*over : nullptr;
   }
 
-  // Compiles the text as an expression; errors point at the column inside it.
-  Expression expression(const SourceText& node, const std::string& what) const {
+  // Compiles the text as an expression (a force law of the coordinates with `law`); errors
+  // point at the column inside it.
+  Expression expression(const SourceText& node, const std::string& what, bool law = false) const {
     try {
       const auto& params = scene_.parameters;
-      return Expression::parseWith(
-          node.text,
-          [&params](std::string_view name) -> std::optional<double> {
-            const auto it = params.find(name);
-            if (it == params.end()) return std::nullopt;
-            return it->second;
-          },
-          parameterNames());
+      const ParameterLookup lookup = [&params](std::string_view name) -> std::optional<double> {
+        const auto it = params.find(name);
+        if (it == params.end()) return std::nullopt;
+        return it->second;
+      };
+      if (law) return compileForceLaw(node.text, scene_.model, lookup, parameterNames());
+      return Expression::parseWith(node.text, lookup, parameterNames());
     } catch (const ExpressionError& e) {
       const int quote = node.quoted ? 1 : 0;  // quoted scalars start one column later
       const int col = node.at.column + quote + e.column() - 1;
@@ -200,6 +201,12 @@ class Builder {
     SourceText target;
   };
   std::vector<PendingFollow> follows_;
+  struct PendingForce {
+    int coordinate;
+    SourceText text;
+    std::string what;
+  };
+  std::vector<PendingForce> forces_;
   std::vector<SourceLocation> coordinate_at_;  ///< where each coordinate's motion is written
   std::vector<SourceLocation> base_at_;        ///< the joint of each mobile base
   std::unordered_set<std::string> coordinate_names_, point_names_;
@@ -278,7 +285,8 @@ void Builder::applyMotion(Coordinate& c, const MotionDescription& motion, const 
       c.kind = MotionKind::Simulated;
       c.value = number(motion.expression, what + " initial value");
       if (motion.rate) c.rate = number(*motion.rate, what + " rate");
-      if (motion.force) c.force = expression(*motion.force, what + " force");
+      if (motion.force)  // compiled once every coordinate exists (it may read them all)
+        forces_.push_back({int(&c - scene_.model.coordinates.data()), *motion.force, what});
       return;
   }
 }
@@ -884,6 +892,8 @@ Scene Builder::build() {
   buildTime();
   buildFrames();
   resolveFollows();
+  for (const PendingForce& f : forces_)
+    scene_.model.coordinates[f.coordinate].force = expression(f.text, f.what + " force", true);
   buildPoints();
   buildVectors();
   buildBodies();

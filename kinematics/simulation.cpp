@@ -9,6 +9,7 @@
 #include "kinematics/aba.hpp"
 #include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
+#include "kinematics/force_law.hpp"
 #include "kinematics/rnea.hpp"
 #include "kinematics/scene.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 // The equations of motion of the simulated coordinates at one time.
 class Dynamics {
  public:
-  explicit Dynamics(const Model& model) : m_(model), data_(model) {
+  explicit Dynamics(const Model& model) : m_(model), data_(model), law_(model) {
     for (std::size_t i = 0; i < model.coordinates.size(); ++i)
       if (model.coordinates[i].kind == MotionKind::Simulated) free_.push_back(int(i));
     const auto n = Eigen::Index(model.coordinates.size());
@@ -44,11 +45,14 @@ class Dynamics {
     }
     for (Eigen::Index f = 0; f < size(); ++f) {
       const int k = free_[f];
-      const Coordinate& c = m_.coordinates[k];
       q_(k) = qs(f);
       qd_(k) = qds(f);
       qdd_(k) = 0.0;
-      tau_(k) = (c.force ? c.force->evaluate(s).v : 0.0) - c.damping * qds(f);
+    }
+    law_.set(q_, qd_, qdd_);  // force laws read the whole state of this stage
+    for (Eigen::Index f = 0; f < size(); ++f) {
+      const Coordinate& c = m_.coordinates[free_[f]];
+      tau_(free_[f]) = (c.force ? law_.force(*c.force, s) : 0.0) - c.damping * qds(f);
     }
     Eigen::VectorXd out(size());
     if (size() == Eigen::Index(m_.coordinates.size())) {
@@ -87,6 +91,7 @@ class Dynamics {
  private:
   const Model& m_;
   DynamicsData data_;
+  ForceLawState law_;
   std::vector<int> free_;
   Eigen::VectorXd q_, qd_, qdd_, tau_;
 };
