@@ -70,6 +70,15 @@ struct VelocitySum {
 };
 
 /// Which quantities the pictures draw.
+/// What the dynamics layer draws (render/dynamics_view.hpp).
+struct DynamicsDisplay {
+  std::vector<int> torques;         ///< coordinates: joint torques (revolute) or forces (prismatic)
+  std::vector<int> gravity_forces;  ///< frames: m_i g at their centre of mass
+  bool centre_of_mass = false;      ///< the whole mechanism's centre of mass
+  double torque_scale = 0.1;        ///< radians of arc per N m (revolute), world units per N
+  double force_scale = 0.02;        ///< world units per N (gravity forces)
+};
+
 struct DisplaySpec {
   std::vector<int> frames;  ///< triads (frame indices)
   double frame_size = 0.3;  ///< triad axis length (world units)
@@ -91,6 +100,7 @@ struct DisplaySpec {
   double angular_velocity_scale = 0.25;  ///< world units per rad/s
   bool scale_in_pixels = false;          ///< the scales are pixels (not world units) per unit
   bool planar = true;  ///< the mechanism moves in the xy plane (orthographic front view)
+  DynamicsDisplay dynamics;
 };
 
 /// Camera hints; anything unset is chosen by auto-framing.

@@ -161,8 +161,16 @@ struct NameList {
   std::vector<SourceText> names;
 };
 
+/// The dynamics keys of `show` (scene_dynamics_yaml.hpp): torques, gravity forces, centre of mass.
+struct ShowDynamicsDescription {
+  std::optional<NameList> torques, gravity_forces;  ///< coordinates; frames
+  std::optional<bool> centre_of_mass;
+  std::optional<SourceText> torque_scale, force_scale;
+};
+
 struct ShowDescription {
   bool present = false;
+  ShowDynamicsDescription dynamics;
   std::optional<NameList> frames, points, velocity, acceleration, angular_velocity, traces, icr,
       instant_centres, screw_axis;
   struct VelocitySum {

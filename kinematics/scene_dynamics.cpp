@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "kinematics/did_you_mean.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/shape_inertia.hpp"
 #include "kinematics/spatial_inertia.hpp"
@@ -75,6 +76,49 @@ void checkSimulation(const SceneDescription& d, Scene& scene,
   } catch (const std::domain_error& e) {
     fail(d, coordinate_at[first], e.what());
   }
+}
+
+// The show keys of the dynamics layer: names resolved to indices, scales positive.
+void buildShowDynamics(const SceneDescription& d, Scene& scene, const NumberCompiler& number) {
+  const ShowDynamicsDescription& s = d.show.dynamics;
+  DynamicsDisplay& out = scene.show.dynamics;
+  const Model& m = scene.model;
+  if (s.torques) {
+    std::vector<std::string> known;
+    for (const Coordinate& c : m.coordinates) known.push_back(c.name);
+    if (s.torques->all)
+      for (std::size_t i = 0; i < m.coordinates.size(); ++i) out.torques.push_back(int(i));
+    for (const SourceText& n : s.torques->names) {
+      const int c = m.coordinateIndex(n.text);
+      if (c < 0)
+        fail(d, n.at,
+             "show torques '" + n.text + "' is not a coordinate" + didYouMean(n.text, known));
+      out.torques.push_back(c);
+    }
+  }
+  if (s.gravity_forces) {
+    std::vector<std::string> known;
+    for (const Frame& f : m.frames) known.push_back(f.name);
+    if (s.gravity_forces->all)
+      for (std::size_t i = 1; i < m.frames.size(); ++i)
+        if (m.frames[i].node >= 0 && m.nodes[m.frames[i].node].inertia.mass() > 0.0)
+          out.gravity_forces.push_back(int(i));
+    for (const SourceText& n : s.gravity_forces->names) {
+      const int f = m.frameIndex(n.text);
+      if (f < 0)
+        fail(d, n.at,
+             "show gravity_forces '" + n.text + "' is not a frame" + didYouMean(n.text, known));
+      out.gravity_forces.push_back(f);
+    }
+  }
+  if (s.centre_of_mass) out.centre_of_mass = *s.centre_of_mass;
+  const auto positive = [&](const SourceText& text, const std::string& what) {
+    const double v = number(text, what);
+    if (!(v > 0.0)) fail(d, text.at, what + " must be greater than 0");
+    return v;
+  };
+  if (s.torque_scale) out.torque_scale = positive(*s.torque_scale, "show torque_scale");
+  if (s.force_scale) out.force_scale = positive(*s.force_scale, "show force_scale");
 }
 
 }  // namespace
@@ -157,6 +201,7 @@ void buildSceneDynamics(const SceneDescription& d, Scene& scene, const NumberCom
     m.simulation_step = number(*d.simulation_step, "simulation step");
     if (!(m.simulation_step > 0.0)) fail(d, d.simulation_step->at, "simulation step must be > 0");
   }
+  buildShowDynamics(d, scene, number);
   checkSimulation(d, scene, coordinate_at);
 }
 

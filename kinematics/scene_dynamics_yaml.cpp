@@ -100,6 +100,47 @@ void readSimulatedMotion(const YAML::Node& motion, MotionDescription& m,
   if (motion["force"]) m.force = scalar(source, motion["force"], "simulated motion force");
 }
 
+namespace {
+
+NameList names(const std::string& source, const YAML::Node& node, const std::string& what,
+               const char* kind) {
+  NameList out;
+  if (node.IsScalar() && node.Scalar() == "all") {
+    out.all = true;
+    return out;
+  }
+  if (!node.IsSequence())
+    fail(source, node, what + " must be a list of " + std::string(kind) + " names (or 'all')");
+  for (const auto& n : node) {
+    if (!n.IsScalar()) fail(source, n, what + " entries must be " + std::string(kind) + " names");
+    out.names.push_back({n.Scalar(), location(n), false});
+  }
+  return out;
+}
+
+}  // namespace
+
+void readShowDynamics(const YAML::Node& show, ShowDescription& d, const std::string& source) {
+  ShowDynamicsDescription& s = d.dynamics;
+  if (const YAML::Node n = show["torques"])
+    s.torques = names(source, n, "show torques", "coordinate");
+  if (const YAML::Node n = show["gravity_forces"])
+    s.gravity_forces = names(source, n, "show gravity_forces", "frame");
+  if (const YAML::Node n = show["centre_of_mass"]) {
+    const std::string v = n.IsScalar() ? n.Scalar() : "";
+    if (v == "true" || v == "yes" || v == "on")
+      s.centre_of_mass = true;
+    else if (v == "false" || v == "no" || v == "off")
+      s.centre_of_mass = false;
+    else
+      fail(source, n, "show centre_of_mass must be true or false (got '" + v + "')");
+  }
+  if (const YAML::Node n = show["torque_scale"])
+    s.torque_scale = scalar(source, n, "show torque_scale");
+  if (const YAML::Node n = show["force_scale"])
+    s.force_scale = scalar(source, n, "show force_scale");
+}
+
 void readSimulation(const YAML::Node& root, SceneDescription& d, const std::string& source) {
   const YAML::Node n = root[kSimulationKey];
   if (!n) return;

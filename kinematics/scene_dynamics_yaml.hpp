@@ -24,6 +24,10 @@ inline constexpr const char* kBodyDynamicsKeys[] = {"mass", "density"};
 inline constexpr const char* kJointDynamicsKey = "damping";
 inline constexpr const char* kSceneDynamicsKey = "gravity";
 inline constexpr const char* kSimulationKey = "simulation";
+/// The keys `show` gains: torques: [coordinates] | all, gravity_forces: [frames] | all,
+/// centre_of_mass: true, torque_scale (rad of arc per N m), force_scale (world units per N).
+inline constexpr const char* kShowDynamicsKeys[] = {"torques", "gravity_forces", "centre_of_mass",
+                                                    "torque_scale", "force_scale"};
 
 /// Reads frame["inertia"] into d.inertia.
 void readFrameInertia(const YAML::Node& frame, FrameDescription& d, const std::string& source);
@@ -35,6 +39,8 @@ void readJointDamping(const YAML::Node& joint, JointDescription& d, const std::s
 void readGravity(const YAML::Node& root, SceneDescription& d, const std::string& source);
 /// Reads a motion mapping {simulate, rate, force} (keys already checked).
 void readSimulatedMotion(const YAML::Node& motion, MotionDescription& m, const std::string& source);
+/// Reads the dynamics keys of a `show` mapping (the other keys are the scene reader's).
+void readShowDynamics(const YAML::Node& show, ShowDescription& d, const std::string& source);
 /// Reads root["simulation"].
 void readSimulation(const YAML::Node& root, SceneDescription& d, const std::string& source);
 

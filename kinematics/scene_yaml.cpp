@@ -599,11 +599,13 @@ void YamlReader::readShow(const YAML::Node& node) {
   if (!node) return;
   ShowDescription& s = scene_.show;
   s.present = true;
-  checkKeys(node,
-            {"frames", "frame_size", "labels", "vectors", "points", "velocity", "acceleration",
-             "angular_velocity", "velocity_sum", "traces", "icr", "centrodes", "instant_centres",
-             "screw_axis", "grid", "scale", "planar"},
-            "show");
+  std::vector<std::string> keys{
+      "frames",          "frame_size",       "labels",       "vectors", "points", "velocity",
+      "acceleration",    "angular_velocity", "velocity_sum", "traces",  "icr",    "centrodes",
+      "instant_centres", "screw_axis",       "grid",         "scale",   "planar"};
+  keys.insert(keys.end(), std::begin(kShowDynamicsKeys), std::end(kShowDynamicsKeys));
+  checkKeys(node, keys, "show");
+  readShowDynamics(node, s, source_);
   s.frames = optionalFrames(node["frames"], "show frames");
   s.frame_size = optionalScalar(node["frame_size"], "show frame_size");
   s.labels = optionalBoolean(node["labels"], "show labels");

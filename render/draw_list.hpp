@@ -112,9 +112,11 @@ struct Polyline {
   bool on_top = false;  ///< drawn without depth test (grid stays under, traces over)
 };
 
-enum class MarkerShape { Dot, Circle, Cross, Icr };
+enum class MarkerShape { Dot, Circle, Cross, Icr, CentreOfMass };
 
 /// A screen-facing marker of fixed pixel size at a world point. Icr: ring with a cross.
+/// CentreOfMass: a ring with its upper-right and lower-left quarters filled (the textbook
+/// symbol; put a Dot of the background colour under it for the two open quarters).
 struct Marker {
   Eigen::Vector3f position{0, 0, 0};
   Color color;
@@ -231,7 +233,9 @@ struct ScreenPolyline {
 /// `line_half_width`. Dot: a disc of `radius` ringed outside by `outline_px` of
 /// outline_color. Circle: a ring of mid radius radius - line_half_width. Cross: the two
 /// diagonals from -0.7071 radius to +0.7071 radius in x and y. Icr: the ring plus a horizontal
-/// and a vertical stroke from -1.3 radius to +1.3 radius. Strokes are 2 line_half_width wide.
+/// and a vertical stroke from -1.3 radius to +1.3 radius. CentreOfMass: the ring plus the disc
+/// of `radius` where x y < 0 in pixels (the upper-right and lower-left quarters on screen).
+/// Strokes are 2 line_half_width wide.
 struct ScreenMarker {
   bool visible = false;
   Eigen::Vector2f centre{0, 0};

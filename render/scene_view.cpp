@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "kinematics/icr.hpp"
+#include "render/dynamics_view.hpp"
 #include "render/label_markup.hpp"
 
 namespace kinviz::render {
@@ -114,7 +115,8 @@ const std::vector<LayerInfo>& layerTable() {
       {"icr", &Layers::icr, "ICR", "instantaneous centres of rotation"},
       {"centrodes", &Layers::centrodes, "centrodes", "fixed and moving centrodes"},
       {"grid", &Layers::grid, "grid", "the ground grid"},
-      {"legend", &Layers::legend, "legend", "the legend of colours"}};
+      {"legend", &Layers::legend, "legend", "the legend of colours"},
+      {"dynamics", &Layers::dynamics, "dynamics", "joint torques, gravity forces, centre of mass"}};
   return table;
 }
 
@@ -370,6 +372,9 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
   if (options_.layers.frames) addFrames(list, now);
   addPointsAndVectors(list, now);
   addArrows(list, now);
+  if (options_.layers.dynamics)
+    addDynamics(list, scene_, now, options_.theme == Theme::Dark,
+                scene_.show.planar ? float(0.05 * motion_.characteristic) : 0.0f);
   addIcr(list, now);
   removeRepeatedLabels(list.texts);
   if (options_.layers.legend) addLegend(list, grid_lines, still);
@@ -923,6 +928,7 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) co
     entries.push_back({"fixed centrode", pal.fixed_centrode});
     entries.push_back({"moving centrode (dashed)", pal.moving_centrode});
   }
+  if (ly.dynamics) addDynamicsLegend(list, options_.theme == Theme::Dark, entries);
   if (entries.empty()) return;
   // Screen-space anchors are in output pixels; sizes and offsets scale with the print scale.
   const float k = options_.scale;

@@ -29,6 +29,7 @@ struct Layers {
   bool centrodes = true;
   bool grid = true;
   bool legend = true;
+  bool dynamics = true;  ///< joint torques, gravity forces, centres of mass (dynamics_view.hpp)
 };
 
 /// One layer of a picture: its name (for --hide, the viewer's state), the Layers member that

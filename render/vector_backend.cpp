@@ -202,6 +202,16 @@ void drawMarker(cairo_t* cr, const ScreenMarker& marker) {
   const bool group = marker.fill.a < 1.0f;
   if (group) cairo_push_group(cr);
   setSourceOpaque(cr, marker.fill);
+  if (marker.shape == MarkerShape::CentreOfMass) {
+    // The two filled quarters (x y < 0: upper right and lower left, y down), then the ring.
+    for (const double start : {-0.5 * M_PI, 0.5 * M_PI}) {
+      cairo_move_to(cr, x, y);
+      cairo_arc(cr, x, y, R, start, start + 0.5 * M_PI);
+      cairo_close_path(cr);
+    }
+    cairo_fill(cr);
+    circle(R - lw);
+  }
   if (marker.shape == MarkerShape::Circle || marker.shape == MarkerShape::Icr) circle(R - lw);
   if (marker.shape == MarkerShape::Cross) {
     const double a = 0.7071 * R;

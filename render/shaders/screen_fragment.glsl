@@ -75,6 +75,11 @@ void main() {
     } else if (shape == 2) {
       float a = 0.7071 * R;
       d = min(sdSegment(p, vec2(-a, -a), vec2(a, a)), sdSegment(p, vec2(-a, a), vec2(a, -a))) - lw;
+    } else if (shape == 4) {  // centre of mass: ring, quarters with x y < 0 filled
+      float ring = abs(length(p) - (R - lw)) - lw;
+      float m = min(abs(p.x), abs(p.y));
+      float quarters = p.x * p.y < 0.0 ? -m : m;
+      d = min(ring, max(length(p) - R, quarters));
     } else {
       float ring = abs(length(p) - (R - lw)) - lw;
       float c = 1.3 * R;

@@ -1,0 +1,42 @@
+#pragma once
+// The dynamics layer of a picture (scene.show.dynamics, docs/scene-format.md "What the pictures
+// show"), at the evaluated state:
+//   - joint torques: a curved arrow about each chosen revolute joint's axis, centred on the side
+//     of the joint that faces the camera's up, turning the way the torque turns (right hand about
+//     the axis) with a sweep of |tau| * torque_scale radians (at most 1.8 pi), labelled tau_i
+//     (i: the coordinate's number, 1-based); a prismatic joint's force is a straight arrow along
+//     its axis, tau * torque_scale long. tau = RNEA(q, qd, qdd) + d qd: the joint force the motion
+//     needs (inverse dynamics); for a simulated coordinate, its applied force law.
+//   - gravity forces: m_i g (i: the place in the gravity_forces list) as an arrow from the
+//     frame's centre of mass, m g * force_scale long, with a small centre-of-mass marker there.
+//   - the centre of mass C of the whole mechanism as the textbook quartered disc.
+// Only draw-list items; nothing here evaluates the kinematics.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kinematics/data.hpp"
+#include "kinematics/scene.hpp"
+#include "render/draw_list.hpp"
+
+namespace kinviz::render {
+
+/// Colours of the dynamics layer.
+struct DynamicsColors {
+  Color torque, force, centre_of_mass, background, halo;
+};
+
+/// The dynamics layer's colours for a light or a dark picture.
+DynamicsColors dynamicsColors(bool dark);
+
+/// Adds the dynamics items of scene.show.dynamics at the state `data` to `list` (whose camera,
+/// size and scale are set). `lift` raises everything towards the viewer in planar pictures.
+void addDynamics(DrawList& list, const kinviz::Scene& scene, const Data& data, bool dark,
+                 float lift);
+
+/// Legend entries ("joint torque", "gravity force", "centre of mass") for what addDynamics drew.
+void addDynamicsLegend(const DrawList& list, bool dark,
+                       std::vector<std::pair<std::string, Color>>& entries);
+
+}  // namespace kinviz::render
