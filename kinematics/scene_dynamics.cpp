@@ -75,6 +75,11 @@ void checkSimulation(const SceneDescription& d, Scene& scene,
     evaluate(m, data, m.start_time);
   } catch (const std::domain_error& e) {
     fail(d, coordinate_at[first], e.what());
+  } catch (const EvaluationError& e) {
+    // Thrown before the model knows its file and where its motions are (a mass of 1e308 gives
+    // an infinite acceleration): the message goes to the simulated coordinate's motion.
+    fail(d, coordinate_at[first],
+         e.message() + "; expected masses, inertias and forces that give finite accelerations");
   }
 }
 
