@@ -10,6 +10,7 @@
 #include "kinematics/aba.hpp"
 #include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
+#include "kinematics/force_law.hpp"
 #include "kinematics/loop_dynamics.hpp"
 #include "kinematics/rnea.hpp"
 #include "kinematics/scene.hpp"
@@ -22,7 +23,7 @@ namespace {
 class Dynamics {
  public:
   // With loops, the Solved coordinates move with the dynamics too (under the constraints).
-  explicit Dynamics(const Model& model) : m_(model), data_(model) {
+  explicit Dynamics(const Model& model) : m_(model), data_(model), law_(model) {
     for (std::size_t i = 0; i < model.coordinates.size(); ++i) {
       const MotionKind kind = model.coordinates[i].kind;
       if (kind == MotionKind::Simulated || kind == MotionKind::Solved) free_.push_back(int(i));
@@ -50,11 +51,14 @@ class Dynamics {
     }
     for (Eigen::Index f = 0; f < size(); ++f) {
       const int k = free_[f];
-      const Coordinate& c = m_.coordinates[k];
       q_(k) = qs(f);
       qd_(k) = qds(f);
       qdd_(k) = 0.0;
-      tau_(k) = (c.force ? c.force->evaluate(s).v : 0.0) - c.damping * qds(f);
+    }
+    law_.set(q_, qd_, qdd_);  // force laws read the whole state of this stage
+    for (Eigen::Index f = 0; f < size(); ++f) {
+      const Coordinate& c = m_.coordinates[free_[f]];
+      tau_(free_[f]) = (c.force ? law_.force(*c.force, s) : 0.0) - c.damping * qds(f);
     }
     if (loops_) return constrained();
     Eigen::VectorXd out(size());
@@ -135,6 +139,7 @@ class Dynamics {
 
   const Model& m_;
   DynamicsData data_;
+  ForceLawState law_;
   std::vector<int> free_;
   Eigen::VectorXd q_, qd_, qdd_, tau_;
   std::optional<LoopDynamics> loops_;

@@ -30,6 +30,7 @@ struct Layers {
   bool grid = true;
   bool legend = true;
   bool annotations = true;
+  bool dynamics = true;  ///< joint torques, gravity forces, centres of mass (dynamics_view.hpp)
 };
 
 /// One layer of a picture: its name (for --hide, the viewer's state), the Layers member that
