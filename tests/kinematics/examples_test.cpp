@@ -676,39 +676,42 @@ TEST(Examples, ThreeLinkVelocitiesChainLinkByLink) {
     }
     EXPECT_EIGEN_NEAR(p3.I_r_OP, r, kTol);
     EXPECT_EIGEN_NEAR(p3.I_v_P, v, kTol);
-    // The seed's one link scripted to swing: the torque it needs (RNEA, what the picture draws) is
-    // tau_1 = (I_C + m1 (a1/2)^2) theta'' + m1 g (a1/2) cos(theta).
-    TEST(Examples, OneLinkTorqueIsTheInverseDynamicsOfItsSwing) {
-      const Scene s = load("one_link_torque");
-      const double a1 = param(s, "a1"), m1 = param(s, "m1"), g = 9.81;
-      const double I_O = m1 * a1 * a1 / 12.0 + m1 * a1 * a1 / 4.0;
-      Data d(s.model);
-      DynamicsData dd(s.model);
-      for (double t : sampleTimes(s.model, 9)) {
-        evaluate(s.model, d, t);
-        const Jet th = d.q[0];
-        Eigen::VectorXd q(1), qd(1), qdd(1);
-        q << th.v;
-        qd << th.d;
-        qdd << th.dd;
-        EXPECT_NEAR(rnea(s.model, dd, q, qd, qdd)(0),
-                    I_O * th.dd + m1 * g * 0.5 * a1 * std::cos(th.v), 1e-12)
-            << t;
-      }
-    }
+  }
+}
 
-    // PD with gravity compensation: the arm, released hanging, follows the ghosted reference.
-    TEST(Examples, TwoLinkPdFollowsItsReference) {
-      const Scene s = load("two_link_pd");
-      Data d(s.model);
-      evaluate(s.model, d, 0.0);
-      EXPECT_GT(std::abs(d.q[0].v - d.q[2].v), 1.0);  // starts far from the reference
-      for (const double t : {3.0, 6.0, 10.0}) {
-        evaluate(s.model, d, t);
-        EXPECT_LT(std::abs(d.q[0].v - d.q[2].v), 0.03) << t;
-        EXPECT_LT(std::abs(d.q[1].v - d.q[3].v), 0.03) << t;
-      }
-    }
+// The seed's one link scripted to swing: the torque it needs (RNEA, what the picture draws) is
+// tau_1 = (I_C + m1 (a1/2)^2) theta'' + m1 g (a1/2) cos(theta).
+TEST(Examples, OneLinkTorqueIsTheInverseDynamicsOfItsSwing) {
+  const Scene s = load("one_link_torque");
+  const double a1 = param(s, "a1"), m1 = param(s, "m1"), g = 9.81;
+  const double I_O = m1 * a1 * a1 / 12.0 + m1 * a1 * a1 / 4.0;
+  Data d(s.model);
+  DynamicsData dd(s.model);
+  for (double t : sampleTimes(s.model, 9)) {
+    evaluate(s.model, d, t);
+    const Jet th = d.q[0];
+    Eigen::VectorXd q(1), qd(1), qdd(1);
+    q << th.v;
+    qd << th.d;
+    qdd << th.dd;
+    EXPECT_NEAR(rnea(s.model, dd, q, qd, qdd)(0), I_O * th.dd + m1 * g * 0.5 * a1 * std::cos(th.v),
+                1e-12)
+        << t;
+  }
+}
 
-  }  // namespace
+// PD with gravity compensation: the arm, released hanging, follows the ghosted reference.
+TEST(Examples, TwoLinkPdFollowsItsReference) {
+  const Scene s = load("two_link_pd");
+  Data d(s.model);
+  evaluate(s.model, d, 0.0);
+  EXPECT_GT(std::abs(d.q[0].v - d.q[2].v), 1.0);  // starts far from the reference
+  for (const double t : {3.0, 6.0, 10.0}) {
+    evaluate(s.model, d, t);
+    EXPECT_LT(std::abs(d.q[0].v - d.q[2].v), 0.03) << t;
+    EXPECT_LT(std::abs(d.q[1].v - d.q[3].v), 0.03) << t;
+  }
+}
+
+}  // namespace
 }  // namespace kinviz
