@@ -37,13 +37,16 @@ render::GlRenderer& renderer() {
   return *r;
 }
 
-// The two_link figure (the default example) at golden-test size.
-render::DrawList twoLinkFigure(const std::optional<render::Camera>& camera = std::nullopt) {
+// The two_link figure (the default example) at golden-test size; annotations: its pin support
+// and angle arcs.
+render::DrawList twoLinkFigure(const std::optional<render::Camera>& camera = std::nullopt,
+                               bool annotations = true) {
   static const Scene scene = loadScene("two_link");
   render::ViewOptions options;
   options.width = kWidth;
   options.height = kHeight;
   options.camera = camera;
+  options.layers.annotations = annotations;
   const render::SceneView view(scene, options);
   Data now(scene.model);
   evaluate(scene.model, now, scene.figure_times.at(0));
@@ -103,7 +106,10 @@ TEST(CompareUsefulness, OnePixelWideArrowRemovedFails) {
 }
 
 TEST(CompareUsefulness, LabelShiftedByThreePixelsFails) {
-  const render::DrawList list = twoLinkFigure();
+  // Without the pin support and angle arcs: a label beside them is held in place by them (the
+  // placement keeps labels off annotation lines), so moving its preferred spot by 3 px need not
+  // move the label at all.
+  const render::DrawList list = twoLinkFigure(std::nullopt, false);
   const render::Image base = draw(list);
   int labels = 0;
   for (std::size_t i = 0; i < list.texts.size(); ++i) {
