@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "kinematics/annotation_description.hpp"
 #include "kinematics/euler.hpp"
 #include "kinematics/keyframes.hpp"
+#include "kinematics/rolling_on_circle.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene.hpp"
 
@@ -103,10 +105,12 @@ struct JointDescription {
   std::vector<MotionDescription> motions;  ///< one per coordinate (None when not given)
   EulerSequence sequence = kTaitBryanZyx;
   bool intermediate_frames = false;
-  // rolling
+  // rolling, rolling_on_circle
   SourceText radius;
   std::optional<AxisDescription> along;
-  // diff_drive, bicycle
+  SourceText circle_radius;  ///< rolling_on_circle: R of the fixed circle
+  RollingSide side = RollingSide::Outside;
+  // diff_drive, bicycle, ackermann
   SourceText track, wheelbase, wheel_radius;
   SourceText input_a, input_b;  ///< left, right wheel speeds / speed, steering
   std::optional<SourceVector> initial;
@@ -194,6 +198,8 @@ struct TimeDescription {
 };
 
 /// A whole scene file as written.
+struct PanelsDescription;  // scene_panels.hpp
+
 struct SceneDescription {
   std::string source;  ///< the file name (or "builtin:NAME") for messages
   std::optional<std::string> name, title, description;
@@ -211,7 +217,8 @@ struct SceneDescription {
   std::optional<SourceVector> gravity;  ///< (scene_dynamics_yaml)
   /// simulation: {integrator: rk4 | semi_implicit_euler, step: h} (scene_dynamics_yaml)
   std::optional<SourceText> integrator, simulation_step;
-  std::vector<AnnotationDescription> annotations;  ///< (scene_annotations_yaml)
+  std::vector<AnnotationDescription> annotations;   ///< (scene_annotations_yaml)
+  std::shared_ptr<const PanelsDescription> panels;  ///< panels: (scene_panels.hpp)
 };
 
 }  // namespace kinviz
