@@ -73,6 +73,9 @@ void checkSimulation(const SceneDescription& d, Scene& scene,
     evaluate(m, data, m.start_time);
   } catch (const std::domain_error& e) {
     fail(d, coordinate_at[first], e.what());
+  } catch (const EvaluationError& e) {
+    // The model has no file name and no locations yet: at the simulated coordinate.
+    fail(d, coordinate_at[first], e.message());
   } catch (const LoopError& e) {
     fail(d, d.loops_at, e.what());
   }
