@@ -74,8 +74,10 @@ void checkSimulation(const SceneDescription& d, Scene& scene,
   } catch (const std::domain_error& e) {
     fail(d, coordinate_at[first], e.what());
   } catch (const EvaluationError& e) {
-    // The model has no file name and no locations yet: at the simulated coordinate.
-    fail(d, coordinate_at[first], e.message());
+    // Thrown before the model knows its file and where its motions are (a mass of 1e308 gives
+    // an infinite acceleration): the message goes to the simulated coordinate's motion.
+    fail(d, coordinate_at[first],
+         e.message() + "; expected masses, inertias and forces that give finite accelerations");
   } catch (const LoopError& e) {
     fail(d, d.loops_at, e.what());
   }
