@@ -375,8 +375,8 @@ int runFigure(const std::vector<std::string>& words) {
       const auto [w, h] =
           writeCompositionFigure(*out, panelsComposition(args, scene, setup.view, scale), format,
                                  dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr);
-      std::printf("kinviz: wrote %s (%dx%d, %zu panels)\n", out->c_str(), w, h,
-                  scene.panels.panels.size());
+      reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", " +
+                              std::to_string(scene.panels.panels.size()) + " panels)");
       return 0;
     }
     std::optional<PlotPanel> plot;
