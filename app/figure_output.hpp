@@ -4,7 +4,9 @@
 
 #include <filesystem>
 
+#include "render/composition.hpp"
 #include "render/draw_list.hpp"
+#include "render/gl_renderer.hpp"
 
 namespace kinviz {
 
@@ -12,7 +14,8 @@ enum class FigureFormat { Png, Svg, Pdf };
 
 /// The format for an output path by its extension (.png, .svg, .pdf, in any case). Throws
 /// std::invalid_argument naming the extension and the accepted ones for anything else,
-/// including no extension: kinviz never writes PNG bytes under another name.
+/// including no extension: kinviz never writes PNG bytes under another name. A path without an
+/// extension that is standard output (-o /dev/stdout) is PNG.
 FigureFormat figureFormatForPath(const std::filesystem::path& path);
 
 /// Draws `list` as an SVG or PDF (format must be one of them) with the page size of its
@@ -20,5 +23,14 @@ FigureFormat figureFormatForPath(const std::filesystem::path& path);
 /// std::runtime_error when drawing fails.
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
                        FigureFormat format, double dpi);
+
+/// Writes a composition (render/composition.hpp) as `format` to `path` atomically: SVG / PDF
+/// by the vector backend at `dpi`, PNG by its CPU raster, or by the GL renderer with `gl`
+/// (dpi > 0: the PNG's pHYs chunk). Returns the pixel size written. Throws IoError for the file,
+/// std::runtime_error when drawing fails.
+std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
+                                           const render::Composition& composition,
+                                           FigureFormat format, double dpi,
+                                           const render::RendererOptions* gl = nullptr);
 
 }  // namespace kinviz
