@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kinematics/annotation.hpp"
+#include "kinematics/element_style.hpp"
 #include "kinematics/model.hpp"
 
 namespace kinviz {
@@ -121,6 +122,7 @@ struct Scene {
   double fps = 30.0;
   std::vector<double> figure_times;     ///< default times of `kinviz figure`
   std::vector<Annotation> annotations;  ///< the figure's annotations (annotation.hpp)
+  SceneStyles styles;                   ///< per-element drawing styles (element_style.hpp)
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.

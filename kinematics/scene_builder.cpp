@@ -16,6 +16,8 @@
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene_annotations.hpp"
 #include "kinematics/scene_dynamics.hpp"
+#include "kinematics/scene_style_yaml.hpp"
+#include "kinematics/velocity_sum_check.hpp"
 
 namespace kinviz {
 
@@ -898,6 +900,8 @@ Scene Builder::build() {
   buildAnnotations(
       d_.annotations, source_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); });
+  buildStyles(d_.styles, source_, scene_);
+  if (d_.show.velocity_sum) checkVelocitySums(scene_, *d_.show.velocity_sum, source_);
   for (const Override& o : overrides_) {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();

@@ -17,6 +17,7 @@
 #include "kinematics/keyframes.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene.hpp"
+#include "kinematics/style_description.hpp"
 
 namespace kinviz {
 
@@ -212,6 +213,7 @@ struct SceneDescription {
   /// simulation: {integrator: rk4 | semi_implicit_euler, step: h} (scene_dynamics_yaml)
   std::optional<SourceText> integrator, simulation_step;
   std::vector<AnnotationDescription> annotations;  ///< (scene_annotations_yaml)
+  StylesDescription styles;                        ///< (scene_style_yaml)
 };
 
 }  // namespace kinviz

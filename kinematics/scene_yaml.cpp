@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <map>
 
+#include "kinematics/color_names.hpp"
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/scene.hpp"
 #include "kinematics/scene_annotations_yaml.hpp"
 #include "kinematics/scene_dynamics_yaml.hpp"
+#include "kinematics/scene_style_yaml.hpp"
 
 namespace kinviz {
 
@@ -210,13 +212,7 @@ class YamlReader {
 };
 
 ColorDescription YamlReader::color(const YAML::Node& node, const std::string& what) const {
-  static const std::map<std::string, std::array<float, 4>> named = {
-      {"blue", {0.22f, 0.45f, 0.80f, 1}},   {"red", {0.85f, 0.22f, 0.20f, 1}},
-      {"green", {0.20f, 0.62f, 0.30f, 1}},  {"orange", {0.95f, 0.55f, 0.15f, 1}},
-      {"grey", {0.55f, 0.57f, 0.60f, 1}},   {"gray", {0.55f, 0.57f, 0.60f, 1}},
-      {"black", {0.10f, 0.10f, 0.12f, 1}},  {"white", {0.96f, 0.96f, 0.96f, 1}},
-      {"purple", {0.55f, 0.35f, 0.75f, 1}}, {"yellow", {0.95f, 0.80f, 0.20f, 1}},
-      {"teal", {0.15f, 0.60f, 0.60f, 1}},   {"brown", {0.55f, 0.38f, 0.22f, 1}}};
+  const auto& named = colorNames();
   ColorDescription c;
   c.at = location(node);
   if (node.IsSequence()) {
@@ -230,10 +226,8 @@ ColorDescription YamlReader::color(const YAML::Node& node, const std::string& wh
     c.fixed = it->second;
     return c;
   }
-  if (s.size() == 7 && s[0] == '#' &&
-      s.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos) {
-    const auto hex = [&](int i) { return float(std::stoi(s.substr(i, 2), nullptr, 16)) / 255.f; };
-    c.fixed = std::array<float, 4>{hex(1), hex(3), hex(5), 1.0f};
+  if (const auto hex = hexColor(s)) {
+    c.fixed = *hex;
     return c;
   }
   std::vector<std::string> names;
@@ -681,11 +675,11 @@ void YamlReader::readCamera(const YAML::Node& node) {
 
 SceneDescription YamlReader::read(const YAML::Node& root) {
   if (!root.IsMap()) fail(root, "a scene file must be a mapping with frames, points, bodies, ...");
-  checkKeys(
-      root,
-      {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
-       "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey, kAnnotationsKey},
-      "the scene");
+  checkKeys(root,
+            {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
+             "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey,
+             kAnnotationsKey, kStylesKey},
+            "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
   if (root["title"]) scene_.title = text(root["title"], "title", kMaxTextLength);
@@ -703,6 +697,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   readGravity(root, scene_, source_);
   readSimulation(root, scene_, source_);
   readAnnotations(root, scene_.annotations, source_);
+  readStyles(root, scene_.styles, source_);
   return scene_;
 }
 

@@ -110,6 +110,9 @@ struct Polyline {
   bool dashed = false;
   float dash_px = 8.0f;
   bool on_top = false;  ///< drawn without depth test (grid stays under, traces over)
+  /// A dash pattern (on, off, on, off, ... pixels; an even count): when not empty, the line is
+  /// dashed by it instead of by dashed / dash_px (scene styles, render/element_style.hpp).
+  std::vector<float> dash_pattern_px{};
 };
 
 enum class MarkerShape { Dot, Circle, Cross, Icr };
@@ -227,6 +230,9 @@ struct ScreenPolyline {
   bool fade = false;
   bool on_top = false;  ///< drawn over the solids without depth test
   Color color{};
+  /// Not empty: the dash pattern (on, off, ... pixels, scale applied) instead of dash_px;
+  /// dashes() gives the pieces, which the GL renderer strokes as solid lines.
+  std::vector<float> dash_pattern{};
 };
 
 /// A marker in pixels, centred at `centre` with radius `radius` and stroke half width

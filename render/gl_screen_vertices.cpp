@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/screen_geometry.hpp"
+
 namespace kinviz::render {
 
 namespace {
@@ -50,6 +52,15 @@ void ScreenVertices::quad(const ScreenVertex& a, const ScreenVertex& b, const Sc
 void ScreenVertices::addPolyline(const ScreenPolyline& line) {
   const float hw = line.half_width;
   if (!(hw > 0.0f)) return;
+  if (!line.dash_pattern.empty()) {
+    // A dash pattern (scene styles): each dash its own solid piece, cut on the CPU.
+    ScreenPolyline solid = line;
+    solid.dash_pattern.clear();
+    solid.dash_px = 0.0f;
+    solid.runs = dashes(line);
+    addPolyline(solid);
+    return;
+  }
   const float total = line.length;
   const float dash = line.dash_px;
   const float hwf = hw + 1.0f;  // geometry reaches one pixel beyond the edge for the ramp

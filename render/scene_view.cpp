@@ -6,6 +6,7 @@
 #include "kinematics/icr.hpp"
 #include "render/annotation_view.hpp"
 #include "render/construction_line.hpp"
+#include "render/element_style.hpp"
 #include "render/label_markup.hpp"
 
 namespace kinviz::render {
@@ -362,10 +363,17 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
   if (options_.layers.grid && scene_.show.grid) addGrid(list);
   const std::size_t grid_lines = list.polylines.size();
   if (options_.layers.bodies) {
-    for (std::size_t g = 0; g < ghosts.size(); ++g)
+    for (std::size_t g = 0; g < ghosts.size(); ++g) {
+      const std::size_t before = list.meshes.size();
       addBodies(list, *ghosts[g], 0.12f + 0.33f * float(g + 1) / float(ghosts.size() + 1));
+      if (scene_.styles.ghost.time_labels)
+        addGhostTimeLabel(list, before, ghosts[g]->time, pal.text, pal.halo);
+    }
   }
+  const std::size_t meshes_before_now = list.meshes.size();
   if (options_.layers.bodies) addBodies(list, now, 1.0f);
+  if (options_.layers.bodies && !ghosts.empty() && scene_.styles.ghost.time_labels)
+    addGhostTimeLabel(list, meshes_before_now, now.time, pal.text, pal.halo);
   if (options_.layers.traces) addTraces(list, now, whole_span);
   if (options_.layers.frames) addFrames(list, now);
   addPointsAndVectors(list, now);
@@ -392,6 +400,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
     pose.translation() = s.I_r_ON + s.R_IN * b.offset;
     Mesh mesh;
     mesh.color = {b.color[0], b.color[1], b.color[2], b.color[3] * alpha};
+    styleMesh(mesh, styleOf(scene_.styles.bodies, int(i)), scene_.styles.ghost);
     if (b.shape == BodyShape::Link) {
       const Eigen::Vector3d from = pose * b.from, to = pose * b.to;
       const Eigen::Vector3d d = to - from;
@@ -450,7 +459,13 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       shared_origin |= (p - o).norm() < 1e-6f * float(motion_.characteristic);
     origins.push_back(o);
     const std::string& name = m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
-    const Color axis_colors[3] = {pal.axis_x, pal.axis_y, pal.axis_z};
+    const ElementStyle fs =
+        frameStyle(styleOf(scene_.styles.frames, f), scene_.styles.ghost, pal.trace);
+    Color axis_colors[3] = {pal.axis_x, pal.axis_y, pal.axis_z};
+    for (Color& c : axis_colors) c = styledColor(fs.single_colour_triad ? pal.text : c, &fs);
+    ElementStyle axis_shape = fs;  // the colours above carry colour and opacity already
+    axis_shape.color.reset();
+    axis_shape.opacity.reset();
     ItemRef frame_item;  // what the frame's name labels: its first axis (or axis symbol)
     const char* letters[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
@@ -480,8 +495,8 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       arrow.quantity = Quantity::FrameAxis;
       arrow.width_px = kAxisWidthPx;
       arrow.head_px = kAxisHeadPx;
-      list.arrows.push_back(arrow);
-      const std::size_t axis = list.arrows.size() - 1;
+      const std::size_t axis =
+          addStyledArrow(list, arrow, &axis_shape, worldPerPixel() * options_.scale);
       if (frame_item.kind == ItemKind::None) frame_item = {ItemKind::Arrow, int(axis)};
       auto spans = parseLabel(name);
       for (auto& sp : spans) {
@@ -503,8 +518,11 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       names(list, ItemKind::Arrow, axis);
     }
     if (!shared_origin) {
-      list.texts.push_back(label(parseLabel(name), o, Eigen::Vector2f(-16, 22), pal.text, pal,
+      // The name in the frame's colour when it has one, faded with it.
+      list.texts.push_back(label(parseLabel(name), o, Eigen::Vector2f(-16, 22),
+                                 styledColor(fs.color ? axis_colors[0] : pal.text, nullptr), pal,
                                  kLabelPx, Align::Right));
+      if (!fs.color) list.texts.back().color.a *= fs.opacity.value_or(1.0f);
       list.texts.back().names = frame_item;
     }
   }
@@ -520,6 +538,7 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
       mk.color = pal.point;
       mk.shape = MarkerShape::Dot;
       mk.size_px = 9.0f;
+      styleMarker(mk, styleOf(scene_.styles.points, p));
       list.markers.push_back(mk);
       const std::string& name = m.points[p].label.empty() ? m.points[p].name : m.points[p].label;
       list.texts.push_back(label(parseLabel(name), mk.position, Eigen::Vector2f(12, -12), pal.text,
@@ -537,7 +556,10 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
     a.quantity = Quantity::Position;
     a.width_px = 2.6f;
     a.head_px = 13.0f;
-    list.arrows.push_back(a);
+    const ElementStyle* vstyle = styleOf(scene_.styles.vectors, int(&v - m.vectors.data()));
+    const std::size_t vector_arrow =
+        addStyledArrow(list, a, vstyle, worldPerPixel() * options_.scale);
+    a.color = list.arrows[vector_arrow].color;
     // Label beside the middle of the arrow, on its left (screen space).
     const Eigen::Vector3f p0 = camera_.project(a.tail, list.width, list.height);
     const Eigen::Vector3f p1 = camera_.project(a.head, list.width, list.height);
@@ -546,8 +568,8 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
         d.norm() > 1e-3f ? Eigen::Vector2f(d.y(), -d.x()).normalized() : Eigen::Vector2f(0, -1);
     const float reach = shortArrowReach(d.norm(), options_.scale);
     list.texts.push_back(label(parseLabel(v.label), 0.5f * (a.tail + a.head),
-                               n * (18.0f * reach) + Eigen::Vector2f(0, 7), pal.position, pal));
-    names(list, ItemKind::Arrow, list.arrows.size() - 1);
+                               n * (18.0f * reach) + Eigen::Vector2f(0, 7), a.color, pal));
+    names(list, ItemKind::Arrow, vector_arrow);
   }
 }
 
@@ -559,7 +581,8 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
   const auto arrow = [&](const Eigen::Vector3d& tail, const Eigen::Vector3d& vec,
                          const Color& color, Quantity q, const std::vector<TextSpan>& text,
                          bool double_head = false, bool label_at_middle = false) {
-    if (vec.norm() < 1e-9) return;
+    // Shorter than a pixel (a point at rest, up to rounding): no arrow, so no orphan label.
+    if (vec.norm() < 1e-9 || vec.norm() < double(worldPerPixel() * options_.scale)) return;
     Arrow a;
     a.tail = f3(tail);
     a.head = f3(tail + vec);
@@ -694,6 +717,9 @@ void SceneView::addTraces(DrawList& list, const Data& data, bool whole_span) con
       const int idx = int(&trace - motion_.traces.data());
       line.points.push_back(f3(pointState(scene_.model, data, scene_.show.traces[idx]).I_r_OP));
     }
+    if (!scene_.show.traces.empty())
+      stylePolyline(line, styleOf(scene_.styles.traces,
+                                  scene_.show.traces[std::size_t(&trace - motion_.traces.data())]));
     if (line.points.size() > 1) list.polylines.push_back(line);
   }
 }
@@ -913,7 +939,9 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) co
     entries.push_back({"acceleration", pal.acceleration});
   if (drawn(Quantity::AngularVelocity, pal.angular_velocity))
     entries.push_back({"angular velocity", pal.angular_velocity});
-  if (ly.traces && !show.traces.empty()) entries.push_back({"trajectory", pal.trace});
+  if (ly.traces && !show.traces.empty())  // in the first trace's colour (styles may set it)
+    entries.push_back(
+        {"trajectory", styledColor(pal.trace, styleOf(scene_.styles.traces, show.traces.front()))});
   if (std::any_of(list.markers.begin(), list.markers.end(),
                   [](const Marker& m) { return m.shape == MarkerShape::Icr; }))
     entries.push_back({"instantaneous centre of rotation", pal.icr});

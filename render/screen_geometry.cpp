@@ -86,6 +86,8 @@ ScreenPolyline screenPolyline(const Polyline& line, const Projector& p) {
   const float scale = p.scale();
   s.half_width = 0.5f * line.width_px * scale;
   s.dash_px = line.dashed ? std::max(line.dash_px * scale, 1.0f) : 0.0f;
+  for (const float d : line.dash_pattern_px) s.dash_pattern.push_back(std::max(d * scale, 0.5f));
+  if (s.dash_pattern.size() % 2 != 0) s.dash_pattern.clear();
   s.fade = line.fade;
   s.on_top = line.on_top;
   s.color = line.color;
@@ -118,12 +120,33 @@ ScreenPolyline screenPolyline(const Polyline& line, const Projector& p) {
 }
 
 std::vector<ScreenPolyline::Run> dashes(const ScreenPolyline& line) {
-  if (!(line.dash_px > 0.0f)) return line.runs;
+  const bool patterned = !line.dash_pattern.empty();
+  if (!patterned && !(line.dash_px > 0.0f)) return line.runs;
+  // The pattern's boundaries within one period: on pieces from bounds[2k] to bounds[2k + 1].
+  std::vector<float> bounds{0.0f};
+  if (patterned) {
+    for (const float p : line.dash_pattern) bounds.push_back(bounds.back() + p);
+  } else {
+    bounds = {0.0f, line.dash_px, 2.0f * line.dash_px};
+  }
+  const float period = bounds.back();
+  // Position within the period, and the next boundary after `a` (absolute).
+  const auto phase = [&](float a) { return a - std::floor(a / period) * period; };
+  const auto nextBoundary = [&](float a) {
+    const float base = a - phase(a), ph = phase(a);
+    for (const float b : bounds)
+      if (b > ph) return base + b;
+    return base + period;
+  };
+  const auto on = [&](float a) {
+    const float ph = phase(a);
+    for (std::size_t k = 0; k + 1 < bounds.size(); k += 2)
+      if (ph >= bounds[k] && ph < bounds[k + 1]) return true;
+    return false;
+  };
   std::vector<ScreenPolyline::Run> out;
-  const float d = line.dash_px;
   for (const ScreenPolyline::Run& run : line.runs) {
     ScreenPolyline::Run cur;
-    const auto on = [&](float a) { return std::fmod(a, 2.0f * d) < d; };
     const auto emit = [&] {
       if (cur.px.size() >= 2) out.push_back(cur);
       cur = {};
@@ -140,7 +163,7 @@ std::vector<ScreenPolyline::Run> dashes(const ScreenPolyline& line) {
       const float end = run.along[i + 1];
       while (a < end) {
         // The next dash boundary after a.
-        const float next = std::min(end, (std::floor(a / d) + 1.0f) * d);
+        const float next = std::min(end, std::max(nextBoundary(a), a + 1e-4f));
         if (on(a + 0.5f * (next - a))) {
           if (cur.px.empty()) add(i, a);
           add(i, next);

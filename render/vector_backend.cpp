@@ -92,7 +92,10 @@ void drawPolyline(cairo_t* cr, const ScreenPolyline& line) {
   const auto stroke = [&](const std::vector<Eigen::Vector2f>& px, std::size_t first,
                           std::size_t last, float start, float alpha) {
     if (last <= first) return;
-    if (dash > 0) {
+    if (!line.dash_pattern.empty()) {
+      const std::vector<double> pattern(line.dash_pattern.begin(), line.dash_pattern.end());
+      cairo_set_dash(cr, pattern.data(), int(pattern.size()), start);
+    } else if (dash > 0) {
       const double pattern[2] = {dash, dash};
       cairo_set_dash(cr, pattern, 2, start);
     } else {

@@ -158,6 +158,16 @@ std::vector<GoldenCase> goldenCases() {
     a.height = 250;
     cases.push_back(a);
   }
+  // Element styles (docs/scene-format.md, "Styles"): the scenes of its pictures.
+  for (const char* style : {"frames", "lines", "bodies", "strobe"}) {
+    GoldenCase a = two_link;
+    a.name = std::string("style_") + style;
+    a.scene =
+        (fs::path(KINVIZ_SOURCE_DIR) / "docs" / "styles" / (std::string(style) + ".yaml")).string();
+    a.width = 400;
+    a.height = 250;
+    cases.push_back(a);
+  }
   return cases;
 }
 

@@ -324,5 +324,22 @@ TEST(SceneView, IcrConstructionLinesRunThroughThePointsToTheCentreAndPast) {
   EXPECT_GE(lines, 2);
 }
 
+// A point at rest (here: moving a ten-millionth of a pixel per second) draws neither a velocity
+// arrow nor a "v" label without one; the moving point keeps both.
+TEST(SceneView, APointAtRestHasNoVelocityLabel) {
+  std::string yaml = kOneLink;
+  const std::string motion = "motion: \"0.3 + 0.8*t\"";
+  yaml.replace(yaml.find(motion), motion.size(), "motion: \"0.3 + 1e-7*t\"");
+  const Scene still = parseScene(yaml, "at_rest.yaml");
+  const DrawList list = SceneView(still, options()).build(at(still, 0.5));
+  EXPECT_TRUE(arrowsOf(list, Quantity::Velocity).empty());
+  for (const Text& t : list.texts) EXPECT_NE(plain(t), "vP") << "orphan label";
+
+  const Scene moving = parseScene(kOneLink, "moving.yaml");
+  const DrawList m = SceneView(moving, options()).build(at(moving, 0.5));
+  EXPECT_EQ(arrowsOf(m, Quantity::Velocity).size(), 1u);
+  EXPECT_NE(textSaying(m, "vP"), nullptr);
+}
+
 }  // namespace
 }  // namespace kinviz::render
