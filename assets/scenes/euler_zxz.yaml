@@ -1,5 +1,6 @@
 # Euler angles z-x-z: frame B is turned about z by psi, about the new x' by theta, about the new
-# z'' by phi, one rotation after the other; the intermediate frames B' and B'' are shown.
+# z'' by phi, one rotation after the other; the intermediate frames B' and B'' are shown as
+# faded, dashed ghosts in one colour, so the final frame B and the inertial I stand out.
 name: euler_zxz
 title: Euler angles z-x-z
 description: R_IB = R_z(psi) R_x'(theta) R_z''(phi), the three rotations in turn
@@ -26,3 +27,6 @@ show:
   planar: false
   scale: {angular_velocity: 0.5}
 camera: {projection: perspective, azimuth: -55, elevation: 22}
+styles:
+  frames: {"B'": {ghost: true}, "B''": {ghost: true}}
+  ghost: {opacity: 0.55}
