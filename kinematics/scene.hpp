@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kinematics/annotation.hpp"
+#include "kinematics/element_style.hpp"
 #include "kinematics/model.hpp"
 
 namespace kinviz {
@@ -152,6 +153,7 @@ struct Scene {
   std::vector<double> figure_times;     ///< default times of `kinviz figure`
   std::vector<Annotation> annotations;  ///< the figure's annotations (annotation.hpp)
   ScenePanels panels;                   ///< `kinviz figure` as panels (scene_panels.hpp)
+  SceneStyles styles;                   ///< per-element drawing styles (element_style.hpp)
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.

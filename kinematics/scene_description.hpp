@@ -19,6 +19,7 @@
 #include "kinematics/rolling_on_circle.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene.hpp"
+#include "kinematics/style_description.hpp"
 
 namespace kinviz {
 
@@ -227,6 +228,7 @@ struct SceneDescription {
   std::optional<SourceText> integrator, simulation_step;
   std::vector<AnnotationDescription> annotations;   ///< (scene_annotations_yaml)
   std::shared_ptr<const PanelsDescription> panels;  ///< panels: (scene_panels.hpp)
+  StylesDescription styles;                         ///< (scene_style_yaml)
 };
 
 }  // namespace kinviz

@@ -111,6 +111,10 @@ struct Polyline {
   float dash_px = 8.0f;
   bool on_top = false;          ///< drawn without depth test (grid stays under, traces over)
   bool label_obstacle = false;  ///< labels keep off it (annotations: arcs, supports, hatches)
+  bool on_top = false;          ///< drawn without depth test (grid stays under, traces over)
+  /// A dash pattern (on, off, on, off, ... pixels; an even count): when not empty, the line is
+  /// dashed by it instead of by dashed / dash_px (scene styles, render/element_style.hpp).
+  std::vector<float> dash_pattern_px{};
 };
 
 enum class MarkerShape { Dot, Circle, Cross, Icr, CentreOfMass };
@@ -230,6 +234,9 @@ struct ScreenPolyline {
   bool fade = false;
   bool on_top = false;  ///< drawn over the solids without depth test
   Color color{};
+  /// Not empty: the dash pattern (on, off, ... pixels, scale applied) instead of dash_px;
+  /// dashes() gives the pieces, which the GL renderer strokes as solid lines.
+  std::vector<float> dash_pattern{};
 };
 
 /// A marker in pixels, centred at `centre` with radius `radius` and stroke half width
