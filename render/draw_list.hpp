@@ -111,7 +111,6 @@ struct Polyline {
   float dash_px = 8.0f;
   bool on_top = false;          ///< drawn without depth test (grid stays under, traces over)
   bool label_obstacle = false;  ///< labels keep off it (annotations: arcs, supports, hatches)
-  bool on_top = false;          ///< drawn without depth test (grid stays under, traces over)
   /// A dash pattern (on, off, on, off, ... pixels; an even count): when not empty, the line is
   /// dashed by it instead of by dashed / dash_px (scene styles, render/element_style.hpp).
   std::vector<float> dash_pattern_px{};
