@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "kinematics/mobile_bases.hpp"
+#include "kinematics/quadrotor_flight.hpp"
 #include "kinematics/scene.hpp"
 #include "kinematics/simulation.hpp"
 
@@ -48,6 +49,7 @@ void evaluateCoordinates(const Model& model, Data& data, double t) {
         break;
       case MotionKind::Linked:
       case MotionKind::Simulated:
+      case MotionKind::Flown:
         break;
     }
   }
@@ -59,6 +61,7 @@ void evaluateCoordinates(const Model& model, Data& data, double t) {
         c.link.base >= 0 ? signals[c.link.base][c.link.signal] : data.q[c.link.coordinate];
     data.q[i] = c.link.scale * src + Jet::constant(c.link.offset);
   }
+  if (!model.quadrotors.empty()) flyQuadrotors(model, data, t);
   // Simulated coordinates last of all: the dynamics need every prescribed one.
   if (hasSimulation(model)) simulateCoordinates(model, data, t);
   for (std::size_t i = 0; i < model.coordinates.size(); ++i) {

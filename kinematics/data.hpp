@@ -42,6 +42,7 @@ struct Data {
     Eigen::VectorXd q, qd;  ///< the Simulated coordinates, in coordinate order
   };
   SimulationCache simulation;
+  std::vector<QuadrotorCache> quadrotors;  ///< per model.quadrotors
 };
 
 }  // namespace kinviz

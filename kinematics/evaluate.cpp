@@ -5,7 +5,10 @@
 namespace kinviz {
 
 Data::Data(const Model& model)
-    : q(model.coordinates.size()), nodes(model.nodes.size()), base_cache(model.bases.size()) {}
+    : q(model.coordinates.size()),
+      nodes(model.nodes.size()),
+      base_cache(model.bases.size()),
+      quadrotors(model.quadrotors.size()) {}
 
 void evaluate(const Model& model, Data& data, double t) {
   data.time = t;

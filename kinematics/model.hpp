@@ -15,6 +15,7 @@
 
 #include "kinematics/expression.hpp"
 #include "kinematics/keyframes.hpp"
+#include "kinematics/quadrotor.hpp"
 #include "kinematics/spatial_inertia.hpp"
 
 namespace kinviz {
@@ -37,6 +38,7 @@ enum class MotionKind {
   Solved,      ///< unknown of the loop-closure equations
   Linked,      ///< scale * (signal of a mobile base or another coordinate) + offset
   Simulated,   ///< driven by forward dynamics from an initial value and rate (simulation.hpp)
+  Flown,       ///< a quadrotor's position or attitude angle (quadrotor_flight.hpp)
 };
 
 /// Fixed-step integrators of the equations of motion (dynamics_step.hpp, simulation.hpp).
@@ -177,6 +179,7 @@ struct Model {
   std::vector<VectorSpec> vectors;
   std::vector<LoopConstraint> loops;
   std::vector<MobileBase> bases;
+  std::vector<QuadrotorSpec> quadrotors;
   double start_time = 0.0;
   double end_time = 5.0;
   double integration_step = 1e-3;            ///< RK4 step of the mobile bases (s)

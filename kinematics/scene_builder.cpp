@@ -15,6 +15,7 @@
 #include "kinematics/evaluate.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene_dynamics.hpp"
+#include "kinematics/scene_quadrotor.hpp"
 
 namespace kinviz {
 
@@ -894,6 +895,9 @@ Scene Builder::build() {
       d_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); },
       coordinate_at_);
+  buildQuadrotors(
+      d_, scene_, [this](const SourceText& t, const std::string& w) { return number(t, w); },
+      [this](const SourceText& t, const std::string& w) { return expression(t, w); });
   for (const Override& o : overrides_) {
     if (!used_overrides_.count(o.name)) {
       std::vector<std::string> names = parameterNames();

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -210,6 +211,9 @@ struct SceneDescription {
   std::optional<SourceVector> gravity;  ///< (scene_dynamics_yaml)
   /// simulation: {integrator: rk4 | semi_implicit_euler, step: h} (scene_dynamics_yaml)
   std::optional<SourceText> integrator, simulation_step;
+  /// quadrotors: one mapping each, flattened to key paths ("mass", "control.position.1"); the
+  /// path "" holds the mapping's own place (scene_quadrotor)
+  std::vector<std::map<std::string, SourceText>> quadrotors;
 };
 
 }  // namespace kinviz

@@ -69,8 +69,14 @@ void checkSimulation(const SceneDescription& d, Scene& scene,
            what + "'" + c.name + "' is linked; simulated scenes have only scripted, " +
                "simulated and (with loops) solved coordinates");
   try {
-    Data data(m);
-    evaluate(m, data, m.start_time);
+    // The builder names the source and the coordinates' places only at its end: evaluate a copy
+    // that has them, so errors found while evaluating point at the scene file.
+    Model named = m;
+    named.source = d.source;
+    for (std::size_t i = 0; i < named.coordinates.size() && i < coordinate_at.size(); ++i)
+      named.coordinates[i].where = coordinate_at[i];
+    Data data(named);
+    evaluate(named, data, named.start_time);
   } catch (const std::domain_error& e) {
     fail(d, coordinate_at[first], e.what());
   } catch (const LoopError& e) {

@@ -10,6 +10,7 @@
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/scene.hpp"
 #include "kinematics/scene_dynamics_yaml.hpp"
+#include "kinematics/scene_quadrotor.hpp"
 
 namespace kinviz {
 
@@ -680,10 +681,11 @@ void YamlReader::readCamera(const YAML::Node& node) {
 
 SceneDescription YamlReader::read(const YAML::Node& root) {
   if (!root.IsMap()) fail(root, "a scene file must be a mapping with frames, points, bodies, ...");
-  checkKeys(root,
-            {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
-             "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey},
-            "the scene");
+  checkKeys(
+      root,
+      {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
+       "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey, kQuadrotorsKey},
+      "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
   if (root["title"]) scene_.title = text(root["title"], "title", kMaxTextLength);
@@ -700,6 +702,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   readCamera(root["camera"]);
   readGravity(root, scene_, source_);
   readSimulation(root, scene_, source_);
+  readQuadrotors(root, scene_, source_);
   return scene_;
 }
 

@@ -673,6 +673,19 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
             true);
     }
   }
+  // Rotor thrusts f_1 ... f_4 of the quadrotors (kinematics/quadrotor.hpp): along z_B at the
+  // rotors (on x_B, y_B, -x_B, -y_B), 0.15 m per newton.
+  const Color thrust = options_.theme == Theme::Dark ? rgb(0xf06292) : rgb(0xc2185b);
+  for (std::size_t i = 0; i < m.quadrotors.size() && i < data.quadrotors.size(); ++i) {
+    const QuadrotorSpec& q = m.quadrotors[i];
+    const NodeState b = frameState(m, data, q.frame);
+    const Eigen::Vector3d at[4] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                   -Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY()};
+    for (int k = 0; k < 4; ++k)
+      arrow(b.I_r_ON + b.R_IN * (q.body.arm * at[k]),
+            b.R_IN.col(2) * (0.15 * data.quadrotors[i].thrust(k)), thrust, Quantity::Other,
+            symbol("f", std::to_string(k + 1)));
+  }
 }
 
 void SceneView::addTraces(DrawList& list, const Data& data, bool whole_span) const {

@@ -1,0 +1,47 @@
+#pragma once
+// The scene format's quadrotors (docs/scene-format.md, "Quadrotors"):
+//
+//   quadrotors:
+//     - frame: body                    # a frame with a free joint: its six coordinates are flown
+//       mass: 0.5                      # kg
+//       inertia: [Ixx, Iyy, Izz]       # principal moments about the centre of mass (kg m^2)
+//       arm: 0.3                       # centre to rotor (m)
+//       drag: 0.02                     # rotor drag torque per unit thrust (m)
+//       start: {position: [x, y, z], velocity: [vx, vy, vz], yaw: psi}
+//       control:
+//         position: ["x_d(t)", "y_d(t)", "z_d(t)"]   # motion expressions of t
+//         yaw: "psi_d(t)"
+//         frequency: {position: 2, attitude: 12}     # natural frequencies (rad/s)
+//         damping: 1
+//         flip: {start: t_f, duration: 0.6, thrust: 0.6}
+//
+// readQuadrotors checks the structure into the description (key paths to their text); the
+// builder part gives them meaning and marks the frame's coordinates Flown. Errors are
+// SceneError at the offending place.
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "kinematics/expression.hpp"
+#include "kinematics/scene.hpp"
+#include "kinematics/scene_description.hpp"
+
+namespace kinviz {
+
+inline constexpr const char* kQuadrotorsKey = "quadrotors";
+
+/// Reads root["quadrotors"] into d.quadrotors.
+void readQuadrotors(const YAML::Node& root, SceneDescription& d, const std::string& source);
+
+using QuadrotorNumber = std::function<double(const SourceText& text, const std::string& what)>;
+using QuadrotorExpression =
+    std::function<Expression(const SourceText& text, const std::string& what)>;
+
+/// Builds scene.model.quadrotors (after the frames and the dynamics keys).
+void buildQuadrotors(const SceneDescription& d, Scene& scene, const QuadrotorNumber& number,
+                     const QuadrotorExpression& expression);
+
+}  // namespace kinviz
