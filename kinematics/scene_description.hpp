@@ -9,12 +9,15 @@
 #include <Eigen/Core>
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "kinematics/annotation_description.hpp"
 #include "kinematics/euler.hpp"
 #include "kinematics/keyframes.hpp"
+#include "kinematics/rolling_on_circle.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/scene.hpp"
 
@@ -103,10 +106,12 @@ struct JointDescription {
   std::vector<MotionDescription> motions;  ///< one per coordinate (None when not given)
   EulerSequence sequence = kTaitBryanZyx;
   bool intermediate_frames = false;
-  // rolling
+  // rolling, rolling_on_circle
   SourceText radius;
   std::optional<AxisDescription> along;
-  // diff_drive, bicycle
+  SourceText circle_radius;  ///< rolling_on_circle: R of the fixed circle
+  RollingSide side = RollingSide::Outside;
+  // diff_drive, bicycle, ackermann
   SourceText track, wheelbase, wheel_radius;
   SourceText input_a, input_b;  ///< left, right wheel speeds / speed, steering
   std::optional<SourceVector> initial;
@@ -194,6 +199,8 @@ struct TimeDescription {
 };
 
 /// A whole scene file as written.
+struct PanelsDescription;  // scene_panels.hpp
+
 struct SceneDescription {
   std::string source;  ///< the file name (or "builtin:NAME") for messages
   std::optional<std::string> name, title, description;
@@ -214,6 +221,8 @@ struct SceneDescription {
   /// quadrotors: one mapping each, flattened to key paths ("mass", "control.position.1"); the
   /// path "" holds the mapping's own place (scene_quadrotor)
   std::vector<std::map<std::string, SourceText>> quadrotors;
+  std::vector<AnnotationDescription> annotations;   ///< (scene_annotations_yaml)
+  std::shared_ptr<const PanelsDescription> panels;  ///< panels: (scene_panels.hpp)
 };
 
 }  // namespace kinviz

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/label_halo.hpp"
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
 #include "render/screen_geometry.hpp"
@@ -34,6 +35,13 @@ LabelObstacles labelObstacles(const DrawList& list) {
     const float hl = std::min(std::max(list.arrows[k].head_px * scale, 1.0f), 0.7f * a.length);
     o.segments.push_back({a.tail, a.tip, a.shaft_half_width + scale, int(k)});
     o.discs.push_back({a.tip - 0.5f * hl * a.dir, 0.5f * hl, int(k)});
+  }
+  for (std::size_t k = 0; k < f.polylines.size() && k < list.polylines.size(); ++k) {
+    if (!list.polylines[k].label_obstacle) continue;
+    const ScreenPolyline& l = f.polylines[k];
+    for (const auto& run : l.runs)
+      for (std::size_t i = 1; i < run.px.size(); ++i)
+        o.segments.push_back({run.px[i - 1], run.px[i], l.half_width + scale, -1});
   }
   for (std::size_t k = 0; k < f.markers.size(); ++k) {
     const ScreenMarker& m = f.markers[k];
@@ -129,7 +137,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     origin += text.offset_px * scale;
     TextLayout layout = layoutText(text.spans, size, text.align, *fonts);
     if (layout.glyphs.empty()) continue;
-    const float halo = text.halo ? kHaloPerSize * size : 0.0f;
+    const float halo = labelHalo(text, list, size).px;
     // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
     const float margin = halo + 1.0f;
     origin.x() = inside(layout.ink_x0 - margin, layout.ink_x1 + margin, origin.x(), float(width));
@@ -159,8 +167,9 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     label.shift = shifts[k];
     label.origin = plan.origin + shifts[k];
     label.color = text.color;
-    label.halo_color = text.halo_color;
-    label.halo_px = text.halo ? kHaloPerSize * text.size_px * scale : 0.0f;
+    const LabelHalo halo = labelHalo(text, list, text.size_px * scale);
+    label.halo_color = halo.color;
+    label.halo_px = halo.px;
     label.screen_space = text.screen_space;
     const TextLayout& layout = plan.layout;
     label.ink = {label.origin.x() + layout.ink_x0, label.origin.y() + layout.ink_y0,
@@ -191,9 +200,10 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
         if (len > 12.0f * scale) {
           leader.from += d * (2.0f * scale / len);
           leader.to -= d * (3.0f * scale / len);
-          leader.half_width = 0.6f * scale;
+          // Legible at print size: 1.7 px wide, nearly the label's colour.
+          leader.half_width = 0.85f * scale;
           leader.color = text.color;
-          leader.color.a *= 0.7f;
+          leader.color.a *= 0.9f;
           leader.label = int(f.labels.size());
           f.leaders.push_back(leader);
         }
