@@ -18,6 +18,7 @@
 #include "kinematics/scene_annotations.hpp"
 #include "kinematics/scene_dynamics.hpp"
 #include "kinematics/scene_panels.hpp"
+#include "kinematics/scene_quadrotor.hpp"
 #include "kinematics/scene_style_yaml.hpp"
 #include "kinematics/velocity_sum_check.hpp"
 
@@ -946,6 +947,9 @@ Scene Builder::build() {
       d_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); },
       coordinate_at_);
+  buildQuadrotors(
+      d_, scene_, [this](const SourceText& t, const std::string& w) { return number(t, w); },
+      [this](const SourceText& t, const std::string& w) { return expression(t, w); });
   buildAnnotations(
       d_.annotations, source_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); });

@@ -13,6 +13,7 @@
 #include "kinematics/scene_annotations_yaml.hpp"
 #include "kinematics/scene_dynamics_yaml.hpp"
 #include "kinematics/scene_panels.hpp"
+#include "kinematics/scene_quadrotor.hpp"
 #include "kinematics/scene_style_yaml.hpp"
 
 namespace kinviz {
@@ -702,7 +703,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   checkKeys(root,
             {"name", "title", "description", "parameters", "time", "frames", "points", "vectors",
              "bodies", "loops", "show", "camera", kSceneDynamicsKey, kSimulationKey,
-             kAnnotationsKey, kPanelsKey, kStylesKey},
+             kAnnotationsKey, kPanelsKey, kStylesKey, kQuadrotorsKey},
             "the scene");
   scene_.source = source_;
   if (root["name"]) scene_.name = text(root["name"], "name");
@@ -720,6 +721,7 @@ SceneDescription YamlReader::read(const YAML::Node& root) {
   readCamera(root["camera"]);
   readGravity(root, scene_, source_);
   readSimulation(root, scene_, source_);
+  readQuadrotors(root, scene_, source_);
   readAnnotations(root, scene_.annotations, source_);
   readScenePanels(root, scene_, source_);
   readStyles(root, scene_.styles, source_);
