@@ -21,6 +21,12 @@ Args& Args::flag(const std::string& name, const std::string& help) {
   return *this;
 }
 
+Args& Args::flagWithNumber(const std::string& name, const std::string& help) {
+  order_.push_back(name);
+  specs_[name] = {help, false, false, true};
+  return *this;
+}
+
 void Args::parse(const std::vector<std::string>& words) {
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& w = words[i];
@@ -43,6 +49,15 @@ void Args::parse(const std::vector<std::string>& words) {
       const auto best = closestName(name, order_);
       throw UsageError("unknown option '" + w + "'" +
                        (best ? " (did you mean '" + optionSpelling(*best) + "'?)" : ""));
+    }
+    if (it->second.optional_number) {
+      std::string value = inline_value.value_or("");
+      const auto numeric = [](const std::string& v) {
+        return !v.empty() && (std::isdigit(static_cast<unsigned char>(v[0])) || v[0] == '.');
+      };
+      if (!inline_value && i + 1 < words.size() && numeric(words[i + 1])) value = words[++i];
+      values_[name] = {value};
+      continue;
     }
     if (!it->second.takes_value) {
       if (inline_value) throw UsageError("option " + optionSpelling(name) + " takes no value");
@@ -118,6 +133,7 @@ std::string Args::help() const {
     const Spec& s = specs_.at(name);
     std::string left = (name.size() == 1 ? "-" : "--") + name;
     if (s.takes_value) left += " VALUE";
+    if (s.optional_number) left += " [N]";
     os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << s.help
        << "\n";
   }

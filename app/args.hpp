@@ -30,6 +30,9 @@ class Args {
   Args& option(const std::string& name, const std::string& help, bool repeatable = false);
   /// Declares a flag without a value.
   Args& flag(const std::string& name, const std::string& help);
+  /// Declares a flag that may take a number: "--crop", "--crop 20" or "--crop=20" (the next
+  /// word is its value when it starts with a digit or a point). get() gives "" without one.
+  Args& flagWithNumber(const std::string& name, const std::string& help);
 
   /// Parses argv-style words (after the command word). Throws UsageError.
   void parse(const std::vector<std::string>& words);
@@ -60,6 +63,7 @@ class Args {
     std::string help;
     bool takes_value;
     bool repeatable;
+    bool optional_number = false;
   };
   std::string usage_;
   std::vector<std::string> order_;

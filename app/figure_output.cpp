@@ -27,6 +27,11 @@ FigureFormat figureFormatForPath(const std::filesystem::path& path) {
 
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
                        FigureFormat format, double dpi) {
+  writeVectorFigure(path, list, format, dpi, {0, 0, list.width, list.height});
+}
+
+void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
+                       FigureFormat format, double dpi, const render::CropRect& crop) {
   if (format == FigureFormat::Png) {
     throw std::invalid_argument("writeVectorFigure: PNG is not a vector format");
   }
@@ -34,6 +39,7 @@ void writeVectorFigure(const std::filesystem::path& path, const render::DrawList
   options.format =
       format == FigureFormat::Svg ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
   options.dpi = dpi;
+  options.crop = crop;
   writeFileAtomic(path, render::renderVector(list, options));
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "render/composition.hpp"
+#include "render/crop.hpp"
 #include "render/draw_list.hpp"
 #include "render/gl_renderer.hpp"
 
@@ -23,6 +24,9 @@ FigureFormat figureFormatForPath(const std::filesystem::path& path);
 /// std::runtime_error when drawing fails.
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
                        FigureFormat format, double dpi);
+/// The same, of the rectangle `crop` of the picture only (--crop): the page is its size.
+void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
+                       FigureFormat format, double dpi, const render::CropRect& crop);
 
 /// Writes a composition (render/composition.hpp) as `format` to `path` atomically: SVG / PDF
 /// by the vector backend at `dpi`, PNG by its CPU raster, or by the GL renderer with `gl`

@@ -26,6 +26,7 @@
 #include "app/video_writer.hpp"
 #include "app/view_args.hpp"
 #include "app/written_message.hpp"
+#include "render/crop.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/picture.hpp"
@@ -294,17 +295,35 @@ int runRender(const std::vector<std::string>& words) {
   });
 }
 
+namespace {
+
+constexpr const char* kCropHelp =
+    "trim to the content (every item and label) plus a margin of N pixels before --scale "
+    "(default 12)";
+
+// --crop [N]: the margin in pixels before --scale, or nullopt without --crop.
+std::optional<double> cropMargin(const Args& args, bool hud) {
+  if (!args.has("crop")) return std::nullopt;
+  if (hud)
+    throw UsageError("option --crop: the HUD is drawn at the image's corner, not with --hud");
+  if (args.get("crop")->empty()) return 12.0;
+  return args.number("crop", 0.0, 1000.0);
+}
+
+}  // namespace
+
 int runFigure(const std::vector<std::string>& words) {
   Args args(
       "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,...] [--size WxH] "
-      "[--scale K] [--dpi N] [--transparent] [--gl osmesa|egl]");
+      "[--scale K] [--dpi N] [--crop [N]] [--transparent] [--gl osmesa|egl]");
   args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("time", "time of the figure (default: the scene's figure time)")
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
       .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
       .option("dpi",
               "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
-              "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)");
+              "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)")
+      .flagWithNumber("crop", kCropHelp);
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -333,6 +352,7 @@ int runFigure(const std::vector<std::string>& words) {
     const double scale = parseScale(args).value_or(1.0);
     const auto dpi = args.number("dpi", 1.0, 10000.0);
     const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
+    const std::optional<double> crop = cropMargin(args, setup.hud);
     if (setup.hud && format != FigureFormat::Png)
       throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
                        std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
@@ -352,6 +372,7 @@ int runFigure(const std::vector<std::string>& words) {
     render::ViewOptions view_options = setup.view;
     if (!plot_request.y.empty()) {
       if (setup.hud) throw UsageError("option --hud: not with --plot, expected one of them");
+      if (crop) throw UsageError("option --crop: not with --plot, expected one of them");
       plot.emplace(scene, plot_request, view_options.width, view_options.height, view_options.scale,
                    view_options.theme, view_options.transparent);
       view_options.width = plot->mechanismRect().w;
@@ -369,6 +390,7 @@ int runFigure(const std::vector<std::string>& words) {
       evaluate(scene.model, ghost_data[g], times[g]);
       ghosts.push_back(&ghost_data[g]);
     }
+    view.frameFor(data, ghosts);  // framed on this picture, not on the whole motion
     render::DrawList list = view.buildFigure(data, ghosts);
     render::finishPicture(list);
     if (plot) {
@@ -378,16 +400,18 @@ int runFigure(const std::vector<std::string>& words) {
       std::printf("kinviz: wrote %s (%dx%d)\n", out->c_str(), w, h);
       return 0;
     }
+    const render::CropRect rect = crop ? render::cropRectOf(list, float(*crop * scale))
+                                       : render::CropRect{0, 0, list.width, list.height};
     if (format != FigureFormat::Png) {
-      writeVectorFigure(*out, list, format, dpi.value_or(96.0));
-      reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi.value_or(96.0)));
+      writeVectorFigure(*out, list, format, dpi.value_or(96.0), rect);
+      reportWritten(*out, pixelsAtDpi(rect.width, rect.height, dpi.value_or(96.0)));
       return 0;
     }
     render::Image image;
     if (!setup.hud && !args.has("gl")) {
       // A still without HUD: the vector backend's drawing rasterised by cairo on the CPU, no
       // GL context (a fraction of the time and memory of the GL path).
-      image = render::renderRaster(list);
+      image = render::renderRaster(list, rect);
     } else {
       render::GlRenderer renderer(setup.renderer);
       if (setup.hud) {
@@ -396,6 +420,7 @@ int runFigure(const std::vector<std::string>& words) {
       } else {
         renderer.render(list, image);
       }
+      if (crop) image = render::cropImage(image, rect, list.background, list.transparent);
     }
     PngOptions png;
     png.dpi = dpi.value_or(0.0);

@@ -104,7 +104,7 @@ struct CameraSpec {
   double fovy_deg = 35.0;
   double azimuth_deg = -60.0;   ///< orbit: around I's z axis, from +x
   double elevation_deg = 25.0;  ///< orbit: above the xy plane
-  double margin = 0.12;         ///< auto-framing margin, fraction of the view
+  double margin = 0.04;         ///< auto-framing: free band on every side, fraction of min(W, H)
 };
 
 /// A loaded scene.

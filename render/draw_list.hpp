@@ -109,7 +109,8 @@ struct Polyline {
   bool fade = false;
   bool dashed = false;
   float dash_px = 8.0f;
-  bool on_top = false;  ///< drawn without depth test (grid stays under, traces over)
+  bool on_top = false;    ///< drawn without depth test (grid stays under, traces over)
+  bool backdrop = false;  ///< the ground grid: drawn, but not content (framing, --crop)
 };
 
 enum class MarkerShape { Dot, Circle, Cross, Icr };

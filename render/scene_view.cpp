@@ -203,6 +203,7 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
       centrode_fixed[i].push_back(ref.R_IN.transpose() * (icr.I_r_OC - ref.I_r_ON));
       centrode_moving[i].push_back(body.R_IN.transpose() * (icr.I_r_OC - body.I_r_ON));
     }
+    if (k % 8 == 0 || k + 1 == ms.times.size()) ms.instants.push_back(data);
     if (k % 4 != 0 && k + 1 != ms.times.size()) continue;  // bounds: every 4th sample
     for (std::size_t f = 0; f < m.frames.size(); ++f) {
       if (f == 0 && !show.frames.empty() && show.frames[0] != 0) continue;
@@ -282,68 +283,6 @@ SceneView::SceneView(const kinviz::Scene& scene, const ViewOptions& options, Mot
 void SceneView::setOptions(const ViewOptions& options) {
   options_ = options;
   frameCamera();
-}
-
-void SceneView::frameCamera() {
-  if (options_.camera) {
-    camera_ = *options_.camera;
-    chooseLegendCorner();
-    return;
-  }
-  const CameraSpec& spec = scene_.camera;
-  const bool planar = scene_.show.planar;
-  Camera c;
-  const bool ortho = options_.projection ? *options_.projection == Projection::Orthographic
-                                         : spec.orthographic.value_or(planar);
-  c.projection = ortho ? Projection::Orthographic : Projection::Perspective;
-  c.fovy_deg = float(spec.fovy_deg);
-  const double aspect = double(options_.width) / double(options_.height);
-  const double margin = std::clamp(spec.margin, 0.0, 0.45);
-  Eigen::Vector3d target = spec.target.value_or(motion_.bounds.center());
-  const Eigen::Vector3d half = 0.5 * motion_.bounds.diagonal();
-  double radius = std::max(half.norm(), 0.25);
-
-  Eigen::Vector3d dir, up;
-  if (planar && options_.orbit_azimuth_deg == 0.0 && options_.orbit_elevation_deg == 0.0) {
-    dir = Eigen::Vector3d::UnitZ();
-    up = Eigen::Vector3d::UnitY();
-  } else {
-    const double az = (planar ? -90.0 : spec.azimuth_deg) + options_.orbit_azimuth_deg;
-    const double el = std::clamp(
-        (planar ? 90.0 : spec.elevation_deg) + options_.orbit_elevation_deg, -89.0, 89.0);
-    const double a = az * kPi / 180.0, e = el * kPi / 180.0;
-    dir = Eigen::Vector3d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
-    up = Eigen::Vector3d::UnitZ();
-    if (planar && std::abs(el) > 88.0) up = Eigen::Vector3d::UnitY();
-  }
-  if (spec.up) up = *spec.up;
-
-  double half_height;
-  if (planar && ortho && !spec.eye) {
-    // Fit the bounding rectangle of the xy plane.
-    half_height = std::max(half.y(), half.x() / aspect);
-  } else {
-    // The bounding sphere is conservative for most poses: fill a little more of the view.
-    half_height = ortho ? radius : 0.8 * radius;
-  }
-  half_height = std::max(half_height, 0.2) / (1.0 - 2.0 * margin) / options_.zoom;
-  if (spec.half_height) half_height = *spec.half_height / options_.zoom;
-  const double fov = spec.fovy_deg * kPi / 180.0;
-  const double distance = ortho ? 4.0 * radius + 1.0 : half_height / std::tan(0.5 * fov);
-  // Pan in view-plane units of the framed height.
-  const Eigen::Vector3d right = up.cross(dir).normalized() * -1.0;
-  const Eigen::Vector3d true_up = dir.cross(right).normalized() * -1.0;
-  target += (options_.pan.x() * right + options_.pan.y() * true_up) * half_height;
-
-  c.target = f3(target);
-  c.eye = spec.eye ? f3(*spec.eye) : f3(target + distance * dir);
-  c.up = f3(up);
-  c.half_height = float(half_height);
-  const double span = (c.eye.cast<double>() - target).norm();
-  c.near_plane = float(std::max(0.01, span - 3.0 * radius - 1.0));
-  c.far_plane = float(span + 3.0 * radius + 1.0);
-  camera_ = c;
-  chooseLegendCorner();
 }
 
 float SceneView::worldPerPixel() const {
@@ -825,6 +764,7 @@ void SceneView::addGrid(DrawList& list) const {
     l.points = {f3(a), f3(b)};
     l.color = axis ? pal.grid_axis : pal.grid;
     l.width_px = axis ? 1.6f : 1.0f;
+    l.backdrop = true;
     list.polylines.push_back(l);
   };
   for (double x = std::ceil(lo.x() / step) * step; x <= hi.x(); x += step)
@@ -954,7 +894,7 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) co
                                       {W - pad - box_w, pad},
                                       {W - pad - box_w, H - pad - box_h}};
   int best = legend_corner_;
-  if (still) {
+  if (still && !legend_framed_) {
     int best_count = -1;
     for (int c = 0; c < 4; ++c) {
       const Eigen::Vector2f lo = corners[c], hi = corners[c] + Eigen::Vector2f(box_w, box_h);

@@ -95,6 +95,7 @@ struct MotionSamples {
   std::vector<Eigen::Vector3f> places;       ///< frame origins, points, velocity arrows over time
   std::vector<Eigen::Vector3f> body_places;  ///< along the bodies (link bars, centres) over time
   std::vector<std::pair<double, double>> coordinate_ranges;  ///< per coordinate: min, max of q
+  std::vector<Data> instants;  ///< the state at every 8th sample time and the last (framing)
 };
 
 /// Samples the motion over the scene's time span (one evaluation per sample). Throws LoopError
@@ -124,6 +125,9 @@ class SceneView {
   DrawList buildFigure(const Data& now, const std::vector<const Data*>& ghosts = {}) const;
   /// The motion samples in use.
   const MotionSamples& motion() const { return motion_; }
+  /// Frames the camera on this one picture (a still figure: buildFigure of the same now and
+  /// ghosts) instead of on the whole motion; an options.camera is kept. See scene_framing.cpp.
+  void frameFor(const Data& now, const std::vector<const Data*>& ghosts = {});
 
   /// The camera in use (auto-framed unless overridden).
   const Camera& camera() const { return camera_; }
@@ -132,7 +136,9 @@ class SceneView {
   void setOptions(const ViewOptions& options);
 
  private:
-  void frameCamera();
+  void frameCamera();  // scene_framing.cpp, as frameFor and fitCamera
+  void fitCamera(const std::vector<const Data*>& instants, const std::vector<const Data*>& ghosts,
+                 bool still);
   void addBodies(DrawList& list, const Data& data, float alpha) const;
   void addFrames(DrawList& list, const Data& data) const;
   void addPointsAndVectors(DrawList& list, const Data& data) const;
@@ -150,7 +156,8 @@ class SceneView {
   ViewOptions options_;
   Camera camera_;
   MotionSamples motion_;
-  int legend_corner_ = 0;  ///< chosen once per camera from the motion samples
+  int legend_corner_ = 0;       ///< chosen once per camera from the motion samples
+  bool legend_framed_ = false;  ///< legend_corner_ was kept free by the framing (stills too)
 };
 
 }  // namespace kinviz::render

@@ -517,9 +517,35 @@ void drawPicture(cairo_t* cr, const DrawList& list) {
   checkStatus(cr);
 }
 
-void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_per_px, bool raster) {
+// A crop rectangle of a size the backends draw.
+void checkCrop(const CropRect& crop) {
+  if (crop.width < 1 || crop.height < 1 || crop.width > kMaxImageSize ||
+      crop.height > kMaxImageSize) {
+    throw std::invalid_argument("vector: crop size " + std::to_string(crop.width) + " x " +
+                                std::to_string(crop.height) + " is out of range (expected 1.." +
+                                std::to_string(kMaxImageSize) + " in each direction)");
+  }
+}
+
+// The rectangle `crop` of the picture of `list`, its top-left at the surface's origin. A crop
+// beyond the picture shows background there, as a cropped GL image does.
+void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_per_px, bool raster,
+                 const CropRect& crop) {
   const auto context = pictureContext(surface, units_per_px, raster);
-  drawPicture(context.get(), list);
+  cairo_t* cr = context.get();
+  cairo_translate(cr, -crop.x, -crop.y);
+  if (!list.transparent) {
+    // The part of the crop outside the picture (the picture draws its own background).
+    setSource(cr, list.background);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+    cairo_rectangle(cr, crop.x, crop.y, crop.width, crop.height);
+    cairo_rectangle(cr, 0, 0, list.width, list.height);
+    cairo_fill(cr);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  }
+  cairo_rectangle(cr, 0, 0, list.width, list.height);
+  cairo_clip(cr);
+  drawPicture(cr, list);
 }
 
 // The composition: its background, each panel clipped to its rectangle, the overlay.
@@ -632,8 +658,10 @@ std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
                                        const VectorOptions& options) {
   std::optional<DrawList> finished_copy;
   const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
-  return document(list.width, list.height, options, [&](cairo_surface_t* surface, double units) {
-    drawPicture(surface, list, units, false);
+  const CropRect crop = options.crop.value_or(CropRect{0, 0, list.width, list.height});
+  checkCrop(crop);
+  return document(crop.width, crop.height, options, [&](cairo_surface_t* surface, double units) {
+    drawPicture(surface, list, units, false, crop);
   });
 }
 
@@ -647,11 +675,17 @@ std::vector<std::uint8_t> renderVector(const Composition& composition,
 }
 
 Image renderRaster(const DrawList& unfinished_or_finished) {
+  return renderRaster(unfinished_or_finished,
+                      {0, 0, unfinished_or_finished.width, unfinished_or_finished.height});
+}
+
+Image renderRaster(const DrawList& unfinished_or_finished, const CropRect& crop) {
   std::optional<DrawList> finished_copy;
   const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
-  const auto surface = imageSurface(list.width, list.height);
-  drawPicture(surface.get(), list, 1.0, true);
-  return imageOf(surface.get(), list.width, list.height);
+  checkCrop(crop);
+  const auto surface = imageSurface(crop.width, crop.height);
+  drawPicture(surface.get(), list, 1.0, true, crop);
+  return imageOf(surface.get(), crop.width, crop.height);
 }
 
 Image renderRaster(const Composition& composition) {

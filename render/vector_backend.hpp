@@ -9,10 +9,12 @@
 // no GL context, no shader compiles, a fraction of the GL path's memory. No GL.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "render/composition.hpp"
+#include "render/crop.hpp"
 #include "render/draw_list.hpp"
 #include "render/image.hpp"
 
@@ -25,6 +27,9 @@ struct VectorOptions {
   /// Pixels per inch of the draw list: sets the physical page size. 96 is the CSS pixel, so an
   /// SVG shown in a browser at 100% has the draw list's pixel size.
   double dpi = 96.0;
+  /// Draw only this rectangle of the picture (--crop, crop.hpp): the page is its size, the
+  /// part outside the image is background.
+  std::optional<CropRect> crop{};
 };
 
 /// The document bytes for `list`. Throws std::invalid_argument for a size or scale out of
@@ -37,6 +42,8 @@ std::vector<std::uint8_t> renderVector(const DrawList& list, const VectorOptions
 /// pixel size: a transparent background has alpha 0 (colour 0), as in the GL read-back.
 /// Throws as renderVector does.
 Image renderRaster(const DrawList& list);
+/// The same, of the rectangle `crop` of the picture only.
+Image renderRaster(const DrawList& list, const CropRect& crop);
 
 /// The same for a composition (composition.hpp) whose lists are finished: its background, each
 /// panel's picture clipped to its rectangle, the overlay over all. Throws std::invalid_argument

@@ -44,9 +44,10 @@ render::DrawList twoLinkFigure(const std::optional<render::Camera>& camera = std
   options.width = kWidth;
   options.height = kHeight;
   options.camera = camera;
-  const render::SceneView view(scene, options);
+  render::SceneView view(scene, options);
   Data now(scene.model);
   evaluate(scene.model, now, scene.figure_times.at(0));
+  view.frameFor(now);  // as `kinviz figure` frames a still
   return view.buildFigure(now);
 }
 
@@ -132,7 +133,8 @@ TEST(CompareUsefulness, LabelShiftedByThreePixelsFails) {
 // Anti-aliasing noise: moving the camera by a twentieth of a pixel changes the MSAA coverage of
 // every edge (4 samples, the most llvmpipe offers), yet stays within the tolerances.
 TEST(CompareUsefulness, SubPixelCameraShiftPassesButIsNotIdentical) {
-  const render::DrawList list = twoLinkFigure();
+  // With the camera given, as the shifted ones are (the legend's corner then comes alike).
+  const render::DrawList list = twoLinkFigure(twoLinkFigure().camera);
   const render::Image base = draw(list);
   const float wpp = list.camera.worldPerPixel(list.camera.target, kHeight);
   const std::vector<Eigen::Vector2f> shifts = {

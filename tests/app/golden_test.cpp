@@ -27,6 +27,7 @@
 #include "app/plot_picture.hpp"
 #include "app/png.hpp"
 #include "app/scene_source.hpp"
+#include "render/crop.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
@@ -52,6 +53,7 @@ struct GoldenCase {
   std::vector<std::string> plot_y;  ///< a plot (`kinviz plot --y`) instead of a picture
   std::string plot_x = "time";
   std::vector<std::string> plot_panel;  ///< `--plot` quantities: a plot panel beside the picture
+  float crop = -1;  ///< a figure cropped to its content with this margin (`figure --crop N`)
 };
 
 // Frame count of the scene's own animation, as renderJob() computes it.
@@ -108,6 +110,14 @@ std::vector<GoldenCase> goldenCases() {
   four_bar.scale = 2.0f;
   four_bar.theme = render::Theme::Dark;
   cases.push_back(four_bar);
+  // --crop 12: the two_link figure trimmed to its content plus 12 px, at print scale 2.
+  GoldenCase crop = two_link;
+  crop.name = "two_link_figure_crop";
+  crop.width = 400;
+  crop.height = 400;
+  crop.scale = 2.0f;
+  crop.crop = 12;
+  cases.push_back(crop);
   // Plots (kinviz plot): time series of quantities with different units (the legend names
   // them with units), and a coupler curve x against y in the dark theme at print scale 2.
   GoldenCase plot = two_link;
@@ -201,7 +211,7 @@ render::Image renderCase(const GoldenCase& c) {
     options.width = plot->mechanismRect().w;
     options.height = plot->mechanismRect().h;
   }
-  const render::SceneView view(scene, options);
+  render::SceneView view(scene, options);
   double t = scene.model.start_time + double(c.frame) / scene.fps;
   render::DrawList list;
   if (c.figure) {
@@ -218,6 +228,7 @@ render::Image renderCase(const GoldenCase& c) {
       evaluate(scene.model, ghost_data[g], times[g]);
       ghosts.push_back(&ghost_data[g]);
     }
+    view.frameFor(now, ghosts);  // a still is framed on its own picture
     list = view.buildFigure(now, ghosts);
     render::finishPicture(list);
   } else {
@@ -237,6 +248,9 @@ render::Image renderCase(const GoldenCase& c) {
     return image;
   }
   renderer().render(list, image);
+  if (c.crop >= 0)
+    image = render::cropImage(image, render::cropRectOf(list, c.crop * c.scale), list.background,
+                              list.transparent);
   return image;
 }
 
@@ -288,7 +302,11 @@ TEST_P(Golden, MatchesGoldenImage) {
   const GoldenCase& c = GetParam();
   ASSERT_TRUE(c.load_error.empty()) << c.scene << ": " << c.load_error;
   const render::Image actual = renderCase(c);
-  ASSERT_EQ(actual.width, int(std::lround(c.width * c.scale)));
+  if (c.crop < 0) {
+    ASSERT_EQ(actual.width, int(std::lround(c.width * c.scale)));
+  } else {
+    ASSERT_LT(actual.width, int(std::lround(c.width * c.scale)));  // trimmed
+  }
   if (updating()) {
     updateGolden(c, actual);
     return;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # kinviz figure: --time, --times (stroboscopic), the scene's figure time, --scale, --transparent,
-# --dpi (PNG pHYs, SVG/PDF page size), the output format by extension
+# --dpi (PNG pHYs, SVG/PDF page size), --crop, the output format by extension
 # (read back with a small PNG reader in python3), exit statuses.
 # $1: the kinviz binary, $2: the source directory.
 set -u
@@ -79,8 +79,9 @@ run scale figure two_link --time 1.0 --scale 2 -o "$tmp/s2.png" "${small[@]}" ||
 read -r w h _ <<<"$(pnginfo "$tmp/s2.png")"
 [ "$w x $h" = "640 x 400" ] || fail "figure --size 320x200 --scale 2 is $w x $h, expected 640 x 400"
 
-# --transparent: the background (corners) has alpha 0, the mechanism stays opaque.
-run transparent figure two_link --time 1.0 --transparent -o "$tmp/tr.png" "${small[@]}" ||
+# --transparent: the background (corners) has alpha 0, the mechanism stays opaque (without the
+# grid, whose lines may pass through a corner).
+run transparent figure two_link --time 1.0 --transparent --hide grid -o "$tmp/tr.png" "${small[@]}" ||
   fail "figure --transparent exited $?: $(cat "$tmp/transparent.err")"
 read -r w h a1 a2 a3 a4 _ <<<"$(pnginfo "$tmp/tr.png")"
 [ "$a1 $a2 $a3 $a4" = "0 0 0 0" ] || fail "transparent figure has corner alphas $a1 $a2 $a3 $a4"
@@ -120,6 +121,30 @@ head -c 5 "$tmp/d96.svg" | grep -q '<?xml' || fail "figure -o x.svg did not writ
 head -c 5 "$tmp/dpi.pdf" | grep -q '%PDF' || fail "figure -o x.pdf did not write a PDF"
 [ "$(head -c 4 "$tmp/dpi.png" | tail -c 3)" = "PNG" ] || fail "figure -o x.png did not write a PNG"
 
+# --crop [N]: trimmed to the content plus N pixels (default 12) before --scale; the same
+# rectangle as PNG, SVG and PDF (page = pixels * 72 / dpi); the GL path crops alike.
+run crop figure two_link --crop -o "$tmp/crop.png" || fail "figure --crop exited $?: $(cat "$tmp/crop.err")"
+read -r cw ch ca _ <<<"$(pnginfo "$tmp/crop.png")"
+{ [ "$cw" -lt 1600 ] || [ "$ch" -lt 1000 ]; } ||
+  fail "figure --crop is $cw x $ch, not smaller than the 1600 x 1000 figure"
+[ "$ca" = 255 ] || fail "figure --crop: the corner is not the opaque background"
+run crop20 figure two_link --crop 20 -o "$tmp/crop20.png" || fail "figure --crop 20 exited $?"
+read -r c20w c20h _ <<<"$(pnginfo "$tmp/crop20.png")"
+[ $((c20w - cw)) -eq 16 ] && [ $((c20h - ch)) -eq 16 ] ||
+  fail "figure --crop 20 is $c20w x $c20h, expected 16 px more than --crop ($cw x $ch) each way"
+run crop_gl figure two_link --crop=20 --gl osmesa -o "$tmp/crop_gl.png" || fail "figure --crop --gl exited $?"
+read -r gw gh _ <<<"$(pnginfo "$tmp/crop_gl.png")"
+[ "$gw x $gh" = "$c20w x $c20h" ] || fail "figure --crop 20 --gl is $gw x $gh, expected $c20w x $c20h"
+run crop_svg figure two_link --crop 20 --dpi 192 -o "$tmp/crop.svg" || fail "figure --crop -o .svg exited $?"
+grep -q "width=\"$((c20w * 3 / 8))\(\.[0-9]*\)\?pt\"" "$tmp/crop.svg" ||
+  fail "SVG --crop 20 --dpi 192 is not $c20w px wide at 0.375 pt per px: $(head -c 300 "$tmp/crop.svg")"
+run crop_pdf figure two_link --crop 20 --dpi 72 -o "$tmp/crop.pdf" || fail "figure --crop -o .pdf exited $?"
+grep -aq "MediaBox \[ *0 0 $c20w $c20h *\]" "$tmp/crop.pdf" || fail "PDF --crop 20 has no $c20w x $c20h pt MediaBox"
+run crop_s2 figure two_link --crop 20 --scale 2 -o "$tmp/crop_s2.png" || fail "figure --crop --scale 2 exited $?"
+read -r s2w s2h _ <<<"$(pnginfo "$tmp/crop_s2.png")"
+[ $((s2w - 2 * c20w)) -ge -2 ] && [ $((s2w - 2 * c20w)) -le 2 ] ||
+  fail "figure --crop 20 --scale 2 is $s2w px wide, expected about twice $c20w"
+
 # Bad input: exit 2 with the message and the usage line; no file written.
 bad() { usage_error figure "$@"; }
 for ext in jpg bmp PNG.gz; do
@@ -132,6 +157,9 @@ bad "option --dpi" two_link --dpi 0 -o "$tmp/bad.png"
 bad "option --dpi" two_link --dpi 20000 -o "$tmp/bad.svg"
 bad "\-\-dpi" two_link --dpi many -o "$tmp/bad.pdf"
 bad "option --hud" two_link --hud -o "$tmp/bad.svg"
+bad "option --crop: .*HUD" two_link --crop --hud -o "$tmp/bad.png"
+bad "option --crop" two_link --crop 2000 -o "$tmp/bad.png"
+bad "option --crop" two_link --crop=-3 -o "$tmp/bad.png"
 bad "\-o FILE.png, FILE.svg or FILE.pdf" two_link
 bad "\-\-time" two_link --time soon -o "$tmp/bad.png"
 bad "\-\-times" two_link --times 0,,1 -o "$tmp/bad.png"

@@ -119,5 +119,33 @@ TEST(VectorBackend, RasterIsStraightAlpha) {
   EXPECT_NEAR(p[3], 128, 1);
 }
 
+TEST(VectorBackend, ACropIsThePageAndTheRasterOfThatRectangle) {
+  VectorOptions o{VectorFormat::Svg, 96};
+  o.crop = CropRect{40, 20, 100, 60};
+  const std::vector<std::uint8_t> doc = renderVector(figure(), o);
+  EXPECT_NE(std::string(doc.begin(), doc.end()).find("width=\"75pt\" height=\"45pt\""),
+            std::string::npos);
+  o.format = VectorFormat::Pdf;
+  o.dpi = 72;
+  const std::vector<std::uint8_t> pdf = renderVector(figure(), o);
+  EXPECT_NE(std::string(pdf.begin(), pdf.end()).find("/MediaBox [ 0 0 100 60 ]"),
+            std::string::npos);
+  // The cropped raster is that rectangle of the whole one, pixel for pixel.
+  const Image whole = renderRaster(figure());
+  const Image part = renderRaster(figure(), {40, 20, 100, 60});
+  ASSERT_EQ(part.width, 100);
+  ASSERT_EQ(part.height, 60);
+  int different = 0;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 100; ++x)
+      different += !std::equal(part.pixel(x, y), part.pixel(x, y) + 4, whole.pixel(x + 40, y + 20));
+  EXPECT_EQ(different, 0);
+  // Beyond the picture: background, nothing drawn there.
+  const Image beyond = renderRaster(figure(), {300, 180, 40, 40});
+  const std::uint8_t* outside = beyond.pixel(39, 39);
+  EXPECT_EQ(std::vector<int>(outside, outside + 4), (std::vector<int>{255, 0, 0, 255}));
+  EXPECT_THROW(renderRaster(figure(), {0, 0, 0, 10}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace kinviz::render
