@@ -114,6 +114,7 @@ struct Polyline {
   /// A dash pattern (on, off, on, off, ... pixels; an even count): when not empty, the line is
   /// dashed by it instead of by dashed / dash_px (scene styles, render/element_style.hpp).
   std::vector<float> dash_pattern_px{};
+  bool backdrop = false;  ///< the ground grid: drawn, but not content (framing, --crop)
 };
 
 enum class MarkerShape { Dot, Circle, Cross, Icr, CentreOfMass };
