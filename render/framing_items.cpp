@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/label_halo.hpp"
 #include "render/msaa_regions.hpp"
 #include "render/picture.hpp"
 #include "render/screen_geometry.hpp"
@@ -131,7 +132,7 @@ void FramingCollector::add(const DrawList& list) {
     if (it == label_boxes_.end()) {
       const TextLayout layout = layoutText(t.spans, size, t.align, *fonts_);
       // As the finishing pass keeps it inside the image: the ink box with the halo and a pixel.
-      const float margin = (t.halo ? kHaloPerSize * size : 0.0f) + 1.0f;
+      const float margin = labelHalo(t, list, size).px + 1.0f;
       Box2 box{layout.ink_x0 - margin, layout.ink_y0 - margin, layout.ink_x1 + margin,
                layout.ink_y1 + margin};
       if (layout.glyphs.empty()) box = {1, 1, 0, 0};  // nothing to show: marked empty
