@@ -284,7 +284,9 @@ TEST(AnnotationView, DegenerateDirectionsDrawNothingOrAHalfTurn) {
 TEST(AnnotationView, HugeAndNonFiniteInputStaysBounded) {
   const Drawn wide = draw("  - {type: ground, from: [-1e6, 0], to: [1e6, 0]}\n");
   EXPECT_LE(wide.list.polylines.size(), std::size_t(kMaxHatches) + 1);
-  EXPECT_GT(wide.list.polylines.size(), 100u);
+  // Auto-framing fits the whole 2e6 m line into the picture, so the hatches are at their pixel
+  // spacing across the image: many, but bounded.
+  EXPECT_GT(wide.list.polylines.size(), 40u);
   const Drawn endless = draw("  - {type: ground, from: [-1e308, 0], to: [1e308, 0]}\n");
   EXPECT_LE(endless.list.polylines.size(), 1u);  // a length beyond double: no hatches
   EXPECT_TRUE(arcPoints(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
