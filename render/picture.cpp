@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/backdrop_gaps.hpp"
 #include "render/label_halo.hpp"
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
@@ -211,6 +212,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     }
     f.labels.push_back(std::move(label));
   }
+  cutBackdropUnderLabels(list, 3.0f * scale);
   f.done = true;
 }
 
