@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -102,8 +103,10 @@ int runCheck(const std::vector<std::string>& words) {
                   m.frames[f.parent_frame].name.c_str());
     }
     std::printf("  coordinates  %zu\n", m.coordinates.size());
-    static const char* kinds[] = {"constant", "expression", "keyframes",
-                                  "solved",   "linked",     "simulated"};
+    static const char* kinds[] = {"constant", "expression", "keyframes", "solved",
+                                  "linked",   "simulated",  "flown"};
+    static_assert(std::size(kinds) == std::size_t(MotionKind::Flown) + 1,
+                  "a name for every MotionKind");
     for (const Coordinate& c : m.coordinates) {
       std::printf("    %-14s %s%s%s\n", c.name.c_str(), kinds[int(c.kind)],
                   c.expression ? ": " : "",
