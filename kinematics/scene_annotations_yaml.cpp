@@ -7,6 +7,7 @@
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/scene.hpp"
 #include "kinematics/scene_description.hpp"
+#include "kinematics/yaml_location.hpp"
 
 namespace kinviz {
 
@@ -39,11 +40,6 @@ const char* annotationTypeName(AnnotationType type) {
 
 namespace {
 
-SourceLocation location(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return {m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1};
-}
-
 class AnnotationReader {
  public:
   explicit AnnotationReader(const std::string& source) : source_(source) {}
@@ -52,7 +48,7 @@ class AnnotationReader {
 
  private:
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    const SourceLocation at = location(node);
+    const SourceLocation at = yamlLocation(node);
     throw SceneError(source_, at.line, at.column, message);
   }
 
@@ -63,7 +59,7 @@ class AnnotationReader {
       fail(node, what + " is " + std::to_string(node.Scalar().size()) +
                      " bytes long, expected at most " + std::to_string(max_length) +
                      " (see docs/limits.md)");
-    return {node.Scalar(), location(node), node.Tag() == "!"};
+    return {node.Scalar(), yamlLocation(node), node.Tag() == "!"};
   }
 
   std::optional<AnnotationScalar> optionalScalar(const YAML::Node& map, const char* key,
@@ -76,7 +72,7 @@ class AnnotationReader {
   // A name or a list of names or numbers.
   AnnotationRef ref(const YAML::Node& node, const std::string& what) const {
     AnnotationRef r;
-    r.at = location(node);
+    r.at = yamlLocation(node);
     if (node.IsSequence()) {
       r.list = true;
       if (node.size() < 2 || node.size() > 3)
@@ -157,7 +153,7 @@ AnnotationDescription AnnotationReader::read(const YAML::Node& node) const {
   }
   AnnotationDescription d;
   d.type = found->second;
-  d.at = location(node);
+  d.at = yamlLocation(node);
   const std::string what = std::string(found->first) + " annotation";
   switch (d.type) {
     case AnnotationType::Angle:
@@ -224,7 +220,7 @@ void readAnnotations(const YAML::Node& root, std::vector<AnnotationDescription>&
   const YAML::Node node = root[kAnnotationsKey];
   if (!node) return;
   if (!node.IsSequence())
-    throw SceneError(source, location(node).line, location(node).column,
+    throw SceneError(source, yamlLocation(node).line, yamlLocation(node).column,
                      "annotations must be a list of {type: ..., ...} mappings");
   const AnnotationReader reader(source);
   for (const auto& a : node) out.push_back(reader.read(a));

@@ -5,32 +5,27 @@
 
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/scene.hpp"
+#include "kinematics/yaml_location.hpp"
 
 namespace kinviz {
 
 namespace {
 
-SourceLocation location(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return {m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1};
-}
-
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node,
                        const std::string& message) {
-  const SourceLocation at = location(node);
-  throw SceneError(source, at.line, at.column, message);
+  failAt(source, node, message);
 }
 
 SourceText scalar(const std::string& source, const YAML::Node& node, const std::string& what) {
   if (!node.IsScalar()) fail(source, node, what + " must be a number or an expression");
-  return {node.Scalar(), location(node), node.Tag() == "!"};
+  return {node.Scalar(), yamlLocation(node), node.Tag() == "!"};
 }
 
 SourceVector vec3(const std::string& source, const YAML::Node& node, const std::string& what) {
   if (!node.IsSequence() || node.size() != 3)
     fail(source, node, what + " must be a list of 3 numbers [x, y, z]");
   SourceVector v;
-  v.at = location(node);
+  v.at = yamlLocation(node);
   for (std::size_t i = 0; i < 3; ++i)
     v.components.push_back(scalar(source, node[i], what + " component " + std::to_string(i + 1)));
   return v;
@@ -52,12 +47,12 @@ void readFrameInertia(const YAML::Node& frame, FrameDescription& d, const std::s
                "; expected one of: mass, com, tensor");
   }
   InertiaDescription in;
-  in.at = location(node);
+  in.at = yamlLocation(node);
   if (!node["mass"]) fail(source, node, what + " needs the key 'mass'");
   in.mass = scalar(source, node["mass"], what + " mass");
   if (node["com"]) in.com = vec3(source, node["com"], what + " centre of mass");
   if (const YAML::Node t = node["tensor"]) {
-    in.tensor_at = location(t);
+    in.tensor_at = yamlLocation(t);
     const std::string tw = what + " tensor";
     const bool rows = t.IsSequence() && t.size() == 3 && t[0].IsSequence();
     if (rows) {
@@ -113,7 +108,7 @@ NameList names(const std::string& source, const YAML::Node& node, const std::str
     fail(source, node, what + " must be a list of " + std::string(kind) + " names (or 'all')");
   for (const auto& n : node) {
     if (!n.IsScalar()) fail(source, n, what + " entries must be " + std::string(kind) + " names");
-    out.names.push_back({n.Scalar(), location(n), false});
+    out.names.push_back({n.Scalar(), yamlLocation(n), false});
   }
   return out;
 }

@@ -5,24 +5,20 @@
 #include <sstream>
 
 #include "kinematics/did_you_mean.hpp"
+#include "kinematics/yaml_location.hpp"
 
 namespace kinviz {
 
 namespace {
 
-SourceLocation location(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return {m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1};
-}
-
 [[noreturn]] void fail(const std::string& source, const SourceLocation& at,
                        const std::string& message) {
-  throw SceneError(source, at.line, at.column, message);
+  failAt(source, at, message);
 }
 
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node,
                        const std::string& message) {
-  fail(source, location(node), message);
+  failAt(source, node, message);
 }
 
 void checkKeys(const std::string& source, const YAML::Node& map,
@@ -47,7 +43,7 @@ SourceText scalar(const std::string& source, const YAML::Node& node, const std::
     fail(source, node,
          what + " is " + std::to_string(node.Scalar().size()) + " bytes long, expected at most " +
              std::to_string(max_length) + " (see docs/limits.md)");
-  return {node.Scalar(), location(node), node.Tag() == "!"};
+  return {node.Scalar(), yamlLocation(node), node.Tag() == "!"};
 }
 
 std::optional<SourceText> optionalScalar(const std::string& source, const YAML::Node& node,
@@ -84,7 +80,7 @@ void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::str
   if (!node) return;
   checkKeys(source, node, {"title", "columns", "hide", "list"}, "panels");
   auto p = std::make_shared<PanelsDescription>();
-  p->at = location(node);
+  p->at = yamlLocation(node);
   p->title = optionalScalar(source, node["title"], "panels title", kMaxTextLength);
   p->columns = optionalScalar(source, node["columns"], "panels columns");
   if (const YAML::Node h = node["hide"]) p->hide = names(source, h, "panels hide");
@@ -101,7 +97,7 @@ void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::str
               {"time", "frames", "ghost", "caption", "arrow", "hide", "azimuth", "elevation"},
               "a panel");
     PanelDescription pd;
-    pd.at = location(e);
+    pd.at = yamlLocation(e);
     pd.time = optionalScalar(source, e["time"], "panel time");
     if (const YAML::Node f = e["frames"]) pd.frames = names(source, f, "panel frames");
     if (const YAML::Node g = e["ghost"]) pd.ghosts = names(source, g, "panel ghost");

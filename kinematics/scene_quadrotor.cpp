@@ -6,19 +6,15 @@
 #include <sstream>
 
 #include "kinematics/did_you_mean.hpp"
+#include "kinematics/yaml_location.hpp"
 
 namespace kinviz {
 
 namespace {
 
-SourceLocation location(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return {m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1};
-}
-
 [[noreturn]] void fail(const std::string& source, const SourceLocation& at,
                        const std::string& message) {
-  throw SceneError(source, at.line, at.column, message);
+  failAt(source, at, message);
 }
 
 // The scalar keys, the 3-vectors and the nested mappings of a quadrotor.
@@ -51,14 +47,14 @@ void flatten(const std::string& source, const YAML::Node& node, const std::strin
   std::sort(keys.begin(), keys.end());
   const std::string where =
       prefix.empty() ? "a quadrotor" : "quadrotor " + prefix.substr(0, prefix.size() - 1);
-  if (!node.IsMap()) fail(source, location(node), where + " must be a mapping");
+  if (!node.IsMap()) fail(source, yamlLocation(node), where + " must be a mapping");
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     const std::string path = prefix + key;
     if (!std::count(keys.begin(), keys.end(), key)) {
       std::string list;
       for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
-      fail(source, location(kv.first),
+      fail(source, yamlLocation(kv.first),
            "unknown key '" + key + "' in " + where + didYouMean(key, keys) +
                "; expected one of: " + list);
     }
@@ -67,17 +63,17 @@ void flatten(const std::string& source, const YAML::Node& node, const std::strin
       flatten(source, v, path + ".", out);
     } else if (kVectors.count(path)) {
       if (!v.IsSequence() || v.size() != 3)
-        fail(source, location(v), "quadrotor " + path + " must be a list of 3 values");
+        fail(source, yamlLocation(v), "quadrotor " + path + " must be a list of 3 values");
       for (std::size_t i = 0; i < 3; ++i) {
         if (!v[i].IsScalar())
-          fail(source, location(v[i]), "quadrotor " + path + " must be a list of 3 values");
-        out[path + "." + std::to_string(i + 1)] = {v[i].Scalar(), location(v[i]),
+          fail(source, yamlLocation(v[i]), "quadrotor " + path + " must be a list of 3 values");
+        out[path + "." + std::to_string(i + 1)] = {v[i].Scalar(), yamlLocation(v[i]),
                                                    v[i].Tag() == "!"};
       }
     } else {
       if (!v.IsScalar())
-        fail(source, location(v), "quadrotor " + path + " must be a number or an expression");
-      out[path] = {v.Scalar(), location(v), v.Tag() == "!"};
+        fail(source, yamlLocation(v), "quadrotor " + path + " must be a number or an expression");
+      out[path] = {v.Scalar(), yamlLocation(v), v.Tag() == "!"};
     }
   }
 }
@@ -88,13 +84,14 @@ void readQuadrotors(const YAML::Node& root, SceneDescription& d, const std::stri
   const YAML::Node list = root[kQuadrotorsKey];
   if (!list) return;
   if (!list.IsSequence())
-    fail(source, location(list), "quadrotors must be a list of mappings {frame, mass, ...}");
+    fail(source, yamlLocation(list), "quadrotors must be a list of mappings {frame, mass, ...}");
   for (const YAML::Node& q : list) {
     std::map<std::string, SourceText> keys;
-    keys[""] = {"", location(q), false};
+    keys[""] = {"", yamlLocation(q), false};
     flatten(source, q, "", keys);
     if (!keys.count("frame"))
-      fail(source, location(q), "a quadrotor needs the key 'frame' (a frame with a free joint)");
+      fail(source, yamlLocation(q),
+           "a quadrotor needs the key 'frame' (a frame with a free joint)");
     d.quadrotors.push_back(keys);
   }
 }

@@ -6,6 +6,7 @@
 #include "kinematics/color_names.hpp"
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/scene.hpp"
+#include "kinematics/yaml_location.hpp"
 
 namespace kinviz {
 
@@ -16,17 +17,12 @@ constexpr std::size_t kMaxDashEntries = 16;
 constexpr float kMaxWidthPx = 100.0f;
 constexpr float kMaxDashPx = 1000.0f;
 
-SourceLocation location(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return {m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1};
-}
-
 class StyleReader {
  public:
   explicit StyleReader(const std::string& source) : source_(source) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    const SourceLocation at = location(node);
+    const SourceLocation at = yamlLocation(node);
     throw SceneError(source_, at.line, at.column, message);
   }
 
@@ -163,7 +159,7 @@ void readStyles(const YAML::Node& root, StylesDescription& out, const std::strin
       StyleEntryDescription e;
       e.kind = kind;
       e.name = kv.first.Scalar();
-      e.at = location(kv.first);
+      e.at = yamlLocation(kv.first);
       e.style = r.element(kv.second, kind, what + " " + e.name);
       out.entries.push_back(std::move(e));
     }
