@@ -69,6 +69,9 @@ render::Composition scenePanelsComposition(const Scene& scene, const render::Vie
     all.insert(q.ghosts.begin(), q.ghosts.end());
   }
   framing.show.frames.assign(all.begin(), all.end());
+  for (const ScenePanel& q : p.panels)
+    framing.annotations.insert(framing.annotations.end(), q.annotations.begin(),
+                               q.annotations.end());
 
   render::Composition c;
   c.width = view.width;
@@ -109,6 +112,7 @@ render::Composition scenePanelsComposition(const Scene& scene, const render::Vie
 
     Scene shown = scene;
     if (q.frames) shown.show.frames = *q.frames;
+    shown.annotations.insert(shown.annotations.end(), q.annotations.begin(), q.annotations.end());
     evaluate(scene.model, data, q.time);
     render::DrawList list = render::SceneView(shown, v).buildFigure(data);
     if (!q.ghosts.empty()) {

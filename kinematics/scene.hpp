@@ -129,6 +129,8 @@ struct ScenePanel {
   /// Layers to leave out (names of --hide, checked by the figure), with their place in the file.
   std::vector<std::pair<std::string, SourceLocation>> hide;
   std::optional<double> azimuth_deg, elevation_deg;  ///< camera orbit (default the scene's)
+  /// Drawn in this panel only, after the scene's own annotations (drawn in every panel).
+  std::vector<Annotation> annotations;
 };
 
 /// The panels of a figure: a title over them and the panels in rows of `columns` (0: one row).

@@ -357,12 +357,18 @@ Annotation AnnotationBuilder::build(const AnnotationDescription& d) const {
 
 }  // namespace
 
-void buildAnnotations(const std::vector<AnnotationDescription>& descriptions,
-                      const std::string& source, Scene& scene, const NumberCompiler& number) {
+std::vector<Annotation> buildAnnotationList(const std::vector<AnnotationDescription>& descriptions,
+                                            const std::string& source, const Scene& scene,
+                                            const NumberCompiler& number) {
   const AnnotationBuilder builder(source, scene, number);
   std::vector<Annotation> built;
   for (const AnnotationDescription& d : descriptions) built.push_back(builder.build(d));
-  scene.annotations = std::move(built);
+  return built;
+}
+
+void buildAnnotations(const std::vector<AnnotationDescription>& descriptions,
+                      const std::string& source, Scene& scene, const NumberCompiler& number) {
+  scene.annotations = buildAnnotationList(descriptions, source, scene, number);
 }
 
 }  // namespace kinviz

@@ -19,4 +19,10 @@ namespace kinviz {
 void buildAnnotations(const std::vector<AnnotationDescription>& descriptions,
                       const std::string& source, Scene& scene, const NumberCompiler& number);
 
+/// The annotations of `descriptions` built against scene's model (a panel's own list, say),
+/// without storing them.
+std::vector<Annotation> buildAnnotationList(const std::vector<AnnotationDescription>& descriptions,
+                                            const std::string& source, const Scene& scene,
+                                            const NumberCompiler& number);
+
 }  // namespace kinviz

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "kinematics/did_you_mean.hpp"
+#include "kinematics/scene_annotations.hpp"
+#include "kinematics/scene_annotations_yaml.hpp"
 #include "kinematics/yaml_location.hpp"
 
 namespace kinviz {
@@ -94,7 +96,8 @@ void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::str
              std::to_string(kMaxPanels) + " (see docs/limits.md)");
   for (const auto& e : list) {
     checkKeys(source, e,
-              {"time", "frames", "ghost", "caption", "arrow", "hide", "azimuth", "elevation"},
+              {"time", "frames", "ghost", "caption", "arrow", "hide", "azimuth", "elevation",
+               kAnnotationsKey},
               "a panel");
     PanelDescription pd;
     pd.at = yamlLocation(e);
@@ -106,6 +109,7 @@ void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::str
     if (const YAML::Node h = e["hide"]) pd.hide = names(source, h, "panel hide");
     pd.azimuth = optionalScalar(source, e["azimuth"], "panel azimuth (degrees)");
     pd.elevation = optionalScalar(source, e["elevation"], "panel elevation (degrees)");
+    readAnnotations(e, pd.annotations, source);
     p->panels.push_back(std::move(pd));
   }
   d.panels = std::move(p);
@@ -169,6 +173,7 @@ void buildScenePanels(const SceneDescription& d, Scene& scene, const NumberCompi
       if (std::abs(*panel.elevation_deg) > 90)
         fail(source, pd.elevation->at, "panel elevation must be between -90 and 90 degrees");
     }
+    panel.annotations = buildAnnotationList(pd.annotations, source, scene, number);
     out.panels.push_back(std::move(panel));
   }
 }

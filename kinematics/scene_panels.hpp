@@ -9,7 +9,8 @@
 //     hide: [angular_velocity]         # layers every panel leaves out
 //     list:
 //       - {time: 0, frames: [I], caption: "I"}
-//       - {time: 1.05, frames: ["B'"], ghost: [I], arrow: "R_z(psi)", caption: "B'"}
+//       - {time: 1.05, frames: ["B'"], ghost: [I], arrow: "R_z(psi)", caption: "B'",
+//          annotations: [{type: angle, from: I.x, to: "B'.x", label: psi}]}  # this panel only
 //
 // The reader checks the structure (readScenePanels, called by scene_yaml.cpp); the builder
 // resolves frame names and numbers into Scene::panels (buildScenePanels, called by
@@ -40,6 +41,7 @@ struct PanelDescription {
   std::optional<SourceText> caption, arrow;
   std::vector<SourceText> hide;
   std::optional<SourceText> azimuth, elevation;
+  std::vector<AnnotationDescription> annotations;  ///< the panel's own (scene_annotations_yaml)
 };
 
 struct PanelsDescription {

@@ -32,7 +32,22 @@ panels:
   hide: [angular_velocity]
   list:
     - {time: 0, frames: [I], caption: "I"}
-    - {time: 1.05, frames: ["B'"], ghost: [I], arrow: "R_z(psi)", caption: "B' after psi = 50°"}
-    - {time: 2.15, frames: ["B''"], ghost: ["B'"], arrow: "R_x'(theta)",
-       caption: "B'' after theta = 40°"}
-    - {time: 3.5, frames: [B], ghost: ["B''"], arrow: "R_z''(phi)", caption: "B after phi = 60°"}
+    - time: 1.05
+      frames: ["B'"]
+      ghost: [I]
+      arrow: "R_z(psi)"
+      caption: "B' after psi = 50° about z"
+      annotations: [{type: angle, from: I.x, to: "B'.x", label: psi, arrow: true, radius: 0.5}]
+    - time: 2.15
+      frames: ["B''"]
+      ghost: ["B'"]
+      arrow: "R_x'(theta)"
+      caption: "B'' after theta = 40° about x'"
+      annotations:
+        - {type: angle, from: "B'.z", to: "B''.z", label: theta, arrow: true, radius: 0.5}
+    - time: 3.5
+      frames: [B]
+      ghost: ["B''"]
+      arrow: "R_z''(phi)"
+      caption: "B after phi = 60° about z''"
+      annotations: [{type: angle, from: "B''.x", to: B.x, label: phi, arrow: true, radius: 0.5}]

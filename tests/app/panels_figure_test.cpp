@@ -101,6 +101,35 @@ TEST(PanelsFigure, GhostTriadsAreFadedUnderThePanelsOwn) {
   EXPECT_EQ(first.camera.target, second.camera.target);
 }
 
+TEST(PanelsFigure, EachPanelDrawsTheAngleJustAppliedAndNoOther) {
+  const Scene scene = loadScene("euler_zxz_panels");
+  const render::Composition c = scenePanelsComposition(scene, optionsFor(scene));
+  // Panel k (k > 0) has one angle arc, labelled with the Euler angle of rotation k, with an
+  // arrowhead; the first panel (I) has none.
+  const char* const angles[] = {"", "ψ", "θ", "φ"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const render::DrawList& list = c.panels[k].list;
+    std::vector<std::string> labels;
+    for (const render::Text& t : list.texts)
+      if (t.names.kind == render::ItemKind::Polyline) labels.push_back(render::plainText(t.spans));
+    if (k == 0) {
+      EXPECT_TRUE(labels.empty()) << labels.front();
+      continue;
+    }
+    ASSERT_EQ(labels.size(), 1u) << "panel " << k;
+    EXPECT_EQ(labels[0], angles[k]);
+    // The arc: a polyline of many points, its label names it.
+    for (const render::Text& t : list.texts) {
+      if (t.names.kind != render::ItemKind::Polyline) continue;
+      EXPECT_GT(list.polylines.at(std::size_t(t.names.index)).points.size(), 8u);
+    }
+    int heads = 0;
+    for (const render::Arrow& a : list.arrows)
+      if (a.quantity == render::Quantity::Other) ++heads;
+    EXPECT_EQ(heads, 1) << "panel " << k;
+  }
+}
+
 TEST(PanelsFigure, AnUnknownLayerIsASceneErrorAtItsPlace) {
   const Scene scene = parseScene(
       "frames:\n  - name: A\npanels:\n  list:\n    - {time: 0, hide: [gird]}\n", "p.yaml");

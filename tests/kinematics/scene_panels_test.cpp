@@ -51,6 +51,35 @@ TEST(ScenePanels, AreResolvedIntoTheScene) {
   EXPECT_EQ(p.panels[2].elevation_deg, std::optional<double>(-30));
 }
 
+TEST(ScenePanels, APanelHasAnnotationsOfItsOwn) {
+  const Scene scene = parseScene(R"yaml(frames:
+  - name: A
+    joint: {type: revolute, axis: z, coordinate: q, motion: "t"}
+time: {start: 0, end: 1}
+annotations: [{type: text, text: "every panel", image: top_left}]
+panels:
+  list:
+    - {time: 0}
+    - time: 1
+      annotations:
+        - {type: angle, from: I.x, to: A.x, label: q, radius: 0.4}
+        - {type: caption, text: "this panel"}
+)yaml",
+                                 "own.yaml");
+  // The scene's annotations stay the scene's (drawn in every panel); each panel keeps its own.
+  ASSERT_EQ(scene.annotations.size(), 1u);
+  ASSERT_EQ(scene.panels.panels.size(), 2u);
+  EXPECT_TRUE(scene.panels.panels[0].annotations.empty());
+  const std::vector<Annotation>& own = scene.panels.panels[1].annotations;
+  ASSERT_EQ(own.size(), 2u);
+  EXPECT_EQ(own[0].type, AnnotationType::Angle);
+  EXPECT_EQ(own[0].label, "q");
+  EXPECT_EQ(own[0].size, 0.4);
+  EXPECT_EQ(own[0].to_dir.frame, scene.model.frameIndex("A"));
+  EXPECT_EQ(own[0].where.line, 11);
+  EXPECT_EQ(own[1].type, AnnotationType::Caption);
+}
+
 TEST(ScenePanels, AreEmptyWithoutTheKey) {
   const Scene scene = parseScene("frames:\n  - name: A\n", "plain.yaml");
   EXPECT_TRUE(scene.panels.panels.empty());
@@ -77,6 +106,13 @@ TEST(ScenePanels, BadInputIsASceneErrorAtItsPlace) {
               "s.yaml:6:14: panel time must not depend on time t");
   expectError(head + "panels:\n  list:\n    - {time: 0, frames: I}\n",
               "s.yaml:6:25: panel frames must be a list of names, e.g. [I, B]");
+  // A panel's own annotations are checked as the scene's, at their place.
+  expectError(head +
+                  "panels:\n  list:\n    - {time: 0, annotations: [{type: angle, from: I.x, "
+                  "to: Q.x}]}\n",
+              "s.yaml:6:60: angle annotation to frame 'Q' is not a frame");
+  expectError(head + "panels:\n  list:\n    - {time: 0, annotations: {type: text}}\n",
+              "s.yaml:6:30: annotations must be a list of {type: ..., ...} mappings");
 }
 
 }  // namespace
