@@ -40,6 +40,30 @@ render::GridRequest gridRequest(const ScenePanels& p, int width, int height, flo
   return r;
 }
 
+// Leaves out the labels of a ghost frame that say nothing the panel does not say already: its
+// name when its origin is the origin of a frame the panel shows (an Euler sequence: the axis
+// labels tell the frames apart, as the scene view does for frames sharing an origin in one
+// picture), and the letter of an axis the rotation kept (x' = x'' after a turn about x'), which
+// lies under the panel's own axis and its label. A frame's name is anchored at the tail of the
+// axis it names, an axis label beyond its head.
+void dropRepeatedGhostLabels(render::DrawList& ghost, const render::DrawList& panel) {
+  std::vector<const render::Arrow*> axes;
+  for (const render::Arrow& a : panel.arrows)
+    if (a.quantity == render::Quantity::FrameAxis) axes.push_back(&a);
+  const auto repeated = [&](const render::Text& t) {
+    if (t.names.kind != render::ItemKind::Arrow) return false;
+    const render::Arrow& g = ghost.arrows.at(std::size_t(t.names.index));
+    if (g.quantity != render::Quantity::FrameAxis) return false;
+    const float near = 1e-5f * std::max(1.0f, (g.head - g.tail).norm());
+    const bool name = t.anchor == g.tail;
+    return std::any_of(axes.begin(), axes.end(), [&](const render::Arrow* a) {
+      return (a->tail - g.tail).norm() <= near && (name || (a->head - g.head).norm() <= near);
+    });
+  };
+  ghost.texts.erase(std::remove_if(ghost.texts.begin(), ghost.texts.end(), repeated),
+                    ghost.texts.end());
+}
+
 bool* layer(render::Layers& layers, const std::string& name) {
   for (const render::LayerInfo& l : render::layerTable())
     if (name == l.name) return &(layers.*l.member);
@@ -124,6 +148,7 @@ render::Composition scenePanelsComposition(const Scene& scene, const render::Vie
       g.layers.frames = true;
       g.layers.labels = v.layers.labels;
       render::DrawList under = render::SceneView(ghost, g).buildFigure(data);
+      dropRepeatedGhostLabels(under, list);
       render::fade(under, kGhostOpacity);
       render::mergeUnder(list, std::move(under));
     }

@@ -1,6 +1,6 @@
 # Euler angles z-x-z as a sequence of panels, I -> B' -> B'' -> B: each panel shows the frame
-# after one more rotation, with the frame before it faded, and the arrows between the panels
-# name the rotation. `kinviz figure` draws the panels; `kinviz render` the animation.
+# after one more rotation, with the frame before it faded and the angle just applied as an arc
+# from the previous axis to the new one; the arrows between the panels name the rotation. `kinviz figure` draws the panels; `kinviz render` the animation.
 name: euler_zxz_panels
 title: Euler angles z-x-z, one rotation per panel
 description: R_IB = R_z(psi) R_x'(theta) R_z''(phi), each rotation in its own panel
@@ -26,7 +26,10 @@ show:
   grid: true
   planar: false
   scale: {angular_velocity: 0.5}
-camera: {projection: perspective, azimuth: -55, elevation: 22}
+# The textbook view: x towards the viewer on the left, y to the right, z up; the plate
+# translucent so that no axis or arc hides behind it.
+camera: {projection: perspective, azimuth: 40, elevation: 25}
+styles: {bodies: {B: {opacity: 0.6}}}
 panels:
   title: "z-x-z Euler angles: R_IB = R_z(psi) R_x'(theta) R_z''(phi)"
   hide: [angular_velocity]

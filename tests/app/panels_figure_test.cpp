@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "app/scene_source.hpp"
 #include "render/label_markup.hpp"
@@ -127,6 +129,30 @@ TEST(PanelsFigure, EachPanelDrawsTheAngleJustAppliedAndNoOther) {
     for (const render::Arrow& a : list.arrows)
       if (a.quantity == render::Quantity::Other) ++heads;
     EXPECT_EQ(heads, 1) << "panel " << k;
+  }
+}
+
+TEST(PanelsFigure, GhostLabelsThatRepeatThePanelsOwnAreLeftOut) {
+  const Scene scene = loadScene("euler_zxz_panels");
+  const render::Composition c = scenePanelsComposition(scene, optionsFor(scene));
+  const auto faded = [&](std::size_t k) {
+    std::vector<std::string> out;
+    for (const render::Text& t : c.panels[k].list.texts)
+      if (t.color.a < 0.5f) out.push_back(render::plainText(t.spans));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  // Panel 2 (B' after psi about z): I's name (its origin is B''s) and z_I (under z_B') go,
+  // x_I and y_I stay; panel 3 (about x'): x_B' goes; panel 4 (about z''): z_B'' goes.
+  EXPECT_EQ(faded(1), (std::vector<std::string>{"x_I", "y_I"}));
+  EXPECT_EQ(faded(2), (std::vector<std::string>{"y_B'", "z_B'"}));
+  EXPECT_EQ(faded(3), (std::vector<std::string>{"x_B''", "y_B''"}));
+  // The panel's own labels all stay: three axes and the frame's name in each.
+  for (std::size_t k = 0; k < 4; ++k) {
+    int own = 0;
+    for (const render::Text& t : c.panels[k].list.texts)
+      if (t.color.a == 1.0f && t.names.kind == render::ItemKind::Arrow) ++own;
+    EXPECT_EQ(own, 4) << "panel " << k;
   }
 }
 
