@@ -7,7 +7,9 @@
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/scene_description.hpp"
+#include "render/crop.hpp"
 #include "render/draw_list_merge.hpp"
+#include "render/element_style.hpp"
 #include "render/picture.hpp"
 
 namespace kinviz {
@@ -23,8 +25,9 @@ render::GridRequest gridRequest(const ScenePanels& p, int width, int height, flo
   r.height = height;
   r.scale = scale;
   r.title = !p.title.empty();
-  r.captions = std::any_of(p.panels.begin(), p.panels.end(),
-                           [](const ScenePanel& q) { return !q.caption.empty(); });
+  r.captions = std::any_of(p.panels.begin(), p.panels.end(), [](const ScenePanel& q) {
+    return !q.caption.empty() || q.time_caption.has_value();
+  });
   std::vector<std::string> labels;
   bool arrows = false;
   for (const ScenePanel& q : p.panels) {
@@ -76,6 +79,30 @@ std::pair<int, int> scenePanelsSize(const Scene& scene, float scale) {
   const render::GridRequest r = gridRequest(scene.panels, 0, 0, scale);
   return render::gridSize(r, int(std::lround(kPanelWidthPx * scale)),
                           int(std::lround(kPanelHeightPx * scale)));
+}
+
+std::pair<int, int> fittedPanelsSize(const Scene& scene, const render::ViewOptions& view) {
+  const float s = view.scale;
+  render::ViewOptions v = view;
+  std::tie(v.width, v.height) = scenePanelsSize(scene, s);
+  if (v.width > kMaxFittedSidePx || v.height > kMaxFittedSidePx) return {v.width, v.height};
+  const render::Composition c = scenePanelsComposition(scene, v);
+  float top = 1e30f, bottom = -1e30f;
+  for (const render::CompositionPanel& p : c.panels)
+    if (const auto box = render::contentBox(p.list)) {
+      top = std::min(top, box->y0);
+      bottom = std::max(bottom, box->y1);
+    }
+  const int full = int(std::lround(kPanelHeightPx * s));
+  if (!(bottom > top)) return {v.width, v.height};
+  // The content's extent plus a margin above and below (the framing centres it); the full
+  // height stays when the fit would save less than a tenth of it.
+  const float margin = kFittedMarginPx * s;
+  const int needed = int(std::ceil(bottom - top + 2 * margin));
+  if (float(needed) > 0.9f * float(full)) return {v.width, v.height};
+  const render::GridRequest r = gridRequest(scene.panels, 0, 0, s);
+  return render::gridSize(r, int(std::lround(kPanelWidthPx * s)),
+                          std::max(needed, int(std::lround(kMinFittedHeightPx * s))));
 }
 
 render::Composition scenePanelsComposition(const Scene& scene, const render::ViewOptions& view) {
@@ -155,7 +182,10 @@ render::Composition scenePanelsComposition(const Scene& scene, const render::Vie
     render::finishPicture(list);
     c.panels.push_back({rect, std::move(list)});
 
-    if (!q.caption.empty())
+    if (q.time_caption)
+      overlay.text(render::ghostTimeLabel(q.time, *q.time_caption), grid.captions[k],
+                   render::kCaptionPx, render::Align::Center, pal.text);
+    else if (!q.caption.empty())
       overlay.text(q.caption, grid.captions[k], render::kCaptionPx, render::Align::Center,
                    pal.text);
     if (q.arrow && k > 0) {

@@ -21,6 +21,7 @@
 #include "app/hud.hpp"
 #include "app/output_path.hpp"
 #include "app/panels_figure.hpp"
+#include "app/panels_option.hpp"
 #include "app/plot_panel.hpp"
 #include "app/png.hpp"
 #include "app/progress.hpp"
@@ -225,9 +226,9 @@ int renderJob(const RenderJob& job) {
 // The composition of a scene's panels (panels_figure.hpp): --size is the whole figure, else
 // each panel has the default panel size.
 render::Composition panelsComposition(const Args& args, const Scene& scene,
-                                      render::ViewOptions view, double scale) {
+                                      render::ViewOptions view) {
   if (!args.get("size")) {
-    std::tie(view.width, view.height) = scenePanelsSize(scene, float(scale));
+    std::tie(view.width, view.height) = fittedPanelsSize(scene, view);
     if (view.width > 8192 || view.height > 8192)
       throw UsageError("option --size: the panels need " + std::to_string(view.width) + "x" +
                        std::to_string(view.height) +
@@ -334,11 +335,14 @@ std::optional<double> cropMargin(const Args& args, bool hud) {
 
 int runFigure(const std::vector<std::string>& words) {
   Args args(
-      "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,...] [--size WxH] "
-      "[--scale K] [--dpi N] [--crop [N]] [--transparent] [--gl osmesa|egl]");
+      "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,... | --panels "
+      "T1,T2,... [--columns N]] [--size WxH] [--scale K] [--dpi N] [--crop [N]] [--transparent] "
+      "[--gl osmesa|egl]");
   args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("time", "time of the figure (default: the scene's figure time)")
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
+      .option("panels", kPanelsHelp)
+      .option("columns", "panels per row of a figure of panels (default: at most 4 for --panels)")
       .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
       .option("dpi",
               "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
@@ -376,7 +380,8 @@ int runFigure(const std::vector<std::string>& words) {
     if (setup.hud && format != FigureFormat::Png)
       throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
                        std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
-    const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    applyPanelsOptions(args, scene);
     std::vector<double> times;
     if (const auto ts = args.get("times")) {
       times = parseTimes(*ts);
@@ -393,7 +398,7 @@ int runFigure(const std::vector<std::string>& words) {
         throw UsageError(std::string("option ") + (setup.hud ? "--hud" : "--plot") +
                          ": not with a figure of panels, expected --time T for one picture");
       const auto [w, h] =
-          writeCompositionFigure(*out, panelsComposition(args, scene, setup.view, scale), format,
+          writeCompositionFigure(*out, panelsComposition(args, scene, setup.view), format,
                                  dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr);
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", " +
                               std::to_string(scene.panels.panels.size()) + " panels)");

@@ -125,7 +125,10 @@ struct ScenePanel {
   std::optional<std::vector<int>> frames;  ///< triads drawn (default: the scene's show.frames)
   std::vector<int> ghosts;                 ///< triads drawn faded (e.g. the previous frame)
   std::string caption;                     ///< label markup under the panel ("" none)
-  std::optional<std::string> arrow;        ///< an arrow from the previous panel, this label
+  /// Instead of `caption`: the panel's time, "t = 0.50 s" with this many decimals (the panels
+  /// of `figure --panels`).
+  std::optional<int> time_caption;
+  std::optional<std::string> arrow;  ///< an arrow from the previous panel, this label
   /// Layers to leave out (names of --hide, checked by the figure), with their place in the file.
   std::vector<std::pair<std::string, SourceLocation>> hide;
   std::optional<double> azimuth_deg, elevation_deg;  ///< camera orbit (default the scene's)

@@ -108,8 +108,13 @@ Eigen::Vector3f CompositionOverlay::world(Eigen::Vector2f px) const {
 
 void CompositionOverlay::text(const std::string& markup, Eigen::Vector2f at, float size_px,
                               Align align, const Color& color, bool bold) {
+  text(parseLabel(markup), at, size_px, align, color, bold);
+}
+
+void CompositionOverlay::text(std::vector<TextSpan> spans, Eigen::Vector2f at, float size_px,
+                              Align align, const Color& color, bool bold) {
   Text t;
-  t.spans = parseLabel(markup);
+  t.spans = std::move(spans);
   if (bold)
     for (TextSpan& span : t.spans) span.bold = true;
   t.anchor = {at.x(), at.y(), 0.0f};

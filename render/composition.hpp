@@ -105,6 +105,9 @@ class CompositionOverlay {
   /// A label (markup of label_markup.hpp) with its baseline at (x, y), size in pixels at scale 1.
   void text(const std::string& markup, Eigen::Vector2f at, float size_px, Align align,
             const Color& color, bool bold = false);
+  /// The same for text already set in spans.
+  void text(std::vector<TextSpan> spans, Eigen::Vector2f at, float size_px, Align align,
+            const Color& color, bool bold = false);
   /// An arrow from `from` to `to` (pixels), width and head in pixels at scale 1.
   void arrow(Eigen::Vector2f from, Eigen::Vector2f to, const Color& color, float width_px = 3.0f,
              float head_px = 14.0f);

@@ -86,9 +86,9 @@ std::size_t addStyledArrow(DrawList& list, Arrow arrow, const ElementStyle* styl
   return list.arrows.size() - 1;
 }
 
-std::vector<TextSpan> ghostTimeLabel(double t) {
+std::vector<TextSpan> ghostTimeLabel(double t, int decimals) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "%.2f s", t);
+  std::snprintf(buf, sizeof buf, "%.*f s", decimals, t);
   TextSpan var{"t", Script::Normal, false, true, true};
   TextSpan rest{std::string(" = ") + buf, Script::Normal, false, false, true};
   return {var, rest};

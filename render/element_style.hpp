@@ -38,8 +38,9 @@ void styleMesh(Mesh& mesh, const ElementStyle* style, const GhostStyle& ghost);
 std::size_t addStyledArrow(DrawList& list, Arrow arrow, const ElementStyle* style,
                            float world_per_px);
 
-/// The label of a stroboscope ghost at time t: "t = 0.50 s".
-std::vector<TextSpan> ghostTimeLabel(double t);
+/// The label of a stroboscope ghost at time t: "t = 0.50 s" (`decimals` after the point), the
+/// variable italic, number and unit upright.
+std::vector<TextSpan> ghostTimeLabel(double t, int decimals = 2);
 
 /// Labels the instant t of a stroboscope ghost whose bodies are list.meshes[first_mesh, end):
 /// ghostTimeLabel(t) beyond the far end of the mesh that is highest on screen (a link) or

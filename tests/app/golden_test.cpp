@@ -24,6 +24,7 @@
 #include "app/embedded_scenes.hpp"
 #include "app/image_compare.hpp"
 #include "app/panels_figure.hpp"
+#include "app/panels_option.hpp"
 #include "app/plot_model.hpp"
 #include "app/plot_panel.hpp"
 #include "app/plot_picture.hpp"
@@ -55,8 +56,9 @@ struct GoldenCase {
   std::vector<std::string> plot_y;  ///< a plot (`kinviz plot --y`) instead of a picture
   std::string plot_x = "time";
   std::vector<std::string> plot_panel;  ///< `--plot` quantities: a plot panel beside the picture
-  bool panels = false;  ///< the figure of the scene's `panels:` (its own size at `scale`)
-  float crop = -1;      ///< a figure cropped to its content with this margin (`figure --crop N`)
+  bool panels = false;      ///< the figure of the scene's `panels:` (its own size at `scale`)
+  std::string panel_times;  ///< with panels: the panels of `figure --panels` at these instants
+  float crop = -1;  ///< a figure cropped to its content with this margin (`figure --crop N`)
 };
 
 // Frame count of the scene's own animation, as renderJob() computes it.
@@ -181,6 +183,14 @@ std::vector<GoldenCase> goldenCases() {
   panels.panels = true;
   panels.scale = 0.75f;
   cases.push_back(panels);
+  // `figure slider_crank --panels 0:1.5:0.5` (app/panels_option.hpp): a stroboscopic strip, one
+  // panel per instant captioned with its time, the panels as high as the flat mechanism needs.
+  GoldenCase strip = panels;
+  strip.name = "slider_crank_panels";
+  strip.scene = "slider_crank";
+  strip.panel_times = "0:1.5:0.5";
+  strip.scale = 0.6f;
+  cases.push_back(strip);
   // Element styles (docs/scene-format.md, "Styles"): the scenes of its pictures.
   for (const char* style : {"frames", "lines", "bodies", "strobe"}) {
     GoldenCase a = two_link;
@@ -203,11 +213,12 @@ render::GlRenderer& renderer() {
 }
 
 render::Image renderCase(const GoldenCase& c) {
-  const Scene scene = loadScene(c.scene);
+  Scene scene = loadScene(c.scene);
   if (c.panels) {
     render::ViewOptions v;
     v.scale = c.scale;
-    std::tie(v.width, v.height) = scenePanelsSize(scene, c.scale);
+    if (!c.panel_times.empty()) scene.panels = panelsAtTimes(scene, c.panel_times, std::nullopt);
+    std::tie(v.width, v.height) = fittedPanelsSize(scene, v);
     return render::renderRaster(scenePanelsComposition(scene, v));
   }
   if (!c.plot_y.empty()) {

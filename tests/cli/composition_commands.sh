@@ -27,6 +27,33 @@ usage_error figure "option --plot: not with a figure of panels" euler_zxz_panels
   --plot coordinates.psi.q
 [ -e "$tmp/no.png" ] && fail "a failed figure wrote its file"
 
+# figure --panels: a figure of panels without `panels:` in the scene, one per instant, each
+# captioned with its time; bad values are usage errors naming the option, exit 2, no file.
+run strip figure slider_crank -o "$tmp/strip.png" --panels 0:1.5:0.5 ||
+  fail "figure --panels 0:1.5:0.5 exited $?: $(cat "$tmp/strip.err")"
+grep -q "4 panels" "$tmp/strip.out" || fail "strip: $(cat "$tmp/strip.out")"
+run strip_svg figure slider_crank -o "$tmp/strip.svg" --panels 0,1,2 --columns 1 ||
+  fail "figure --panels 0,1,2 --columns 1 exited $?: $(cat "$tmp/strip_svg.err")"
+grep -q "3 panels" "$tmp/strip_svg.out" || fail "strip_svg: $(cat "$tmp/strip_svg.out")"
+run replaced figure euler_zxz_panels -o "$tmp/replaced.png" --panels 0,3.5 ||
+  fail "figure euler_zxz_panels --panels 0,3.5 exited $?"
+grep -q "2 panels" "$tmp/replaced.out" || fail "replaced: $(cat "$tmp/replaced.out")"
+usage_error figure "option --panels: time 9 is outside the scene's time span" slider_crank \
+  -o "$tmp/no.png" --panels 0,9
+usage_error figure "option --panels: time 'x' is not a number" slider_crank -o "$tmp/no.png" \
+  --panels 0,x
+usage_error figure "option --panels: '0:3:0.1' is 31 instants, expected at most 24 panels" \
+  slider_crank -o "$tmp/no.png" --panels 0:3:0.1
+usage_error figure "option --panels: not with --times" slider_crank -o "$tmp/no.png" \
+  --panels 0,1 --times 0,1
+usage_error figure "option --columns: the scene has no panels" slider_crank -o "$tmp/no.png" \
+  --columns 2
+usage_error figure "option --columns: 'two' is not a whole number" slider_crank -o "$tmp/no.png" \
+  --panels 0,1 --columns two
+usage_error figure "option --plot: not with a figure of panels" slider_crank -o "$tmp/no.png" \
+  --panels 0,1 --plot coordinates.theta.q
+[ -e "$tmp/no.png" ] && fail "a failed figure --panels wrote its file"
+
 # An unknown layer in a panel's hide: one line at its place, exit 2.
 cat >"$tmp/hide.yaml" <<'YAML'
 frames:
