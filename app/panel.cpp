@@ -7,16 +7,16 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/panel_plot.hpp"
+
 namespace kinviz {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Records the last item's rectangle under `name`.
 void record(PanelState& state, const std::string& name) {
-  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  state.widgets[name] = WidgetRect{a.x, a.y, b.x, b.y};
+  recordWidget(state, name);
 }
 
 bool checkbox(PanelState& state, const char* label, const std::string& name, bool& value) {
@@ -45,6 +45,11 @@ void vectorLine(const char* what, const Eigen::Vector3d& v) {
 }
 
 }  // namespace
+
+void recordWidget(PanelState& state, const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  state.widgets[name] = WidgetRect{a.x, a.y, b.x, b.y};
+}
 
 PanelState initialPanelState(const Scene& scene, const render::ViewOptions& view) {
   PanelState s;
@@ -231,6 +236,12 @@ PanelChanges drawPanel(const Scene& scene, const Data& data, PanelState& state) 
   record(state, "tab.motion");
   if (motion_tab) {
     ch.overrides |= drawMotionTab(scene, data, state);
+    ImGui::EndTabItem();
+  }
+  const bool plot_tab = ImGui::BeginTabItem("Plot");
+  record(state, "tab.plot");
+  if (plot_tab) {
+    ch.plot |= drawPlotTab(scene, state);
     ImGui::EndTabItem();
   }
   const bool export_tab = ImGui::BeginTabItem("Export");

@@ -5,6 +5,7 @@
 // window (tests feed ImGui synthetic input).
 
 #include <Eigen/Core>
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -45,6 +46,14 @@ struct WidgetRect {
   float cy() const { return 0.5f * (y0 + y1); }
 };
 
+/// The plot panel beside the picture, as chosen in the panel's Plot tab (or by --plot).
+struct PlotChoice {
+  bool shown = false;            ///< the viewer shows the plot panel
+  bool under = false;            ///< under the picture instead of beside it
+  std::string quantities;        ///< comma-separated names (the columns of `eval --csv`)
+  std::array<char, 512> edit{};  ///< the Plot tab's text field while it is edited
+};
+
 /// Everything the panel edits. The viewer owns it; the panel only changes fields.
 struct PanelState {
   double time = 0.0;
@@ -55,6 +64,7 @@ struct PanelState {
   std::vector<std::pair<double, double>> ranges;  ///< slider range per coordinate
   render::ViewOptions view;  ///< layers, arrow scales, orbit, zoom, pan, projection
   ReadoutChoice readout;
+  PlotChoice plot;
   bool save_figure = false;           ///< request: the viewer saves a figure and clears it
   bool render_sequence = false;       ///< request: the viewer renders the sequence and clears it
   double sequence_progress = -1.0;    ///< 0..1 while a sequence renders, < 0 when idle
@@ -67,8 +77,9 @@ struct PanelChanges {
   bool time = false;       ///< time moved (slider, play, step)
   bool overrides = false;  ///< a coordinate override changed: the scene must be rebuilt
   bool view = false;       ///< layers, scales or camera changed
+  bool plot = false;       ///< the plot panel was shown, hidden, moved or given new quantities
   /// True when anything changed.
-  bool any() const { return time || overrides || view; }
+  bool any() const { return time || overrides || view || plot; }
 };
 
 /// Width of the panel window in pixels.
@@ -89,6 +100,9 @@ bool advancePlayback(const Scene& scene, double dt, PanelState& state);
 /// Orbit (left drag), pan (right / middle drag) and zoom (wheel) from the current ImGui mouse
 /// input, when the panel does not want the mouse. Returns true when the camera changed.
 bool handleCameraMouse(PanelState& state);
+
+/// Records the last ImGui item's rectangle as state.widgets[name] (for tests and scripts).
+void recordWidget(PanelState& state, const std::string& name);
 
 /// Resets orbit, zoom and pan.
 void resetView(PanelState& state);

@@ -8,6 +8,27 @@
 
 namespace kinviz {
 
+namespace {
+
+// Throws UsageError when the plot's rectangle is too small for a plot.
+void checkPlotRect(const render::PanelRect& r, const PlotPanelRequest& request, float scale) {
+  if (float(r.w) < 320.0f * scale || float(r.h) < 200.0f * scale)
+    throw UsageError("option --plot: the plot panel would be " + std::to_string(r.w) + "x" +
+                     std::to_string(r.h) + " pixels, expected at least 320x200 at scale 1 (a " +
+                     "larger --size" +
+                     (request.placement == PlotPlacement::Beside ? ", or --plot-under" : "") + ")");
+}
+
+// The size is checked before the (longer) sampling.
+PlotModel checkedSample(const Scene& scene, const PlotPanelRequest& request, int width, int height,
+                        float scale) {
+  checkPlotRect(plotPanelLayout(width, height, request.placement, request.reserved_right).plot,
+                request, scale);
+  return PlotPanel::sample(scene, request);
+}
+
+}  // namespace
+
 void declarePlotPanelOptions(Args& args) {
   args.option("plot",
               "a plot panel beside the picture with a cursor at its time: quantities, "
@@ -16,20 +37,27 @@ void declarePlotPanelOptions(Args& args) {
       .flag("plot-under", "put the --plot panel under the picture instead of beside it");
 }
 
+std::vector<std::string> plotQuantityNames(const std::string& v) {
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = v.find(',', start);
+    const std::string item = v.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (item.empty())
+      throw UsageError("option --plot: '" + v +
+                       "' has an empty quantity name, expected names separated by commas");
+    names.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return names;
+}
+
 PlotPanelRequest plotPanelRequest(const Args& args) {
   PlotPanelRequest r;
   for (const std::string& v : args.all("plot")) {
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t comma = v.find(',', start);
-      const std::string item = v.substr(start, comma == std::string::npos ? comma : comma - start);
-      if (item.empty())
-        throw UsageError("option --plot: '" + v +
-                         "' has an empty quantity name, expected names separated by commas");
-      r.y.push_back(item);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    const std::vector<std::string> names = plotQuantityNames(v);
+    r.y.insert(r.y.end(), names.begin(), names.end());
   }
   if (args.has("plot-under")) {
     if (r.y.empty()) throw UsageError("option --plot-under: needs --plot QUANTITIES");
@@ -38,8 +66,10 @@ PlotPanelRequest plotPanelRequest(const Args& args) {
   return r;
 }
 
-PlotPanelLayout plotPanelLayout(int width, int height, PlotPlacement placement) {
+PlotPanelLayout plotPanelLayout(int width, int height, PlotPlacement placement,
+                                int reserved_right) {
   PlotPanelLayout l;
+  width = std::max(0, width - reserved_right);
   if (placement == PlotPlacement::Beside) {
     const int w = int(std::lround(float(width) * kMechanismShareBeside));
     l.mechanism = {0, 0, w, height};
@@ -52,33 +82,38 @@ PlotPanelLayout plotPanelLayout(int width, int height, PlotPlacement placement) 
   return l;
 }
 
-PlotPanel::PlotPanel(const Scene& scene, const PlotPanelRequest& request, int width, int height,
-                     float scale, render::Theme theme, bool transparent)
-    : layout_(plotPanelLayout(width, height, request.placement)),
-      width_(width),
-      height_(height),
-      scale_(scale),
-      theme_(theme),
-      transparent_(transparent) {
-  const render::PanelRect& r = layout_.plot;
-  if (float(r.w) < 320.0f * scale || float(r.h) < 200.0f * scale)
-    throw UsageError("option --plot: the plot panel would be " + std::to_string(r.w) + "x" +
-                     std::to_string(r.h) + " pixels, expected at least 320x200 at scale 1 (a " +
-                     "larger --size" +
-                     (request.placement == PlotPlacement::Beside ? ", or --plot-under" : "") + ")");
+PlotModel PlotPanel::sample(const Scene& scene, const PlotPanelRequest& request) {
   PlotRequest pr;
   pr.y = request.y;
   pr.from = scene.model.start_time;
   pr.to = scene.model.end_time;
   pr.samples = request.samples;
   try {
-    model_ = buildPlotModel(scene, pr);
+    return buildPlotModel(scene, pr);
   } catch (const UsageError& e) {
     // buildPlotModel names the option --y; here the quantities come from --plot.
     std::string what = e.what();
     if (what.rfind("option --y", 0) == 0) what = "option --plot" + what.substr(10);
     throw UsageError(what);
   }
+}
+
+PlotPanel::PlotPanel(const Scene& scene, const PlotPanelRequest& request, int width, int height,
+                     float scale, render::Theme theme, bool transparent)
+    : PlotPanel(checkedSample(scene, request, width, height, scale), request, width, height, scale,
+                theme, transparent) {}
+
+PlotPanel::PlotPanel(PlotModel model, const PlotPanelRequest& request, int width, int height,
+                     float scale, render::Theme theme, bool transparent)
+    : layout_(plotPanelLayout(width, height, request.placement, request.reserved_right)),
+      model_(std::move(model)),
+      width_(width),
+      height_(height),
+      scale_(scale),
+      theme_(theme),
+      transparent_(transparent) {
+  const render::PanelRect& r = layout_.plot;
+  checkPlotRect(r, request, scale);
   PlotStyle style;
   style.width = r.w;
   style.height = r.h;
@@ -95,6 +130,13 @@ PlotPanel::PlotPanel(const Scene& scene, const PlotPanelRequest& request, int wi
   area_.x1 += float(r.x);
   area_.y0 += float(r.y);
   area_.y1 += float(r.y);
+}
+
+double PlotPanel::timeAt(float x) const {
+  if (model_.times.empty()) return 0.0;
+  const double u = double(x - area_.x0) / double(area_.x1 - area_.x0);
+  const double t = area_.xlo + u * (area_.xhi - area_.xlo);
+  return std::clamp(t, model_.times.front(), model_.times.back());
 }
 
 double PlotPanel::valueAt(std::size_t series, double t) const {

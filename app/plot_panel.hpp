@@ -28,16 +28,25 @@ inline constexpr float kMechanismShareUnder = 0.62f;
 struct PlotPanelLayout {
   render::PanelRect mechanism, plot;
 };
-PlotPanelLayout plotPanelLayout(int width, int height, PlotPlacement placement);
+/// `reserved_right` columns at the right edge are left to neither (the viewer's control panel).
+PlotPanelLayout plotPanelLayout(int width, int height, PlotPlacement placement,
+                                int reserved_right = 0);
 
 /// What a plot panel shows and how.
 struct PlotPanelRequest {
   std::vector<std::string> y;  ///< quantity names (eval --csv columns)
   PlotPlacement placement = PlotPlacement::Beside;
   int samples = 600;  ///< instants over the scene's time span
+  /// Columns at the output's right edge that the mechanism and the plot leave free (the
+  /// viewer's control panel covers them); 0 for files.
+  int reserved_right = 0;
 };
 
-/// Declares --plot and --plot-under (render and figure).
+/// The names of a comma-separated list "Q1,Q2". Throws UsageError naming --plot for an empty
+/// name.
+std::vector<std::string> plotQuantityNames(const std::string& list);
+
+/// Declares --plot and --plot-under (render, figure and view).
 void declarePlotPanelOptions(Args& args);
 /// The request of --plot Q1,Q2 (repeatable) and --plot-under; empty y without --plot. Throws
 /// UsageError for an empty name or --plot-under without --plot.
@@ -50,6 +59,14 @@ class PlotPanel {
   /// when the plot's rectangle is smaller than 320 x 200 pixels at scale 1.
   PlotPanel(const Scene& scene, const PlotPanelRequest& request, int width, int height, float scale,
             render::Theme theme, bool transparent);
+  /// The same from series sampled before (sample()): a new layout without a new evaluation
+  /// (the viewer's window was resized).
+  PlotPanel(PlotModel model, const PlotPanelRequest& request, int width, int height, float scale,
+            render::Theme theme, bool transparent);
+
+  /// The series of a request over the scene's time span (the evaluation of `eval`). Throws
+  /// UsageError naming --plot for a bad quantity name.
+  static PlotModel sample(const Scene& scene, const PlotPanelRequest& request);
 
   /// The size of the mechanism's picture (its ViewOptions width and height).
   const render::PanelRect& mechanismRect() const { return layout_.mechanism; }
@@ -61,6 +78,10 @@ class PlotPanel {
   /// The composition of the instant t: `mechanism` (finished, of mechanismRect()'s size), the
   /// plot, and the cursor at t (clamped to the plotted times) in the overlay, finished.
   render::Composition compose(render::DrawList mechanism, double t) const;
+
+  /// The time under output column x (continuous pixels, as area()): the inverse of the
+  /// cursor's placement, clamped to the plotted times. Only for plots against time.
+  double timeAt(float x) const;
 
   /// The value of series `series` at t, linear between the samples (NaN where the series has
   /// none); at a sample time, exactly the sample.

@@ -20,6 +20,7 @@
 #include "app/frame_pipeline.hpp"
 #include "app/imgui_gl.hpp"
 #include "app/output_path.hpp"
+#include "app/panel_plot.hpp"
 #include "app/png.hpp"
 #include "app/render_commands.hpp"
 #include "app/scene_source.hpp"
@@ -54,8 +55,9 @@ struct ViewerCore::Gui {
 struct ViewerCore::Sequence {
   Scene scene;
   std::unique_ptr<render::SceneView> view;
-  std::optional<Data> data;      ///< the frame being written, evaluated once
-  render::LabelHistory history;  ///< label placement from frame to frame, as `kinviz render`
+  std::optional<Data> data;       ///< the frame being written, evaluated once
+  render::LabelHistory history;   ///< label placement from frame to frame, as `kinviz render`
+  std::optional<PlotPanel> plot;  ///< the plot panel, when the viewer shows one
   std::unique_ptr<FramePipeline> pipeline;
   std::string dir, command;
   double fps = 30;
@@ -76,9 +78,17 @@ ViewerCore::ViewerCore(ViewerOptions options)
   if (options_.start_time)
     state_.time = std::clamp(*options_.start_time, base_.model.start_time, base_.model.end_time);
   state_.playing = options_.playing;
+  for (const std::string& q : options_.plot)
+    state_.plot.quantities += (state_.plot.quantities.empty() ? "" : ",") + q;
+  state_.plot.shown = !options_.plot.empty();
+  state_.plot.under = options_.plot_under;
+  syncPlotField(state_.plot);
   renderer_ = std::make_unique<render::GlRenderer>(options_.renderer);
   gui_ = std::make_unique<Gui>(options_.view.theme == render::Theme::Dark);
   rebuildScene();
+  // A bad --plot is a usage error of the command line, not a message in the panel.
+  rebuildPlot(true);
+  view_->setOptions(screenView());
 }
 
 ViewerCore::~ViewerCore() {
@@ -111,9 +121,53 @@ void ViewerCore::resize(int width, int height) {
   options_.width = width;
   options_.height = height;
   if (view_) {
-    render::ViewOptions v = exportView();
+    rebuildPlot();
+    view_->setOptions(screenView());
+  }
+}
+
+render::ViewOptions ViewerCore::screenView() const {
+  render::ViewOptions v = exportView();
+  if (plot_) {
+    v.width = plot_->mechanismRect().w;
+    v.height = plot_->mechanismRect().h;
+  } else {
+    // Centre the picture in the part of the frame the panel leaves free.
     v.pan.x() -= double(kPanelWidth) / double(options_.height);
-    view_->setOptions(v);
+  }
+  return v;
+}
+
+PlotPanelRequest ViewerCore::plotRequest(bool on_screen) const {
+  PlotPanelRequest r;
+  r.y = plotQuantityNames(state_.plot.quantities);
+  r.placement = state_.plot.under ? PlotPlacement::Under : PlotPlacement::Beside;
+  if (on_screen) r.reserved_right = int(kPanelWidth);
+  return r;
+}
+
+void ViewerCore::rebuildPlot(bool strict) {
+  plot_.reset();
+  if (!state_.plot.shown || state_.plot.quantities.empty()) {
+    state_.plot.shown = false;
+    return;
+  }
+  const render::ViewOptions v = exportView();
+  try {
+    const PlotPanelRequest request = plotRequest(true);
+    if (!plot_model_ || plot_model_of_ != state_.plot.quantities) {
+      plot_model_.reset();
+      plot_model_ = PlotPanel::sample(scene_, request);
+      plot_model_of_ = state_.plot.quantities;
+      ++plot_samplings_;
+    }
+    plot_.emplace(*plot_model_, request, options_.width, options_.height, v.scale, v.theme,
+                  v.transparent);
+  } catch (const std::exception& e) {
+    if (strict) throw;
+    message(std::string("no plot: ") + e.what());
+    state_.plot.shown = false;
+    plot_.reset();
   }
 }
 
@@ -126,9 +180,7 @@ render::ViewOptions ViewerCore::exportView() const {
 
 void ViewerCore::rebuildScene() {
   Scene next = applyOverrides(base_, state_.overrides);
-  // Centre the picture in the part of the frame the panel leaves free.
-  render::ViewOptions v = exportView();
-  v.pan.x() -= double(kPanelWidth) / double(options_.height);
+  const render::ViewOptions v = screenView();
   std::unique_ptr<render::SceneView> view;
   try {
     scene_ = std::move(next);
@@ -146,6 +198,9 @@ void ViewerCore::rebuildScene() {
     evaluate(scene_.model, data_, state_.time);
   }
   view_ = std::move(view);
+  // The series belong to the scene as shown (with its held coordinates): sampled again.
+  plot_model_.reset();
+  if (plot_) rebuildPlot();
 }
 
 void ViewerCore::message(const std::string& line) {
@@ -183,21 +238,27 @@ const render::Image& ViewerCore::frame(double dt) {
   applyInput();
   ImGui::NewFrame();
   const PanelChanges changes = drawPanel(scene_, data_, state_);
-  const bool camera = handleCameraMouse(state_);
+  // A press in the plot scrubs the time; the camera has the mouse elsewhere.
+  const ScrubResult scrub = plot_ ? scrubPlot(*plot_, scrub_, state_) : ScrubResult{};
+  const bool camera = !scrub.mouse && handleCameraMouse(state_);
   ImGui::Render();
   const bool played = advancePlayback(scene_, dt, state_);
   if (changes.overrides) {
     label_history_ = {};
     rebuildScene();
-  } else if (changes.view || camera) {
-    // A change made in the panel (reset view, layers, size) starts the labels afresh; a mouse
-    // orbit keeps them gliding from frame to frame.
-    if (changes.view) label_history_ = {};
-    render::ViewOptions v = exportView();
-    v.pan.x() -= double(kPanelWidth) / double(options_.height);
-    view_->setOptions(v);
   }
-  if (changes.time || played || changes.overrides) evaluate(scene_.model, data_, state_.time);
+  if (changes.plot) {
+    rebuildPlot();
+    scrub_ = {};
+  }
+  if (!changes.overrides && (changes.view || camera || changes.plot)) {
+    // A change made in the panel (reset view, layers, size, plot) starts the labels afresh; a
+    // mouse orbit keeps them gliding from frame to frame.
+    if (changes.view || changes.plot) label_history_ = {};
+    view_->setOptions(screenView());
+  }
+  if (changes.time || played || changes.overrides || scrub.time)
+    evaluate(scene_.model, data_, state_.time);
   runRequests();
   stepSequence();
 
@@ -205,9 +266,15 @@ const render::Image& ViewerCore::frame(double dt) {
   render::DrawList list = view_->build(data_);
   render::finishPicture(list, &label_history_);
   const ImDrawData* draw_data = ImGui::GetDrawData();
-  renderer_->render(list, image_, [&](const render::GlFunctions& gl, int w, int h) {
+  const render::GlOverlay panel = [&](const render::GlFunctions& gl, int w, int h) {
     gui_->gl.draw(gl, *draw_data, w, h);
-  });
+  };
+  if (plot_) {
+    // The render's plot panel: the same finished plot, the cursor at the viewer's time.
+    renderer_->render(plot_->compose(std::move(list), state_.time), image_, panel);
+  } else {
+    renderer_->render(list, image_, panel);
+  }
   ++frames_;
   return image_;
 }
@@ -244,6 +311,10 @@ std::vector<std::string> ViewerCore::figureCommand(const std::string& png) const
   }
   const std::vector<std::string> view_words = viewOptionWords(v);
   w.insert(w.end(), view_words.begin(), view_words.end());
+  if (plot_) {
+    w.insert(w.end(), {"--plot", state_.plot.quantities});
+    if (state_.plot.under) w.push_back("--plot-under");
+  }
   return w;
 }
 
@@ -297,7 +368,20 @@ void ViewerCore::runRequests() {
       return;
     }
     s->total = *total;
-    s->view = std::make_unique<render::SceneView>(s->scene, exportView());
+    render::ViewOptions v = exportView();
+    if (plot_) {
+      // The sequence has the plot panel too, laid out over the whole frame (as `render --plot`).
+      try {
+        s->plot.emplace(*plot_model_, plotRequest(false), v.width, v.height, v.scale, v.theme,
+                        v.transparent);
+      } catch (const std::exception& e) {
+        message(std::string("not rendered: ") + e.what());
+        return;
+      }
+      v.width = s->plot->mechanismRect().w;
+      v.height = s->plot->mechanismRect().h;
+    }
+    s->view = std::make_unique<render::SceneView>(s->scene, v);
     s->data.emplace(s->scene.model);
     std::filesystem::create_directories(s->dir);
     FramePipelineOptions po;
@@ -321,7 +405,11 @@ void ViewerCore::stepSequence() {
       render::DrawList list = s.view->build(*s.data);
       render::finishPicture(list, &s.history);
       render::Image frame;
-      renderer_->render(list, frame);
+      if (s.plot) {
+        renderer_->render(s.plot->compose(std::move(list), t), frame);
+      } else {
+        renderer_->render(list, frame);
+      }
       s.pipeline->push(s.next, std::move(frame));
     }
     state_.sequence_progress = double(s.next) / double(s.total);
@@ -359,6 +447,16 @@ std::string ViewerCore::stateDump() const {
     if (state_.overrides[i].enabled)
       os << "hold." << base_.model.coordinates[i].name << "="
          << exactNumber(state_.overrides[i].value) << "\n";
+  os << "plot=" << (plot_ ? state_.plot.quantities : "") << "\n"
+     << "plot.under=" << state_.plot.under << "\n";
+  if (plot_) {
+    const render::PanelRect& r = plot_->plotRect();
+    const PlotArea& a = plot_->area();
+    os << "plot.rect=" << r.x << "," << r.y << "," << r.w << "," << r.h << "\n"
+       << "plot.area=" << a.x0 << "," << a.y0 << "," << a.x1 << "," << a.y1 << "\n"
+       << "plot.x_range=" << exactNumber(a.xlo) << "," << exactNumber(a.xhi) << "\n"
+       << "plot.samplings=" << plot_samplings_ << "\n";
+  }
   for (const auto& [name, r] : state_.widgets)
     os << "widget." << name << "=" << r.x0 << "," << r.y0 << "," << r.x1 << "," << r.y1 << "\n";
   return os.str();
@@ -419,7 +517,8 @@ void writeText(const std::string& path, const std::string& text) {
 int runView(const std::vector<std::string>& words) {
   Args args(
       "kinviz view SCENE [--size WxH] [--time T] [--play] [--theme light|dark] [--projection P] "
-      "[--set NAME=VALUE] [--screenshot FILE.png] [--state FILE] [--exit-after-frames N]");
+      "[--set NAME=VALUE] [--plot Q1,Q2 [--plot-under]] [--screenshot FILE.png] [--state FILE] "
+      "[--exit-after-frames N]");
   args.option("size", "window size WxH in pixels (default 1100x680)")
       .option("time", "initial time (default: the scene's start)")
       .flag("play", "start playing")
@@ -431,12 +530,15 @@ int runView(const std::vector<std::string>& words) {
       .option("exit-after-frames", "quit after N frames (scripts and tests)");
   declareStyleOptions(args);
   declareViewOptions(args);
+  declarePlotPanelOptions(args);
   try {
     args.parse(words);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Opens an interactive window. Mouse: left-drag orbit, right/middle-drag pan, "
-                   "wheel zoom.\nKeys: space play/pause, Home reset view, q or Esc quit.\n";
+                   "wheel zoom;\nin the plot panel (--plot, or the Plot tab) a click or drag sets "
+                   "the time.\n"
+                   "Keys: space play/pause, Home reset view, q or Esc quit.\n";
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("view needs exactly one SCENE");
@@ -452,6 +554,9 @@ int runView(const std::vector<std::string>& words) {
     vo.out_dir = args.get("o").value_or("");
     if (args.has("o")) checkOutputFolder(vo.out_dir, "o");
     vo.sequence_duration = args.number("duration", 0.0, kMaxDuration, true).value_or(0);
+    const PlotPanelRequest plot = plotPanelRequest(args);
+    vo.plot = plot.y;
+    vo.plot_under = plot.placement == PlotPlacement::Under;
     const std::optional<int> exit_after = args.integer("exit-after-frames");
     if (exit_after && *exit_after < 1)
       throw UsageError("option --exit-after-frames: " + std::to_string(*exit_after) +

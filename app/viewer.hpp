@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "app/panel.hpp"
+#include "app/plot_panel.hpp"
+#include "app/plot_scrub.hpp"
 #include "kinematics/scene.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/image.hpp"
@@ -30,6 +32,8 @@ struct ViewerOptions {
   std::optional<double> start_time;  ///< initial time (default: the scene's start)
   bool playing = false;              ///< start playing
   double sequence_duration = 0;      ///< seconds of "Render sequence"; 0: the scene's span
+  std::vector<std::string> plot;     ///< --plot: quantities of a plot panel beside the picture
+  bool plot_under = false;           ///< --plot-under: the plot panel under the picture
 };
 
 /// One input event in window pixels; ImGui sees them in order, at most one press or release of
@@ -77,6 +81,10 @@ class ViewerCore {
   long frameCount() const { return frames_; }
   /// View options of exports: the panel's, at the frame size, without the panel offset.
   render::ViewOptions exportView() const;
+  /// The plot panel on screen (laid out left of the control panel), or null when hidden.
+  const PlotPanel* plot() const { return plot_ ? &*plot_ : nullptr; }
+  /// Times the plot's series were sampled (once per scene load and choice of quantities).
+  long plotSamplings() const { return plot_samplings_; }
 
   /// `kinviz figure ...` words (without "kinviz") reproducing the current picture into `png`.
   std::vector<std::string> figureCommand(const std::string& png) const;
@@ -94,6 +102,12 @@ class ViewerCore {
  private:
   struct Sequence;
   void rebuildScene();
+  /// Lays the plot panel out for the frame (resampling when the scene or the quantities
+  /// changed); hides it with a message when it cannot be shown, or throws when `strict`.
+  void rebuildPlot(bool strict = false);
+  PlotPanelRequest plotRequest(bool on_screen) const;
+  /// View options of the mechanism's picture on screen: its part of the frame.
+  render::ViewOptions screenView() const;
   void applyInput();
   void runRequests();
   void stepSequence();
@@ -114,6 +128,11 @@ class ViewerCore {
   render::Image image_;
   long frames_ = 0;
   std::unique_ptr<Sequence> sequence_;
+  std::optional<PlotModel> plot_model_;  ///< the series of scene_, sampled once
+  std::string plot_model_of_;            ///< the quantities plot_model_ holds
+  std::optional<PlotPanel> plot_;        ///< laid out for the frame size
+  PlotScrub scrub_;
+  long plot_samplings_ = 0;
 };
 
 /// `kinviz view SCENE [options]`; returns the exit status (0 ok, 1 failure, 2 bad input).

@@ -1,5 +1,7 @@
 // Viewer frame cost: one ViewerCore frame (ImGui panel, scene draw list, offscreen render with
-// the panel drawn into it) and one HUD frame, at 800x500 with OSMesa.
+// the panel drawn into it) and one HUD frame, at 800x500 with OSMesa; and the viewer's frame at
+// its default 1100x680 without and with the plot panel (beside, under), whose frames/s are the
+// items_per_second column.
 
 #include <benchmark/benchmark.h>
 
@@ -20,6 +22,21 @@ void BM_ViewerFrame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(core.frame(1.0 / 60).rgba.data());
 }
 BENCHMARK(BM_ViewerFrame)->Unit(benchmark::kMillisecond);
+
+// range(0): 0 no plot, 1 plot beside, 2 plot under (two series, playing).
+void BM_ViewerFramePlot(benchmark::State& state) {
+  kinviz::ViewerOptions o;
+  o.scene = "two_link";
+  if (state.range(0) > 0) o.plot = {"coordinates.theta1.q", "coordinates.theta2.q"};
+  o.plot_under = state.range(0) == 2;
+  kinviz::ViewerCore core(o);
+  core.state().playing = true;
+  core.frame(1.0 / 60);
+  for (auto _ : state) benchmark::DoNotOptimize(core.frame(1.0 / 60).rgba.data());
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(state.range(0) == 0 ? "no plot" : state.range(0) == 1 ? "beside" : "under");
+}
+BENCHMARK(BM_ViewerFramePlot)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // Holding a coordinate rebuilds the scene view (it resamples traces and centrodes): the cost
 // of each slider step, besides the frame itself.

@@ -329,20 +329,25 @@ struct GlRenderer::Impl {
     checkList(list);
     beginFrame(list.width, list.height);
     drawList(list, 0, 0, true);
-    if (overlay && *overlay) {
-      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-      gl.Viewport(0, 0, width, height);
-      gl.Disable(GL_DEPTH_TEST);
-      gl.Disable(GL_CULL_FACE);
-      gl.Enable(GL_BLEND);
-      gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      (*overlay)(gl, width, height);
-      checkGl("overlay");
-    }
+    runOverlay(overlay);
     endFrame(out, list.transparent || list.background.a < 1.0f, t0);
   }
 
-  void render(const Composition& c, Image& out) {
+  // Runs the caller's GL drawing over the whole finished frame.
+  void runOverlay(const GlOverlay* overlay) {
+    if (!overlay || !*overlay) return;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    gl.Viewport(0, 0, frame_width, frame_height);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_CULL_FACE);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    (*overlay)(gl, frame_width, frame_height);
+    checkGl("overlay");
+  }
+
+  void render(const Composition& c, Image& out, const GlOverlay* overlay = nullptr) {
     const auto t0 = std::chrono::steady_clock::now();
     if (c.width < 1 || c.height < 1 || c.width > max_size || c.height > max_size)
       throw std::invalid_argument("renderer: composition size " + std::to_string(c.width) + " x " +
@@ -374,6 +379,7 @@ struct GlRenderer::Impl {
     gl.Clear(GL_COLOR_BUFFER_BIT);
     for (const CompositionPanel& p : c.panels) drawList(p.list, p.rect.x, p.rect.y, true);
     drawList(c.overlay, 0, 0, false);
+    runOverlay(overlay);
     endFrame(out, translucent, t0);
   }
 
@@ -582,6 +588,9 @@ void GlRenderer::render(const DrawList& list, Image& out, const GlOverlay& overl
 }
 void GlRenderer::render(const Composition& composition, Image& out) {
   impl_->render(composition, out);
+}
+void GlRenderer::render(const Composition& composition, Image& out, const GlOverlay& overlay) {
+  impl_->render(composition, out, &overlay);
 }
 RenderTimings GlRenderer::lastTimings() const {
   return impl_->timings;

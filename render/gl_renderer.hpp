@@ -62,6 +62,8 @@ class GlRenderer {
   /// over all. Throws as render() does, and std::invalid_argument for an unfinished list, a
   /// panel list not of its rectangle's size or a rectangle outside the image.
   void render(const Composition& composition, Image& out);
+  /// Like render(composition, out), then runs `overlay` over the whole frame before read-back.
+  void render(const Composition& composition, Image& out, const GlOverlay& overlay);
   /// Timings of the last render().
   RenderTimings lastTimings() const;
   /// The MSAA sample count in use (after clamping).

@@ -80,6 +80,38 @@ TEST(PlotPanel, BesideAndUnderSplitTheOutput) {
   EXPECT_EQ(under.plot, (render::PanelRect{0, 446, 1280, 274}));
 }
 
+TEST(PlotPanel, ReservedColumnsAtTheRightAreLeftToNeither) {
+  const PlotPanelLayout beside = plotPanelLayout(1100, 680, PlotPlacement::Beside, 330);
+  EXPECT_EQ(beside.mechanism, (render::PanelRect{0, 0, 431, 680}));
+  EXPECT_EQ(beside.plot, (render::PanelRect{431, 0, 339, 680}));
+  const PlotPanelLayout under = plotPanelLayout(1100, 680, PlotPlacement::Under, 330);
+  EXPECT_EQ(under.plot, (render::PanelRect{0, 422, 770, 258}));
+}
+
+TEST(PlotPanel, TimeAtIsTheInverseOfTheCursorsPlacement) {
+  const Scene scene = loadScene("two_link");
+  const PlotPanel panel(scene, request({"coordinates.theta1.q"}), 1280, 720, 1.0f,
+                        render::Theme::Light, false);
+  const PlotArea& a = panel.area();
+  // px() is in float pixels: the round trip is exact to a thousandth of a pixel.
+  const double pixel = (a.xhi - a.xlo) / double(a.x1 - a.x0);
+  for (const double t : {panel.model().times[3], panel.model().times[31], 1.2345})
+    EXPECT_NEAR(panel.timeAt(a.px(t)), t, 1e-3 * pixel);
+  EXPECT_EQ(panel.timeAt(a.x0 - 40.0f), panel.model().times.front());
+  EXPECT_EQ(panel.timeAt(a.x1 + 40.0f), panel.model().times.back());
+}
+
+TEST(PlotPanel, ALayoutFromSampledSeriesEqualsOneThatSamples) {
+  const Scene scene = loadScene("two_link");
+  const PlotPanelRequest r = request({"coordinates.theta1.q"});
+  const PlotPanel sampled(scene, r, 1280, 720, 1.0f, render::Theme::Light, false);
+  const PlotPanel laid_out(PlotPanel::sample(scene, r), r, 1280, 720, 1.0f, render::Theme::Light,
+                           false);
+  EXPECT_EQ(laid_out.model().y[0].values, sampled.model().y[0].values);
+  EXPECT_EQ(laid_out.area().x0, sampled.area().x0);
+  EXPECT_EQ(laid_out.area().y1, sampled.area().y1);
+}
+
 TEST(PlotPanel, TheCursorIsAtTheTimeWithADotOnEverySeries) {
   const Scene scene = loadScene("two_link");
   const PlotPanel panel(scene, request({"coordinates.theta1.q", "coordinates.theta2.q"}), 1280, 720,

@@ -54,6 +54,36 @@ export DISPLAY=$display
 unset SDL_VIDEODRIVER
 
 value() { sed -n "s/^$1=//p" "$2"; }
+# A PNG decoder for the screenshot checks (python3 without extra modules).
+cat >"$tmp/png_rows.py" <<'PY'
+import struct, zlib
+
+
+def rows(path):
+    """The rows of an 8-bit RGB or RGBA PNG as bytearrays, and its bytes per pixel."""
+    data = open(path, "rb").read()
+    w, h = struct.unpack(">II", data[16:24])
+    pos, idat = 8, b""
+    while pos < len(data):
+        n = struct.unpack(">I", data[pos:pos + 4])[0]
+        if data[pos + 4:pos + 8] == b"IDAT":
+            idat += data[pos + 8:pos + 8 + n]
+        pos += 12 + n
+    bpp = {6: 4, 2: 3}[data[25]]  # colour type: RGBA or RGB, 8 bits
+    raw, stride = zlib.decompress(idat), w * bpp
+    out, prev = [], bytearray(stride)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            p = a + b - c
+            pr = a if abs(p - a) <= abs(p - b) and abs(p - a) <= abs(p - c) else b if abs(p - b) <= abs(p - c) else c
+            line[i] = (line[i] + [0, a, b, (a + b) // 2, pr][f]) & 255
+        out.append(line)
+        prev = line
+    return w, h, bpp, out
+PY
 
 # 1. Starts, renders a few frames, quits by itself, writes its screenshot and state.
 if timeout 60 "$kinviz" view two_link --size 800x500 --exit-after-frames 5 \
@@ -62,30 +92,12 @@ if timeout 60 "$kinviz" view two_link --size 800x500 --exit-after-frames 5 \
   [ "$(value frames "$tmp/first.state")" = 5 ] || fail "expected 5 frames: $(cat "$tmp/first.state")"
   [ "$(value layer.velocity "$tmp/first.state")" = 1 ] || fail "velocity layer should start on"
   python3 - "$tmp/first.png" <<'PY' || fail "screenshot does not show the panel"
-import struct, sys, zlib
-data = open(sys.argv[1], "rb").read()
-w, h = struct.unpack(">II", data[16:24])
+import sys
+sys.path.insert(0, sys.argv[1].rsplit("/", 1)[0])
+from png_rows import rows
+w, h, bpp, rows = rows(sys.argv[1])
 assert (w, h) == (800, 500), (w, h)
-# Decode the PNG (8-bit RGB or RGBA) and count the light-grey panel background on the right.
-pos, idat = 8, b""
-while pos < len(data):
-    n = struct.unpack(">I", data[pos:pos + 4])[0]
-    if data[pos + 4:pos + 8] == b"IDAT":
-        idat += data[pos + 8:pos + 8 + n]
-    pos += 12 + n
-bpp = {6: 4, 2: 3}[data[25]]  # colour type: RGBA or RGB, 8 bits
-raw, stride = zlib.decompress(idat), 800 * bpp
-rows, prev = [], bytearray(stride)
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - bpp] if i >= bpp else 0
-        b, c = prev[i], prev[i - bpp] if i >= bpp else 0
-        p = a + b - c
-        pr = a if abs(p - a) <= abs(p - b) and abs(p - a) <= abs(p - c) else b if abs(p - b) <= abs(p - c) else c
-        line[i] = (line[i] + [0, a, b, (a + b) // 2, pr][f]) & 255
-    rows.append(line)
-    prev = line
+# The light-grey panel background on the right.
 panel = sum(1 for y in range(0, h, 4) for x in range(800 - 320, 800, 4)
             if all(abs(rows[y][bpp * x + k] - 240) <= 3 for k in range(3)))
 total = len(range(0, h, 4)) * len(range(800 - 320, 800, 4))
@@ -129,6 +141,62 @@ if [ -s "$tmp/second.state" ]; then
   cmp -s "$tmp/first.png" "$tmp/second.png" && fail "the second screenshot equals the first"
 else
   fail "no state written by the second run"
+fi
+
+# 3. The plot panel (--plot): a click in the plot sets the time its x stands for (to the
+# pixel's resolution) and pauses playback; the screenshot shows the plot.
+plot_args=(view two_link --size 1100x680 --plot coordinates.theta1.q,coordinates.theta2.q)
+if timeout 60 "$kinviz" "${plot_args[@]}" --exit-after-frames 3 --state "$tmp/plot1.state" \
+  >"$tmp/out3" 2>"$tmp/err3"; then
+  IFS=, read -r ax0 ay0 ax1 ay1 <<<"$(value plot.area "$tmp/plot1.state")"
+  IFS=, read -r xlo xhi <<<"$(value plot.x_range "$tmp/plot1.state")"
+  px=$(python3 -c "print(round($ax0 + 0.3 * ($ax1 - $ax0)))")
+  py=$(python3 -c "print(round(($ay0 + $ay1) / 2))")
+  timeout 60 "$kinviz" "${plot_args[@]}" --play --screenshot "$tmp/plot2.png" \
+    --state "$tmp/plot2.state" >"$tmp/out4" 2>"$tmp/err4" &
+  viewer_pid=$!
+  wid=$(timeout 20 xdotool search --sync --onlyvisible --name "kinviz view" | head -1)
+  if [ -z "$wid" ]; then
+    fail "no viewer window appeared with --plot: $(cat "$tmp/err4")"
+  else
+    sleep 0.5
+    xdotool mousemove --window "$wid" "$px" "$py"
+    sleep 0.3
+    xdotool click 1
+    sleep 0.5
+    xdotool key q
+  fi
+  wait "$viewer_pid"
+  status=$?
+  viewer_pid=""
+  [ "$status" = 0 ] || fail "view --plot exited $status: $(cat "$tmp/err4")"
+  if [ -s "$tmp/plot2.state" ]; then
+    [ "$(value playing "$tmp/plot2.state")" = 0 ] || fail "the click in the plot did not pause"
+    t=$(value time "$tmp/plot2.state")
+    python3 -c "
+want = $xlo + ($px - $ax0) / ($ax1 - $ax0) * ($xhi - $xlo)
+pixel = ($xhi - $xlo) / ($ax1 - $ax0)
+assert abs($t - want) <= pixel, ($t, want, pixel)" ||
+      fail "the click at x=$px set the time $t, not the time under the pointer"
+    python3 - "$tmp/plot2.png" "$ax0" "$ay0" "$ax1" "$ay1" <<'PY' || fail "the screenshot shows no plot"
+import sys
+sys.path.insert(0, sys.argv[1].rsplit("/", 1)[0])
+from png_rows import rows
+w, h, bpp, rows = rows(sys.argv[1])
+x0, y0, x1, y1 = (int(float(v)) for v in sys.argv[2:])
+# The series' coloured lines inside the plot area, and the grey frame at its left edge.
+coloured = sum(1 for y in range(y0, y1) for x in range(x0, x1)
+               if max(rows[y][bpp * x:bpp * x + 3]) - min(rows[y][bpp * x:bpp * x + 3]) > 80)
+assert coloured > 300, coloured
+axis = sum(1 for y in range(y0, y1) if any(max(rows[y][bpp * x:bpp * x + 3]) < 225
+                                           for x in range(x0 - 1, x0 + 3)))
+assert axis > 0.8 * (y1 - y0), (axis, y1 - y0)
+PY
+  else
+    fail "no state written by the --plot run"
+  fi
+else
+  fail "view --plot exited $?: $(cat "$tmp/err3")"
 fi
 
 [ "$failures" = 0 ] && echo "viewer under Xvfb: ok"
