@@ -26,6 +26,12 @@ constexpr float kTickGapPx = 8.0f;
 constexpr float kLegendLinePx = 30.0f;
 constexpr float kLegendGapPx = 22.0f;
 constexpr float kSeriesWidthPx = 2.5f;
+// A plot shorter than kFullHeightPx (a plot panel under the picture) is "short": its texts,
+// margins and legend are set smaller, in proportion to its height down to kMinTextFactor, the
+// margins above and below are halved, and its title moves from a band of its own to the
+// legend's first row, so that the data area keeps most of the height.
+constexpr float kFullHeightPx = 400.0f;
+constexpr float kMinTextFactor = 0.85f;
 
 const render::FontSet& fonts() {
   static const render::FontSet set;
@@ -133,13 +139,20 @@ Color seriesColor(render::Theme theme, int k) {
 
 render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, PlotArea* area_out) {
   const render::Palette& pal = render::palette(style.theme);
-  const float s = style.scale;
+  const bool short_plot = float(style.height) < kFullHeightPx * style.scale;
+  // f: texts' sizes in pixels at scale 1 (the renderer multiplies them by the list's scale);
+  // s: everything laid out here, in output pixels.
+  const float f =
+      std::clamp(float(style.height) / (kFullHeightPx * style.scale), kMinTextFactor, 1.0f);
+  const float s = style.scale * f;
+  const float tick_px = kTickPx * f, label_px = kLabelPx * f;
+  const float vpad = short_plot ? 0.5f * kPadPx : kPadPx;  // above the title, below the x label
   Builder b;
   b.H = float(style.height);
   render::DrawList& list = b.list;
   list.width = style.width;
   list.height = style.height;
-  list.scale = s;
+  list.scale = style.scale;
   list.background = pal.background;
   list.transparent = style.transparent;
   list.camera.projection = render::Projection::Orthographic;
@@ -176,7 +189,6 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
   const float last_xtick_w = textWidth(plain(typeset(xt0.labels.back())), kTickPx * s);
   PlotArea a;
   a.x1 = float(style.width) - std::max(kPadPx * 1.5f * s, 0.5f * last_xtick_w + kPadPx * s);
-  const float title_base = (kPadPx + 0.8f * kTitlePx) * s;
   const float row_h = 1.5f * kLabelPx * s;
   // Legend entries, right-aligned in rows under the title; the y label at the left of row 1.
   struct Entry {
@@ -194,7 +206,26 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
     }
   }
   const float ylabel_w = ylabel.empty() ? 0.0f : textWidth(ylabel, kLabelPx * s);
-  const float row1_left = kPadPx * s + ylabel_w + kLegendGapPx * s;
+  std::vector<TextSpan> title = plain(model.title);
+  title.front().bold = true;
+  // A short plot's title is label-sized at the left end of the legend's first row (before the y
+  // label) when it fits there with the y label and the first entry; otherwise, and in a plot
+  // that is not short, the title is centred in a band of its own. A title wider than the image
+  // is set smaller to fit.
+  const float title_room = float(style.width) - 2 * kPadPx * s;
+  const float row_title_w = std::min(textWidth(title, kLabelPx * s), title_room);
+  const bool title_in_row =
+      short_plot && kPadPx * s + row_title_w + kLegendGapPx * s + ylabel_w + kLegendGapPx * s +
+                            (entries.empty() ? 0.0f : entries.front().width) <=
+                        a.x1;
+  const float title_size = title_in_row ? kLabelPx : kTitlePx;
+  const float title_w0 = textWidth(title, title_size * s);
+  const float title_fit = title_w0 > title_room ? title_room / title_w0 : 1.0f;
+  const float title_px = title_size * f * title_fit;
+  const float title_w = title_w0 * title_fit;
+  const float title_base = (vpad + 0.8f * title_size) * s;
+  const float ylabel_x = kPadPx * s + (title_in_row ? title_w + kLegendGapPx * s : 0.0f);
+  const float row1_left = ylabel_x + ylabel_w + kLegendGapPx * s;
   std::vector<int> entry_row(entries.size(), 0);
   std::vector<float> entry_x(entries.size(), 0);
   int rows = 1;
@@ -226,10 +257,10 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
       }
     }
   }
-  const float row1_base = title_base + 0.5f * kTitlePx * s + row_h;
+  const float row1_base = title_in_row ? title_base : title_base + 0.5f * kTitlePx * s + row_h;
   a.y0 = row1_base + float(rows - 1) * row_h + 0.9f * kLabelPx * s;
   a.y1 = float(style.height) -
-         (kPadPx + kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 1.0f * kLabelPx) * s;
+         (vpad + kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 1.0f * kLabelPx) * s;
   // Ticks as dense as the axis lengths allow (at most 8): y labels 2.2 text heights apart,
   // x labels at least 2.5 text heights apart beyond their width.
   const int y_max = std::clamp(int((a.y1 - a.y0) / (2.2f * kTickPx * s)) + 1, 3, 8);
@@ -289,29 +320,27 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
   // Tick labels.
   for (std::size_t k = 0; k < xt.values.size(); ++k)
     b.text(plain(typeset(xt.labels[k])), a.px(xt.values[k]),
-           a.y1 + (kTickGapPx + 0.8f * kTickPx) * s, kTickPx, Align::Center, pal.text);
+           a.y1 + (kTickGapPx + 0.8f * kTickPx) * s, tick_px, Align::Center, pal.text);
   for (std::size_t k = 0; k < yt.values.size(); ++k)
     b.text(plain(typeset(yt.labels[k])), a.x0 - kTickGapPx * s,
-           a.py(yt.values[k]) + 0.36f * kTickPx * s, kTickPx, Align::Right, pal.text);
+           a.py(yt.values[k]) + 0.36f * kTickPx * s, tick_px, Align::Right, pal.text);
   // Axis labels, title, legend.
   b.text(xlabel, 0.5f * (a.x0 + a.x1),
-         a.y1 + (kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 0.8f * kLabelPx) * s, kLabelPx,
+         a.y1 + (kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 0.8f * kLabelPx) * s, label_px,
          Align::Center, pal.text);
-  if (!ylabel.empty()) b.text(ylabel, kPadPx * s, row1_base, kLabelPx, Align::Left, pal.text);
-  std::vector<TextSpan> title = plain(model.title);
-  title.front().bold = true;
-  // A title wider than the image is set smaller to fit.
-  const float title_w = textWidth(title, kTitlePx * s);
-  const float title_room = float(style.width) - 2 * kPadPx * s;
-  const float title_px = title_w > title_room ? kTitlePx * title_room / title_w : kTitlePx;
-  b.text(title, 0.5f * float(style.width), title_base, title_px, Align::Center, pal.text);
+  if (!ylabel.empty()) b.text(ylabel, ylabel_x, row1_base, label_px, Align::Left, pal.text);
+  if (title_in_row) {
+    b.text(title, kPadPx * s, title_base, title_px, Align::Left, pal.text);
+  } else {
+    b.text(title, 0.5f * float(style.width), title_base, title_px, Align::Center, pal.text);
+  }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const float base = row1_base + float(entry_row[i]) * row_h;
     const float mid = base - 0.35f * kLabelPx * s;
     const float x = entry_x[i];
     b.line({{x, mid}, {x + kLegendLinePx * s, mid}}, seriesColor(style.theme, entries[i].series),
            kSeriesWidthPx);
-    b.text(entries[i].spans, x + (kLegendLinePx + 8) * s, base, kLabelPx, Align::Left, pal.text);
+    b.text(entries[i].spans, x + (kLegendLinePx + 8) * s, base, label_px, Align::Left, pal.text);
   }
   if (area_out) *area_out = a;
   return std::move(b.list);

@@ -1,7 +1,7 @@
 // Viewer frame cost: one ViewerCore frame (ImGui panel, scene draw list, offscreen render with
 // the panel drawn into it) and one HUD frame, at 800x500 with OSMesa; and the viewer's frame at
-// its default 1100x680 without and with the plot panel (beside, under), whose frames/s are the
-// items_per_second column.
+// its default 1100x680 without and with the plot panel (beside, under), whose wall-clock frames/s
+// are the items_per_second column (real time: OSMesa draws on worker threads).
 
 #include <benchmark/benchmark.h>
 
@@ -36,7 +36,7 @@ void BM_ViewerFramePlot(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(state.range(0) == 0 ? "no plot" : state.range(0) == 1 ? "beside" : "under");
 }
-BENCHMARK(BM_ViewerFramePlot)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ViewerFramePlot)->Arg(0)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // Holding a coordinate rebuilds the scene view (it resamples traces and centrodes): the cost
 // of each slider step, besides the frame itself.

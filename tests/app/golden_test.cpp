@@ -55,6 +55,7 @@ struct GoldenCase {
   std::vector<std::string> plot_y;  ///< a plot (`kinviz plot --y`) instead of a picture
   std::string plot_x = "time";
   std::vector<std::string> plot_panel;  ///< `--plot` quantities: a plot panel beside the picture
+  bool plot_under = false;              ///< `--plot-under`: the plot panel under the picture
   bool panels = false;  ///< the figure of the scene's `panels:` (its own size at `scale`)
   float crop = -1;      ///< a figure cropped to its content with this margin (`figure --crop N`)
 };
@@ -156,6 +157,13 @@ std::vector<GoldenCase> goldenCases() {
   plot_figure.figure = true;
   plot_figure.plot_panel = {"points.B.position.x", "points.B.velocity.x"};
   cases.push_back(plot_figure);
+  // The short plot panel under the mechanism (--plot-under): smaller texts, the title on the
+  // legend's row, so the data area keeps most of the panel's height.
+  GoldenCase plot_under = plot_frame;
+  plot_under.name = "two_link_frame_0067_plot_under";
+  plot_under.height = 640;
+  plot_under.plot_under = true;
+  cases.push_back(plot_under);
   // Annotations: each kind in a small figure, the scenes of the pictures of
   // docs/scene-format.md (docs/annotations/NAME.yaml).
   std::vector<fs::path> annotation_scenes;
@@ -235,6 +243,7 @@ render::Image renderCase(const GoldenCase& c) {
   if (!c.plot_panel.empty()) {
     PlotPanelRequest request;
     request.y = c.plot_panel;
+    if (c.plot_under) request.placement = PlotPlacement::Under;
     plot.emplace(scene, request, options.width, options.height, options.scale, options.theme,
                  false);
     options.width = plot->mechanismRect().w;

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "app/scene_source.hpp"
 #include "render/font.hpp"
@@ -69,11 +71,17 @@ TEST(PlotPicture, TextsDoNotOverlapAndStayOffTheData) {
            {"points.Q.velocity.x", "points.Q.velocity.y", "coordinates.theta1.qd",
             "coordinates.theta2.qd", "points.P.acceleration.x"},
            {"coordinates.theta1.q"}}) {
-    for (float scale : {1.0f, 2.0f}) {
+    // A full plot, and short ones (plot panels under a picture) whose titles share the
+    // legend's row or not.
+    for (const auto& [scale, w, h] : std::vector<std::tuple<float, int, int>>{{1.0f, 1200, 750},
+                                                                              {2.0f, 1200, 750},
+                                                                              {1.0f, 1280, 274},
+                                                                              {1.0f, 770, 258},
+                                                                              {2.0f, 400, 250}}) {
       PlotStyle style;
       style.scale = scale;
-      style.width = int(1200 * scale);
-      style.height = int(750 * scale);
+      style.width = int(float(w) * scale);
+      style.height = int(float(h) * scale);
       PlotArea area;
       const render::DrawList list = plotDrawList(model(ys), style, &area);
       const std::vector<Box> b = textBoxes(list);
@@ -94,6 +102,37 @@ TEST(PlotPicture, TextsDoNotOverlapAndStayOffTheData) {
       }
     }
   }
+}
+
+// A short plot (a plot panel under the picture) sets its texts smaller and its title on the
+// legend's row: the data area keeps most of the height, the texts stay readable.
+TEST(PlotPicture, AShortPlotKeepsMostOfItsHeightForTheData) {
+  const PlotModel m = model({"coordinates.theta1.q", "points.Q.velocity.x"});
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1280, 274}, {770, 258}}) {
+    PlotStyle style;
+    style.width = w;
+    style.height = h;
+    PlotArea area;
+    const render::DrawList list = plotDrawList(m, style, &area);
+    EXPECT_GT(area.y1 - area.y0, 0.6f * float(h)) << w << "x" << h;
+    for (const render::Text& t : list.texts) EXPECT_GE(t.size_px, 0.85f * 16.0f);
+    // The title is on the legend's row, the same baseline as the legend's entries.
+    const render::Text& title =
+        *std::find_if(list.texts.begin(), list.texts.end(),
+                      [&](const render::Text& t) { return render::plainText(t.spans) == m.title; });
+    const render::Text& entry =
+        *std::find_if(list.texts.begin(), list.texts.end(), [&](const render::Text& t) {
+          return render::plainText(t.spans).find("[m/s]") != std::string::npos;
+        });
+    EXPECT_EQ(title.anchor.y(), entry.anchor.y());
+  }
+  // A tall plot keeps the full sizes: the title band, 24 px titles.
+  PlotArea area;
+  const render::DrawList tall = plotDrawList(m, PlotStyle{}, &area);
+  EXPECT_EQ(tall.texts.back().size_px, 18.0f);
+  bool title24 = false;
+  for (const render::Text& t : tall.texts) title24 |= t.size_px == 24.0f;
+  EXPECT_TRUE(title24);
 }
 
 TEST(PlotPicture, LabelsCarryUnitsAndNotation) {
