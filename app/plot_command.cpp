@@ -18,19 +18,6 @@ namespace kinviz {
 
 namespace {
 
-std::vector<std::string> splitList(const std::vector<std::string>& values) {
-  std::vector<std::string> out;
-  for (const std::string& v : values) {
-    std::stringstream ss(v);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      if (item.empty()) throw UsageError("option --y: '" + v + "' has an empty quantity name");
-      out.push_back(item);
-    }
-  }
-  return out;
-}
-
 std::string jsonish(double v) {
   std::ostringstream s;
   s << v;
@@ -77,7 +64,7 @@ int runPlot(const std::vector<std::string>& words) {
       throw UsageError(std::string("option -o: ") + e.what());
     }
     PlotRequest request;
-    request.y = splitList(args.all("y"));
+    request.y = quantityList(args.all("y"), "y");
     if (request.y.empty())
       throw UsageError("option --y: missing, expected the quantities to plot (docs/plot.md)");
     if (const auto x = args.get("x")) request.x = *x;

@@ -88,6 +88,25 @@ std::string quantityMarkup(const std::string& path, const std::string& expressed
   return plain;
 }
 
+std::vector<std::string> quantityList(const std::vector<std::string>& values,
+                                      const std::string& option) {
+  std::vector<std::string> names;
+  for (const std::string& v : values) {
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = v.find(',', start);
+      const std::string item = v.substr(start, comma == std::string::npos ? comma : comma - start);
+      if (item.empty())
+        throw UsageError("option --" + option + ": '" + v +
+                         "' has an empty quantity name, expected names separated by commas");
+      names.push_back(item);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return names;
+}
+
 PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request) {
   QuantitySet quantities(scene, request.in_frame, request.in_given);
   const std::string& in = scene.model.frames[std::size_t(request.in_frame)].name;

@@ -40,6 +40,12 @@ struct PlotModel {
   bool x_is_time = true;
 };
 
+/// The quantity names of an option's values, each a comma-separated list ("Q1,Q2"), in order
+/// (--y of `plot`, --plot of `render`, `figure` and `view`). Throws UsageError naming
+/// --`option` for an empty name.
+std::vector<std::string> quantityList(const std::vector<std::string>& values,
+                                      const std::string& option);
+
 /// Evaluates the request. Throws UsageError ("option --y: 'points.Q.velocty.x' is not a
 /// quantity of the scene (did you mean 'points.Q.velocity.x'?)") for a bad name.
 PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request);

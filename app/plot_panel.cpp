@@ -37,28 +37,9 @@ void declarePlotPanelOptions(Args& args) {
       .flag("plot-under", "put the --plot panel under the picture instead of beside it");
 }
 
-std::vector<std::string> plotQuantityNames(const std::string& v) {
-  std::vector<std::string> names;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = v.find(',', start);
-    const std::string item = v.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (item.empty())
-      throw UsageError("option --plot: '" + v +
-                       "' has an empty quantity name, expected names separated by commas");
-    names.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return names;
-}
-
 PlotPanelRequest plotPanelRequest(const Args& args) {
   PlotPanelRequest r;
-  for (const std::string& v : args.all("plot")) {
-    const std::vector<std::string> names = plotQuantityNames(v);
-    r.y.insert(r.y.end(), names.begin(), names.end());
-  }
+  r.y = quantityList(args.all("plot"), "plot");
   if (args.has("plot-under")) {
     if (r.y.empty()) throw UsageError("option --plot-under: needs --plot QUANTITIES");
     r.placement = PlotPlacement::Under;
@@ -130,6 +111,16 @@ PlotPanel::PlotPanel(PlotModel model, const PlotPanelRequest& request, int width
   area_.x1 += float(r.x);
   area_.y0 += float(r.y);
   area_.y1 += float(r.y);
+}
+
+std::optional<PlotPanel> plotPanelFor(const Scene& scene, const PlotPanelRequest& request,
+                                      render::ViewOptions& view) {
+  if (request.y.empty()) return std::nullopt;
+  std::optional<PlotPanel> plot(std::in_place, scene, request, view.width, view.height, view.scale,
+                                view.theme, view.transparent);
+  view.width = plot->mechanismRect().w;
+  view.height = plot->mechanismRect().h;
+  return plot;
 }
 
 double PlotPanel::timeAt(float x) const {

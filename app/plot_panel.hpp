@@ -6,6 +6,7 @@
 // `eval`) and its draw list finished once; each frame only places the mechanism's list and
 // draws the cursor in the composition's overlay. No GL.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,10 +42,6 @@ struct PlotPanelRequest {
   /// viewer's control panel covers them); 0 for files.
   int reserved_right = 0;
 };
-
-/// The names of a comma-separated list "Q1,Q2". Throws UsageError naming --plot for an empty
-/// name.
-std::vector<std::string> plotQuantityNames(const std::string& list);
 
 /// Declares --plot and --plot-under (render, figure and view).
 void declarePlotPanelOptions(Args& args);
@@ -97,5 +94,11 @@ class PlotPanel {
   render::Theme theme_;
   bool transparent_;
 };
+
+/// The plot panel of `request` for an output of view's size (nullopt when request.y is empty),
+/// with `view` shrunk to the mechanism's rectangle: the set-up `render --plot` and
+/// `figure --plot` share. Throws as the PlotPanel constructor does.
+std::optional<PlotPanel> plotPanelFor(const Scene& scene, const PlotPanelRequest& request,
+                                      render::ViewOptions& view);
 
 }  // namespace kinviz

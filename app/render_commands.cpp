@@ -144,14 +144,8 @@ int renderJob(const RenderJob& job) {
                        std::to_string(total) + " frames");
   }
   // With --plot the picture is the mechanism's panel of a composition (plot_panel.hpp).
-  std::optional<PlotPanel> plot;
   render::ViewOptions view_options = job.setup.view;
-  if (!job.plot.y.empty()) {
-    plot.emplace(scene, job.plot, view_options.width, view_options.height, view_options.scale,
-                 view_options.theme, view_options.transparent);
-    view_options.width = plot->mechanismRect().w;
-    view_options.height = plot->mechanismRect().h;
-  }
+  const std::optional<PlotPanel> plot = plotPanelFor(scene, job.plot, view_options);
   render::SceneView view(scene, view_options);
   render::GlRenderer renderer(job.setup.renderer);
   std::filesystem::create_directories(job.out_dir);
@@ -399,16 +393,12 @@ int runFigure(const std::vector<std::string>& words) {
                               std::to_string(scene.panels.panels.size()) + " panels)");
       return 0;
     }
-    std::optional<PlotPanel> plot;
+    if (!plot_request.y.empty() && setup.hud)
+      throw UsageError("option --hud: not with --plot, expected one of them");
+    if (!plot_request.y.empty() && crop)
+      throw UsageError("option --crop: not with --plot, expected one of them");
     render::ViewOptions view_options = setup.view;
-    if (!plot_request.y.empty()) {
-      if (setup.hud) throw UsageError("option --hud: not with --plot, expected one of them");
-      if (crop) throw UsageError("option --crop: not with --plot, expected one of them");
-      plot.emplace(scene, plot_request, view_options.width, view_options.height, view_options.scale,
-                   view_options.theme, view_options.transparent);
-      view_options.width = plot->mechanismRect().w;
-      view_options.height = plot->mechanismRect().h;
-    }
+    const std::optional<PlotPanel> plot = plotPanelFor(scene, plot_request, view_options);
     render::SceneView view(scene, view_options);
     const double t = times.back();
     times.pop_back();

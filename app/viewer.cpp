@@ -140,7 +140,7 @@ render::ViewOptions ViewerCore::screenView() const {
 
 PlotPanelRequest ViewerCore::plotRequest(bool on_screen) const {
   PlotPanelRequest r;
-  r.y = plotQuantityNames(state_.plot.quantities);
+  r.y = quantityList({state_.plot.quantities}, "plot");
   r.placement = state_.plot.under ? PlotPlacement::Under : PlotPlacement::Beside;
   if (on_screen) r.reserved_right = int(kPanelWidth);
   return r;

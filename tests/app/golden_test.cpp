@@ -239,16 +239,10 @@ render::Image renderCase(const GoldenCase& c) {
   options.height = int(std::lround(c.height * c.scale));
   options.scale = c.scale;
   options.theme = c.theme;
-  std::optional<PlotPanel> plot;  // as render_commands.cpp makes it for --plot
-  if (!c.plot_panel.empty()) {
-    PlotPanelRequest request;
-    request.y = c.plot_panel;
-    if (c.plot_under) request.placement = PlotPlacement::Under;
-    plot.emplace(scene, request, options.width, options.height, options.scale, options.theme,
-                 false);
-    options.width = plot->mechanismRect().w;
-    options.height = plot->mechanismRect().h;
-  }
+  PlotPanelRequest request;  // as render_commands.cpp makes it for --plot
+  request.y = c.plot_panel;
+  if (c.plot_under) request.placement = PlotPlacement::Under;
+  const std::optional<PlotPanel> plot = plotPanelFor(scene, request, options);
   render::SceneView view(scene, options);
   double t = scene.model.start_time + double(c.frame) / scene.fps;
   render::DrawList list;

@@ -44,6 +44,22 @@ std::map<std::string, std::vector<double>> evalCsv(const Scene& scene,
   return columns;
 }
 
+TEST(PlotModel, QuantityListsSplitAtCommasInOrderAndNameTheirOption) {
+  EXPECT_EQ(quantityList({"a.q,b.qd", "c.x"}, "y"),
+            (std::vector<std::string>{"a.q", "b.qd", "c.x"}));
+  EXPECT_TRUE(quantityList({}, "plot").empty());
+  for (const std::string bad : {"a,,b", "a,", ",a", ""}) {
+    try {
+      quantityList({bad}, "plot");
+      FAIL() << bad;
+    } catch (const UsageError& e) {
+      EXPECT_EQ(std::string(e.what()), "option --plot: '" + bad +
+                                           "' has an empty quantity name, expected names "
+                                           "separated by commas");
+    }
+  }
+}
+
 TEST(PlotModel, PlottedDataAreTheEvalOutputAtTheSameTimes) {
   const Scene scene = loadScene("spatial_arm");
   PlotRequest r;
