@@ -22,6 +22,8 @@ ImGuiSession::ImGuiSession(float font_px, bool dark) {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
+  // Keys arrive as ImGuiKey_ values (the viewer maps the window's keys): KeysDown[k] is key k.
+  for (int k = 0; k < ImGuiKey_COUNT; ++k) io.KeyMap[k] = k;
   if (dark) {
     ImGui::StyleColorsDark();
   } else {

@@ -113,6 +113,16 @@ void ViewerCore::mouseButton(int button, bool down) {
 void ViewerCore::mouseWheel(float steps) {
   queue({InputEvent::Kind::Wheel, 0, 0, 0, false, steps});
 }
+void ViewerCore::key(int imgui_key, bool down) {
+  queue({InputEvent::Kind::Key, 0, 0, imgui_key, down, 0});
+}
+void ViewerCore::textInput(const std::string& utf8) {
+  queue({InputEvent::Kind::Text, 0, 0, 0, false, 0, utf8});
+}
+bool ViewerCore::wantsTextInput() const {
+  gui_->session.activate();
+  return ImGui::GetIO().WantTextInput;
+}
 
 void ViewerCore::resize(int width, int height) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
@@ -213,6 +223,8 @@ void ViewerCore::message(const std::string& line) {
 void ViewerCore::applyInput() {
   ImGuiIO& io = ImGui::GetIO();
   bool changed[3] = {false, false, false};
+  keys_down_.resize(ImGuiKey_COUNT, false);
+  std::vector<bool> key_changed(ImGuiKey_COUNT, false);
   std::size_t used = 0;
   for (; used < pending_.size(); ++used) {
     const InputEvent& e = pending_[used];
@@ -220,6 +232,13 @@ void ViewerCore::applyInput() {
       io.MousePos = ImVec2(e.x, e.y);
     } else if (e.kind == InputEvent::Kind::Wheel) {
       io.MouseWheel += e.wheel;
+    } else if (e.kind == InputEvent::Kind::Text) {
+      io.AddInputCharactersUTF8(e.text.c_str());
+    } else if (e.kind == InputEvent::Kind::Key) {
+      if (e.button < 0 || e.button >= ImGuiKey_COUNT) continue;
+      if (key_changed[std::size_t(e.button)]) break;  // its next transition: next frame
+      key_changed[std::size_t(e.button)] = true;
+      keys_down_[std::size_t(e.button)] = e.down;
     } else if (e.button >= 0 && e.button < 3) {
       if (changed[e.button]) break;  // the next transition of this button: next frame
       changed[e.button] = true;
@@ -228,6 +247,7 @@ void ViewerCore::applyInput() {
   }
   pending_.erase(pending_.begin(), pending_.begin() + long(used));
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = mouse_down_[b];
+  for (int k = 0; k < ImGuiKey_COUNT; ++k) io.KeysDown[k] = keys_down_[std::size_t(k)];
 }
 
 const render::Image& ViewerCore::frame(double dt) {
@@ -506,6 +526,38 @@ struct SdlWindow {
   }
 };
 
+// The ImGuiKey_ of a window key the panel's text fields use, or -1.
+int imguiKey(SDL_Keycode k) {
+  switch (k) {
+    case SDLK_TAB:
+      return ImGuiKey_Tab;
+    case SDLK_LEFT:
+      return ImGuiKey_LeftArrow;
+    case SDLK_RIGHT:
+      return ImGuiKey_RightArrow;
+    case SDLK_UP:
+      return ImGuiKey_UpArrow;
+    case SDLK_DOWN:
+      return ImGuiKey_DownArrow;
+    case SDLK_HOME:
+      return ImGuiKey_Home;
+    case SDLK_END:
+      return ImGuiKey_End;
+    case SDLK_DELETE:
+      return ImGuiKey_Delete;
+    case SDLK_BACKSPACE:
+      return ImGuiKey_Backspace;
+    case SDLK_RETURN:
+      return ImGuiKey_Enter;
+    case SDLK_KP_ENTER:
+      return ImGuiKey_KeyPadEnter;
+    case SDLK_ESCAPE:
+      return ImGuiKey_Escape;
+    default:
+      return -1;
+  }
+}
+
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream f(path);
   f << text;
@@ -577,7 +629,16 @@ int runView(const std::vector<std::string>& words) {
           case SDL_QUIT:
             running = false;
             break;
+          case SDL_TEXTINPUT:
+            core.textInput(e.text.text);
+            break;
+          case SDL_KEYUP:
+            if (const int k = imguiKey(e.key.keysym.sym); k >= 0) core.key(k, false);
+            break;
           case SDL_KEYDOWN:
+            if (const int k = imguiKey(e.key.keysym.sym); k >= 0) core.key(k, true);
+            // While a text field has the keyboard the keys type (Esc leaves the field).
+            if (core.wantsTextInput()) break;
             if (e.key.keysym.sym == SDLK_q || e.key.keysym.sym == SDLK_ESCAPE) running = false;
             if (e.key.keysym.sym == SDLK_SPACE) core.state().playing = !core.state().playing;
             if (e.key.keysym.sym == SDLK_HOME) {

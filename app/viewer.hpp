@@ -39,11 +39,12 @@ struct ViewerOptions {
 /// One input event in window pixels; ImGui sees them in order, at most one press or release of
 /// each button per frame (so a click shorter than a frame is not lost).
 struct InputEvent {
-  enum class Kind { Move, Button, Wheel } kind = Kind::Move;
+  enum class Kind { Move, Button, Wheel, Key, Text } kind = Kind::Move;
   float x = 0, y = 0;  ///< Move: pointer position
-  int button = 0;      ///< Button: 0 left, 1 right, 2 middle
-  bool down = false;   ///< Button: pressed or released
+  int button = 0;      ///< Button: 0 left, 1 right, 2 middle; Key: an ImGuiKey_ value
+  bool down = false;   ///< Button, Key: pressed or released
   float wheel = 0;     ///< Wheel: vertical steps, positive away from the user
+  std::string text{};  ///< Text: typed characters (UTF-8)
 };
 
 /// The viewer without a window. Throws SceneError / UsageError / LoopError / GlError from the
@@ -61,6 +62,12 @@ class ViewerCore {
   void mouseMove(float x, float y);
   void mouseButton(int button, bool down);
   void mouseWheel(float steps);
+  /// A key (an ImGuiKey_ value: Enter, Backspace, arrows, ...) pressed or released, and typed
+  /// text, for the panel's text fields.
+  void key(int imgui_key, bool down);
+  void textInput(const std::string& utf8);
+  /// True while a text field of the panel has the keyboard (the window's shortcuts then type).
+  bool wantsTextInput() const;
 
   /// Runs one frame after `dt` wall-clock seconds: input, panel, playback, camera, export
   /// requests, then renders the scene with the panel into image(). Returns image().
@@ -125,6 +132,7 @@ class ViewerCore {
   std::unique_ptr<Gui> gui_;
   std::vector<InputEvent> pending_;
   bool mouse_down_[3] = {false, false, false};
+  std::vector<bool> keys_down_;  ///< per ImGuiKey_ value
   render::Image image_;
   long frames_ = 0;
   std::unique_ptr<Sequence> sequence_;

@@ -5,6 +5,7 @@
 #include "app/panel_plot.hpp"
 
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <cstdlib>
 
@@ -127,6 +128,38 @@ TEST(PanelPlotGl, ThePlotTabShowsMovesAndHidesThePlot) {
   EXPECT_NE(std::find(w.begin(), w.end(), "--plot-under"), w.end());
   click(core, "plot.shown");
   EXPECT_EQ(core.plot(), nullptr);
+}
+
+// The quantity field takes typed text and Enter (the window forwards its keys and text).
+TEST(PanelPlotGl, TypingQuantitiesAndEnterShowsTheirPlot) {
+  ViewerCore core(viewer());
+  core.frame(1.0 / 60);
+  click(core, "tab.plot");
+  EXPECT_FALSE(core.wantsTextInput());
+  click(core, "plot.quantities");
+  EXPECT_TRUE(core.wantsTextInput()) << "the window's shortcuts must type now";
+  core.textInput("coordinates.theta1.q,coordinates.theta2.qd");
+  core.frame(1.0 / 60);
+  EXPECT_EQ(core.plot(), nullptr) << "applied on Enter only";
+  core.key(ImGuiKey_Enter, true);
+  core.key(ImGuiKey_Enter, false);
+  core.frame(1.0 / 60);
+  core.frame(1.0 / 60);
+  ASSERT_NE(core.plot(), nullptr);
+  EXPECT_EQ(core.state().plot.quantities, "coordinates.theta1.q,coordinates.theta2.qd");
+  ASSERT_EQ(core.plot()->model().y.size(), 2u);
+  EXPECT_EQ(core.plot()->model().y[1].path, "coordinates.theta2.qd");
+  // Enter left the field; in it again, End and Backspace edit the text, Enter applies it.
+  click(core, "plot.quantities");
+  for (const int k : {int(ImGuiKey_End), int(ImGuiKey_Backspace), int(ImGuiKey_Enter)}) {
+    core.key(k, true);
+    core.key(k, false);
+    core.frame(1.0 / 60);
+    core.frame(1.0 / 60);
+  }
+  ASSERT_NE(core.plot(), nullptr);
+  EXPECT_EQ(core.state().plot.quantities, "coordinates.theta1.q,coordinates.theta2.q");
+  EXPECT_EQ(core.plot()->model().y[1].path, "coordinates.theta2.q");
 }
 
 TEST(PanelPlotGl, ABadNameFromThePanelIsAMessageAndNoPlot) {
