@@ -8,8 +8,10 @@
 #include <imgui.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "app/plot_picture.hpp"
+#include "app/png.hpp"
 #include "app/viewer.hpp"
 
 namespace kinviz {
@@ -128,6 +130,31 @@ TEST(PanelPlotGl, ThePlotTabShowsMovesAndHidesThePlot) {
   EXPECT_NE(std::find(w.begin(), w.end(), "--plot-under"), w.end());
   click(core, "plot.shown");
   EXPECT_EQ(core.plot(), nullptr);
+}
+
+// Render sequence with the plot shown writes frames with the plot panel, as the `render --plot`
+// command it prints.
+TEST(PanelPlotGl, RenderSequenceHasThePlotPanelToo) {
+  ViewerOptions o = viewer({"coordinates.theta1.q"});
+  o.sequence_duration = 0.1;
+  o.out_dir = std::string(KINVIZ_BINARY_DIR) + "/test_out/panel_plot_test_sequence";
+  std::filesystem::remove_all(o.out_dir);
+  ViewerCore core(o);
+  core.frame(1.0 / 60);
+  core.state().render_sequence = true;
+  int guard = 0;
+  while ((guard == 0 || core.sequenceRunning()) && guard++ < 100) core.frame(1.0 / 60);
+  ASSERT_FALSE(core.sequenceRunning());
+  bool command = false;
+  for (const std::string& m : core.state().messages)
+    command |= m.find("kinviz render two_link -o ") == 0 &&
+               m.find("--plot coordinates.theta1.q") != std::string::npos;
+  EXPECT_TRUE(command);
+  const render::Image frame = readPng(std::filesystem::path(o.out_dir) / "frame_0000.png");
+  ASSERT_EQ(frame.width, kW);
+  // Laid out over the whole width (no control panel in a file): the plot's right part.
+  const PlotPanelLayout layout = plotPanelLayout(kW, kH, PlotPlacement::Beside);
+  EXPECT_GT(countColour(frame, layout.plot, seriesColor(render::Theme::Light, 0)), 200);
 }
 
 // The quantity field takes typed text and Enter (the window forwards its keys and text).
