@@ -58,6 +58,12 @@ usage_error figure "option --hud: not with --plot" two_link -o "$tmp/no.png" --h
 usage_error figure "option --plot: the plot panel would be" two_link -o "$tmp/no.png" \
   --size 500x300 --plot coordinates.theta1.q
 [ -e "$tmp/bad/frame_0000.png" ] && fail "a failed render wrote frames"
+# The viewer's --plot: bad input is a usage error before any window opens (no display needed).
+usage_error view "option --plot: 'coordinates.theta1.qq' is not a quantity of the scene (did you mean 'coordinates.theta1.q'?)" \
+  two_link --plot coordinates.theta1.qq
+usage_error view "option --plot: the plot panel would be 207x500 pixels" two_link --size 800x500 \
+  --plot coordinates.theta1.q
+usage_error view "option --plot-under: needs --plot" two_link --plot-under
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2
