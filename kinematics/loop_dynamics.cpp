@@ -42,11 +42,11 @@ void LoopDynamics::evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
   }
 }
 
-Eigen::VectorXd LoopDynamics::accelerations(const Eigen::MatrixXd& M_ff,
-                                            const Eigen::VectorXd& rhs) {
-  const Eigen::Index n = M_ff.rows(), m = J.rows();
+KktSolution solveKkt(const Eigen::MatrixXd& M, const Eigen::MatrixXd& J, const Eigen::VectorXd& rhs,
+                     const Eigen::VectorXd& gamma) {
+  const Eigen::Index n = M.rows(), m = J.rows();
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
-  K.topLeftCorner(n, n) = M_ff;
+  K.topLeftCorner(n, n) = M;
   K.topRightCorner(n, m) = J.transpose();
   K.bottomLeftCorner(m, n) = J;
   Eigen::VectorXd b(n + m);
@@ -57,8 +57,14 @@ Eigen::VectorXd LoopDynamics::accelerations(const Eigen::MatrixXd& M_ff,
         "the equations of motion with the loop constraints are singular (a loop at a dead "
         "point, a redundant loop or a coordinate that moves no mass)");
   const Eigen::VectorXd x = lu.solve(b);
-  lambda = x.tail(m);
-  return x.head(n);
+  return {x.head(n), x.tail(m)};
+}
+
+Eigen::VectorXd LoopDynamics::accelerations(const Eigen::MatrixXd& M_ff,
+                                            const Eigen::VectorXd& rhs) {
+  KktSolution x = solveKkt(M_ff, J, rhs, gamma);
+  lambda = std::move(x.lambda);
+  return x.qdd;
 }
 
 void LoopDynamics::project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) {

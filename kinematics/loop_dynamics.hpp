@@ -24,6 +24,17 @@
 
 namespace kinviz {
 
+/// The solution of one KKT system: accelerations and Lagrange multipliers.
+struct KktSolution {
+  Eigen::VectorXd qdd;     ///< accelerations of the system's coordinates
+  Eigen::VectorXd lambda;  ///< one multiplier per constraint equation
+};
+
+/// Solves [M J^T; J 0] [qdd; lambda] = [rhs; -gamma] by full-pivoting LU. Throws
+/// std::domain_error when the system is singular.
+KktSolution solveKkt(const Eigen::MatrixXd& M, const Eigen::MatrixXd& J, const Eigen::VectorXd& rhs,
+                     const Eigen::VectorXd& gamma);
+
 /// The loop constraints of a model as functions of the dynamic coordinates.
 class LoopDynamics {
  public:

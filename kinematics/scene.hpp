@@ -78,7 +78,10 @@ struct DynamicsDisplay {
   std::vector<int> gravity_forces;  ///< frames: m_i g at their centre of mass
   bool centre_of_mass = false;      ///< the whole mechanism's centre of mass
   double torque_scale = 0.1;        ///< radians of arc per N m (revolute), world units per N
-  double force_scale = 0.02;        ///< world units per N (gravity forces)
+  double force_scale = 0.02;        ///< world units per N (gravity forces, reactions)
+  /// Loop reactions at the closing joints: on both ends' bodies, or only on these frames.
+  bool constraint_reactions = false;
+  std::vector<int> reaction_frames;  ///< empty: both ends of every loop
 };
 
 struct DisplaySpec {

@@ -171,6 +171,8 @@ struct NameList {
 /// The dynamics keys of `show` (scene_dynamics_yaml.hpp): torques, gravity forces, centre of mass.
 struct ShowDynamicsDescription {
   std::optional<NameList> torques, gravity_forces;  ///< coordinates; frames
+  std::optional<NameList> constraint_reactions;     ///< true (all), false (none) or frames
+  SourceLocation constraint_reactions_at;
   std::optional<bool> centre_of_mass;
   std::optional<SourceText> torque_scale, force_scale;
 };

@@ -1,5 +1,6 @@
 #include "kinematics/scene_dynamics.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -124,6 +125,29 @@ void buildShowDynamics(const SceneDescription& d, Scene& scene, const NumberComp
     }
   }
   if (s.centre_of_mass) out.centre_of_mass = *s.centre_of_mass;
+  if (s.constraint_reactions &&
+      (s.constraint_reactions->all || !s.constraint_reactions->names.empty())) {
+    if (m.loops.empty())
+      fail(d, s.constraint_reactions_at,
+           "show constraint_reactions needs loops (their closing joints carry the reactions); "
+           "expected a scene with a loops: list");
+    std::vector<std::string> ends;
+    for (const LoopConstraint& l : m.loops)
+      for (const int f : {l.frame_a, l.frame_b})
+        if (std::find(ends.begin(), ends.end(), m.frames[std::size_t(f)].name) == ends.end())
+          ends.push_back(m.frames[std::size_t(f)].name);
+    out.constraint_reactions = true;
+    for (const SourceText& n : s.constraint_reactions->names) {
+      if (std::find(ends.begin(), ends.end(), n.text) == ends.end()) {
+        std::string list;
+        for (const std::string& e : ends) list += (list.empty() ? "" : ", ") + e;
+        fail(d, n.at,
+             "show constraint_reactions '" + n.text + "' is not a frame a loop closes on" +
+                 didYouMean(n.text, ends) + "; expected one of: " + list);
+      }
+      out.reaction_frames.push_back(m.frameIndex(n.text));
+    }
+  }
   const auto positive = [&](const SourceText& text, const std::string& what) {
     const double v = number(text, what);
     if (!(v > 0.0)) fail(d, text.at, what + " must be greater than 0");

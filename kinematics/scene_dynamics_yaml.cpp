@@ -130,6 +130,21 @@ void readShowDynamics(const YAML::Node& show, ShowDescription& d, const std::str
     else
       fail(source, n, "show centre_of_mass must be true or false (got '" + v + "')");
   }
+  if (const YAML::Node n = show["constraint_reactions"]) {
+    s.constraint_reactions_at = yamlLocation(n);
+    const std::string v = n.IsScalar() ? n.Scalar() : "";
+    if (v == "true" || v == "yes" || v == "on")
+      s.constraint_reactions = NameList{true, {}};
+    else if (v == "false" || v == "no" || v == "off")
+      s.constraint_reactions = NameList{};
+    else if (n.IsSequence())
+      s.constraint_reactions = names(source, n, "show constraint_reactions", "frame");
+    else
+      fail(source, n,
+           "show constraint_reactions must be true, false or a list of the frames the loops "
+           "close on (got '" +
+               v + "')");
+  }
   if (const YAML::Node n = show["torque_scale"])
     s.torque_scale = scalar(source, n, "show torque_scale");
   if (const YAML::Node n = show["force_scale"])

@@ -26,8 +26,9 @@ inline constexpr const char* kSceneDynamicsKey = "gravity";
 inline constexpr const char* kSimulationKey = "simulation";
 /// The keys `show` gains: torques: [coordinates] | all, gravity_forces: [frames] | all,
 /// centre_of_mass: true, torque_scale (rad of arc per N m), force_scale (world units per N).
-inline constexpr const char* kShowDynamicsKeys[] = {"torques", "gravity_forces", "centre_of_mass",
-                                                    "torque_scale", "force_scale"};
+inline constexpr const char* kShowDynamicsKeys[] = {"torques",        "gravity_forces",
+                                                    "centre_of_mass", "torque_scale",
+                                                    "force_scale",    "constraint_reactions"};
 
 /// Reads frame["inertia"] into d.inertia.
 void readFrameInertia(const YAML::Node& frame, FrameDescription& d, const std::string& source);

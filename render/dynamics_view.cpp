@@ -5,7 +5,9 @@
 
 #include "kinematics/centre_of_mass.hpp"
 #include "kinematics/dynamics_data.hpp"
+#include "kinematics/loop_inverse_dynamics.hpp"
 #include "kinematics/rnea.hpp"
+#include "render/constraint_reactions_view.hpp"
 
 namespace kinviz::render {
 
@@ -81,7 +83,8 @@ int jointNode(const Model& m, int c) {
   return -1;
 }
 
-// tau = RNEA(q, qd, qdd) + d qd at the evaluated state.
+// tau = RNEA(q, qd, qdd) + d qd at the evaluated state; with loops, the reduced tau_r of the
+// independent coordinates and NaN for the solved ones.
 Eigen::VectorXd jointForces(const Model& m, const Data& data) {
   const auto n = Eigen::Index(m.coordinates.size());
   Eigen::VectorXd q(n), qd(n), qdd(n);
@@ -91,6 +94,13 @@ Eigen::VectorXd jointForces(const Model& m, const Data& data) {
     qdd(i) = data.q[std::size_t(i)].dd;
   }
   DynamicsData dd(m);
+  if (!m.loops.empty()) {
+    const LoopInverseDynamics r = loopInverseDynamics(m, data, dd);
+    Eigen::VectorXd tau = Eigen::VectorXd::Constant(n, std::nan(""));
+    for (std::size_t k = 0; k < r.independent.size(); ++k)
+      tau(r.independent[k]) = r.tau(Eigen::Index(k));
+    return tau;
+  }
   Eigen::VectorXd tau = rnea(m, dd, q, qd, qdd);
   for (Eigen::Index i = 0; i < n; ++i) tau(i) += m.coordinates[std::size_t(i)].damping * qd(i);
   return tau;
@@ -100,7 +110,7 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
                 const DynamicsColors& colors, const Eigen::Vector3f& lift) {
   const Model& m = scene.model;
   const DynamicsDisplay& show = scene.show.dynamics;
-  if (show.torques.empty() || !m.hasInertia() || !m.loops.empty()) return;
+  if (show.torques.empty() || !m.hasInertia()) return;
   const Eigen::VectorXd tau = jointForces(m, data);
   const Camera& cam = list.camera;
   for (const int c : show.torques) {
@@ -110,6 +120,7 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     const Node& node = m.nodes[std::size_t(n)];
     const Eigen::Vector3d axis = (s.R_IN * node.axis).normalized();
     const double t = tau(c);
+    if (!std::isfinite(t)) continue;
     const std::vector<TextSpan> text = subscripted("\u03c4", c + 1, "");
     if (node.joint == AxisJoint::Prismatic) {
       const Eigen::Vector3d vec = axis * t * show.torque_scale;
@@ -204,8 +215,10 @@ void addGravityForces(DrawList& list, const kinviz::Scene& scene, const Data& da
 }  // namespace
 
 DynamicsColors dynamicsColors(bool dark) {
-  if (dark) return {rgb(0xff80ab), rgb(0x9fa8da), rgb(0xeceff4), rgb(0x1d1f24), rgb(0x1d1f24)};
-  return {rgb(0xd81b60), rgb(0x3949ab), rgb(0x1c1e22), rgb(0xffffff), rgb(0xffffff)};
+  if (dark)
+    return {rgb(0xff80ab), rgb(0x9fa8da), rgb(0xeceff4),
+            rgb(0x1d1f24), rgb(0x1d1f24), rgb(0x4db6ac)};
+  return {rgb(0xd81b60), rgb(0x3949ab), rgb(0x1c1e22), rgb(0xffffff), rgb(0xffffff), rgb(0x00796b)};
 }
 
 void addDynamics(DrawList& list, const kinviz::Scene& scene, const Data& data, bool dark,
@@ -216,6 +229,7 @@ void addDynamics(DrawList& list, const kinviz::Scene& scene, const Data& data, b
   const Eigen::Vector3f up(0, 0, lift);
   addTorques(list, scene, data, colors, up);
   addGravityForces(list, scene, data, colors, up);
+  addConstraintReactions(list, scene, data, colors.reaction, colors.halo, up * 1.2f);
   if (show.centre_of_mass && scene.model.hasInertia()) {
     const CentreOfMass c = centreOfMass(scene.model, data);
     if (c.mass > 0.0) {
@@ -236,6 +250,7 @@ void addDynamicsLegend(const DrawList& list, bool dark,
   };
   if (arrow(colors.torque)) entries.push_back({"joint torque \u03c4", colors.torque});
   if (arrow(colors.force)) entries.push_back({"gravity force m g", colors.force});
+  if (arrow(colors.reaction)) entries.push_back({"constraint reaction F", colors.reaction});
   if (std::any_of(list.markers.begin(), list.markers.end(),
                   [](const Marker& m) { return m.shape == MarkerShape::CentreOfMass; }))
     entries.push_back({"centre of mass", colors.centre_of_mass});

@@ -10,6 +10,10 @@
 //   - gravity forces: m_i g (i: the place in the gravity_forces list) as an arrow from the
 //     frame's centre of mass, m g * force_scale long, with a small centre-of-mass marker there.
 //   - the centre of mass C of the whole mechanism as the textbook quartered disc.
+//   - loop reactions at the closing joints (constraint_reactions_view.hpp).
+// In scenes with loops the torques are those of the independent coordinates from the reduced
+// equations (loop_inverse_dynamics.hpp): what each actuator (or force law) supplies, the loop's
+// forces included; the solved coordinates' joints are passive and draw none.
 // Only draw-list items; nothing here evaluates the kinematics.
 
 #include <string>
@@ -24,7 +28,7 @@ namespace kinviz::render {
 
 /// Colours of the dynamics layer.
 struct DynamicsColors {
-  Color torque, force, centre_of_mass, background, halo;
+  Color torque, force, centre_of_mass, background, halo, reaction;
 };
 
 /// The dynamics layer's colours for a light or a dark picture.

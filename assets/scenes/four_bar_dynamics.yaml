@@ -4,7 +4,9 @@
 # multipliers (the KKT system of docs/dynamics.md, "Closed loops"). The state is projected back
 # onto the constraint after every 1 ms RK4 step, so the loop stays closed to 1e-12 m; with no
 # damping and no torque the energy stays constant. One degree of freedom: the mechanism rocks
-# like a compound pendulum, the coupler point K tracing part of its coupler curve.
+# like a compound pendulum, the coupler point K tracing part of its coupler curve. The arrows at
+# C are the loop's reactions from the Lagrange multipliers: F_43, the force of the rocker 4 on
+# the coupler 3, and F_34 = -F_43 on the rocker.
 name: four_bar_dynamics
 title: Four-bar linkage under gravity (forward dynamics)
 description: Closed loop under forward dynamics, constraint forces by Lagrange multipliers
@@ -51,4 +53,6 @@ show:
   velocity: [B, C, K]
   traces: [K]
   scale: {velocity: 0.12}
+  constraint_reactions: true
+  force_scale: 0.02
 camera: {target: [0.45, 0.3, 0], half_height: 0.95}
