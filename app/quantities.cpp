@@ -116,13 +116,14 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
     // Joint forces: N m about a revolute axis, N along a prismatic one.
     const auto perCoordinate = [&](std::string_view key, const Eigen::VectorXd& x) {
       sink.begin(key, true);
-      for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+      for (std::size_t k = 0; k < dyn->coordinates.size(); ++k) {
+        const int i = dyn->coordinates[k];
         std::string_view unit;
         for (const Node& n : m.nodes) {
-          if (n.coordinate == int(i) && n.joint != AxisJoint::Fixed)
+          if (n.coordinate == i && n.joint != AxisJoint::Fixed)
             unit = n.joint == AxisJoint::Revolute ? "N m" : "N";
         }
-        sink.number(m.coordinates[i].name, x(Eigen::Index(i)), unit);
+        sink.number(m.coordinates[std::size_t(i)].name, x(Eigen::Index(k)), unit);
       }
       sink.end();
     };
@@ -135,6 +136,20 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
     sink.number("potential", dyn->energy.potential, "J");
     sink.number("total", dyn->energy.total(), "J");
     sink.end();
+    if (!dyn->reactions.empty()) {
+      // The force of end b's body on end a's body at the loop point a; -force acts on b's.
+      sink.begin("reactions", false);
+      for (std::size_t l = 0; l < m.loops.size(); ++l) {
+        const LoopConstraint& loop = m.loops[l];
+        sink.begin(loop.name, true);
+        sink.text("on", m.frames[std::size_t(loop.frame_a)].name);
+        sink.text("by", m.frames[std::size_t(loop.frame_b)].name);
+        sink.vec("at", pos(dyn->reactions[l].I_r_a), "m");
+        sink.vec("force", R_FI * dyn->reactions[l].I_F_a, "N");
+        sink.end();
+      }
+      sink.end();
+    }
     sink.end();
   }
   sink.end();

@@ -252,11 +252,18 @@ int runEval(const std::vector<std::string>& words) {
       appendEvalExtrasText(os, scene, data, EvalExtras(scene, jacobian), in);
       if (const auto dyn = dynamicsAt(m, data)) {
         os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
-        for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+        for (std::size_t k = 0; k < dyn->coordinates.size(); ++k) {
           char buf[160];
-          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n", m.coordinates[i].name.c_str(),
-                        dyn->tau(Eigen::Index(i)), dyn->bias(Eigen::Index(i)));
+          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n",
+                        m.coordinates[std::size_t(dyn->coordinates[k])].name.c_str(),
+                        dyn->tau(Eigen::Index(k)), dyn->bias(Eigen::Index(k)));
           os << buf;
+        }
+        for (std::size_t l = 0; l < dyn->reactions.size(); ++l) {
+          const LoopConstraint& loop = m.loops[l];
+          os << "  reaction on " << m.frames[std::size_t(loop.frame_a)].name << " by "
+             << m.frames[std::size_t(loop.frame_b)].name << " (" << loop.name << ") "
+             << textVec(R_FI * dyn->reactions[l].I_F_a) << " N\n";
         }
         char buf[160];
         std::snprintf(buf, sizeof buf, "  energy  T %.6f  V %.6f  E %.6f\n", dyn->energy.kinetic,

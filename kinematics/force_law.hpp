@@ -13,6 +13,16 @@
 //                         (all simulated: M(q) q̈* + h(q, q̇)); ṙ and r̈ are exact (the
 //                         references may read t and parameters only)
 // All are evaluated exactly at the state given to ForceLawState::set (each integrator stage).
+//
+// In scenes with loops the same functions are those of the equations reduced to the independent
+// coordinates u (every coordinate the loops do not solve; loop_inverse_dynamics.hpp): with
+// qd = G ud and qdd = G udd + c,
+//   gravity(c) = [G^T g(q)]_c,  bias(c) = [G^T RNEA(q, q̇, c)]_c,  mass(c, k) = [G^T M G]_ck,
+//   mass_times(c, u...) = sum over k in s of [G^T M G]_ck u_k,
+//   computed_torque(c, ...) = [G^T RNEA(q, q̇, G q̈* + c)]_c   (q̈* over u as above),
+// so the loop's forces are included (J G = 0 removes them) and computed torque again gives
+// ë + kd ė + kp e = 0 for every simulated coordinate. Their coordinate arguments must then be
+// independent: a coordinate the loops solve is an error at its place in the expression.
 
 #include <Eigen/Core>
 #include <string_view>
@@ -54,6 +64,9 @@ class ForceLawState final : public ExpressionHost {
   const Eigen::VectorXd& bias();
   const Eigen::MatrixXd& mass();
   const Eigen::VectorXd& scriptedBias();
+  bool reduce();  // G_ and c_ at the state (loops only); false at a dead point
+  double reduced(const Eigen::VectorXd& tau, int c);  // [G^T tau]_c
+  double reducedMass(int c, int k);                   // [G^T M G]_ck
 
   const Model& model_;
   DynamicsData data_;
@@ -62,6 +75,13 @@ class ForceLawState final : public ExpressionHost {
   Eigen::VectorXd g_, h_, p_;
   Eigen::MatrixXd M_;
   bool has_g_ = false, has_h_ = false, has_M_ = false, has_p_ = false;
+  // With loops: position of each coordinate among the independent ones (-1: solved), G, c and
+  // the reduced mass matrix.
+  bool loops_ = false;
+  std::vector<int> independent_at_;
+  Eigen::MatrixXd G_, Mr_;
+  Eigen::VectorXd c_;
+  bool has_G_ = false, has_Mr_ = false, dead_ = false;
 };
 
 }  // namespace kinviz

@@ -6,12 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "kinematics/crba.hpp"
 #include "kinematics/evaluate.hpp"
+#include "kinematics/loop_inverse_dynamics.hpp"
 #include "kinematics/rnea.hpp"
 #include "kinematics/scene.hpp"
 
@@ -197,6 +201,65 @@ frames:
   }
 }
 
+// four_bar_dynamics with its crank's motion {simulate: ...} replaced by `motion`.
+std::string fourBar(const std::string& motion) {
+  std::ifstream in(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/four_bar_dynamics.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string sim = "motion: {simulate: 0.6, rate: 0}";
+  text.replace(text.find(sim), sim.size(), "motion: " + motion);
+  return text;
+}
+
+// With loops the functions are those of the reduced equations in the free coordinate theta2
+// (loop_inverse_dynamics.hpp), at the evaluated states of a simulated run.
+TEST(ForceLaw, OnLoopsTheFunctionsAreThoseOfTheReducedEquations) {
+  const Scene s = parseScene(
+      fourBar("{simulate: 0.6, rate: 0, force: \"-0.5*theta2_dot + 0.3*gravity(theta2)\"}"),
+      "four_bar.yaml");
+  const Model& m = s.model;
+  Data data(m);
+  DynamicsData dd(m);
+  ForceLawState state(m);
+  const Expression g = law(s, "gravity(theta2)"), h = law(s, "bias(theta2)"),
+                   M = law(s, "mass(theta2, theta2)"), Mu = law(s, "mass_times(theta2, 1.7)"),
+                   ct = law(s, "computed_torque(theta2, 40, 12, 0.6 + 0.3*sin(2*t))");
+  for (const double t : {0.0, 0.9, 2.3}) {
+    evaluate(m, data, t);
+    Eigen::VectorXd q(3), qd(3), qdd(3);
+    for (int i = 0; i < 3; ++i) q(i) = data.q[i].v, qd(i) = data.q[i].d, qdd(i) = data.q[i].dd;
+    const LoopInverseDynamics r = loopInverseDynamics(m, data, dd);
+    state.set(q, qd, Eigen::VectorXd::Zero(3));
+    // gravity: G^T g(q), the reduced bias at rest.
+    EXPECT_NEAR(state.force(g, t), r.G.col(0).dot(gravityForces(m, dd, q)), 1e-12);
+    EXPECT_NEAR(state.force(h, t), r.bias(0), 1e-12);
+    EXPECT_NEAR(state.force(M, t), r.M(0, 0), 1e-12);
+    EXPECT_NEAR(state.force(Mu, t), 1.7 * r.M(0, 0), 1e-12);
+    const double e = 0.6 + 0.3 * std::sin(2 * t) - q(0), ed = 0.6 * std::cos(2 * t) - qd(0);
+    const double udd = -1.2 * std::sin(2 * t) + 12 * ed + 40 * e;
+    EXPECT_NEAR(state.force(ct, t), r.M(0, 0) * udd + r.bias(0), 1e-9);
+    // kinviz eval's tau of the simulated crank is its law, the loop's forces included.
+    EXPECT_NEAR(r.tau(0), state.force(*m.coordinates[0].force, t), 1e-9) << t;
+  }
+}
+
+// Computed torque cancels the loop's dynamics too: the crank follows its reference to the
+// integrator's error (the tree's law, without the loop's forces, would miss it by far).
+TEST(ForceLaw, ComputedTorqueOnAFourBarTracksTheReference) {
+  const Scene s = parseScene(fourBar("{simulate: 0.6, rate: 0.6, force: \"computed_torque(theta2, "
+                                     "40, 12, 0.6 + 0.3*sin(2*t))\"}"),
+                             "four_bar.yaml");
+  Data data(s.model);
+  double worst = 0.0;
+  for (double t = 0.0; t <= 4.0; t += 0.1) {
+    evaluate(s.model, data, t);
+    worst = std::max(worst, std::abs(data.q[0].v - (0.6 + 0.3 * std::sin(2 * t))));
+  }
+  EXPECT_LT(worst, 1e-9);
+  std::printf("four-bar computed torque over 4 s: |e| <= %.1e rad\n", worst);
+}
+
 void expectError(const std::string& yaml, int line, int column, const std::string& part) {
   try {
     parseScene(yaml, "test.yaml");
@@ -236,6 +299,23 @@ frames:
     inertia: {mass: 1, com: [1, 0, 0]}
 )yaml",
               5, 75, "'x' is both a scene parameter and a coordinate");
+  // With loops, the dynamics functions take the coordinates the loops leave free.
+  const std::string fb =
+      fourBar("{simulate: 0.6, rate: 0, force: \"mass_times(theta3, 1) + gravity(theta2)\"}");
+  try {
+    parseScene(fb, "fb.yaml");
+    ADD_FAILURE() << "no SceneError for a solved coordinate";
+  } catch (const SceneError& e) {
+    EXPECT_NE(e.message().find("'theta3' is not a free coordinate (one the loops do not solve) "
+                               "(argument 1 of mass_times"),
+              std::string::npos)
+        << e.what();
+    // At theta3 inside the force law's text.
+    const std::size_t at = fb.find("theta3, 1)");
+    const std::size_t bol = fb.rfind('\n', at) + 1;
+    EXPECT_EQ(e.column(), int(at - bol) + 1) << e.what();
+    EXPECT_EQ(e.line(), int(std::count(fb.begin(), fb.begin() + long(at), '\n')) + 1);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,59 @@
+// The dynamics block of `kinviz eval` for scenes with loops: the reduced quantities of the
+// independent coordinates (tau, mass matrix, bias) and each loop's reaction, equal to the
+// kinematics' own (loop_inverse_dynamics) and reachable by their dotted names (plots, CSV).
+#include "app/eval_dynamics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "app/quantities.hpp"
+#include "kinematics/evaluate.hpp"
+#include "kinematics/loop_inverse_dynamics.hpp"
+#include "kinematics/scene.hpp"
+
+namespace kinviz {
+namespace {
+
+Scene fourBar() {
+  return loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/four_bar_dynamics.yaml");
+}
+
+TEST(EvalDynamics, LoopScenesReportTheReducedQuantitiesAndTheReactions) {
+  const Scene s = fourBar();
+  const Model& m = s.model;
+  Data data(m);
+  evaluate(m, data, 1.3);
+  const std::optional<DynamicsAtT> dyn = dynamicsAt(m, data);
+  ASSERT_TRUE(dyn);
+  DynamicsData dd(m);
+  const LoopInverseDynamics r = loopInverseDynamics(m, data, dd);
+  EXPECT_EQ(dyn->coordinates, std::vector<int>{0});  // theta2; theta3, theta4 are solved
+  ASSERT_EQ(dyn->M.rows(), 1);
+  EXPECT_EQ(dyn->M(0, 0), r.M(0, 0));
+  EXPECT_EQ(dyn->bias(0), r.bias(0));
+  EXPECT_EQ(dyn->tau(0), r.tau(0));
+  ASSERT_EQ(dyn->reactions.size(), 1u);
+  EXPECT_EQ(dyn->reactions[0].I_F_a, r.I_F_a[0]);
+
+  QuantitySet q(s);
+  std::vector<double> values;
+  q.evaluate(1.3, values);
+  const auto value = [&](const std::string& path) {
+    const int c = q.columnIndex(path);
+    EXPECT_GE(c, 0) << path;
+    return c < 0 ? 0.0 : values[std::size_t(q.columns()[std::size_t(c)].slot)];
+  };
+  EXPECT_EQ(q.columnIndex("dynamics.tau.theta3"), -1);
+  EXPECT_EQ(value("dynamics.tau.theta2"), r.tau(0));
+  EXPECT_EQ(value("dynamics.bias.theta2"), r.bias(0));
+  EXPECT_EQ(value("dynamics.reactions.coupler_rocker.force.x"), r.I_F_a[0].x());
+  EXPECT_EQ(value("dynamics.reactions.coupler_rocker.force.y"), r.I_F_a[0].y());
+  EXPECT_EQ(value("dynamics.reactions.coupler_rocker.at.y"), r.I_r_a[0].y());
+  // The unforced crank needs no torque: the loop's forces are in tau_r.
+  EXPECT_NEAR(value("dynamics.tau.theta2"), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace kinviz
