@@ -1,5 +1,6 @@
 #include "kinematics/loop_dynamics.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <sstream>
@@ -67,7 +68,18 @@ Eigen::VectorXd LoopDynamics::accelerations(const Eigen::MatrixXd& M_ff,
   return x.qdd;
 }
 
-void LoopDynamics::project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+void LoopDynamics::project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                           const Eigen::MatrixXd& M_ff) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(M_ff);
+  if (llt.info() != Eigen::Success)
+    throw std::domain_error(
+        "the mass matrix of the simulated and solved coordinates is not positive definite (a "
+        "coordinate that moves no mass)");
+  // The M-weighted minimum-norm solution of J dx = -r: dx = -M^-1 J^T (J M^-1 J^T)^-1 r.
+  const auto correction = [&](const Eigen::VectorXd& r) -> Eigen::VectorXd {
+    const Eigen::MatrixXd Y = llt.solve(J.transpose());
+    return -Y * (J * Y).ldlt().solve(r);
+  };
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
   for (int it = 0;; ++it) {
     evaluate(q, qd, zero);
@@ -78,12 +90,11 @@ void LoopDynamics::project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
           << " m) and cannot be projected back";
       throw LoopError(model_.loops.front().name, t, why.str());
     }
-    // Minimum-norm Newton step: dq = -J^T (J J^T)^-1 phi.
-    const Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(-phi);
+    const Eigen::VectorXd dq = correction(phi);
     for (std::size_t f = 0; f < dynamic_.size(); ++f) q(dynamic_[f]) += dq(Eigen::Index(f));
   }
   if (phidot.lpNorm<Eigen::Infinity>() <= kTolerance) return;
-  const Eigen::VectorXd dqd = J.completeOrthogonalDecomposition().solve(-phidot);
+  const Eigen::VectorXd dqd = correction(phidot);
   for (std::size_t f = 0; f < dynamic_.size(); ++f) qd(dynamic_[f]) += dqd(Eigen::Index(f));
 }
 

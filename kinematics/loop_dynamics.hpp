@@ -12,9 +12,12 @@
 // differences. -J_f^T lambda is the joint force the loop exerts.
 //
 // The integrator's truncation error lets phi and phidot drift; after every step the state is
-// projected back onto the constraint manifold (Newton's method on phi = 0 with the minimum-norm
-// correction of q_f, then the minimum-norm correction of qd_f that makes phidot = 0), so the
-// constraint residual stays at the solver tolerance however long the run.
+// projected back onto the constraint manifold in the metric of the mass matrix (Newton's method
+// on phi = 0 with the correction dq_f = -M^-1 J^T (J M^-1 J^T)^-1 phi, the smallest in
+// dq^T M dq, then dqd_f = -M^-1 J^T (J M^-1 J^T)^-1 phidot, the velocity change of the impulse
+// that closes the loop: it removes the constraint-violating part of the motion and no more of
+// the kinetic energy), so the constraint residual stays at the solver tolerance however long
+// the run.
 
 #include <Eigen/Core>
 #include <vector>
@@ -53,8 +56,9 @@ class LoopDynamics {
   Eigen::VectorXd accelerations(const Eigen::MatrixXd& M_ff, const Eigen::VectorXd& rhs);
 
   /// Projects the dynamic coordinates (q_f, qd_f) of the full vectors onto phi = 0, phidot = 0
-  /// (Newton's method, minimum-norm steps). Throws LoopError when it cannot.
-  void project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+  /// in the metric of M_ff (the mass matrix of the dynamic coordinates at q; Newton's method).
+  /// Throws LoopError when it cannot, std::domain_error when M_ff is not positive definite.
+  void project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, const Eigen::MatrixXd& M_ff);
 
   /// Assembles the mechanism at the start: the Solved coordinates close the loops with the
   /// others fixed (Newton's method from their initial guesses), and their rates make phidot = 0.

@@ -98,8 +98,8 @@ class Dynamics {
   void step(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
     integrate(s, h, q, qd);
     if (!loops_) return;
-    accelerations(s + h, q, qd);  // q_, qd_ at the new state
-    loops_->project(s + h, q_, qd_);
+    accelerations(s + h, q, qd);  // q_, qd_ and Mff_ at the new state
+    loops_->project(s + h, q_, qd_, Mff_);
     for (Eigen::Index f = 0; f < size(); ++f) {
       q(f) = q_(free_[f]);
       qd(f) = qd_(free_[f]);
@@ -113,11 +113,11 @@ class Dynamics {
     Eigen::VectorXd rhs(size());
     for (Eigen::Index f = 0; f < size(); ++f) rhs(f) = tau_(free_[f]) - bias(free_[f]);
     const Eigen::MatrixXd& M = crba(m_, data_, q_);
-    Eigen::MatrixXd Mff(size(), size());
+    Mff_.resize(size(), size());
     for (Eigen::Index a = 0; a < size(); ++a)
-      for (Eigen::Index b = 0; b < size(); ++b) Mff(a, b) = M(free_[a], free_[b]);
+      for (Eigen::Index b = 0; b < size(); ++b) Mff_(a, b) = M(free_[a], free_[b]);
     loops_->evaluate(q_, qd_, qdd_);
-    return loops_->accelerations(Mff, rhs);
+    return loops_->accelerations(Mff_, rhs);
   }
 
   void integrate(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
@@ -142,6 +142,7 @@ class Dynamics {
   ForceLawState law_;
   std::vector<int> free_;
   Eigen::VectorXd q_, qd_, qdd_, tau_;
+  Eigen::MatrixXd Mff_;  // with loops: M of the dynamic coordinates at q_ (last KKT solve)
   std::optional<LoopDynamics> loops_;
 };
 

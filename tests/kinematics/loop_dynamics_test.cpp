@@ -54,6 +54,7 @@ show: {planar: true}
 // Largest loop residual (position and velocity) and relative energy change over a run.
 struct LoopRun {
   double phi = 0.0, phidot = 0.0, energy = 0.0;
+  double energy_15 = 0.0, energy_30 = 0.0;  // the largest energy error over the first 15 s, 30 s
 };
 
 LoopRun run(const Model& m, double end, double every) {
@@ -73,16 +74,23 @@ LoopRun run(const Model& m, double end, double every) {
     }
     out.energy =
         std::max(out.energy, std::abs(mechanicalEnergy(m, data).total() - E0) / std::abs(E0));
+    if (t <= 15.0 + 1e-9) out.energy_15 = out.energy;
+    if (t <= 30.0 + 1e-9) out.energy_30 = out.energy;
   }
   return out;
 }
 
 TEST(LoopDynamics, FourBarStaysClosedAndConservesEnergyOverALongRun) {
   const Scene s = load("four_bar_dynamics");
+  // The energy error does not drift away over the run: over 60 s it is less than 4 times that
+  // over the first 15 s, slower than linear growth (measured at 15, 30, 60 s: docs/dynamics.md).
   const LoopRun r = run(s.model, 60.0, 0.1);
+  std::printf("four_bar_dynamics |dE/E| over 15 s %.2e, 30 s %.2e, 60 s %.2e\n", r.energy_15,
+              r.energy_30, r.energy);
   EXPECT_LT(r.phi, 2 * LoopDynamics::kTolerance);
   EXPECT_LT(r.phidot, 2 * LoopDynamics::kTolerance);
-  EXPECT_LT(r.energy, 5e-9);  // measured: 5e-10 over 60 s (docs/dynamics.md)
+  EXPECT_LT(r.energy, 5e-9);             // measured: 4.4e-10 over 60 s (docs/dynamics.md)
+  EXPECT_LT(r.energy, 4 * r.energy_15);  // slower than linear growth (measured: 2.4 times)
   std::printf("four_bar_dynamics over 60 s: |phi| %.1e m, |phidot| %.1e m/s, |dE/E| %.1e\n", r.phi,
               r.phidot, r.energy);
 }
@@ -161,6 +169,37 @@ TEST(LoopDynamics, AccelerationsSatisfyTheConstraintExactly) {
     const PointState b = pointState(m, data, loop.frame_b, loop.b);
     for (const int c : loop.components) EXPECT_NEAR(a.I_a_P(c), b.I_a_P(c), 1e-10);
   }
+}
+
+// The projection onto the constraints is the M-orthogonal one: the corrections of q and qd lie
+// in the range of M^-1 J^T (M-orthogonal to every motion the loop allows, G^T M dq = 0), so the
+// velocity projection removes exactly the kinetic energy of the constraint-violating part,
+// T' = T - 1/2 dqd^T M dqd, and never adds any.
+TEST(LoopDynamics, ProjectionIsMassWeighted) {
+  const Scene s = load("four_bar_dynamics");
+  const Model& m = s.model;
+  Data data(m);
+  evaluate(m, data, 1.3);
+  Eigen::VectorXd q(3), qd(3);
+  for (int i = 0; i < 3; ++i) q(i) = data.q[std::size_t(i)].v, qd(i) = data.q[std::size_t(i)].d;
+  const Eigen::VectorXd q0 = q + Eigen::Vector3d(2e-6, -1e-6, 3e-6);
+  const Eigen::VectorXd qd0 = qd + Eigen::Vector3d(1e-3, 2e-3, -1e-3);
+  DynamicsData dd(m);
+  const Eigen::MatrixXd M = crba(m, dd, q0);
+  LoopDynamics loops(m, {0, 1, 2});
+  Eigen::VectorXd q1 = q0, qd1 = qd0;
+  loops.project(1.3, q1, qd1, M);
+  loops.evaluate(q1, qd1, Eigen::VectorXd::Zero(3));
+  EXPECT_LE(loops.phi.lpNorm<Eigen::Infinity>(), LoopDynamics::kTolerance);
+  EXPECT_LE(loops.phidot.lpNorm<Eigen::Infinity>(), LoopDynamics::kTolerance);
+  // The motions the loop allows: the null space of J (one direction for the four-bar).
+  const Eigen::Vector3d G = Eigen::Vector3d(loops.J.row(0)).cross(Eigen::Vector3d(loops.J.row(1)));
+  const Eigen::VectorXd dq = q1 - q0, dqd = qd1 - qd0;
+  EXPECT_LT(std::abs(G.dot(M * dq)), 1e-6 * G.norm() * (M * dq).norm());  // 2nd order in dq
+  EXPECT_LT(std::abs(G.dot(M * dqd)), 1e-9 * G.norm() * (M * dqd).norm());
+  const double T0 = 0.5 * qd0.dot(M * qd0), T1 = 0.5 * qd1.dot(M * qd1);
+  EXPECT_LT(T1, T0);
+  EXPECT_NEAR(T1, T0 - 0.5 * dqd.dot(M * dqd), 1e-12 * T0);
 }
 
 TEST(LoopDynamics, AssemblyErrorsAreSceneErrors) {
