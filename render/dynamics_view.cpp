@@ -5,9 +5,11 @@
 
 #include "kinematics/centre_of_mass.hpp"
 #include "kinematics/dynamics_data.hpp"
+#include "kinematics/forward_kinematics.hpp"
 #include "kinematics/loop_inverse_dynamics.hpp"
 #include "kinematics/rnea.hpp"
 #include "render/constraint_reactions_view.hpp"
+#include "render/torque_arc_side.hpp"
 
 namespace kinviz::render {
 
@@ -106,6 +108,36 @@ Eigen::VectorXd jointForces(const Model& m, const Data& data) {
   return tau;
 }
 
+// Directions from the joint at J that a torque arc of world radius r should stay away from: the
+// links with an end within r of J (towards their other end), the x and y axes of the triads
+// drawn at J, and the grid's axis lines through J (both ways).
+std::vector<Eigen::Vector3d> blockedAt(const kinviz::Scene& scene, const Data& data,
+                                       const Eigen::Vector3d& J, double r) {
+  const Model& m = scene.model;
+  std::vector<Eigen::Vector3d> out;
+  for (const BodySpec& b : scene.bodies) {
+    if (b.shape != BodyShape::Link) continue;
+    const NodeState s = frameState(m, data, b.frame);
+    const Eigen::Vector3d from = s.I_r_ON + s.R_IN * (b.offset + b.R * b.from);
+    const Eigen::Vector3d to = s.I_r_ON + s.R_IN * (b.offset + b.R * b.to);
+    if ((from - J).norm() < r) out.push_back(to - J);
+    if ((to - J).norm() < r) out.push_back(from - J);
+  }
+  for (const int f : scene.show.frames) {
+    const NodeState s = frameState(m, data, f);
+    if ((s.I_r_ON - J).norm() >= r) continue;
+    out.push_back(s.R_IN.col(0));
+    out.push_back(s.R_IN.col(1));
+  }
+  if (scene.show.grid && scene.show.planar) {
+    if (std::abs(J.y()) < 0.5 * r)
+      out.insert(out.end(), {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX()});
+    if (std::abs(J.x()) < 0.5 * r)
+      out.insert(out.end(), {Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()});
+  }
+  return out;
+}
+
 void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
                 const DynamicsColors& colors, const Eigen::Vector3f& lift) {
   const Model& m = scene.model;
@@ -138,14 +170,13 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     }
     double sweep = std::clamp(t * show.torque_scale, -kMaxSweep, kMaxSweep);
     if (!std::isfinite(sweep) || std::abs(sweep) < kMinSweep) continue;
-    // The arc lies in the plane normal to the axis, centred on the camera's up direction.
+    // The arc lies in the plane normal to the axis, centred on the side of the joint away from
+    // the links and axes that meet there (torque_arc_side.hpp).
     const Eigen::Vector3d centre = s.I_r_ON;
-    const Eigen::Vector3d up = cam.up.cast<double>();
-    Eigen::Vector3d e1 = up - up.dot(axis) * axis;
-    if (e1.norm() < 1e-6) e1 = axis.unitOrthogonal();
-    e1.normalize();
-    const Eigen::Vector3d e2 = axis.cross(e1);
     const double r = kTorqueRadiusPx * list.scale * cam.worldPerPixel(f3(centre), list.height);
+    const Eigen::Vector3d e1 =
+        torqueArcSide(axis, cam.up.cast<double>(), blockedAt(scene, data, centre, r));
+    const Eigen::Vector3d e2 = axis.cross(e1);
     // a = pi/2 is e1; increasing a turns e1 towards e2 = axis x e1, positively about the axis
     // (right hand): a positive torque runs counterclockwise seen from the axis' tip.
     const auto at = [&](double a) {

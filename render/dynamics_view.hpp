@@ -2,11 +2,12 @@
 // The dynamics layer of a picture (scene.show.dynamics, docs/scene-format.md "What the pictures
 // show"), at the evaluated state:
 //   - joint torques: a curved arrow about each chosen revolute joint's axis, centred on the side
-//     of the joint that faces the camera's up, turning the way the torque turns (right hand about
-//     the axis) with a sweep of |tau| * torque_scale radians (at most 1.8 pi), labelled tau_i
-//     (i: the coordinate's number, 1-based); a prismatic joint's force is a straight arrow along
-//     its axis, tau * torque_scale long. tau = RNEA(q, qd, qdd) + d qd: the joint force the motion
-//     needs (inverse dynamics); for a simulated coordinate, its applied force law.
+//     of the joint away from the links and axes meeting there (torque_arc_side.hpp), turning the
+//     way the torque turns (right hand about the axis) with a sweep of |tau| * torque_scale radians
+//     (at most 1.8 pi), labelled tau_i (i: the coordinate's number, 1-based); a prismatic joint's
+//     force is a straight arrow along its axis, tau * torque_scale long. tau = RNEA(q, qd, qdd) + d
+//     qd: the joint force the motion needs (inverse dynamics); for a simulated coordinate, its
+//     applied force law.
 //   - gravity forces: m_i g (i: the place in the gravity_forces list) as an arrow from the
 //     frame's centre of mass, m g * force_scale long, with a small centre-of-mass marker there.
 //   - the centre of mass C of the whole mechanism as the textbook quartered disc.

@@ -165,6 +165,51 @@ TEST(DynamicsView, PrismaticForceGravityForcesAndCentreOfMass) {
   EXPECT_NE(legend.find("centre of mass"), std::string::npos) << legend;
 }
 
+// The torque arc keeps off the link that meets its joint: a link held straight up has its arc
+// below the joint; with the grid's axis lines through the joint as well, the arc lies in a free
+// quadrant, touching neither the link nor an axis.
+TEST(DynamicsView, TorqueArcSitsOnTheSideAwayFromTheLink) {
+  const std::string link = R"(
+frames:
+  - name: B
+    joint: {type: revolute, axis: z, coordinate: theta, motion: "1.5707963267948966 + 0.5*t^2"}
+    inertia: {mass: 2, com: [0.5, 0, 0], tensor: [0, 0.05, 0.05]}
+bodies:
+  - {frame: B, shape: link, to: [1, 0, 0], width: 0.05}
+show:
+  frames: []
+  torques: [theta]
+  torque_scale: 2   # tau = 0.55 N m: an arc of 1.1 rad, which fits in a free quadrant
+  grid: GRID
+)";
+  const DynamicsColors colors = dynamicsColors(false);
+  for (const std::string grid : {"false", "true"}) {
+    std::string text = link;
+    text.replace(text.find("GRID"), 4, grid);
+    const Scene s = parseScene(text, "link.yaml");
+    const DrawList list = SceneView(s, options()).build(at(s, 0.0));
+    const Polyline* arc = nullptr;
+    for (const Polyline& p : list.polylines)
+      if (sameColor(p.color, colors.torque)) arc = &p;
+    ASSERT_NE(arc, nullptr) << grid;
+    if (grid == "false") {
+      const Eigen::Vector3f mid = arc->points[arc->points.size() / 2];
+      EXPECT_LT(mid.y(), 0.0f);  // below the joint at O, the link pointing up
+      // (the polyline stops short of the head, so its middle is 0.2 rad off the arc's)
+      EXPECT_LT(std::abs(mid.x()), 0.3f * std::abs(mid.y()));
+    }
+    // No point of the arc on the link (+y) or, with the grid, on an axis through O.
+    for (const Eigen::Vector3f& p : arc->points) {
+      const double a = std::atan2(p.y(), p.x());
+      const double to_link = std::abs(std::remainder(a - M_PI / 2, 2 * M_PI));
+      EXPECT_GT(to_link, 0.05) << grid;
+      if (grid == "true") {
+        EXPECT_GT(std::abs(std::remainder(a, M_PI / 2)), 0.05) << grid << " at " << a;
+      }
+    }
+  }
+}
+
 TEST(DynamicsView, HiddenLayerAndSceneWithoutTheKeysDrawNothing) {
   const Scene s = parseScene(kLink, "link.yaml");
   ViewOptions o = options();
