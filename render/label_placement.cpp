@@ -11,7 +11,7 @@ namespace kinviz::render {
 namespace {
 
 constexpr int kDirections = 16;
-constexpr int kRings = 4;
+constexpr int kRings = 6;
 // Overlap (px^2) below which a label stays where it is: a corner of halo on a line is fine.
 constexpr float kNegligible = 2.0f;
 // Cost per pixel of shift when no spot is clear: among equal overlaps the nearest wins.
@@ -167,7 +167,8 @@ float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
 
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
                                          const LabelObstacles& obstacles, int width, int height,
-                                         float max_step) {
+                                         float max_step, const ItemDistance& item_distance,
+                                         float beside_px) {
   std::vector<Eigen::Vector2f> shifts(labels.size(), Eigen::Vector2f::Zero());
   std::vector<Box2> placed;
   placed.reserve(labels.size());
@@ -193,10 +194,15 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
     // Clear of everything (solids too) first; else clear of labels, arrows and markers.
     const auto hard = [&](const Box2& c) { return labelOverlap(c, placed, obstacles, l.owner); };
     // Soft: the solids, and the label's own arrow or point (it belongs next to them).
-    const auto soft = [&](const Box2& c) {
-      const float own =
-          l.owner < 0 ? 0.0f : itemOverlap(c, obstacles, [&](int g) { return g == l.owner; });
-      return solidOverlap(c, obstacles) + own;
+    const auto own = [&](const Box2& c) {
+      return l.owner < 0 ? 0.0f : itemOverlap(c, obstacles, [&](int g) { return g == l.owner; });
+    };
+    const auto soft = [&](const Box2& c) { return solidOverlap(c, obstacles) + own(c); };
+    // How near its item a spot is: 0 close to it, 1 beside it, 2 farther (a leader's case).
+    const auto nearness = [&](const Box2& c) {
+      if (!item_distance) return 0;
+      const float d = item_distance(i, c);
+      return d <= 0.5f * beside_px ? 0 : d <= beside_px ? 1 : 2;
     };
     Eigen::Vector2f best = Eigen::Vector2f::Zero();
     // Touching a solid with a little halo is fine: a twentieth of the label's box.
@@ -205,45 +211,68 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
     if (!hard_clear_here || soft(b) > soft_ok) {
       const bool inside = insideImage(b, width, height);
       const float step = std::max(4.0f, 0.45f * (b.y1 - b.y0));
-      std::vector<Eigen::Vector2f> candidates;
+      struct Candidate {
+        Eigen::Vector2f shift;
+        int near;  // nearness() of the shifted box
+        int ring;
+      };
+      std::vector<Candidate> candidates;
       for (int k = 1; k <= kRings; ++k) {
         for (const Eigen::Vector2f& dir : dirs) {
           const Eigen::Vector2f s = float(k) * step * dir;
-          candidates.push_back(inside ? keptInside(b, s, width, height) : s);
+          const Eigen::Vector2f kept = inside ? keptInside(b, s, width, height) : s;
+          candidates.push_back({kept, nearness(shifted(b, kept)), k});
         }
       }
+      // Nearer the item first; within that, rings outwards, directions in their order.
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const Candidate& p, const Candidate& q) { return p.near < q.near; });
       bool found = false;
-      // A fully clear spot nearby; a label clear of all but a solid only looks two rings out.
-      const std::size_t soft_reach = hard_clear_here ? 2 * dirs.size() : candidates.size();
-      for (std::size_t c = 0; c < soft_reach && !found; ++c) {
-        const Box2 moved = shifted(b, candidates[c]);
-        if (hard(moved) <= kNegligible && soft(moved) <= soft_ok) {
-          best = candidates[c];
-          found = true;
+      // Per nearness, nearest first: a fully clear spot, else one clear of all but a solid (a
+      // label beside its item on a body reads better than one far off with a leader line). A
+      // label clear of all but a solid here only looks two rings out and no farther from its
+      // item, and takes a spot on a solid only to get off its own arrow.
+      const int near_here = nearness(b);
+      const bool off_own = own(b) > soft_ok;
+      for (int tier = 0; tier <= 2 && !found; ++tier) {
+        for (const bool strict : {true, false}) {
+          if (hard_clear_here && (tier > near_here || (!strict && !off_own))) break;
+          for (const Candidate& c : candidates) {
+            if (c.near != tier || (hard_clear_here && c.ring > 2)) continue;
+            const Box2 moved = shifted(b, c.shift);
+            if (hard(moved) > kNegligible) continue;
+            if (strict ? soft(moved) <= soft_ok : own(moved) <= soft_ok) {
+              best = c.shift;
+              found = true;
+              break;
+            }
+          }
+          if (found) break;
         }
       }
       if (!found && !hard_clear_here) {
         float best_cost = std::numeric_limits<float>::infinity();
-        for (const Eigen::Vector2f& s : candidates) {
-          const float overlap = hard(shifted(b, s));
+        for (const Candidate& c : candidates) {
+          const float overlap = hard(shifted(b, c.shift));
           if (overlap <= kNegligible) {
-            best = s;
+            best = c.shift;
             found = true;
             break;
           }
           // No clear spot at all: the least overlap, nearer spots winning ties.
-          const float cost = overlap + kShiftCost * s.norm();
+          const float cost = overlap + kShiftCost * c.shift.norm();
           if (cost < best_cost) {
             best_cost = cost;
-            best = s;
+            best = c.shift;
           }
         }
       }
     }
     if (l.previous) {
       // Temporal coherence: stay at the previous spot while it is about as good as the fresh
-      // choice (hysteresis of a 25th of the box), go home once the preferred spot is good, and
-      // move there continuously.
+      // choice (hysteresis of a 25th of the box) and beside the item unless the fresh choice is
+      // not either (then it is worth a move: no leader line), go home once the
+      // preferred spot is good, and move there continuously.
       const bool inside = insideImage(b, width, height);
       const Eigen::Vector2f prev = inside ? keptInside(b, *l.previous, width, height) : *l.previous;
       const float area = (b.x1 - b.x0) * (b.y1 - b.y0);
@@ -251,8 +280,9 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
       Eigen::Vector2f target = best;
       if (!best.isZero()) {
         const Box2 at_prev = shifted(b, prev), at_best = shifted(b, best);
-        if (hard(at_prev) <= hard(at_best) + hysteresis &&
-            soft(at_prev) <= soft(at_best) + hysteresis)
+        if (hard(at_prev) <= hard(at_best) + 2.0f * kNegligible &&
+            soft(at_prev) <= soft(at_best) + hysteresis &&
+            (nearness(at_prev) < 2 || nearness(at_best) == 2))
           target = prev;
       }
       // A label whose spot has become covered moves away faster, still continuously: a label
@@ -262,6 +292,21 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
       const Eigen::Vector2f step = target - prev;
       const float len = step.norm();
       best = len > reach ? Eigen::Vector2f(prev + step * (reach / len)) : target;
+      // On the way, step round what the straight step would cover (up to 60 degrees aside,
+      // still nearer the target each frame).
+      if (len > reach && hard(shifted(b, best)) > kNegligible) {
+        const Eigen::Vector2f u = step / len;
+        for (const float deg : {30.0f, -30.0f, 60.0f, -60.0f}) {
+          const float a = deg * std::numbers::pi_v<float> / 180.0f;
+          const Eigen::Vector2f d(std::cos(a) * u.x() - std::sin(a) * u.y(),
+                                  std::sin(a) * u.x() + std::cos(a) * u.y());
+          const Eigen::Vector2f aside = prev + reach * d;
+          if (hard(shifted(b, aside)) <= kNegligible) {
+            best = aside;
+            break;
+          }
+        }
+      }
       if (inside) best = keptInside(b, best, width, height);
     }
     shifts[i] = best;

@@ -3,14 +3,17 @@
 // they would cover, so a figure with v_E, omega_IE and an axis letter at one point stays
 // legible. Each label starts where the scene view put it (its preferred spot); a label that
 // overlaps nothing there stays. Otherwise it takes the first clear candidate shift (rings of 16
-// directions around the preferred spot, vertical ones first, up to about two text heights
-// away), or the one with the least overlap when none is clear. In an animation a label with a
+// directions around the preferred spot, vertical ones first, up to about three text heights
+// away), nearness to the item it names first: a clear spot close to the item (within half of
+// beside_px), else one beside it (within beside_px, no leader line needed), before one farther
+// away; or the one with the least overlap when none is clear. In an animation a label with a
 // previous shift moves continuously from it (LabelBox::previous). Solids are softer: a spot clear
 // of them too is preferred, but a label does not leave its spot for a solid alone unless a
 // fully clear spot is near. Greedy in order, fixed labels
 // first: deterministic, and stable when the picture moves by a fraction of a pixel. No GL.
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -30,6 +33,10 @@ struct LabelBox {
   /// once that is clear, and glides by at most max_step pixels per frame (see placeLabels).
   std::optional<Eigen::Vector2f> previous = std::nullopt;
 };
+
+/// The distance in pixels from `box` to the item that labels[label] names (0 when they touch),
+/// for placeLabels to rank clear spots by; 0 for a label that names none.
+using ItemDistance = std::function<float(std::size_t label, const Box2& box)>;
 
 /// What labels should not cover, in pixels: thick segments (arrows) and discs (markers), and,
 /// softer, the solids' outlines (convex polygons): a label leaves a solid when a spot clear of
@@ -64,9 +71,15 @@ inline constexpr float kCoveredStepFactor = 3.0f;
 /// inside the width x height image when the preferred one was. Fixed labels get (0, 0) and
 /// are obstacles for all movable ones. max_step: the largest change of a shift from a label's
 /// previous one (pixels), kCoveredStepFactor times that while the previous spot is covered.
+/// item_distance (empty: every spot is near) and beside_px: how far from its item a label
+/// still reads as beside it; clear spots within half of it come first, then those within it, then
+/// the others, each group in the fixed order of shifts. An animated label leaves its previous spot
+/// for a nearer group's as well as for a clearer spot.
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
                                          const LabelObstacles& obstacles, int width, int height,
-                                         float max_step = 3.0f);
+                                         float max_step = 3.0f,
+                                         const ItemDistance& item_distance = {},
+                                         float beside_px = 26.0f);
 
 /// The overlap measure placeLabels minimises for `box` (area in px^2: other boxes count in
 /// full, segments and discs at half weight; obstacles of group `owner` do not count; solids do

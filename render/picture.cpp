@@ -155,8 +155,15 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     boxes.push_back(box);
     plans.push_back({int(i), std::move(layout), origin, margin});
   }
-  const std::vector<Eigen::Vector2f> shifts =
-      placeLabels(boxes, labelObstacles(list), width, height, kMaxLabelStepPx * scale);
+  const std::vector<Eigen::Vector2f> shifts = placeLabels(
+      boxes, labelObstacles(list), width, height, kMaxLabelStepPx * scale,
+      [&](std::size_t k, const Box2& b) {
+        const ItemRef item = list.texts[std::size_t(plans[k].text)].names;
+        if (item.kind == ItemKind::None) return 0.0f;
+        const float d = distanceToItem(b, f, item);
+        return std::isfinite(d) ? d : 0.0f;
+      },
+      kLeaderMinPx * scale);
 
   if (history) history->shifts.clear();
   for (std::size_t k = 0; k < plans.size(); ++k) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace kinviz::render {
@@ -94,6 +95,33 @@ TEST(PlaceLabels, ALabelMayTouchItsOwnArrowButNotAnother) {
   const Eigen::Vector2f s = placeLabels({own}, across, kW, kH)[0];
   EXPECT_GT(s.norm(), 0.0f);
   EXPECT_EQ(labelOverlap(moved(own.box, s), {}, across, -1), 0.0f);
+}
+
+// A label pushed off its spot by another arrow takes a clear spot close to the point it names
+// (below, beside the point) rather than the first clear one in the fixed order (up, farther
+// from it): no leader line is needed.
+TEST(PlaceLabels, ADisplacedLabelTakesTheClearSpotNearestItsItemFirst) {
+  const Eigen::Vector2f point(200, 200);
+  LabelObstacles o;
+  o.discs.push_back({point, 4.0f, 0});                      // its point
+  o.segments.push_back({{205, 190}, {400, 190}, 2.0f, 1});  // another arrow across the label
+  LabelBox label{box(212, 180)};
+  label.owner = 0;
+  const auto distance = [&](std::size_t, const Box2& b) {
+    const Eigen::Vector2f q(std::clamp(point.x(), b.x0, b.x1), std::clamp(point.y(), b.y0, b.y1));
+    return std::max(0.0f, (q - point).norm() - 4.0f);
+  };
+  // Without distances: the first clear spot in order, up and away from the point.
+  const Eigen::Vector2f first = placeLabels({label}, o, kW, kH)[0];
+  EXPECT_LT(first.y(), 0.0f);
+  EXPECT_GT(distance(0, moved(label.box, first)), 13.0f);
+  // With them: the clear spot beside the point.
+  constexpr float kBeside = 26.0f;
+  const Eigen::Vector2f s = placeLabels({label}, o, kW, kH, 3.0f, distance, kBeside)[0];
+  const Box2 b = moved(label.box, s);
+  EXPECT_LE(labelOverlap(b, {}, o, 0), 2.0f);
+  EXPECT_LE(distance(0, b), 0.5f * kBeside);
+  EXPECT_LT(distance(0, b), distance(0, moved(label.box, first)));
 }
 
 TEST(ConvexHull, KeepsTheOutlineAndCoveredAreaClipsItToTheBox) {

@@ -124,6 +124,36 @@ float checkLabels(const DrawList& list, const std::string& where) {
   return farthest;
 }
 
+// How many world-anchored labels of a finished frame lie on ink that is not theirs: another
+// label's glyphs, or an arrow or marker they do not name (their ink boxes, less a pixel and a
+// half on every side, touch: grazing does not count).
+int labelsOnOtherInk(const DrawList& list) {
+  const FinishedPicture& f = list.finished;
+  constexpr float kGraze = 1.5f;
+  const auto meet = [](const Box2& a, const Box2& b) {
+    return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+  };
+  int on = 0;
+  for (std::size_t i = 0; i < f.labels.size(); ++i) {
+    const FinishedLabel& l = f.labels[i];
+    if (l.screen_space) continue;
+    const Box2 ink{l.ink.x0 + kGraze, l.ink.y0 + kGraze, l.ink.x1 - kGraze, l.ink.y1 - kGraze};
+    bool covers = false;
+    for (std::size_t j = 0; j < f.labels.size() && !covers; ++j)
+      covers = j != i && meet(ink, f.labels[j].ink);
+    for (std::size_t k = 0; k < f.arrows.size() && !covers; ++k) {
+      const ItemRef r{ItemKind::Arrow, int(k)};
+      covers = !(r == l.names) && distanceToItem(ink, f, r) <= 0.0f;
+    }
+    for (std::size_t k = 0; k < f.markers.size() && !covers; ++k) {
+      const ItemRef r{ItemKind::Marker, int(k)};
+      covers = !(r == l.names) && distanceToItem(ink, f, r) <= 0.0f;
+    }
+    on += covers;
+  }
+  return on;
+}
+
 // The legend's corner: left or right, top or bottom.
 int legendCorner(const DrawList& list) {
   for (const Text& t : list.texts) {
@@ -135,20 +165,25 @@ int legendCorner(const DrawList& list) {
 }
 
 TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsContinuously) {
-  std::printf("label jump: %-16s %7s %12s %6s %13s %8s\n", "example", "frames", "shift jump",
-              "jumps", "beyond item", "leaders");
+  // leaders: leader lines over all frames; leader fr.: frames with one; on ink: labels on
+  // another label, arrow or marker over all frames.
+  std::printf("label jump: %-21s %7s %12s %6s %13s %8s %7s %7s\n", "example", "frames",
+              "shift jump", "jumps", "beyond item", "leaders", "ldr fr.", "on ink");
+  std::size_t all_frames = 0, all_leader_frames = 0, all_on_ink = 0;
   for (const std::string& name : exampleNames()) {
     SCOPED_TRACE(name);
     const Scene scene = example(name);
     const std::vector<DrawList> frames = animation(scene, smallView());
     float max_shift_jump = 0, max_label_jump = 0;
     std::size_t label_frames = 0, jumps = 0;
-    std::size_t leaders = 0;
+    std::size_t leaders = 0, leader_frames = 0, on_ink = 0;
     int corner = -1;  // of the first frame with a legend (it lists only what is drawn)
     for (std::size_t k = 0; k < frames.size(); ++k) {
       const DrawList& list = frames[k];
       checkLabels(list, name + " frame " + std::to_string(k));
       leaders += list.finished.leaders.size();
+      leader_frames += list.finished.leaders.empty() ? 0 : 1;
+      on_ink += std::size_t(labelsOnOtherInk(list));
       const int c = legendCorner(list);
       if (corner < 0) corner = c;
       if (c >= 0) {
@@ -181,9 +216,21 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
     }
     // Placement glides a label by a few pixels a frame (faster while covered), never jumps.
     EXPECT_EQ(jumps, 0u) << "of " << label_frames << " label frames";
-    std::printf("label jump: %-16s %7zu %9.2f px %6zu %10.2f px %8zu\n", name.c_str(),
-                frames.size(), double(max_shift_jump), jumps, double(max_label_jump), leaders);
+    std::printf("label jump: %-21s %7zu %9.2f px %6zu %10.2f px %8zu %7zu %7zu\n", name.c_str(),
+                frames.size(), double(max_shift_jump), jumps, double(max_label_jump), leaders,
+                leader_frames, on_ink);
+    all_frames += frames.size();
+    all_leader_frames += leader_frames;
+    all_on_ink += on_ink;
   }
+  std::printf("label jump: %-21s %7zu %34s %7zu %7zu\n", "all", all_frames, "", all_leader_frames,
+              all_on_ink);
+  // Labels sit beside their items when there is room: a leader line is the exception (it was in
+  // 68% of the frames when placement took the first clear spot whatever its distance, 18% since
+  // it looks beside the item first), and labels do not end up on other ink for it (a label on
+  // another label, arrow or marker: 0.29 per frame, most of them gliding past in one frame).
+  EXPECT_LE(double(all_leader_frames), 0.25 * double(all_frames));
+  EXPECT_LE(double(all_on_ink), 0.32 * double(all_frames));
 }
 
 TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {
@@ -201,6 +248,9 @@ TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {
     DrawList list = view.buildFigure(now);
     finishPicture(list);
     checkLabels(list, name + " figure");
+    // A still is placed with no history to keep: no label on other ink.
+    EXPECT_EQ(labelsOnOtherInk(list), 0);
+    std::printf("still leaders: %-21s %zu\n", name.c_str(), list.finished.leaders.size());
   }
 }
 
