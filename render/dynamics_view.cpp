@@ -6,6 +6,7 @@
 #include "kinematics/centre_of_mass.hpp"
 #include "kinematics/dynamics_data.hpp"
 #include "kinematics/rnea.hpp"
+#include "render/label_markup.hpp"
 
 namespace kinviz::render {
 
@@ -48,13 +49,13 @@ Text label(std::vector<TextSpan> spans, const Eigen::Vector3f& anchor,
   return t;
 }
 
-// "tau_3" or "m_2 g" in the seed's notation (g bold: a vector).
+// "tau_3" or "m_2 g" in the seed's notation, set like every other label (label_markup.hpp):
+// the variable in italic serif, its index an upright subscript, g bold (a vector).
 std::vector<TextSpan> subscripted(const std::string& symbol, int index, const std::string& tail) {
-  std::vector<TextSpan> s{{symbol, Script::Normal, false, false},
-                          {std::to_string(index), Script::Subscript, false, false}};
+  std::vector<TextSpan> s = mathSymbol(symbol, std::to_string(index), false);
   if (!tail.empty()) {
-    s.push_back({" ", Script::Normal, false, false});
-    s.push_back({tail, Script::Normal, true, false});
+    s.push_back({" ", Script::Normal, false, false, true});
+    for (TextSpan& t : mathSymbol(tail, "", true)) s.push_back(std::move(t));
   }
   return s;
 }
@@ -220,9 +221,8 @@ void addDynamics(DrawList& list, const kinviz::Scene& scene, const Data& data, b
     const CentreOfMass c = centreOfMass(scene.model, data);
     if (c.mass > 0.0) {
       addCentreOfMassMarker(list, f3(c.I_r_OC) + up * 1.5f, 18.0f, colors);
-      list.texts.push_back(label({{"C", Script::Normal, false, false}}, f3(c.I_r_OC) + up * 1.5f,
-                                 {16, -14}, colors, colors.centre_of_mass, ItemKind::Marker,
-                                 list.markers.size() - 1));
+      list.texts.push_back(label(parseLabel("C"), f3(c.I_r_OC) + up * 1.5f, {16, -14}, colors,
+                                 colors.centre_of_mass, ItemKind::Marker, list.markers.size() - 1));
     }
   }
 }

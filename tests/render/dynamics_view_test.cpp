@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -163,6 +164,28 @@ TEST(DynamicsView, PrismaticForceGravityForcesAndCentreOfMass) {
   EXPECT_NE(legend.find("joint torque"), std::string::npos) << legend;
   EXPECT_NE(legend.find("gravity force"), std::string::npos) << legend;
   EXPECT_NE(legend.find("centre of mass"), std::string::npos) << legend;
+}
+
+// Torque and weight labels are set like every other label (label_markup.hpp): the variable in
+// italic serif, the index an upright serif subscript, g bold italic.
+TEST(DynamicsView, TorqueAndWeightLabelsUseTheMathTypography) {
+  const Scene s = parseScene(kLink, "link.yaml");
+  const DrawList list = SceneView(s, options()).build(at(s, 1.0));
+  int checked = 0;
+  for (const Text& t : list.texts) {
+    const std::string p = plain(t);
+    if (p != "\u03c4_1" && p != "m_1 g" && p != "C") continue;
+    ++checked;
+    for (const TextSpan& span : t.spans) {
+      if (span.text == " ") continue;
+      EXPECT_TRUE(span.serif) << p << ": " << span.text;
+      const bool digit = std::isdigit(static_cast<unsigned char>(span.text[0])) != 0;
+      EXPECT_EQ(span.italic, !digit) << p << ": " << span.text;
+      EXPECT_EQ(span.script == Script::Subscript, digit) << p << ": " << span.text;
+      EXPECT_EQ(span.bold, span.text == "g") << p << ": " << span.text;
+    }
+  }
+  EXPECT_GE(checked, 3);
 }
 
 TEST(DynamicsView, HiddenLayerAndSceneWithoutTheKeysDrawNothing) {

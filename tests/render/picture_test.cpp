@@ -250,6 +250,12 @@ TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {
     checkLabels(list, name + " figure");
     // A still is placed with no history to keep: no label on other ink.
     EXPECT_EQ(labelsOnOtherInk(list), 0);
+    // Every label on the picture is in the math typography (serif; label_markup.hpp).
+    for (const Text& t : list.texts)
+      for (const TextSpan& span : t.spans)
+        if (!t.screen_space && span.text != " ") {
+          EXPECT_TRUE(span.serif) << plainText(t.spans) << ": " << span.text;
+        }
     std::printf("still leaders: %-21s %zu\n", name.c_str(), list.finished.leaders.size());
   }
 }
