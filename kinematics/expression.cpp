@@ -689,7 +689,9 @@ class ExpressionParser {
           const std::size_t start = parseSum();
           if (f.time_only_from >= 0 && count >= f.time_only_from) {
             for (std::size_t i = start; i < code_.size(); ++i) {
-              if (code_[i].op == Op::kVar || code_[i].op == Op::kHost) {
+              const bool timeOnlyVar = code_[i].op == Op::kVar && symbols_->timeOnly &&
+                                       symbols_->timeOnly(int(code_[i].imm));
+              if ((code_[i].op == Op::kVar && !timeOnlyVar) || code_[i].op == Op::kHost) {
                 fail(arg_begin, "argument " + std::to_string(count + 1) + " of " + f.usage +
                                     " must depend on t and the parameters only (it is "
                                     "differentiated in time)");

@@ -102,6 +102,9 @@ struct ExpressionSymbols {
   std::vector<std::string> nameCandidates;  ///< for "did you mean" on name arguments
   std::string variableKinds;  ///< for "unknown name" messages, e.g. "a coordinate, NAME_dot"
   std::string nameKind;       ///< what a name argument is, e.g. "coordinate"
+  /// Variables that are functions of t and the parameters alone (their Jets carry the exact
+  /// time derivatives), so they may stand in time-only arguments; none when empty.
+  std::function<bool(int slot)> timeOnly;
   std::vector<ExpressionFunction> functions;  ///< called by index in this list
 };
 

@@ -15,7 +15,7 @@
 
 #include "kinematics/expression.hpp"
 #include "kinematics/keyframes.hpp"
-#include "kinematics/quadrotor.hpp"
+#include "kinematics/quadrotor_spec.hpp"
 #include "kinematics/spatial_inertia.hpp"
 
 namespace kinviz {

@@ -9,6 +9,28 @@
 
 namespace kinviz {
 
+namespace {
+
+// The thrusts flown at (t, s): those the scene's law asks for, finite, capped (capThrusts).
+RotorThrusts flownThrusts(const Model& model, const QuadrotorSpec& q, QuadrotorLawState& law,
+                          double t, const QuadrotorState& s) {
+  const RotorThrusts f = law.demanded(t, s);
+  for (int i = 0; i < 4; ++i) {
+    const double v = law.inputs()(i);
+    if (std::isfinite(v)) continue;
+    static const char* const kInputs[] = {"thrust", "torque x", "torque y", "torque z"};
+    std::ostringstream os;
+    os << "quadrotor '" << q.frame_name << "' "
+       << (q.law.rotors ? "rotor thrust f" + std::to_string(i + 1) : std::string(kInputs[i]))
+       << " is not a finite number at t = " << t << " s (got " << v << ")";
+    throw EvaluationError(model.source, q.law.line[std::size_t(i)], q.law.column[std::size_t(i)],
+                          os.str());
+  }
+  return capThrusts(q.body, f);
+}
+
+}  // namespace
+
 QuadrotorState quadrotorState(const Model& model, Data& data, int i, double t) {
   const QuadrotorSpec& q = model.quadrotors[std::size_t(i)];
   QuadrotorCache& cache = data.quadrotors[std::size_t(i)];
@@ -30,8 +52,13 @@ QuadrotorState quadrotorState(const Model& model, Data& data, int i, double t) {
     k = cache.step;
     s = cache.state;
   }
+  const EulerSequence sequence = EulerSequence::fromName(q.sequence);
+  QuadrotorLawState law(q.body, sequence, q.law);
+  const QuadrotorInput input = [&](double time, const QuadrotorState& x) {
+    return flownThrusts(model, q, law, time, x);
+  };
   while (k != goal) {
-    stepQuadrotor(q.body, q.control, t0 + double(k) * h, double(dir) * h, s);
+    stepQuadrotor(q.body, input, t0 + double(k) * h, double(dir) * h, s);
     k += dir;
   }
   if (dir > 0) {
@@ -39,7 +66,7 @@ QuadrotorState quadrotorState(const Model& model, Data& data, int i, double t) {
     cache.state = s;
   }
   const double rest = t - (t0 + double(k) * h);
-  if (rest != 0.0) stepQuadrotor(q.body, q.control, t0 + double(k) * h, rest, s);
+  if (rest != 0.0) stepQuadrotor(q.body, input, t0 + double(k) * h, rest, s);
   return s;
 }
 
@@ -47,14 +74,15 @@ void flyQuadrotors(const Model& model, Data& data, double t) {
   for (std::size_t i = 0; i < model.quadrotors.size(); ++i) {
     const QuadrotorSpec& q = model.quadrotors[i];
     const QuadrotorState s = quadrotorState(model, data, int(i), t);
-    const RotorThrusts f = q.control.thrusts(q.body, t, s);
+    const EulerSequence seq = EulerSequence::fromName(q.sequence);
+    QuadrotorLawState law(q.body, seq, q.law);
+    const RotorThrusts f = flownThrusts(model, q, law, t, s);
     data.quadrotors[i].thrust = f;
     const QuadrotorAccelerations a = quadrotorAccelerations(q.body, s, f);
     for (int k = 0; k < 3; ++k)
       data.q[std::size_t(q.coordinates[std::size_t(k)])] = {s.position(k), s.velocity(k),
                                                             a.acceleration(k)};
     const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
-    const EulerSequence seq = EulerSequence::fromName(q.sequence);
     const Eigen::Vector3d angles = rotationToEuler(seq, R).angles;
     const Eigen::Vector3d rates =
         angularVelocityToEulerRates(seq, angles, s.omega, ExpressedIn::Body).rates;

@@ -1,6 +1,7 @@
 #pragma once
-// Quadrotors in scenes: each QuadrotorSpec of the model is flown from its start state by its
-// controller (quadrotor.hpp), integrated with RK4 on the fixed grid t0 + k h of the model's
+// Quadrotors in scenes: each QuadrotorSpec of the model is flown from its start state under the
+// capped rotor thrusts of its law written in the scene (quadrotor_law.hpp), evaluated at every
+// stage, integrated with RK4 (quadrotor.hpp) on the fixed grid t0 + k h of the model's
 // simulation step and one partial step to t, like the simulated coordinates, so the state at t
 // does not depend on which times were evaluated before. The flown frame's free-joint
 // coordinates then carry the state: x, y, z the centre of mass with its exact velocity and

@@ -67,9 +67,10 @@ class Builder {
     return over != overrides_.end() ? &*over : nullptr;
   }
 
-  // Compiles the text as an expression (a force law of the coordinates with `law`); errors
-  // point at the column inside it.
-  Expression expression(const SourceText& node, const std::string& what, bool law = false) const {
+  // Compiles the text as an expression (a force law of the coordinates with `law`, an
+  // expression of `symbols`' state when given); errors point at the column inside it.
+  Expression expression(const SourceText& node, const std::string& what, bool law = false,
+                        const ExpressionSymbols* symbols = nullptr) const {
     try {
       const auto& params = scene_.parameters;
       const ParameterLookup lookup = [&params](std::string_view name) -> std::optional<double> {
@@ -78,6 +79,7 @@ class Builder {
         return it->second;
       };
       if (law) return compileForceLaw(node.text, scene_.model, lookup, parameterNames());
+      if (symbols) return Expression::parseWith(node.text, lookup, parameterNames(), *symbols);
       return Expression::parseWith(node.text, lookup, parameterNames());
     } catch (const ExpressionError& e) {
       const int quote = node.quoted ? 1 : 0;  // quoted scalars start one column later
@@ -949,7 +951,9 @@ Scene Builder::build() {
       coordinate_at_);
   buildQuadrotors(
       d_, scene_, [this](const SourceText& t, const std::string& w) { return number(t, w); },
-      [this](const SourceText& t, const std::string& w) { return expression(t, w); });
+      [this](const SourceText& t, const std::string& w, const ExpressionSymbols* symbols) {
+        return expression(t, w, false, symbols);
+      });
   buildAnnotations(
       d_.annotations, source_, scene_,
       [this](const SourceText& text, const std::string& what) { return number(text, what); });

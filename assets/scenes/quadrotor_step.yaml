@@ -1,13 +1,18 @@
 # A step in the desired position at t = 1 s: from (0, 0, 1) to (1, 0, 1.5). The position loop
 # (natural frequency 2 rad/s, critically damped) asks for a tilted thrust; the attitude loop
 # (12 rad/s) tilts the body by unequal rotor thrusts, and the quadrotor settles at the new
-# point within about 3 s. Thrust arrows f_1 ... f_4 show the rotors at work.
+# point within about 3 s. The controller is written below as expressions of the state; the
+# thrust arrows f_1 ... f_4 show the rotors at work.
 name: quadrotor_step
 title: "Quadrotor: a step in position"
 description: "Newton-Euler quadrotor answering a 1 m step in x and 0.5 m in z"
 parameters:
   arm: 0.3
   spin: 30
+  kp: 4      # position loop: natural frequency 2 rad/s, critically damped (wn^2, 2 zeta wn)
+  kd: 4
+  kR: 144    # attitude loop: 12 rad/s
+  kw: 24
 time: {start: 0, end: 6, fps: 30, figure: 1.6}
 simulation: {step: 0.001}
 frames:
@@ -25,11 +30,24 @@ quadrotors:
     arm: arm
     drag: 0.02
     start: {position: [0, 0, 1]}
-    control:
-      position: ["0.5 + 0.5*sign(t - 1)", "0", "1.25 + 0.25*sign(t - 1)"]
-      yaw: "0"
-      frequency: {position: 2, attitude: 12}
-      damping: 1
+    let:
+      # The desired position: a step at t = 1 s.
+      xd: "0.5 + 0.5*sign(t - 1)"
+      zd: "1.25 + 0.25*sign(t - 1)"
+      # The desired force F = m (-k_p e_r - k_d e_v - I_g) on C, PD on the position error ...
+      Fx: "mass*(-kp*(x - xd) - kd*x_dot)"
+      Fy: "mass*(-kp*y - kd*y_dot)"
+      Fz: "mass*(gravity - kp*(z - zd) - kd*z_dot)"
+      # ... asks for z_B along F: the desired z-y-x angles at yaw 0, z_d = F / |F|
+      pitch_d: "atan2(Fx, Fz)"
+      roll_d: "atan2(-Fy, sqrt(Fx^2 + Fz^2))"
+    # u1 = F . z_B
+    thrust: "Fx*R13 + Fy*R23 + Fz*R33"
+    # u2 = I_C (-k_R e_R - k_w e_w) + B_omega x I_C B_omega, e_R the attitude error on SO(3)
+    torque:
+      - "Ixx*(-kR*attitude_error(x, 0, pitch_d, roll_d) - kw*(omega_x)) + (Izz - Iyy)*omega_y*omega_z"
+      - "Iyy*(-kR*attitude_error(y, 0, pitch_d, roll_d) - kw*omega_y) + (Ixx - Izz)*omega_z*omega_x"
+      - "Izz*(-kR*attitude_error(z, 0, pitch_d, roll_d) - kw*omega_z) + (Iyy - Ixx)*omega_x*omega_y"
 points:
   - {name: C, frame: body, label: "C"}
 bodies:

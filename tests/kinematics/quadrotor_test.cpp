@@ -1,8 +1,8 @@
-// The quadrotor's Newton-Euler dynamics and controller: the mixing matrix and its inverse, the
-// hover equilibrium (thrusts summing to m g, the state unchanged to 1e-12 over a long flight),
-// the position step settling, the flip turning the body once and recovering, and Newton-Euler
-// against the general spatial algorithms (ABA and RNEA on a free-joint body with the same
-// inertia, the rotor wrench mapped to joint forces by the frame Jacobian).
+// The quadrotor's Newton-Euler dynamics: the mixing matrix and its inverse, the thrust caps, RK4
+// steps against closed forms, Newton-Euler against the general spatial algorithms (ABA and RNEA
+// on a free-joint body with the same inertia, the rotor wrench mapped to joint forces by the
+// frame Jacobian), and the scene's quadrotor errors. The laws written in scenes and the
+// examples: quadrotor_law_test.
 #include "kinematics/quadrotor.hpp"
 
 #include <gtest/gtest.h>
@@ -23,10 +23,6 @@
 namespace kinviz {
 namespace {
 
-Scene load(const std::string& name) {
-  return loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/" + name + ".yaml");
-}
-
 TEST(Quadrotor, MixingAndItsInverse) {
   QuadrotorBody b;
   const RotorThrusts f(1.0, 2.0, 3.5, 0.25);
@@ -38,69 +34,29 @@ TEST(Quadrotor, MixingAndItsInverse) {
   EXPECT_LT((unmix(b, u) - f).norm(), 1e-14);
 }
 
-TEST(Quadrotor, HoverIsAnEquilibriumWithThrustsSummingToWeight) {
-  const Scene s = load("quadrotor_hover");
-  const Model& m = s.model;
-  ASSERT_EQ(m.quadrotors.size(), 1u);
-  const QuadrotorSpec& q = m.quadrotors[0];
-  const double weight = q.body.mass * q.body.gravity.norm();
-  const RotorThrusts f = q.control.thrusts(q.body, 0.0, q.initial);
-  EXPECT_NEAR(f.sum(), weight, 1e-12);
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(f(i), weight / 4, 1e-12);
-  const QuadrotorAccelerations a = quadrotorAccelerations(q.body, q.initial, f);
-  EXPECT_LT(a.acceleration.norm(), 1e-12);
-  EXPECT_LT(a.omega_dot.norm(), 1e-12);
-  // Over a long flight the state stays at hover, and so do the coordinates.
-  Data data(m);
-  for (const double t : {1.0, 10.0, 60.0}) {
-    evaluate(m, data, t);
-    const QuadrotorState st = quadrotorState(m, data, 0, t);
-    EXPECT_LT((st.position - q.initial.position).norm(), 1e-12) << t;
-    EXPECT_LT(st.velocity.norm(), 1e-12) << t;
-    EXPECT_LT(st.omega.norm(), 1e-12) << t;
-    EXPECT_LT(st.attitude.angularDistance(q.initial.attitude), 1e-12) << t;
-    EXPECT_NEAR(data.quadrotors[0].thrust.sum(), weight, 1e-12) << t;
-    EXPECT_NEAR(data.q[2].v, 1.0, 1e-12);  // z
-  }
+TEST(Quadrotor, ThrustsAreCappedToWhatTheRotorsGive) {
+  QuadrotorBody b;
+  const RotorThrusts f(-1.0, 0.5, 7.0, 3.0);
+  EXPECT_EQ(capThrusts(b, f), RotorThrusts(0.0, 0.5, 7.0, 3.0));  // rotors only push
+  b.max_thrust = 3.0;
+  EXPECT_EQ(capThrusts(b, f), RotorThrusts(0.0, 0.5, 3.0, 3.0));
 }
 
-TEST(Quadrotor, PositionStepSettles) {
-  const Scene s = load("quadrotor_step");
-  const Model& m = s.model;
-  Data data(m);
-  const Eigen::Vector3d goal(1.0, 0.0, 1.5);
-  double overshoot = 0.0;
-  for (double t = 1.0; t <= 6.0; t += 0.05) {
-    const QuadrotorState st = quadrotorState(m, data, 0, t);
-    overshoot = std::max(overshoot, st.position.x() - goal.x());
-  }
-  const QuadrotorState end = quadrotorState(m, data, 0, 6.0);
-  std::printf("step: |r - r_d| %.1e m and |v| %.1e m/s after 5 s, overshoot %.3f m\n",
-              (end.position - goal).norm(), end.velocity.norm(), overshoot);
-  EXPECT_LT((end.position - goal).norm(), 5e-3);  // 0.4 % of the 1.1 m step
-  EXPECT_LT(end.velocity.norm(), 5e-3);
-  EXPECT_LT(overshoot, 0.05);  // critically damped: (almost) no overshoot
-  // Before the step it hovers.
-  EXPECT_LT((quadrotorState(m, data, 0, 0.99).position - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
-}
-
-TEST(Quadrotor, FlipTurnsOnceAndRecovers) {
-  const Scene s = load("quadrotor_flip");
-  const Model& m = s.model;
-  Data data(m);
-  // Upside down half way through the flip, level again after it, back at the hover point.
-  const QuadrotorState mid = quadrotorState(m, data, 0, 1.25);
-  const Eigen::Matrix3d R = mid.attitude.toRotationMatrix();
-  EXPECT_LT(R(2, 2), -0.9) << "z_B should point down half way through the flip";
-  const QuadrotorState end = quadrotorState(m, data, 0, 5.0);
-  EXPECT_GT(end.attitude.toRotationMatrix()(2, 2), 0.9999);
-  EXPECT_LT((end.position - Eigen::Vector3d(0, 0, 1.5)).norm(), 0.02);
-  double lowest = 10.0;
-  for (double t = 1.0; t <= 5.0; t += 0.02)
-    lowest = std::min(lowest, quadrotorState(m, data, 0, t).position.z());
-  std::printf("flip: lowest %.3f m (from 1.5), back within %.1e m at 5 s\n", lowest,
-              (end.position - Eigen::Vector3d(0, 0, 1.5)).norm());
-  EXPECT_GT(lowest, 0.5);
+// Free fall and a constant spin: stepQuadrotor against the closed forms (RK4 is exact for the
+// quadratic fall; the spin about a principal axis is steady).
+TEST(Quadrotor, StepFallsAndSpinsAsInClosedForm) {
+  QuadrotorBody b;
+  QuadrotorState s;
+  s.velocity = Eigen::Vector3d(1.0, 0.0, 2.0);
+  s.omega = Eigen::Vector3d(0.0, 0.0, 3.0);
+  const QuadrotorInput off = [](double, const QuadrotorState&) { return RotorThrusts::Zero(); };
+  const double h = 0.01;
+  for (int k = 0; k < 100; ++k) stepQuadrotor(b, off, k * h, h, s);
+  const Eigen::Vector3d r(1.0, 0.0, 2.0 - 0.5 * 9.81);
+  EXPECT_LT((s.position - r).norm(), 1e-12);
+  EXPECT_LT((s.omega - Eigen::Vector3d(0, 0, 3)).norm(), 1e-12);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitZ()));
+  EXPECT_LT(s.attitude.angularDistance(q), 1e-9);  // RK4's error of the rotation, O(h^4)
 }
 
 // The same rigid body as a free joint of a scene: three prismatic nodes along I's axes and the
@@ -170,6 +126,7 @@ TEST(Quadrotor, SceneErrors) {
   };
   const std::string frame =
       "frames:\n  - {name: body, joint: {type: free}}\n  - {name: arm, joint: {type: revolute}}\n";
+  const std::string in = ", thrust: \"mass*gravity\"";
   EXPECT_NE(error(frame + "quadrotors:\n  - {frame: arm}\n").find("with a free joint"),
             std::string::npos);
   EXPECT_NE(error(frame + "quadrotors:\n  - {frame: body, mas: 1}\n").find("unknown key 'mas'"),
@@ -181,6 +138,24 @@ TEST(Quadrotor, SceneErrors) {
             std::string::npos);
   EXPECT_NE(error(frame + "quadrotors:\n  - {mass: 1}\n").find("needs the key 'frame'"),
             std::string::npos);
+  EXPECT_NE(error(frame + "quadrotors:\n  - {frame: body, max_thrust: 0" + in + "}\n")
+                .find("must be positive"),
+            std::string::npos);
+  EXPECT_NE(error(frame + "quadrotors:\n  - {frame: body}\n").find("needs its inputs"),
+            std::string::npos);
+  EXPECT_NE(
+      error(frame + "quadrotors:\n  - {frame: body, torque: [0, 0, 0]}\n").find("needs its inputs"),
+      std::string::npos);
+  EXPECT_NE(error(frame + "quadrotors:\n  - {frame: body, rotors: [1, 1, 1, 1]" + in + "}\n")
+                .find("not both"),
+            std::string::npos);
+  EXPECT_NE(
+      error(frame + "quadrotors:\n  - {frame: body, rotors: [1, 1, 1]}\n").find("list of 4 values"),
+      std::string::npos);
+  EXPECT_NE(
+      error(frame + "quadrotors:\n  - {frame: body, control: {}}\n").find("written in the scene"),
+      std::string::npos);
+  EXPECT_EQ(error(frame + "quadrotors:\n  - {frame: body" + in + "}\n"), "no error");
 }
 
 }  // namespace

@@ -1,0 +1,7 @@
+# A quadrotor without inputs (the built-in controller is gone: the law is written in the scene).
+frames:
+  - name: body
+    joint: {type: free, sequence: zyx, coordinates: [x, y, z, yaw, pitch, roll]}
+quadrotors:
+  - frame: body
+    mass: 0.5
