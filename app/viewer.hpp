@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "app/panel.hpp"
+#include "app/plot_panel.hpp"
+#include "app/plot_scrub.hpp"
 #include "kinematics/scene.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/image.hpp"
@@ -30,16 +32,19 @@ struct ViewerOptions {
   std::optional<double> start_time;  ///< initial time (default: the scene's start)
   bool playing = false;              ///< start playing
   double sequence_duration = 0;      ///< seconds of "Render sequence"; 0: the scene's span
+  std::vector<std::string> plot;     ///< --plot: quantities of a plot panel beside the picture
+  bool plot_under = false;           ///< --plot-under: the plot panel under the picture
 };
 
 /// One input event in window pixels; ImGui sees them in order, at most one press or release of
 /// each button per frame (so a click shorter than a frame is not lost).
 struct InputEvent {
-  enum class Kind { Move, Button, Wheel } kind = Kind::Move;
+  enum class Kind { Move, Button, Wheel, Key, Text } kind = Kind::Move;
   float x = 0, y = 0;  ///< Move: pointer position
-  int button = 0;      ///< Button: 0 left, 1 right, 2 middle
-  bool down = false;   ///< Button: pressed or released
+  int button = 0;      ///< Button: 0 left, 1 right, 2 middle; Key: an ImGuiKey_ value
+  bool down = false;   ///< Button, Key: pressed or released
   float wheel = 0;     ///< Wheel: vertical steps, positive away from the user
+  std::string text{};  ///< Text: typed characters (UTF-8)
 };
 
 /// The viewer without a window. Throws SceneError / UsageError / LoopError / GlError from the
@@ -57,6 +62,12 @@ class ViewerCore {
   void mouseMove(float x, float y);
   void mouseButton(int button, bool down);
   void mouseWheel(float steps);
+  /// A key (an ImGuiKey_ value: Enter, Backspace, arrows, ...) pressed or released, and typed
+  /// text, for the panel's text fields.
+  void key(int imgui_key, bool down);
+  void textInput(const std::string& utf8);
+  /// True while a text field of the panel has the keyboard (the window's shortcuts then type).
+  bool wantsTextInput() const;
 
   /// Runs one frame after `dt` wall-clock seconds: input, panel, playback, camera, export
   /// requests, then renders the scene with the panel into image(). Returns image().
@@ -77,6 +88,10 @@ class ViewerCore {
   long frameCount() const { return frames_; }
   /// View options of exports: the panel's, at the frame size, without the panel offset.
   render::ViewOptions exportView() const;
+  /// The plot panel on screen (laid out left of the control panel), or null when hidden.
+  const PlotPanel* plot() const { return plot_ ? &*plot_ : nullptr; }
+  /// Times the plot's series were sampled (once per scene load and choice of quantities).
+  long plotSamplings() const { return plot_samplings_; }
 
   /// `kinviz figure ...` words (without "kinviz") reproducing the current picture into `png`.
   std::vector<std::string> figureCommand(const std::string& png) const;
@@ -94,6 +109,12 @@ class ViewerCore {
  private:
   struct Sequence;
   void rebuildScene();
+  /// Lays the plot panel out for the frame (resampling when the scene or the quantities
+  /// changed); hides it with a message when it cannot be shown, or throws when `strict`.
+  void rebuildPlot(bool strict = false);
+  PlotPanelRequest plotRequest(bool on_screen) const;
+  /// View options of the mechanism's picture on screen: its part of the frame.
+  render::ViewOptions screenView() const;
   void applyInput();
   void runRequests();
   void stepSequence();
@@ -111,9 +132,15 @@ class ViewerCore {
   std::unique_ptr<Gui> gui_;
   std::vector<InputEvent> pending_;
   bool mouse_down_[3] = {false, false, false};
+  std::vector<bool> keys_down_;  ///< per ImGuiKey_ value
   render::Image image_;
   long frames_ = 0;
   std::unique_ptr<Sequence> sequence_;
+  std::optional<PlotModel> plot_model_;  ///< the series of scene_, sampled once
+  std::string plot_model_of_;            ///< the quantities plot_model_ holds
+  std::optional<PlotPanel> plot_;        ///< laid out for the frame size
+  PlotScrub scrub_;
+  long plot_samplings_ = 0;
 };
 
 /// `kinviz view SCENE [options]`; returns the exit status (0 ok, 1 failure, 2 bad input).
