@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "render/annotation_parts.hpp"
+#include "render/label_markup.hpp"
 
 namespace kinviz::render {
 
@@ -15,18 +16,34 @@ constexpr float kGapPx = 4.0f;
 constexpr float kOvershootPx = 6.0f;
 constexpr float kTextGapPx = 13.0f;
 
+// Appends `more` to `spans`, a span of the same style as the last one joining it.
+void append(std::vector<TextSpan>& spans, const std::vector<TextSpan>& more) {
+  for (const TextSpan& s : more) {
+    if (!spans.empty()) {
+      TextSpan& last = spans.back();
+      if (last.script == s.script && last.bold == s.bold && last.italic == s.italic &&
+          last.serif == s.serif) {
+        last.text += s.text;
+        continue;
+      }
+    }
+    spans.push_back(s);
+  }
+}
+
 }  // namespace
 
 /// The text of a dimension: the symbol, the value with its units, or "symbol = value".
-std::string dimensionText(const Annotation& a, double length) {
-  std::string value;
-  if (a.value) {
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(2) << length;
-    value = os.str() + (a.units.empty() ? "" : " " + a.units);
-  }
-  if (a.has_label && !a.label.empty()) return a.value ? a.label + " = " + value : a.label;
-  return value;
+std::vector<TextSpan> dimensionText(const Annotation& a, double length) {
+  std::vector<TextSpan> out;
+  const bool symbol = a.has_label && !a.label.empty();
+  if (symbol) out = parseLabel(a.label);
+  if (!a.value) return out;
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << length;
+  if (symbol) append(out, parseLabel(" = "));
+  append(out, quantityText(os.str(), a.units));
+  return out;
 }
 
 void addDimension(DrawList& list, const AnnotationContext& c, const Annotation& a) {
@@ -58,9 +75,9 @@ void addDimension(DrawList& list, const AnnotationContext& c, const Annotation& 
     half.head_px = kAnnotationHeadPx;
     list.arrows.push_back(half);
   }
-  const std::string text = dimensionText(a, length);
+  std::vector<TextSpan> text = dimensionText(a, length);
   if (!text.empty())
-    list.texts.push_back(annotationText(text, M + sign * kTextGapPx * c.px * n,
+    list.texts.push_back(annotationText(std::move(text), M + sign * kTextGapPx * c.px * n,
                                         Eigen::Vector2f(0, 7), c, {ItemKind::Arrow, int(first)}));
 }
 

@@ -60,10 +60,15 @@ void addHatches(DrawList& list, const AnnotationContext& c, const Eigen::Vector3
 Text annotationText(const std::string& markup, const Eigen::Vector3d& anchor,
                     const Eigen::Vector2f& offset_px, const AnnotationContext& c, ItemRef item,
                     Align align = Align::Center);
+/// The same for text already set in spans.
+Text annotationText(std::vector<TextSpan> spans, const Eigen::Vector3d& anchor,
+                    const Eigen::Vector2f& offset_px, const AnnotationContext& c, ItemRef item,
+                    Align align = Align::Center);
 
-/// The text of a dimension line: its symbol, its length with units ("0.75 m", two decimals) or
+/// The text of a dimension line: its symbol (label markup), its length with units ("0.75 m",
+/// two decimals, number and unit upright: quantityText of label_markup.hpp) or
 /// "symbol = length".
-std::string dimensionText(const Annotation& a, double length);
+std::vector<TextSpan> dimensionText(const Annotation& a, double length);
 
 void addAngle(DrawList& list, const AnnotationContext& c, const Annotation& a);
 void addJointAngle(DrawList& list, const AnnotationContext& c, const Annotation& a);

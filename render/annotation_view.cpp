@@ -149,8 +149,14 @@ void addHatches(DrawList& list, const AnnotationContext& c, const Eigen::Vector3
 Text annotationText(const std::string& markup, const Eigen::Vector3d& anchor,
                     const Eigen::Vector2f& offset_px, const AnnotationContext& c, ItemRef item,
                     Align align) {
+  return annotationText(parseLabel(markup), anchor, offset_px, c, item, align);
+}
+
+Text annotationText(std::vector<TextSpan> spans, const Eigen::Vector3d& anchor,
+                    const Eigen::Vector2f& offset_px, const AnnotationContext& c, ItemRef item,
+                    Align align) {
   Text t;
-  t.spans = parseLabel(markup);
+  t.spans = std::move(spans);
   t.anchor = anchor.cast<float>();
   t.offset_px = offset_px;
   t.size_px = kAnnotationLabelPx;

@@ -197,6 +197,32 @@ std::vector<TextSpan> legendText(std::string_view text) {
   return spans;
 }
 
+std::vector<TextSpan> quantityText(std::string_view number, std::string_view units) {
+  std::vector<TextSpan> spans;
+  push(spans, std::string(number), Script::Normal, false, false);
+  if (units.empty()) return spans;
+  if (units == "deg" || units == "\u00b0") {
+    push(spans, "\u00b0", Script::Normal, false, false);  // no space before the degree sign
+    return spans;
+  }
+  push(spans, " ", Script::Normal, false, false);
+  std::size_t i = 0;
+  while (i < units.size()) {
+    const char c = units[i];
+    if (c == '^') {
+      ++i;
+      const std::string_view arg = scriptArgument(units, i);
+      push(spans, std::string(arg), Script::Superscript, false, false);
+    } else if (c == '*') {
+      ++i;
+      push(spans, "\u00b7", Script::Normal, false, false);  // N*m -> N·m
+    } else {
+      push(spans, std::string(utf8Char(units, i)), Script::Normal, false, false);
+    }
+  }
+  return spans;
+}
+
 std::string plainText(const std::vector<TextSpan>& spans) {
   std::string out;
   Script previous = Script::Normal;

@@ -35,6 +35,11 @@ std::vector<TextSpan> mathSymbol(std::string_view name, std::string_view sub, bo
 /// italic DejaVu Serif, as they appear on the picture.
 std::vector<TextSpan> legendText(std::string_view text);
 
+/// A number with its unit as ISO 80000 sets them: both upright (only variables are italic),
+/// separated by a space ("0.75 m", "2.5 m/s^2" with the 2 a superscript, "1.2 N*m" as N·m, "30
+/// deg" as 30°). `number` is the digits as written; `units` may be empty (the number alone).
+std::vector<TextSpan> quantityText(std::string_view number, std::string_view units);
+
 /// The label's plain text (for tests and logs): spans concatenated, a subscript after one '_'.
 std::string plainText(const std::vector<TextSpan>& spans);
 

@@ -166,12 +166,46 @@ TEST(AnnotationView, DimensionSymbolAndValue) {
   Annotation a;
   a.label = "l_1";
   a.has_label = true;
-  EXPECT_EQ(dimensionText(a, 0.754), "l_1");
+  EXPECT_EQ(plainText(dimensionText(a, 0.754)), "l_1");
   a.value = true;
-  EXPECT_EQ(dimensionText(a, 0.754), "l_1 = 0.75 m");
+  EXPECT_EQ(plainText(dimensionText(a, 0.754)), "l_1 = 0.75 m");
   a.units = "";
   a.has_label = false;
-  EXPECT_EQ(dimensionText(a, 2.0), "2.00");
+  EXPECT_EQ(plainText(dimensionText(a, 2.0)), "2.00");
+}
+
+TEST(AnnotationView, ADimensionSetsTheSymbolItalicAndTheValueAndUnitUpright) {
+  // ISO 80000: only the variable is italic; "0.75 m" is upright, number and unit alike.
+  Annotation a;
+  a.label = "l_1";
+  a.has_label = true;
+  a.value = true;
+  const std::vector<TextSpan> s = dimensionText(a, 0.754);
+  ASSERT_EQ(s.size(), 3u) << plainText(s);
+  EXPECT_EQ(s[0].text, "l");
+  EXPECT_TRUE(s[0].italic);
+  EXPECT_EQ(s[1].text, "1");
+  EXPECT_EQ(s[1].script, Script::Subscript);
+  EXPECT_FALSE(s[1].italic);
+  EXPECT_EQ(s[2].text, " = 0.75 m");
+  EXPECT_FALSE(s[2].italic);
+  EXPECT_EQ(s[2].script, Script::Normal);
+  for (const TextSpan& span : s) EXPECT_TRUE(span.serif);
+  // The value alone, in millimetres: one upright span.
+  a.has_label = false;
+  a.units = "mm";
+  const std::vector<TextSpan> mm = dimensionText(a, 0.5);
+  ASSERT_EQ(mm.size(), 1u);
+  EXPECT_EQ(mm[0].text, "0.50 mm");
+  EXPECT_FALSE(mm[0].italic);
+  // As drawn: the dimension's label in the draw list has no italic span but its symbol's.
+  const Drawn d = draw("  - {type: dimension, from: [0, 0], to: [1, 0], label: l, value: true}\n");
+  ASSERT_EQ(d.list.texts.size(), 1u);
+  const std::vector<TextSpan>& drawn = d.list.texts[0].spans;
+  EXPECT_EQ(plainText(drawn), "l = 1.00 m");
+  ASSERT_EQ(drawn.size(), 2u);
+  EXPECT_TRUE(drawn[0].italic);
+  EXPECT_FALSE(drawn[1].italic);
 }
 
 TEST(AnnotationView, GroundIsALineWithHatchesOnTheSideAskedFor) {

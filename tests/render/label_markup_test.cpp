@@ -58,6 +58,16 @@ TEST(LabelMarkup, MathSymbolFlattensTheSubscriptKeepingItalics) {
   EXPECT_EQ(describe(mathSymbol("I", "12", false)), "I|n|-is\n12|sub|--s\n");
 }
 
+TEST(LabelMarkup, QuantitiesSetNumberAndUnitUpright) {
+  // ISO 80000: "0.5 m" is upright, number and unit; parseLabel would make the lone m a variable.
+  EXPECT_EQ(describe(quantityText("0.50", "m")), "0.50 m|n|--s\n");
+  EXPECT_EQ(describe(parseLabel("0.50 m")), "0.50 |n|--s\nm|n|-is\n");
+  EXPECT_EQ(describe(quantityText("2.5", "m/s^2")), "2.5 m/s|n|--s\n2|sup|--s\n");
+  EXPECT_EQ(describe(quantityText("1.2", "N*m")), "1.2 N\u00b7m|n|--s\n");
+  EXPECT_EQ(describe(quantityText("30", "deg")), "30\u00b0|n|--s\n");
+  EXPECT_EQ(describe(quantityText("4", "")), "4|n|--s\n");
+}
+
 TEST(LabelMarkup, LegendWordsAreSansItsSymbolsSerif) {
   EXPECT_EQ(describe(legendText("velocity")), "velocity|n|---\n");
   EXPECT_EQ(describe(legendText("\u03c9 \u00d7 r (relative part)")),
