@@ -388,6 +388,10 @@ int runFigure(const std::vector<std::string>& words) {
     }
     const PlotPanelRequest plot_request = plotPanelRequest(args);
     if (!scene.panels.panels.empty() && !args.get("time") && !args.get("times")) {
+      if (crop)
+        throw UsageError(
+            "option --crop: not with a figure of panels (their height is fitted to the content), "
+            "expected --time T for one picture");
       if (setup.hud || !plot_request.y.empty())
         throw UsageError(std::string("option ") + (setup.hud ? "--hud" : "--plot") +
                          ": not with a figure of panels, expected --time T for one picture");

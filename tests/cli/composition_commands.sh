@@ -52,6 +52,8 @@ usage_error figure "option --columns: 'two' is not a whole number" slider_crank 
   --panels 0,1 --columns two
 usage_error figure "option --plot: not with a figure of panels" slider_crank -o "$tmp/no.png" \
   --panels 0,1 --plot coordinates.theta.q
+usage_error figure "option --crop: not with a figure of panels" slider_crank -o "$tmp/no.png" \
+  --panels 0,1 --crop
 [ -e "$tmp/no.png" ] && fail "a failed figure --panels wrote its file"
 
 # An unknown layer in a panel's hide: one line at its place, exit 2.
