@@ -70,15 +70,21 @@ Eigen::VectorXd LoopDynamics::accelerations(const Eigen::MatrixXd& M_ff,
 
 void LoopDynamics::project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
                            const Eigen::MatrixXd& M_ff) {
+  // The M-weighted minimum-norm solution of J dx = -r: dx = -M^-1 J^T (J M^-1 J^T)^-1 r. When
+  // M_ff is only semi-definite (a coordinate that moves no mass but is held by the loop), the
+  // same correction is the solution of the KKT system [M J^T; J 0] [dx; mu] = [0; -r].
   const Eigen::LLT<Eigen::MatrixXd> llt(M_ff);
-  if (llt.info() != Eigen::Success)
-    throw std::domain_error(
-        "the mass matrix of the simulated and solved coordinates is not positive definite (a "
-        "coordinate that moves no mass)");
-  // The M-weighted minimum-norm solution of J dx = -r: dx = -M^-1 J^T (J M^-1 J^T)^-1 r.
+  const bool definite = llt.info() == Eigen::Success;
   const auto correction = [&](const Eigen::VectorXd& r) -> Eigen::VectorXd {
-    const Eigen::MatrixXd Y = llt.solve(J.transpose());
-    return -Y * (J * Y).ldlt().solve(r);
+    if (definite) {
+      const Eigen::MatrixXd Y = llt.solve(J.transpose());
+      return -Y * (J * Y).ldlt().solve(r);
+    }
+    try {
+      return solveKkt(M_ff, J, Eigen::VectorXd::Zero(M_ff.rows()), r).qdd;
+    } catch (const std::domain_error& e) {
+      throw LoopError(model_.loops.front().name, t, e.what());
+    }
   };
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
   for (int it = 0;; ++it) {

@@ -57,7 +57,8 @@ class LoopDynamics {
 
   /// Projects the dynamic coordinates (q_f, qd_f) of the full vectors onto phi = 0, phidot = 0
   /// in the metric of M_ff (the mass matrix of the dynamic coordinates at q; Newton's method).
-  /// Throws LoopError when it cannot, std::domain_error when M_ff is not positive definite.
+  /// Throws LoopError when it cannot (also when M_ff and the constraints leave a correction
+  /// undetermined).
   void project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, const Eigen::MatrixXd& M_ff);
 
   /// Assembles the mechanism at the start: the Solved coordinates close the loops with the

@@ -106,6 +106,21 @@ TEST(LoopDynamics, SliderCrankStaysClosedAndConservesEnergy) {
 }
 
 // The four-bar against its reduced equation (tests/kinematics/reduced_four_bar.hpp).
+// A solved coordinate that moves no mass (a slider without a body) leaves M_ff only semi-definite;
+// the loop still determines its motion, so the projection takes the KKT form of the same
+// M-weighted correction and the run stays closed (found by fuzz_smoke: the four-bar without its
+// rocker's body ended in an uncaught exception).
+TEST(LoopDynamics, ACoordinateThatMovesNoMassIsStillProjected) {
+  std::string text = kSliderCrank;
+  const std::string slider = ", mass: 2.0}";
+  text.replace(text.find(slider), slider.size(), ", mass: 0}");
+  const Scene s = parseScene(text, "massless_slider");
+  const LoopRun r = run(s.model, 2.0, 0.1);
+  EXPECT_LT(r.phi, 2 * LoopDynamics::kTolerance);
+  EXPECT_LT(r.phidot, 2 * LoopDynamics::kTolerance);
+  EXPECT_LT(r.energy, 1e-8);
+}
+
 TEST(LoopDynamics, FourBarAgreesWithItsReducedLagrangeEquation) {
   const Scene s = load("four_bar_dynamics");
   const Model& m = s.model;
