@@ -219,11 +219,35 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
                             (entries.empty() ? 0.0f : entries.front().width) <=
                         a.x1;
   const float title_size = title_in_row ? kLabelPx : kTitlePx;
-  const float title_w0 = textWidth(title, title_size * s);
+  // In a plot that is not short, a title that would have to be set at less than 80 % of its size
+  // to fit (a narrow plot panel beside the picture) is broken at the space that makes its
+  // longer line shortest, then set smaller if still too wide; a short plot keeps its height for
+  // the data and sets the title smaller.
+  std::vector<std::vector<TextSpan>> title_lines = {title};
+  if (!short_plot && textWidth(title, title_size * s) * 0.8f > title_room) {
+    float best = textWidth(title, title_size * s);
+    for (std::size_t k = model.title.find(' '); k != std::string::npos;
+         k = model.title.find(' ', k + 1)) {
+      std::vector<TextSpan> a = plain(model.title.substr(0, k)),
+                            c = plain(model.title.substr(k + 1));
+      a.front().bold = c.front().bold = true;
+      const float w = std::max(textWidth(a, title_size * s), textWidth(c, title_size * s));
+      if (w < best) {
+        best = w;
+        title_lines = {a, c};
+      }
+    }
+  }
+  float title_w0 = 0;
+  for (const std::vector<TextSpan>& line : title_lines)
+    title_w0 = std::max(title_w0, textWidth(line, title_size * s));
   const float title_fit = title_w0 > title_room ? title_room / title_w0 : 1.0f;
   const float title_px = title_size * f * title_fit;
   const float title_w = title_w0 * title_fit;
+  const float title_line_h = 1.2f * title_size * s * title_fit;
   const float title_base = (vpad + 0.8f * title_size) * s;
+  // The baseline of the title's last line.
+  const float title_last = title_base + float(title_lines.size() - 1) * title_line_h;
   const float ylabel_x = kPadPx * s + (title_in_row ? title_w + kLegendGapPx * s : 0.0f);
   const float row1_left = ylabel_x + ylabel_w + kLegendGapPx * s;
   std::vector<int> entry_row(entries.size(), 0);
@@ -257,7 +281,7 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
       }
     }
   }
-  const float row1_base = title_in_row ? title_base : title_base + 0.5f * kTitlePx * s + row_h;
+  const float row1_base = title_in_row ? title_base : title_last + 0.5f * kTitlePx * s + row_h;
   a.y0 = row1_base + float(rows - 1) * row_h + 0.9f * kLabelPx * s;
   a.y1 = float(style.height) -
          (vpad + kTickGapPx + 1.0f * kTickPx + 0.6f * kLabelPx + 1.0f * kLabelPx) * s;
@@ -332,7 +356,9 @@ render::DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, Pl
   if (title_in_row) {
     b.text(title, kPadPx * s, title_base, title_px, Align::Left, pal.text);
   } else {
-    b.text(title, 0.5f * float(style.width), title_base, title_px, Align::Center, pal.text);
+    for (std::size_t k = 0; k < title_lines.size(); ++k)
+      b.text(title_lines[k], 0.5f * float(style.width), title_base + float(k) * title_line_h,
+             title_px, Align::Center, pal.text);
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const float base = row1_base + float(entry_row[i]) * row_h;

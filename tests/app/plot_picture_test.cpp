@@ -135,6 +135,40 @@ TEST(PlotPicture, AShortPlotKeepsMostOfItsHeightForTheData) {
   EXPECT_TRUE(title24);
 }
 
+// A long title over a narrow plot (a plot panel beside the picture in the viewer) is broken
+// into two centred lines rather than set at half its size; a short plot sets it smaller.
+TEST(PlotPicture, ALongTitleOverANarrowPlotTakesTwoLines) {
+  PlotModel m = model({"coordinates.theta1.q", "coordinates.theta2.q"});
+  m.title = "Four-bar linkage, instant centres and centrodes";
+  PlotStyle style;
+  style.width = 339;
+  style.height = 680;
+  const render::DrawList list = plotDrawList(m, style);
+  std::vector<const render::Text*> title;
+  for (const render::Text& t : list.texts)
+    if (!t.spans.empty() && t.spans.front().bold) title.push_back(&t);
+  ASSERT_EQ(title.size(), 2u);
+  EXPECT_EQ(render::plainText(title[0]->spans) + " " + render::plainText(title[1]->spans), m.title);
+  EXPECT_GT(title[1]->anchor.y(), title[0]->anchor.y());
+  EXPECT_EQ(title[0]->anchor.x(), title[1]->anchor.x());
+  EXPECT_GE(title[0]->size_px, 0.8f * 24.0f);
+  // Within the image, clear of each other.
+  const std::vector<Box> b = textBoxes(list);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    EXPECT_GE(b[i].x0, 0);
+    EXPECT_LE(b[i].x1, list.width);
+    for (std::size_t j = i + 1; j < b.size(); ++j)
+      EXPECT_FALSE(b[i].x0 < b[j].x1 && b[j].x0 < b[i].x1 && b[i].y0 < b[j].y1 && b[j].y0 < b[i].y1)
+          << render::plainText(list.texts[i].spans) << " / "
+          << render::plainText(list.texts[j].spans);
+  }
+  style.height = 300;  // short: one line
+  int bold = 0;
+  for (const render::Text& t : plotDrawList(m, style).texts)
+    bold += !t.spans.empty() && t.spans.front().bold;
+  EXPECT_EQ(bold, 1);
+}
+
 TEST(PlotPicture, LabelsCarryUnitsAndNotation) {
   const render::DrawList list = plotDrawList(model({"coordinates.theta1.qd"}), PlotStyle{});
   bool y = false, x = false;
