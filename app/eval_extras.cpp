@@ -83,6 +83,15 @@ void appendEvalExtrasText(std::ostream& os, const Scene& scene, const Data& data
                              : textVec(pos(icr.I_r_OC)))
        << "\n";
   }
+  if (!m.quadrotors.empty()) os << "\nquadrotors (rotor thrusts as flown, capped)\n";
+  for (std::size_t i = 0; i < m.quadrotors.size(); ++i) {
+    const RotorThrusts& f = data.quadrotors[i].thrust;
+    const ThrustAndMoment u = mix(m.quadrotors[i].body, f);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "f %12.6f %12.6f %12.6f %12.6f N, thrust %12.6f N, torque ",
+                  f(0), f(1), f(2), f(3), u.u1);
+    os << "  " << padded(m.quadrotors[i].frame_name, 18) << buf << textVec(u.u2) << " N m\n";
+  }
   const SingularityChecks& c = extras.checks;
   if (!extras.jacobian.any() && c.gimbals.empty() && c.arm_points.empty() && !c.loops) return;
   const IndependentRates rates = independentRates(m, data);

@@ -1,9 +1,9 @@
 #pragma once
 // The parts of `kinviz eval` beyond the state of frames and points: the relative instant
 // centres of the bodies a scene lists under show.instant_centres (every pair, Kennedy), the
-// Jacobian of one point or frame on request (--jacobian), and the singularity flags
-// (kinematics/singularities.hpp). One walk, walkEvalExtras, feeds the JSON tree of
-// quantities.cpp; appendEvalExtrasText writes the same numbers for the text output.
+// Jacobian of one point or frame on request (--jacobian), the rotor thrusts of quadrotors, and
+// the singularity flags (kinematics/singularities.hpp). One walk, walkEvalExtras, feeds the JSON
+// tree of quantities.cpp; appendEvalExtrasText writes the same numbers for the text output.
 // docs/eval-json.md describes the keys.
 
 #include <Eigen/Core>
@@ -79,6 +79,21 @@ void walkEvalExtras(const Scene& scene, const Data& data, const EvalExtras& extr
       sink.end();
     }
     sink.end();
+    sink.end();
+  }
+  if (!m.quadrotors.empty()) {
+    // The rotor thrusts as flown (capped), and the thrust and moment they make.
+    sink.begin("quadrotors", false);
+    for (std::size_t i = 0; i < m.quadrotors.size(); ++i) {
+      const QuadrotorSpec& q = m.quadrotors[i];
+      const RotorThrusts& f = data.quadrotors[i].thrust;
+      const ThrustAndMoment u = mix(q.body, f);
+      sink.begin(q.frame_name, true);
+      for (int k = 0; k < 4; ++k) sink.number("f" + std::to_string(k + 1), f(k), "N");
+      sink.number("thrust", u.u1, "N");
+      sink.vec("torque", u.u2, "N m");
+      sink.end();
+    }
     sink.end();
   }
   if (!extras.jacobian.any() && extras.checks.gimbals.empty() && extras.checks.arm_points.empty() &&

@@ -1,7 +1,8 @@
 // eval's extras through the quantities of `eval --json`: the Jacobian times the independent
 // coordinates' rates is the reported velocity (to 1e-12), the relative instant centres are
 // where both bodies' velocities agree and report rest and infinity distinctly, and the
-// singularity flags appear for the scenes that can have them.
+// singularity flags appear for the scenes that can have them, and quadrotors report the capped
+// thrusts they fly with.
 #include "app/eval_extras.hpp"
 
 #include <gtest/gtest.h>
@@ -168,6 +169,28 @@ TEST(EvalExtras, SingularityFlagsOnlyWhereTheSceneCanHaveThem) {
   EXPECT_TRUE(json("four_bar")["singularities"]["loop_toggle"]["sigma_min"]);
   // euler_zxz starts at theta = 0: gimbal lock.
   EXPECT_TRUE(json("euler_zxz")["singularities"]["gimbal_lock"]["B"]["near"].as<bool>());
+}
+
+TEST(EvalExtras, QuadrotorThrustsAreTheCappedOnesTheyFlyWith) {
+  // quadrotor_flip caps each rotor at 2.5 N: during the turn some rotor is at the cap, none
+  // above it or below 0, and thrust and torque are those the four thrusts make.
+  const Scene scene = loadScene("quadrotor_flip");
+  const QuadrotorBody& b = scene.model.quadrotors.at(0).body;
+  QuantitySet q(scene);
+  std::vector<double> values;
+  double most = 0.0;
+  for (double t = 1.0; t <= 1.5; t += 0.01) {
+    q.evaluate(t, values);
+    RotorThrusts f;
+    for (int k = 0; k < 4; ++k) f(k) = at(q, values, "quadrotors.body.f" + std::to_string(k + 1));
+    EXPECT_GE(f.minCoeff(), 0.0) << t;
+    EXPECT_LE(f.maxCoeff(), 2.5) << t;
+    most = std::max(most, f.maxCoeff());
+    const ThrustAndMoment u = mix(b, f);
+    EXPECT_EQ(at(q, values, "quadrotors.body.thrust"), u.u1);
+    EXPECT_EQ(vec(q, values, "quadrotors.body.torque"), u.u2);
+  }
+  EXPECT_EQ(most, 2.5);
 }
 
 }  // namespace
