@@ -5,7 +5,12 @@
 
 #include "kinematics/centre_of_mass.hpp"
 #include "kinematics/dynamics_data.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "kinematics/loop_inverse_dynamics.hpp"
 #include "kinematics/rnea.hpp"
+#include "render/constraint_reactions_view.hpp"
+#include "render/label_markup.hpp"
+#include "render/torque_arc_side.hpp"
 
 namespace kinviz::render {
 
@@ -48,13 +53,13 @@ Text label(std::vector<TextSpan> spans, const Eigen::Vector3f& anchor,
   return t;
 }
 
-// "tau_3" or "m_2 g" in the seed's notation (g bold: a vector).
+// "tau_3" or "m_2 g" in the seed's notation, set like every other label (label_markup.hpp):
+// the variable in italic serif, its index an upright subscript, g bold (a vector).
 std::vector<TextSpan> subscripted(const std::string& symbol, int index, const std::string& tail) {
-  std::vector<TextSpan> s{{symbol, Script::Normal, false, false},
-                          {std::to_string(index), Script::Subscript, false, false}};
+  std::vector<TextSpan> s = mathSymbol(symbol, std::to_string(index), false);
   if (!tail.empty()) {
-    s.push_back({" ", Script::Normal, false, false});
-    s.push_back({tail, Script::Normal, true, false});
+    s.push_back({" ", Script::Normal, false, false, true});
+    for (TextSpan& t : mathSymbol(tail, "", true)) s.push_back(std::move(t));
   }
   return s;
 }
@@ -81,7 +86,8 @@ int jointNode(const Model& m, int c) {
   return -1;
 }
 
-// tau = RNEA(q, qd, qdd) + d qd at the evaluated state.
+// tau = RNEA(q, qd, qdd) + d qd at the evaluated state; with loops, the reduced tau_r of the
+// independent coordinates and NaN for the solved ones.
 Eigen::VectorXd jointForces(const Model& m, const Data& data) {
   const auto n = Eigen::Index(m.coordinates.size());
   Eigen::VectorXd q(n), qd(n), qdd(n);
@@ -91,16 +97,53 @@ Eigen::VectorXd jointForces(const Model& m, const Data& data) {
     qdd(i) = data.q[std::size_t(i)].dd;
   }
   DynamicsData dd(m);
+  if (!m.loops.empty()) {
+    const LoopInverseDynamics r = loopInverseDynamics(m, data, dd);
+    Eigen::VectorXd tau = Eigen::VectorXd::Constant(n, std::nan(""));
+    for (std::size_t k = 0; k < r.independent.size(); ++k)
+      tau(r.independent[k]) = r.tau(Eigen::Index(k));
+    return tau;
+  }
   Eigen::VectorXd tau = rnea(m, dd, q, qd, qdd);
   for (Eigen::Index i = 0; i < n; ++i) tau(i) += m.coordinates[std::size_t(i)].damping * qd(i);
   return tau;
+}
+
+// Directions from the joint at J that a torque arc of world radius r should stay away from: the
+// links with an end within r of J (towards their other end), the x and y axes of the triads
+// drawn at J, and the grid's axis lines through J (both ways).
+std::vector<Eigen::Vector3d> blockedAt(const kinviz::Scene& scene, const Data& data,
+                                       const Eigen::Vector3d& J, double r) {
+  const Model& m = scene.model;
+  std::vector<Eigen::Vector3d> out;
+  for (const BodySpec& b : scene.bodies) {
+    if (b.shape != BodyShape::Link) continue;
+    const NodeState s = frameState(m, data, b.frame);
+    const Eigen::Vector3d from = s.I_r_ON + s.R_IN * (b.offset + b.R * b.from);
+    const Eigen::Vector3d to = s.I_r_ON + s.R_IN * (b.offset + b.R * b.to);
+    if ((from - J).norm() < r) out.push_back(to - J);
+    if ((to - J).norm() < r) out.push_back(from - J);
+  }
+  for (const int f : scene.show.frames) {
+    const NodeState s = frameState(m, data, f);
+    if ((s.I_r_ON - J).norm() >= r) continue;
+    out.push_back(s.R_IN.col(0));
+    out.push_back(s.R_IN.col(1));
+  }
+  if (scene.show.grid && scene.show.planar) {
+    if (std::abs(J.y()) < 0.5 * r)
+      out.insert(out.end(), {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX()});
+    if (std::abs(J.x()) < 0.5 * r)
+      out.insert(out.end(), {Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()});
+  }
+  return out;
 }
 
 void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
                 const DynamicsColors& colors, const Eigen::Vector3f& lift) {
   const Model& m = scene.model;
   const DynamicsDisplay& show = scene.show.dynamics;
-  if (show.torques.empty() || !m.hasInertia() || !m.loops.empty()) return;
+  if (show.torques.empty() || !m.hasInertia()) return;
   const Eigen::VectorXd tau = jointForces(m, data);
   const Camera& cam = list.camera;
   for (const int c : show.torques) {
@@ -110,6 +153,7 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     const Node& node = m.nodes[std::size_t(n)];
     const Eigen::Vector3d axis = (s.R_IN * node.axis).normalized();
     const double t = tau(c);
+    if (!std::isfinite(t)) continue;
     const std::vector<TextSpan> text = subscripted("\u03c4", c + 1, "");
     if (node.joint == AxisJoint::Prismatic) {
       const Eigen::Vector3d vec = axis * t * show.torque_scale;
@@ -127,14 +171,13 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     }
     double sweep = std::clamp(t * show.torque_scale, -kMaxSweep, kMaxSweep);
     if (!std::isfinite(sweep) || std::abs(sweep) < kMinSweep) continue;
-    // The arc lies in the plane normal to the axis, centred on the camera's up direction.
+    // The arc lies in the plane normal to the axis, centred on the side of the joint away from
+    // the links and axes that meet there (torque_arc_side.hpp).
     const Eigen::Vector3d centre = s.I_r_ON;
-    const Eigen::Vector3d up = cam.up.cast<double>();
-    Eigen::Vector3d e1 = up - up.dot(axis) * axis;
-    if (e1.norm() < 1e-6) e1 = axis.unitOrthogonal();
-    e1.normalize();
-    const Eigen::Vector3d e2 = axis.cross(e1);
     const double r = kTorqueRadiusPx * list.scale * cam.worldPerPixel(f3(centre), list.height);
+    const Eigen::Vector3d e1 =
+        torqueArcSide(axis, cam.up.cast<double>(), blockedAt(scene, data, centre, r));
+    const Eigen::Vector3d e2 = axis.cross(e1);
     // a = pi/2 is e1; increasing a turns e1 towards e2 = axis x e1, positively about the axis
     // (right hand): a positive torque runs counterclockwise seen from the axis' tip.
     const auto at = [&](double a) {
@@ -204,8 +247,10 @@ void addGravityForces(DrawList& list, const kinviz::Scene& scene, const Data& da
 }  // namespace
 
 DynamicsColors dynamicsColors(bool dark) {
-  if (dark) return {rgb(0xff80ab), rgb(0x9fa8da), rgb(0xeceff4), rgb(0x1d1f24), rgb(0x1d1f24)};
-  return {rgb(0xd81b60), rgb(0x3949ab), rgb(0x1c1e22), rgb(0xffffff), rgb(0xffffff)};
+  if (dark)
+    return {rgb(0xff80ab), rgb(0x9fa8da), rgb(0xeceff4),
+            rgb(0x1d1f24), rgb(0x1d1f24), rgb(0x4db6ac)};
+  return {rgb(0xd81b60), rgb(0x3949ab), rgb(0x1c1e22), rgb(0xffffff), rgb(0xffffff), rgb(0x00796b)};
 }
 
 void addDynamics(DrawList& list, const kinviz::Scene& scene, const Data& data, bool dark,
@@ -216,13 +261,13 @@ void addDynamics(DrawList& list, const kinviz::Scene& scene, const Data& data, b
   const Eigen::Vector3f up(0, 0, lift);
   addTorques(list, scene, data, colors, up);
   addGravityForces(list, scene, data, colors, up);
+  addConstraintReactions(list, scene, data, colors.reaction, colors.halo, up * 1.2f);
   if (show.centre_of_mass && scene.model.hasInertia()) {
     const CentreOfMass c = centreOfMass(scene.model, data);
     if (c.mass > 0.0) {
       addCentreOfMassMarker(list, f3(c.I_r_OC) + up * 1.5f, 18.0f, colors);
-      list.texts.push_back(label({{"C", Script::Normal, false, false}}, f3(c.I_r_OC) + up * 1.5f,
-                                 {16, -14}, colors, colors.centre_of_mass, ItemKind::Marker,
-                                 list.markers.size() - 1));
+      list.texts.push_back(label(parseLabel("C"), f3(c.I_r_OC) + up * 1.5f, {16, -14}, colors,
+                                 colors.centre_of_mass, ItemKind::Marker, list.markers.size() - 1));
     }
   }
 }
@@ -236,6 +281,7 @@ void addDynamicsLegend(const DrawList& list, bool dark,
   };
   if (arrow(colors.torque)) entries.push_back({"joint torque \u03c4", colors.torque});
   if (arrow(colors.force)) entries.push_back({"gravity force m g", colors.force});
+  if (arrow(colors.reaction)) entries.push_back({"constraint reaction F", colors.reaction});
   if (std::any_of(list.markers.begin(), list.markers.end(),
                   [](const Marker& m) { return m.shape == MarkerShape::CentreOfMass; }))
     entries.push_back({"centre of mass", colors.centre_of_mass});

@@ -5,10 +5,13 @@
 #include "app/panel_plot.hpp"
 
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "app/plot_picture.hpp"
+#include "app/png.hpp"
 #include "app/viewer.hpp"
 
 namespace kinviz {
@@ -127,6 +130,63 @@ TEST(PanelPlotGl, ThePlotTabShowsMovesAndHidesThePlot) {
   EXPECT_NE(std::find(w.begin(), w.end(), "--plot-under"), w.end());
   click(core, "plot.shown");
   EXPECT_EQ(core.plot(), nullptr);
+}
+
+// Render sequence with the plot shown writes frames with the plot panel, as the `render --plot`
+// command it prints.
+TEST(PanelPlotGl, RenderSequenceHasThePlotPanelToo) {
+  ViewerOptions o = viewer({"coordinates.theta1.q"});
+  o.sequence_duration = 0.1;
+  o.out_dir = std::string(KINVIZ_BINARY_DIR) + "/test_out/panel_plot_test_sequence";
+  std::filesystem::remove_all(o.out_dir);
+  ViewerCore core(o);
+  core.frame(1.0 / 60);
+  core.state().render_sequence = true;
+  int guard = 0;
+  while ((guard == 0 || core.sequenceRunning()) && guard++ < 100) core.frame(1.0 / 60);
+  ASSERT_FALSE(core.sequenceRunning());
+  bool command = false;
+  for (const std::string& m : core.state().messages)
+    command |= m.find("kinviz render two_link -o ") == 0 &&
+               m.find("--plot coordinates.theta1.q") != std::string::npos;
+  EXPECT_TRUE(command);
+  const render::Image frame = readPng(std::filesystem::path(o.out_dir) / "frame_0000.png");
+  ASSERT_EQ(frame.width, kW);
+  // Laid out over the whole width (no control panel in a file): the plot's right part.
+  const PlotPanelLayout layout = plotPanelLayout(kW, kH, PlotPlacement::Beside);
+  EXPECT_GT(countColour(frame, layout.plot, seriesColor(render::Theme::Light, 0)), 200);
+}
+
+// The quantity field takes typed text and Enter (the window forwards its keys and text).
+TEST(PanelPlotGl, TypingQuantitiesAndEnterShowsTheirPlot) {
+  ViewerCore core(viewer());
+  core.frame(1.0 / 60);
+  click(core, "tab.plot");
+  EXPECT_FALSE(core.wantsTextInput());
+  click(core, "plot.quantities");
+  EXPECT_TRUE(core.wantsTextInput()) << "the window's shortcuts must type now";
+  core.textInput("coordinates.theta1.q,coordinates.theta2.qd");
+  core.frame(1.0 / 60);
+  EXPECT_EQ(core.plot(), nullptr) << "applied on Enter only";
+  core.key(ImGuiKey_Enter, true);
+  core.key(ImGuiKey_Enter, false);
+  core.frame(1.0 / 60);
+  core.frame(1.0 / 60);
+  ASSERT_NE(core.plot(), nullptr);
+  EXPECT_EQ(core.state().plot.quantities, "coordinates.theta1.q,coordinates.theta2.qd");
+  ASSERT_EQ(core.plot()->model().y.size(), 2u);
+  EXPECT_EQ(core.plot()->model().y[1].path, "coordinates.theta2.qd");
+  // Enter left the field; in it again, End and Backspace edit the text, Enter applies it.
+  click(core, "plot.quantities");
+  for (const int k : {int(ImGuiKey_End), int(ImGuiKey_Backspace), int(ImGuiKey_Enter)}) {
+    core.key(k, true);
+    core.key(k, false);
+    core.frame(1.0 / 60);
+    core.frame(1.0 / 60);
+  }
+  ASSERT_NE(core.plot(), nullptr);
+  EXPECT_EQ(core.state().plot.quantities, "coordinates.theta1.q,coordinates.theta2.q");
+  EXPECT_EQ(core.plot()->model().y[1].path, "coordinates.theta2.q");
 }
 
 TEST(PanelPlotGl, ABadNameFromThePanelIsAMessageAndNoPlot) {
