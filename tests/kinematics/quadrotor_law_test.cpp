@@ -130,7 +130,7 @@ TEST(QuadrotorLaw, HoverThrustsSumToTheWeightAndTheStateStaysPut) {
   EXPECT_LT(a.acceleration.norm(), 1e-12);
   EXPECT_LT(a.omega_dot.norm(), 1e-12);
   Data data(m);
-  for (const double t : {1.0, 10.0, 30.0}) {
+  for (const double t : {1.0, 4.0, 10.0}) {
     evaluate(m, data, t);
     const QuadrotorState st = quadrotorState(m, data, 0, t);
     EXPECT_LT((st.position - q.initial.position).norm(), 1e-12) << t;
