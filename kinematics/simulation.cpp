@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "kinematics/aba.hpp"
@@ -146,29 +147,10 @@ class Dynamics {
   std::optional<LoopDynamics> loops_;
 };
 
-}  // namespace
-
-bool hasSimulation(const Model& model) {
-  return std::any_of(model.coordinates.begin(), model.coordinates.end(),
-                     [](const Coordinate& c) { return c.kind == MotionKind::Simulated; });
-}
-
-void simulateCoordinates(const Model& model, Data& data, double t) {
-  Dynamics dyn(model);
+// Integrates the simulated coordinates from the start (or the cached grid state) to t and writes
+// them into data.q. Throws std::domain_error on a singular system.
+void integrateTo(const Model& model, Data& data, double t, Dynamics& dyn, long goal, long dir) {
   const double h = model.simulation_step, t0 = model.start_time;
-  const double steps = std::floor((t - t0) / h);
-  if (!(std::abs(steps) <= double(kMaxSimulationSteps))) {
-    const Coordinate& c = model.coordinates[dyn.simulated().front()];
-    std::ostringstream os;
-    os << "simulated coordinate '" << c.name << "' cannot be evaluated at t = " << t
-       << " s: it is integrated in steps of " << h << " s from the start time " << t0
-       << " s, at most " << double(kMaxSimulationSteps) << " steps ("
-       << double(kMaxSimulationSteps) * h << " s, see docs/limits.md)";
-    throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
-  }
-  const long target = static_cast<long>(steps);
-  const long dir = target >= 0 ? 1 : -1;
-  const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
   Eigen::VectorXd q(dyn.size()), qd(dyn.size());
   long k = 0;
   Data::SimulationCache& cache = data.simulation;
@@ -192,6 +174,43 @@ void simulateCoordinates(const Model& model, Data& data, double t) {
   if (rest != 0.0) dyn.step(t0 + double(k) * h, rest, q, qd);
   const Eigen::VectorXd qdd = dyn.accelerations(t, q, qd);
   for (Eigen::Index f = 0; f < dyn.size(); ++f) data.q[dyn.simulated()[f]] = {q(f), qd(f), qdd(f)};
+}
+
+}  // namespace
+
+bool hasSimulation(const Model& model) {
+  return std::any_of(model.coordinates.begin(), model.coordinates.end(),
+                     [](const Coordinate& c) { return c.kind == MotionKind::Simulated; });
+}
+
+void simulateCoordinates(const Model& model, Data& data, double t) {
+  Dynamics dyn(model);
+  const double h = model.simulation_step, t0 = model.start_time;
+  const double steps = std::floor((t - t0) / h);
+  if (!(std::abs(steps) <= double(kMaxSimulationSteps))) {
+    const Coordinate& c = model.coordinates[dyn.simulated().front()];
+    std::ostringstream os;
+    os << "simulated coordinate '" << c.name << "' cannot be evaluated at t = " << t
+       << " s: it is integrated in steps of " << h << " s from the start time " << t0
+       << " s, at most " << double(kMaxSimulationSteps) << " steps ("
+       << double(kMaxSimulationSteps) * h << " s, see docs/limits.md)";
+    throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
+  }
+  const long target = static_cast<long>(steps);
+  const long dir = target >= 0 ? 1 : -1;
+  const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
+  try {
+    integrateTo(model, data, t, dyn, goal, dir);
+  } catch (const std::domain_error& e) {
+    // A singular mass matrix or KKT system met on the way (a mass so large that the inertias
+    // overflow, a loop reaching a dead point): an error of the scene at this time.
+    const Coordinate& c = model.coordinates[dyn.simulated().front()];
+    std::ostringstream os;
+    os << "simulated coordinate '" << c.name << "' cannot be evaluated at t = " << t
+       << " s: " << e.what()
+       << "; expected masses, inertias and forces that give finite accelerations";
+    throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
+  }
 }
 
 }  // namespace kinviz
