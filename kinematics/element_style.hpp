@@ -21,6 +21,9 @@ struct ElementStyle {
   std::optional<float> opacity;               ///< multiplies the colour's alpha, in [0, 1]
   bool single_colour_triad = false;           ///< frames: all three axes in the frame's colour
   bool ghost = false;                         ///< frames and bodies: drawn in the ghost style
+  /// traces: only the last tail_s seconds of the path up to the time drawn, fading out towards
+  /// its start (in animations and still figures alike); unset: the whole path
+  std::optional<float> tail_s;
 };
 
 /// The ghost style: how ghost frames and bodies and the stroboscope's earlier instants look.

@@ -121,6 +121,7 @@ class StyleReader {
     std::vector<std::string> allowed = {"color", "width", "dash", "opacity"};
     if (kind == "frames") allowed.insert(allowed.end(), {"triad", "ghost"});
     if (kind == "bodies") allowed.push_back("ghost");
+    if (kind == "traces") allowed.push_back("tail");
     keys(node, allowed, what);
     ElementStyle s;
     if (node["color"]) s.color = color(node["color"], what + " color");
@@ -128,6 +129,12 @@ class StyleReader {
     if (node["dash"]) s.dash_px = dash(node["dash"], what + " dash");
     if (node["opacity"]) s.opacity = opacity(node["opacity"], what + " opacity");
     if (node["ghost"]) s.ghost = boolean(node["ghost"], what + " ghost");
+    if (const YAML::Node t = node["tail"]) {
+      const float v = number(t, what + " tail");
+      if (!(v > 0.0f))
+        fail(t, what + " tail must be a positive time in seconds (got " + t.Scalar() + ")");
+      s.tail_s = v;
+    }
     if (const YAML::Node t = node["triad"]) {
       const std::string v = t.IsScalar() ? t.Scalar() : std::string();
       if (v != "single" && v != "axes")

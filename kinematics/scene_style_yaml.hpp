@@ -5,7 +5,7 @@
 //     frames:  {B: {color: teal, triad: single, width: 2, dash: [6, 4], opacity: 0.8}, ...}
 //     points:  {P: {color: "#c62828"}}
 //     vectors: {r_OP: {color: black, width: 2, dash: [8, 4]}}
-//     traces:  {Q: {color: teal, width: 3, opacity: 0.6}}
+//     traces:  {Q: {color: teal, width: 3, opacity: 0.6, tail: 2}}
 //     bodies:  {crank: {color: orange, opacity: 0.5, ghost: true}}
 //     ghost:   {opacity: 0.3, dash: [5, 4], color: grey, times: true}
 //

@@ -661,15 +661,23 @@ void SceneView::addTraces(DrawList& list, const Data& data, bool whole_span) con
   const double t = data.time;
   const Palette& pal = palette(options_.theme);
   for (const auto& trace : motion_.traces) {
+    const std::size_t index = std::size_t(&trace - motion_.traces.data());
+    const ElementStyle* style = index < scene_.show.traces.size()
+                                    ? styleOf(scene_.styles.traces, scene_.show.traces[index])
+                                    : nullptr;
+    // A tail: the last tail_s seconds up to now, fading out, in stills too.
+    const bool tail = style && style->tail_s;
+    const bool whole = whole_span && !tail;
     Polyline line;
     line.color = pal.trace;
     line.width_px = 2.2f;
-    line.fade = !whole_span;
+    line.fade = !whole;
     for (std::size_t k = 0; k < trace.size(); ++k) {
-      if (!whole_span && motion_.times[k] > t + 1e-12) break;
+      if (!whole && motion_.times[k] > t + 1e-12) break;
+      if (tail && motion_.times[k] < t - double(*style->tail_s)) continue;
       line.points.push_back(trace[k]);
     }
-    if (!whole_span && !scene_.show.traces.empty()) {
+    if (!whole && !scene_.show.traces.empty()) {
       // End exactly at the point's current position.
       const int idx = int(&trace - motion_.traces.data());
       line.points.push_back(f3(pointState(scene_.model, data, scene_.show.traces[idx]).I_r_OP));

@@ -38,3 +38,9 @@ show:
   frames: [I]
   points: [O, Q, G]
   traces: [Q, G]
+# The last second and a half of each path, fading out: the two tails part and the chaos reads
+# (the whole 12 s of both would be a tangle).
+styles:
+  traces:
+    Q: {tail: 1.5, width: 2.6}
+    G: {tail: 1.5, width: 2.6, opacity: 0.45}

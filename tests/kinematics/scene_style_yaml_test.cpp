@@ -108,6 +108,10 @@ TEST(SceneStyleYaml, BadValuesAreErrorsAtTheirPlace) {
             std::string::npos);
   EXPECT_NE(errorOf("  ghost: {opacity: -0.1}\n").find("styles ghost opacity must be in [0, 1]"),
             std::string::npos);
+  EXPECT_NE(errorOf("  traces: {P: {tail: -1}}\n")
+                .find("17:22: styles traces P tail must be a positive time in seconds"),
+            std::string::npos);
+  EXPECT_NE(errorOf("  points: {P: {tail: 1}}\n").find("unknown key 'tail'"), std::string::npos);
   EXPECT_NE(errorOf("  shadows: {}\n").find("unknown key 'shadows'"), std::string::npos);
 }
 

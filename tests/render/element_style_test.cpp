@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "render/scene_view.hpp"
@@ -132,6 +133,31 @@ TEST(ElementStyle, PointsVectorsTracesAndBodiesTakeTheirStyles) {
   EXPECT_TRUE(near(trace->color, 0.10f, 0.10f, 0.12f, trace->color.a));
   ASSERT_FALSE(list.meshes.empty());
   EXPECT_TRUE(near(list.meshes[0].color, 1, 1, 1, 0.5f));
+}
+
+// A trace with a tail draws only the last seconds of the path up to the time drawn, fading out,
+// in a still figure too (else a still draws the whole path).
+TEST(ElementStyle, ATraceTailDrawsOnlyTheLastSecondsFadingOut) {
+  const auto trace = [](const DrawList& list) -> const Polyline* {
+    for (const Polyline& l : list.polylines)
+      if (l.width_px == 3.0f) return &l;
+    return nullptr;
+  };
+  const DrawList whole = figure(scene("  traces: {P: {width: 3}}\n"));
+  const DrawList tail = figure(scene("  traces: {P: {width: 3, tail: 0.5}}\n"));
+  ASSERT_NE(trace(whole), nullptr);
+  ASSERT_NE(trace(tail), nullptr);
+  EXPECT_FALSE(trace(whole)->fade);
+  EXPECT_TRUE(trace(tail)->fade);
+  // P is on the unit circle at angle 0.4 + t; the figure is at t = 1: the tail spans angles
+  // 0.9 .. 1.4 (up to one sample), the whole path more.
+  const auto angle = [](const Eigen::Vector3f& p) { return std::atan2(p.y(), p.x()); };
+  for (const Eigen::Vector3f& p : trace(tail)->points) {
+    EXPECT_GE(angle(p), 0.9f - 0.05f);
+    EXPECT_LE(angle(p), 1.4f + 1e-4f);
+  }
+  EXPECT_NEAR(angle(trace(tail)->points.back()), 1.4f, 1e-4f);
+  EXPECT_GT(trace(whole)->points.size(), trace(tail)->points.size());
 }
 
 TEST(ElementStyle, GhostBodyIsFadedWithoutOutline) {
