@@ -64,11 +64,12 @@ std::vector<ScreenPolyline::Run> cutRun(const ScreenPolyline::Run& run, const Bo
 void cutBackdropUnderLabels(DrawList& list, float gap_px) {
   FinishedPicture& f = list.finished;
   for (std::size_t k = 0; k < f.polylines.size() && k < list.polylines.size(); ++k) {
-    if (!list.polylines[k].backdrop) continue;
+    const bool backdrop = list.polylines[k].backdrop;
     ScreenPolyline& line = f.polylines[k];
     const float grow = gap_px + line.half_width;
     for (const FinishedLabel& label : f.labels) {
-      if (label.glyphs.empty()) continue;
+      // The grid under every label; any line under the picture's own text (legend, title).
+      if (label.glyphs.empty() || !(backdrop || label.screen_space)) continue;
       const Box2 box{label.ink.x0 - grow, label.ink.y0 - grow, label.ink.x1 + grow,
                      label.ink.y1 + grow};
       std::vector<ScreenPolyline::Run> runs;

@@ -6,14 +6,17 @@
 // nothing and so take no room. Left out: the grid (a backdrop), the legend (placed in a corner
 // by the picture itself), instantaneous centres and centrodes (they run off to infinity and
 // are drawn where they fall in the picture). The legend then goes in a corner the content leaves
-// free; when none is, the fit is made again with a strip along one side kept free for it (the
-// side that costs the least size), and that corner is the legend's, in stills too. --zoom and
+// free (a body's ICR near the mechanism is framed after all, with its label: its construction
+// lines meet there); when none is, the fit is made again with a strip along one side kept free for
+// it (the side that costs the least size), and that corner is the legend's, in stills too. --zoom
+// and
 // --pan then act on the fitted camera.
 // A scene that fixes its camera's eye or half height keeps the sizing from its motion bounds.
 
 #include <algorithm>
 #include <cmath>
 
+#include "kinematics/icr.hpp"
 #include "render/framing.hpp"
 #include "render/framing_items.hpp"
 #include "render/picture.hpp"
@@ -72,6 +75,28 @@ int freeCorner(const Camera& camera, const std::vector<FramingItem>& items,
     if (!covered) return c;
   }
   return -1;
+}
+
+// Adds to `items` the ICRs of the scene's `show.icr` bodies at `instants` that lie near the
+// mechanism (motion bounds `b`), each with the box of its marker and label at print scale k.
+void addNearIcrs(const kinviz::Scene& scene, const Eigen::AlignedBox3d& b, float k,
+                 const std::vector<const Data*>& instants, std::vector<FramingItem>& items) {
+  // A body's ICR within the mechanism's reach belongs to the figure (its construction lines
+  // meet there): inside the motion's bounds (of every point and body, grown by a twentieth of
+  // their diagonal). Others (an ICR running off to infinity) are drawn where they fall.
+  if (b.isEmpty()) return;
+  const double reach = 0.05 * b.diagonal().norm();
+  // The marker and its "ICR" label (scene_view.cpp, addIcr): ring and strokes, the label below
+  // right of it.
+  const Box2 box{-12.0f * k, -12.0f * k, 60.0f * k, 32.0f * k};
+  for (const Data* d : instants) {
+    for (int f : scene.show.icr) {
+      const Icr icr = planarIcr(frameState(scene.model, *d, f));
+      if (icr.at_infinity || icr.at_rest) continue;
+      if (b.exteriorDistance(icr.I_r_OC) > reach) continue;
+      items.push_back({f3(icr.I_r_OC), box});
+    }
+  }
 }
 
 }  // namespace
@@ -186,6 +211,7 @@ void SceneView::fitCamera(const std::vector<const Data*>& instants,
     FramingCollector collector(any_text ? &defaultFonts() : nullptr);
     for (const DrawList& l : lists) collector.add(l);
     items = collector.items();
+    if (shown.icr) addNearIcrs(scene_, motion_.bounds, options_.scale, instants, items);
     camera_ = frameItems(items, fv);
   }
   options_.layers = shown;

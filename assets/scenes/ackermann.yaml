@@ -33,7 +33,7 @@ frames:
     position: [L, -w/2, 0]
     joint: {type: revolute, axis: z, coordinate: delta_r, motion: {follow: car.steer_right}}
 points:
-  - {name: O, frame: I, label: "O"}   # the centre of the turn (constant steering): framed, not drawn
+  - {name: O, frame: I, label: "O"}   # the centre of the turn (constant steering), not drawn
   - {name: M, frame: car, label: "M"}
   - {name: RL, frame: car, position: [0, w/2, 0], label: "A"}
   - {name: RR, frame: car, position: [0, -w/2, 0], label: "B"}
@@ -55,4 +55,3 @@ show:
   traces: [M]
   grid: false
   scale: {velocity: 0.45}
-camera: {target: [1.9, -1.0, 0], half_height: 3.4}

@@ -24,7 +24,7 @@ TEST(BackdropGaps, SegmentThroughABoxKeepsBothEnds) {
 }
 
 // A screen-space label over a horizontal grid line: the line is cut around the label's ink (plus
-// the gap), depth and distance along the line kept; a line that is not a backdrop is not cut.
+// the gap), depth and distance along the line kept.
 TEST(BackdropGaps, GridGivesWayUnderALabel) {
   DrawList list;
   list.width = 400;
@@ -51,7 +51,35 @@ TEST(BackdropGaps, GridGivesWayUnderALabel) {
   EXPECT_NEAR(grid.runs[0].px.back().x(), ink.x0 - 3.0f - grid.half_width, 0.01f);
   EXPECT_NEAR(grid.runs[1].px.front().x(), ink.x1 + 3.0f + grid.half_width, 0.01f);
   EXPECT_NEAR(grid.runs[1].along.front(), grid.runs[1].px.front().x(), 0.01f);
-  EXPECT_EQ(list.finished.polylines[1].runs.size(), 1u);  // not a backdrop: drawn through
+  // Any other line (a trace, an ICR construction line) gives way under the legend too.
+  EXPECT_EQ(list.finished.polylines[1].runs.size(), 2u);
+}
+
+// Under a label on the picture (a point's name), only the grid is cut: a trace or a
+// construction line through it stays whole.
+TEST(BackdropGaps, OnlyTheGridGivesWayUnderAWorldLabel) {
+  DrawList list;
+  list.width = 400;
+  list.height = 200;
+  list.camera.half_height = 100;
+  for (const bool backdrop : {true, false}) {
+    Polyline l;
+    l.points = {{-200, 0, 0}, {200, 0, 0}};
+    l.backdrop = backdrop;
+    list.polylines.push_back(l);
+  }
+  Text t;
+  t.spans = {{"P"}};
+  t.anchor = {0, 0, 0};
+  t.offset_px = {0, 6};
+  list.texts.push_back(t);
+  finishPicture(list);
+  ASSERT_EQ(list.finished.labels.size(), 1u);
+  const Box2 ink = list.finished.labels[0].ink;
+  ASSERT_LT(ink.y0, 100.0f);
+  ASSERT_GT(ink.y1, 100.0f);
+  EXPECT_EQ(list.finished.polylines[0].runs.size(), 2u);
+  EXPECT_EQ(list.finished.polylines[1].runs.size(), 1u);
 }
 
 }  // namespace

@@ -127,6 +127,35 @@ TEST(SceneFraming, EveryStillFigureFitsItsContentInsideTheMarginAndFillsOneAxis)
   }
 }
 
+// A body's ICR within the mechanism's reach is framed with the rest: ackermann's, at the centre
+// of the turn, is on the still figure with its label, inside the margin.
+TEST(SceneFraming, AnIcrNearTheMechanismIsFramed) {
+  const Scene scene = example("ackermann");
+  ViewOptions o = view(960, 600);
+  o.layers.icr = true;
+  SceneView sv(scene, o);
+  Data now(scene.model);
+  evaluate(scene.model, now, scene.figure_times.back());
+  sv.frameFor(now);
+  DrawList list = sv.buildFigure(now);
+  finishPicture(list);
+  const float margin = marginOf(scene, list);
+  int icrs = 0;
+  for (std::size_t k = 0; k < list.markers.size(); ++k) {
+    if (list.markers[k].shape != MarkerShape::Icr) continue;
+    ++icrs;
+    const ScreenMarker& m = list.finished.markers[k];
+    EXPECT_GE(m.centre.x() - m.radius, margin - 1.0f);
+    EXPECT_GE(m.centre.y() - m.radius, margin - 1.0f);
+  }
+  EXPECT_EQ(icrs, 1);
+  for (const FinishedLabel& l : list.finished.labels) {
+    if (plainText(list.texts[std::size_t(l.text)].spans) != "ICR") continue;
+    EXPECT_EQ(l.shift, Eigen::Vector2f::Zero());  // at its own spot, not pushed in from the edge
+    EXPECT_GE(l.ink.x0, margin - l.halo_px - 1.0f);
+  }
+}
+
 TEST(SceneFraming, ARenderIsFramedOnceForItsWholeMotionAndEveryFrameFits) {
   for (const std::string& name : exampleNames()) {
     const Scene scene = example(name);
