@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "render/msaa_regions.hpp"
+#include "render/solid_outline.hpp"
 
 namespace kinviz::render {
 
@@ -125,7 +126,7 @@ void GlSolidPass::drawOpaque(const DrawList& list, const Eigen::Matrix4f& gl_vie
     if (!m->outline) continue;
     const Eigen::Vector3f centre = m->pose.translation();
     const float grow = 1.25f * scale * cam.worldPerPixel(centre, height);
-    const Color dark = darker(m->color, 0.3f);
+    const Color dark = solidOutlineColor(m->color, list.background);
     gl_.Uniform4f(mu.color, dark.r, dark.g, dark.b, 1.0f);
     for (const MeshDraw& part : meshParts(*m, grow, projector)) drawMeshPart(part);
   }

@@ -685,7 +685,12 @@ void SceneView::addTraces(DrawList& list, const Data& data, bool whole_span) con
     if (!scene_.show.traces.empty())
       stylePolyline(line, styleOf(scene_.styles.traces,
                                   scene_.show.traces[std::size_t(&trace - motion_.traces.data())]));
-    if (line.points.size() > 1) list.polylines.push_back(line);
+    // A point at rest traces nothing (no line of zero length, no legend entry for it).
+    const float pixel = worldPerPixel() * options_.scale;
+    const bool moves = std::any_of(line.points.begin(), line.points.end(), [&](const auto& p) {
+      return (p - line.points.front()).norm() > pixel;
+    });
+    if (line.points.size() > 1 && moves) list.polylines.push_back(line);
   }
 }
 
@@ -905,7 +910,14 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) co
     entries.push_back({"acceleration", pal.acceleration});
   if (drawn(Quantity::AngularVelocity, pal.angular_velocity))
     entries.push_back({"angular velocity", pal.angular_velocity});
-  if (ly.traces && !show.traces.empty())  // in the first trace's colour (styles may set it)
+  // In the first trace's colour (styles may set it); none when no point moves over the whole
+  // motion (a hover: nothing is traced), the same in every frame.
+  const float pixel = worldPerPixel() * options_.scale;
+  const bool traced = std::any_of(motion_.traces.begin(), motion_.traces.end(), [&](const auto& t) {
+    return std::any_of(t.begin(), t.end(),
+                       [&](const auto& p) { return (p - t.front()).norm() > pixel; });
+  });
+  if (ly.traces && !show.traces.empty() && traced)
     entries.push_back(
         {"trajectory", styledColor(pal.trace, styleOf(scene_.styles.traces, show.traces.front()))});
   if (std::any_of(list.markers.begin(), list.markers.end(),

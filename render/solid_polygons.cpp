@@ -9,6 +9,7 @@
 #include "render/msaa_regions.hpp"
 #include "render/polygon_depth_order.hpp"
 #include "render/screen_geometry.hpp"
+#include "render/solid_outline.hpp"
 #include "render/unit_meshes.hpp"
 
 namespace kinviz::render {
@@ -351,7 +352,7 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
       a.opaque = mesh.color.a >= 1.0f;
       a.mesh = index;
       if (hull) {
-        a.color = darker(mesh.color, 0.3f);
+        a.color = solidOutlineColor(mesh.color, list.background);
         a.color.a = 1.0f;
       } else {
         bool flat = true;
