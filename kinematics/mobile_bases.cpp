@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "kinematics/ackermann.hpp"
+#include "kinematics/fixed_step.hpp"
 #include "kinematics/scene.hpp"
 
 namespace kinviz {
@@ -63,15 +64,11 @@ BaseState baseRates(const MobileBase& base, const BaseState& s, double ua, doubl
   return ds;
 }
 
-BaseState rk4Step(const MobileBase& base, const BaseState& s, double t, double h) {
-  auto f = [&](const BaseState& x, double tau) {
+BaseState stepBase(const MobileBase& base, const BaseState& s, double t, double h) {
+  auto f = [&](double tau, const BaseState& x) {
     return baseRates(base, x, base.input_a.evaluate(tau).v, base.input_b.evaluate(tau).v);
   };
-  const BaseState k1 = f(s, t);
-  const BaseState k2 = f(s + 0.5 * h * k1, t + 0.5 * h);
-  const BaseState k3 = f(s + 0.5 * h * k2, t + 0.5 * h);
-  const BaseState k4 = f(s + h * k3, t + h);
-  return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  return rk4Step(f, t, s, h);
 }
 
 // sin(x) / x, also near 0.
@@ -123,7 +120,7 @@ BaseState integrateBase(const Model& model, const MobileBase& base, Data::BaseCa
     s = cache.state;
   }
   while (k != goal) {
-    s = rk4Step(base, s, t0 + double(k) * h, double(dir) * h);
+    s = stepBase(base, s, t0 + double(k) * h, double(dir) * h);
     k += dir;
   }
   if (dir > 0) {
@@ -131,7 +128,7 @@ BaseState integrateBase(const Model& model, const MobileBase& base, Data::BaseCa
     cache.state = s;
   }
   const double rest = t - (t0 + double(k) * h);
-  if (rest != 0.0) s = rk4Step(base, s, t0 + double(k) * h, rest);
+  if (rest != 0.0) s = stepBase(base, s, t0 + double(k) * h, rest);
   return s;
 }
 

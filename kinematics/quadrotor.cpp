@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "kinematics/fixed_step.hpp"
+
 namespace kinviz {
 
 namespace {
@@ -79,12 +81,7 @@ void stepQuadrotor(const QuadrotorBody& body, const QuadrotorInput& input, doubl
     d << x.velocity, a.acceleration, 0.5 * qd.w(), 0.5 * qd.vec(), a.omega_dot;
     return d;
   };
-  const Vec y = pack(s);
-  const Vec k1 = rate(t, y);
-  const Vec k2 = rate(t + 0.5 * h, y + 0.5 * h * k1);
-  const Vec k3 = rate(t + 0.5 * h, y + 0.5 * h * k2);
-  const Vec k4 = rate(t + h, y + h * k3);
-  s = unpack(y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+  s = unpack(rk4Step(rate, t, pack(s), h));
   s.attitude.normalize();
 }
 

@@ -10,6 +10,7 @@
 #include "kinematics/aba.hpp"
 #include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
+#include "kinematics/fixed_step.hpp"
 #include "kinematics/force_law.hpp"
 #include "kinematics/loop_dynamics.hpp"
 #include "kinematics/rnea.hpp"
@@ -121,20 +122,13 @@ class Dynamics {
   }
 
   void integrate(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
-    if (m_.integrator == Integrator::SemiImplicitEuler) {
-      qd += h * accelerations(s, q, qd);
-      q += h * qd;
-      return;
-    }
-    const Eigen::VectorXd k1q = qd, k1v = accelerations(s, q, qd);
-    const Eigen::VectorXd k2q = qd + 0.5 * h * k1v;
-    const Eigen::VectorXd k2v = accelerations(s + 0.5 * h, q + 0.5 * h * k1q, k2q);
-    const Eigen::VectorXd k3q = qd + 0.5 * h * k2v;
-    const Eigen::VectorXd k3v = accelerations(s + 0.5 * h, q + 0.5 * h * k2q, k3q);
-    const Eigen::VectorXd k4q = qd + h * k3v;
-    const Eigen::VectorXd k4v = accelerations(s + h, q + h * k3q, k4q);
-    q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
-    qd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    const auto a = [this](double time, const Eigen::VectorXd& qs, const Eigen::VectorXd& qds) {
+      return accelerations(time, qs, qds);
+    };
+    if (m_.integrator == Integrator::SemiImplicitEuler)
+      semiImplicitEulerStep(a, s, q, qd, h);
+    else
+      rk4StepSecondOrder(a, s, q, qd, h);
   }
 
   const Model& m_;
