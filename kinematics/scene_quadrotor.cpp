@@ -285,6 +285,12 @@ void buildQuadrotors(const SceneDescription& d, Scene& scene, const QuadrotorNum
 
     if (has("max_thrust")) b.max_thrust = positive("max_thrust", 0.0);
     buildLaw(d, scene, keys, q, expression);
+    // A planar scene's default gravity is along -y (the plane's "down"): the flight would fall
+    // sideways. Checked last, so the quadrotor's own errors come first.
+    if (scene.show.planar)
+      fail(d.source, keys.at("").at,
+           "a quadrotor needs a spatial scene (show: {planar: false}); in a planar scene gravity "
+           "points along -y");
     m.quadrotors.push_back(q);
   }
 }

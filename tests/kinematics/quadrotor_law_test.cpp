@@ -24,6 +24,7 @@ Scene load(const std::string& name) {
 }
 
 const std::string kFrame =
+    "show: {planar: false}\n"
     "frames:\n  - {name: body, joint: {type: free, sequence: zyx, coordinates: [x, y, z, yaw, "
     "pitch, roll]}}\n";
 
@@ -257,24 +258,24 @@ TEST(QuadrotorLaw, FlipLawEqualsItsCppOracle) {
 TEST(QuadrotorLaw, BadLawsAreErrorsAtTheirPlace) {
   const std::string q = kFrame + "quadrotors:\n  - frame: body\n";
   EXPECT_EQ(error(q + "    thrust: \"mass*gravity + z_dott\"\n"),
-            "q.yaml:5:29: in quadrotor thrust 'mass*gravity + z_dott': unknown name 'z_dott' (did "
+            "q.yaml:6:29: in quadrotor thrust 'mass*gravity + z_dott': unknown name 'z_dott' (did "
             "you mean 'z_dot'?)");
   EXPECT_EQ(error(q + "    thrust: \"1\"\n    torque: [0, \"dot(z)\", 0]\n"),
-            "q.yaml:6:22: in quadrotor torque y 'dot(z)': argument 1 of dot(expression of t) "
+            "q.yaml:7:22: in quadrotor torque y 'dot(z)': argument 1 of dot(expression of t) "
             "must depend on t and the parameters only (it is differentiated in time)");
   EXPECT_EQ(error(q + "    let: {e: \"x + t\", w: \"dot(e)\"}\n    thrust: \"w\"\n"),
-            "q.yaml:5:11: quadrotor let name 'e' is reserved (t is time, pi, e and deg are "
+            "q.yaml:6:11: quadrotor let name 'e' is reserved (t is time, pi, e and deg are "
             "constants); choose another name");
   EXPECT_NE(error(q + "    let: {v: \"x + t\", w: \"dot(v)\"}\n    thrust: \"w\"\n")
                 .find("must depend on t and the parameters only"),
             std::string::npos);
   EXPECT_EQ(error(q + "    let: {w: \"dot(v)\", v: \"t\"}\n    thrust: \"w\"\n"),
-            "q.yaml:5:19: in quadrotor let w 'dot(v)': unknown name 'v', expected t, pi, e, a "
+            "q.yaml:6:19: in quadrotor let w 'dot(v)': unknown name 'v', expected t, pi, e, a "
             "scene parameter, a coordinate of the quadrotor or its rate NAME_dot, omega_x, "
             "omega_y, omega_z, R11 ... R33, mass, gravity, Ixx, Iyy, Izz, a 'let' name or a "
             "function call");
   EXPECT_EQ(error(q + "    let: {pitch: \"1\"}\n    thrust: \"1\"\n"),
-            "q.yaml:5:11: quadrotor let name 'pitch' is already a name of quadrotor inputs (the "
+            "q.yaml:6:11: quadrotor let name 'pitch' is already a name of quadrotor inputs (the "
             "state, the body or an earlier let); choose another name");
   EXPECT_NE(error(q + "    thrust: \"attitude_error(w, 0, 0, 0)\"\n").find("is not a body axis"),
             std::string::npos);
@@ -293,7 +294,7 @@ TEST(QuadrotorLaw, NonFiniteInputsAreErrorsWhenFlown) {
     evaluate(s.model, data, 1.0);
     FAIL() << "no error";
   } catch (const EvaluationError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("q.yaml:5:14: quadrotor 'body' thrust is not a finite "
+    EXPECT_EQ(std::string(e.what()).rfind("q.yaml:6:14: quadrotor 'body' thrust is not a finite "
                                           "number at t = 0 s",
                                           0),
               0u)

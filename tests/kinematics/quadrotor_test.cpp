@@ -125,7 +125,8 @@ TEST(Quadrotor, SceneErrors) {
     return std::string("no error");
   };
   const std::string frame =
-      "frames:\n  - {name: body, joint: {type: free}}\n  - {name: arm, joint: {type: revolute}}\n";
+      "show: {planar: false}\nframes:\n  - {name: body, joint: {type: free}}\n  - {name: arm, "
+      "joint: {type: revolute}}\n";
   const std::string in = ", thrust: \"mass*gravity\"";
   EXPECT_NE(error(frame + "quadrotors:\n  - {frame: arm}\n").find("with a free joint"),
             std::string::npos);
@@ -156,6 +157,11 @@ TEST(Quadrotor, SceneErrors) {
       error(frame + "quadrotors:\n  - {frame: body, control: {}}\n").find("written in the scene"),
       std::string::npos);
   EXPECT_EQ(error(frame + "quadrotors:\n  - {frame: body" + in + "}\n"), "no error");
+  // In a planar scene gravity would be along -y: the quadrotor's place, and what to write.
+  EXPECT_EQ(
+      error(frame.substr(frame.find("frames:")) + "quadrotors:\n  - {frame: body" + in + "}\n"),
+      "q.yaml:5:5: a quadrotor needs a spatial scene (show: {planar: false}); in a planar "
+      "scene gravity points along -y");
 }
 
 }  // namespace
