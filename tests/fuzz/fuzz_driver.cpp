@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -573,6 +574,12 @@ struct Corpus {
 std::atomic<long> g_inputStartMs{-1};
 std::atomic<bool> g_done{false};
 
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
 long nowMs() {
   return long(std::chrono::duration_cast<std::chrono::milliseconds>(
                   std::chrono::steady_clock::now().time_since_epoch())
@@ -631,8 +638,12 @@ int run(const Options& opt) {
     }
     const long start = nowMs();
     g_inputStartMs.store(start);
+    const double cpu_start = threadCpuMs();
     Outcome o = runTarget(target, input);
-    const double ms = double(nowMs() - start);
+    // The slowness judged is the CPU time this thread spent on the input (user and system), so a
+    // machine busy with other work does not turn a fast input into a finding; a hang is still
+    // caught by the watchdog on the wall clock.
+    const double ms = threadCpuMs() - cpu_start;
     g_inputStartMs.store(-1);
     ++executed[target];
     if (o.signature.rfind("ok", 0) == 0) ++accepted[target];
