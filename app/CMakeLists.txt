@@ -11,7 +11,7 @@ add_custom_command(
 
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(kinviz_app STATIC ${APP_SOURCES} ${EMBEDDED_SCENES_INC})
+add_library(kinviz_app ${KINVIZ_LIBRARY_TYPE} ${APP_SOURCES} ${EMBEDDED_SCENES_INC})
 target_include_directories(kinviz_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(kinviz_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(kinviz_app PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,13 +8,12 @@
 # (render/gl_loader.cpp): libGL's dispatch (glvnd) does not reach an OSMesa context, so libGL
 # is deliberately not linked. stb_truetype comes from Debian's prebuilt libstb. The vector
 # backend (vector_backend.cpp) draws through cairo and FreeType, without GL.
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 file(GLOB RENDER_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB RENDER_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl_*.cpp)
 set(RENDER_SOURCES ${RENDER_ALL})
 list(REMOVE_ITEM RENDER_SOURCES ${RENDER_GL_SOURCES})
 
-add_library(render STATIC ${RENDER_SOURCES})
+add_library(render ${KINVIZ_LIBRARY_TYPE} ${RENDER_SOURCES})
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::STB PkgConfig::CAIRO)
 
@@ -28,7 +27,7 @@ add_custom_command(
   DEPENDS ${KINVIZ_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
   COMMENT "Embedding GLSL shaders")
 
-add_library(render_gl STATIC ${RENDER_GL_SOURCES} ${EMBEDDED_SHADERS_INC})
+add_library(render_gl ${KINVIZ_LIBRARY_TYPE} ${RENDER_GL_SOURCES} ${EMBEDDED_SHADERS_INC})
 target_include_directories(render_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(render_gl PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(render_gl PRIVATE EGL_NO_X11 MESA_EGL_NO_X11_HEADERS)

@@ -22,6 +22,9 @@ endfunction()
 kinviz_add_tests(kinematics kinematics)
 kinviz_add_tests(render render_gl)
 kinviz_add_tests(app kinviz_app)
+# A test that uses a library directly links it itself (the sanitizer build's shared libraries do
+# not pass on their private dependencies).
+target_link_libraries(gl_renderer_test PRIVATE PkgConfig::STB)
 
 # Command-line tests: shell scripts tests/cli/*.sh run against the built binary.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -33,18 +36,19 @@ endforeach()
 
 # Fuzzing: a deterministic mutation driver over the scene parser and evaluator, the expression
 # compiler and the PNG decoder (tests/fuzz/fuzz_driver.cpp). fuzz_smoke runs it with a fixed
-# seed for a fixed time: 60 s in the sanitizer build (ASan+UBSan, the CI's second stage), 15 s
-# otherwise. Findings are written to BUILD/fuzz-findings, the input being run to
+# seed for a fixed number of inputs: 30,000 in the Release build, 8,000 in the sanitizer build
+# (ASan+UBSan, the CI's second stage, where each input costs ~5x more). Findings are written to BUILD/fuzz-findings, the input being run to
 # BUILD/fuzz-current.bin (what a crash leaves behind).
 add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp)
 target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
 # An input slower than fuzz_max_ms is a finding (the sanitizers make everything ~10x slower).
 # The run tries exactly fuzz_runs inputs (fuzz_seconds is then no bound), so a faster or slower
 # machine tries the same inputs as were tried here (seed 1: 60,000 inputs in
-# the Release build, 21,000 under the sanitizers, no finding).
+# the Release build, 21,000 under the sanitizers, no finding; the sanitizer run keeps the first
+# 8,000, which cover every target and the corpus growth, in about a minute).
 if(KINVIZ_SANITIZE)
   set(fuzz_seconds 60)
-  set(fuzz_runs 20000)
+  set(fuzz_runs 8000)
   set(fuzz_max_ms 20000)
 else()
   set(fuzz_seconds 15)

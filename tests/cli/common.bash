@@ -17,6 +17,14 @@ run() {
   local name=$1
   shift
   "$kinviz" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+  local status=$?
+  # A crash (a signal, or a sanitizer's abort) shows its own report in the test's log: that is
+  # where ./run-tests looks for LeakSanitizer's tracer crashes, and where a reader needs it.
+  if [ $status -ge 128 ]; then
+    echo "run $name: kinviz $* ended with status $status; its stderr:" >&2
+    tail -n 40 "$tmp/$name.err" >&2
+  fi
+  return $status
 }
 usage_error() {
   local command=$1 expect=$2
