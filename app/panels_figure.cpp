@@ -7,7 +7,9 @@
 #include "kinematics/did_you_mean.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/scene_description.hpp"
+#include "render/crop.hpp"
 #include "render/draw_list_merge.hpp"
+#include "render/element_style.hpp"
 #include "render/picture.hpp"
 
 namespace kinviz {
@@ -23,8 +25,9 @@ render::GridRequest gridRequest(const ScenePanels& p, int width, int height, flo
   r.height = height;
   r.scale = scale;
   r.title = !p.title.empty();
-  r.captions = std::any_of(p.panels.begin(), p.panels.end(),
-                           [](const ScenePanel& q) { return !q.caption.empty(); });
+  r.captions = std::any_of(p.panels.begin(), p.panels.end(), [](const ScenePanel& q) {
+    return !q.caption.empty() || q.time_caption.has_value();
+  });
   std::vector<std::string> labels;
   bool arrows = false;
   for (const ScenePanel& q : p.panels) {
@@ -40,6 +43,30 @@ render::GridRequest gridRequest(const ScenePanels& p, int width, int height, flo
   return r;
 }
 
+// Leaves out the labels of a ghost frame that say nothing the panel does not say already: its
+// name when its origin is the origin of a frame the panel shows (an Euler sequence: the axis
+// labels tell the frames apart, as the scene view does for frames sharing an origin in one
+// picture), and the letter of an axis the rotation kept (x' = x'' after a turn about x'), which
+// lies under the panel's own axis and its label. A frame's name is anchored at the tail of the
+// axis it names, an axis label beyond its head.
+void dropRepeatedGhostLabels(render::DrawList& ghost, const render::DrawList& panel) {
+  std::vector<const render::Arrow*> axes;
+  for (const render::Arrow& a : panel.arrows)
+    if (a.quantity == render::Quantity::FrameAxis) axes.push_back(&a);
+  const auto repeated = [&](const render::Text& t) {
+    if (t.names.kind != render::ItemKind::Arrow) return false;
+    const render::Arrow& g = ghost.arrows.at(std::size_t(t.names.index));
+    if (g.quantity != render::Quantity::FrameAxis) return false;
+    const float near = 1e-5f * std::max(1.0f, (g.head - g.tail).norm());
+    const bool name = t.anchor == g.tail;
+    return std::any_of(axes.begin(), axes.end(), [&](const render::Arrow* a) {
+      return (a->tail - g.tail).norm() <= near && (name || (a->head - g.head).norm() <= near);
+    });
+  };
+  ghost.texts.erase(std::remove_if(ghost.texts.begin(), ghost.texts.end(), repeated),
+                    ghost.texts.end());
+}
+
 bool* layer(render::Layers& layers, const std::string& name) {
   for (const render::LayerInfo& l : render::layerTable())
     if (name == l.name) return &(layers.*l.member);
@@ -52,6 +79,30 @@ std::pair<int, int> scenePanelsSize(const Scene& scene, float scale) {
   const render::GridRequest r = gridRequest(scene.panels, 0, 0, scale);
   return render::gridSize(r, int(std::lround(kPanelWidthPx * scale)),
                           int(std::lround(kPanelHeightPx * scale)));
+}
+
+std::pair<int, int> fittedPanelsSize(const Scene& scene, const render::ViewOptions& view) {
+  const float s = view.scale;
+  render::ViewOptions v = view;
+  std::tie(v.width, v.height) = scenePanelsSize(scene, s);
+  if (v.width > kMaxFittedSidePx || v.height > kMaxFittedSidePx) return {v.width, v.height};
+  const render::Composition c = scenePanelsComposition(scene, v);
+  float top = 1e30f, bottom = -1e30f;
+  for (const render::CompositionPanel& p : c.panels)
+    if (const auto box = render::contentBox(p.list)) {
+      top = std::min(top, box->y0);
+      bottom = std::max(bottom, box->y1);
+    }
+  const int full = int(std::lround(kPanelHeightPx * s));
+  if (!(bottom > top)) return {v.width, v.height};
+  // The content's extent plus a margin above and below (the framing centres it); the full
+  // height stays when the fit would save less than a tenth of it.
+  const float margin = kFittedMarginPx * s;
+  const int needed = int(std::ceil(bottom - top + 2 * margin));
+  if (float(needed) > 0.9f * float(full)) return {v.width, v.height};
+  const render::GridRequest r = gridRequest(scene.panels, 0, 0, s);
+  return render::gridSize(r, int(std::lround(kPanelWidthPx * s)),
+                          std::max(needed, int(std::lround(kMinFittedHeightPx * s))));
 }
 
 render::Composition scenePanelsComposition(const Scene& scene, const render::ViewOptions& view) {
@@ -69,6 +120,9 @@ render::Composition scenePanelsComposition(const Scene& scene, const render::Vie
     all.insert(q.ghosts.begin(), q.ghosts.end());
   }
   framing.show.frames.assign(all.begin(), all.end());
+  for (const ScenePanel& q : p.panels)
+    framing.annotations.insert(framing.annotations.end(), q.annotations.begin(),
+                               q.annotations.end());
 
   render::Composition c;
   c.width = view.width;
@@ -109,6 +163,7 @@ render::Composition scenePanelsComposition(const Scene& scene, const render::Vie
 
     Scene shown = scene;
     if (q.frames) shown.show.frames = *q.frames;
+    shown.annotations.insert(shown.annotations.end(), q.annotations.begin(), q.annotations.end());
     evaluate(scene.model, data, q.time);
     render::DrawList list = render::SceneView(shown, v).buildFigure(data);
     if (!q.ghosts.empty()) {
@@ -120,13 +175,17 @@ render::Composition scenePanelsComposition(const Scene& scene, const render::Vie
       g.layers.frames = true;
       g.layers.labels = v.layers.labels;
       render::DrawList under = render::SceneView(ghost, g).buildFigure(data);
+      dropRepeatedGhostLabels(under, list);
       render::fade(under, kGhostOpacity);
       render::mergeUnder(list, std::move(under));
     }
     render::finishPicture(list);
     c.panels.push_back({rect, std::move(list)});
 
-    if (!q.caption.empty())
+    if (q.time_caption)
+      overlay.text(render::ghostTimeLabel(q.time, *q.time_caption), grid.captions[k],
+                   render::kCaptionPx, render::Align::Center, pal.text);
+    else if (!q.caption.empty())
       overlay.text(q.caption, grid.captions[k], render::kCaptionPx, render::Align::Center,
                    pal.text);
     if (q.arrow && k > 0) {

@@ -12,9 +12,12 @@
 // differences. -J_f^T lambda is the joint force the loop exerts.
 //
 // The integrator's truncation error lets phi and phidot drift; after every step the state is
-// projected back onto the constraint manifold (Newton's method on phi = 0 with the minimum-norm
-// correction of q_f, then the minimum-norm correction of qd_f that makes phidot = 0), so the
-// constraint residual stays at the solver tolerance however long the run.
+// projected back onto the constraint manifold in the metric of the mass matrix (Newton's method
+// on phi = 0 with the correction dq_f = -M^-1 J^T (J M^-1 J^T)^-1 phi, the smallest in
+// dq^T M dq, then dqd_f = -M^-1 J^T (J M^-1 J^T)^-1 phidot, the velocity change of the impulse
+// that closes the loop: it removes the constraint-violating part of the motion and no more of
+// the kinetic energy), so the constraint residual stays at the solver tolerance however long
+// the run.
 
 #include <Eigen/Core>
 #include <vector>
@@ -23,6 +26,17 @@
 #include "kinematics/model.hpp"
 
 namespace kinviz {
+
+/// The solution of one KKT system: accelerations and Lagrange multipliers.
+struct KktSolution {
+  Eigen::VectorXd qdd;     ///< accelerations of the system's coordinates
+  Eigen::VectorXd lambda;  ///< one multiplier per constraint equation
+};
+
+/// Solves [M J^T; J 0] [qdd; lambda] = [rhs; -gamma] by full-pivoting LU. Throws
+/// std::domain_error when the system is singular.
+KktSolution solveKkt(const Eigen::MatrixXd& M, const Eigen::MatrixXd& J, const Eigen::VectorXd& rhs,
+                     const Eigen::VectorXd& gamma);
 
 /// The loop constraints of a model as functions of the dynamic coordinates.
 class LoopDynamics {
@@ -42,8 +56,10 @@ class LoopDynamics {
   Eigen::VectorXd accelerations(const Eigen::MatrixXd& M_ff, const Eigen::VectorXd& rhs);
 
   /// Projects the dynamic coordinates (q_f, qd_f) of the full vectors onto phi = 0, phidot = 0
-  /// (Newton's method, minimum-norm steps). Throws LoopError when it cannot.
-  void project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+  /// in the metric of M_ff (the mass matrix of the dynamic coordinates at q; Newton's method).
+  /// Throws LoopError when it cannot (also when M_ff and the constraints leave a correction
+  /// undetermined).
+  void project(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, const Eigen::MatrixXd& M_ff);
 
   /// Assembles the mechanism at the start: the Solved coordinates close the loops with the
   /// others fixed (Newton's method from their initial guesses), and their rates make phidot = 0.

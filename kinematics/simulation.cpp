@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "kinematics/aba.hpp"
@@ -98,8 +99,8 @@ class Dynamics {
   void step(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
     integrate(s, h, q, qd);
     if (!loops_) return;
-    accelerations(s + h, q, qd);  // q_, qd_ at the new state
-    loops_->project(s + h, q_, qd_);
+    accelerations(s + h, q, qd);  // q_, qd_ and Mff_ at the new state
+    loops_->project(s + h, q_, qd_, Mff_);
     for (Eigen::Index f = 0; f < size(); ++f) {
       q(f) = q_(free_[f]);
       qd(f) = qd_(free_[f]);
@@ -113,11 +114,11 @@ class Dynamics {
     Eigen::VectorXd rhs(size());
     for (Eigen::Index f = 0; f < size(); ++f) rhs(f) = tau_(free_[f]) - bias(free_[f]);
     const Eigen::MatrixXd& M = crba(m_, data_, q_);
-    Eigen::MatrixXd Mff(size(), size());
+    Mff_.resize(size(), size());
     for (Eigen::Index a = 0; a < size(); ++a)
-      for (Eigen::Index b = 0; b < size(); ++b) Mff(a, b) = M(free_[a], free_[b]);
+      for (Eigen::Index b = 0; b < size(); ++b) Mff_(a, b) = M(free_[a], free_[b]);
     loops_->evaluate(q_, qd_, qdd_);
-    return loops_->accelerations(Mff, rhs);
+    return loops_->accelerations(Mff_, rhs);
   }
 
   void integrate(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
@@ -142,8 +143,38 @@ class Dynamics {
   ForceLawState law_;
   std::vector<int> free_;
   Eigen::VectorXd q_, qd_, qdd_, tau_;
+  Eigen::MatrixXd Mff_;  // with loops: M of the dynamic coordinates at q_ (last KKT solve)
   std::optional<LoopDynamics> loops_;
 };
+
+// Integrates the simulated coordinates from the start (or the cached grid state) to t and writes
+// them into data.q. Throws std::domain_error on a singular system.
+void integrateTo(const Model& model, Data& data, double t, Dynamics& dyn, long goal, long dir) {
+  const double h = model.simulation_step, t0 = model.start_time;
+  Eigen::VectorXd q(dyn.size()), qd(dyn.size());
+  long k = 0;
+  Data::SimulationCache& cache = data.simulation;
+  if (cache.step >= 0 && dir > 0 && cache.step <= goal && cache.q.size() == dyn.size()) {
+    k = cache.step;
+    q = cache.q;
+    qd = cache.qd;
+  } else {
+    dyn.initialState(q, qd);
+  }
+  while (k != goal) {
+    dyn.step(t0 + double(k) * h, double(dir) * h, q, qd);
+    k += dir;
+  }
+  if (dir > 0) {
+    cache.step = k;
+    cache.q = q;
+    cache.qd = qd;
+  }
+  const double rest = t - (t0 + double(k) * h);
+  if (rest != 0.0) dyn.step(t0 + double(k) * h, rest, q, qd);
+  const Eigen::VectorXd qdd = dyn.accelerations(t, q, qd);
+  for (Eigen::Index f = 0; f < dyn.size(); ++f) data.q[dyn.simulated()[f]] = {q(f), qd(f), qdd(f)};
+}
 
 }  // namespace
 
@@ -168,29 +199,18 @@ void simulateCoordinates(const Model& model, Data& data, double t) {
   const long target = static_cast<long>(steps);
   const long dir = target >= 0 ? 1 : -1;
   const long goal = target >= 0 ? target : target + 1;  // grid point between start and t
-  Eigen::VectorXd q(dyn.size()), qd(dyn.size());
-  long k = 0;
-  Data::SimulationCache& cache = data.simulation;
-  if (cache.step >= 0 && dir > 0 && cache.step <= goal && cache.q.size() == dyn.size()) {
-    k = cache.step;
-    q = cache.q;
-    qd = cache.qd;
-  } else {
-    dyn.initialState(q, qd);
+  try {
+    integrateTo(model, data, t, dyn, goal, dir);
+  } catch (const std::domain_error& e) {
+    // A singular mass matrix or KKT system met on the way (a mass so large that the inertias
+    // overflow, a loop reaching a dead point): an error of the scene at this time.
+    const Coordinate& c = model.coordinates[dyn.simulated().front()];
+    std::ostringstream os;
+    os << "simulated coordinate '" << c.name << "' cannot be evaluated at t = " << t
+       << " s: " << e.what()
+       << "; expected masses, inertias and forces that give finite accelerations";
+    throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
   }
-  while (k != goal) {
-    dyn.step(t0 + double(k) * h, double(dir) * h, q, qd);
-    k += dir;
-  }
-  if (dir > 0) {
-    cache.step = k;
-    cache.q = q;
-    cache.qd = qd;
-  }
-  const double rest = t - (t0 + double(k) * h);
-  if (rest != 0.0) dyn.step(t0 + double(k) * h, rest, q, qd);
-  const Eigen::VectorXd qdd = dyn.accelerations(t, q, qd);
-  for (Eigen::Index f = 0; f < dyn.size(); ++f) data.q[dyn.simulated()[f]] = {q(f), qd(f), qdd(f)};
 }
 
 }  // namespace kinviz

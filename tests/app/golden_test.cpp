@@ -24,6 +24,7 @@
 #include "app/embedded_scenes.hpp"
 #include "app/image_compare.hpp"
 #include "app/panels_figure.hpp"
+#include "app/panels_option.hpp"
 #include "app/plot_model.hpp"
 #include "app/plot_panel.hpp"
 #include "app/plot_picture.hpp"
@@ -55,8 +56,10 @@ struct GoldenCase {
   std::vector<std::string> plot_y;  ///< a plot (`kinviz plot --y`) instead of a picture
   std::string plot_x = "time";
   std::vector<std::string> plot_panel;  ///< `--plot` quantities: a plot panel beside the picture
-  bool panels = false;  ///< the figure of the scene's `panels:` (its own size at `scale`)
-  float crop = -1;      ///< a figure cropped to its content with this margin (`figure --crop N`)
+  bool plot_under = false;              ///< `--plot-under`: the plot panel under the picture
+  bool panels = false;      ///< the figure of the scene's `panels:` (its own size at `scale`)
+  std::string panel_times;  ///< with panels: the panels of `figure --panels` at these instants
+  float crop = -1;  ///< a figure cropped to its content with this margin (`figure --crop N`)
 };
 
 // Frame count of the scene's own animation, as renderJob() computes it.
@@ -156,6 +159,13 @@ std::vector<GoldenCase> goldenCases() {
   plot_figure.figure = true;
   plot_figure.plot_panel = {"points.B.position.x", "points.B.velocity.x"};
   cases.push_back(plot_figure);
+  // The short plot panel under the mechanism (--plot-under): smaller texts, the title on the
+  // legend's row, so the data area keeps most of the panel's height.
+  GoldenCase plot_under = plot_frame;
+  plot_under.name = "two_link_frame_0067_plot_under";
+  plot_under.height = 640;
+  plot_under.plot_under = true;
+  cases.push_back(plot_under);
   // Annotations: each kind in a small figure, the scenes of the pictures of
   // docs/scene-format.md (docs/annotations/NAME.yaml).
   std::vector<fs::path> annotation_scenes;
@@ -181,6 +191,14 @@ std::vector<GoldenCase> goldenCases() {
   panels.panels = true;
   panels.scale = 0.75f;
   cases.push_back(panels);
+  // `figure slider_crank --panels 0:1.5:0.5` (app/panels_option.hpp): a stroboscopic strip, one
+  // panel per instant captioned with its time, the panels as high as the flat mechanism needs.
+  GoldenCase strip = panels;
+  strip.name = "slider_crank_panels";
+  strip.scene = "slider_crank";
+  strip.panel_times = "0:1.5:0.5";
+  strip.scale = 0.6f;
+  cases.push_back(strip);
   // Element styles (docs/scene-format.md, "Styles"): the scenes of its pictures.
   for (const char* style : {"frames", "lines", "bodies", "strobe"}) {
     GoldenCase a = two_link;
@@ -203,11 +221,12 @@ render::GlRenderer& renderer() {
 }
 
 render::Image renderCase(const GoldenCase& c) {
-  const Scene scene = loadScene(c.scene);
+  Scene scene = loadScene(c.scene);
   if (c.panels) {
     render::ViewOptions v;
     v.scale = c.scale;
-    std::tie(v.width, v.height) = scenePanelsSize(scene, c.scale);
+    if (!c.panel_times.empty()) scene.panels = panelsAtTimes(scene, c.panel_times, std::nullopt);
+    std::tie(v.width, v.height) = fittedPanelsSize(scene, v);
     return render::renderRaster(scenePanelsComposition(scene, v));
   }
   if (!c.plot_y.empty()) {
@@ -231,15 +250,10 @@ render::Image renderCase(const GoldenCase& c) {
   options.height = int(std::lround(c.height * c.scale));
   options.scale = c.scale;
   options.theme = c.theme;
-  std::optional<PlotPanel> plot;  // as render_commands.cpp makes it for --plot
-  if (!c.plot_panel.empty()) {
-    PlotPanelRequest request;
-    request.y = c.plot_panel;
-    plot.emplace(scene, request, options.width, options.height, options.scale, options.theme,
-                 false);
-    options.width = plot->mechanismRect().w;
-    options.height = plot->mechanismRect().h;
-  }
+  PlotPanelRequest request;  // as render_commands.cpp makes it for --plot
+  request.y = c.plot_panel;
+  if (c.plot_under) request.placement = PlotPlacement::Under;
+  const std::optional<PlotPanel> plot = plotPanelFor(scene, request, options);
   render::SceneView view(scene, options);
   double t = scene.model.start_time + double(c.frame) / scene.fps;
   render::DrawList list;

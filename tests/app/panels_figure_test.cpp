@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "app/scene_source.hpp"
 #include "render/label_markup.hpp"
@@ -99,6 +101,59 @@ TEST(PanelsFigure, GhostTriadsAreFadedUnderThePanelsOwn) {
   // All panels share one framing.
   EXPECT_EQ(first.camera.eye, second.camera.eye);
   EXPECT_EQ(first.camera.target, second.camera.target);
+}
+
+TEST(PanelsFigure, EachPanelDrawsTheAngleJustAppliedAndNoOther) {
+  const Scene scene = loadScene("euler_zxz_panels");
+  const render::Composition c = scenePanelsComposition(scene, optionsFor(scene));
+  // Panel k (k > 0) has one angle arc, labelled with the Euler angle of rotation k, with an
+  // arrowhead; the first panel (I) has none.
+  const char* const angles[] = {"", "ψ", "θ", "φ"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const render::DrawList& list = c.panels[k].list;
+    std::vector<std::string> labels;
+    for (const render::Text& t : list.texts)
+      if (t.names.kind == render::ItemKind::Polyline) labels.push_back(render::plainText(t.spans));
+    if (k == 0) {
+      EXPECT_TRUE(labels.empty()) << labels.front();
+      continue;
+    }
+    ASSERT_EQ(labels.size(), 1u) << "panel " << k;
+    EXPECT_EQ(labels[0], angles[k]);
+    // The arc: a polyline of many points, its label names it.
+    for (const render::Text& t : list.texts) {
+      if (t.names.kind != render::ItemKind::Polyline) continue;
+      EXPECT_GT(list.polylines.at(std::size_t(t.names.index)).points.size(), 8u);
+    }
+    int heads = 0;
+    for (const render::Arrow& a : list.arrows)
+      if (a.quantity == render::Quantity::Other) ++heads;
+    EXPECT_EQ(heads, 1) << "panel " << k;
+  }
+}
+
+TEST(PanelsFigure, GhostLabelsThatRepeatThePanelsOwnAreLeftOut) {
+  const Scene scene = loadScene("euler_zxz_panels");
+  const render::Composition c = scenePanelsComposition(scene, optionsFor(scene));
+  const auto faded = [&](std::size_t k) {
+    std::vector<std::string> out;
+    for (const render::Text& t : c.panels[k].list.texts)
+      if (t.color.a < 0.5f) out.push_back(render::plainText(t.spans));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  // Panel 2 (B' after psi about z): I's name (its origin is B''s) and z_I (under z_B') go,
+  // x_I and y_I stay; panel 3 (about x'): x_B' goes; panel 4 (about z''): z_B'' goes.
+  EXPECT_EQ(faded(1), (std::vector<std::string>{"x_I", "y_I"}));
+  EXPECT_EQ(faded(2), (std::vector<std::string>{"y_B'", "z_B'"}));
+  EXPECT_EQ(faded(3), (std::vector<std::string>{"x_B''", "y_B''"}));
+  // The panel's own labels all stay: three axes and the frame's name in each.
+  for (std::size_t k = 0; k < 4; ++k) {
+    int own = 0;
+    for (const render::Text& t : c.panels[k].list.texts)
+      if (t.color.a == 1.0f && t.names.kind == render::ItemKind::Arrow) ++own;
+    EXPECT_EQ(own, 4) << "panel " << k;
+  }
 }
 
 TEST(PanelsFigure, AnUnknownLayerIsASceneErrorAtItsPlace) {
