@@ -33,6 +33,11 @@ foreach(script ${cli_tests})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:kinviz> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+# Under the sanitizers the vector figures are checked on every fourth example: the same drawing
+# code, in a quarter of the time (all of them took 270 s there; the Release run checks all).
+if(KINVIZ_SANITIZE)
+  set_tests_properties(cli.vector_figures PROPERTIES ENVIRONMENT "KINVIZ_EXAMPLES_EVERY=4")
+endif()
 
 # Fuzzing: a deterministic mutation driver over the scene parser and evaluator, the expression
 # compiler and the PNG decoder (tests/fuzz/fuzz_driver.cpp). fuzz_smoke runs it with a fixed
