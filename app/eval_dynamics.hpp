@@ -1,15 +1,11 @@
 #pragma once
-// The dynamics `kinviz eval` reports with the motion of a scene that has inertia.
-// Without loops: tau = M qdd + h + D qd (the joint forces the scripted motion needs, damping
-// included), the mass matrix M and the bias forces h of every coordinate. With loops: the same
-// quantities reduced to the independent coordinates (every one the loops do not solve) as in
-// kinematics/loop_inverse_dynamics.hpp, tau_r = G^T (M qdd + h + D qd), M_r = G^T M G,
-// h_r = G^T RNEA(q, qd, c), and each loop's reaction from the KKT multipliers. Both: the
-// mechanical energy.
+// The dynamics `kinviz eval` reports with the motion of a scene that has inertia: the state's
+// dynamics (kinematics/dynamics_state.hpp: tau, the bias forces h and the mass matrix M of every
+// coordinate, or with loops reduced to the independent ones, and each loop's reaction), taken
+// from the evaluation when it computed them (a scene that shows torques or reactions) and
+// computed by the same function otherwise, plus the mechanical energy.
 
-#include <Eigen/Core>
 #include <optional>
-#include <vector>
 
 #include "kinematics/data.hpp"
 #include "kinematics/dynamics_data.hpp"
@@ -17,17 +13,8 @@
 
 namespace kinviz {
 
-/// A loop's reaction: the force on end a's body, at the point a (both in I).
-struct LoopReactionAtT {
-  Eigen::Vector3d I_r_a, I_F_a;
-};
-
-struct DynamicsAtT {
-  std::vector<int> coordinates;  ///< what tau, bias and M are indexed by (model order)
-  Eigen::VectorXd tau, bias;
-  Eigen::MatrixXd M;
+struct DynamicsAtT : DynamicsState {
   Energy energy;
-  std::vector<LoopReactionAtT> reactions;  ///< per model.loops (empty without loops)
 };
 
 /// Whether the scene's eval output has a dynamics block.

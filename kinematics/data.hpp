@@ -21,6 +21,26 @@ struct NodeState {
   Eigen::Vector3d I_a_N = Eigen::Vector3d::Zero();       ///< acceleration of N's origin
 };
 
+/// A loop's reaction at one instant: the force the loop exerts on the body of its end a, acting
+/// at the point a (both in I); the body of end b gets -I_F_a there.
+struct LoopReaction {
+  Eigen::Vector3d I_r_a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d I_F_a = Eigen::Vector3d::Zero();
+};
+
+/// The dynamics at one instant (kinematics/dynamics_state.hpp): the joint forces the motion
+/// needs, the equations of motion and the loops' reactions. evaluate() fills it when
+/// model.evaluate_dynamics is set (the scene shows torques or reactions).
+struct DynamicsState {
+  bool evaluated = false;               ///< computed at this Data's time
+  std::vector<int> coordinates;         ///< what tau, bias and M are indexed by (model order)
+  Eigen::VectorXd tau;                  ///< the joint forces the motion needs (damping included)
+  Eigen::VectorXd bias;                 ///< Coriolis, centrifugal and gravity forces
+  Eigen::MatrixXd M;                    ///< mass matrix
+  std::vector<LoopReaction> reactions;  ///< per model.loops (empty without loops)
+  bool singular = false;  ///< the loops at a dead point: tau, bias, M and the forces are NaN
+};
+
 /// Everything computed at one instant. Holds caches for continuation and integration.
 struct Data {
   explicit Data(const Model& model);
@@ -28,6 +48,7 @@ struct Data {
   double time = 0.0;
   std::vector<Jet> q;  ///< per coordinate: value, rate, acceleration
   std::vector<NodeState> nodes;
+  DynamicsState dynamics;  ///< only when model.evaluate_dynamics (else evaluated is false)
 
   // Caches along the fixed time grids (see evaluate.hpp).
   struct BaseCache {

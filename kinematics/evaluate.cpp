@@ -1,5 +1,6 @@
 #include "kinematics/evaluate.hpp"
 
+#include "kinematics/dynamics_state.hpp"
 #include "kinematics/simulation.hpp"
 
 namespace kinviz {
@@ -19,6 +20,7 @@ void evaluate(const Model& model, Data& data, double t) {
     evaluateCoordinates(model, data, t);
   }
   forwardKinematics(model, data);
+  evaluateDynamics(model, data);  // when the scene shows torques or reactions
 }
 
 }  // namespace kinviz

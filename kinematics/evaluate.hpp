@@ -13,6 +13,7 @@
 //   loop_closure.hpp        the constraint solve and its Jacobian (LoopError)
 //   forward_kinematics.hpp  poses, angular velocity/acceleration, point velocity/acceleration
 //   jacobians.hpp           geometric Jacobians of frames and points
+//   dynamics_state.hpp      joint forces and loop reactions (Model::evaluate_dynamics only)
 
 #include <Eigen/Geometry>
 #include <stdexcept>
@@ -28,7 +29,8 @@
 
 namespace kinviz {
 
-/// Evaluates the model at time t into data. Throws LoopError when a loop cannot close.
+/// Evaluates the model at time t into data (and data.dynamics when model.evaluate_dynamics).
+/// Throws LoopError when a loop cannot close.
 void evaluate(const Model& model, Data& data, double t);
 
 }  // namespace kinviz

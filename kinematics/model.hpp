@@ -204,6 +204,9 @@ struct Model {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< I_g, the acceleration of gravity (m/s^2)
   Integrator integrator = Integrator::Rk4;   ///< of the Simulated coordinates
   double simulation_step = 1e-3;             ///< their fixed time step (s)
+  /// evaluate() also computes the dynamics into Data::dynamics (the scene shows joint torques
+  /// or loop reactions; kinematics/dynamics_state.hpp). Needs inertia.
+  bool evaluate_dynamics = false;
 
   /// Index of the frame with this name, or -1.
   int frameIndex(std::string_view name) const;

@@ -155,6 +155,8 @@ void buildShowDynamics(const SceneDescription& d, Scene& scene, const NumberComp
   };
   if (s.torque_scale) out.torque_scale = positive(*s.torque_scale, "show torque_scale");
   if (s.force_scale) out.force_scale = positive(*s.force_scale, "show force_scale");
+  // The evaluation at t computes what the pictures show of the dynamics (dynamics_state.hpp).
+  scene.model.evaluate_dynamics = !out.torques.empty() || out.constraint_reactions;
 }
 
 }  // namespace

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <string>
 
-#include "kinematics/dynamics_data.hpp"
-#include "kinematics/loop_inverse_dynamics.hpp"
 #include "render/label_markup.hpp"
 
 namespace kinviz::render {
@@ -27,10 +25,8 @@ void addConstraintReactions(DrawList& list, const kinviz::Scene& scene, const Da
                             const Color& color, const Color& halo, const Eigen::Vector3f& lift) {
   const Model& m = scene.model;
   const DynamicsDisplay& show = scene.show.dynamics;
-  if (!show.constraint_reactions || m.loops.empty() || !m.hasInertia()) return;
-  DynamicsData dd(m);
-  const LoopInverseDynamics r = loopInverseDynamics(m, data, dd);
-  if (r.singular) return;
+  const DynamicsState& r = data.dynamics;
+  if (!show.constraint_reactions || m.loops.empty() || !r.evaluated || r.singular) return;
   const Camera& cam = list.camera;
   const auto wanted = [&](int frame) {
     return show.reaction_frames.empty() ||
@@ -39,13 +35,13 @@ void addConstraintReactions(DrawList& list, const kinviz::Scene& scene, const Da
   };
   for (std::size_t l = 0; l < m.loops.size(); ++l) {
     const LoopConstraint& loop = m.loops[l];
-    const Eigen::Vector3d& at = r.I_r_a[l];
+    const Eigen::Vector3d& at = r.reactions[l].I_r_a;
     // The force on each end's body, from the other end's body.
     const struct {
       int on, from;
       Eigen::Vector3d F;
-    } ends[2] = {{loop.frame_a, loop.frame_b, r.I_F_a[l]},
-                 {loop.frame_b, loop.frame_a, -r.I_F_a[l]}};
+    } ends[2] = {{loop.frame_a, loop.frame_b, r.reactions[l].I_F_a},
+                 {loop.frame_b, loop.frame_a, -r.reactions[l].I_F_a}};
     for (const auto& e : ends) {
       if (!wanted(e.on)) continue;
       const Eigen::Vector3d vec = e.F * show.force_scale;

@@ -1,7 +1,8 @@
 #pragma once
 // Loop reactions in pictures (show.constraint_reactions, docs/scene-format.md): at each loop's
-// closing joint, the force the loop exerts on the body of each end, from the KKT multipliers of
-// the evaluated state (kinematics/loop_inverse_dynamics.hpp): F_a = -lambda on end a's body,
+// closing joint, the force the loop exerts on the body of each end, as the evaluation computed it
+// (Data::dynamics.reactions, from the KKT multipliers of kinematics/loop_inverse_dynamics.hpp;
+// nothing is solved here): F_a = -lambda on end a's body,
 // F_b = +lambda on end b's body, both acting at the joint. Each is an arrow from the joint,
 // |F| * force_scale long, labelled F_ji (the force of body j on body i, by the frames' labels:
 // F_43 is the force of the rocker 4 on the coupler 3). `show.reaction_frames` keeps only the

@@ -4,10 +4,7 @@
 #include <cmath>
 
 #include "kinematics/centre_of_mass.hpp"
-#include "kinematics/dynamics_data.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "kinematics/loop_inverse_dynamics.hpp"
-#include "kinematics/rnea.hpp"
 #include "render/constraint_reactions_view.hpp"
 #include "render/label_markup.hpp"
 #include "render/torque_arc_side.hpp"
@@ -86,26 +83,15 @@ int jointNode(const Model& m, int c) {
   return -1;
 }
 
-// tau = RNEA(q, qd, qdd) + d qd at the evaluated state; with loops, the reduced tau_r of the
-// independent coordinates and NaN for the solved ones.
+// The joint force of every coordinate from the evaluation (data.dynamics: tau = RNEA(q, qd, qdd)
+// + d qd, with loops the reduced tau_r of the independent coordinates), NaN where it has none
+// (the solved coordinates) or the evaluation computed none.
 Eigen::VectorXd jointForces(const Model& m, const Data& data) {
-  const auto n = Eigen::Index(m.coordinates.size());
-  Eigen::VectorXd q(n), qd(n), qdd(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    q(i) = data.q[std::size_t(i)].v;
-    qd(i) = data.q[std::size_t(i)].d;
-    qdd(i) = data.q[std::size_t(i)].dd;
-  }
-  DynamicsData dd(m);
-  if (!m.loops.empty()) {
-    const LoopInverseDynamics r = loopInverseDynamics(m, data, dd);
-    Eigen::VectorXd tau = Eigen::VectorXd::Constant(n, std::nan(""));
-    for (std::size_t k = 0; k < r.independent.size(); ++k)
-      tau(r.independent[k]) = r.tau(Eigen::Index(k));
-    return tau;
-  }
-  Eigen::VectorXd tau = rnea(m, dd, q, qd, qdd);
-  for (Eigen::Index i = 0; i < n; ++i) tau(i) += m.coordinates[std::size_t(i)].damping * qd(i);
+  Eigen::VectorXd tau = Eigen::VectorXd::Constant(Eigen::Index(m.coordinates.size()), std::nan(""));
+  const DynamicsState& d = data.dynamics;
+  if (!d.evaluated) return tau;
+  for (std::size_t k = 0; k < d.coordinates.size(); ++k)
+    tau(d.coordinates[k]) = d.tau(Eigen::Index(k));
   return tau;
 }
 

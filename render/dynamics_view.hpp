@@ -5,17 +5,18 @@
 //     of the joint away from the links and axes meeting there (torque_arc_side.hpp), turning the
 //     way the torque turns (right hand about the axis) with a sweep of |tau| * torque_scale radians
 //     (at most 1.8 pi), labelled tau_i (i: the coordinate's number, 1-based); a prismatic joint's
-//     force is a straight arrow along its axis, tau * torque_scale long. tau = RNEA(q, qd, qdd) + d
-//     qd: the joint force the motion needs (inverse dynamics); for a simulated coordinate, its
-//     applied force law.
+//     force is a straight arrow along its axis, tau * torque_scale long. tau is the evaluation's
+//     (Data::dynamics, kinematics/dynamics_state.hpp): RNEA(q, qd, qdd) + d qd, the joint force
+//     the motion needs (inverse dynamics); for a simulated coordinate, its applied force law.
 //   - gravity forces: m_i g (i: the place in the gravity_forces list) as an arrow from the
 //     frame's centre of mass, m g * force_scale long, with a small centre-of-mass marker there.
 //   - the centre of mass C of the whole mechanism as the textbook quartered disc.
 //   - loop reactions at the closing joints (constraint_reactions_view.hpp).
 // In scenes with loops the torques are those of the independent coordinates from the reduced
-// equations (loop_inverse_dynamics.hpp): what each actuator (or force law) supplies, the loop's
-// forces included; the solved coordinates' joints are passive and draw none.
-// Only draw-list items; nothing here evaluates the kinematics.
+// equations (kinematics/loop_inverse_dynamics.hpp): what each actuator (or force law) supplies,
+// the loop's forces included; the solved coordinates' joints are passive and draw none.
+// Only draw-list items; nothing here evaluates the kinematics or the dynamics: the torques and
+// reactions come computed in the Data (evaluate() fills them when the scene shows them).
 
 #include <string>
 #include <utility>

@@ -87,3 +87,6 @@ set_tests_properties(format.clang_format PROPERTIES LABELS format SKIP_RETURN_CO
 add_test(NAME layering.includes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh
                                         ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering.includes PROPERTIES LABELS layering)
+add_test(NAME layering.render_calls_no_dynamics
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_symbols_check.sh $<TARGET_FILE:render>)
+set_tests_properties(layering.render_calls_no_dynamics PROPERTIES LABELS layering)

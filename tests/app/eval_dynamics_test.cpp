@@ -55,5 +55,27 @@ TEST(EvalDynamics, LoopScenesReportTheReducedQuantitiesAndTheReactions) {
   EXPECT_NEAR(value("dynamics.tau.theta2"), 0.0, 1e-9);
 }
 
+// eval reads the dynamics the evaluation computed (a scene that shows torques or reactions)
+// instead of computing them again, and computes the same numbers itself for a Data without them.
+TEST(EvalDynamics, ReusesTheDynamicsOfTheEvaluation) {
+  const Scene s = fourBar();
+  const Model& m = s.model;
+  Data data(m);
+  evaluate(m, data, 1.1);
+  ASSERT_TRUE(data.dynamics.evaluated);
+  const std::optional<DynamicsAtT> computed = dynamicsAt(m, data);
+  ASSERT_TRUE(computed);
+  EXPECT_EQ(computed->tau, data.dynamics.tau);
+  data.dynamics.tau(0) = 123.0;  // a marker: read, not computed again
+  EXPECT_EQ(dynamicsAt(m, data)->tau(0), 123.0);
+  data.dynamics.evaluated = false;
+  const std::optional<DynamicsAtT> again = dynamicsAt(m, data);
+  EXPECT_EQ(again->tau, computed->tau);
+  EXPECT_EQ(again->M, computed->M);
+  EXPECT_EQ(again->bias, computed->bias);
+  EXPECT_EQ(again->reactions[0].I_F_a, computed->reactions[0].I_F_a);
+  EXPECT_EQ(again->energy.total(), computed->energy.total());
+}
+
 }  // namespace
 }  // namespace kinviz

@@ -96,6 +96,37 @@ TEST(ConstraintReactionsView, BothSidesAtTheClosingJointAlongTheReaction) {
   EXPECT_TRUE(named);
 }
 
+// The arrows are the evaluation's reactions (Data::dynamics, equal to the KKT solve's to the
+// last bit): a changed reaction moves them, a singular or missing one draws none.
+TEST(ConstraintReactionsView, DrawsTheReactionsOfTheEvaluation) {
+  const Scene s = parseScene(fourBarText(), "four_bar_dynamics.yaml");
+  ASSERT_TRUE(s.model.evaluate_dynamics);
+  Data data(s.model);
+  evaluate(s.model, data, 0.7);
+  ASSERT_TRUE(data.dynamics.evaluated);
+  ASSERT_EQ(data.dynamics.reactions.size(), 1u);
+  DynamicsData dd(s.model);
+  const LoopInverseDynamics r = loopInverseDynamics(s.model, data, dd);
+  EXPECT_EQ(data.dynamics.reactions[0].I_F_a, r.I_F_a[0]);
+  EXPECT_EQ(data.dynamics.reactions[0].I_r_a, r.I_r_a[0]);
+  const SceneView view(s, options());
+  const double scale = s.show.dynamics.force_scale;
+  const Eigen::Vector3d F(30.0, -20.0, 0.0);
+  data.dynamics.reactions[0].I_F_a = F;
+  const std::vector<Drawn> drawn = reactions(view.build(data));
+  ASSERT_EQ(drawn.size(), 2u);
+  for (const Drawn& d : drawn) {
+    const Eigen::Vector3d f = d.label == "F_43" ? F : Eigen::Vector3d(-F);
+    EXPECT_NEAR(d.head.x() - d.tail.x(), f.x() * scale, 1e-5);
+    EXPECT_NEAR(d.head.y() - d.tail.y(), f.y() * scale, 1e-5);
+  }
+  data.dynamics.singular = true;
+  EXPECT_TRUE(reactions(view.build(data)).empty());
+  data.dynamics.singular = false;
+  data.dynamics.evaluated = false;
+  EXPECT_TRUE(reactions(view.build(data)).empty());
+}
+
 TEST(ConstraintReactionsView, OnlyTheNamedBodysForce) {
   const Scene s = parseScene(
       with(fourBarText(), "constraint_reactions: true", "constraint_reactions: [rocker]"),

@@ -9,6 +9,8 @@
 #include <cctype>
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "kinematics/centre_of_mass.hpp"
 #include "kinematics/evaluate.hpp"
@@ -101,6 +103,53 @@ TEST(DynamicsView, TorqueArcTurnsWithTheTorqueAndSweepsInProportion) {
     EXPECT_EQ(plain(*label), "\u03c4_1");
     EXPECT_TRUE(sameColor(label->color, colors.torque));
   }
+}
+
+// The drawer draws the evaluation's numbers (Data::dynamics) and computes none of its own: the
+// arc sweeps data.dynamics.tau * torque_scale, follows a changed tau, and draws nothing when the
+// evaluation computed no dynamics.
+TEST(DynamicsView, DrawsTheTorquesOfTheEvaluation) {
+  const Scene s = parseScene(kLink, "link.yaml");
+  ASSERT_TRUE(s.model.evaluate_dynamics);
+  const DynamicsColors colors = dynamicsColors(false);
+  const SceneView view(s, options());
+  const auto sweptAndSlide = [&](const Data& data) {
+    const DrawList list = view.build(data);
+    double swept = 0.0, slide = 0.0;
+    for (std::size_t i = 0; i < list.polylines.size(); ++i) {
+      const Polyline& arc = list.polylines[i];
+      if (!sameColor(arc.color, colors.torque)) continue;
+      std::vector<Eigen::Vector3f> path = arc.points;
+      for (const Arrow& a : list.arrows)
+        if (sameColor(a.color, colors.torque) && (a.tail - path.back()).norm() < 1e-6f)
+          path.push_back(a.head);
+      for (std::size_t k = 1; k < path.size(); ++k) {
+        const Eigen::Vector2d a = path[k - 1].head<2>().cast<double>();
+        const Eigen::Vector2d b = path[k].head<2>().cast<double>();
+        swept += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+      }
+    }
+    for (std::size_t i = 0; i < list.arrows.size(); ++i) {
+      const Text* label = labelNaming(list, ItemKind::Arrow, i);
+      if (label != nullptr && plain(*label) == "\u03c4_2")
+        slide = double(list.arrows[i].head.x() - list.arrows[i].tail.x());
+    }
+    return std::pair(swept, slide);
+  };
+  Data data = at(s, 0.5);
+  ASSERT_TRUE(data.dynamics.evaluated);
+  ASSERT_EQ(data.dynamics.coordinates, (std::vector<int>{0, 1}));
+  auto [swept, slide] = sweptAndSlide(data);
+  EXPECT_NEAR(swept, data.dynamics.tau(0) * 0.1, 1e-5);
+  EXPECT_NEAR(slide, data.dynamics.tau(1) * 0.1, 1e-6);
+  data.dynamics.tau << -4.0, 5.0;
+  std::tie(swept, slide) = sweptAndSlide(data);
+  EXPECT_NEAR(swept, -0.4, 1e-5);
+  EXPECT_NEAR(slide, 0.5, 1e-6);
+  data.dynamics.evaluated = false;
+  std::tie(swept, slide) = sweptAndSlide(data);
+  EXPECT_EQ(swept, 0.0);
+  EXPECT_EQ(slide, 0.0);
 }
 
 TEST(DynamicsView, PrismaticForceGravityForcesAndCentreOfMass) {
