@@ -28,7 +28,8 @@ frames:
     position: [1, 0, 0]
     joint: {type: revolute, axis: z, coordinate: b, motion: "0.5*t^2", damping: 0.3}
     inertia: {mass: 1, com: [0.4, 0, 0], tensor: [0, 0.02, 0.02]}
-show: )yaml" + show + "\n";
+show: )yaml" +
+         show + "\n";
 }
 
 TEST(DynamicsState, EvaluateFillsItOnlyWhenTheSceneShowsTorquesOrReactions) {
