@@ -1,23 +1,13 @@
 #include "app/panels_option.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "app/args.hpp"
+#include "app/message_number.hpp"
 #include "app/time_list.hpp"
 #include "kinematics/scene_panels.hpp"
 
 namespace kinviz {
-
-namespace {
-
-std::string text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 int timeDecimals(const std::vector<double>& times) {
   for (int d = 0; d < 3; ++d) {
@@ -38,9 +28,9 @@ ScenePanels panelsAtTimes(const Scene& scene, const std::string& list, std::opti
   const Model& m = scene.model;
   for (const double t : times)
     if (t < m.start_time || t > m.end_time)
-      throw UsageError("option --panels: time " + text(t) +
+      throw UsageError("option --panels: time " + messageNumber(t) +
                        " is outside the scene's time span, expected times from " +
-                       text(m.start_time) + " to " + text(m.end_time) + " s");
+                       messageNumber(m.start_time) + " to " + messageNumber(m.end_time) + " s");
   if (columns && (*columns < 1 || *columns > kMaxPanels))
     throw UsageError("option --columns: " + std::to_string(*columns) +
                      " panels per row, expected 1.." + std::to_string(kMaxPanels));

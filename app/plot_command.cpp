@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 
 #include "app/args.hpp"
 #include "app/figure_output.hpp"
+#include "app/message_number.hpp"
 #include "app/plot_model.hpp"
 #include "app/plot_picture.hpp"
 #include "app/png.hpp"
@@ -15,16 +15,6 @@
 #include "render/gl_renderer.hpp"
 
 namespace kinviz {
-
-namespace {
-
-std::string jsonish(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 int runPlot(const std::vector<std::string>& words) {
   Args args(
@@ -107,8 +97,8 @@ int runPlot(const std::vector<std::string>& words) {
     request.from = args.number("from").value_or(m.start_time);
     request.to = args.number("to").value_or(m.end_time);
     if (!(request.from < request.to))
-      throw UsageError("option --to: " + jsonish(request.to) + " is not after --from " +
-                       jsonish(request.from) + ", expected a time range with from < to");
+      throw UsageError("option --to: " + messageNumber(request.to) + " is not after --from " +
+                       messageNumber(request.from) + ", expected a time range with from < to");
     if (const auto f = args.get("in")) {
       request.in_frame = m.frameIndex(*f);
       if (request.in_frame < 0)

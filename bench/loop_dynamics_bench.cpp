@@ -6,8 +6,7 @@
 // and one projection of a state pushed off the constraint by 1e-9 (position and velocity).
 #include <benchmark/benchmark.h>
 
-#include <string>
-
+#include "bench/simulated_example.hpp"
 #include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
 #include "kinematics/evaluate.hpp"
@@ -20,19 +19,11 @@ namespace {
 using namespace kinviz;
 
 Scene fourBar() {
-  return loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/four_bar_dynamics.yaml");
+  return bench::exampleScene("four_bar_dynamics");
 }
 
 void BM_FourBarDynamics_Steps(benchmark::State& st) {
-  const Scene s = fourBar();
-  const double t = s.model.start_time + 1.0;
-  const long steps = long(1.0 / s.model.simulation_step + 0.5);
-  for (auto _ : st) {
-    Data data(s.model);
-    evaluate(s.model, data, t);
-    benchmark::DoNotOptimize(data.q.data());
-  }
-  st.SetItemsProcessed(st.iterations() * steps);
+  bench::simulateOneSecond(st, fourBar());
 }
 BENCHMARK(BM_FourBarDynamics_Steps)->Unit(benchmark::kMillisecond);
 

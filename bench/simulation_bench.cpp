@@ -5,26 +5,14 @@
 // reference arm: the mass-matrix path). Reported as items (steps) per second.
 #include <benchmark/benchmark.h>
 
-#include <string>
-
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
+#include "bench/simulated_example.hpp"
 
 namespace {
 
 using namespace kinviz;
 
 void simulate(benchmark::State& st, const char* name) {
-  const Scene s =
-      loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/" + name + ".yaml");
-  const double t = s.model.start_time + 1.0;
-  const long steps = long(1.0 / s.model.simulation_step + 0.5);
-  for (auto _ : st) {
-    Data data(s.model);
-    evaluate(s.model, data, t);
-    benchmark::DoNotOptimize(data.q.data());
-  }
-  st.SetItemsProcessed(st.iterations() * steps);
+  bench::simulateOneSecond(st, bench::exampleScene(name));
 }
 
 void BM_Simulate_double_pendulum(benchmark::State& st) {

@@ -18,6 +18,7 @@
 #include "kinematics/rnea.hpp"
 #include "kinematics/scene.hpp"
 #include "tests/kinematics/reduced_four_bar.hpp"
+#include "tests/kinematics/slider_crank_scene.hpp"
 
 namespace kinviz {
 namespace {
@@ -26,30 +27,10 @@ Scene load(const std::string& name) {
   return loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/" + name + ".yaml");
 }
 
-// The slider-crank of slider_crank.yaml with mass, its crank released from rest.
-const char* kSliderCrank = R"yaml(
-parameters: {r: 0.3, l: 1.0}
-time: {start: 0, end: 20}
-simulation: {integrator: rk4, step: 0.001}
-frames:
-  - name: crank
-    joint: {type: revolute, axis: z, coordinate: theta, motion: {simulate: 1.0, rate: 2.0}}
-  - name: rod
-    parent: crank
-    position: [r, 0, 0]
-    joint: {type: revolute, axis: z, coordinate: phi, motion: {solve: -0.3}}
-  - name: slider
-    joint: {type: prismatic, axis: x, coordinate: s, motion: {solve: 1.2}}
-loops:
-  - name: rod_slider
-    a: {frame: rod, position: [l, 0, 0]}
-    b: {frame: slider}
-bodies:
-  - {frame: crank, shape: link, to: [r, 0, 0], width: 0.07, mass: 0.8}
-  - {frame: rod, shape: link, to: [l, 0, 0], width: 0.05, mass: 1.2}
-  - {frame: slider, shape: box, size: [0.28, 0.16, 0.08], mass: 2.0}
-show: {planar: true}
-)yaml";
+// The slider-crank with mass, its crank released from rest.
+const std::string kSliderCrank =
+    sliderCrankScene("{simulate: 1.0, rate: 2.0}",
+                     "time: {start: 0, end: 20}\nsimulation: {integrator: rk4, step: 0.001}\n");
 
 // Largest loop residual (position and velocity) and relative energy change over a run.
 struct LoopRun {

@@ -17,6 +17,7 @@
 #include "kinematics/rnea.hpp"
 #include "kinematics/scene.hpp"
 #include "tests/kinematics/reduced_four_bar.hpp"
+#include "tests/kinematics/slider_crank_scene.hpp"
 
 namespace kinviz {
 namespace {
@@ -101,34 +102,13 @@ TEST(LoopInverseDynamics, FourBarHeldStillMatchesStatics) {
   }
 }
 
-// The slider-crank of slider_crank.yaml with mass, its crank turning at a constant rate. The
+// The slider-crank with mass (slider_crank_scene.hpp), its crank turning at a constant rate. The
 // slider (mass m_s, frictionless along x) is accelerated only by the rod: the force F of the
 // slider on the rod at B has F_x = -m_s s''. Euler's law of the rod about its centre of mass G,
 // with the crank's pin force F_A = m_r (a_G - g) - F at A:
 //   I_G alpha = (A - G) x F_A + (B - G) x F,
 // gives F_y.
-const char* kSliderCrank = R"yaml(
-parameters: {r: 0.3, l: 1.0, w: 2.0}
-time: {start: 0, end: 3}
-frames:
-  - name: crank
-    joint: {type: revolute, axis: z, coordinate: theta, motion: "0.4 + w*t"}
-  - name: rod
-    parent: crank
-    position: [r, 0, 0]
-    joint: {type: revolute, axis: z, coordinate: phi, motion: {solve: -0.3}}
-  - name: slider
-    joint: {type: prismatic, axis: x, coordinate: s, motion: {solve: 1.2}}
-loops:
-  - name: rod_slider
-    a: {frame: rod, position: [l, 0, 0]}
-    b: {frame: slider}
-bodies:
-  - {frame: crank, shape: link, to: [r, 0, 0], width: 0.07, mass: 0.8}
-  - {frame: rod, shape: link, to: [l, 0, 0], width: 0.05, mass: 1.2}
-  - {frame: slider, shape: box, size: [0.28, 0.16, 0.08], mass: 2.0}
-show: {planar: true}
-)yaml";
+const std::string kSliderCrank = sliderCrankScene("\"0.4 + 2*t\"", "time: {start: 0, end: 3}\n");
 
 TEST(LoopInverseDynamics, SliderCrankReactionFollowsNewtonEulerOfTheRod) {
   const Scene s = parseScene(kSliderCrank, "slider_crank_dynamics");
