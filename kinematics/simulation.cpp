@@ -40,23 +40,7 @@ class Dynamics {
 
   // qdd of the simulated coordinates at time s and their state (qs, qds).
   Eigen::VectorXd accelerations(double s, const Eigen::VectorXd& qs, const Eigen::VectorXd& qds) {
-    for (std::size_t i = 0; i < m_.coordinates.size(); ++i) {
-      const Coordinate& c = m_.coordinates[i];
-      const auto k = Eigen::Index(i);
-      Jet j = Jet::constant(c.value);
-      if (c.kind == MotionKind::Expression) j = c.expression->evaluate(s);
-      if (c.kind == MotionKind::Keyframes) j = c.keyframes->evaluate(s);
-      q_(k) = j.v;
-      qd_(k) = j.d;
-      qdd_(k) = j.dd;
-      tau_(k) = 0.0;
-    }
-    for (Eigen::Index f = 0; f < size(); ++f) {
-      const int k = free_[f];
-      q_(k) = qs(f);
-      qd_(k) = qds(f);
-      qdd_(k) = 0.0;
-    }
+    setState(s, qs, qds);
     law_.set(q_, qd_, qdd_);  // force laws read the whole state of this stage
     for (Eigen::Index f = 0; f < size(); ++f) {
       const Coordinate& c = m_.coordinates[free_[f]];
@@ -100,7 +84,9 @@ class Dynamics {
   void step(double s, double h, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
     integrate(s, h, q, qd);
     if (!loops_) return;
-    accelerations(s + h, q, qd);  // q_, qd_ and Mff_ at the new state
+    // The projection needs the full state and M_ff at the new state, not its accelerations.
+    setState(s + h, q, qd);
+    massMatrix();
     loops_->project(s + h, q_, qd_, Mff_);
     for (Eigen::Index f = 0; f < size(); ++f) {
       q(f) = q_(free_[f]);
@@ -109,15 +95,42 @@ class Dynamics {
   }
 
  private:
+  // The full state at time s: the prescribed coordinates from their motions, the simulated
+  // ones (qs, qds) with zero accelerations (the bias of the equations of motion).
+  void setState(double s, const Eigen::VectorXd& qs, const Eigen::VectorXd& qds) {
+    for (std::size_t i = 0; i < m_.coordinates.size(); ++i) {
+      const Coordinate& c = m_.coordinates[i];
+      const auto k = Eigen::Index(i);
+      Jet j = Jet::constant(c.value);
+      if (c.kind == MotionKind::Expression) j = c.expression->evaluate(s);
+      if (c.kind == MotionKind::Keyframes) j = c.keyframes->evaluate(s);
+      q_(k) = j.v;
+      qd_(k) = j.d;
+      qdd_(k) = j.dd;
+      tau_(k) = 0.0;
+    }
+    for (Eigen::Index f = 0; f < size(); ++f) {
+      const int k = free_[f];
+      q_(k) = qs(f);
+      qd_(k) = qds(f);
+      qdd_(k) = 0.0;
+    }
+  }
+
+  // Mff_: the mass matrix of the dynamic coordinates at q_.
+  void massMatrix() {
+    const Eigen::MatrixXd& M = crba(m_, data_, q_);
+    Mff_.resize(size(), size());
+    for (Eigen::Index a = 0; a < size(); ++a)
+      for (Eigen::Index b = 0; b < size(); ++b) Mff_(a, b) = M(free_[a], free_[b]);
+  }
+
   // KKT accelerations at the state in q_, qd_ (qdd_ of the dynamic coordinates zero).
   Eigen::VectorXd constrained() {
     const Eigen::VectorXd& bias = rnea(m_, data_, q_, qd_, qdd_);
     Eigen::VectorXd rhs(size());
     for (Eigen::Index f = 0; f < size(); ++f) rhs(f) = tau_(free_[f]) - bias(free_[f]);
-    const Eigen::MatrixXd& M = crba(m_, data_, q_);
-    Mff_.resize(size(), size());
-    for (Eigen::Index a = 0; a < size(); ++a)
-      for (Eigen::Index b = 0; b < size(); ++b) Mff_(a, b) = M(free_[a], free_[b]);
+    massMatrix();
     loops_->evaluate(q_, qd_, qdd_);
     return loops_->accelerations(Mff_, rhs);
   }
