@@ -97,42 +97,71 @@ Eigen::VectorXd jointForces(const Model& m, const Data& data) {
 
 // Directions from the joint at J that a torque arc of world radius r should stay away from: the
 // links with an end within r of J (towards their other end), the x and y axes of the triads
-// drawn at J, and the grid's axis lines through J (both ways).
-std::vector<Eigen::Vector3d> blockedAt(const kinviz::Scene& scene, const Data& data,
-                                       const Eigen::Vector3d& J, double r) {
+// drawn at J, and the grid's axis lines through J (both ways); each keyed by what it comes from.
+std::vector<BlockedDirection> blockedAt(const kinviz::Scene& scene, const Data& data,
+                                        const Eigen::Vector3d& J, double r) {
   const Model& m = scene.model;
-  std::vector<Eigen::Vector3d> out;
-  for (const BodySpec& b : scene.bodies) {
+  std::vector<BlockedDirection> out;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const BodySpec& b = scene.bodies[i];
     if (b.shape != BodyShape::Link) continue;
     const NodeState s = frameState(m, data, b.frame);
     const Eigen::Vector3d from = s.I_r_ON + s.R_IN * (b.offset + b.R * b.from);
     const Eigen::Vector3d to = s.I_r_ON + s.R_IN * (b.offset + b.R * b.to);
-    if ((from - J).norm() < r) out.push_back(to - J);
-    if ((to - J).norm() < r) out.push_back(from - J);
+    const int key = 2 * int(i);
+    if ((from - J).norm() < r) out.push_back({to - J, key});
+    if ((to - J).norm() < r) out.push_back({from - J, key + 1});
   }
+  const int frames = 2 * int(scene.bodies.size());
   for (const int f : scene.show.frames) {
     const NodeState s = frameState(m, data, f);
     if ((s.I_r_ON - J).norm() >= r) continue;
-    out.push_back(s.R_IN.col(0));
-    out.push_back(s.R_IN.col(1));
+    out.push_back({s.R_IN.col(0), frames + 2 * f});
+    out.push_back({s.R_IN.col(1), frames + 2 * f + 1});
   }
+  const int grid = frames + 2 * int(m.frames.size());
   if (scene.show.grid && scene.show.planar) {
     if (std::abs(J.y()) < 0.5 * r)
-      out.insert(out.end(), {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX()});
+      out.insert(out.end(),
+                 {{Eigen::Vector3d::UnitX(), grid}, {-Eigen::Vector3d::UnitX(), grid + 1}});
     if (std::abs(J.x()) < 0.5 * r)
-      out.insert(out.end(), {Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()});
+      out.insert(out.end(),
+                 {{Eigen::Vector3d::UnitY(), grid + 2}, {-Eigen::Vector3d::UnitY(), grid + 3}});
   }
   return out;
 }
 
+// The torque arc of the revolute joint of node n at `data`: its axis and centre, its world
+// radius (kTorqueRadiusPx on the screen of `cam`) and what it keeps away from.
+struct ArcPlace {
+  Eigen::Vector3d centre;
+  double radius;
+  ArcInstant instant;
+};
+
+ArcPlace arcPlace(const kinviz::Scene& scene, const Data& data, int n, const Camera& cam,
+                  int height, float scale) {
+  const NodeState& s = data.nodes[std::size_t(n)];
+  const Node& node = scene.model.nodes[std::size_t(n)];
+  ArcPlace p;
+  p.centre = s.I_r_ON;
+  p.radius = kTorqueRadiusPx * scale * cam.worldPerPixel(f3(p.centre), height);
+  p.instant.axis = (s.R_IN * node.axis).normalized();
+  p.instant.up = cam.up.cast<double>();
+  p.instant.blocked = blockedAt(scene, data, p.centre, p.radius);
+  return p;
+}
+
 void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
-                const DynamicsColors& colors, const Eigen::Vector3f& lift) {
+                const DynamicsColors& colors, const Eigen::Vector3f& lift,
+                const std::vector<int>& gaps) {
   const Model& m = scene.model;
   const DynamicsDisplay& show = scene.show.dynamics;
   if (show.torques.empty() || !m.hasInertia()) return;
   const Eigen::VectorXd tau = jointForces(m, data);
   const Camera& cam = list.camera;
-  for (const int c : show.torques) {
+  for (std::size_t k = 0; k < show.torques.size(); ++k) {
+    const int c = show.torques[k];
     const int n = jointNode(m, c);
     if (n < 0) continue;
     const NodeState& s = data.nodes[std::size_t(n)];
@@ -158,11 +187,14 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     double sweep = std::clamp(t * show.torque_scale, -kMaxSweep, kMaxSweep);
     if (!std::isfinite(sweep) || std::abs(sweep) < kMinSweep) continue;
     // The arc lies in the plane normal to the axis, centred on the side of the joint away from
-    // the links and axes that meet there (torque_arc_side.hpp).
-    const Eigen::Vector3d centre = s.I_r_ON;
-    const double r = kTorqueRadiusPx * list.scale * cam.worldPerPixel(f3(centre), list.height);
+    // the links and axes that meet there, in the free angle the render keeps for this joint
+    // (torque_arc_side.hpp).
+    const ArcPlace place = arcPlace(scene, data, n, cam, list.height, list.scale);
+    const Eigen::Vector3d& centre = place.centre;
+    const double r = place.radius;
+    const int gap = k < gaps.size() ? gaps[k] : -1;
     const Eigen::Vector3d e1 =
-        torqueArcSide(axis, cam.up.cast<double>(), blockedAt(scene, data, centre, r));
+        chooseArcSide(place.instant.axis, place.instant.up, place.instant.blocked, gap).direction;
     const Eigen::Vector3d e2 = axis.cross(e1);
     // a = pi/2 is e1; increasing a turns e1 towards e2 = axis x e1, positively about the axis
     // (right hand): a positive torque runs counterclockwise seen from the axis' tip.
@@ -239,13 +271,29 @@ DynamicsColors dynamicsColors(bool dark) {
   return {rgb(0xd81b60), rgb(0x3949ab), rgb(0x1c1e22), rgb(0xffffff), rgb(0xffffff), rgb(0x00796b)};
 }
 
+std::vector<int> steadyTorqueGaps(const kinviz::Scene& scene,
+                                  const std::vector<const Data*>& instants, const Camera& camera,
+                                  int height, float scale) {
+  const Model& m = scene.model;
+  std::vector<int> out;
+  for (const int c : scene.show.dynamics.torques) {
+    const int n = jointNode(m, c);
+    std::vector<ArcInstant> at;
+    if (n >= 0 && m.nodes[std::size_t(n)].joint == AxisJoint::Revolute)
+      for (const Data* d : instants)
+        at.push_back(arcPlace(scene, *d, n, camera, height, scale).instant);
+    out.push_back(at.empty() ? -1 : steadyArcGap(at));
+  }
+  return out;
+}
+
 void addDynamics(DrawList& list, const kinviz::Scene& scene, const Data& data, bool dark,
-                 float lift) {
+                 float lift, const std::vector<int>& torque_gaps) {
   const DynamicsDisplay& show = scene.show.dynamics;
   DynamicsColors colors = dynamicsColors(dark);
   colors.halo.a = 0.9f;
   const Eigen::Vector3f up(0, 0, lift);
-  addTorques(list, scene, data, colors, up);
+  addTorques(list, scene, data, colors, up, torque_gaps);
   addGravityForces(list, scene, data, colors, up);
   addConstraintReactions(list, scene, data, colors.reaction, colors.halo, up * 1.2f);
   if (show.centre_of_mass && scene.model.hasInertia()) {

@@ -2,9 +2,10 @@
 // view direction comes from the scene (the planar front view or the camera's orbit), the size
 // and target from frameItems (framing.hpp) on everything the view draws (framing_items.hpp):
 // over the whole motion for an animation (decided once, so the framing is steady over a
-// render's frames), or on the one picture of a still figure (frameFor). Hidden layers draw
-// nothing and so take no room. Left out: the grid (a backdrop), the legend (placed in a corner
-// by the picture itself), instantaneous centres and centrodes (they run off to infinity and
+// render's frames), or on the one picture of a still figure (frameFor). The side of each torque
+// arc is decided once here too, from the motion's samples (render/torque_arc_side.hpp). Hidden
+// layers draw nothing and so take no room. Left out: the grid (a backdrop), the legend (placed in a
+// corner by the picture itself), instantaneous centres and centrodes (they run off to infinity and
 // are drawn where they fall in the picture). The legend then goes in a corner the content leaves
 // free (a body's ICR near the mechanism is framed after all, with its label: its construction
 // lines meet there); when none is, the fit is made again with a strip along one side kept free for
@@ -17,6 +18,7 @@
 #include <cmath>
 
 #include "kinematics/icr.hpp"
+#include "render/dynamics_view.hpp"
 #include "render/framing.hpp"
 #include "render/framing_items.hpp"
 #include "render/picture.hpp"
@@ -103,8 +105,16 @@ void addNearIcrs(const kinviz::Scene& scene, const Eigen::AlignedBox3d& b, float
 
 void SceneView::frameCamera() {
   legend_framed_ = false;
+  // The torque arcs keep one side of their joints over the whole motion, chosen once with the
+  // camera (before the fit, so that it frames the arcs where they are drawn).
+  std::vector<const Data*> instants;
+  for (const Data& d : motion_.instants) instants.push_back(&d);
+  const auto chooseTorqueGaps = [&] {
+    torque_gaps_ = steadyTorqueGaps(scene_, instants, camera_, options_.height, options_.scale);
+  };
   if (options_.camera) {
     camera_ = *options_.camera;
+    chooseTorqueGaps();
     chooseLegendCorner();
     return;
   }
@@ -167,11 +177,8 @@ void SceneView::frameCamera() {
   c.near_plane = float(std::max(0.01, span - 3.0 * radius - 1.0));
   c.far_plane = float(span + 3.0 * radius + 1.0);
   camera_ = c;
-  if (fit) {
-    std::vector<const Data*> instants;
-    for (const Data& d : motion_.instants) instants.push_back(&d);
-    fitCamera(instants, {}, false);
-  }
+  chooseTorqueGaps();
+  if (fit) fitCamera(instants, {}, false);
   if (!legend_framed_) chooseLegendCorner();
 }
 

@@ -321,7 +321,7 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
   addArrows(list, now);
   if (options_.layers.dynamics)
     addDynamics(list, scene_, now, options_.theme == Theme::Dark,
-                scene_.show.planar ? float(0.05 * motion_.characteristic) : 0.0f);
+                scene_.show.planar ? float(0.05 * motion_.characteristic) : 0.0f, torque_gaps_);
   addIcr(list, now);
   if (options_.layers.annotations) addAnnotations(list, scene_, now, motion_, pal);
   removeRepeatedLabels(list.texts);

@@ -159,6 +159,9 @@ class SceneView {
   MotionSamples motion_;
   int legend_corner_ = 0;       ///< chosen once per camera from the motion samples
   bool legend_framed_ = false;  ///< legend_corner_ was kept free by the framing (stills too)
+  /// Per show.dynamics.torques entry, the free angle its arc keeps over the whole motion
+  /// (steadyTorqueGaps), chosen once per camera like the framing.
+  std::vector<int> torque_gaps_;
 };
 
 }  // namespace kinviz::render

@@ -15,6 +15,7 @@
 #include "kinematics/centre_of_mass.hpp"
 #include "kinematics/evaluate.hpp"
 #include "render/scene_view.hpp"
+#include "render/torque_arc_side.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -262,6 +263,50 @@ show:
 
 // Torque and weight labels are set like every other label (label_markup.hpp): the variable in
 // italic serif, the index an upright serif subscript, g bold italic.
+// The elbow of an arm bends through straight (the forearm from 0.6 rad below the upper arm's
+// line to 0.4 above): chosen frame by frame the arc would flip from above the elbow to below it;
+// the render keeps it above for the whole animation, in every frame.
+TEST(DynamicsView, TorqueArcKeepsItsSideOverAnAnimation) {
+  const Scene s = parseScene(R"yaml(
+time: {start: 0, end: 4}
+frames:
+  - name: A
+    joint: {type: revolute, axis: z, coordinate: a, motion: "0"}
+    inertia: {mass: 1, com: [0.5, 0, 0]}
+  - name: B
+    parent: A
+    position: [1, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: b, motion: "-0.6 + 0.25*t"}
+    inertia: {mass: 1, com: [0.5, 0, 0]}
+bodies:
+  - {frame: A, shape: link, to: [1, 0, 0]}
+  - {frame: B, shape: link, to: [1, 0, 0]}
+show: {grid: false, torques: [b]}
+)yaml",
+                             "elbow.yaml");
+  const DynamicsColors colors = dynamicsColors(false);
+  const SceneView view(s, options());
+  int frames = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const double t = 0.1 * k, b = -0.6 + 0.25 * t;
+    const Data data = at(s, t);
+    const DrawList list = view.build(data);
+    const Text* label = nullptr;
+    for (std::size_t i = 0; i < list.polylines.size(); ++i)
+      if (sameColor(list.polylines[i].color, colors.torque))
+        label = labelNaming(list, ItemKind::Polyline, i);
+    ASSERT_NE(label, nullptr) << t;
+    // The label sits at the arc's middle, r from the elbow at (1, 0) along the side.
+    EXPECT_GT(label->anchor.y(), 0.0f) << "t = " << t;
+    // Frame by frame the widest free angle is below the elbow once the forearm points above.
+    const std::vector<Eigen::Vector3d> blocked = {-Eigen::Vector3d::UnitX(),
+                                                  {std::cos(b), std::sin(b), 0.0}};
+    if (torqueArcSide(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), blocked).y() < 0.0)
+      ++frames;
+  }
+  EXPECT_GT(frames, 10);  // the frames where the side would otherwise flip
+}
+
 TEST(DynamicsView, TorqueAndWeightLabelsUseTheMathTypography) {
   const Scene s = parseScene(kLink, "link.yaml");
   const DrawList list = SceneView(s, options()).build(at(s, 1.0));
