@@ -8,6 +8,14 @@ target_link_libraries(kinviz_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::
 target_compile_definitions(kinviz_test_main PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            KINVIZ_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# Under the sanitizers a test that goes over every built-in example checks every fourth one
+# (tests/example_names.hpp, tests/cli/vector_figures.sh): the same drawing and evaluation code in
+# a quarter of the time; the Release run checks them all.
+set(examples_every)
+if(KINVIZ_SANITIZE)
+  set(examples_every ENVIRONMENT KINVIZ_EXAMPLES_EVERY=4)
+endif()
+
 function(kinviz_add_tests module library)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   foreach(src ${tests})
@@ -15,7 +23,7 @@ function(kinviz_add_tests module library)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE kinviz_test_main ${library})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
-                         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+                         ${examples_every} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   endforeach()
 endfunction()
 
@@ -33,10 +41,8 @@ foreach(script ${cli_tests})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:kinviz> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
-# Under the sanitizers the vector figures are checked on every fourth example: the same drawing
-# code, in a quarter of the time (all of them took 270 s there; the Release run checks all).
 if(KINVIZ_SANITIZE)
-  set_tests_properties(cli.vector_figures PROPERTIES ENVIRONMENT "KINVIZ_EXAMPLES_EVERY=4")
+  set_tests_properties(cli.vector_figures PROPERTIES ${examples_every})
 endif()
 
 # Fuzzing: a deterministic mutation driver over the scene parser and evaluator, the expression

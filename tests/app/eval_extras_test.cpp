@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "app/args.hpp"
-#include "app/embedded_scenes.hpp"
 #include "app/quantities.hpp"
 #include "app/scene_source.hpp"
 #include "kinematics/evaluate.hpp"
+#include "tests/example_names.hpp"
 
 namespace kinviz {
 namespace {
@@ -64,8 +64,7 @@ void expectJacobianTimesRatesIsVelocity(const Scene& scene, const std::string& t
 }
 
 TEST(EvalExtras, JacobianTimesIndependentRatesIsTheReportedVelocity) {
-  for (const EmbeddedScene& e : embeddedScenes()) {
-    const std::string name(e.name);
+  for (const std::string& name : test_support::exampleNames()) {
     SCOPED_TRACE(name);
     const Scene scene = loadScene(name);
     const Model& m = scene.model;

@@ -19,9 +19,12 @@
 #include "render/label_placement.hpp"
 #include "render/scene_view.hpp"
 #include "render/screen_geometry.hpp"
+#include "tests/example_names.hpp"
 
 namespace kinviz::render {
 namespace {
+
+using test_support::exampleNames;
 
 namespace fs = std::filesystem;
 
@@ -32,14 +35,6 @@ constexpr float kBesidePx = 30.0f;
 
 // The largest glide of a label's placement from one frame to the next (pixels at scale 1).
 constexpr float kGlide = kCoveredStepFactor * kMaxLabelStepPx + 0.5f;
-
-std::vector<std::string> exampleNames() {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes"))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 Scene example(const std::string& name) {
   return loadSceneFile(
@@ -229,8 +224,10 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
   // 68% of the frames when placement took the first clear spot whatever its distance, 18% since
   // it looks beside the item first), and labels do not end up on other ink for it (a label on
   // another label, arrow or marker: 0.29 per frame, most of them gliding past in one frame).
-  EXPECT_LE(double(all_leader_frames), 0.25 * double(all_frames));
-  EXPECT_LE(double(all_on_ink), 0.32 * double(all_frames));
+  if (test_support::checksEveryExample()) {
+    EXPECT_LE(double(all_leader_frames), 0.25 * double(all_frames));
+    EXPECT_LE(double(all_on_ink), 0.32 * double(all_frames));
+  }
 }
 
 TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {

@@ -18,19 +18,14 @@
 #include "render/label_markup.hpp"
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
+#include "tests/example_names.hpp"
 
 namespace kinviz::render {
 namespace {
 
-namespace fs = std::filesystem;
+using test_support::exampleNames;
 
-std::vector<std::string> exampleNames() {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes"))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+namespace fs = std::filesystem;
 
 Scene example(const std::string& name) {
   return loadSceneFile(

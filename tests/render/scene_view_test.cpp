@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "tests/eigen_near.hpp"
+#include "tests/example_names.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -272,9 +273,11 @@ Eigen::Vector3d lab(const Color& c) {
 TEST(SceneView, LegendEntriesOfEveryExampleHaveDistinctColours) {
   namespace fs = std::filesystem;
   int examples = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes")) {
-    if (e.path().extension() != ".yaml") continue;
-    const Scene scene = loadSceneFile(e.path().string());
+  const std::vector<std::string> names = test_support::exampleNames();
+  ASSERT_FALSE(names.empty());
+  for (const std::string& name : names) {
+    const Scene scene = loadSceneFile(
+        (fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes" / (name + ".yaml")).string());
     for (const Theme theme : {Theme::Light, Theme::Dark}) {
       ViewOptions o = options();
       o.theme = theme;
@@ -287,13 +290,13 @@ TEST(SceneView, LegendEntriesOfEveryExampleHaveDistinctColours) {
       for (std::size_t i = 0; i < legend.size(); ++i) {
         for (std::size_t j = i + 1; j < legend.size(); ++j) {
           const double d = (lab(legend[i]->color) - lab(legend[j]->color)).norm();
-          EXPECT_GE(d, 20.0) << e.path().stem().string() << ": '" << plain(*legend[i]) << "' and '"
-                             << plain(*legend[j]) << "'";
+          EXPECT_GE(d, 20.0) << name << ": '" << plain(*legend[i]) << "' and '" << plain(*legend[j])
+                             << "'";
         }
       }
     }
   }
-  EXPECT_GE(examples, 30);
+  EXPECT_EQ(examples, 2 * int(names.size()));
 }
 
 // The ICR construction of the rolling wheel: one dashed line per velocity point, through the
