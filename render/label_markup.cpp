@@ -9,6 +9,8 @@ namespace kinviz::render {
 
 namespace {
 
+constexpr const char* kThinSpace = "\u2009";  // between a number and its unit
+
 const std::map<std::string, std::string, std::less<>>& greek() {
   static const std::map<std::string, std::string, std::less<>> g = {
       {"alpha", "\u03b1"}, {"beta", "\u03b2"},   {"gamma", "\u03b3"}, {"delta", "\u03b4"},
@@ -72,8 +74,16 @@ void push(std::vector<TextSpan>& spans, std::string text, Script script, bool bo
   spans.push_back(std::move(s));
 }
 
-// Reads a script argument after '_' or '^': {group} or a run of letters/digits.
+// Reads a script argument after '_' or '^': {group}, "upright text" (quotes kept) or a run of
+// letters/digits.
 std::string_view scriptArgument(std::string_view s, std::size_t& i) {
+  if (i < s.size() && s[i] == '"') {
+    const std::size_t close = s.find('"', i + 1);
+    const std::size_t end = close == std::string_view::npos ? s.size() : close + 1;
+    const std::string_view arg = s.substr(i, end - i);
+    i = end;
+    return arg;
+  }
   if (i < s.size() && s[i] == '{') {
     const std::size_t close = s.find('}', i);
     const std::size_t end = close == std::string_view::npos ? s.size() : close;
@@ -105,9 +115,84 @@ bool isGreekLetterUtf8(std::string_view ch) {
   }
 }
 
+// A run of apostrophes at s[i], just after a letter, set as primes as a textbook sets them
+// (B' -> B′, B'' -> B″, B''' -> B‴), unless a letter follows (an apostrophe inside a word, as
+// in "Newton's", stays). Advances i past the run; returns "" (i unchanged) when it is no prime.
+std::string primes(std::string_view s, std::size_t& i) {
+  std::size_t end = i;
+  while (end < s.size() && s[end] == '\'') ++end;
+  if (end == i || (end < s.size() && std::isalpha(static_cast<unsigned char>(s[end])))) return {};
+  std::size_t n = end - i;
+  i = end;
+  std::string out;
+  for (; n >= 3; n -= 3) out += "\u2034";
+  if (n == 2) out += "\u2033";
+  if (n == 1) out += "\u2032";
+  return out;
+}
+
+// The primes after a letter just pushed, in the letter's style (B' -> B′ in B's italic).
+void pushPrimes(std::vector<TextSpan>& spans, std::string_view s, std::size_t& i) {
+  if (spans.empty()) return;
+  std::string p = primes(s, i);
+  if (p.empty()) return;
+  const TextSpan& letter = spans.back();
+  push(spans, std::move(p), letter.script, letter.bold, letter.italic, letter.serif);
+}
+
+bool isDegree(std::string_view units) {
+  return units == "deg" || units == "\u00b0";
+}
+
+// Upright text as ISO 80000 sets units (quantityText): "m/s^2" with the 2 a superscript, "N*m"
+// as N·m, "deg" as °; other characters as written.
+void pushUpright(std::vector<TextSpan>& spans, std::string_view units, Script script) {
+  if (isDegree(units)) {
+    push(spans, "\u00b0", script, false, false);
+    return;
+  }
+  std::size_t i = 0;
+  while (i < units.size()) {
+    const char c = units[i];
+    if (c == '^') {
+      ++i;
+      const std::string_view arg = scriptArgument(units, i);
+      push(spans, std::string(arg), Script::Superscript, false, false);
+    } else if (c == '*') {
+      ++i;
+      push(spans, "\u00b7", script, false, false);  // N*m -> N·m
+    } else {
+      push(spans, std::string(utf8Char(units, i)), script, false, false);
+    }
+  }
+}
+
+// A unit after a number: the spaces between them become one thin space (none before °), as
+// between the number and the unit of a generated quantity.
+void separateFromNumber(std::vector<TextSpan>& spans, std::string_view units, Script script) {
+  if (spans.empty() || spans.back().script != script || spans.back().italic) return;
+  std::string& t = spans.back().text;
+  std::size_t end = t.size();
+  while (end > 0 && t[end - 1] == ' ') --end;
+  if (end == 0 || !std::isdigit(static_cast<unsigned char>(t[end - 1]))) return;
+  t.resize(end);
+  if (!isDegree(units)) t += kThinSpace;
+}
+
+// "upright text" at s[i] (the opening quote): the text up to the closing quote (or the end),
+// set upright; after a number, as its unit.
+void pushQuoted(std::vector<TextSpan>& spans, std::string_view s, std::size_t& i, Script script) {
+  const std::size_t close = s.find('"', i + 1);
+  const std::size_t end = close == std::string_view::npos ? s.size() : close;
+  const std::string_view inner = s.substr(i + 1, end - i - 1);
+  i = close == std::string_view::npos ? s.size() : close + 1;
+  separateFromNumber(spans, inner, script);
+  pushUpright(spans, inner, script);
+}
+
 // Subscript or superscript text. A Greek name is its letter (italic); otherwise names of
 // frames and points ("IB", "OP", "A") are italic letter by letter, a lower-case word of several
-// letters ("max") is upright, digits and signs are upright.
+// letters ("max") is upright, digits and signs are upright; "quoted" text is upright.
 void pushScript(std::vector<TextSpan>& spans, std::string_view arg, Script script) {
   const auto it = greek().find(arg);
   if (it != greek().end()) {
@@ -117,16 +202,22 @@ void pushScript(std::vector<TextSpan>& spans, std::string_view arg, Script scrip
   std::size_t i = 0;
   while (i < arg.size()) {
     const auto c = static_cast<unsigned char>(arg[i]);
-    if (std::islower(c)) {
+    if (c == '"') {
+      pushQuoted(spans, arg, i, script);
+    } else if (std::islower(c)) {
       const std::size_t start = i;
       while (i < arg.size() && std::islower(static_cast<unsigned char>(arg[i]))) ++i;
       const std::string_view word = arg.substr(start, i - start);
       push(spans, translate(word), script, false, isVariable(withoutDots(word)));
+      pushPrimes(spans, arg, i);
     } else if (std::isupper(c)) {
       push(spans, std::string(1, arg[i++]), script, false, true);
+      pushPrimes(spans, arg, i);
     } else {
       const std::string_view ch = utf8Char(arg, i);
-      push(spans, std::string(ch), script, false, isGreekLetterUtf8(ch));
+      const bool greek_letter = isGreekLetterUtf8(ch);
+      push(spans, std::string(ch), script, false, greek_letter);
+      if (greek_letter) pushPrimes(spans, arg, i);
     }
   }
 }
@@ -149,16 +240,23 @@ std::vector<TextSpan> parseLabel(std::string_view s) {
       pushScript(spans, scriptArgument(s, i), c == '_' ? Script::Subscript : Script::Superscript);
       continue;
     }
+    if (c == '"') {
+      pushQuoted(spans, s, i, Script::Normal);
+      continue;
+    }
     if (std::isalpha(static_cast<unsigned char>(c))) {
       const std::size_t start = i;
       while (i < s.size() && std::isalpha(static_cast<unsigned char>(s[i]))) ++i;
       const std::string_view word = s.substr(start, i - start);
       const std::string_view base = withoutDots(word);
       push(spans, translate(word), Script::Normal, isVectorSymbol(base), isVariable(base));
+      pushPrimes(spans, s, i);
       continue;
     }
     const std::string_view ch = utf8Char(s, i);
-    push(spans, std::string(ch), Script::Normal, false, isGreekLetterUtf8(ch));
+    const bool greek_letter = isGreekLetterUtf8(ch);
+    push(spans, std::string(ch), Script::Normal, false, greek_letter);
+    if (greek_letter) pushPrimes(spans, s, i);
   }
   return spans;
 }
@@ -201,25 +299,8 @@ std::vector<TextSpan> quantityText(std::string_view number, std::string_view uni
   std::vector<TextSpan> spans;
   push(spans, std::string(number), Script::Normal, false, false);
   if (units.empty()) return spans;
-  if (units == "deg" || units == "\u00b0") {
-    push(spans, "\u00b0", Script::Normal, false, false);  // no space before the degree sign
-    return spans;
-  }
-  push(spans, " ", Script::Normal, false, false);
-  std::size_t i = 0;
-  while (i < units.size()) {
-    const char c = units[i];
-    if (c == '^') {
-      ++i;
-      const std::string_view arg = scriptArgument(units, i);
-      push(spans, std::string(arg), Script::Superscript, false, false);
-    } else if (c == '*') {
-      ++i;
-      push(spans, "\u00b7", Script::Normal, false, false);  // N*m -> N·m
-    } else {
-      push(spans, std::string(utf8Char(units, i)), Script::Normal, false, false);
-    }
-  }
+  if (!isDegree(units)) push(spans, kThinSpace, Script::Normal, false, false);
+  pushUpright(spans, units, Script::Normal);
   return spans;
 }
 

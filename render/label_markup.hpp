@@ -6,6 +6,9 @@
 //   "omega_IB"  Greek names become letters (omega, alpha, phi, theta, psi, ...)
 //   "phidot"    a trailing "dot" puts a dot over the letter (ddot: two dots)
 //   "x^2"       superscript; "{...}" groups a subscript of several words: "v_{Q/P}"
+//   "B''"       apostrophes after a letter are primes: B′, B″, B‴ (also in scripts: "R_z''")
+//   "l = 0.75 \"m\""  quoted text is upright, a unit after a number a thin space away (0.75 m,
+//               "m/s^2", "N*m" as N·m, "deg" as °, as quantityText sets them); "F_\"s\""
 // Vector symbols (r, v, a, omega, alpha, e) written as the main symbol are bold.
 //
 // Typography, as a textbook sets a formula: every span is DejaVu Serif; variables (one letter,
@@ -36,8 +39,9 @@ std::vector<TextSpan> mathSymbol(std::string_view name, std::string_view sub, bo
 std::vector<TextSpan> legendText(std::string_view text);
 
 /// A number with its unit as ISO 80000 sets them: both upright (only variables are italic),
-/// separated by a space ("0.75 m", "2.5 m/s^2" with the 2 a superscript, "1.2 N*m" as N·m, "30
-/// deg" as 30°). `number` is the digits as written; `units` may be empty (the number alone).
+/// separated by a thin space U+2009 ("0.75 m", "2.5 m/s^2" with the 2 a superscript, "1.2 N*m" as
+/// N·m, "30 deg" as 30°). `number` is the digits as written; `units` may be empty (the number
+/// alone).
 std::vector<TextSpan> quantityText(std::string_view number, std::string_view units);
 
 /// The label's plain text (for tests and logs): spans concatenated, a subscript after one '_'.

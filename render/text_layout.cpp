@@ -48,6 +48,10 @@ bool isCombiningAbove(char32_t cp) {
   return cp >= 0x0300 && cp <= 0x0314;
 }
 
+bool isPrime(char32_t cp) {
+  return cp >= 0x2032 && cp <= 0x2034;
+}
+
 TextLayout layoutText(const std::vector<TextSpan>& spans, float size_px, Align align,
                       const FontSet& fonts) {
   TextLayout out;
@@ -69,9 +73,11 @@ TextLayout layoutText(const std::vector<TextSpan>& spans, float size_px, Align a
     int prev_in_span = -1;
     for (const char32_t cp : decodeUtf8(span.text)) {
       const int glyph = font.glyphIndex(cp);
-      const GlyphMetrics m = font.metrics(glyph, size);
+      const bool prime = isPrime(cp);
+      const float glyph_size = prime ? kPrimeScale * size : size;
+      const GlyphMetrics m = font.metrics(glyph, glyph_size);
       const bool has_ink = m.x1 > m.x0;
-      PlacedGlyph g{style, glyph, cp, pen, baseline, size};
+      PlacedGlyph g{style, glyph, cp, pen, baseline, glyph_size};
       if (isCombiningAbove(cp) && prev >= 0) {
         // Centre the mark's ink over the previous glyph, just above what is already there.
         const float gap = 0.07f * size;
@@ -81,6 +87,9 @@ TextLayout layoutText(const std::vector<TextSpan>& spans, float size_px, Align a
       } else {
         if (prev_in_span >= 0) pen += font.kerning(prev_in_span, glyph, size);
         g.x = pen;
+        // A prime's top a little above where the font puts it (at the capitals' height), the
+        // larger tick reaching further down.
+        if (prime) g.y += font.metrics(glyph, size).y0 - m.y0 - kPrimeRaise * size;
         pen += m.advance;
         prev = prev_in_span = glyph;
         base_cx = has_ink ? g.x + 0.5f * (m.x0 + m.x1) : g.x + 0.5f * m.advance;

@@ -34,10 +34,18 @@ struct TextLayout {
 /// Size factor of sub- and superscripts relative to the normal text.
 inline constexpr float kScriptScale = 0.7f;
 
+/// Primes (U+2032..U+2034: B′, B″) as a textbook sets them: DejaVu's are short ticks at the
+/// capitals' height, so they are drawn kPrimeScale times larger, growing downwards, with their
+/// top kPrimeRaise (a fraction of the size) above the font's.
+inline constexpr float kPrimeScale = 1.5f;
+inline constexpr float kPrimeRaise = 0.04f;
+
 /// Decodes UTF-8; throws std::invalid_argument naming the byte offset of a malformed sequence.
 std::u32string decodeUtf8(std::string_view text);
 /// True for the combining marks drawn above the previous glyph (U+0300..U+0314).
 bool isCombiningAbove(char32_t codepoint);
+/// True for the prime, double and triple prime (U+2032..U+2034), set a little raised.
+bool isPrime(char32_t codepoint);
 /// Lays out the spans at size_px (already multiplied by the draw list's scale).
 TextLayout layoutText(const std::vector<TextSpan>& spans, float size_px, Align align,
                       const FontSet& fonts);

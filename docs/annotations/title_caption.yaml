@@ -17,4 +17,4 @@ show: {frames: [I], points: [O, P, Q], grid: false}
 camera: {margin: 0.2}
 annotations:
   - {type: title, text: "Two-link arm"}
-  - {type: caption, text: "Fig. 1: the arm at t = 0.5 s"}
+  - {type: caption, text: 'Fig. 1: the arm at t = 0.5 "s"'}

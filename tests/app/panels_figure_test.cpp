@@ -145,8 +145,8 @@ TEST(PanelsFigure, GhostLabelsThatRepeatThePanelsOwnAreLeftOut) {
   // Panel 2 (B' after psi about z): I's name (its origin is B''s) and z_I (under z_B') go,
   // x_I and y_I stay; panel 3 (about x'): x_B' goes; panel 4 (about z''): z_B'' goes.
   EXPECT_EQ(faded(1), (std::vector<std::string>{"x_I", "y_I"}));
-  EXPECT_EQ(faded(2), (std::vector<std::string>{"y_B'", "z_B'"}));
-  EXPECT_EQ(faded(3), (std::vector<std::string>{"x_B''", "y_B''"}));
+  EXPECT_EQ(faded(2), (std::vector<std::string>{"y_B\u2032", "z_B\u2032"}));
+  EXPECT_EQ(faded(3), (std::vector<std::string>{"x_B\u2033", "y_B\u2033"}));
   // The panel's own labels all stay: three axes and the frame's name in each.
   for (std::size_t k = 0; k < 4; ++k) {
     int own = 0;

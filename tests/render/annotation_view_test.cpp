@@ -157,7 +157,7 @@ TEST(AnnotationView, DimensionLineIsOffsetWithArrowheadsAndItsValue) {
     EXPECT_GT(dir.dot(n), 0.2f);  // past the dimension line
   }
   ASSERT_EQ(d.list.texts.size(), 1u);
-  EXPECT_EQ(plainText(d.list.texts[0].spans), "1.12 m");  // |OB| = sqrt(1.25)
+  EXPECT_EQ(plainText(d.list.texts[0].spans), "1.12\u2009m");  // |OB| = sqrt(1.25)
   EXPECT_EQ((d.list.texts[0].names), (ItemRef{ItemKind::Arrow, 0}));
   EXPECT_GT((xy(d.list.texts[0].anchor) - 0.5f * B).dot(n), 0.2f);
 }
@@ -168,7 +168,7 @@ TEST(AnnotationView, DimensionSymbolAndValue) {
   a.has_label = true;
   EXPECT_EQ(plainText(dimensionText(a, 0.754)), "l_1");
   a.value = true;
-  EXPECT_EQ(plainText(dimensionText(a, 0.754)), "l_1 = 0.75 m");
+  EXPECT_EQ(plainText(dimensionText(a, 0.754)), "l_1 = 0.75\u2009m");
   a.units = "";
   a.has_label = false;
   EXPECT_EQ(plainText(dimensionText(a, 2.0)), "2.00");
@@ -187,7 +187,7 @@ TEST(AnnotationView, ADimensionSetsTheSymbolItalicAndTheValueAndUnitUpright) {
   EXPECT_EQ(s[1].text, "1");
   EXPECT_EQ(s[1].script, Script::Subscript);
   EXPECT_FALSE(s[1].italic);
-  EXPECT_EQ(s[2].text, " = 0.75 m");
+  EXPECT_EQ(s[2].text, " = 0.75\u2009m");
   EXPECT_FALSE(s[2].italic);
   EXPECT_EQ(s[2].script, Script::Normal);
   for (const TextSpan& span : s) EXPECT_TRUE(span.serif);
@@ -196,13 +196,13 @@ TEST(AnnotationView, ADimensionSetsTheSymbolItalicAndTheValueAndUnitUpright) {
   a.units = "mm";
   const std::vector<TextSpan> mm = dimensionText(a, 0.5);
   ASSERT_EQ(mm.size(), 1u);
-  EXPECT_EQ(mm[0].text, "0.50 mm");
+  EXPECT_EQ(mm[0].text, "0.50\u2009mm");
   EXPECT_FALSE(mm[0].italic);
   // As drawn: the dimension's label in the draw list has no italic span but its symbol's.
   const Drawn d = draw("  - {type: dimension, from: [0, 0], to: [1, 0], label: l, value: true}\n");
   ASSERT_EQ(d.list.texts.size(), 1u);
   const std::vector<TextSpan>& drawn = d.list.texts[0].spans;
-  EXPECT_EQ(plainText(drawn), "l = 1.00 m");
+  EXPECT_EQ(plainText(drawn), "l = 1.00\u2009m");
   ASSERT_EQ(drawn.size(), 2u);
   EXPECT_TRUE(drawn[0].italic);
   EXPECT_FALSE(drawn[1].italic);

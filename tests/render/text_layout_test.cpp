@@ -84,6 +84,40 @@ TEST(TextLayout, DiaeresisStacksOverTheLetter) {
   EXPECT_LT(t.glyphs[1].y, t.glyphs[0].y);
 }
 
+TEST(TextLayout, PrimesSitALittleRaisedRightAfterTheirLetter) {
+  // B' as a textbook sets B′: the prime glyph (with its own width, not the apostrophe's) just
+  // after the italic B, larger than DejaVu draws it, its top a little above the capital's.
+  const float size = 20;
+  const Font& italic = fonts().face(FontStyle::SerifItalic);
+  const TextLayout t =
+      layoutText({{"B\u2032", Script::Normal, false, true, true}}, size, Align::Left, fonts());
+  ASSERT_EQ(t.glyphs.size(), 2u);
+  const PlacedGlyph& p = t.glyphs[1];
+  EXPECT_EQ(p.codepoint, U'\u2032');
+  EXPECT_EQ(p.glyph, italic.glyphIndex(U'\u2032'));
+  EXPECT_FLOAT_EQ(p.size_px, kPrimeScale * size);
+  const GlyphMetrics b = italic.metrics(italic.glyphIndex('B'), size);
+  const GlyphMetrics prime = italic.metrics(p.glyph, p.size_px);
+  EXPECT_FLOAT_EQ(p.x, b.advance + italic.kerning(t.glyphs[0].glyph, p.glyph, size));
+  EXPECT_FLOAT_EQ(t.width, p.x + prime.advance);
+  const float top = p.y + prime.y0;  // the prime's top, y down
+  EXPECT_NEAR(top, italic.metrics(p.glyph, size).y0 - kPrimeRaise * size, 1e-4);
+  EXPECT_LT(top, b.y0);                        // above the capital's top
+  EXPECT_LT(p.y + prime.y1, 0.5f * b.y0);      // its foot above the capital's middle
+  EXPECT_LT(prime.advance, 0.5f * b.advance);  // close to the letter, not a letter's width
+  // The double prime is one glyph, raised as much relative to its own script; B″ in a subscript.
+  const TextLayout t2 =
+      layoutText({{"B"}, {"B\u2033", Script::Subscript}}, size, Align::Left, fonts());
+  ASSERT_EQ(t2.glyphs.size(), 3u);
+  const Font& regular = fonts().face(FontStyle::Regular);
+  const PlacedGlyph& pp = t2.glyphs[2];
+  EXPECT_EQ(pp.codepoint, U'\u2033');
+  EXPECT_NEAR(pp.y + regular.metrics(pp.glyph, pp.size_px).y0,
+              t2.glyphs[1].y + regular.metrics(pp.glyph, t2.glyphs[1].size_px).y0 -
+                  kPrimeRaise * t2.glyphs[1].size_px,
+              1e-4);
+}
+
 TEST(TextLayout, AlignmentShiftsTheOrigin) {
   const std::vector<TextSpan> spans = {{"Label"}};
   const TextLayout left = layoutText(spans, 20, Align::Left, fonts());
