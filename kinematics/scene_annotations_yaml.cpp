@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "kinematics/did_you_mean.hpp"
+#include "kinematics/label_syntax.hpp"
 #include "kinematics/scene.hpp"
 #include "kinematics/scene_description.hpp"
 #include "kinematics/yaml_location.hpp"
@@ -210,6 +211,9 @@ AnnotationDescription AnnotationReader::read(const YAML::Node& node) const {
   d.place = optionalRef(node, "at", what);
   if (const YAML::Node l = node["label"]) d.label = scalar(l, what + " label");
   if (const YAML::Node t = node["text"]) d.label = scalar(t, what + " text", kMaxTextLength);
+  if (d.label)
+    checkLabelSyntax(source_, d.label->text, d.label->at, d.label->quoted,
+                     what + (node["text"] ? " text" : " label"));
   return d;
 }
 

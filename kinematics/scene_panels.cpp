@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "kinematics/did_you_mean.hpp"
+#include "kinematics/label_syntax.hpp"
 #include "kinematics/scene_annotations.hpp"
 #include "kinematics/scene_annotations_yaml.hpp"
 #include "kinematics/yaml_location.hpp"
@@ -55,6 +56,14 @@ std::optional<SourceText> optionalScalar(const std::string& source, const YAML::
   return scalar(source, node, what, max_length);
 }
 
+// A title, caption or arrow text in the label markup (its groups and quotes closed).
+std::optional<SourceText> optionalLabel(const std::string& source, const YAML::Node& node,
+                                        const std::string& what) {
+  std::optional<SourceText> l = optionalScalar(source, node, what, kMaxTextLength);
+  if (l) checkLabelSyntax(source, l->text, l->at, l->quoted, what);
+  return l;
+}
+
 std::vector<SourceText> names(const std::string& source, const YAML::Node& node,
                               const std::string& what) {
   if (!node.IsSequence()) fail(source, node, what + " must be a list of names, e.g. [I, B]");
@@ -83,7 +92,7 @@ void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::str
   checkKeys(source, node, {"title", "columns", "hide", "list"}, "panels");
   auto p = std::make_shared<PanelsDescription>();
   p->at = yamlLocation(node);
-  p->title = optionalScalar(source, node["title"], "panels title", kMaxTextLength);
+  p->title = optionalLabel(source, node["title"], "panels title");
   p->columns = optionalScalar(source, node["columns"], "panels columns");
   if (const YAML::Node h = node["hide"]) p->hide = names(source, h, "panels hide");
   const YAML::Node list = node["list"];
@@ -104,8 +113,8 @@ void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::str
     pd.time = optionalScalar(source, e["time"], "panel time");
     if (const YAML::Node f = e["frames"]) pd.frames = names(source, f, "panel frames");
     if (const YAML::Node g = e["ghost"]) pd.ghosts = names(source, g, "panel ghost");
-    pd.caption = optionalScalar(source, e["caption"], "panel caption", kMaxTextLength);
-    pd.arrow = optionalScalar(source, e["arrow"], "panel arrow", kMaxTextLength);
+    pd.caption = optionalLabel(source, e["caption"], "panel caption");
+    pd.arrow = optionalLabel(source, e["arrow"], "panel arrow");
     if (const YAML::Node h = e["hide"]) pd.hide = names(source, h, "panel hide");
     pd.azimuth = optionalScalar(source, e["azimuth"], "panel azimuth (degrees)");
     pd.elevation = optionalScalar(source, e["elevation"], "panel elevation (degrees)");

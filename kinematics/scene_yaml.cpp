@@ -9,6 +9,7 @@
 
 #include "kinematics/color_names.hpp"
 #include "kinematics/did_you_mean.hpp"
+#include "kinematics/label_syntax.hpp"
 #include "kinematics/scene.hpp"
 #include "kinematics/scene_annotations_yaml.hpp"
 #include "kinematics/scene_dynamics_yaml.hpp"
@@ -118,6 +119,13 @@ class YamlReader {
   std::optional<SourceText> optionalName(const YAML::Node& node, const std::string& what) const {
     if (!node) return std::nullopt;
     return name(node, what);
+  }
+
+  // A label in the markup of render/label_markup.hpp (its groups and quotes closed).
+  std::optional<SourceText> optionalLabel(const YAML::Node& node, const std::string& what) const {
+    std::optional<SourceText> l = optionalName(node, what);
+    if (l) checkLabelSyntax(source_, l->text, l->at, l->quoted, what);
+    return l;
   }
 
   SourceVector vec3(const YAML::Node& node, const std::string& what) const {
@@ -499,7 +507,7 @@ void YamlReader::readFrames(const YAML::Node& node) {
     FrameDescription& d = scene_.frames[k++];
     const std::string& frame = d.name.text;
     d.parent = optionalName(f["parent"], "frame parent");
-    d.label = optionalName(f["label"], "frame label");
+    d.label = optionalLabel(f["label"], "frame label");
     d.position = optionalVec3(f["position"], "frame '" + frame + "' position");
     if (f["rotation"]) d.rotation = rotation(f["rotation"], "frame '" + frame + "' rotation");
     d.joint = joint(f, frame);
@@ -514,7 +522,7 @@ void YamlReader::readPoints(const YAML::Node& node) {
     checkKeys(p, {"name", "label", "frame", "position"}, "point");
     PointDescription d;
     d.name = name(require(p, "name", "point"), "point name");
-    d.label = optionalName(p["label"], "point label");
+    d.label = optionalLabel(p["label"], "point label");
     d.frame = optionalName(p["frame"], "point frame");
     d.position = optionalVec3(p["position"], "point '" + d.name.text + "' position");
     scene_.points.push_back(d);
@@ -530,7 +538,7 @@ void YamlReader::readVectors(const YAML::Node& node) {
     d.from = name(require(v, "from", "vector"), "vector start");
     d.to = name(require(v, "to", "vector"), "vector end");
     d.name = optionalName(v["name"], "vector name");
-    d.label = optionalName(v["label"], "vector label");
+    d.label = optionalLabel(v["label"], "vector label");
     d.in = optionalName(v["in"], "vector frame");
     scene_.vectors.push_back(d);
   }
