@@ -16,21 +16,22 @@ std::optional<LabelSyntaxError> unclosedQuote(std::size_t at) {
 }
 
 // The markup of s[begin, end): what render/label_markup.cpp reads. A group after '_' or '^'
-// ends at the first '}'; quoted text at the next '"'; inside either, quotes and groups of
-// superscripts (m/s^{2}) must close before the end.
-std::optional<LabelSyntaxError> check(std::string_view s, std::size_t begin, std::size_t end) {
+// ends at the first '}', quoted text at the next '"'; what opens inside either must close
+// there. In quoted (upright) text only '^' opens a group (m/s^{2}); '_' is a character.
+std::optional<LabelSyntaxError> check(std::string_view s, std::size_t begin, std::size_t end,
+                                      bool quoted = false) {
   std::size_t i = begin;
   while (i < end) {
     const char c = s[i];
     if (c == '"') {
       const std::size_t close = s.find('"', i + 1);
       if (close == std::string_view::npos || close >= end) return unclosedQuote(i);
-      if (auto e = check(s, i + 1, close)) return e;
+      if (auto e = check(s, i + 1, close, true)) return e;
       i = close + 1;
-    } else if ((c == '_' || c == '^') && i + 1 < end && s[i + 1] == '{') {
+    } else if ((c == '^' || (c == '_' && !quoted)) && i + 1 < end && s[i + 1] == '{') {
       const std::size_t close = s.find('}', i + 2);
       if (close == std::string_view::npos || close >= end) return unclosedGroup(i + 1);
-      if (auto e = check(s, i + 2, close)) return e;
+      if (auto e = check(s, i + 2, close, quoted)) return e;
       i = close + 1;
     } else {
       ++i;

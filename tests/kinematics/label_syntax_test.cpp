@@ -16,7 +16,7 @@ namespace {
 
 TEST(LabelSyntax, ClosedMarkupPasses) {
   for (const char* ok : {"", "B''", "_{B'} r_OP", "v_{Q/P}", "l = 0.75 \"m\"", "F_\"max\"",
-                         "F_{\"s\",1}", "a = 9.81 \"m/s^{2}\"", "{ and } alone", "x^2"})
+                         "F_{\"s\",1}", "a = 9.81 \"m/s^{2}\"", "{ and } alone", "x^2", "\"a_{b\""})
     EXPECT_FALSE(labelSyntaxError(ok)) << ok;
 }
 
