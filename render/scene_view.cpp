@@ -9,6 +9,8 @@
 #include "render/dynamics_view.hpp"
 #include "render/element_style.hpp"
 #include "render/label_markup.hpp"
+#include "render/motion_traces.hpp"
+#include "render/trace_curve.hpp"
 
 namespace kinviz::render {
 
@@ -173,7 +175,7 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
   const int n = std::max(2, options.trace_samples);
   for (int k = 0; k < n; ++k)
     ms.times.push_back(m.start_time + (m.end_time - m.start_time) * double(k) / double(n - 1));
-  ms.traces.assign(show.traces.size(), {});
+  TraceSampling trace_sampling;  // refined after the bounds (motion_traces.cpp)
   std::vector<std::vector<Eigen::Vector3d>> centrode_fixed(show.centrodes.size()),
       centrode_moving(show.centrodes.size());
   std::vector<std::vector<bool>> centrode_valid(show.centrodes.size());
@@ -187,8 +189,8 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
       lo = k == 0 ? data.q[i].v : std::min(lo, data.q[i].v);
       hi = k == 0 ? data.q[i].v : std::max(hi, data.q[i].v);
     }
-    for (std::size_t i = 0; i < show.traces.size(); ++i)
-      ms.traces[i].push_back(f3(pointState(m, data, show.traces[i]).I_r_OP));
+    trace_sampling.times.push_back(ms.times[k]);
+    trace_sampling.states.push_back(tracedStates(scene, data));
     for (std::size_t i = 0; i < show.centrodes.size(); ++i) {
       const auto [frame, rel] = show.centrodes[i];
       const NodeState ref = frameState(m, data, rel), body = frameState(m, data, frame);
@@ -228,6 +230,7 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
   }
   if (ms.bounds.isEmpty()) ms.bounds.extend(Eigen::Vector3d::Zero());
   ms.characteristic = std::max(ms.bounds.diagonal().norm(), 0.5);
+  storeRefinedTraces(scene, std::move(trace_sampling), ms);
   // Velocity arrow heads belong in the picture too (so nothing is clipped).
   for (std::size_t k = 0; k < ms.times.size() && !show.scale_in_pixels; k += 8) {
     evaluate(m, data, ms.times[k]);
@@ -672,16 +675,16 @@ void SceneView::addTraces(DrawList& list, const Data& data, bool whole_span) con
     line.color = pal.trace;
     line.width_px = 2.2f;
     line.fade = !whole;
-    for (std::size_t k = 0; k < trace.size(); ++k) {
-      if (!whole && motion_.times[k] > t + 1e-12) break;
-      if (tail && motion_.times[k] < t - double(*style->tail_s)) continue;
-      line.points.push_back(trace[k]);
+    // Cubic Hermite pieces between the exact samples (trace_curve.hpp), ending exactly at the
+    // point's current state.
+    std::optional<TraceKnot> end;
+    if (!whole && index < scene_.show.traces.size()) {
+      const PointState s = pointState(scene_.model, data, scene_.show.traces[index]);
+      end = TraceKnot{t, f3(s.I_r_OP), f3(s.I_v_P)};
     }
-    if (!whole && !scene_.show.traces.empty()) {
-      // End exactly at the point's current position.
-      const int idx = int(&trace - motion_.traces.data());
-      line.points.push_back(f3(pointState(scene_.model, data, scene_.show.traces[idx]).I_r_OP));
-    }
+    line.points = traceCurve(motion_.trace_times, trace, motion_.trace_velocities[index],
+                             tail ? t - double(*style->tail_s) : -HUGE_VAL, whole ? HUGE_VAL : t,
+                             kTraceChordTolerancePx * worldPerPixel(), end);
     if (!scene_.show.traces.empty())
       stylePolyline(line, styleOf(scene_.styles.traces,
                                   scene_.show.traces[std::size_t(&trace - motion_.traces.data())]));

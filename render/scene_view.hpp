@@ -84,8 +84,10 @@ const Palette& palette(Theme theme);
 /// auto-framing), the traces, the centrodes and the places the picture shows at some time
 /// (for the legend's corner).
 struct MotionSamples {
-  std::vector<double> times;                         ///< sample times of traces and centrodes
-  std::vector<std::vector<Eigen::Vector3f>> traces;  ///< per show.traces entry
+  std::vector<double> times;                         ///< even sample times (centrodes, bounds)
+  std::vector<double> trace_times;                   ///< of traces: even, refined (motion_traces)
+  std::vector<std::vector<Eigen::Vector3f>> traces;  ///< per show.traces entry, at trace_times
+  std::vector<std::vector<Eigen::Vector3f>> trace_velocities;  ///< exact, as traces
   struct CentrodeTrace {
     std::vector<std::vector<Eigen::Vector3f>> fixed;   ///< pieces in I (breaks at infinity)
     std::vector<std::vector<Eigen::Vector3d>> moving;  ///< pieces in the body's frame
