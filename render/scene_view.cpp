@@ -8,6 +8,7 @@
 #include "render/construction_line.hpp"
 #include "render/dynamics_view.hpp"
 #include "render/element_style.hpp"
+#include "render/ghost_contrast.hpp"
 #include "render/label_markup.hpp"
 #include "render/motion_traces.hpp"
 #include "render/trace_curve.hpp"
@@ -373,6 +374,7 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
     // Planar figures: later bodies lie a little above earlier ones (no z-fighting).
     if (planar) pose.translation().z() += 1e-3 * motion_.characteristic * double(i);
     mesh.pose = pose.cast<float>();
+    mesh.color.a = ghostMeshOpacity(list, mesh);  // as legible a ghost on every theme
     list.meshes.push_back(mesh);
   }
   // Revolute joints of planar mechanisms get a pin.
@@ -409,7 +411,10 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
     const ElementStyle fs =
         frameStyle(styleOf(scene_.styles.frames, f), scene_.styles.ghost, pal.trace);
     Color axis_colors[3] = {pal.axis_x, pal.axis_y, pal.axis_z};
-    for (Color& c : axis_colors) c = styledColor(fs.single_colour_triad ? pal.text : c, &fs);
+    for (Color& c : axis_colors) {
+      c = styledColor(fs.single_colour_triad ? pal.text : c, &fs);
+      c.a = ghostOpacity(c, c.a, pal.background);  // as legible a ghost on every theme
+    }
     ElementStyle axis_shape = fs;  // the colours above carry colour and opacity already
     axis_shape.color.reset();
     axis_shape.opacity.reset();
@@ -469,7 +474,10 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       list.texts.push_back(label(parseLabel(name), o, Eigen::Vector2f(-16, 22),
                                  styledColor(fs.color ? axis_colors[0] : pal.text, nullptr), pal,
                                  kLabelPx, Align::Right));
-      if (!fs.color) list.texts.back().color.a *= fs.opacity.value_or(1.0f);
+      if (!fs.color) {
+        Color& c = list.texts.back().color;
+        c.a = ghostOpacity(c, c.a * fs.opacity.value_or(1.0f), pal.background);
+      }
       list.texts.back().names = frame_item;
     }
   }
