@@ -8,7 +8,9 @@
 // would be a sticker around every label. There the halo is a thin outline, kThinHaloPerSize of
 // the text size (about a pixel at label size), in the theme's halo colour, which is the
 // contrast of the text colour: it still separates the text from lines under it, and hugs the
-// glyphs too closely to show as a patch on any background.
+// glyphs too closely to show as a patch on any background. A label that lies wholly on a body
+// gets a halo of the body's colour instead, and a colour that stands out from it
+// (label_surface.hpp).
 
 #include "render/draw_list.hpp"
 

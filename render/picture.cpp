@@ -7,6 +7,7 @@
 #include "render/label_halo.hpp"
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
+#include "render/label_surface.hpp"
 #include "render/screen_geometry.hpp"
 #include "render/text_layout.hpp"
 
@@ -219,6 +220,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     }
     f.labels.push_back(std::move(label));
   }
+  suitLabelsToSurfaces(list);  // halo and colour for a label on a body (label_surface.hpp)
   cutBackdropUnderLabels(list, 3.0f * scale);
   f.done = true;
 }

@@ -1,0 +1,150 @@
+#include "render/label_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/label_halo.hpp"
+
+namespace kinviz::render {
+namespace {
+
+float luminance(const Color& c) {
+  const auto lin = [](float v) {
+    v = std::clamp(v, 0.0f, 1.0f);
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+  };
+  return 0.2126f * lin(c.r) + 0.7152f * lin(c.g) + 0.0722f * lin(c.b);
+}
+
+bool inside(const std::vector<Eigen::Vector2f>& polygon, const Eigen::Vector2f& p) {
+  if (polygon.size() < 3) return false;
+  // Convex: p is on the same side of every edge.
+  float sign = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2f a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+    const float c = (b - a).x() * (p - a).y() - (b - a).y() * (p - a).x();
+    if (c == 0) continue;
+    if (sign == 0) sign = c;
+    if ((c > 0) != (sign > 0)) return false;
+  }
+  return true;
+}
+
+// The face drawn last (topmost) at p; nothing where it is a translucent face, an outline hull
+// or no face at all.
+const ShadedPolygon* topmostAt(const Eigen::Vector2f& p, const std::vector<ShadedPolygon>& faces) {
+  for (auto it = faces.rbegin(); it != faces.rend(); ++it) {
+    if (!inside(it->points, p)) continue;
+    if (!it->opaque || it->hull) return nullptr;
+    return &*it;
+  }
+  return nullptr;
+}
+
+bool overlaps(const Box2& a, const Box2& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+}  // namespace
+
+float contrastRatio(const Color& a, const Color& b) {
+  const float la = luminance(a), lb = luminance(b);
+  return (std::max(la, lb) + 0.05f) / (std::min(la, lb) + 0.05f);
+}
+
+std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolygon>& faces) {
+  std::vector<const ShadedPolygon*> under;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const ShadedPolygon* face = topmostAt({box.x0 + (box.x1 - box.x0) * float(i) / 2.0f,
+                                             box.y0 + (box.y1 - box.y0) * float(j) / 2.0f},
+                                            faces);
+      if (!face) return std::nullopt;
+      under.push_back(face);
+    }
+  }
+  // The solid most of the box is on (a bar across a disc under a label leaves the disc), its
+  // faces there averaged (a box's top and side).
+  std::size_t best = 0, best_count = 0;
+  for (std::size_t a = 0; a < under.size(); ++a) {
+    const auto count = std::size_t(std::count_if(
+        under.begin(), under.end(), [&](const auto* f) { return f->mesh == under[a]->mesh; }));
+    if (count > best_count) {
+      best = a;
+      best_count = count;
+    }
+  }
+  if (2 * best_count <= under.size()) return std::nullopt;
+  Color sum{0, 0, 0, 1};
+  for (const ShadedPolygon* f : under) {
+    if (f->mesh != under[best]->mesh) continue;
+    sum.r += f->color.r / float(best_count);
+    sum.g += f->color.g / float(best_count);
+    sum.b += f->color.b / float(best_count);
+  }
+  return sum;
+}
+
+int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces) {
+  int covered = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      covered += topmostAt({box.x0 + (box.x1 - box.x0) * float(i) / 2.0f,
+                            box.y0 + (box.y1 - box.y0) * float(j) / 2.0f},
+                           faces) != nullptr;
+  return covered;
+}
+
+Color standOut(const Color& color, const Color& surface, float ratio) {
+  if (contrastRatio(color, surface) >= ratio) return color;
+  const Color black{0, 0, 0, 1}, white{1, 1, 1, 1};
+  const Color& toward =
+      contrastRatio(black, surface) > contrastRatio(white, surface) ? black : white;
+  const auto mix = [&](float s) {
+    return Color{color.r + s * (toward.r - color.r), color.g + s * (toward.g - color.g),
+                 color.b + s * (toward.b - color.b), color.a};
+  };
+  if (contrastRatio(mix(1.0f), surface) <= ratio) return mix(1.0f);
+  float lo = 0, hi = 1;
+  for (int i = 0; i < 30; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (contrastRatio(mix(mid), surface) < ratio ? lo : hi) = mid;
+  }
+  return mix(hi);
+}
+
+void suitLabelsToSurfaces(DrawList& list) {
+  FinishedPicture& f = list.finished;
+  // Only when some label lies on a solid's footprint are the solids shaded.
+  bool any = false;
+  for (const FinishedLabel& label : f.labels) {
+    if (label.halo_px <= 0) continue;
+    for (const ScreenSolid& s : f.solids) {
+      if (s.hull.size() < 3) continue;
+      Box2 b{s.hull[0].x(), s.hull[0].y(), s.hull[0].x(), s.hull[0].y()};
+      for (const auto& p : s.hull)
+        b = {std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()),
+             std::max(b.y1, p.y())};
+      any |= overlaps(b, label.ink);
+    }
+  }
+  if (!any) return;
+  const std::vector<ShadedPolygon> faces = shadedSolids(list);
+  for (FinishedLabel& label : f.labels) {
+    if (label.halo_px <= 0) continue;
+    // The halo's reach around the ink is on the surface too.
+    const Box2 reach{label.ink.x0 - label.halo_px, label.ink.y0 - label.halo_px,
+                     label.ink.x1 + label.halo_px, label.ink.y1 + label.halo_px};
+    const std::optional<Color> surface = surfaceUnder(reach, faces);
+    if (!surface) {
+      // Mostly on bodies, not on one surface (across a body's edge): the thin outline, which
+      // separates the text from both. Mostly on the background: the theme's halo.
+      if (pointsOnSolids(reach, faces) >= 5) label.halo_px *= kThinHaloPerSize / kHaloPerSize;
+      continue;
+    }
+    label.halo_color = {surface->r, surface->g, surface->b, label.halo_color.a};
+    label.color = standOut(label.color, *surface, kSurfaceTextContrast);
+  }
+}
+
+}  // namespace kinviz::render

@@ -1,0 +1,47 @@
+#pragma once
+// Labels that suit what is under them. The theme's halo is the background's colour: on the
+// background it cuts the lines under the text and cannot be seen. Over a body it would be a
+// patch of background around the text (a dark halo on a light disc on the dark theme, a white
+// one on a grey disc on the light theme). A label that lies wholly on one opaque surface (the
+// topmost opaque shaded face under each of nine points of its box and halo)
+// gets a halo of that surface's colour instead, which cuts lines over the body and cannot be
+// seen on it (when other solids cross the box, a bar over a disc, the solid under most of it, its
+// faces there averaged), and, when its colour does not stand out from the surface (a WCAG contrast
+// ratio below kSurfaceTextContrast), its colour moved towards black or white, whichever stands out
+// more, until it does, keeping its hue. A label mostly on solids but not wholly (across a
+// disc's edge) or on no one solid keeps the theme's halo colour as the thin outline of a
+// transparent picture (label_halo.hpp): it still separates the text from the body and the lines,
+// without a patch of background on the body. A label mostly on the background (a link bar across
+// it) keeps the theme's halo, which cuts the bar. Part of the finishing pass; both backends draw
+// what it decides.
+
+#include <optional>
+#include <vector>
+
+#include "render/draw_list.hpp"
+#include "render/solid_polygons.hpp"
+
+namespace kinviz::render {
+
+/// The contrast ratio a label keeps against the surface under it.
+inline constexpr float kSurfaceTextContrast = 4.5f;
+
+/// WCAG contrast ratio (1 .. 21) of two opaque sRGB colours.
+float contrastRatio(const Color& a, const Color& b);
+
+/// The colour of the opaque surface under most of the box, when solids cover all of it, or
+/// nothing (faces: back to front).
+std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolygon>& faces);
+
+/// How many of nine points of the box (corners, edge middles, centre) are on opaque solids.
+int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces);
+
+/// `color` moved towards black or white (hue kept, alpha kept) until its contrast ratio with
+/// `surface` is at least `ratio` (or as far as it goes).
+Color standOut(const Color& color, const Color& surface, float ratio);
+
+/// Suits the finished labels of `list` to the surfaces under them (above). Needs the finished
+/// labels; computes the shaded solids only when a label lies on a solid's footprint.
+void suitLabelsToSurfaces(DrawList& list);
+
+}  // namespace kinviz::render

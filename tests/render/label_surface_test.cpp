@@ -1,0 +1,133 @@
+// Labels that suit what is under them: the contrast ratio and the colour that stands out keep
+// their definitions, the surface under a box is found among the shaded faces (none where part
+// of the box is on the background), and in the finished dark figure of wheel_on_circle the
+// label on the light fixed disc gets a halo of the disc's colour and text that stands out from
+// it, a label mostly on the background keeps the theme's halo, one mostly on bodies but across
+// the disc's edge the thin outline.
+#include "render/label_surface.hpp"
+
+#include <gtest/gtest.h>
+
+#include "kinematics/evaluate.hpp"
+#include "kinematics/scene.hpp"
+#include "render/label_halo.hpp"
+#include "render/picture.hpp"
+#include "render/scene_view.hpp"
+
+namespace kinviz::render {
+namespace {
+
+ShadedPolygon square(float x0, float y0, float x1, float y1, const Color& c) {
+  ShadedPolygon p;
+  p.points = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  p.color = c;
+  p.inner_edge.assign(4, 0);
+  return p;
+}
+
+TEST(LabelSurface, ContrastRatioAndStandingOut) {
+  EXPECT_NEAR(contrastRatio({0, 0, 0, 1}, {1, 1, 1, 1}), 21.0f, 1e-3f);
+  EXPECT_NEAR(contrastRatio({0.3f, 0.3f, 0.3f, 1}, {0.3f, 0.3f, 0.3f, 1}), 1.0f, 1e-6f);
+  const Color disc{0.78f, 0.80f, 0.85f, 1}, text{0.925f, 0.937f, 0.957f, 0.9f};
+  const Color out = standOut(text, disc, kSurfaceTextContrast);
+  EXPECT_GE(contrastRatio(out, disc), kSurfaceTextContrast - 1e-3f);
+  EXPECT_LT(contrastRatio(out, disc), kSurfaceTextContrast + 0.1f);  // no farther than needed
+  EXPECT_EQ(out.a, text.a);
+  const Color orange{1.0f, 0.655f, 0.149f, 1};
+  const Color dark_orange = standOut(orange, disc, kSurfaceTextContrast);
+  EXPECT_NEAR(dark_orange.g / dark_orange.r, orange.g / orange.r, 1e-4f);  // its hue
+  // A colour that stands out already is kept.
+  const Color ink{0.11f, 0.12f, 0.13f, 1};
+  EXPECT_EQ(standOut(ink, disc, kSurfaceTextContrast).r, ink.r);
+}
+
+TEST(LabelSurface, SurfaceUnderABox) {
+  const Color disc{0.8f, 0.8f, 0.8f, 1}, bar{0.3f, 0.3f, 0.3f, 1};
+  std::vector<ShadedPolygon> faces{square(0, 0, 100, 100, disc)};
+  const auto on = surfaceUnder({10, 10, 40, 30}, faces);
+  ASSERT_TRUE(on);
+  EXPECT_NEAR(on->r, 0.8f, 1e-6f);
+  EXPECT_EQ(pointsOnSolids({10, 10, 40, 30}, faces), 9);
+  // Across the edge: no surface; the left column and the middle one are on the solid.
+  EXPECT_FALSE(surfaceUnder({90, 10, 120, 30}, faces));
+  EXPECT_EQ(pointsOnSolids({90, 10, 120, 30}, faces), 3);
+  EXPECT_EQ(pointsOnSolids({70, 10, 120, 30}, faces), 6);
+  EXPECT_EQ(pointsOnSolids({200, 10, 220, 30}, faces), 0);
+  // A dark bar drawn over the middle of the box: the disc is still most of it.
+  faces.push_back(square(20, 0, 30, 100, bar));
+  faces.back().mesh = 1;
+  const auto crossed = surfaceUnder({10, 10, 40, 30}, faces);
+  ASSERT_TRUE(crossed);
+  EXPECT_NEAR(crossed->r, 0.8f, 1e-6f);
+  // Two faces of one solid (a box's top and side) are one surface, averaged.
+  std::vector<ShadedPolygon> box{square(0, 0, 100, 50, disc), square(0, 50, 100, 100, bar)};
+  const auto top_and_side = surfaceUnder({10, 30, 40, 60}, box);
+  ASSERT_TRUE(top_and_side);
+  EXPECT_NEAR(top_and_side->r, (6 * 0.8f + 3 * 0.3f) / 9, 1e-5f);
+  // A translucent face on top is not a surface to match.
+  faces.push_back(square(0, 0, 100, 100, {0.2f, 0.2f, 0.9f, 0.3f}));
+  faces.back().opaque = false;
+  faces.back().mesh = 2;
+  EXPECT_FALSE(surfaceUnder({10, 10, 40, 30}, faces));
+}
+
+const FinishedLabel* labelOf(const DrawList& list, const std::string& text) {
+  for (const FinishedLabel& l : list.finished.labels)
+    if (!list.texts[std::size_t(l.text)].spans.empty() &&
+        list.texts[std::size_t(l.text)].spans.front().text == text)
+      return &l;
+  return nullptr;
+}
+
+TEST(LabelSurface, WheelOnCircleDarkFigure) {
+  const Scene scene =
+      loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/wheel_on_circle.yaml");
+  Data now(scene.model);
+  evaluate(scene.model, now, scene.figure_times.back());
+  ViewOptions options;
+  options.width = 960;
+  options.height = 600;
+  options.theme = Theme::Dark;
+  SceneView view(scene, options);
+  view.frameFor(now);
+  DrawList list = view.buildFigure(now);
+  finishPicture(list);
+  const Palette& pal = palette(Theme::Dark);
+  const std::vector<ShadedPolygon> faces = shadedSolids(list);
+
+  // O, the fixed circle's centre, is labelled on the light disc.
+  const FinishedLabel* o = labelOf(list, "O");
+  ASSERT_NE(o, nullptr);
+  const auto disc = surfaceUnder(o->ink, faces);
+  ASSERT_TRUE(disc);
+  EXPECT_GT(contrastRatio(*disc, pal.background), 7.0f);  // a light surface on a dark slide
+  EXPECT_NEAR(o->halo_color.r, disc->r, 0.02f);
+  EXPECT_NEAR(o->halo_color.g, disc->g, 0.02f);
+  EXPECT_NEAR(o->halo_color.b, disc->b, 0.02f);
+  EXPECT_GE(contrastRatio(o->color, *disc), kSurfaceTextContrast - 1e-3f);
+  EXPECT_GT(o->halo_px, 0.0f);
+
+  // Every label keeps a halo; those on the background keep the theme's.
+  int on_background = 0, across = 0;
+  for (const FinishedLabel& l : list.finished.labels) {
+    EXPECT_GT(l.halo_px, 0.0f);
+    const Box2 reach{l.ink.x0 - l.halo_px, l.ink.y0 - l.halo_px, l.ink.x1 + l.halo_px,
+                     l.ink.y1 + l.halo_px};
+    if (surfaceUnder(reach, faces)) continue;
+    EXPECT_EQ(l.halo_color.r, pal.halo.r);
+    EXPECT_EQ(l.halo_color.b, pal.halo.b);
+    const float size = l.glyphs.empty() ? 0.0f : l.glyphs.front().size_px;
+    if (pointsOnSolids(reach, faces) >= 5) {
+      ++across;
+      EXPECT_NEAR(l.halo_px, kThinHaloPerSize * size, 1e-3f);
+    } else {
+      ++on_background;
+      EXPECT_NEAR(l.halo_px, kHaloPerSize * size, 1e-3f);
+    }
+  }
+  EXPECT_GT(on_background, 0);
+  EXPECT_GT(across, 0);
+}
+
+}  // namespace
+}  // namespace kinviz::render
