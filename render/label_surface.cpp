@@ -85,13 +85,21 @@ std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolyg
   return sum;
 }
 
-int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces) {
+int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces, Color* mean) {
   int covered = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      covered += topmostAt({box.x0 + (box.x1 - box.x0) * float(i) / 2.0f,
-                            box.y0 + (box.y1 - box.y0) * float(j) / 2.0f},
-                           faces) != nullptr;
+  Color sum{0, 0, 0, 1};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const ShadedPolygon* face = topmostAt({box.x0 + (box.x1 - box.x0) * float(i) / 2.0f,
+                                             box.y0 + (box.y1 - box.y0) * float(j) / 2.0f},
+                                            faces);
+      if (!face) continue;
+      ++covered;
+      sum = {sum.r + face->color.r, sum.g + face->color.g, sum.b + face->color.b, 1};
+    }
+  }
+  if (mean && covered > 0)
+    *mean = {sum.r / float(covered), sum.g / float(covered), sum.b / float(covered), 1};
   return covered;
 }
 
@@ -137,9 +145,14 @@ void suitLabelsToSurfaces(DrawList& list) {
                      label.ink.x1 + label.halo_px, label.ink.y1 + label.halo_px};
     const std::optional<Color> surface = surfaceUnder(reach, faces);
     if (!surface) {
-      // Mostly on bodies, not on one surface (across a body's edge): the thin outline, which
-      // separates the text from both. Mostly on the background: the theme's halo.
-      if (pointsOnSolids(reach, faces) >= 5) label.halo_px *= kThinHaloPerSize / kHaloPerSize;
+      // Mostly on solids but not on one (across a body's edge), where the theme's halo would
+      // show as a patch on them: the thin outline, which separates the text from both. Mostly
+      // on the background: the theme's halo.
+      Color solids;
+      const Color halo{label.halo_color.r, label.halo_color.g, label.halo_color.b, 1};
+      if (pointsOnSolids(reach, faces, &solids) >= 5 &&
+          contrastRatio(halo, solids) > kHaloPatchContrast)
+        label.halo_px *= kThinHaloPerSize / kHaloPerSize;
       continue;
     }
     label.halo_color = {surface->r, surface->g, surface->b, label.halo_color.a};

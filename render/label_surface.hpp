@@ -9,11 +9,12 @@
 // faces there averaged), and, when its colour does not stand out from the surface (a WCAG contrast
 // ratio below kSurfaceTextContrast), its colour moved towards black or white, whichever stands out
 // more, until it does, keeping its hue. A label mostly on solids but not wholly (across a
-// disc's edge) or on no one solid keeps the theme's halo colour as the thin outline of a
-// transparent picture (label_halo.hpp): it still separates the text from the body and the lines,
-// without a patch of background on the body. A label mostly on the background (a link bar across
-// it) keeps the theme's halo, which cuts the bar. Part of the finishing pass; both backends draw
-// what it decides.
+// disc's edge) or on no one solid, where the theme's halo would show as a patch on them (a
+// contrast ratio above kHaloPatchContrast: a dark halo on a light disc), keeps the theme's halo
+// colour as the thin outline of a transparent picture (label_halo.hpp): it still separates the
+// text from the body and the lines, without a patch of background on the body. A label mostly on
+// the background (a link bar across it) keeps the theme's halo, which cuts the bar. Part of the
+// finishing pass; both backends draw what it decides.
 
 #include <optional>
 #include <vector>
@@ -33,8 +34,12 @@ float contrastRatio(const Color& a, const Color& b);
 /// nothing (faces: back to front).
 std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolygon>& faces);
 
-/// How many of nine points of the box (corners, edge middles, centre) are on opaque solids.
-int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces);
+/// Above this contrast ratio with the solids under a label the theme's halo shows as a patch.
+inline constexpr float kHaloPatchContrast = 3.0f;
+
+/// How many of nine points of the box (corners, edge middles, centre) are on opaque solids;
+/// `mean`, when given and some are, gets the mean colour of the solids there.
+int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces, Color* mean = nullptr);
 
 /// `color` moved towards black or white (hue kept, alpha kept) until its contrast ratio with
 /// `surface` is at least `ratio` (or as far as it goes).

@@ -2,8 +2,8 @@
 // their definitions, the surface under a box is found among the shaded faces (none where part
 // of the box is on the background), and in the finished dark figure of wheel_on_circle the
 // label on the light fixed disc gets a halo of the disc's colour and text that stands out from
-// it, a label mostly on the background keeps the theme's halo, one mostly on bodies but across
-// the disc's edge the thin outline.
+// it, a label mostly on the background keeps the theme's halo, one mostly on the light discs but
+// across an edge the thin outline (a full dark halo would be a patch there).
 #include "render/label_surface.hpp"
 
 #include <gtest/gtest.h>
@@ -51,7 +51,9 @@ TEST(LabelSurface, SurfaceUnderABox) {
   // Across the edge: no surface; the left column and the middle one are on the solid.
   EXPECT_FALSE(surfaceUnder({90, 10, 120, 30}, faces));
   EXPECT_EQ(pointsOnSolids({90, 10, 120, 30}, faces), 3);
-  EXPECT_EQ(pointsOnSolids({70, 10, 120, 30}, faces), 6);
+  Color mean;
+  EXPECT_EQ(pointsOnSolids({70, 10, 120, 30}, faces, &mean), 6);
+  EXPECT_NEAR(mean.g, 0.8f, 1e-6f);
   EXPECT_EQ(pointsOnSolids({200, 10, 220, 30}, faces), 0);
   // A dark bar drawn over the middle of the box: the disc is still most of it.
   faces.push_back(square(20, 0, 30, 100, bar));
@@ -117,7 +119,10 @@ TEST(LabelSurface, WheelOnCircleDarkFigure) {
     EXPECT_EQ(l.halo_color.r, pal.halo.r);
     EXPECT_EQ(l.halo_color.b, pal.halo.b);
     const float size = l.glyphs.empty() ? 0.0f : l.glyphs.front().size_px;
-    if (pointsOnSolids(reach, faces) >= 5) {
+    Color solids;
+    const Color halo{pal.halo.r, pal.halo.g, pal.halo.b, 1};
+    if (pointsOnSolids(reach, faces, &solids) >= 5 &&
+        contrastRatio(halo, solids) > kHaloPatchContrast) {
       ++across;
       EXPECT_NEAR(l.halo_px, kThinHaloPerSize * size, 1e-3f);
     } else {

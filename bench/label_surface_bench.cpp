@@ -1,0 +1,61 @@
+// What suiting labels to the surfaces under them costs (render/label_surface.cpp): the whole
+// finishing pass of a 960x600 still, and the label-surface step alone (it shades the solids
+// when a label lies on one), for three examples with labels on bodies.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "kinematics/evaluate.hpp"
+#include "kinematics/scene.hpp"
+#include "render/label_surface.hpp"
+#include "render/picture.hpp"
+#include "render/scene_view.hpp"
+
+namespace {
+
+const char* const kNames[] = {"wheel_on_circle", "rotating_frame", "two_link"};
+
+kinviz::render::DrawList figure(int index) {
+  static std::vector<kinviz::Scene> scenes;
+  if (scenes.empty())
+    for (const char* name : kNames)
+      scenes.push_back(kinviz::loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/" +
+                                             name + ".yaml"));
+  const kinviz::Scene& s = scenes[std::size_t(index)];
+  kinviz::render::ViewOptions options;
+  options.width = 960;
+  options.height = 600;
+  options.theme = kinviz::render::Theme::Dark;
+  kinviz::Data now(s.model);
+  kinviz::evaluate(s.model, now, s.figure_times.back());
+  kinviz::render::SceneView view(s, options);
+  view.frameFor(now);
+  return view.buildFigure(now);
+}
+
+void BM_FinishPicture(benchmark::State& state) {
+  const kinviz::render::DrawList list = figure(int(state.range(0)));
+  for (auto _ : state) {
+    kinviz::render::DrawList copy = list;
+    kinviz::render::finishPicture(copy);
+    benchmark::DoNotOptimize(copy.finished.labels.data());
+  }
+  state.SetLabel(kNames[state.range(0)]);
+}
+BENCHMARK(BM_FinishPicture)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+void BM_SuitLabelsToSurfaces(benchmark::State& state) {
+  kinviz::render::DrawList list = figure(int(state.range(0)));
+  kinviz::render::finishPicture(list);
+  for (auto _ : state) {
+    kinviz::render::DrawList copy = list;
+    kinviz::render::suitLabelsToSurfaces(copy);
+    benchmark::DoNotOptimize(copy.finished.labels.data());
+  }
+  state.SetLabel(kNames[state.range(0)]);
+}
+BENCHMARK(BM_SuitLabelsToSurfaces)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
