@@ -3,7 +3,8 @@
 # renderers (rsvg-convert from librsvg2-bin, pdftoppm from poppler-utils), and its default PNG
 # (the vector backend's drawing rasterised by cairo on the CPU) agree with its GL PNG
 # (--gl osmesa) by `kinviz compare --metric perceptual` within the tolerance documented in
-# docs/testing.md; the PDF's text is selectable and its fonts are embedded subsets.
+# docs/testing.md; the PDF's text is selectable (primes as primes) and its fonts are embedded
+# subsets.
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
@@ -54,6 +55,13 @@ pdftotext "$tmp/two_link.pdf" "$tmp/two_link.txt" || fail "pdftotext fails on tw
 for word in "position vector" "velocity" "trajectory"; do
   grep -q "$word" "$tmp/two_link.txt" || fail "two_link.pdf: no selectable text '$word': $(tr '\n' ' ' <"$tmp/two_link.txt")"
 done
+# Primes are the prime characters, in the PDF's text as on the picture: B′ and B″, not B' and B''.
+run euler_pdf figure euler_zxz_panels -o "$tmp/euler_panels.pdf" || fail "figure euler_zxz_panels -o .pdf exited $?"
+pdftotext "$tmp/euler_panels.pdf" "$tmp/euler_panels.txt" || fail "pdftotext fails on euler_panels.pdf"
+for caption in "B′ after" "B″ after" "about x′" "about z″"; do
+  grep -q "$caption" "$tmp/euler_panels.txt" || fail "euler_zxz_panels.pdf: no '$caption': $(tr '\n' ' ' <"$tmp/euler_panels.txt")"
+done
+grep -q "'" "$tmp/euler_panels.txt" && fail "euler_zxz_panels.pdf has an apostrophe: $(grep "'" "$tmp/euler_panels.txt")"
 pdffonts "$tmp/two_link.pdf" >"$tmp/fonts.txt" || fail "pdffonts fails on two_link.pdf"
 grep -q "DejaVuSans" "$tmp/fonts.txt" || fail "two_link.pdf does not use DejaVu Sans: $(cat "$tmp/fonts.txt")"
 awk 'NR > 2 && ($(NF-4) != "yes" || $(NF-3) != "yes") { bad = 1 } END { exit bad }' "$tmp/fonts.txt" ||

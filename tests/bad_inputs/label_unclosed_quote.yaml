@@ -1,0 +1,8 @@
+name: bad
+frames:
+  - {name: F1, joint: {type: revolute, axis: z, coordinate: theta1, motion: "t"}}
+points:
+  - {name: O, frame: I}
+  - {name: P, frame: F1, position: [1, 0, 0]}
+annotations:
+  - {type: text, at: P, text: 'v_P = 1.0 "m/s'}
