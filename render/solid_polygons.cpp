@@ -179,7 +179,6 @@ void setGradient(ShadedPolygon& poly, const Color& base, const std::vector<float
   const Eigen::Vector3d x = ata.ldlt().solve(atb);
   const auto colour = [&](float s) { return Color{base.r * s, base.g * s, base.b * s, base.a}; };
   poly.color = colour(mean);
-  if (std::getenv("KV_FLAT")) return;
   if (!x.allFinite()) return;
   const Eigen::Vector2f g{float(x[1]), float(x[2])};
   const float slope = g.norm();

@@ -16,9 +16,17 @@
 
 namespace kinviz::render {
 
-/// One face to fill: a convex polygon in pixels (x right, y down), straight-alpha colour. A
-/// round solid's face is lit as the GL shader lights its corners, interpolated: a linear
-/// gradient from `from` (from_color) to `to` (to_color); `color` is then its mean.
+/// One colour of a multi-stop gradient: at `offset` (0 at `from`, 1 at `to`).
+struct GradientStop {
+  float offset = 0;
+  Color color;
+};
+
+/// One face to fill: a convex polygon in pixels (x right, y down), straight-alpha colour (after
+/// mergeSolidFacets, solid_facet_merge.hpp, a simple polygon, not always convex). A round
+/// solid's face is lit as the GL shader lights its corners, interpolated: a linear gradient from
+/// `from` (from_color) to `to` (to_color), or through `stops` when there are any; `color` is
+/// then its mean.
 struct ShadedPolygon {
   std::vector<Eigen::Vector2f> points;
   Color color;
@@ -29,10 +37,11 @@ struct ShadedPolygon {
   bool gradient = false;
   Eigen::Vector2f from{0, 0}, to{0, 0};
   Color from_color, to_color;
-  float depth = 0;       ///< distance from the eye along the view direction (sort key)
-  bool hull = false;     ///< a face of an outline hull (flat dark colour)
-  bool opaque = true;    ///< the solid is opaque (alpha 1)
-  std::size_t mesh = 0;  ///< index of the solid in DrawList::meshes
+  std::vector<GradientStop> stops{};  ///< when not empty: the gradient's colours, in order
+  float depth = 0;                    ///< distance from the eye along the view direction (sort key)
+  bool hull = false;                  ///< a face of an outline hull (flat dark colour)
+  bool opaque = true;                 ///< the solid is opaque (alpha 1)
+  std::size_t mesh = 0;               ///< index of the solid in DrawList::meshes
 };
 
 /// The visible faces of every drawable solid of `list` (the image is list.width x

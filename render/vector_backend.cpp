@@ -19,6 +19,7 @@
 
 #include "render/font.hpp"
 #include "render/picture.hpp"
+#include "render/solid_facet_merge.hpp"
 #include "render/solid_polygons.hpp"
 
 namespace kinviz::render {
@@ -397,8 +398,14 @@ void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
         cairo_pattern_create_linear(poly.from.x(), poly.from.y(), poly.to.x(), poly.to.y());
     const Color& a = poly.from_color;
     const Color& b = poly.to_color;
-    cairo_pattern_add_color_stop_rgba(gradient, 0, a.r, a.g, a.b, a.a);
-    cairo_pattern_add_color_stop_rgba(gradient, 1, b.r, b.g, b.b, b.a);
+    if (poly.stops.empty()) {
+      cairo_pattern_add_color_stop_rgba(gradient, 0, a.r, a.g, a.b, a.a);
+      cairo_pattern_add_color_stop_rgba(gradient, 1, b.r, b.g, b.b, b.a);
+    }
+    for (const GradientStop& s : poly.stops) {
+      const Color& c = s.color;
+      cairo_pattern_add_color_stop_rgba(gradient, s.offset, c.r, c.g, c.b, c.a);
+    }
     cairo_set_source(cr, gradient);
     cairo_fill(cr);
     cairo_pattern_destroy(gradient);
@@ -413,7 +420,7 @@ void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
 // point, so a grid behind the bodies stays under them, a trace in a body's plane passes under
 // the body's front and an ICR ray lifted towards the eye goes over it.
 void drawSolidsAndLines(cairo_t* cr, const DrawList& list) {
-  const std::vector<ShadedPolygon> polygons = shadedSolids(list);
+  const std::vector<ShadedPolygon> polygons = mergeSolidFacets(shadedSolids(list));
   const Eigen::Matrix4f view = list.camera.view();
   std::vector<std::pair<std::size_t, std::size_t>> lines;  // (before polygon, polyline)
   for (std::size_t i = 0; i < list.finished.polylines.size() && i < list.polylines.size(); ++i) {
