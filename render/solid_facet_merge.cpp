@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <map>
 #include <optional>
+#include <set>
 #include <unordered_map>
 #include <utility>
 
@@ -276,6 +278,7 @@ std::optional<Fill> fitFill(const std::vector<const Facet*>& members,
 // corner the path passes that corner twice: any order of the edges there fills the same pixels
 // (the winding number of a point depends on the edges only), so the path is an Euler circuit.
 std::optional<std::vector<BoundaryEdge>> loopOf(const Boundary& boundary, float area) {
+  if (boundary.empty()) return std::nullopt;
   std::unordered_map<Key, std::vector<const BoundaryEdge*>, KeyHash> from;
   from.reserve(boundary.size());
   for (const auto& [key, e] : boundary) from[e.a].push_back(&e);
@@ -491,22 +494,137 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
 
 }  // namespace
 
+namespace {
+
+bool sameSolid(const ShadedPolygon& a, const ShadedPolygon& b) {
+  return a.mesh == b.mesh && a.hull == b.hull && a.opaque == b.opaque;
+}
+
+struct Box {
+  Eigen::Vector2f lo{1e30f, 1e30f}, hi{-1e30f, -1e30f};
+  void add(const Box& b) {
+    lo = lo.cwiseMin(b.lo);
+    hi = hi.cwiseMax(b.hi);
+  }
+  bool overlaps(const Box& b) const {
+    return lo.x() <= b.hi.x() && b.lo.x() <= hi.x() && lo.y() <= b.hi.y() && b.lo.y() <= hi.y();
+  }
+};
+
+// The pixels a polygon may touch: its corners' box grown by a pixel (the backend grows faces
+// by a third of a pixel and anti-aliases their edges).
+Box boxOf(const ShadedPolygon& p) {
+  Box b;
+  for (const Eigen::Vector2f& x : p.points) {
+    b.lo = b.lo.cwiseMin(x);
+    b.hi = b.hi.cwiseMax(x);
+  }
+  b.lo.array() -= 1.0f;
+  b.hi.array() += 1.0f;
+  return b;
+}
+
+// The drawing order with the facets of one solid brought together: where the depth order cuts
+// solids that cross, it walks the pieces of one solid and another in turns, also where they are
+// far apart on screen. A facet moves back to the last group of its solid when it overlaps
+// nothing drawn since (on screen, by boxes), so the picture is the same. Groups of indices.
+std::vector<std::vector<std::size_t>> gathered(const std::vector<ShadedPolygon>& facets) {
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < facets.size(); ++k) {
+    const Box box = boxOf(facets[k]);
+    std::size_t into = groups.size();
+    for (std::size_t g = groups.size(); g-- > 0;) {
+      if (sameSolid(facets[groups[g].front()], facets[k])) {
+        into = g;
+        break;
+      }
+      if (boxes[g].overlaps(box)) break;
+    }
+    if (into == groups.size()) {
+      groups.emplace_back();
+      boxes.emplace_back();
+    }
+    groups[into].push_back(k);
+    boxes[into].add(box);
+  }
+  return groups;
+}
+
+// The facets of one group with the corners of their neighbours that lie on their edges added
+// to those edges (where the depth order cut a facet, its neighbour's edge runs along two
+// pieces): so neighbours share whole edges.
+std::vector<ShadedPolygon> withSharedCorners(const std::vector<ShadedPolygon>& facets,
+                                             const std::vector<std::size_t>& group) {
+  constexpr float cell = 8.0f;
+  using Cell = std::pair<int, int>;
+  std::map<Cell, std::vector<Eigen::Vector2f>> grid;
+  std::set<Key> seen;
+  const auto cellOf = [&](const Eigen::Vector2f& x) {
+    return Cell{int(std::floor(x.x() / cell)), int(std::floor(x.y() / cell))};
+  };
+  for (const std::size_t k : group) {
+    for (const Eigen::Vector2f& x : facets[k].points) {
+      if (seen.insert(keyOf(x)).second) grid[cellOf(x)].push_back(x);
+    }
+  }
+  std::vector<ShadedPolygon> out;
+  out.reserve(group.size());
+  for (const std::size_t k : group) {
+    const ShadedPolygon& f = facets[k];
+    ShadedPolygon p = f;
+    p.points.clear();
+    p.inner_edge.clear();
+    const std::size_t n = f.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2f& a = f.points[i];
+      const Eigen::Vector2f& b = f.points[(i + 1) % n];
+      const char inner = i < f.inner_edge.size() ? f.inner_edge[i] : 0;
+      p.points.push_back(a);
+      p.inner_edge.push_back(inner);
+      const Eigen::Vector2f d = b - a;
+      const float len2 = d.squaredNorm();
+      if (!(len2 > 1e-8f)) continue;
+      std::vector<std::pair<float, Eigen::Vector2f>> on;
+      const Cell c0 = cellOf(a.cwiseMin(b)), c1 = cellOf(a.cwiseMax(b));
+      for (int cx = c0.first; cx <= c1.first; ++cx) {
+        for (int cy = c0.second; cy <= c1.second; ++cy) {
+          const auto it = grid.find({cx, cy});
+          if (it == grid.end()) continue;
+          for (const Eigen::Vector2f& x : it->second) {
+            const float t = (x - a).dot(d) / len2;
+            if (t <= 1e-4f || t >= 1 - 1e-4f) continue;
+            const Eigen::Vector2f off = x - (a + t * d);
+            if (off.squaredNorm() > 1e-6f) continue;  // a thousandth of a pixel
+            on.emplace_back(t, x);
+          }
+        }
+      }
+      std::sort(on.begin(), on.end(),
+                [](const auto& u, const auto& v) { return u.first < v.first; });
+      for (const auto& [t, x] : on) {
+        p.points.push_back(x);
+        p.inner_edge.push_back(inner);
+      }
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<ShadedPolygon> mergeSolidFacets(const std::vector<ShadedPolygon>& facets,
                                             float tolerance) {
   std::vector<ShadedPolygon> out;
   out.reserve(facets.size());
-  for (std::size_t first = 0; first < facets.size();) {
-    std::size_t last = first + 1;
-    while (last < facets.size() && facets[last].mesh == facets[first].mesh &&
-           facets[last].hull == facets[first].hull && facets[last].opaque == facets[first].opaque) {
-      ++last;
+  for (const std::vector<std::size_t>& group : gathered(facets)) {
+    if (group.size() == 1) {
+      out.push_back(facets[group.front()]);
+      continue;
     }
-    if (last - first == 1) {
-      out.push_back(facets[first]);
-    } else {
-      mergeRun(facets, first, last, tolerance, out);
-    }
-    first = last;
+    const std::vector<ShadedPolygon> run = withSharedCorners(facets, group);
+    mergeRun(run, 0, run.size(), tolerance, out);
   }
   return out;
 }

@@ -25,8 +25,9 @@
 namespace kinviz::render {
 
 /// How far (per colour channel, 0..1) a joined polygon's colour may be from the colour of the
-/// facets it replaces: one and a half 8-bit levels.
-inline constexpr float kFacetMergeTolerance = 1.5f / 255.0f;
+/// facets it replaces: three 8-bit levels. The facets' own linear shading is as far from the GL
+/// shader's on a sphere, and a 4x zoom of a capsule's end shows no difference.
+inline constexpr float kFacetMergeTolerance = 3.0f / 255.0f;
 
 /// `facets` (shadedSolids' output: each a convex polygon, flat or with a two-colour gradient, in
 /// drawing order) with each run of consecutive facets of one solid (the same mesh, and all of

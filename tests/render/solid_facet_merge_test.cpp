@@ -85,7 +85,7 @@ TEST(SolidFacetMerge, ACapsuleIsAFewPolygonsItsSideOneWithAMultiStopGradient) {
   const std::vector<ShadedPolygon> facets = shadedSolids(list);
   const std::vector<ShadedPolygon> merged = mergeSolidFacets(facets);
   ASSERT_GT(facets.size(), 500u);
-  EXPECT_LT(merged.size(), facets.size() / 3) << merged.size() << " of " << facets.size();
+  EXPECT_LT(merged.size(), facets.size() / 6) << merged.size() << " of " << facets.size();
   // The outline hull is one polygon, drawn first.
   int hulls = 0;
   for (const ShadedPolygon& p : merged) hulls += p.hull;
@@ -161,8 +161,8 @@ TEST(SolidFacetMerge, SolidsDrawnApartStayApart) {
   for (; k < merged.size(); ++k) EXPECT_EQ(merged[k].mesh, 0u);
 }
 
-// The figure of the four-bar example: four capsule links, a trace and a few arrows, once a
-// 3.3 MB SVG of 8,345 paths and 3,588 gradients (one per facet).
+// The figure of the four-bar example (four capsule links, a trace and a few arrows) at 800x500:
+// 3,865 paths, 1,684 gradients and 1.59 MB when every facet was a path.
 TEST(SolidFacetMerge, TheFourBarFigureHasFarFewerPathsThanFacets) {
   const std::filesystem::path file =
       std::filesystem::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes" / "four_bar.yaml";
@@ -184,9 +184,9 @@ TEST(SolidFacetMerge, TheFourBarFigureHasFarFewerPathsThanFacets) {
     }
     return n;
   };
-  EXPECT_LT(count("<path"), 2600u);
-  EXPECT_LT(count("<linearGradient"), 1600u);
-  EXPECT_LT(svg.size(), 1'400'000u);
+  EXPECT_LT(count("<path"), 2000u);
+  EXPECT_LT(count("<linearGradient"), 1300u);
+  EXPECT_LT(svg.size(), 1'200'000u);
 }
 
 }  // namespace
