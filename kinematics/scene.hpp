@@ -119,6 +119,8 @@ struct CameraSpec {
   double azimuth_deg = -60.0;   ///< orbit: around I's z axis, from +x
   double elevation_deg = 25.0;  ///< orbit: above the xy plane
   double margin = 0.04;         ///< auto-framing: free band on every side, fraction of min(W, H)
+  /// A still figure is framed on this frame's part only (render/framing_focus.hpp).
+  std::optional<int> focus;
 };
 
 /// One panel of a figure made of panels (`panels:` in the scene file, scene_panels.hpp): the

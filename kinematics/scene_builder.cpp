@@ -892,6 +892,7 @@ void Builder::buildCamera() {
   if (d.azimuth) c.azimuth_deg = number(*d.azimuth, "camera azimuth (degrees)");
   if (d.elevation) c.elevation_deg = number(*d.elevation, "camera elevation (degrees)");
   if (d.margin) c.margin = number(*d.margin, "camera margin");
+  if (d.focus) c.focus = frameRef(*d.focus, "camera focus");
 }
 
 // Every motion must be finite over the time span: sample it and name the first bad time.

@@ -200,6 +200,7 @@ struct CameraDescription {
   std::optional<bool> orthographic;
   std::optional<SourceVector> eye, target, up;
   std::optional<SourceText> half_height, fov, azimuth, elevation, margin;
+  std::optional<SourceText> focus;  ///< a frame name
 };
 
 struct TimeDescription {

@@ -678,10 +678,10 @@ void YamlReader::readShow(const YAML::Node& node) {
 void YamlReader::readCamera(const YAML::Node& node) {
   if (!node) return;
   CameraDescription& c = scene_.camera;
-  checkKeys(
-      node,
-      {"projection", "eye", "target", "up", "half_height", "fov", "azimuth", "elevation", "margin"},
-      "camera");
+  checkKeys(node,
+            {"projection", "eye", "target", "up", "half_height", "fov", "azimuth", "elevation",
+             "margin", "focus"},
+            "camera");
   if (const YAML::Node p = node["projection"]) {
     const std::string s = text(p, "camera projection");
     if (s != "orthographic" && s != "perspective")
@@ -696,6 +696,7 @@ void YamlReader::readCamera(const YAML::Node& node) {
   c.azimuth = optionalScalar(node["azimuth"], "camera azimuth (degrees)");
   c.elevation = optionalScalar(node["elevation"], "camera elevation (degrees)");
   c.margin = optionalScalar(node["margin"], "camera margin");
+  if (const YAML::Node f = node["focus"]) c.focus = name(f, "camera focus");
 }
 
 SceneDescription YamlReader::read(const YAML::Node& root) {

@@ -15,9 +15,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "kinematics/icr.hpp"
 #include "render/framing.hpp"
+#include "render/framing_focus.hpp"
 #include "render/framing_items.hpp"
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
@@ -80,12 +82,13 @@ int freeCorner(const Camera& camera, const std::vector<FramingItem>& items,
 // Adds to `items` the ICRs of the scene's `show.icr` bodies at `instants` that lie near the
 // mechanism (motion bounds `b`), each with the box of its marker and label at print scale k.
 void addNearIcrs(const kinviz::Scene& scene, const Eigen::AlignedBox3d& b, float k,
-                 const std::vector<const Data*>& instants, std::vector<FramingItem>& items) {
+                 const std::vector<const Data*>& instants, std::vector<FramingItem>& items,
+                 double reach_factor = 0.05) {
   // A body's ICR within the mechanism's reach belongs to the figure (its construction lines
   // meet there): inside the motion's bounds (of every point and body, grown by a twentieth of
   // their diagonal). Others (an ICR running off to infinity) are drawn where they fall.
   if (b.isEmpty()) return;
-  const double reach = 0.05 * b.diagonal().norm();
+  const double reach = reach_factor * b.diagonal().norm();
   // The marker and its "ICR" label (scene_view.cpp, addIcr): ring and strokes, the label below
   // right of it.
   const Box2 box{-12.0f * k, -12.0f * k, 60.0f * k, 32.0f * k};
@@ -196,23 +199,54 @@ void SceneView::fitCamera(const std::vector<const Data*>& instants,
   if (scene_.camera.target) fv.target = f3(*scene_.camera.target);
   const Layers shown = options_.layers;
   options_.layers.icr = options_.layers.centrodes = false;
+  // A still framed on one frame's part (camera focus, framing_focus.hpp) fits the picture of
+  // that part only; the rest is drawn where it falls.
+  std::optional<kinviz::Scene> focused;
+  std::optional<SceneView> focus_view;
+  if (still && scene_.camera.focus) {
+    focused = focusedScene(scene_, *scene_.camera.focus);
+    ViewOptions o = options_;
+    o.camera = camera_;
+    MotionSamples motion = motion_;  // without the context: the paths and centrodes
+    motion.traces.clear();
+    motion.centrodes.clear();
+    focus_view.emplace(*focused, o, std::move(motion));
+  }
+  const kinviz::Scene& fitted_scene = focused ? *focused : scene_;
   // Two passes: the first from the guess, the second from the first fit (arrow directions and
   // label offsets on screen hardly depend on the framing; in an orthographic view not at all).
   Eigen::Vector2f legend(0, 0);  // the largest legend's size, pixels
   std::vector<FramingItem> items;
   for (int pass = 0; pass < 2; ++pass) {
+    if (focus_view) focus_view->camera_ = camera_;
+    const SceneView& fitted = focus_view ? *focus_view : *this;
     std::vector<DrawList> lists;
     lists.reserve(instants.size());
     bool any_text = false;
     for (const Data* d : instants) {
-      lists.push_back(buildImpl(*d, ghosts, true, still));
+      lists.push_back(fitted.buildImpl(*d, ghosts, true, still));
       for (const Text& t : lists.back().texts) any_text |= !t.spans.empty();
     }
     FramingCollector collector(any_text ? &defaultFonts() : nullptr);
     for (const DrawList& l : lists) collector.add(l);
     items = collector.items();
-    if (shown.icr) addNearIcrs(scene_, motion_.bounds, options_.scale, instants, items);
+    if (shown.icr && focused) {
+      // The focused part's own ICR is the figure's point: framed within twice the part's size.
+      Eigen::AlignedBox3d part;
+      for (const FramingItem& it : items) part.extend(it.world.cast<double>());
+      addNearIcrs(fitted_scene, part, options_.scale, instants, items, 2.0);
+    } else if (shown.icr) {
+      addNearIcrs(fitted_scene, motion_.bounds, options_.scale, instants, items);
+    }
     camera_ = frameItems(items, fv);
+  }
+  // A focused still's legend goes in a corner free of the context too (the path, the inertial
+  // triad) if there is one; else in one free of the focused part.
+  std::vector<FramingItem> context;
+  if (focused && shown.legend) {
+    FramingCollector collector(&defaultFonts());
+    for (const Data* d : instants) collector.add(buildImpl(*d, ghosts, true, still));
+    context = collector.items();
   }
   options_.layers = shown;
   // The legend as drawn (its entries for instantaneous centres and centrodes too).
@@ -227,7 +261,10 @@ void SceneView::fitCamera(const std::vector<const Data*>& instants,
     const auto corner = [&](const Camera& c) {
       return freeCorner(c, items, legend, options_.width, options_.height, options_.scale);
     };
-    int free = corner(camera_);
+    int free = -1;
+    if (!context.empty())
+      free = freeCorner(camera_, context, legend, options_.width, options_.height, options_.scale);
+    if (free < 0) free = corner(camera_);
     if (free < 0) {
       const float gap = legendPadPx * options_.scale;
       const float beside = legend.x() + 1.5f * gap - fv.margin_px;

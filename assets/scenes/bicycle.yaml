@@ -43,3 +43,4 @@ show:
   icr: [car]
   traces: [R, F]
   scale: {velocity: 0.5}
+camera: {focus: car}

@@ -7,7 +7,7 @@ description: Nonholonomic kinematics integrated from the wheel speeds; ICR on th
 parameters:
   r: 0.1
   b: 0.5
-time: {start: 0, end: 8, fps: 30, figure: 3.0}
+time: {start: 0, end: 8, fps: 30, figure: 6.0}
 frames:
   - name: robot
     label: "B"
@@ -41,3 +41,4 @@ show:
   icr: [robot]
   traces: [C]
   scale: {velocity: 1.2}
+camera: {focus: robot}

@@ -88,6 +88,7 @@ TEST(SceneFraming, EveryStillFigureFitsItsContentInsideTheMarginAndFillsOneAxis)
   for (const std::string& name : exampleNames()) {
     const Scene scene = example(name);
     if (scene.camera.eye || scene.camera.half_height) continue;  // the scene frames itself
+    if (scene.camera.focus) continue;  // framed on one part: framing_focus_test.cpp
     for (const auto& [w, h] : {std::pair{960, 600}, std::pair{600, 600}}) {
       SceneView sv(scene, view(w, h));
       Data now(scene.model);

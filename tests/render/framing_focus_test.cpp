@@ -1,0 +1,172 @@
+// A still framed on one part of the mechanism (`camera: {focus: FRAME}`, render/framing_focus.hpp):
+// the part and its ICR fill the figure, the path runs out of it as context, and nothing of the
+// context is labelled at the border. On the bicycle example, whose car is framed this way.
+
+#include "render/framing_focus.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "render/crop.hpp"
+#include "render/label_markup.hpp"
+#include "render/picture.hpp"
+#include "render/scene_view.hpp"
+
+namespace kinviz::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scene bicycle() {
+  return loadSceneFile(
+      (fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes" / "bicycle.yaml").string());
+}
+
+ViewOptions slide() {
+  ViewOptions o;
+  o.width = 960;
+  o.height = 600;
+  return o;
+}
+
+// The still figure of `scene` at its figure time, finished.
+DrawList figure(const Scene& scene, const ViewOptions& o) {
+  SceneView view(scene, o);
+  Data now(scene.model);
+  evaluate(scene.model, now, scene.figure_times.back());
+  view.frameFor(now);
+  DrawList list = view.buildFigure(now);
+  finishPicture(list);
+  return list;
+}
+
+// The distance in pixels between two points of the scene in the picture.
+float pixelsBetween(const Scene& scene, const DrawList& list, const std::string& a,
+                    const std::string& b) {
+  Data now(scene.model);
+  evaluate(scene.model, now, scene.figure_times.back());
+  const auto at = [&](const std::string& name) {
+    for (std::size_t p = 0; p < scene.model.points.size(); ++p)
+      if (scene.model.points[p].name == name)
+        return list.camera.project(pointState(scene.model, now, int(p)).I_r_OP.cast<float>(),
+                                   list.width, list.height);
+    ADD_FAILURE() << "no point " << name;
+    return Eigen::Vector3f(0, 0, 0);
+  };
+  return (at(a) - at(b)).head<2>().norm();
+}
+
+bool offImage(const Eigen::Vector2f& p, const DrawList& list) {
+  return p.x() < 0 || p.y() < 0 || p.x() > float(list.width) || p.y() > float(list.height);
+}
+
+TEST(FramingFocus, TheFocusIsAFrameAndWhatItCarries) {
+  const Scene s = bicycle();
+  ASSERT_TRUE(s.camera.focus);
+  const int car = *s.camera.focus;
+  EXPECT_EQ(s.model.frames[std::size_t(car)].name, "car");
+  for (const char* name : {"car", "rear", "fork", "front"})
+    EXPECT_TRUE(inFocus(s.model, car, s.model.frameIndex(name))) << name;
+  EXPECT_FALSE(inFocus(s.model, car, 0));
+  EXPECT_TRUE(inFocus(s.model, 0, s.model.frameIndex("front")));  // I carries everything
+
+  const Scene f = focusedScene(s, car);
+  ASSERT_EQ(f.show.frames.size(), 2u);  // car and fork; not I
+  EXPECT_EQ(f.show.frames[0], car);
+  EXPECT_EQ(f.show.velocity.size(), 2u);
+  EXPECT_EQ(f.show.icr.size(), 1u);
+  EXPECT_TRUE(f.show.traces.empty());  // the path is context
+  EXPECT_EQ(f.bodies.size(), s.bodies.size());
+}
+
+TEST(FramingFocus, TheVehicleAndItsIcrFillTheStillAndThePathRunsOut) {
+  const Scene focused = bicycle();
+  Scene whole = focused;
+  whole.camera.focus.reset();
+  const DrawList near = figure(focused, slide());
+  const DrawList far = figure(whole, slide());
+
+  // The wheelbase reads at slide size: over a third of the image height, three times larger
+  // than with the whole path framed.
+  const float wheelbase = pixelsBetween(focused, near, "R", "F");
+  EXPECT_GT(wheelbase, 0.33f * float(near.height));
+  EXPECT_GT(wheelbase, 3.0f * pixelsBetween(whole, far, "R", "F"));
+
+  // The car's solids, its velocity arrows and its ICR are inside the image (with the margin).
+  const float margin = float(focused.camera.margin) * float(std::min(near.width, near.height));
+  const Box2 inner{margin - 1, margin - 1, float(near.width) - margin + 1,
+                   float(near.height) - margin + 1};
+  const auto inside = [&](const Eigen::Vector2f& p) {
+    return p.x() >= inner.x0 && p.y() >= inner.y0 && p.x() <= inner.x1 && p.y() <= inner.y1;
+  };
+  // (A solid's hull here is its projected bounding box, larger than what it draws.)
+  for (const ScreenSolid& s : near.finished.solids)
+    for (const Eigen::Vector2f& p : s.hull) EXPECT_FALSE(offImage(p, near)) << p.transpose();
+  int icrs = 0;
+  for (std::size_t k = 0; k < near.markers.size(); ++k) {
+    if (near.markers[k].shape != MarkerShape::Icr) continue;
+    ++icrs;
+    EXPECT_TRUE(inside(near.finished.markers[k].centre));
+  }
+  EXPECT_EQ(icrs, 1);
+  bool icr_label = false;
+  for (const FinishedLabel& l : near.finished.labels) {
+    const std::string text = plainText(near.texts[std::size_t(l.text)].spans);
+    icr_label |= text == "ICR";
+    // The inertial triad is off the picture: none of its labels is kept inside at the border.
+    EXPECT_TRUE(text != "x_I" && text != "y_I" && text != "I") << text;
+  }
+  EXPECT_TRUE(icr_label);
+  // The velocity arrows, with their heads, are on the picture.
+  for (const FinishedLabel& l : near.finished.labels) {
+    const Text& t = near.texts[std::size_t(l.text)];
+    if (t.names.kind != ItemKind::Arrow || plainText(t.spans).rfind("v_", 0) != 0) continue;
+    const ScreenArrow& a = near.finished.arrows[std::size_t(t.names.index)];
+    EXPECT_TRUE(inside(a.tail) && inside(a.tip)) << plainText(t.spans);
+  }
+
+  // The path is context: drawn, and it runs out of the image (the whole path fits without
+  // focus).
+  const auto runsOut = [](const DrawList& list) {
+    int out = 0;
+    for (const ScreenPolyline& l : list.finished.polylines)
+      for (const auto& run : l.runs)
+        for (const Eigen::Vector2f& p : run.px) out += offImage(p, list) ? 1 : 0;
+    return out;
+  };
+  EXPECT_GT(runsOut(near), 0);
+  const std::optional<Box2> content = contentBox(far);
+  ASSERT_TRUE(content);
+  EXPECT_GT(content->x0, 1.0f);
+  EXPECT_LT(content->x1, float(far.width) - 1.0f);
+}
+
+TEST(FramingFocus, AnAnimationKeepsTheWholeMotionInView) {
+  const Scene focused = bicycle();
+  Scene whole = focused;
+  whole.camera.focus.reset();
+  const SceneView a(focused, slide()), b(whole, slide());
+  EXPECT_EQ(a.camera().half_height, b.camera().half_height);
+  EXPECT_EQ(a.camera().target, b.camera().target);
+}
+
+TEST(FramingFocus, AFocusThatIsNotAFrameIsASceneError) {
+  const std::string yaml =
+      "frames:\n"
+      "  - {name: F1, joint: {type: revolute, axis: z, motion: t}}\n"
+      "camera: {focus: F2}\n";
+  try {
+    parseScene(yaml, "focus.yaml");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.column(), 17);
+    EXPECT_NE(e.message().find("camera focus 'F2' is not a frame"), std::string::npos)
+        << e.message();
+  }
+}
+
+}  // namespace
+}  // namespace kinviz::render
