@@ -236,7 +236,7 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
       const bool off_own = own(b) > soft_ok;
       for (int tier = 0; tier <= 2 && !found; ++tier) {
         for (const bool strict : {true, false}) {
-          if (hard_clear_here && (tier > near_here || (!strict && !off_own))) break;
+          if (hard_clear_here && (tier > std::max(near_here, 1) || (!strict && !off_own))) break;
           for (const Candidate& c : candidates) {
             if (c.near != tier || (hard_clear_here && c.ring > 2)) continue;
             const Box2 moved = shifted(b, c.shift);

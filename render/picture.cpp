@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "render/backdrop_gaps.hpp"
+#include "render/framing_items.hpp"
 #include "render/label_halo.hpp"
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
@@ -25,7 +26,7 @@ int obstacleGroup(const DrawList& list, ItemRef ref) {
 }
 
 // The arrows (shaft and head), markers and opaque solids in pixels, for label placement.
-LabelObstacles labelObstacles(const DrawList& list) {
+LabelObstacles labelObstacles(const DrawList& list, const Projector& p) {
   const FinishedPicture& f = list.finished;
   const float scale = list.scale;
   LabelObstacles o;
@@ -50,7 +51,15 @@ LabelObstacles labelObstacles(const DrawList& list) {
   }
   for (std::size_t k = 0; k < f.solids.size(); ++k) {
     if (list.meshes[k].color.a < 1.0f) continue;  // ghosts are faint: no obstacle
-    if (f.solids[k].hull.size() >= 3) o.solids.push_back(f.solids[k].hull);
+    if (f.solids[k].hull.size() < 3) continue;    // not drawn
+    // The outline as drawn (framing's silhouette points), tighter than the projected bounding
+    // box of f.solids[k].hull: a thin bar seen at an angle leaves room beside it.
+    std::vector<Eigen::Vector2f> outline;
+    for (const Eigen::Vector3f& q : silhouettePoints(list.meshes[k], list.camera)) {
+      const ScreenPoint s = p.project(q);
+      if (s.valid) outline.push_back(s.px);
+    }
+    o.solids.push_back(outline.size() >= 3 ? convexHull(std::move(outline)) : f.solids[k].hull);
   }
   return o;
 }
@@ -170,11 +179,13 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     plans.push_back({int(i), std::move(layout), origin, margin});
   }
   const std::vector<Eigen::Vector2f> shifts = placeLabels(
-      boxes, labelObstacles(list), width, height, kMaxLabelStepPx * scale,
+      boxes, labelObstacles(list, p), width, height, kMaxLabelStepPx * scale,
       [&](std::size_t k, const Box2& b) {
         const ItemRef item = list.texts[std::size_t(plans[k].text)].names;
         if (item.kind == ItemKind::None) return 0.0f;
-        const float d = distanceToItem(b, f, item);
+        // From the ink, as the leader rule below measures (the box has the halo margin).
+        const float m = plans[k].margin;
+        const float d = distanceToItem({b.x0 + m, b.y0 + m, b.x1 - m, b.y1 - m}, f, item);
         return std::isfinite(d) ? d : 0.0f;
       },
       kLeaderMinPx * scale);

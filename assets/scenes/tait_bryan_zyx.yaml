@@ -26,4 +26,4 @@ show:
   grid: true
   planar: false
   scale: {angular_velocity: 0.5}
-camera: {projection: perspective, azimuth: -55, elevation: 22}
+camera: {projection: perspective, azimuth: -100, elevation: 22}

@@ -226,11 +226,12 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
   std::printf("label jump: %-21s %7zu %34s %7zu %7zu\n", "all", all_frames, "", all_leader_frames,
               all_on_ink);
   // Labels sit beside their items when there is room: a leader line is the exception (it was in
-  // 68% of the frames when placement took the first clear spot whatever its distance, 18% since
-  // it looks beside the item first), and labels do not end up on other ink for it (a label on
-  // another label, arrow or marker: 0.29 per frame, most of them gliding past in one frame).
-  EXPECT_LE(double(all_leader_frames), 0.25 * double(all_frames));
-  EXPECT_LE(double(all_on_ink), 0.32 * double(all_frames));
+  // 68% of the frames when placement took the first clear spot whatever its distance, 18% when
+  // it looked beside the item first, 7% since "beside" is measured from the ink, as the leader
+  // rule measures it), and labels do not end up on other ink for it (a label on another label,
+  // arrow or marker: 0.32 per frame, was 0.30; most of them gliding past in one frame).
+  EXPECT_LE(double(all_leader_frames), 0.10 * double(all_frames));
+  EXPECT_LE(double(all_on_ink), 0.34 * double(all_frames));
 }
 
 TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {
