@@ -19,9 +19,12 @@
 #include "render/label_placement.hpp"
 #include "render/scene_view.hpp"
 #include "render/screen_geometry.hpp"
+#include "tests/example_names.hpp"
 
 namespace kinviz::render {
 namespace {
+
+using test_support::exampleNames;
 
 namespace fs = std::filesystem;
 
@@ -32,14 +35,6 @@ constexpr float kBesidePx = 30.0f;
 
 // The largest glide of a label's placement from one frame to the next (pixels at scale 1).
 constexpr float kGlide = kCoveredStepFactor * kMaxLabelStepPx + 0.5f;
-
-std::vector<std::string> exampleNames() {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes"))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 Scene example(const std::string& name) {
   return loadSceneFile(
@@ -230,8 +225,10 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
   // it looked beside the item first, 7% since "beside" is measured from the ink, as the leader
   // rule measures it), and labels do not end up on other ink for it (a label on another label,
   // arrow or marker: 0.32 per frame, was 0.30; most of them gliding past in one frame).
-  EXPECT_LE(double(all_leader_frames), 0.10 * double(all_frames));
-  EXPECT_LE(double(all_on_ink), 0.34 * double(all_frames));
+  if (test_support::checksEveryExample()) {
+    EXPECT_LE(double(all_leader_frames), 0.10 * double(all_frames));
+    EXPECT_LE(double(all_on_ink), 0.34 * double(all_frames));
+  }
 }
 
 TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {
