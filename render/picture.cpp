@@ -85,15 +85,11 @@ std::vector<std::string> labelKeys(const DrawList& list) {
 }
 
 // A world label whose item lies wholly outside the image (a still framed on one part of the
-// mechanism, camera focus) is not drawn: kept inside, it would name nothing there. A label
-// naming no item goes with its anchor.
-bool offPicture(const Text& text, const Eigen::Vector2f& anchor, const FinishedPicture& f,
-                int width, int height) {
-  const Box2 image{0.0f, 0.0f, float(width), float(height)};
-  if (text.names.kind == ItemKind::None)
-    return anchor.x() < image.x0 || anchor.x() > image.x1 || anchor.y() < image.y0 ||
-           anchor.y() > image.y1;
-  const float d = distanceToItem(image, f, text.names);
+// mechanism, camera focus) is not drawn: kept inside, it would name nothing there. Free text
+// (naming no item) is kept inside as before.
+bool offPicture(const Text& text, const FinishedPicture& f, int width, int height) {
+  if (text.names.kind == ItemKind::None) return false;
+  const float d = distanceToItem({0.0f, 0.0f, float(width), float(height)}, f, text.names);
   return std::isfinite(d) && d > 0.0f;
 }
 
@@ -158,7 +154,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
       if (!q.valid) continue;
       origin = q.px;
     }
-    if (!text.screen_space && offPicture(text, origin, f, width, height)) continue;
+    if (!text.screen_space && offPicture(text, f, width, height)) continue;
     origin += text.offset_px * scale;
     TextLayout layout = layoutText(text.spans, size, text.align, *fonts);
     if (layout.glyphs.empty()) continue;
