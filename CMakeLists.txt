@@ -80,6 +80,7 @@ find_package(ZLIB REQUIRED)
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_eigen_inc}")
 
+include(cmake/precompiled_headers.cmake)
 add_subdirectory(kinematics)
 add_subdirectory(render)
 add_subdirectory(app)

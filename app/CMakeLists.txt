@@ -18,5 +18,7 @@ target_compile_definitions(kinviz_app PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE
 target_link_libraries(kinviz_app PUBLIC kinematics render render_gl PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
                       PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
+kinviz_precompile(kinviz_app)
+
 add_executable(kinviz main.cpp)
 target_link_libraries(kinviz PRIVATE kinviz_app)

@@ -16,6 +16,7 @@ list(REMOVE_ITEM RENDER_SOURCES ${RENDER_GL_SOURCES})
 add_library(render ${KINVIZ_LIBRARY_TYPE} ${RENDER_SOURCES})
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(render PUBLIC kinematics PRIVATE PkgConfig::STB PkgConfig::CAIRO)
+kinviz_precompile(render)
 
 # GLSL sources compiled into the binary (as the built-in scenes are).
 file(GLOB KINVIZ_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
@@ -35,3 +36,4 @@ target_compile_definitions(render_gl PRIVATE EGL_NO_X11 MESA_EGL_NO_X11_HEADERS)
 target_include_directories(render_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(render_gl PUBLIC render PRIVATE PkgConfig::EGL Threads::Threads
                       ${CMAKE_DL_LIBS})
+kinviz_precompile(render_gl)

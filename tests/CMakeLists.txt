@@ -7,6 +7,7 @@ target_include_directories(kinviz_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinviz_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
 target_compile_definitions(kinviz_test_main PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            KINVIZ_BINARY_DIR="${PROJECT_BINARY_DIR}")
+kinviz_precompile(kinviz_test_main GTEST)
 
 # Under the sanitizers a test that goes over every built-in example checks every fourth one
 # (tests/example_names.hpp, tests/cli/vector_figures.sh): the same drawing and evaluation code in
@@ -22,6 +23,7 @@ function(kinviz_add_tests module library)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE kinviz_test_main ${library})
+    kinviz_reuse_precompiled(${name} kinviz_test_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
                          ${examples_every} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   endforeach()
