@@ -4,10 +4,18 @@
 # header precompiled), and the CI builds the tree twice from scratch.
 # Only external headers are listed: the project's own headers change often and would rebuild
 # everything. A file still includes what it uses (the precompiled header only makes it cheap).
-option(KINVIZ_PCH "Precompile the standard, Eigen and GoogleTest headers" ON)
-# GCC 12 loses the system-header status of libstdc++ code inlined from a precompiled header, so
-# its known false -Wstringop-overflow reports inside std::string (GCC bug 105329, as -Wrestrict
-# above) then reach our files; the warning says nothing about our code there.
+# The sanitizer build uses them; the Release build does not: GCC 12 loses the system-header
+# status of libstdc++ code that comes from a precompiled header, and at -O2 and above its known
+# false -Warray-bounds and -Wstringop-overflow reports inside std::string (GCC bug 105329, as
+# -Wrestrict above) then reach our files (framing_items.cpp, scene_view.cpp, four tests). Turning
+# those warnings off would lose them for our own code in the one optimised build.
+if(KINVIZ_SANITIZE)
+  set(kinviz_pch_default ON)
+else()
+  set(kinviz_pch_default OFF)
+endif()
+option(KINVIZ_PCH "Precompile the standard, Eigen and GoogleTest headers" ${kinviz_pch_default})
+# With them (the sanitizer build, -O1) GCC 12 still reports the -Wstringop-overflow ones.
 if(KINVIZ_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-stringop-overflow)
 endif()
