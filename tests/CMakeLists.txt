@@ -7,7 +7,6 @@ target_include_directories(kinviz_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinviz_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
 target_compile_definitions(kinviz_test_main PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            KINVIZ_BINARY_DIR="${PROJECT_BINARY_DIR}")
-kinviz_precompile(kinviz_test_main GTEST)
 
 # Under the sanitizers a test that goes over every built-in example checks every fourth one
 # (tests/example_names.hpp, tests/cli/vector_figures.sh): the same drawing and evaluation code in
@@ -19,11 +18,18 @@ endif()
 
 function(kinviz_add_tests module library)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  # One precompiled header per module, made by a carrier that links what the module's tests link,
+  # so it is compiled with exactly their definitions (the app's tests get SDL2's _REENTRANT).
+  if(KINVIZ_PCH)
+    add_library(kinviz_test_pch_${module} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch_carrier.cpp)
+    target_link_libraries(kinviz_test_pch_${module} PRIVATE kinviz_test_main ${library})
+    kinviz_precompile(kinviz_test_pch_${module} GTEST)
+  endif()
   foreach(src ${tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE kinviz_test_main ${library})
-    kinviz_reuse_precompiled(${name} kinviz_test_main)
+    kinviz_reuse_precompiled(${name} kinviz_test_pch_${module})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
                          ${examples_every} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   endforeach()
