@@ -16,12 +16,10 @@
 #include "app/quantities.hpp"
 #include "app/scene_source.hpp"
 #include "app/time_list.hpp"
-#include "kinematics/crba.hpp"
 #include "kinematics/dynamics_data.hpp"
 #include "kinematics/energy.hpp"
 #include "kinematics/evaluate.hpp"
 #include "kinematics/icr.hpp"
-#include "kinematics/rnea.hpp"
 
 namespace kinviz {
 
