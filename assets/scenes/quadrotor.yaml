@@ -50,4 +50,4 @@ show:
   grid: true
   planar: false
   scale: {velocity: 0.35, angular_velocity: 0.5}
-camera: {projection: perspective, azimuth: -60, elevation: 30}
+camera: {projection: perspective, azimuth: -60, elevation: 30, focus: body}
