@@ -123,10 +123,18 @@ Color standOut(const Color& color, const Color& surface, float ratio) {
 
 void suitLabelsToSurfaces(DrawList& list) {
   FinishedPicture& f = list.finished;
-  // Only when some label lies on a solid's footprint are the solids shaded.
+  // The halo's reach around the ink is on the surface too.
+  const auto reachOf = [](const FinishedLabel& label) {
+    return Box2{label.ink.x0 - label.halo_px, label.ink.y0 - label.halo_px,
+                label.ink.x1 + label.halo_px, label.ink.y1 + label.halo_px};
+  };
+  // Only when some label lies on a solid's footprint are the solids shaded, and then only their
+  // faces around the labels.
   bool any = false;
+  std::vector<Box2> reaches;
   for (const FinishedLabel& label : f.labels) {
     if (label.halo_px <= 0) continue;
+    reaches.push_back(reachOf(label));
     for (const ScreenSolid& s : f.solids) {
       if (s.hull.size() < 3) continue;
       Box2 b{s.hull[0].x(), s.hull[0].y(), s.hull[0].x(), s.hull[0].y()};
@@ -137,12 +145,10 @@ void suitLabelsToSurfaces(DrawList& list) {
     }
   }
   if (!any) return;
-  const std::vector<ShadedPolygon> faces = shadedSolids(list);
+  const std::vector<ShadedPolygon> faces = shadedSolids(list, reaches);
   for (FinishedLabel& label : f.labels) {
     if (label.halo_px <= 0) continue;
-    // The halo's reach around the ink is on the surface too.
-    const Box2 reach{label.ink.x0 - label.halo_px, label.ink.y0 - label.halo_px,
-                     label.ink.x1 + label.halo_px, label.ink.y1 + label.halo_px};
+    const Box2 reach = reachOf(label);
     const std::optional<Color> surface = surfaceUnder(reach, faces);
     if (!surface) {
       // Mostly on solids but not on one (across a body's edge), where the theme's halo would

@@ -273,6 +273,11 @@ Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector
 }
 
 std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
+  return shadedSolids(list,
+                      {Box2{-2.0f, -2.0f, float(list.width) + 2.0f, float(list.height) + 2.0f}});
+}
+
+std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<Box2>& regions) {
   std::vector<ShadedPolygon> out;
   if (list.width < 1 || list.height < 1) return out;
   struct Attributes {
@@ -333,7 +338,10 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
         hi = hi.cwiseMax(px[k]);
       }
       if (!ok) continue;
-      if (hi.x() < -2 || hi.y() < -2 || lo.x() > W + 2 || lo.y() > H + 2) continue;
+      const bool seen = std::any_of(regions.begin(), regions.end(), [&](const Box2& r) {
+        return hi.x() >= r.x0 && hi.y() >= r.y0 && lo.x() <= r.x1 && lo.y() <= r.y1;
+      });
+      if (!seen) continue;
       centre /= float(c.size());
       // The plane's outward normal from the corners (Newell's method: robust for the quads
       // with a repeated corner at a sphere's pole).

@@ -48,6 +48,11 @@ struct ShadedPolygon {
 /// list.height) in drawing order, back to front (faces that cross are split).
 std::vector<ShadedPolygon> shadedSolids(const DrawList& list);
 
+/// The same, for only the faces whose pixel box meets one of `regions`: what is seen inside
+/// them (a face outside every region covers none of them), for a caller that looks at parts of
+/// the picture (the labels' surroundings) without ordering every face of the image.
+std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<Box2>& regions);
+
 /// The factor the GL mesh shader multiplies a solid's colour by at a surface point with unit
 /// normal `normal` (world) at `world`; `edge_darkening` for outlined solids.
 float shadeFactor(const DrawList& list, const Eigen::Vector3f& normal, const Eigen::Vector3f& world,
