@@ -16,6 +16,19 @@ if(KINVIZ_SANITIZE)
   set(examples_every ENVIRONMENT KINVIZ_EXAMPLES_EVERY=4)
 endif()
 
+# The longest tests start first (ctest runs the tests of highest COST first): a fresh build folder
+# has no timings of an earlier run, and ctest -j2 would start them in the order they are defined,
+# fuzz_smoke last, and leave one core idle while the last long one runs alone. A COST is roughly
+# the seconds the test took in the sanitizer build; a test executable's COST is its longest test's.
+set(kinviz_cost_picture_test 46)
+set(kinviz_cost_scene_framing_test 45)
+set(kinviz_cost_simulation_test 40)
+set(kinviz_cost_loop_dynamics_test 22)
+set(kinviz_cost_scene_view_test 22)
+set(kinviz_cost_evaluate_test 16)
+set(kinviz_cost_ghost_contrast_test 15)
+set(kinviz_cost_eval_extras_test 15)
+
 function(kinviz_add_tests module library)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   # One precompiled header per module, made by a carrier that links what the module's tests link,
@@ -30,7 +43,11 @@ function(kinviz_add_tests module library)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE kinviz_test_main ${library})
     kinviz_reuse_precompiled(${name} kinviz_test_pch_${module})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
+    set(cost)
+    if(DEFINED kinviz_cost_${name})
+      set(cost COST ${kinviz_cost_${name}})
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module} ${cost}
                          ${examples_every} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   endforeach()
 endfunction()
@@ -49,6 +66,10 @@ foreach(script ${cli_tests})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:kinviz> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+set_tests_properties(cli.figure_test PROPERTIES COST 57)
+set_tests_properties(cli.scene_commands cli.render_test PROPERTIES COST 33)
+set_tests_properties(cli.vector_figures PROPERTIES COST 23)
+set_tests_properties(cli.composition_commands cli.viewer_xvfb PROPERTIES COST 14)
 if(KINVIZ_SANITIZE)
   set_tests_properties(cli.vector_figures PROPERTIES ${examples_every})
 endif()
@@ -79,7 +100,7 @@ add_test(NAME fuzz_smoke
                  --runs ${fuzz_runs} --max-ms ${fuzz_max_ms}
                  --findings ${PROJECT_BINARY_DIR}/fuzz-findings
                  --current ${PROJECT_BINARY_DIR}/fuzz-current.bin)
-set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 600)
+set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 600 COST 85)
 if(KINVIZ_LIBFUZZER)
   include(fuzz/libfuzzer.cmake)
 endif()

@@ -1,52 +1,21 @@
 #!/usr/bin/env bash
 # kinviz figure: --time, --times (stroboscopic), the scene's figure time, --scale, --transparent,
 # --dpi (PNG pHYs, SVG/PDF page size), --crop, the output format by extension
-# (read back with a small PNG reader in python3), exit statuses.
+# (read back through ffmpeg's PNG decoder), exit statuses.
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
 # pnginfo FILE: prints "WIDTH HEIGHT A_TOPLEFT A_TOPRIGHT A_BOTTOMLEFT A_BOTTOMRIGHT A_CENTREROW_MIN"
-# (alpha 255 for a PNG without an alpha channel); decodes 8-bit RGB/RGBA with zlib.
+# (alpha 255 for a PNG without an alpha channel), decoded by tests/cli/png_pixels.py.
 pnginfo() {
-  python3 - "$1" <<'PY'
-import struct, sys, zlib
-data = open(sys.argv[1], "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
-pos, idat = 8, b""
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    body = data[pos + 8:pos + 8 + n]
-    if kind == b"IHDR":
-        w, h, depth, ctype, _, _, interlace = struct.unpack(">IIBBBBB", body)
-    elif kind == b"IDAT":
-        idat += body
-    pos += 12 + n
-assert depth == 8 and ctype in (2, 6) and interlace == 0, (depth, ctype, interlace)
-bpp = 4 if ctype == 6 else 3
-raw = zlib.decompress(idat)
-stride = w * bpp
-rows, prev = [], bytearray(stride)
-for y in range(h):
-    f = raw[y * (stride + 1)]
-    line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - bpp] if i >= bpp else 0
-        b = prev[i]
-        c = prev[i - bpp] if i >= bpp else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c
-            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            pr = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
-            line[i] = (line[i] + pr) & 255
-    rows.append(line)
-    prev = line
-def alpha(x, y):
-    return rows[y][x * bpp + 3] if bpp == 4 else 255
-mid = min(alpha(x, h // 2) for x in range(w))
-print(w, h, alpha(0, 0), alpha(w - 1, 0), alpha(0, h - 1), alpha(w - 1, h - 1), mid)
+  python3 - "$1" "$(dirname "$0")" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[2])
+from png_pixels import rgba
+w, h, pixels = rgba(sys.argv[1])
+alpha = pixels[3::4]
+mid = min(alpha[(h // 2) * w:(h // 2 + 1) * w])
+print(w, h, alpha[0], alpha[w - 1], alpha[(h - 1) * w], alpha[h * w - 1], mid)
 PY
 }
 small=(--size 320x200)

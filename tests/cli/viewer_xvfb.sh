@@ -54,36 +54,8 @@ export DISPLAY=$display
 unset SDL_VIDEODRIVER
 
 value() { sed -n "s/^$1=//p" "$2"; }
-# A PNG decoder for the screenshot checks (python3 without extra modules).
-cat >"$tmp/png_rows.py" <<'PY'
-import struct, zlib
-
-
-def rows(path):
-    """The rows of an 8-bit RGB or RGBA PNG as bytearrays, and its bytes per pixel."""
-    data = open(path, "rb").read()
-    w, h = struct.unpack(">II", data[16:24])
-    pos, idat = 8, b""
-    while pos < len(data):
-        n = struct.unpack(">I", data[pos:pos + 4])[0]
-        if data[pos + 4:pos + 8] == b"IDAT":
-            idat += data[pos + 8:pos + 8 + n]
-        pos += 12 + n
-    bpp = {6: 4, 2: 3}[data[25]]  # colour type: RGBA or RGB, 8 bits
-    raw, stride = zlib.decompress(idat), w * bpp
-    out, prev = [], bytearray(stride)
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
-            p = a + b - c
-            pr = a if abs(p - a) <= abs(p - b) and abs(p - a) <= abs(p - c) else b if abs(p - b) <= abs(p - c) else c
-            line[i] = (line[i] + [0, a, b, (a + b) // 2, pr][f]) & 255
-        out.append(line)
-        prev = line
-    return w, h, bpp, out
-PY
+# The screenshot checks decode PNGs with tests/cli/png_pixels.py (through ffmpeg).
+cp "$(dirname "$0")/png_pixels.py" "$tmp/png_rows.py"
 
 # 1. Starts, renders a few frames, quits by itself, writes its screenshot and state.
 if timeout 60 "$kinviz" view two_link --size 800x500 --exit-after-frames 5 \
