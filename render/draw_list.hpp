@@ -279,6 +279,9 @@ struct FinishedGlyph {
 struct FinishedLabel {
   int text = -1;    ///< index into DrawList::texts
   ItemRef names{};  ///< the item it names (copied from the text)
+  /// The further items it names: one label for coinciding axes (label_join.hpp) names every
+  /// arrow it labels, `names` the first, these the others in list order; empty otherwise.
+  std::vector<ItemRef> also_names{};
   std::vector<FinishedGlyph> glyphs{};
   Eigen::Vector2f origin{0, 0};  ///< baseline origin (Align point) in pixels
   Eigen::Vector2f shift{0, 0};   ///< how far placement moved it from its preferred spot

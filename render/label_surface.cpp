@@ -1,6 +1,7 @@
 #include "render/label_surface.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "render/label_halo.hpp"
@@ -53,14 +54,21 @@ float contrastRatio(const Color& a, const Color& b) {
 }
 
 std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolygon>& faces) {
-  std::vector<const ShadedPolygon*> under;
+  const std::optional<SurfaceFaces> s = surfaceFacesUnder(box, faces);
+  if (!s) return std::nullopt;
+  return s->mean;
+}
+
+std::optional<SurfaceFaces> surfaceFacesUnder(const Box2& box,
+                                              const std::vector<ShadedPolygon>& faces) {
+  std::array<const ShadedPolygon*, 9> under{};
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       const ShadedPolygon* face = topmostAt({box.x0 + (box.x1 - box.x0) * float(i) / 2.0f,
                                              box.y0 + (box.y1 - box.y0) * float(j) / 2.0f},
                                             faces);
       if (!face) return std::nullopt;
-      under.push_back(face);
+      under[std::size_t(3 * i + j)] = face;
     }
   }
   // The solid most of the box is on (a bar across a disc under a label leaves the disc), its
@@ -75,14 +83,20 @@ std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolyg
     }
   }
   if (2 * best_count <= under.size()) return std::nullopt;
-  Color sum{0, 0, 0, 1};
-  for (const ShadedPolygon* f : under) {
+  SurfaceFaces s;
+  s.mean = {0, 0, 0, 1};
+  for (std::size_t k = 0; k < under.size(); ++k) {
+    const ShadedPolygon* f = under[k];
+    // Another solid across the box (a bar over a disc) is cut by the halo, not read against.
     if (f->mesh != under[best]->mesh) continue;
-    sum.r += f->color.r / float(best_count);
-    sum.g += f->color.g / float(best_count);
-    sum.b += f->color.b / float(best_count);
+    if (std::find(under.begin(), under.begin() + std::ptrdiff_t(k), f) ==
+        under.begin() + std::ptrdiff_t(k))
+      s.faces.push_back({f->color.r, f->color.g, f->color.b, 1});
+    s.mean.r += f->color.r / float(best_count);
+    s.mean.g += f->color.g / float(best_count);
+    s.mean.b += f->color.b / float(best_count);
   }
-  return sum;
+  return s;
 }
 
 int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces, Color* mean) {
@@ -121,6 +135,44 @@ Color standOut(const Color& color, const Color& surface, float ratio) {
   return mix(hi);
 }
 
+std::optional<Color> standOutOfAll(const Color& color, const std::vector<Color>& surfaces,
+                                   float ratio) {
+  std::vector<float> lum;
+  lum.reserve(surfaces.size());
+  for (const Color& c : surfaces) lum.push_back(luminance(c));
+  const auto worst = [&](const Color& c) {
+    const float l = luminance(c);
+    float w = 21.0f;
+    for (const float s : lum) w = std::min(w, (std::max(l, s) + 0.05f) / (std::min(l, s) + 0.05f));
+    return w;
+  };
+  if (worst(color) >= ratio) return color;
+  // Towards black or white, whichever stands out more from the worst face when all the way
+  // there (as standOut); the other when that one does not get there.
+  const Color black{0, 0, 0, 1}, white{1, 1, 1, 1};
+  const bool dark_first = worst(black) >= worst(white);
+  for (const Color& toward : {dark_first ? black : white, dark_first ? white : black}) {
+    const auto mix = [&](float s) {
+      return Color{color.r + s * (toward.r - color.r), color.g + s * (toward.g - color.g),
+                   color.b + s * (toward.b - color.b), color.a};
+    };
+    // The worst contrast need not grow steadily on the way (text lighter than one face and
+    // darker than another): the first of 32 steps that passes, then halving the step before it.
+    constexpr int kSteps = 32;
+    for (int k = 1; k <= kSteps; ++k) {
+      float hi = float(k) / float(kSteps);
+      if (worst(mix(hi)) < ratio) continue;
+      float lo = float(k - 1) / float(kSteps);
+      for (int i = 0; i < 20; ++i) {
+        const float mid = 0.5f * (lo + hi);
+        (worst(mix(mid)) < ratio ? lo : hi) = mid;
+      }
+      return mix(hi);
+    }
+  }
+  return std::nullopt;
+}
+
 void suitLabelsToSurfaces(DrawList& list) {
   FinishedPicture& f = list.finished;
   // The halo's reach around the ink is on the surface too.
@@ -149,7 +201,7 @@ void suitLabelsToSurfaces(DrawList& list) {
   for (FinishedLabel& label : f.labels) {
     if (label.halo_px <= 0) continue;
     const Box2 reach = reachOf(label);
-    const std::optional<Color> surface = surfaceUnder(reach, faces);
+    const std::optional<SurfaceFaces> surface = surfaceFacesUnder(reach, faces);
     if (!surface) {
       // Mostly on solids but not on one (across a body's edge), where the theme's halo would
       // show as a patch on them: the thin outline, which separates the text from both. Mostly
@@ -161,8 +213,14 @@ void suitLabelsToSurfaces(DrawList& list) {
         label.halo_px *= kThinHaloPerSize / kHaloPerSize;
       continue;
     }
-    label.halo_color = {surface->r, surface->g, surface->b, label.halo_color.a};
-    label.color = standOut(label.color, *surface, kSurfaceTextContrast);
+    // Text that stands out from every face it covers and from the halo; where none does, the
+    // theme's halo and colour.
+    std::vector<Color> under = surface->faces;
+    under.push_back(surface->mean);
+    const std::optional<Color> text = standOutOfAll(label.color, under, kSurfaceTextContrast);
+    if (!text) continue;
+    label.halo_color = {surface->mean.r, surface->mean.g, surface->mean.b, label.halo_color.a};
+    label.color = *text;
   }
 }
 

@@ -7,14 +7,17 @@
 // gets a halo of that surface's colour instead, which cuts lines over the body and cannot be
 // seen on it (when other solids cross the box, a bar over a disc, the solid under most of it, its
 // faces there averaged), and, when its colour does not stand out from the surface (a WCAG contrast
-// ratio below kSurfaceTextContrast), its colour moved towards black or white, whichever stands out
-// more, until it does, keeping its hue. A label mostly on solids but not wholly (across a
-// disc's edge) or on no one solid, where the theme's halo would show as a patch on them (a
-// contrast ratio above kHaloPatchContrast: a dark halo on a light disc), keeps the theme's halo
-// colour as the thin outline of a transparent picture (label_halo.hpp): it still separates the
-// text from the body and the lines, without a patch of background on the body. A label mostly on
-// the background (a link bar across it) keeps the theme's halo, which cuts the bar. Part of the
-// finishing pass; both backends draw what it decides.
+// ratio below kSurfaceTextContrast), its colour moved towards black or white, keeping its hue,
+// until it does. The text is judged against every face it covers, not their average (a label
+// over a box's light top and dark side would stand out from the mid-tone average and be pale on
+// the top): the worst case decides, and where no colour stands out from all of them (a light
+// face beside a dark one) the label keeps the theme's halo and colour, which carry it. A label
+// mostly on solids but not wholly (across a disc's edge) or on no one solid, where the theme's halo
+// would show as a patch on them (a contrast ratio above kHaloPatchContrast: a dark halo on a light
+// disc), keeps the theme's halo colour as the thin outline of a transparent picture
+// (label_halo.hpp): it still separates the text from the body and the lines, without a patch of
+// background on the body. A label mostly on the background (a link bar across it) keeps the theme's
+// halo, which cuts the bar. Part of the finishing pass; both backends draw what it decides.
 
 #include <optional>
 #include <vector>
@@ -34,6 +37,19 @@ float contrastRatio(const Color& a, const Color& b);
 /// nothing (faces: back to front).
 std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolygon>& faces);
 
+/// What a label on a surface lies on: `mean`, the colour surfaceUnder gives (the solid under
+/// most of the box, its faces there averaged: the halo that hides on it), and `faces`, the
+/// colour of every face of that solid the nine points of the box are on, once each (a box's top
+/// and its side): what the text must stand out from, each one. Another solid across the box (a
+/// bar over a disc) is not among them: the halo cuts it around the text.
+struct SurfaceFaces {
+  Color mean{};
+  std::vector<Color> faces{};
+};
+/// The surface under the box with its faces, when solids cover all of it, or nothing.
+std::optional<SurfaceFaces> surfaceFacesUnder(const Box2& box,
+                                              const std::vector<ShadedPolygon>& faces);
+
 /// Above this contrast ratio with the solids under a label the theme's halo shows as a patch.
 inline constexpr float kHaloPatchContrast = 3.0f;
 
@@ -44,6 +60,14 @@ int pointsOnSolids(const Box2& box, const std::vector<ShadedPolygon>& faces, Col
 /// `color` moved towards black or white (hue kept, alpha kept) until its contrast ratio with
 /// `surface` is at least `ratio` (or as far as it goes).
 Color standOut(const Color& color, const Color& surface, float ratio);
+
+/// `color` moved towards black or towards white (hue and alpha kept), whichever stands out more
+/// from the worst of `surfaces` when all the way there (the other when that one never gets
+/// there), just until its contrast ratio with every one of `surfaces` is at least `ratio`;
+/// `color` itself when it stands out from all already; nothing when neither black nor white
+/// does (a light face beside a dark one).
+std::optional<Color> standOutOfAll(const Color& color, const std::vector<Color>& surfaces,
+                                   float ratio);
 
 /// Suits the finished labels of `list` to the surfaces under them (above). Needs the finished
 /// labels; computes the shaded solids only when a label lies on a solid's footprint.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "render/backdrop_gaps.hpp"
 #include "render/framing_items.hpp"
@@ -16,18 +17,21 @@ namespace kinviz::render {
 
 namespace {
 
-// The label-obstacle group of an item (label_placement.hpp): arrow k is group k, marker k is
-// group arrows + k; -1 for anything else.
-int obstacleGroup(const DrawList& list, ItemRef ref) {
+// The label-obstacle group of an item (label_placement.hpp): arrow k is group arrow_group[k]
+// (k, or the first of the coinciding arrows one label names), marker k is group arrows + k; -1
+// for anything else.
+int obstacleGroup(const DrawList& list, const std::vector<int>& arrow_group, ItemRef ref) {
   if (ref.index < 0) return -1;
-  if (ref.kind == ItemKind::Arrow && std::size_t(ref.index) < list.arrows.size()) return ref.index;
+  if (ref.kind == ItemKind::Arrow && std::size_t(ref.index) < list.arrows.size())
+    return arrow_group[std::size_t(ref.index)];
   if (ref.kind == ItemKind::Marker && std::size_t(ref.index) < list.markers.size())
     return int(list.arrows.size()) + ref.index;
   return -1;
 }
 
 // The arrows (shaft and head), markers and opaque solids in pixels, for label placement.
-LabelObstacles labelObstacles(const DrawList& list, const Projector& p) {
+LabelObstacles labelObstacles(const DrawList& list, const Projector& p,
+                              const std::vector<int>& arrow_group) {
   const FinishedPicture& f = list.finished;
   const float scale = list.scale;
   LabelObstacles o;
@@ -36,8 +40,8 @@ LabelObstacles labelObstacles(const DrawList& list, const Projector& p) {
     if (!a.visible) continue;
     // One head's length at most 0.7 of the arrow, as the first head of a double arrow.
     const float hl = std::min(std::max(list.arrows[k].head_px * scale, 1.0f), 0.7f * a.length);
-    o.segments.push_back({a.tail, a.tip, a.shaft_half_width + scale, int(k)});
-    o.discs.push_back({a.tip - 0.5f * hl * a.dir, 0.5f * hl, int(k)});
+    o.segments.push_back({a.tail, a.tip, a.shaft_half_width + scale, arrow_group[k]});
+    o.discs.push_back({a.tip - 0.5f * hl * a.dir, 0.5f * hl, arrow_group[k]});
   }
   for (std::size_t k = 0; k < f.polylines.size() && k < list.polylines.size(); ++k) {
     if (!list.polylines[k].label_obstacle) continue;
@@ -142,8 +146,19 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
   std::vector<Plan> plans;
   std::vector<LabelBox> boxes;
   const std::vector<std::string> keys = labelKeys(list);
+  // Coinciding axes get one label (label_join.hpp), the first text's, and their arrows one
+  // obstacle group: the label is beside all of them.
+  const LabelJoins joins = joinCoincidingLabels(list, keys, history ? &history->joins : nullptr);
+  std::vector<int> arrow_group(list.arrows.size());
+  std::iota(arrow_group.begin(), arrow_group.end(), 0);
+  for (std::size_t i = 0; i < list.texts.size(); ++i) {
+    if (!joins.joined(int(i))) continue;
+    for (const int m : joins.members[i])
+      arrow_group[std::size_t(list.texts[std::size_t(m)].names.index)] = list.texts[i].names.index;
+  }
   for (std::size_t i = 0; i < list.texts.size(); ++i) {
     const Text& text = list.texts[i];
+    if (joins.lead[i] != int(i)) continue;  // shown by the label of the axis it coincides with
     const float size = text.size_px * scale;
     if (!(size > 0.0f) || text.spans.empty() || !fonts) continue;
     Eigen::Vector2f origin;
@@ -156,7 +171,9 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     }
     if (!text.screen_space && offPicture(text, f, width, height)) continue;
     origin += text.offset_px * scale;
-    TextLayout layout = layoutText(text.spans, size, text.align, *fonts);
+    TextLayout layout =
+        layoutText(joins.joined(int(i)) ? joinedSpans(list, joins.members[i]) : text.spans, size,
+                   text.align, *fonts);
     if (layout.glyphs.empty()) continue;
     const float halo = labelHalo(text, list, size).px;
     // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
@@ -166,7 +183,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     LabelBox box{{origin.x() + layout.ink_x0 - margin, origin.y() + layout.ink_y0 - margin,
                   origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin},
                  !text.screen_space,
-                 text.screen_space ? -1 : obstacleGroup(list, text.names),
+                 text.screen_space ? -1 : obstacleGroup(list, arrow_group, text.names),
                  std::nullopt};
     if (history && box.movable) {
       const auto it = history->shifts.find(keys[i]);
@@ -176,7 +193,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     plans.push_back({int(i), std::move(layout), origin, margin});
   }
   const std::vector<Eigen::Vector2f> shifts = placeLabels(
-      boxes, labelObstacles(list, p), width, height, kMaxLabelStepPx * scale,
+      boxes, labelObstacles(list, p, arrow_group), width, height, kMaxLabelStepPx * scale,
       [&](std::size_t k, const Box2& b) {
         const ItemRef item = list.texts[std::size_t(plans[k].text)].names;
         if (item.kind == ItemKind::None) return 0.0f;
@@ -197,6 +214,14 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     label.shift = shifts[k];
     label.origin = plan.origin + shifts[k];
     label.color = text.color;
+    if (joins.joined(plan.text)) {
+      // Names every axis; drawn in the colour of the most opaque one (a ghost's label is faded).
+      for (const int m : joins.members[std::size_t(plan.text)]) {
+        const Text& member = list.texts[std::size_t(m)];
+        if (m != plan.text) label.also_names.push_back(member.names);
+        if (member.color.a > label.color.a) label.color = member.color;
+      }
+    }
     const LabelHalo halo = labelHalo(text, list, text.size_px * scale);
     label.halo_color = halo.color;
     label.halo_px = halo.px;

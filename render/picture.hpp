@@ -15,6 +15,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/font.hpp"
+#include "render/label_join.hpp"
 
 namespace kinviz::render {
 
@@ -32,6 +33,7 @@ inline constexpr float kLeaderMinPx = 26.0f;
 /// (its plain text and how many labels before it in the list had the same text).
 struct LabelHistory {
   std::map<std::string, Eigen::Vector2f> shifts;
+  JoinHistory joins;  ///< which labels of coinciding axes were one label (label_join.hpp)
 };
 
 /// DejaVu Sans and Serif, loaded once per process on first use (thread-safe); throws when missing.

@@ -3,7 +3,8 @@
 // of the box is on the background), and in the finished dark figure of wheel_on_circle the
 // label on the light fixed disc gets a halo of the disc's colour and text that stands out from
 // it, a label mostly on the background keeps the theme's halo, one mostly on the light discs but
-// across an edge the thin outline (a full dark halo would be a patch there).
+// across an edge the thin outline (a full dark halo would be a patch there); text over two faces
+// of a box stands out from each, not from their average.
 #include "render/label_surface.hpp"
 
 #include <gtest/gtest.h>
@@ -71,6 +72,49 @@ TEST(LabelSurface, SurfaceUnderABox) {
   faces.back().opaque = false;
   faces.back().mesh = 2;
   EXPECT_FALSE(surfaceUnder({10, 10, 40, 30}, faces));
+}
+
+TEST(LabelSurface, TextOverTwoFacesStandsOutFromEach) {
+  // A box's light top and dark side under one label: the faces, once each, and their mean.
+  const Color top{0.85f, 0.6f, 0.35f, 1}, side{0.3f, 0.2f, 0.1f, 1};
+  std::vector<ShadedPolygon> box{square(0, 0, 100, 50, top), square(0, 50, 100, 100, side)};
+  const auto under = surfaceFacesUnder({10, 30, 40, 60}, box);
+  ASSERT_TRUE(under);
+  ASSERT_EQ(under->faces.size(), 2u);
+  EXPECT_NEAR(under->faces[0].r, top.r, 1e-6f);
+  EXPECT_NEAR(under->faces[1].r, side.r, 1e-6f);
+  EXPECT_NEAR(under->mean.r, (6 * top.r + 3 * side.r) / 9, 1e-5f);
+  // Another solid across the box is cut by the halo: not a face to read against.
+  box.push_back(square(20, 0, 25, 100, {0.1f, 0.1f, 0.1f, 1}));
+  box.back().mesh = 1;
+  EXPECT_EQ(surfaceFacesUnder({10, 30, 40, 60}, box)->faces.size(), 2u);
+
+  // Against the mean alone the text would pass and be pale on the top: against both no colour
+  // does, so nothing (the theme's halo carries the label).
+  const Color white_text{0.95f, 0.95f, 0.95f, 1};
+  // (a label mostly on the side: its mean is dark and near-white text stands out from it)
+  const Color mean{(3 * top.r + 6 * side.r) / 9, (3 * top.g + 6 * side.g) / 9,
+                   (3 * top.b + 6 * side.b) / 9, 1};
+  EXPECT_GE(contrastRatio(standOut(white_text, mean, kSurfaceTextContrast), mean),
+            kSurfaceTextContrast);
+  EXPECT_LT(contrastRatio(standOut(white_text, mean, kSurfaceTextContrast), top), 2.5f);
+  EXPECT_FALSE(standOutOfAll(white_text, {top, side, mean}, kSurfaceTextContrast));
+  // Two light faces: dark text that stands out from the worse of them, no darker than needed.
+  const Color light{0.9f, 0.9f, 0.85f, 1}, lighter{0.97f, 0.97f, 0.95f, 1};
+  const Color teal{0.1f, 0.6f, 0.55f, 0.9f};
+  const auto t = standOutOfAll(teal, {light, lighter}, kSurfaceTextContrast);
+  ASSERT_TRUE(t);
+  EXPECT_GE(std::min(contrastRatio(*t, light), contrastRatio(*t, lighter)),
+            kSurfaceTextContrast - 1e-3f);
+  EXPECT_LT(contrastRatio(*t, light), kSurfaceTextContrast + 0.1f);
+  EXPECT_EQ(t->a, teal.a);
+  EXPECT_NEAR(t->g / t->b, teal.g / teal.b, 1e-4f);  // its hue
+  // One face: as standOut.
+  const auto one = standOutOfAll(teal, {light}, kSurfaceTextContrast);
+  ASSERT_TRUE(one);
+  EXPECT_NEAR(one->g, standOut(teal, light, kSurfaceTextContrast).g, 1e-5f);
+  // A colour that stands out from all already is kept.
+  EXPECT_EQ(standOutOfAll({0.1f, 0.1f, 0.1f, 1}, {light, lighter}, kSurfaceTextContrast)->r, 0.1f);
 }
 
 const FinishedLabel* labelOf(const DrawList& list, const std::string& text) {
