@@ -46,9 +46,9 @@ render::GridRequest gridRequest(const ScenePanels& p, int width, int height, flo
 // Leaves out the labels of a ghost frame that say nothing the panel does not say already: its
 // name when its origin is the origin of a frame the panel shows (an Euler sequence: the axis
 // labels tell the frames apart, as the scene view does for frames sharing an origin in one
-// picture), and the letter of an axis the rotation kept (x' = x'' after a turn about x'), which
-// lies under the panel's own axis and its label. A frame's name is anchored at the tail of the
-// axis it names, an axis label beyond its head.
+// picture). The letter of an axis the rotation kept stays: it lies under the panel's own axis,
+// and the finishing pass writes the two as one label, "x_B′ = x_B″" after a turn about x′
+// (label_join.hpp). A frame's name is anchored at the tail of the axis it names.
 void dropRepeatedGhostLabels(render::DrawList& ghost, const render::DrawList& panel) {
   std::vector<const render::Arrow*> axes;
   for (const render::Arrow& a : panel.arrows)
@@ -58,10 +58,9 @@ void dropRepeatedGhostLabels(render::DrawList& ghost, const render::DrawList& pa
     const render::Arrow& g = ghost.arrows.at(std::size_t(t.names.index));
     if (g.quantity != render::Quantity::FrameAxis) return false;
     const float near = 1e-5f * std::max(1.0f, (g.head - g.tail).norm());
-    const bool name = t.anchor == g.tail;
-    return std::any_of(axes.begin(), axes.end(), [&](const render::Arrow* a) {
-      return (a->tail - g.tail).norm() <= near && (name || (a->head - g.head).norm() <= near);
-    });
+    if (t.anchor != g.tail) return false;  // an axis letter
+    return std::any_of(axes.begin(), axes.end(),
+                       [&](const render::Arrow* a) { return (a->tail - g.tail).norm() <= near; });
   };
   ghost.texts.erase(std::remove_if(ghost.texts.begin(), ghost.texts.end(), repeated),
                     ghost.texts.end());

@@ -87,11 +87,16 @@ std::optional<SurfaceFaces> surfaceFacesUnder(const Box2& box,
   s.mean = {0, 0, 0, 1};
   for (std::size_t k = 0; k < under.size(); ++k) {
     const ShadedPolygon* f = under[k];
-    // Another solid across the box (a bar over a disc) is cut by the halo, not read against.
-    if (f->mesh != under[best]->mesh) continue;
-    if (std::find(under.begin(), under.begin() + std::ptrdiff_t(k), f) ==
-        under.begin() + std::ptrdiff_t(k))
+    // Another solid across the box is read against where it lies under a third of it or more
+    // (the label's end on a disc beside the stem it is on); a thinner one (a bar over a disc)
+    // is cut by the halo.
+    const bool own = f->mesh == under[best]->mesh;
+    const auto on_it = std::count_if(under.begin(), under.end(),
+                                     [&](const auto* g) { return g->mesh == f->mesh; });
+    if ((own || on_it >= 3) && std::find(under.begin(), under.begin() + std::ptrdiff_t(k), f) ==
+                                   under.begin() + std::ptrdiff_t(k))
       s.faces.push_back({f->color.r, f->color.g, f->color.b, 1});
+    if (!own) continue;
     s.mean.r += f->color.r / float(best_count);
     s.mean.g += f->color.g / float(best_count);
     s.mean.b += f->color.b / float(best_count);

@@ -40,8 +40,9 @@ std::optional<Color> surfaceUnder(const Box2& box, const std::vector<ShadedPolyg
 /// What a label on a surface lies on: `mean`, the colour surfaceUnder gives (the solid under
 /// most of the box, its faces there averaged: the halo that hides on it), and `faces`, the
 /// colour of every face of that solid the nine points of the box are on, once each (a box's top
-/// and its side): what the text must stand out from, each one. Another solid across the box (a
-/// bar over a disc) is not among them: the halo cuts it around the text.
+/// and its side), and of another solid's where it is under three points or more (the end of a
+/// label on a stem over the disc beside it): what the text must stand out from, each one. A
+/// thinner solid across the box (a bar over a disc) is not among them: the halo cuts it.
 struct SurfaceFaces {
   Color mean{};
   std::vector<Color> faces{};

@@ -132,7 +132,7 @@ TEST(PanelsFigure, EachPanelDrawsTheAngleJustAppliedAndNoOther) {
   }
 }
 
-TEST(PanelsFigure, GhostLabelsThatRepeatThePanelsOwnAreLeftOut) {
+TEST(PanelsFigure, GhostNamesAreLeftOutAndAKeptAxisIsOneLabel) {
   const Scene scene = loadScene("euler_zxz_panels");
   const render::Composition c = scenePanelsComposition(scene, optionsFor(scene));
   const auto faded = [&](std::size_t k) {
@@ -142,17 +142,40 @@ TEST(PanelsFigure, GhostLabelsThatRepeatThePanelsOwnAreLeftOut) {
     std::sort(out.begin(), out.end());
     return out;
   };
-  // Panel 2 (B' after psi about z): I's name (its origin is B''s) and z_I (under z_B') go,
-  // x_I and y_I stay; panel 3 (about x'): x_B' goes; panel 4 (about z''): z_B'' goes.
-  EXPECT_EQ(faded(1), (std::vector<std::string>{"x_I", "y_I"}));
-  EXPECT_EQ(faded(2), (std::vector<std::string>{"y_B\u2032", "z_B\u2032"}));
-  EXPECT_EQ(faded(3), (std::vector<std::string>{"x_B\u2033", "y_B\u2033"}));
+  // Panel 2 (B' after psi about z): I's name goes (its origin is B''s), its axis letters stay;
+  // likewise in panels 3 and 4.
+  EXPECT_EQ(faded(1), (std::vector<std::string>{"x_I", "y_I", "z_I"}));
+  EXPECT_EQ(faded(2), (std::vector<std::string>{"x_B′", "y_B′", "z_B′"}));
+  EXPECT_EQ(faded(3), (std::vector<std::string>{"x_B″", "y_B″", "z_B″"}));
+  // The axis each rotation kept is one label naming the ghost's axis and the panel's, in the
+  // panel's colour: z_I = z_B' (about z), x_B' = x_B'' (about x'), z_B'' = z_B (about z'').
+  const char* kept[] = {"z_I", "x_B′", "z_B″"};
+  const char* own[] = {"z_B′", "x_B″", "z_B"};
+  for (std::size_t k = 1; k < 4; ++k) {
+    const render::DrawList& list = c.panels[k].list;
+    int joined = 0;
+    for (const render::FinishedLabel& l : list.finished.labels) {
+      if (l.also_names.empty()) continue;
+      ++joined;
+      EXPECT_EQ(plain(list, l), kept[k - 1]) << "panel " << k;
+      ASSERT_EQ(l.also_names.size(), 1u);
+      const render::Arrow& a = list.arrows[std::size_t(l.also_names[0].index)];
+      EXPECT_EQ(a.color.a, 1.0f) << "panel " << k;  // the panel's own axis
+      EXPECT_EQ(l.color.a, 1.0f) << "panel " << k;
+      for (const render::Text& t : list.texts) {
+        if (t.names == l.also_names[0] && t.anchor == a.head) {
+          EXPECT_EQ(render::plainText(t.spans), own[k - 1]) << "panel " << k;
+        }
+      }
+    }
+    EXPECT_EQ(joined, 1) << "panel " << k;
+  }
   // The panel's own labels all stay: three axes and the frame's name in each.
   for (std::size_t k = 0; k < 4; ++k) {
-    int own = 0;
+    int own_labels = 0;
     for (const render::Text& t : c.panels[k].list.texts)
-      if (t.color.a == 1.0f && t.names.kind == render::ItemKind::Arrow) ++own;
-    EXPECT_EQ(own, 4) << "panel " << k;
+      if (t.color.a == 1.0f && t.names.kind == render::ItemKind::Arrow) ++own_labels;
+    EXPECT_EQ(own_labels, 4) << "panel " << k;
   }
 }
 

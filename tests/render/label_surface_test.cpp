@@ -84,10 +84,19 @@ TEST(LabelSurface, TextOverTwoFacesStandsOutFromEach) {
   EXPECT_NEAR(under->faces[0].r, top.r, 1e-6f);
   EXPECT_NEAR(under->faces[1].r, side.r, 1e-6f);
   EXPECT_NEAR(under->mean.r, (6 * top.r + 3 * side.r) / 9, 1e-5f);
-  // Another solid across the box is cut by the halo: not a face to read against.
-  box.push_back(square(20, 0, 25, 100, {0.1f, 0.1f, 0.1f, 1}));
+  // Another solid under one of the nine points (a thin bar) is cut by the halo: not a face to
+  // read against; one under a third of the box is.
+  box.push_back(square(23, 40, 27, 50, {0.1f, 0.1f, 0.1f, 1}));
   box.back().mesh = 1;
   EXPECT_EQ(surfaceFacesUnder({10, 30, 40, 60}, box)->faces.size(), 2u);
+  box.push_back(square(35, 0, 100, 100, {0.2f, 0.5f, 0.2f, 1}));
+  box.back().mesh = 2;
+  const auto beside = surfaceFacesUnder({10, 30, 40, 60}, box);
+  ASSERT_TRUE(beside);
+  ASSERT_EQ(beside->faces.size(), 3u);
+  EXPECT_NEAR(beside->faces[2].g, 0.5f, 1e-6f);
+  EXPECT_NEAR(beside->mean.r, (3 * top.r + 2 * side.r) / 5, 1e-5f);  // the box's faces only
+  box.resize(2);
 
   // Against the mean alone the text would pass and be pale on the top: against both no colour
   // does, so nothing (the theme's halo carries the label).
