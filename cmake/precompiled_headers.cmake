@@ -14,10 +14,21 @@ if(KINVIZ_SANITIZE)
 else()
   set(kinviz_pch_default OFF)
 endif()
-option(KINVIZ_PCH "Precompile the standard, Eigen and GoogleTest headers" ${kinviz_pch_default})
-# With them (the sanitizer build, -O1) GCC 12 still reports the -Wstringop-overflow ones.
-if(KINVIZ_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-stringop-overflow)
+option(KINVIZ_PCH "Precompile the standard and Eigen headers of the libraries" ${kinviz_pch_default})
+# The test programs precompile theirs in every build (with GoogleTest's): parsing the headers
+# was most of the Release build's time, about 190 test files at 4-6 s of CPU each. There the false
+# reports are turned off instead, for the tests' own code only (assertions and oracles; the
+# libraries keep every warning in the Release build).
+option(KINVIZ_TEST_PCH "Precompile the standard, Eigen and GoogleTest headers of the tests" ON)
+# With them (the sanitizer build, -O1) GCC 12 still reports the -Wstringop-overflow ones: off
+# where a precompiled header is used, and -Warray-bounds and -Wstringop-overread too in the test
+# programs.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set(kinviz_pch_warnings -Wno-stringop-overflow)
+  set(kinviz_test_pch_warnings -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
+endif()
+if(KINVIZ_PCH)
+  add_compile_options(${kinviz_pch_warnings})
 endif()
 
 set(KINVIZ_PCH_COMMON
@@ -39,23 +50,27 @@ set(KINVIZ_PCH_COMMON
     <Eigen/Geometry>
     <Eigen/LU>)
 
-# kinviz_precompile(TARGET [GTEST]): TARGET's own precompiled header of the common headers
-# (and of GoogleTest with GTEST).
+# kinviz_precompile(TARGET): a library's own precompiled header of the common headers.
 function(kinviz_precompile target)
-  if(NOT KINVIZ_PCH)
-    return()
+  if(KINVIZ_PCH)
+    target_precompile_headers(${target} PRIVATE ${KINVIZ_PCH_COMMON})
   endif()
-  set(headers ${KINVIZ_PCH_COMMON})
-  if("GTEST" IN_LIST ARGN)
-    list(APPEND headers <gtest/gtest.h>)
-  endif()
-  target_precompile_headers(${target} PRIVATE ${headers})
 endfunction()
 
-# kinviz_reuse_precompiled(TARGET FROM): TARGET uses FROM's precompiled header (both must be
-# compiled with the same flags and definitions, as the test programs and their main are).
-function(kinviz_reuse_precompiled target from)
-  if(KINVIZ_PCH)
+# kinviz_precompile_tests(TARGET): a test carrier's precompiled header of the common headers and
+# GoogleTest's.
+function(kinviz_precompile_tests target)
+  if(KINVIZ_TEST_PCH)
+    target_precompile_headers(${target} PRIVATE ${KINVIZ_PCH_COMMON} <gtest/gtest.h>)
+    target_compile_options(${target} PRIVATE ${kinviz_test_pch_warnings})
+  endif()
+endfunction()
+
+# kinviz_reuse_precompiled_tests(TARGET FROM): TARGET uses FROM's precompiled header (both must
+# be compiled with the same flags and definitions, as the test programs and their carrier are).
+function(kinviz_reuse_precompiled_tests target from)
+  if(KINVIZ_TEST_PCH)
     target_precompile_headers(${target} REUSE_FROM ${from})
+    target_compile_options(${target} PRIVATE ${kinviz_test_pch_warnings})
   endif()
 endfunction()

@@ -2,7 +2,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The test programs' own code (assertions, small oracles) is compiled at -O1 in every build: the
+# code under test is the libraries', compiled as the build type says. It makes the tests' compile
+# 20% cheaper and lets them use precompiled headers in the Release build too
+# (cmake/precompiled_headers.cmake). At -O1 GCC 12 reports false -Wmaybe-uninitialized inside
+# Eigen's copies (as in the sanitizer build, CMakeLists.txt): off for the tests' own code.
+set(kinviz_test_optimisation -O1 -Wno-maybe-uninitialized)
 add_library(kinviz_test_main STATIC test_main.cpp)
+target_compile_options(kinviz_test_main PRIVATE ${kinviz_test_optimisation})
 target_include_directories(kinviz_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinviz_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
 target_compile_definitions(kinviz_test_main PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -22,7 +29,7 @@ endif()
 # the seconds the test took in the sanitizer build; a test executable's COST is its longest test's.
 set(kinviz_cost_picture_test 46)
 set(kinviz_cost_scene_framing_test 45)
-set(kinviz_cost_simulation_test 40)
+set(kinviz_cost_simulation_test 8)
 set(kinviz_cost_loop_dynamics_test 22)
 set(kinviz_cost_scene_view_test 22)
 set(kinviz_cost_evaluate_test 16)
@@ -33,16 +40,18 @@ function(kinviz_add_tests module library)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   # One precompiled header per module, made by a carrier that links what the module's tests link,
   # so it is compiled with exactly their definitions (the app's tests get SDL2's _REENTRANT).
-  if(KINVIZ_PCH)
+  if(KINVIZ_TEST_PCH)
     add_library(kinviz_test_pch_${module} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch_carrier.cpp)
     target_link_libraries(kinviz_test_pch_${module} PRIVATE kinviz_test_main ${library})
-    kinviz_precompile(kinviz_test_pch_${module} GTEST)
+    target_compile_options(kinviz_test_pch_${module} PRIVATE ${kinviz_test_optimisation})
+    kinviz_precompile_tests(kinviz_test_pch_${module})
   endif()
   foreach(src ${tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE kinviz_test_main ${library})
-    kinviz_reuse_precompiled(${name} kinviz_test_pch_${module})
+    target_compile_options(${name} PRIVATE ${kinviz_test_optimisation})
+    kinviz_reuse_precompiled_tests(${name} kinviz_test_pch_${module})
     set(cost)
     if(DEFINED kinviz_cost_${name})
       set(cost COST ${kinviz_cost_${name}})
@@ -71,13 +80,14 @@ set_tests_properties(cli.scene_commands cli.render_test PROPERTIES COST 33)
 set_tests_properties(cli.vector_figures PROPERTIES COST 23)
 set_tests_properties(cli.composition_commands cli.viewer_xvfb PROPERTIES COST 14)
 if(KINVIZ_SANITIZE)
-  set_tests_properties(cli.vector_figures PROPERTIES ${examples_every})
+  set_tests_properties(cli.vector_figures cli.scene_commands PROPERTIES ${examples_every})
 endif()
 
 # Fuzzing: a deterministic mutation driver over the scene parser and evaluator, the expression
 # compiler and the PNG decoder (tests/fuzz/fuzz_driver.cpp). fuzz_smoke runs it with a fixed
-# seed for a fixed number of inputs: 30,000 in the Release build, 8,000 in the sanitizer build
-# (ASan+UBSan, the CI's second stage, where each input costs ~5x more). Findings are written to BUILD/fuzz-findings, the input being run to
+# seed for a fixed number of inputs: 30,000 in the Release build, 5,000 in the sanitizer build
+# (ASan+UBSan, the CI's second stage, where each input costs ~5x more; the targets take turns, so
+# each gets 1,666). Findings are written to BUILD/fuzz-findings, the input being run to
 # BUILD/fuzz-current.bin (what a crash leaves behind).
 add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp)
 target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
@@ -85,10 +95,10 @@ target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
 # The run tries exactly fuzz_runs inputs (fuzz_seconds is then no bound), so a faster or slower
 # machine tries the same inputs as were tried here (seed 1: 60,000 inputs in
 # the Release build, 21,000 under the sanitizers, no finding; the sanitizer run keeps the first
-# 8,000, which cover every target and the corpus growth, in about a minute).
+# 5,000, which cover every target, in well under a minute).
 if(KINVIZ_SANITIZE)
   set(fuzz_seconds 60)
-  set(fuzz_runs 8000)
+  set(fuzz_runs 5000)
   set(fuzz_max_ms 20000)
 else()
   set(fuzz_seconds 15)
@@ -100,7 +110,7 @@ add_test(NAME fuzz_smoke
                  --runs ${fuzz_runs} --max-ms ${fuzz_max_ms}
                  --findings ${PROJECT_BINARY_DIR}/fuzz-findings
                  --current ${PROJECT_BINARY_DIR}/fuzz-current.bin)
-set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 600 COST 85)
+set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 600 COST 55)
 if(KINVIZ_LIBFUZZER)
   include(fuzz/libfuzzer.cmake)
 endif()

@@ -3,7 +3,7 @@
 # removed on exit, fail MESSAGE (counts into $failures) and run NAME ARGS... (runs kinviz,
 # keeps stdout/stderr in $tmp/NAME.out / .err, returns its status) and
 # usage_error COMMAND EXPECT ARGS... (kinviz COMMAND ARGS... must exit 2 with EXPECT and the
-# command's usage line on stderr).
+# command's usage line on stderr) and checked_examples (the built-in examples a test goes over).
 kinviz=$1
 src=${2:-}
 tmp=$(mktemp -d)
@@ -34,4 +34,10 @@ usage_error() {
   [ $status -eq 2 ] || fail "$command $* exited $status, expected 2"
   grep -q -- "$expect" "$tmp/bad.err" || fail "$command $*: stderr lacks '$expect': $(cat "$tmp/bad.err")"
   grep -q "^usage: kinviz $command" "$tmp/bad.err" || fail "$command $*: no usage line: $(cat "$tmp/bad.err")"
+}
+# checked_examples: the names of the built-in examples a test goes over, one per line; with
+# KINVIZ_EXAMPLES_EVERY=N every N-th only, and two_link always (the sanitizer build sets it: there
+# the point is the memory checks of the same code, which a few examples exercise).
+checked_examples() {
+  "$kinviz" examples | awk -v n="${KINVIZ_EXAMPLES_EVERY:-1}" '(NR - 1) % n == 0 || $1 == "two_link" {print $1}'
 }

@@ -14,9 +14,10 @@ for f in "$src"/assets/scenes/*.yaml; do
 done
 [ "$(wc -l <"$tmp/examples")" -eq "$count" ] || fail "examples prints $(wc -l <"$tmp/examples") lines for $count scenes"
 
-# `kinviz check` passes on every example, by name and by path.
-for f in "$src"/assets/scenes/*.yaml; do
-  name=$(basename "$f" .yaml)
+# `kinviz check` passes on every example (every N-th with KINVIZ_EXAMPLES_EVERY=N), by name and
+# by path.
+for name in $(checked_examples); do
+  f="$src/assets/scenes/$name.yaml"
   "$kinviz" check "$name" >"$tmp/check" 2>"$tmp/err" || fail "check $name exited $?: $(cat "$tmp/err")"
   grep -q ": ok$" "$tmp/check" || fail "check $name does not say ok"
   "$kinviz" check "$f" >/dev/null 2>"$tmp/err" || fail "check $f exited $?: $(cat "$tmp/err")"

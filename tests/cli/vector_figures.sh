@@ -19,10 +19,9 @@ W=800 H=500
 # SVG, 1% for the PDF (poppler anti-aliases edges further from llvmpipe's 4x MSAA than librsvg),
 # 0.5% for the CPU-raster PNG (cairo's exact coverage against 4x MSAA; measured at most 0.34%).
 declare -A tol=([svg]=$((W * H / 400)) [pdf]=$((W * H / 100)) [cpu.png]=$((W * H / 200)))
-# KINVIZ_EXAMPLES_EVERY=N checks every N-th example only (the sanitizer build sets it: there the
-# point is the memory checks of the same drawing code, which a few examples exercise; two_link,
-# which the checks below use, always).
-examples=$("$kinviz" examples | awk -v n="${KINVIZ_EXAMPLES_EVERY:-1}" '(NR - 1) % n == 0 || $1 == "two_link" {print $1}')
+# Every example, or every N-th with KINVIZ_EXAMPLES_EVERY=N (common.bash); two_link, which the
+# checks below use, always.
+examples=$(checked_examples)
 [ -n "$examples" ] || fail "kinviz examples lists nothing"
 for e in $examples; do
   # The reference: the GL raster, asked for explicitly (without --gl a PNG is the CPU raster).

@@ -24,7 +24,7 @@ Scene load(const std::string& name) {
 TEST(Simulation, StateAtTDoesNotDependOnEarlierEvaluations) {
   const Scene s = load("double_pendulum");
   Data all(s.model), part(s.model), backwards(s.model);
-  // Frames 0..180 in order, against frames 100..180 in a fresh Data, and in reverse.
+  // Frames 0..180 in order, against frames 100..180 in a fresh Data, and 180..150 in reverse.
   std::vector<std::vector<Jet>> forward;
   for (int f = 0; f <= 180; ++f) {
     evaluate(s.model, all, f / 30.0);
@@ -38,7 +38,8 @@ TEST(Simulation, StateAtTDoesNotDependOnEarlierEvaluations) {
       ASSERT_EQ(part.q[i].dd, forward[f][i].dd) << "frame " << f;
     }
   }
-  for (int f = 180; f >= 150; --f) {
+  // Each backward step integrates again from the start (Data keeps one state, ahead of it).
+  for (int f = 180; f >= 150; f -= 10) {
     evaluate(s.model, backwards, f / 30.0);
     for (std::size_t i = 0; i < backwards.q.size(); ++i)
       ASSERT_EQ(backwards.q[i].v, forward[f][i].v) << "frame " << f;
