@@ -893,6 +893,11 @@ void Builder::buildCamera() {
   if (d.elevation) c.elevation_deg = number(*d.elevation, "camera elevation (degrees)");
   if (d.margin) c.margin = number(*d.margin, "camera margin");
   if (d.focus) c.focus = frameRef(*d.focus, "camera focus");
+  // A focused still is fitted to its part: a fixed eye or size would leave nothing to fit.
+  if (d.focus && (d.eye || d.half_height))
+    fail(d.focus->at,
+         "camera focus frames the still by fitting the camera, so it takes azimuth and "
+         "elevation, not a fixed eye or half_height");
 }
 
 // Every motion must be finite over the time span: sample it and name the first bad time.

@@ -70,4 +70,4 @@ show:
   grid: true
   planar: false
   scale: {velocity: 0.35}
-camera: {projection: perspective, eye: [2.0, -2.8, 2.2], target: [0, 0, 1.0], fov: 35}
+camera: {projection: perspective, azimuth: -60, elevation: 30, fov: 35, focus: body}

@@ -63,4 +63,4 @@ show:
   grid: true
   planar: false
   scale: {velocity: 0.35}
-camera: {projection: perspective, eye: [1.3, -1.9, 1.8], target: [0, 0, 0.8], fov: 35}
+camera: {projection: perspective, azimuth: -60, elevation: 30, fov: 35, focus: body}

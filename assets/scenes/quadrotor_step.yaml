@@ -67,4 +67,4 @@ show:
   grid: true
   planar: false
   scale: {velocity: 0.35}
-camera: {projection: perspective, eye: [2.0, -2.6, 2.3], target: [0.5, 0, 1.0], fov: 35}
+camera: {projection: perspective, azimuth: -60, elevation: 30, fov: 35, focus: body}

@@ -19,9 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Scene bicycle() {
+Scene example(const std::string& name) {
   return loadSceneFile(
-      (fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes" / "bicycle.yaml").string());
+      (fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes" / (name + ".yaml")).string());
+}
+
+Scene bicycle() {
+  return example("bicycle");
 }
 
 ViewOptions slide() {
@@ -165,6 +169,60 @@ TEST(FramingFocus, AFocusThatIsNotAFrameIsASceneError) {
     EXPECT_EQ(e.column(), 17);
     EXPECT_NE(e.message().find("camera focus 'F2' is not a frame"), std::string::npos)
         << e.message();
+  }
+}
+
+TEST(FramingFocus, QuadrotorStillsAreFramedOnTheVehicle) {
+  // Every quadrotor example frames its still on the body (the thrust arrows f_1 ... f_4 of the
+  // dynamics ones with it): the rotor arms read at slide size, and no two labels of the
+  // picture overlap (they had room to spread over the vehicle).
+  for (const char* name : {"quadrotor", "quadrotor_hover", "quadrotor_step", "quadrotor_flip"}) {
+    SCOPED_TRACE(name);
+    const Scene s = example(name);
+    ASSERT_TRUE(s.camera.focus);
+    EXPECT_EQ(s.model.frames[std::size_t(*s.camera.focus)].name, "body");
+    const DrawList list = figure(s, slide());
+    Data now(s.model);
+    evaluate(s.model, now, s.figure_times.back());
+    const auto at = [&](const char* frame) {
+      const Eigen::Vector3d p = frameState(s.model, now, s.model.frameIndex(frame)).I_r_ON;
+      return list.camera.project(p.cast<float>(), list.width, list.height);
+    };
+    // Rotors 1 and 3 are two arms (0.6 m) apart; 2 and 4 too, across the other arm.
+    const float span = std::max((at("rotor1") - at("rotor3")).head<2>().norm(),
+                                (at("rotor2") - at("rotor4")).head<2>().norm());
+    EXPECT_GT(span, 0.4f * float(list.height));
+    int thrusts = 0;
+    for (std::size_t i = 0; i < list.finished.labels.size(); ++i) {
+      const FinishedLabel& a = list.finished.labels[i];
+      const std::string text = plainText(list.texts[std::size_t(a.text)].spans);
+      thrusts += text.rfind("f_", 0) == 0 ? 1 : 0;
+      for (std::size_t j = i + 1; j < list.finished.labels.size(); ++j) {
+        const Box2& b = list.finished.labels[j].ink;
+        EXPECT_FALSE(a.ink.x0 < b.x1 && b.x0 < a.ink.x1 && a.ink.y0 < b.y1 && b.y0 < a.ink.y1)
+            << text << " / "
+            << plainText(list.texts[std::size_t(list.finished.labels[j].text)].spans);
+      }
+    }
+    EXPECT_EQ(thrusts, s.model.quadrotors.empty() ? 0 : 4);
+  }
+}
+
+TEST(FramingFocus, AFocusWithAFixedEyeIsASceneError) {
+  // The focused still is fitted to its part; a fixed eye or size would leave nothing to fit.
+  for (const char* fixed : {"eye: [2, -2, 2]", "half_height: 1"}) {
+    const std::string yaml = std::string("frames:\n") +
+                             "  - {name: F1, joint: {type: revolute, axis: z, motion: t}}\n" +
+                             "camera: {focus: F1, " + fixed + "}\n";
+    try {
+      parseScene(yaml, "focus.yaml");
+      FAIL() << "no error: " << fixed;
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.line(), 3);
+      EXPECT_EQ(e.column(), 17);
+      EXPECT_NE(e.message().find("not a fixed eye or half_height"), std::string::npos)
+          << e.message();
+    }
   }
 }
 
