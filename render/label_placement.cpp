@@ -168,7 +168,7 @@ float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
                                          const LabelObstacles& obstacles, int width, int height,
                                          float max_step, const ItemDistance& item_distance,
-                                         float beside_px) {
+                                         float beside_px, bool still) {
   std::vector<Eigen::Vector2f> shifts(labels.size(), Eigen::Vector2f::Zero());
   std::vector<Box2> placed;
   placed.reserve(labels.size());
@@ -229,26 +229,34 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
                        [](const Candidate& p, const Candidate& q) { return p.near < q.near; });
       bool found = false;
       // Per nearness, nearest first: a fully clear spot, else one clear of all but a solid (a
-      // label beside its item on a body reads better than one far off with a leader line). A
-      // label clear of all but a solid here only looks two rings out and no farther from its
-      // item, and takes a spot on a solid only to get off its own arrow.
+      // label beside its item on a body reads better than one far off with a leader line). In a
+      // still, beside the item (nearness 0 or 1: no leader line) a fully clear spot comes before
+      // one on a solid nearer the item (a label straddling a body's outline at a crowded spot
+      // reads worse than one clear beside it); an animation keeps the nearer one (the body
+      // carries it along, while clear spots beside the item come and go as the bodies move and a
+      // label chasing them would glide far, with a leader line). A label clear of all but a solid
+      // here only looks two rings out and no farther from its item, and takes a spot on a solid
+      // only to get off its own arrow.
       const int near_here = nearness(b);
       const bool off_own = own(b) > soft_ok;
-      for (int tier = 0; tier <= 2 && !found; ++tier) {
-        for (const bool strict : {true, false}) {
-          if (hard_clear_here && (tier > std::max(near_here, 1) || (!strict && !off_own))) break;
-          for (const Candidate& c : candidates) {
-            if (c.near != tier || (hard_clear_here && c.ring > 2)) continue;
-            const Box2 moved = shifted(b, c.shift);
-            if (hard(moved) > kNegligible) continue;
-            if (strict ? soft(moved) <= soft_ok : own(moved) <= soft_ok) {
-              best = c.shift;
-              found = true;
-              break;
-            }
+      using Pass = std::pair<int, bool>;  // nearness tier, strict (clear of solids too)
+      constexpr std::array<Pass, 6> kAnimationPasses = {
+          {{0, true}, {0, false}, {1, true}, {1, false}, {2, true}, {2, false}}};
+      constexpr std::array<Pass, 6> kStillPasses = {
+          {{0, true}, {1, true}, {0, false}, {1, false}, {2, true}, {2, false}}};
+      for (const auto& [tier, strict] : still ? kStillPasses : kAnimationPasses) {
+        if (hard_clear_here && (tier > std::max(near_here, 1) || (!strict && !off_own))) continue;
+        for (const Candidate& c : candidates) {
+          if (c.near != tier || (hard_clear_here && c.ring > 2)) continue;
+          const Box2 moved = shifted(b, c.shift);
+          if (hard(moved) > kNegligible) continue;
+          if (strict ? soft(moved) <= soft_ok : own(moved) <= soft_ok) {
+            best = c.shift;
+            found = true;
+            break;
           }
-          if (found) break;
         }
+        if (found) break;
       }
       if (!found && !hard_clear_here) {
         float best_cost = std::numeric_limits<float>::infinity();

@@ -74,12 +74,14 @@ inline constexpr float kCoveredStepFactor = 3.0f;
 /// item_distance (empty: every spot is near) and beside_px: how far from its item a label
 /// still reads as beside it; clear spots within half of it come first, then those within it, then
 /// the others, each group in the fixed order of shifts. An animated label leaves its previous spot
-/// for a nearer group's as well as for a clearer spot.
+/// for a nearer group's as well as for a clearer spot. still: a still figure (no frames to keep
+/// steady), where a spot beside the item clear of the solids too comes before a nearer one on a
+/// solid; in an animation the nearer one on the solid wins.
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
                                          const LabelObstacles& obstacles, int width, int height,
                                          float max_step = 3.0f,
                                          const ItemDistance& item_distance = {},
-                                         float beside_px = 26.0f);
+                                         float beside_px = 26.0f, bool still = false);
 
 /// The overlap measure placeLabels minimises for `box` (area in px^2: other boxes count in
 /// full, segments and discs at half weight; obstacles of group `owner` do not count; solids do

@@ -185,7 +185,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
         const float d = distanceToItem({b.x0 + m, b.y0 + m, b.x1 - m, b.y1 - m}, f, item);
         return std::isfinite(d) ? d : 0.0f;
       },
-      kLeaderMinPx * scale);
+      kLeaderMinPx * scale, /*still=*/history == nullptr);
 
   if (history) history->shifts.clear();
   for (std::size_t k = 0; k < plans.size(); ++k) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace kinviz::render {
@@ -150,6 +151,45 @@ TEST(PlaceLabels, SolidsAreLeftWhenASpotNearbyIsClearElseTheLabelStays) {
   LabelObstacles disc;
   disc.solids.push_back(convexHull({{50, 50}, {450, 50}, {450, 380}, {50, 380}}));
   EXPECT_EQ(placeLabels(on_link, disc, kW, kH)[0], Eigen::Vector2f::Zero());
+}
+
+// The label of a short arrow at the tip of a cone (spinning_top's omega_IB'' on the z_I axis):
+// its preferred spot is on the axis, and the spots close to the arrow straddle the cone's
+// outline. A still takes a spot beside the arrow clear of the cone; an animation the nearer one
+// on the cone (the body carries it along from frame to frame).
+TEST(PlaceLabels, AStillPrefersAClearSpotBesideItsItemToANearerOneOnASolid) {
+  const Eigen::Vector2f tip(200, 260);
+  LabelObstacles o;
+  o.segments.push_back({tip, {200, 220}, 2.0f, 0});              // its arrow, short
+  o.segments.push_back({tip, {200, 80}, 2.0f, 1});               // the axis it lies on
+  o.segments.push_back({tip, {260, 80}, 2.0f, 2});               // another arrow from the tip
+  o.segments.push_back({tip, {320, 320}, 2.0f, 3});              // and one down the right
+  o.solids.push_back(convexHull({tip, {60, 100}, {340, 100}}));  // the cone, tip down
+  LabelBox frame_name{box(175, 264, 20, 20)};                    // "I" below the tip, fixed
+  frame_name.movable = false;
+  LabelBox label{box(180, 195)};  // above the arrow's head, on the axis
+  label.owner = 0;
+  const std::vector<LabelBox> labels = {frame_name, label};
+  const auto distance = [&](std::size_t k, const Box2& b) {
+    if (k != 1) return 0.0f;
+    // From the box to the arrow's segment x = 200, y in [220, 260].
+    const float dx = std::max({b.x0 - 200.0f, 200.0f - b.x1, 0.0f});
+    const float dy = std::max({b.y0 - 260.0f, 220.0f - b.y1, 0.0f});
+    return std::hypot(dx, dy);
+  };
+  constexpr float kBeside = 26.0f;
+  const float area = 40.0f * 20.0f;
+  const auto place = [&](bool still) {
+    return moved(label.box, placeLabels(labels, o, kW, kH, 3.0f, distance, kBeside, still).at(1));
+  };
+  const Box2 in_still = place(true), in_animation = place(false);
+  for (const Box2& b : {in_still, in_animation}) {
+    EXPECT_LE(labelOverlap(b, {frame_name.box}, o, 0), 2.0f);  // clear of the axis and arrows
+    EXPECT_LE(distance(1, b), kBeside);                        // beside its arrow
+  }
+  EXPECT_LE(coveredArea(in_still, o.solids[0]), 0.05f * area);
+  EXPECT_GT(coveredArea(in_animation, o.solids[0]), 0.05f * area);
+  EXPECT_LE(distance(1, in_animation), 0.5f * kBeside);
 }
 
 TEST(PlaceLabels, ShiftedLabelsStayInsideTheImage) {

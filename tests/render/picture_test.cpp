@@ -15,6 +15,7 @@
 #include <map>
 #include <string>
 
+#include "render/framing_items.hpp"
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
 #include "render/scene_view.hpp"
@@ -149,6 +150,44 @@ int labelsOnOtherInk(const DrawList& list) {
   return on;
 }
 
+// The outlines of the opaque solids of a finished picture in pixels, as label placement sees
+// them (the convex hull of each solid's silhouette points).
+std::vector<std::vector<Eigen::Vector2f>> solidOutlines(const DrawList& list) {
+  const Projector p(list);
+  std::vector<std::vector<Eigen::Vector2f>> outlines;
+  for (const Mesh& m : list.meshes) {
+    if (m.color.a < 1.0f) continue;
+    std::vector<Eigen::Vector2f> px;
+    for (const Eigen::Vector3f& q : silhouettePoints(m, list.camera)) {
+      const ScreenPoint s = p.project(q);
+      if (s.valid) px.push_back(s.px);
+    }
+    if (px.size() >= 3) outlines.push_back(convexHull(std::move(px)));
+  }
+  return outlines;
+}
+
+// The fraction of a label's ink box that solids cover (at most 1).
+float onSolids(const FinishedLabel& l, const std::vector<std::vector<Eigen::Vector2f>>& solids) {
+  const float area = (l.ink.x1 - l.ink.x0) * (l.ink.y1 - l.ink.y0);
+  float covered = 0;
+  for (const auto& hull : solids) covered += coveredArea(l.ink, hull);
+  return area > 0 ? std::min(1.0f, covered / area) : 0.0f;
+}
+
+// How many world-anchored labels straddle a solid's outline: partly on it, partly off (a
+// tenth to nine tenths of the ink box on solids).
+int labelsAcrossOutlines(const DrawList& list) {
+  const auto solids = solidOutlines(list);
+  int across = 0;
+  for (const FinishedLabel& l : list.finished.labels) {
+    if (l.screen_space) continue;
+    const float on = onSolids(l, solids);
+    across += on > 0.1f && on < 0.9f ? 1 : 0;
+  }
+  return across;
+}
+
 // The legend's corner: left or right, top or bottom.
 int legendCorner(const DrawList& list) {
   for (const Text& t : list.texts) {
@@ -254,7 +293,41 @@ TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {
         if (!t.screen_space && span.text != " ") {
           EXPECT_TRUE(span.serif) << plainText(t.spans) << ": " << span.text;
         }
-    std::printf("still leaders: %-21s %zu\n", name.c_str(), list.finished.leaders.size());
+    std::printf("still leaders: %-21s %zu, labels across a solid's outline: %d\n", name.c_str(),
+                list.finished.leaders.size(), labelsAcrossOutlines(list));
+  }
+}
+
+// The precession rate at the tip of the spinning tops (omega_IB'' of spinning_top, omega_IB' of
+// spinning_top_dynamics) is a short arrow on the z_I axis, where the cone's outline, the axes
+// and the spin arrow meet: its label in the still (as the gallery draws it) lies clear of the
+// cone, beside its arrow, without a leader line.
+TEST(FinishPicture, TheSpinningTopsPrecessionLabelIsClearOfTheConeBesideItsArrow) {
+  for (const auto& [name, text] :
+       {std::pair<std::string, std::string>{"spinning_top", "\u03c9_IB\u2033"},
+        {"spinning_top_dynamics", "\u03c9_IB\u2032"}}) {
+    SCOPED_TRACE(name);
+    const Scene scene = example(name);
+    ViewOptions o;
+    o.width = 960;
+    o.height = 600;
+    SceneView view(scene, o);
+    Data now(scene.model);
+    evaluate(scene.model, now, scene.figure_times.back());
+    view.frameFor(now);
+    DrawList list = view.buildFigure(now);
+    finishPicture(list);
+    const auto solids = solidOutlines(list);
+    int found = 0;
+    for (std::size_t i = 0; i < list.finished.labels.size(); ++i) {
+      const FinishedLabel& l = list.finished.labels[i];
+      if (plainText(list.texts[std::size_t(l.text)].spans) != text) continue;
+      ++found;
+      EXPECT_LE(onSolids(l, solids), 0.05f);
+      EXPECT_LE(distanceToItem(l.ink, list.finished, l.names), kLeaderMinPx);
+      EXPECT_FALSE(hasLeader(list.finished, i));
+    }
+    EXPECT_EQ(found, 1);
   }
 }
 
