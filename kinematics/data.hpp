@@ -62,6 +62,10 @@ struct Data {
   struct SimulationCache {
     long step = -1;         ///< grid index of q and qd, -1: none
     Eigen::VectorXd q, qd;  ///< the Simulated coordinates, in coordinate order
+    /// The grid states at every kSimulationCheckpointSteps-th step integrated so far, q then qd
+    /// of step j * kSimulationCheckpointSteps at [2 n j, 2 n (j + 1)) (simulation.hpp): an
+    /// evaluation before `step` resumes from the nearest one before it, not from the start.
+    std::vector<double> checkpoints;
   };
   SimulationCache simulation;
   std::vector<QuadrotorCache> quadrotors;  ///< per model.quadrotors

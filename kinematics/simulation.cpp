@@ -161,16 +161,37 @@ void integrateTo(const Model& model, Data& data, double t, Dynamics& dyn, long g
   Eigen::VectorXd q(dyn.size()), qd(dyn.size());
   long k = 0;
   Data::SimulationCache& cache = data.simulation;
-  if (cache.step >= 0 && dir > 0 && cache.step <= goal && cache.q.size() == dyn.size()) {
+  const auto n = std::size_t(dyn.size());
+  if (cache.q.size() != dyn.size()) cache = {};  // another model's state
+  // The latest kept state at or before the goal: a checkpoint, or the cached step if later.
+  const long kept = long(cache.checkpoints.size() / (2 * n));
+  const long checkpoint = dir > 0 ? std::min(goal / kSimulationCheckpointSteps, kept - 1) : -1;
+  if (dir > 0 && cache.step >= 0 && cache.step <= goal &&
+      cache.step >= checkpoint * kSimulationCheckpointSteps) {
     k = cache.step;
     q = cache.q;
     qd = cache.qd;
+  } else if (checkpoint >= 0) {
+    k = checkpoint * kSimulationCheckpointSteps;
+    const double* state = cache.checkpoints.data() + 2 * n * std::size_t(checkpoint);
+    q = Eigen::Map<const Eigen::VectorXd>(state, dyn.size());
+    qd = Eigen::Map<const Eigen::VectorXd>(state + n, dyn.size());
   } else {
     dyn.initialState(q, qd);
   }
+  // Keeps the state of step k when it is the next checkpoint (forwards only).
+  const auto keep = [&] {
+    if (dir < 0 || k % kSimulationCheckpointSteps != 0 ||
+        k / kSimulationCheckpointSteps != long(cache.checkpoints.size() / (2 * n)))
+      return;
+    cache.checkpoints.insert(cache.checkpoints.end(), q.data(), q.data() + n);
+    cache.checkpoints.insert(cache.checkpoints.end(), qd.data(), qd.data() + n);
+  };
+  keep();
   while (k != goal) {
     dyn.step(t0 + double(k) * h, double(dir) * h, q, qd);
     k += dir;
+    keep();
   }
   if (dir > 0) {
     cache.step = k;

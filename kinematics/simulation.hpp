@@ -8,7 +8,9 @@
 // (qdd_p the prescribed accelerations, zero for the simulated ones). The state is integrated
 // with the model's integrator on the fixed grid t0 + k h and one partial step to t (backwards
 // before t0), like the mobile bases, so the state at t does not depend on which times were
-// evaluated before: frame ranges render byte-identical frames.
+// evaluated before: frame ranges render byte-identical frames. Forwards, the grid states are
+// kept every kSimulationCheckpointSteps steps, and an evaluation resumes from the latest kept
+// or cached state before t.
 
 #include "kinematics/data.hpp"
 #include "kinematics/model.hpp"
@@ -19,6 +21,13 @@ namespace kinviz {
 /// (200 s at the default 1 ms step); beyond it evaluation throws EvaluationError
 /// (docs/limits.md).
 inline constexpr long kMaxSimulationSteps = 200'000;
+
+/// Every this many grid steps the integrated state is kept (Data::SimulationCache::checkpoints),
+/// so an evaluation at an earlier time than the last integrates at most this many steps from a
+/// kept state (trace refinement goes over the span in several passes; a viewer scrubs back).
+/// The state at a grid step is the same whichever state before it the integration resumes
+/// from: the grid and the steps are the same.
+inline constexpr long kSimulationCheckpointSteps = 32;
 
 /// True if some coordinate is Simulated.
 bool hasSimulation(const Model& model);

@@ -14,7 +14,8 @@
 // a spin is caught too), into as many equal pieces as the estimate asks for (the cubic's error
 // shrinks with the fourth power of the length, the turn with the length), at most
 // kTraceMaxPieces, in passes over the whole span in time order (an evaluation of a simulated
-// motion continues from the one before, so each pass integrates the span once), at most
+// motion continues from the one before or from the integrator's kept state nearest before it,
+// kinematics/simulation.hpp, so a pass integrates only the intervals it divides), at most
 // kTraceRefinePasses passes and kMaxTraceSamples samples in all.
 
 #include <Eigen/Core>

@@ -45,6 +45,29 @@ TEST(Simulation, StateAtTDoesNotDependOnEarlierEvaluations) {
   }
 }
 
+TEST(Simulation, AnEarlierTimeResumesFromAKeptStateWithTheSameResult) {
+  const Scene s = load("four_bar_dynamics");  // loops: the projection after every step too
+  Data passes(s.model);
+  const double t_end = s.model.start_time + 1.5;
+  // Two passes over the span (as trace refinement makes), the second one after the first
+  // reached its end: its states are those of a fresh evaluation at each time, bit for bit.
+  evaluate(s.model, passes, t_end);
+  const std::size_t kept = passes.simulation.checkpoints.size();
+  EXPECT_GT(kept, 0u);
+  for (double t = s.model.start_time + 0.0137; t < t_end; t += 0.211) {
+    evaluate(s.model, passes, t);
+    Data fresh(s.model);
+    evaluate(s.model, fresh, t);
+    for (std::size_t i = 0; i < fresh.q.size(); ++i) {
+      ASSERT_EQ(passes.q[i].v, fresh.q[i].v) << "t " << t;
+      ASSERT_EQ(passes.q[i].d, fresh.q[i].d) << "t " << t;
+      ASSERT_EQ(passes.q[i].dd, fresh.q[i].dd) << "t " << t;
+    }
+  }
+  // Going back kept nothing twice.
+  EXPECT_EQ(passes.simulation.checkpoints.size(), kept);
+}
+
 TEST(Simulation, UnforcedExamplesConserveEnergy) {
   for (const char* name : {"pendulum", "double_pendulum"}) {
     const Scene s = load(name);
