@@ -43,11 +43,13 @@ struct EdgeKeyHash {
   }
 };
 
-// An edge of a region's boundary, in the direction of the facet it comes from.
+// An edge of a region's boundary, in the direction of the facet it comes from; ia, ib number
+// its corners within the region (RegionCorners).
 struct BoundaryEdge {
   Key a, b;
   Eigen::Vector2f pa, pb;
   char inner = 0;
+  int ia = 0, ib = 0;
 };
 
 using Boundary = std::unordered_map<EdgeKey, BoundaryEdge, EdgeKeyHash>;
@@ -316,10 +318,29 @@ std::optional<std::vector<BoundaryEdge>> loopOf(const Boundary& boundary, float 
   return loop;
 }
 
+// The corners of one region's facets numbered 0, 1, ... in the order first met.
+class RegionCorners {
+ public:
+  int operator()(const Key& k) { return ids_.try_emplace(k, int(ids_.size())).first->second; }
+  int size() const { return int(ids_.size()); }
+
+ private:
+  std::unordered_map<Key, int, KeyHash> ids_;
+};
+
+// The edge of facet `f` (polygon `p`) from corner i to the next, as a boundary edge.
+BoundaryEdge facetEdge(const Facet& f, const ShadedPolygon& p, std::size_t i,
+                       RegionCorners& corners) {
+  const std::size_t j = (i + 1) % p.points.size();
+  const char inner = i < p.inner_edge.size() ? p.inner_edge[i] : 0;
+  return {f.keys[i], f.keys[j],          p.points[i],       p.points[j],
+          inner,     corners(f.keys[i]), corners(f.keys[j])};
+}
+
 // Adds facet `f` (its polygon `p`) to `boundary`: its edges shared with the region leave it,
 // the others join it. False when an edge runs the same way as one of the region's (the facets
 // would overlap).
-bool addEdges(Boundary& boundary, const Facet& f, const ShadedPolygon& p) {
+bool addEdges(Boundary& boundary, const Facet& f, const ShadedPolygon& p, RegionCorners& corners) {
   const std::size_t n = p.points.size();
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
@@ -330,12 +351,86 @@ bool addEdges(Boundary& boundary, const Facet& f, const ShadedPolygon& p) {
       if (it->second.a == f.keys[i]) return false;
       boundary.erase(it);
     } else {
-      const char inner = i < p.inner_edge.size() ? p.inner_edge[i] : 0;
-      boundary.emplace(key, BoundaryEdge{f.keys[i], f.keys[j], p.points[i], p.points[j], inner});
+      boundary.emplace(key, facetEdge(f, p, i, corners));
     }
   }
   return true;
 }
+
+// Whether adding facet `f` (polygon `p`) to the region of `boundary` (one closed loop) leaves
+// one closed loop of the area `area` (the facets' sum), without changing `boundary`: the test
+// of addEdges and then loopOf on a copy, without the copy. The edges that would leave the
+// boundary and those that would join it follow addEdges step by step; the rest is the
+// boundary's. One loop: the edges are connected through their corners (a region's boundary
+// enters every corner as often as it leaves it, so connected edges are one Euler circuit).
+class GrowthTest {
+ public:
+  enum Result { Grows, Overlaps, NotOneLoop };
+
+  Result operator()(const Boundary& boundary, const Facet& f, const ShadedPolygon& p, float area,
+                    RegionCorners& corners) {
+    removed_.clear();
+    added_.clear();
+    const std::size_t n = p.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = (i + 1) % n;
+      if (f.keys[i] == f.keys[j]) continue;
+      const EdgeKey key = edgeKey(f.keys[i], f.keys[j]);
+      const auto mine =
+          std::find_if(added_.begin(), added_.end(), [&](const auto& e) { return e.first == key; });
+      if (mine != added_.end()) {
+        if (mine->second.a == f.keys[i]) return Overlaps;
+        added_.erase(mine);
+        continue;
+      }
+      const auto it = boundary.find(key);
+      if (it != boundary.end() &&
+          std::find(removed_.begin(), removed_.end(), key) == removed_.end()) {
+        if (it->second.a == f.keys[i]) return Overlaps;
+        removed_.push_back(key);
+      } else {
+        added_.emplace_back(key, facetEdge(f, p, i, corners));
+      }
+    }
+    if (removed_.size() == boundary.size() && added_.empty()) return NotOneLoop;  // none left
+    // Connected through their corners: union-find over the region's corner numbers.
+    parent_.resize(std::size_t(corners.size()));
+    for (std::size_t k = 0; k < parent_.size(); ++k) parent_[k] = int(k);
+    float twice = 0;
+    int first = -1;
+    const auto join = [&](const BoundaryEdge& e) {
+      twice += e.pa.x() * e.pb.y() - e.pb.x() * e.pa.y();
+      parent_[std::size_t(root(e.ia))] = root(e.ib);
+      if (first < 0) first = e.ia;
+    };
+    for (const auto& [key, e] : boundary) {
+      if (std::find(removed_.begin(), removed_.end(), key) == removed_.end()) join(e);
+    }
+    for (const auto& [key, e] : added_) join(e);
+    const int r = root(first);
+    for (const auto& [key, e] : boundary) {
+      if (root(e.ia) != r && std::find(removed_.begin(), removed_.end(), key) == removed_.end())
+        return NotOneLoop;  // more than one loop: a hole
+    }
+    for (const auto& [key, e] : added_) {
+      if (root(e.ia) != r) return NotOneLoop;
+    }
+    return std::abs(0.5f * twice - area) > 1e-3f * std::abs(area) + 1e-2f ? NotOneLoop : Grows;
+  }
+
+ private:
+  int root(int k) {
+    while (parent_[std::size_t(k)] != k) {
+      parent_[std::size_t(k)] = parent_[std::size_t(parent_[std::size_t(k)])];
+      k = parent_[std::size_t(k)];
+    }
+    return k;
+  }
+
+  std::vector<EdgeKey> removed_;
+  std::vector<std::pair<EdgeKey, BoundaryEdge>> added_;
+  std::vector<int> parent_;
+};
 
 // The polygon of a region's boundary loop, without the corners on a straight line between
 // edges of the same kind.
@@ -386,6 +481,7 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
     }
   }
   std::vector<char> taken(n, 0);
+  GrowthTest grows;
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (taken[seed]) continue;
     const ShadedPolygon& s = facets[first + seed];
@@ -394,9 +490,10 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
     std::vector<const ShadedPolygon*> member_polys{&s};
     taken[seed] = 1;
     Boundary boundary;
+    RegionCorners corners;
     float area = info[seed].area;
     std::optional<Fill> fill;
-    bool joined = addEdges(boundary, info[seed], s);
+    bool joined = addEdges(boundary, info[seed], s, corners);
     std::deque<std::size_t> queue;
     std::vector<char> tried(n, 0);
     const auto enqueue = [&](std::size_t k) {
@@ -413,7 +510,6 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
       }
     };
     if (joined) enqueue(seed);
-    std::vector<BoundaryEdge> loop;
     // Facets turned down (they would have made a hole, or do not fit yet): tried again once the
     // queue is empty, as long as the region still grows.
     std::vector<std::size_t> later;
@@ -428,10 +524,10 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
       const std::size_t c = queue.front();
       queue.pop_front();
       if (taken[c]) continue;
-      Boundary grown = boundary;
-      if (!addEdges(grown, info[c], facets[first + c])) continue;
-      const std::optional<std::vector<BoundaryEdge>> l = loopOf(grown, area + info[c].area);
-      if (!l) {
+      const GrowthTest::Result r =
+          grows(boundary, info[c], facets[first + c], area + info[c].area, corners);
+      if (r == GrowthTest::Overlaps) continue;
+      if (r == GrowthTest::NotOneLoop) {
         later.push_back(c);
         continue;
       }
@@ -447,16 +543,17 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
       grew = true;
       members.push_back(c);
       taken[c] = 1;
-      boundary = std::move(grown);
+      addEdges(boundary, info[c], facets[first + c], corners);
       area += info[c].area;
       fill = std::move(f);
-      loop = *l;
       enqueue(c);
     }
     if (members.size() == 1) {
       out.push_back(s);
       continue;
     }
+    // The boundary as it was when the last facet joined: the loop that test found.
+    const std::vector<BoundaryEdge> loop = *loopOf(boundary, area);
     ShadedPolygon merged;
     merged.hull = s.hull;
     merged.opaque = s.opaque;
