@@ -38,7 +38,7 @@ TEST(Simulation, StateAtTDoesNotDependOnEarlierEvaluations) {
       ASSERT_EQ(part.q[i].dd, forward[f][i].dd) << "frame " << f;
     }
   }
-  // Each backward step integrates again from the start (Data keeps one state, ahead of it).
+  // Backwards, each time resumes from a kept state before it.
   for (int f = 180; f >= 150; f -= 10) {
     evaluate(s.model, backwards, f / 30.0);
     for (std::size_t i = 0; i < backwards.q.size(); ++i)
