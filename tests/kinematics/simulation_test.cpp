@@ -24,7 +24,7 @@ Scene load(const std::string& name) {
 TEST(Simulation, StateAtTDoesNotDependOnEarlierEvaluations) {
   const Scene s = load("double_pendulum");
   Data all(s.model), part(s.model), backwards(s.model);
-  // Frames 0..180 in order, against frames 100..180 in a fresh Data, and in reverse.
+  // Frames 0..180 in order, against frames 100..180 in a fresh Data, and 180..150 in reverse.
   std::vector<std::vector<Jet>> forward;
   for (int f = 0; f <= 180; ++f) {
     evaluate(s.model, all, f / 30.0);
@@ -38,11 +38,35 @@ TEST(Simulation, StateAtTDoesNotDependOnEarlierEvaluations) {
       ASSERT_EQ(part.q[i].dd, forward[f][i].dd) << "frame " << f;
     }
   }
-  for (int f = 180; f >= 150; --f) {
+  // Backwards, each time resumes from a kept state before it.
+  for (int f = 180; f >= 150; f -= 10) {
     evaluate(s.model, backwards, f / 30.0);
     for (std::size_t i = 0; i < backwards.q.size(); ++i)
       ASSERT_EQ(backwards.q[i].v, forward[f][i].v) << "frame " << f;
   }
+}
+
+TEST(Simulation, AnEarlierTimeResumesFromAKeptStateWithTheSameResult) {
+  const Scene s = load("four_bar_dynamics");  // loops: the projection after every step too
+  Data passes(s.model);
+  const double t_end = s.model.start_time + 1.5;
+  // Two passes over the span (as trace refinement makes), the second one after the first
+  // reached its end: its states are those of a fresh evaluation at each time, bit for bit.
+  evaluate(s.model, passes, t_end);
+  const std::size_t kept = passes.simulation.checkpoints.size();
+  EXPECT_GT(kept, 0u);
+  for (double t = s.model.start_time + 0.0137; t < t_end; t += 0.211) {
+    evaluate(s.model, passes, t);
+    Data fresh(s.model);
+    evaluate(s.model, fresh, t);
+    for (std::size_t i = 0; i < fresh.q.size(); ++i) {
+      ASSERT_EQ(passes.q[i].v, fresh.q[i].v) << "t " << t;
+      ASSERT_EQ(passes.q[i].d, fresh.q[i].d) << "t " << t;
+      ASSERT_EQ(passes.q[i].dd, fresh.q[i].dd) << "t " << t;
+    }
+  }
+  // Going back kept nothing twice.
+  EXPECT_EQ(passes.simulation.checkpoints.size(), kept);
 }
 
 TEST(Simulation, UnforcedExamplesConserveEnergy) {
