@@ -1,6 +1,7 @@
 // A still framed on one part of the mechanism (`camera: {focus: FRAME}`, render/framing_focus.hpp):
 // the part and its ICR fill the figure, the path runs out of it as context, and nothing of the
-// context is labelled at the border. On the bicycle example, whose car is framed this way.
+// context is labelled at the border. On the bicycle example, whose car is framed this way, and
+// the quadrotors, framed on their body; their animations keep the whole motion in view.
 
 #include "render/framing_focus.hpp"
 
@@ -148,12 +149,27 @@ TEST(FramingFocus, TheVehicleAndItsIcrFillTheStillAndThePathRunsOut) {
 }
 
 TEST(FramingFocus, AnAnimationKeepsTheWholeMotionInView) {
-  const Scene focused = bicycle();
-  Scene whole = focused;
-  whole.camera.focus.reset();
-  const SceneView a(focused, slide()), b(whole, slide());
-  EXPECT_EQ(a.camera().half_height, b.camera().half_height);
-  EXPECT_EQ(a.camera().target, b.camera().target);
+  for (const char* name : {"bicycle", "quadrotor_step", "quadrotor_flip"}) {
+    SCOPED_TRACE(name);
+    const Scene focused = example(name);
+    Scene whole = focused;
+    whole.camera.focus.reset();
+    const SceneView a(focused, slide()), b(whole, slide());
+    EXPECT_EQ(a.camera().half_height, b.camera().half_height);
+    EXPECT_EQ(a.camera().target, b.camera().target);
+    EXPECT_EQ(a.camera().eye, b.camera().eye);
+    // The vehicle's origin is in the picture over the whole motion.
+    const int body = focused.model.frameIndex(name == std::string("bicycle") ? "car" : "body");
+    Data d(focused.model);
+    for (double t = focused.model.start_time; t <= focused.model.end_time; t += 0.25) {
+      evaluate(focused.model, d, t);
+      const Eigen::Vector3f p = a.camera().project(
+          frameState(focused.model, d, body).I_r_ON.cast<float>(), slide().width, slide().height);
+      EXPECT_TRUE(p.x() > 0 && p.y() > 0 && p.x() < float(slide().width) &&
+                  p.y() < float(slide().height))
+          << "t = " << t;
+    }
+  }
 }
 
 TEST(FramingFocus, AFocusThatIsNotAFrameIsASceneError) {
