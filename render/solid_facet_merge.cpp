@@ -524,6 +524,7 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
       const std::size_t c = queue.front();
       queue.pop_front();
       if (taken[c]) continue;
+      if (facets[first + c].radial != s.radial) continue;  // another surface of the solid
       const GrowthTest::Result r =
           grows(boundary, info[c], facets[first + c], area + info[c].area, corners);
       if (r == GrowthTest::Overlaps) continue;
@@ -533,7 +534,9 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
       }
       member_info.push_back(&info[c]);
       member_polys.push_back(&facets[first + c]);
-      std::optional<Fill> f = fitFill(member_info, member_polys, tol);
+      // A sphere part's faces have its one gradient: any of them join.
+      std::optional<Fill> f = s.radial ? std::optional<Fill>(Fill{false, s.color, {}, {}, {}})
+                                       : fitFill(member_info, member_polys, tol);
       if (!f) {
         member_info.pop_back();
         member_polys.pop_back();
@@ -564,13 +567,16 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
     }
     setOutline(merged, loop);
     merged.color = fill->color;
-    if (fill->gradient) {
-      merged.gradient = true;
-      merged.from = fill->from;
-      merged.to = fill->to;
-      merged.from_color = fill->stops.front().color;
-      merged.to_color = fill->stops.back().color;
-      if (fill->stops.size() > 2) merged.stops = std::move(fill->stops);
+    merged.radial = s.radial;
+    if (fill->gradient || s.radial) {
+      merged.gradient = fill->gradient;
+      if (fill->gradient) {
+        merged.from = fill->from;
+        merged.to = fill->to;
+        merged.from_color = fill->stops.front().color;
+        merged.to_color = fill->stops.back().color;
+        if (fill->stops.size() > 2) merged.stops = std::move(fill->stops);
+      }
       // The mean colour, by area.
       Eigen::Vector4d sum = Eigen::Vector4d::Zero();
       double weight = 0;
@@ -625,18 +631,55 @@ Box boxOf(const ShadedPolygon& p) {
 // solids that cross, it walks the pieces of one solid and another in turns, also where they are
 // far apart on screen. A facet moves back to the last group of its solid when it overlaps
 // nothing drawn since (on screen, by boxes), so the picture is the same. Groups of indices.
+// Whether two convex polygons share more than their edges (a separating axis among their
+// edges' normals, with a hundredth of a pixel to spare, says they do not).
+bool interiorsMeet(const ShadedPolygon& a, const ShadedPolygon& b) {
+  const auto separated = [](const ShadedPolygon& p, const ShadedPolygon& q) {
+    const std::size_t n = p.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2f e = p.points[(i + 1) % n] - p.points[i];
+      const Eigen::Vector2f axis(-e.y(), e.x());
+      if (!(axis.squaredNorm() > 1e-12f)) continue;
+      const Eigen::Vector2f u = axis.normalized();
+      float p0 = 1e30f, p1 = -1e30f, q0 = 1e30f, q1 = -1e30f;
+      for (const Eigen::Vector2f& x : p.points)
+        p0 = std::min(p0, x.dot(u)), p1 = std::max(p1, x.dot(u));
+      for (const Eigen::Vector2f& x : q.points)
+        q0 = std::min(q0, x.dot(u)), q1 = std::max(q1, x.dot(u));
+      if (p1 <= q0 + 0.01f || q1 <= p0 + 0.01f) return true;
+    }
+    return false;
+  };
+  return !separated(a, b) && !separated(b, a);
+}
+
+// Whether facet `k` (its pixel box `box`) overlaps one of `group` (convex polygons, from
+// shadedSolids): those whose boxes meet its box, by their polygons; after `budget` polygon
+// tests, as if they did.
+bool overlapsGroup(const std::vector<ShadedPolygon>& facets, const std::vector<std::size_t>& group,
+                   std::size_t k, const Box& box, std::size_t& budget) {
+  for (const std::size_t m : group) {
+    if (!boxOf(facets[m]).overlaps(box)) continue;
+    if (budget == 0 || --budget == 0) return true;
+    if (interiorsMeet(facets[m], facets[k])) return true;
+  }
+  return false;
+}
+
 std::vector<std::vector<std::size_t>> gathered(const std::vector<ShadedPolygon>& facets) {
   std::vector<std::vector<std::size_t>> groups;
   std::vector<Box> boxes;
   for (std::size_t k = 0; k < facets.size(); ++k) {
     const Box box = boxOf(facets[k]);
     std::size_t into = groups.size();
+    std::size_t budget = 2000;  // polygon tests per facet
     for (std::size_t g = groups.size(); g-- > 0;) {
-      if (sameSolid(facets[groups[g].front()], facets[k])) {
+      if (sameSolid(facets[groups[g].front()], facets[k]) &&
+          facets[groups[g].back()].radial == facets[k].radial) {
         into = g;
         break;
       }
-      if (boxes[g].overlaps(box)) break;
+      if (boxes[g].overlaps(box) && overlapsGroup(facets, groups[g], k, box, budget)) break;
     }
     if (into == groups.size()) {
       groups.emplace_back();

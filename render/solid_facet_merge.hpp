@@ -16,7 +16,14 @@
 // So the flat faces of a box stay one each, the back faces of an outline hull become its
 // silhouette, the side of a cylinder or a capsule (its shade varies across, not along it)
 // becomes one polygon with one multi-stop gradient across it, and a sphere's facets become a
-// few dozen patches. No GL.
+// few dozen patches, or, when they carry their part's radial gradient (ShadedPolygon::radial,
+// sphere_gradient.hpp), one polygon under it: a sphere or a capsule's end is one path with one
+// gradient wherever nothing is drawn between its pieces.
+//
+// A facet is gathered with the earlier facets of its solid (and of its sphere part) when it
+// overlaps nothing drawn since: by pixel boxes first, then by the convex polygons themselves,
+// so that a piece cut off by the depth order next to another solid's piece that only touches
+// it joins its own part again. No GL.
 
 #include <vector>
 

@@ -272,12 +272,26 @@ Color shadeSurface(const DrawList& list, const Color& color, const Eigen::Vector
   return {color.r * shade, color.g * shade, color.b * shade, color.a};
 }
 
-std::vector<ShadedPolygon> shadedSolids(const DrawList& list) {
-  return shadedSolids(list,
-                      {Box2{-2.0f, -2.0f, float(list.width) + 2.0f, float(list.height) + 2.0f}});
+namespace {
+
+std::vector<ShadedPolygon> shadedSolidsIn(const DrawList& list, const std::vector<Box2>& regions,
+                                          SphereFill spheres);
+
+}  // namespace
+
+std::vector<ShadedPolygon> shadedSolids(const DrawList& list, SphereFill spheres) {
+  return shadedSolidsIn(
+      list, {Box2{-2.0f, -2.0f, float(list.width) + 2.0f, float(list.height) + 2.0f}}, spheres);
 }
 
 std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<Box2>& regions) {
+  return shadedSolidsIn(list, regions, SphereFill::Facets);
+}
+
+namespace {
+
+std::vector<ShadedPolygon> shadedSolidsIn(const DrawList& list, const std::vector<Box2>& regions,
+                                          SphereFill spheres) {
   std::vector<ShadedPolygon> out;
   if (list.width < 1 || list.height < 1) return out;
   struct Attributes {
@@ -286,6 +300,7 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<
     std::size_t mesh = 0;
     bool smooth = false;
     LinearShade shade;
+    std::shared_ptr<const RadialGradient> radial{};
   };
   std::vector<Attributes> attributes;
   std::vector<WorldPolygon> faces;
@@ -298,6 +313,8 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<
   UnitMeshes units;
   const Projector projector(list);
   std::map<const UnitMesh*, std::vector<Face>> faces_of;
+  // The last sphere gradient fitted, without and with edge darkening: the next starts from it.
+  std::array<std::shared_ptr<const RadialGradient>, 2> last_gradient{};
 
   // Appends the faces of `part` that face the eye (or, for hulls, away from it).
   const auto addPart = [&](const Part& part, int detail, std::size_t index, const Mesh& mesh,
@@ -312,6 +329,11 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<
     std::vector<Eigen::Vector3f> world(unit.vertices.size());
     std::vector<Eigen::Vector2f> px(unit.vertices.size());
     std::vector<char> valid(unit.vertices.size());
+    // A sphere part with one radial gradient: the pixels its faces towards the eye cover.
+    const bool radial =
+        spheres == SphereFill::Radial && ortho && !hull && part.unit == Unit::Sphere;
+    const std::size_t first_attribute = attributes.size();
+    std::vector<Eigen::Vector2f> samples;
     for (std::size_t k = 0; k < unit.vertices.size(); ++k) {
       const float* p = unit.vertices[k].position;
       world[k] = linear * Eigen::Vector3f(p[0], p[1], p[2]) + offset;
@@ -385,6 +407,14 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<
         }
         if (a.opaque) a.color.a = 1.0f;
       }
+      if (radial) {
+        Eigen::Vector2f mid = Eigen::Vector2f::Zero();
+        for (const std::uint32_t k : c) {
+          samples.push_back(px[k]);
+          mid += px[k];
+        }
+        samples.push_back(mid / float(c.size()));
+      }
       WorldPolygon poly;
       poly.points.reserve(c.size());
       for (const std::uint32_t k : c) poly.points.push_back(world[k]);
@@ -393,6 +423,28 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<
       poly.layer = hull ? 0 : 1;
       attributes.push_back(a);
       faces.push_back(std::move(poly));
+    }
+    if (radial && !samples.empty()) {
+      // The sphere's disc: its centre and its radius (along the camera's right) in pixels.
+      const Eigen::Vector3f centre = offset;
+      const float r = linear.col(0).norm();
+      const Eigen::Vector3f right = view.block<1, 3>(0, 0).transpose();
+      const ScreenPoint c0 = projector.project(centre), c1 = projector.project(centre + r * right);
+      ScreenSphere sphere;
+      sphere.centre = c0.px;
+      sphere.radius = (c1.px - c0.px).norm();
+      sphere.light = (view.topLeftCorner<3, 3>() * list.light.direction).normalized();
+      sphere.ambient = list.light.ambient;
+      sphere.color = mesh.color;
+      sphere.edge_darkening = mesh.outline;
+      if (c0.valid && c1.valid && sphere.radius > 0.0f) {
+        auto& near = last_gradient[sphere.edge_darkening ? 1 : 0];
+        const auto gradient = std::make_shared<const RadialGradient>(
+            sphereGradient(sphere, samples, nullptr, near.get()));
+        near = gradient;
+        for (std::size_t k = first_attribute; k < attributes.size(); ++k)
+          attributes[k].radial = gradient;
+      }
     }
   };
 
@@ -433,9 +485,12 @@ std::vector<ShadedPolygon> shadedSolids(const DrawList& list, const std::vector<
     poly.hull = a.hull;
     poly.opaque = a.opaque;
     poly.mesh = a.mesh;
+    poly.radial = a.radial;
     out.push_back(std::move(poly));
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace kinviz::render

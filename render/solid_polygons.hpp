@@ -10,17 +10,13 @@
 // so the solid in front covers all but a rim of it. The order is exact, also where solids cross
 // (polygon_depth_order.hpp). No GL.
 
+#include <memory>
 #include <vector>
 
 #include "render/draw_list.hpp"
+#include "render/sphere_gradient.hpp"
 
 namespace kinviz::render {
-
-/// One colour of a multi-stop gradient: at `offset` (0 at `from`, 1 at `to`).
-struct GradientStop {
-  float offset = 0;
-  Color color;
-};
 
 /// One face to fill: a convex polygon in pixels (x right, y down), straight-alpha colour (after
 /// mergeSolidFacets, solid_facet_merge.hpp, a simple polygon, not always convex). A round
@@ -42,11 +38,20 @@ struct ShadedPolygon {
   bool hull = false;                  ///< a face of an outline hull (flat dark colour)
   bool opaque = true;                 ///< the solid is opaque (alpha 1)
   std::size_t mesh = 0;               ///< index of the solid in DrawList::meshes
+  /// A face of a sphere part (a sphere, a capsule's end) when asked for (SphereFill::Radial):
+  /// the one gradient of the whole part, shared by its faces; a backend fills with it instead
+  /// of the face's own colours, and mergeSolidFacets joins the part's faces under it.
+  std::shared_ptr<const RadialGradient> radial{};
 };
+
+/// How the faces of sphere parts are coloured: each by its own (linear) shading, or also
+/// with the one radial gradient of its part (ShadedPolygon::radial; orthographic cameras).
+enum class SphereFill { Facets, Radial };
 
 /// The visible faces of every drawable solid of `list` (the image is list.width x
 /// list.height) in drawing order, back to front (faces that cross are split).
-std::vector<ShadedPolygon> shadedSolids(const DrawList& list);
+std::vector<ShadedPolygon> shadedSolids(const DrawList& list,
+                                        SphereFill spheres = SphereFill::Facets);
 
 /// The same, for only the faces whose pixel box meets one of `regions`: what is seen inside
 /// them (a face outside every region covers none of them), for a caller that looks at parts of

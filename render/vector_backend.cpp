@@ -382,6 +382,26 @@ std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points,
   return out;
 }
 
+// Fills the current path with a radial gradient (sphere_gradient.hpp): in pattern
+// coordinates from its focus (radius 0) to its circle, placed by its pixels <- pattern map.
+void fillRadial(cairo_t* cr, const RadialGradient& g) {
+  cairo_pattern_t* pattern = cairo_pattern_create_radial(g.focus.x(), g.focus.y(), 0.0,
+                                                         g.centre.x(), g.centre.y(), g.radius);
+  const Eigen::Matrix2f inv = g.linear.inverse();
+  const Eigen::Vector2f shift = -(inv * g.offset);
+  cairo_matrix_t m;  // user (pixels) -> pattern
+  cairo_matrix_init(&m, inv(0, 0), inv(1, 0), inv(0, 1), inv(1, 1), shift.x(), shift.y());
+  cairo_pattern_set_matrix(pattern, &m);
+  cairo_pattern_set_extend(pattern, CAIRO_EXTEND_PAD);
+  for (const GradientStop& s : g.stops) {
+    const Color& c = s.color;
+    cairo_pattern_add_color_stop_rgba(pattern, s.offset, c.r, c.g, c.b, c.a);
+  }
+  cairo_set_source(cr, pattern);
+  cairo_fill(cr);
+  cairo_pattern_destroy(pattern);
+}
+
 // Fills one face. An opaque face is grown by a third of a pixel across its inner edges, under
 // the faces drawn after it, which closes the anti-aliasing seams between neighbouring faces.
 void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
@@ -393,7 +413,9 @@ void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
   cairo_move_to(cr, points[0].x(), points[0].y());
   for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr, points[i].x(), points[i].y());
   cairo_close_path(cr);
-  if (poly.gradient) {
+  if (poly.radial) {
+    fillRadial(cr, *poly.radial);
+  } else if (poly.gradient) {
     cairo_pattern_t* gradient =
         cairo_pattern_create_linear(poly.from.x(), poly.from.y(), poly.to.x(), poly.to.y());
     const Color& a = poly.from_color;
@@ -420,7 +442,8 @@ void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
 // point, so a grid behind the bodies stays under them, a trace in a body's plane passes under
 // the body's front and an ICR ray lifted towards the eye goes over it.
 void drawSolidsAndLines(cairo_t* cr, const DrawList& list) {
-  const std::vector<ShadedPolygon> polygons = mergeSolidFacets(shadedSolids(list));
+  const std::vector<ShadedPolygon> polygons =
+      mergeSolidFacets(shadedSolids(list, SphereFill::Radial));
   const Eigen::Matrix4f view = list.camera.view();
   std::vector<std::pair<std::size_t, std::size_t>> lines;  // (before polygon, polyline)
   for (std::size_t i = 0; i < list.finished.polylines.size() && i < list.polylines.size(); ++i) {

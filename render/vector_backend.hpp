@@ -1,12 +1,13 @@
 #pragma once
 // The vector backend: a finished draw list -> an SVG or PDF document through cairo, the same
 // picture the GL backend rasterises. Solids become depth-sorted shaded polygons
-// (solid_polygons.hpp); lines, arrows, markers and labels are drawn as the GL shaders draw
-// them, in pixels of the draw list, and the page is width x height pixels at `dpi` (points =
-// pixels * 72 / dpi). Text is real text in the DejaVu faces the raster picture uses, embedded
-// as subsets; in a PDF it can be selected and searched. The same drawing onto a cairo image
-// surface is the CPU raster of a still figure (renderRaster; the analogue of matplotlib's Agg):
-// no GL context, no shader compiles, a fraction of the GL path's memory. No GL.
+// (solid_polygons.hpp), joined (solid_facet_merge.hpp), a sphere part one path with one radial
+// gradient (sphere_gradient.hpp, orthographic cameras); lines, arrows, markers and labels are drawn
+// as the GL shaders draw them, in pixels of the draw list, and the page is width x height pixels at
+// `dpi` (points = pixels * 72 / dpi). Text is real text in the DejaVu faces the raster picture
+// uses, embedded as subsets; in a PDF it can be selected and searched. The same drawing onto a
+// cairo image surface is the CPU raster of a still figure (renderRaster; the analogue of
+// matplotlib's Agg): no GL context, no shader compiles, a fraction of the GL path's memory. No GL.
 
 #include <cstdint>
 #include <optional>
