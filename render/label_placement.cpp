@@ -165,10 +165,14 @@ float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
   return cost + itemOverlap(box, obstacles, [owner](int g) { return owner < 0 || g != owner; });
 }
 
-std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
-                                         const LabelObstacles& obstacles, int width, int height,
-                                         float max_step, const ItemDistance& item_distance,
-                                         float beside_px) {
+namespace {
+
+// The greedy placement of the movable labels in `order` (placeLabels).
+std::vector<Eigen::Vector2f> placeInOrder(const std::vector<LabelBox>& labels,
+                                          const std::vector<std::size_t>& order,
+                                          const LabelObstacles& obstacles, int width, int height,
+                                          float max_step, const ItemDistance& item_distance,
+                                          float beside_px) {
   std::vector<Eigen::Vector2f> shifts(labels.size(), Eigen::Vector2f::Zero());
   std::vector<Box2> placed;
   placed.reserve(labels.size());
@@ -185,7 +189,8 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
         2.0f * std::numbers::pi_v<float> * float(kOrder[std::size_t(j)]) / float(kDirections);
     dirs[std::size_t(j)] = {std::sin(a), -std::cos(a)};  // 0: up, 4: right, 8: down
   }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
+  const std::vector<Eigen::Vector2f> beside_dirs(dirs.begin(), dirs.end());
+  for (const std::size_t i : order) {
     const LabelBox& l = labels[i];
     if (!l.movable) continue;
     const Box2& b = l.box;
@@ -213,32 +218,43 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
       const float step = std::max(4.0f, 0.45f * (b.y1 - b.y0));
       struct Candidate {
         Eigen::Vector2f shift;
-        int near;  // nearness() of the shifted box
+        // The order of trial: 0 and 1 a ring's spot close to / beside the item (nearness()),
+        // 2 a spot just beside the item, all round it (label_beside_item.hpp), 3 any farther.
+        int rank;
         int ring;
       };
       std::vector<Candidate> candidates;
-      for (int k = 1; k <= kRings; ++k) {
-        for (const Eigen::Vector2f& dir : dirs) {
-          const Eigen::Vector2f s = float(k) * step * dir;
-          const Eigen::Vector2f kept = inside ? keptInside(b, s, width, height) : s;
-          candidates.push_back({kept, nearness(shifted(b, kept)), k});
-        }
+      const auto add = [&](const Eigen::Vector2f& s, int ring, bool round_item) {
+        const Eigen::Vector2f kept = inside ? keptInside(b, s, width, height) : s;
+        const int near = nearness(shifted(b, kept));
+        candidates.push_back({kept, near == 2 ? 3 : round_item ? 2 : near, ring});
+      };
+      for (int k = 1; k <= kRings; ++k)
+        for (const Eigen::Vector2f& dir : dirs) add(float(k) * step * dir, k, false);
+      // Round the item, close and a little off, when no ring's spot near it is clear: only for
+      // a label on another label, arrow or marker (one merely on a solid does not go round its
+      // item, where it would take the spot of a label placed after it).
+      if (l.item && !hard_clear_here) {
+        const float h = b.y1 - b.y0;
+        for (const Eigen::Vector2f& s : besideShifts(b, *l.item, beside_dirs, {0.1f * h, 0.4f * h}))
+          add(s, 2, true);
       }
       // Nearer the item first; within that, rings outwards, directions in their order.
       std::stable_sort(candidates.begin(), candidates.end(),
-                       [](const Candidate& p, const Candidate& q) { return p.near < q.near; });
+                       [](const Candidate& p, const Candidate& q) { return p.rank < q.rank; });
       bool found = false;
-      // Per nearness, nearest first: a fully clear spot, else one clear of all but a solid (a
+      // Per rank, nearest first: a fully clear spot, else one clear of all but a solid (a
       // label beside its item on a body reads better than one far off with a leader line). A
       // label clear of all but a solid here only looks two rings out and no farther from its
       // item, and takes a spot on a solid only to get off its own arrow.
       const int near_here = nearness(b);
+      const int rank_here = near_here == 2 ? 3 : near_here;
       const bool off_own = own(b) > soft_ok;
-      for (int tier = 0; tier <= 2 && !found; ++tier) {
+      for (int tier = 0; tier <= 3 && !found; ++tier) {
         for (const bool strict : {true, false}) {
-          if (hard_clear_here && (tier > std::max(near_here, 1) || (!strict && !off_own))) break;
+          if (hard_clear_here && (tier > std::max(rank_here, 1) || (!strict && !off_own))) break;
           for (const Candidate& c : candidates) {
-            if (c.near != tier || (hard_clear_here && c.ring > 2)) continue;
+            if (c.rank != tier || (hard_clear_here && c.ring > 2)) continue;
             const Box2 moved = shifted(b, c.shift);
             if (hard(moved) > kNegligible) continue;
             if (strict ? soft(moved) <= soft_ok : own(moved) <= soft_ok) {
@@ -312,6 +328,54 @@ std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
     shifts[i] = best;
     placed.push_back(shifted(b, best));
   }
+  return shifts;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
+                                         const LabelObstacles& obstacles, int width, int height,
+                                         float max_step, const ItemDistance& item_distance,
+                                         float beside_px) {
+  std::vector<std::size_t> order(labels.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto place = [&](const std::vector<std::size_t>& o) {
+    return placeInOrder(labels, o, obstacles, width, height, max_step, item_distance, beside_px);
+  };
+  std::vector<Eigen::Vector2f> shifts = place(order);
+  if (!item_distance) return shifts;
+  // The labels the greedy order left far from their items (a leader line's case) and how much
+  // ink the labels cover in all: a label placed early may have taken the one free spot beside
+  // the item of one placed later. Those labels then choose first, and that placement is kept
+  // when it leaves fewer of them far and covers no more.
+  const auto far = [&](const std::vector<Eigen::Vector2f>& sh) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (labels[i].movable && item_distance(i, shifted(labels[i].box, sh[i])) > beside_px &&
+          item_distance(i, labels[i].box) <= beside_px)
+        out.push_back(i);
+    return out;
+  };
+  const auto covered = [&](const std::vector<Eigen::Vector2f>& sh) {
+    std::vector<Box2> boxes;
+    for (std::size_t i = 0; i < labels.size(); ++i) boxes.push_back(shifted(labels[i].box, sh[i]));
+    float sum = 0.0f;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      if (!labels[i].movable) continue;
+      std::vector<Box2> others = boxes;
+      others.erase(others.begin() + std::ptrdiff_t(i));
+      sum += labelOverlap(boxes[i], others, obstacles, labels[i].owner);
+    }
+    return sum;
+  };
+  const std::vector<std::size_t> first = far(shifts);
+  if (first.empty()) return shifts;
+  std::vector<std::size_t> again = first;
+  for (const std::size_t i : order)
+    if (std::find(first.begin(), first.end(), i) == first.end()) again.push_back(i);
+  std::vector<Eigen::Vector2f> other = place(again);
+  if (far(other).size() < first.size() && covered(other) <= covered(shifts) + 2.0f * kNegligible)
+    shifts = std::move(other);
   return shifts;
 }
 

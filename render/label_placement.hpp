@@ -4,7 +4,8 @@
 // legible. Each label starts where the scene view put it (its preferred spot); a label that
 // overlaps nothing there stays. Otherwise it takes the first clear candidate shift (rings of 16
 // directions around the preferred spot, vertical ones first, up to about three text heights
-// away), nearness to the item it names first: a clear spot close to the item (within half of
+// away; after the two nearest rings, spots just beside the item it names, all round it),
+// nearness to the item it names first: a clear spot close to the item (within half of
 // beside_px), else one beside it (within beside_px, no leader line needed), before one farther
 // away; or the one with the least overlap when none is clear. In an animation a label with a
 // previous shift moves continuously from it (LabelBox::previous). Solids are softer: a spot clear
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "render/draw_list.hpp"
+#include "render/label_beside_item.hpp"
 
 namespace kinviz::render {
 
@@ -32,6 +34,9 @@ struct LabelBox {
   /// that spot is about as good as the best one (hysteresis), goes back to its preferred spot
   /// once that is clear, and glides by at most max_step pixels per frame (see placeLabels).
   std::optional<Eigen::Vector2f> previous = std::nullopt;
+  /// Where the item it names is (label_beside_item.hpp), if on screen: spots beside it all
+  /// round are candidates too, tried after the two nearest rings.
+  std::optional<ItemAnchor> item = std::nullopt;
 };
 
 /// The distance in pixels from `box` to the item that labels[label] names (0 when they touch),

@@ -65,6 +65,27 @@ LabelObstacles labelObstacles(const DrawList& list, const Projector& p) {
   return o;
 }
 
+// Where the item `text` names is, for spots beside it (label_beside_item.hpp): the label's
+// anchor on screen (`at`) with the reach of the item's ink there; none for a label naming no
+// arrow or marker, or one not drawn.
+std::optional<ItemAnchor> itemAnchor(const Text& text, const FinishedPicture& f,
+                                     const Eigen::Vector2f& at) {
+  const ItemRef r = text.names;
+  if (r.index < 0) return std::nullopt;
+  if (r.kind == ItemKind::Marker && std::size_t(r.index) < f.markers.size()) {
+    const ScreenMarker& m = f.markers[std::size_t(r.index)];
+    if (m.visible) return ItemAnchor{m.centre, m.radius + m.line_half_width};
+  }
+  if (r.kind == ItemKind::Arrow && std::size_t(r.index) < f.arrows.size()) {
+    const ScreenArrow& a = f.arrows[std::size_t(r.index)];
+    if (!a.visible) return std::nullopt;
+    // At the head: its half width; along the shaft: the shaft's.
+    const bool at_head = (at - a.tip).norm() <= std::max(a.head_length, 1.0f);
+    return ItemAnchor{at, at_head ? a.head_half_width : a.shaft_half_width};
+  }
+  return std::nullopt;
+}
+
 // Moves `pos` so that [pos + lo, pos + hi] lies inside [0, limit]; keeps the low end inside
 // when it does not fit.
 float inside(float lo, float hi, float pos, float limit) {
@@ -147,12 +168,14 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     const float size = text.size_px * scale;
     if (!(size > 0.0f) || text.spans.empty() || !fonts) continue;
     Eigen::Vector2f origin;
+    std::optional<ItemAnchor> item;
     if (text.screen_space) {
       origin = text.anchor.head<2>();
     } else {
       const ScreenPoint q = p.project(text.anchor);
       if (!q.valid) continue;
       origin = q.px;
+      item = itemAnchor(text, f, q.px);
     }
     if (!text.screen_space && offPicture(text, f, width, height)) continue;
     origin += text.offset_px * scale;
@@ -167,7 +190,8 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
                   origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin},
                  !text.screen_space,
                  text.screen_space ? -1 : obstacleGroup(list, text.names),
-                 std::nullopt};
+                 std::nullopt,
+                 item};
     if (history && box.movable) {
       const auto it = history->shifts.find(keys[i]);
       if (it != history->shifts.end()) box.previous = it->second * scale;

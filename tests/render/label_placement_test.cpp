@@ -124,6 +124,44 @@ TEST(PlaceLabels, ADisplacedLabelTakesTheClearSpotNearestItsItemFirst) {
   EXPECT_LT(distance(0, b), distance(0, moved(label.box, first)));
 }
 
+// A point in a crowd (a joint with its links and axes): the label's spot below right is
+// covered, and so is everything near the point but a narrow slot straight above it, between two
+// arrows. The rings of shifts around the preferred spot miss the slot; going round the point
+// (ItemAnchor) finds it: the label stays beside the point, no leader line needed.
+TEST(PlaceLabels, ALabelInACrowdGoesRoundItsPointToTheFreeSlot) {
+  const Eigen::Vector2f point(200, 200);
+  LabelObstacles o;
+  o.discs.push_back({point, 4.0f, 0});
+  o.segments.push_back({{192.5f, 196}, {192.5f, 60}, 2.0f, 1});  // the slot's left side
+  o.segments.push_back({{207.5f, 196}, {207.5f, 60}, 2.0f, 2});  // its right side
+  o.segments.push_back({{200, 200}, {360, 200}, 2.0f, 3});       // right
+  o.segments.push_back({{200, 200}, {40, 200}, 2.0f, 4});        // left
+  o.segments.push_back({{200, 200}, {200, 360}, 2.0f, 5});       // down
+  o.segments.push_back({{200, 200}, {320, 320}, 2.0f, 6});       // down right
+  o.segments.push_back({{200, 200}, {80, 320}, 2.0f, 7});        // down left
+  o.discs.push_back({{240, 165}, 30.0f, 8});                     // markers beside the slot
+  o.discs.push_back({{160, 165}, 30.0f, 9});
+  o.discs.push_back({{200, 245}, 42.0f, 10});  // and below the point
+  LabelBox label{box(204, 204, 10, 14)};
+  label.owner = 0;
+  const auto distance = [&](std::size_t, const Box2& b) {
+    const Eigen::Vector2f q(std::clamp(point.x(), b.x0, b.x1), std::clamp(point.y(), b.y0, b.y1));
+    return std::max(0.0f, (q - point).norm() - 4.0f);
+  };
+  constexpr float kBeside = 26.0f;
+  const Eigen::Vector2f rings = placeLabels({label}, o, kW, kH, 3.0f, distance, kBeside)[0];
+  label.item = ItemAnchor{point, 4.0f};
+  const Eigen::Vector2f round = placeLabels({label}, o, kW, kH, 3.0f, distance, kBeside)[0];
+  const Box2 b = moved(label.box, round);
+  EXPECT_LE(labelOverlap(b, {}, o, 0), 2.0f);
+  EXPECT_LE(distance(0, b), 0.5f * kBeside);
+  EXPECT_GT(distance(0, moved(label.box, rings)), kBeside);
+  // In the slot above the point.
+  EXPECT_GT(b.x0, 192.5f);
+  EXPECT_LT(b.x1, 207.5f);
+  EXPECT_LT(b.y1, point.y());
+}
+
 TEST(ConvexHull, KeepsTheOutlineAndCoveredAreaClipsItToTheBox) {
   // A square with a point inside and one on an edge: the hull is the four corners.
   const std::vector<Eigen::Vector2f> hull =

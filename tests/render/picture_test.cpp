@@ -223,11 +223,13 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
   // Labels sit beside their items when there is room: a leader line is the exception (it was in
   // 68% of the frames when placement took the first clear spot whatever its distance, 18% when
   // it looked beside the item first, 7% since "beside" is measured from the ink, as the leader
-  // rule measures it), and labels do not end up on other ink for it (a label on another label,
-  // arrow or marker: 0.32 per frame, was 0.30; most of them gliding past in one frame).
+  // rule measures it, 5.9% (300 of 5051) since a crowded label also tries spots all round its
+  // item and labels left far choose first), and labels do not end up on other ink for it (a
+  // label on another label, arrow or marker: 0.315 per frame, was 0.324; most of them gliding
+  // past in one frame).
   if (test_support::checksEveryExample()) {
-    EXPECT_LE(double(all_leader_frames), 0.10 * double(all_frames));
-    EXPECT_LE(double(all_on_ink), 0.34 * double(all_frames));
+    EXPECT_LE(double(all_leader_frames), 0.061 * double(all_frames));
+    EXPECT_LE(double(all_on_ink), 0.32 * double(all_frames));
   }
 }
 
@@ -323,8 +325,8 @@ TEST(FinishPicture, SixRimPointsEachVelocityLabelNamesTheArrowAtItsPoint) {
 }
 
 TEST(FinishPicture, ALabelMovedAwayFromItsItemGetsALeaderLine) {
-  // Two labels on one point: the second has to move; if it ends up far away, a leader joins
-  // it to its marker.
+  // Many labels on one point: all but the first have to move; those that find no room round the
+  // point end up far away, and a leader joins each of them to its marker.
   DrawList list;
   list.width = 400;
   list.height = 300;
@@ -333,7 +335,7 @@ TEST(FinishPicture, ALabelMovedAwayFromItsItemGetsALeaderLine) {
   Marker m;
   m.position = {0, 0, 0};
   list.markers.push_back(m);
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 16; ++i) {
     Text t;
     t.spans = {{"label" + std::to_string(i), Script::Normal, false, false}};
     t.anchor = m.position;
@@ -343,7 +345,7 @@ TEST(FinishPicture, ALabelMovedAwayFromItsItemGetsALeaderLine) {
   }
   finishPicture(list);
   const FinishedPicture& f = list.finished;
-  ASSERT_EQ(f.labels.size(), 6u);
+  ASSERT_EQ(f.labels.size(), 16u);
   int leaders = 0;
   for (std::size_t i = 0; i < f.labels.size(); ++i) {
     const float d = distanceToItem(f.labels[i].ink, f, f.labels[i].names);
