@@ -8,6 +8,7 @@
 #include "render/construction_line.hpp"
 #include "render/dynamics_view.hpp"
 #include "render/element_style.hpp"
+#include "render/frame_axis_letters.hpp"
 #include "render/ghost_contrast.hpp"
 #include "render/label_markup.hpp"
 #include "render/motion_traces.hpp"
@@ -407,6 +408,11 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
     for (const auto& p : origins)
       shared_origin |= (p - o).norm() < 1e-6f * float(motion_.characteristic);
     origins.push_back(o);
+    // A triad small on screen is named, not lettered (frame_axis_letters.hpp).
+    const bool lettered = letteredAxes(
+        float(L) / (worldPerPixel() * options_.scale),
+        shared_origin && originSharedThroughout(m, motion_.instants, scene_.show.frames,
+                                                origins.size() - 1, 1e-6 * motion_.characteristic));
     const std::string& name = m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
     const ElementStyle fs =
         frameStyle(styleOf(scene_.styles.frames, f), scene_.styles.ghost, pal.trace);
@@ -450,6 +456,7 @@ void SceneView::addFrames(DrawList& list, const Data& data) const {
       const std::size_t axis =
           addStyledArrow(list, arrow, &axis_shape, worldPerPixel() * options_.scale);
       if (frame_item.kind == ItemKind::None) frame_item = {ItemKind::Arrow, int(axis)};
+      if (!lettered) continue;
       auto spans = parseLabel(name);
       for (auto& sp : spans) {
         if (sp.script == Script::Normal) sp.script = Script::Subscript;

@@ -224,12 +224,12 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
   // 68% of the frames when placement took the first clear spot whatever its distance, 18% when
   // it looked beside the item first, 7% since "beside" is measured from the ink, as the leader
   // rule measures it, 5.9% (300 of 5051) since a crowded label also tries spots all round its
-  // item and labels left far choose first), and labels do not end up on other ink for it (a
-  // label on another label, arrow or marker: 0.315 per frame, was 0.324; most of them gliding
-  // past in one frame).
+  // item and labels left far choose first, 3.9% (196) since a triad small on screen is not
+  // lettered), and labels do not end up on other ink for it (a label on another label, arrow or
+  // marker: 0.291 per frame, was 0.324; most of them gliding past in one frame).
   if (test_support::checksEveryExample()) {
-    EXPECT_LE(double(all_leader_frames), 0.061 * double(all_frames));
-    EXPECT_LE(double(all_on_ink), 0.32 * double(all_frames));
+    EXPECT_LE(double(all_leader_frames), 0.040 * double(all_frames));
+    EXPECT_LE(double(all_on_ink), 0.30 * double(all_frames));
   }
 }
 
