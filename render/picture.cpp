@@ -9,6 +9,7 @@
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
 #include "render/label_surface.hpp"
+#include "render/label_vanishing_vector.hpp"
 #include "render/screen_geometry.hpp"
 #include "render/text_layout.hpp"
 
@@ -162,6 +163,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
   };
   std::vector<Plan> plans;
   std::vector<LabelBox> boxes;
+  std::set<std::string> unlabelled;  // vanishing vectors' labels left out this frame
   const std::vector<std::string> keys = labelKeys(list);
   for (std::size_t i = 0; i < list.texts.size(); ++i) {
     const Text& text = list.texts[i];
@@ -178,6 +180,15 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
       item = itemAnchor(text, f, q.px);
     }
     if (!text.screen_space && offPicture(text, f, width, height)) continue;
+    if (!text.screen_space && text.names.kind == ItemKind::Arrow && text.names.index >= 0 &&
+        std::size_t(text.names.index) < list.arrows.size()) {
+      const std::size_t a = std::size_t(text.names.index);
+      const bool before = history && history->unlabelled.count(keys[i]) > 0;
+      if (vectorTooShortToLabel(list.arrows[a], f.arrows[a], scale, before)) {
+        unlabelled.insert(keys[i]);
+        continue;
+      }
+    }
     origin += text.offset_px * scale;
     TextLayout layout = layoutText(text.spans, size, text.align, *fonts);
     if (layout.glyphs.empty()) continue;
@@ -211,7 +222,10 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
       },
       kLeaderMinPx * scale);
 
-  if (history) history->shifts.clear();
+  if (history) {
+    history->shifts.clear();
+    history->unlabelled = std::move(unlabelled);
+  }
   for (std::size_t k = 0; k < plans.size(); ++k) {
     const Plan& plan = plans[k];
     const Text& text = list.texts[std::size_t(plan.text)];

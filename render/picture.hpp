@@ -11,6 +11,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "render/draw_list.hpp"
@@ -32,6 +33,8 @@ inline constexpr float kLeaderMinPx = 26.0f;
 /// (its plain text and how many labels before it in the list had the same text).
 struct LabelHistory {
   std::map<std::string, Eigen::Vector2f> shifts;
+  /// The labels of vanishing vectors left out (label_vanishing_vector.hpp), by label key.
+  std::set<std::string> unlabelled;
 };
 
 /// DejaVu Sans and Serif, loaded once per process on first use (thread-safe); throws when missing.

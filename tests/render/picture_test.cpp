@@ -225,11 +225,12 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
   // it looked beside the item first, 7% since "beside" is measured from the ink, as the leader
   // rule measures it, 5.9% (300 of 5051) since a crowded label also tries spots all round its
   // item and labels left far choose first, 3.9% (196) since a triad small on screen is not
-  // lettered), and labels do not end up on other ink for it (a label on another label, arrow or
-  // marker: 0.291 per frame, was 0.324; most of them gliding past in one frame).
+  // lettered, 3.4% (172) since a vanishing vector is not labelled), and labels do not end up on
+  // other ink for it (a label on another label, arrow or marker: 0.261 per frame, was 0.324;
+  // most of them gliding past in one frame).
   if (test_support::checksEveryExample()) {
-    EXPECT_LE(double(all_leader_frames), 0.040 * double(all_frames));
-    EXPECT_LE(double(all_on_ink), 0.30 * double(all_frames));
+    EXPECT_LE(double(all_leader_frames), 0.035 * double(all_frames));
+    EXPECT_LE(double(all_on_ink), 0.27 * double(all_frames));
   }
 }
 
