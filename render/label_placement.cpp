@@ -172,7 +172,7 @@ std::vector<Eigen::Vector2f> placeInOrder(const std::vector<LabelBox>& labels,
                                           const std::vector<std::size_t>& order,
                                           const LabelObstacles& obstacles, int width, int height,
                                           float max_step, const ItemDistance& item_distance,
-                                          float beside_px) {
+                                          float beside_px, bool still) {
   std::vector<Eigen::Vector2f> shifts(labels.size(), Eigen::Vector2f::Zero());
   std::vector<Box2> placed;
   placed.reserve(labels.size());
@@ -244,27 +244,47 @@ std::vector<Eigen::Vector2f> placeInOrder(const std::vector<LabelBox>& labels,
                        [](const Candidate& p, const Candidate& q) { return p.rank < q.rank; });
       bool found = false;
       // Per rank, nearest first: a fully clear spot, else one clear of all but a solid (a
-      // label beside its item on a body reads better than one far off with a leader line). A
-      // label clear of all but a solid here only looks two rings out and no farther from its
-      // item, and takes a spot on a solid only to get off its own arrow.
+      // label beside its item on a body reads better than one far off with a leader line). In a
+      // still, beside the item (rank 0 or 1: no leader line) a fully clear spot comes before
+      // one on a solid nearer the item (a label straddling a body's outline at a crowded spot
+      // reads worse than one clear beside it); an animation keeps the nearer one (the body
+      // carries it along, while clear spots beside the item come and go as the bodies move and a
+      // label chasing them would glide far, with a leader line). A label clear of all but a solid
+      // here only looks two rings out and no farther from its item, and takes a spot on a solid
+      // only to get off its own arrow.
       const int near_here = nearness(b);
       const int rank_here = near_here == 2 ? 3 : near_here;
       const bool off_own = own(b) > soft_ok;
-      for (int tier = 0; tier <= 3 && !found; ++tier) {
-        for (const bool strict : {true, false}) {
-          if (hard_clear_here && (tier > std::max(rank_here, 1) || (!strict && !off_own))) break;
-          for (const Candidate& c : candidates) {
-            if (c.rank != tier || (hard_clear_here && c.ring > 2)) continue;
-            const Box2 moved = shifted(b, c.shift);
-            if (hard(moved) > kNegligible) continue;
-            if (strict ? soft(moved) <= soft_ok : own(moved) <= soft_ok) {
-              best = c.shift;
-              found = true;
-              break;
-            }
+      using Pass = std::pair<int, bool>;  // rank, strict (clear of solids too)
+      constexpr std::array<Pass, 8> kAnimationPasses = {{{0, true},
+                                                         {0, false},
+                                                         {1, true},
+                                                         {1, false},
+                                                         {2, true},
+                                                         {2, false},
+                                                         {3, true},
+                                                         {3, false}}};
+      constexpr std::array<Pass, 8> kStillPasses = {{{0, true},
+                                                     {1, true},
+                                                     {0, false},
+                                                     {1, false},
+                                                     {2, true},
+                                                     {2, false},
+                                                     {3, true},
+                                                     {3, false}}};
+      for (const auto& [tier, strict] : still ? kStillPasses : kAnimationPasses) {
+        if (hard_clear_here && (tier > std::max(rank_here, 1) || (!strict && !off_own))) continue;
+        for (const Candidate& c : candidates) {
+          if (c.rank != tier || (hard_clear_here && c.ring > 2)) continue;
+          const Box2 moved = shifted(b, c.shift);
+          if (hard(moved) > kNegligible) continue;
+          if (strict ? soft(moved) <= soft_ok : own(moved) <= soft_ok) {
+            best = c.shift;
+            found = true;
+            break;
           }
-          if (found) break;
         }
+        if (found) break;
       }
       if (!found && !hard_clear_here) {
         float best_cost = std::numeric_limits<float>::infinity();
@@ -336,11 +356,12 @@ std::vector<Eigen::Vector2f> placeInOrder(const std::vector<LabelBox>& labels,
 std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
                                          const LabelObstacles& obstacles, int width, int height,
                                          float max_step, const ItemDistance& item_distance,
-                                         float beside_px) {
+                                         float beside_px, bool still) {
   std::vector<std::size_t> order(labels.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   const auto place = [&](const std::vector<std::size_t>& o) {
-    return placeInOrder(labels, o, obstacles, width, height, max_step, item_distance, beside_px);
+    return placeInOrder(labels, o, obstacles, width, height, max_step, item_distance, beside_px,
+                        still);
   };
   std::vector<Eigen::Vector2f> shifts = place(order);
   if (!item_distance) return shifts;

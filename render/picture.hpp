@@ -16,6 +16,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/font.hpp"
+#include "render/label_join.hpp"
 
 namespace kinviz::render {
 
@@ -33,6 +34,7 @@ inline constexpr float kLeaderMinPx = 26.0f;
 /// (its plain text and how many labels before it in the list had the same text).
 struct LabelHistory {
   std::map<std::string, Eigen::Vector2f> shifts;
+  JoinHistory joins;  ///< which labels of coinciding axes were one label (label_join.hpp)
   /// The labels of vanishing vectors left out (label_vanishing_vector.hpp), by label key.
   std::set<std::string> unlabelled;
 };
