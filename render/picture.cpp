@@ -10,6 +10,7 @@
 #include "render/label_markup.hpp"
 #include "render/label_placement.hpp"
 #include "render/label_surface.hpp"
+#include "render/label_vanishing_vector.hpp"
 #include "render/screen_geometry.hpp"
 #include "render/text_layout.hpp"
 
@@ -67,6 +68,27 @@ LabelObstacles labelObstacles(const DrawList& list, const Projector& p,
     o.solids.push_back(outline.size() >= 3 ? convexHull(std::move(outline)) : f.solids[k].hull);
   }
   return o;
+}
+
+// Where the item `text` names is, for spots beside it (label_beside_item.hpp): the label's
+// anchor on screen (`at`) with the reach of the item's ink there; none for a label naming no
+// arrow or marker, or one not drawn.
+std::optional<ItemAnchor> itemAnchor(const Text& text, const FinishedPicture& f,
+                                     const Eigen::Vector2f& at) {
+  const ItemRef r = text.names;
+  if (r.index < 0) return std::nullopt;
+  if (r.kind == ItemKind::Marker && std::size_t(r.index) < f.markers.size()) {
+    const ScreenMarker& m = f.markers[std::size_t(r.index)];
+    if (m.visible) return ItemAnchor{m.centre, m.radius + m.line_half_width};
+  }
+  if (r.kind == ItemKind::Arrow && std::size_t(r.index) < f.arrows.size()) {
+    const ScreenArrow& a = f.arrows[std::size_t(r.index)];
+    if (!a.visible) return std::nullopt;
+    // At the head: its half width; along the shaft: the shaft's.
+    const bool at_head = (at - a.tip).norm() <= std::max(a.head_length, 1.0f);
+    return ItemAnchor{at, at_head ? a.head_half_width : a.shaft_half_width};
+  }
+  return std::nullopt;
 }
 
 // Moves `pos` so that [pos + lo, pos + hi] lies inside [0, limit]; keeps the low end inside
@@ -145,6 +167,7 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
   };
   std::vector<Plan> plans;
   std::vector<LabelBox> boxes;
+  std::set<std::string> unlabelled;  // vanishing vectors' labels left out this frame
   const std::vector<std::string> keys = labelKeys(list);
   // Coinciding axes get one label (label_join.hpp), the first text's, and their arrows one
   // obstacle group: the label is beside all of them.
@@ -162,14 +185,25 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     const float size = text.size_px * scale;
     if (!(size > 0.0f) || text.spans.empty() || !fonts) continue;
     Eigen::Vector2f origin;
+    std::optional<ItemAnchor> item;
     if (text.screen_space) {
       origin = text.anchor.head<2>();
     } else {
       const ScreenPoint q = p.project(text.anchor);
       if (!q.valid) continue;
       origin = q.px;
+      item = itemAnchor(text, f, q.px);
     }
     if (!text.screen_space && offPicture(text, f, width, height)) continue;
+    if (!text.screen_space && text.names.kind == ItemKind::Arrow && text.names.index >= 0 &&
+        std::size_t(text.names.index) < list.arrows.size()) {
+      const std::size_t a = std::size_t(text.names.index);
+      const bool before = history && history->unlabelled.count(keys[i]) > 0;
+      if (vectorTooShortToLabel(list.arrows[a], f.arrows[a], scale, before)) {
+        unlabelled.insert(keys[i]);
+        continue;
+      }
+    }
     origin += text.offset_px * scale;
     TextLayout layout =
         layoutText(joins.joined(int(i)) ? joinedSpans(list, joins.members[i]) : text.spans, size,
@@ -184,7 +218,8 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
                   origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin},
                  !text.screen_space,
                  text.screen_space ? -1 : obstacleGroup(list, arrow_group, text.names),
-                 std::nullopt};
+                 std::nullopt,
+                 item};
     if (history && box.movable) {
       const auto it = history->shifts.find(keys[i]);
       if (it != history->shifts.end()) box.previous = it->second * scale;
@@ -204,7 +239,10 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
       },
       kLeaderMinPx * scale, /*still=*/history == nullptr);
 
-  if (history) history->shifts.clear();
+  if (history) {
+    history->shifts.clear();
+    history->unlabelled = std::move(unlabelled);
+  }
   for (std::size_t k = 0; k < plans.size(); ++k) {
     const Plan& plan = plans[k];
     const Text& text = list.texts[std::size_t(plan.text)];

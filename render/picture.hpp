@@ -11,6 +11,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "render/draw_list.hpp"
@@ -34,6 +35,8 @@ inline constexpr float kLeaderMinPx = 26.0f;
 struct LabelHistory {
   std::map<std::string, Eigen::Vector2f> shifts;
   JoinHistory joins;  ///< which labels of coinciding axes were one label (label_join.hpp)
+  /// The labels of vanishing vectors left out (label_vanishing_vector.hpp), by label key.
+  std::set<std::string> unlabelled;
 };
 
 /// DejaVu Sans and Serif, loaded once per process on first use (thread-safe); throws when missing.
