@@ -9,10 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
+#include "bench/example_figure.hpp"
 #include "render/picture.hpp"
-#include "render/scene_view.hpp"
 #include "render/solid_facet_merge.hpp"
 #include "render/solid_polygons.hpp"
 
@@ -21,20 +19,11 @@ namespace {
 const char* const kNames[] = {"four_bar", "legged_walker", "spatial_arm"};
 
 kinviz::render::DrawList figure(int index) {
-  static std::vector<kinviz::Scene> scenes;
-  if (scenes.empty())
-    for (const char* name : kNames)
-      scenes.push_back(kinviz::loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/" +
-                                             name + ".yaml"));
-  const kinviz::Scene& s = scenes[std::size_t(index)];
   kinviz::render::ViewOptions options;
   options.width = 1600;
   options.height = 1000;
-  kinviz::Data now(s.model);
-  kinviz::evaluate(s.model, now, s.figure_times.back());
-  kinviz::render::SceneView view(s, options);
-  view.frameFor(now);
-  kinviz::render::DrawList list = view.buildFigure(now);
+  kinviz::render::DrawList list =
+      kinviz::bench::exampleFigure(kinviz::bench::loadedExample(kNames[index]), options);
   kinviz::render::finishPicture(list);
   return list;
 }

@@ -5,32 +5,20 @@
 
 #include <string>
 
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
+#include "bench/example_figure.hpp"
 #include "render/label_surface.hpp"
 #include "render/picture.hpp"
-#include "render/scene_view.hpp"
 
 namespace {
 
 const char* const kNames[] = {"wheel_on_circle", "rotating_frame", "two_link"};
 
 kinviz::render::DrawList figure(int index) {
-  static std::vector<kinviz::Scene> scenes;
-  if (scenes.empty())
-    for (const char* name : kNames)
-      scenes.push_back(kinviz::loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/" +
-                                             name + ".yaml"));
-  const kinviz::Scene& s = scenes[std::size_t(index)];
   kinviz::render::ViewOptions options;
   options.width = 960;
   options.height = 600;
   options.theme = kinviz::render::Theme::Dark;
-  kinviz::Data now(s.model);
-  kinviz::evaluate(s.model, now, s.figure_times.back());
-  kinviz::render::SceneView view(s, options);
-  view.frameFor(now);
-  return view.buildFigure(now);
+  return kinviz::bench::exampleFigure(kinviz::bench::loadedExample(kNames[index]), options);
 }
 
 void BM_FinishPicture(benchmark::State& state) {

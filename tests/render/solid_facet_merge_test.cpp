@@ -11,17 +11,13 @@
 #include "render/scene_view.hpp"
 #include "render/vector_backend.hpp"
 
+#include "tests/render/orthographic_picture.hpp"
+
 namespace kinviz::render {
 namespace {
 
 DrawList frame() {
-  DrawList list;
-  list.width = 400;
-  list.height = 400;
-  list.camera.projection = Projection::Orthographic;
-  list.camera.eye = {0.3f, -0.5f, 10};
-  list.camera.half_height = 2.0f;
-  return list;
+  return orthographicPicture({0.3f, -0.5f, 10});
 }
 
 // A capsule of radius 0.3 and length 2 along x (its local z), turned a little towards the eye.

@@ -4,18 +4,10 @@
 
 #include <cmath>
 
+#include "tests/render/orthographic_picture.hpp"
+
 namespace kinviz::render {
 namespace {
-
-DrawList frame() {
-  DrawList list;
-  list.width = 400;
-  list.height = 400;
-  list.camera.projection = Projection::Orthographic;
-  list.camera.eye = {0, 0, 10};
-  list.camera.half_height = 2.0f;
-  return list;
-}
 
 Mesh box(const Eigen::Vector3f& size, const Color& color, bool outline = true) {
   Mesh m;
@@ -27,7 +19,7 @@ Mesh box(const Eigen::Vector3f& size, const Color& color, bool outline = true) {
 }
 
 TEST(SolidPolygons, ABoxSeenHeadOnIsItsFrontFaceOverItsOutlineHull) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   list.meshes.push_back(box({1, 1, 1}, {0.2f, 0.4f, 0.8f, 1}));
   const std::vector<ShadedPolygon> polys = shadedSolids(list);
   ASSERT_EQ(polys.size(), 2u);  // the front face, and the hull's back face behind it
@@ -57,7 +49,7 @@ TEST(SolidPolygons, ABoxSeenHeadOnIsItsFrontFaceOverItsOutlineHull) {
 }
 
 TEST(SolidPolygons, ShadingFollowsTheGlShader) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   list.light.direction = {0, 0, 1};
   list.light.ambient = 0.25f;
   const Color c{1, 0.5f, 0.25f, 1};
@@ -70,7 +62,7 @@ TEST(SolidPolygons, ShadingFollowsTheGlShader) {
 }
 
 TEST(SolidPolygons, ASphereIsRoundSmoothAndFacesTheEye) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   Mesh sphere;
   sphere.shape = Shape::Sphere;
   sphere.size = {1, 1, 1};
@@ -101,7 +93,7 @@ TEST(SolidPolygons, ASphereIsRoundSmoothAndFacesTheEye) {
 }
 
 TEST(SolidPolygons, TranslucentSolidsHaveNoOutlineAndKeepTheirAlpha) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   list.meshes.push_back(box({1, 1, 1}, {0.2f, 0.4f, 0.8f, 0.3f}));
   const std::vector<ShadedPolygon> polys = shadedSolids(list);
   ASSERT_EQ(polys.size(), 1u);
@@ -110,7 +102,7 @@ TEST(SolidPolygons, TranslucentSolidsHaveNoOutlineAndKeepTheirAlpha) {
 }
 
 TEST(SolidPolygons, ANearerSolidIsDrawnLater) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   Mesh far = box({2, 2, 0.2f}, {0.5f, 0.5f, 0.5f, 1}, false);
   Mesh near = box({1, 1, 0.2f}, {0.9f, 0.1f, 0.1f, 1}, false);
   near.pose.translation() = Eigen::Vector3f(0, 0, 1);
@@ -122,7 +114,7 @@ TEST(SolidPolygons, ANearerSolidIsDrawnLater) {
 }
 
 TEST(SolidPolygons, UndrawableSolidsAndEmptyImagesGiveNothing) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   list.meshes.push_back(box({0, 1, 1}, {1, 1, 1, 1}));
   list.meshes.push_back(box({1, 1, 1}, {1, 1, 1, 0}));
   EXPECT_TRUE(shadedSolids(list).empty());

@@ -14,19 +14,10 @@
 #include "render/solid_polygons.hpp"
 #include "render/vector_backend.hpp"
 
+#include "tests/render/orthographic_picture.hpp"
+
 namespace kinviz::render {
 namespace {
-
-// A 400 x 400 picture, 100 px per world unit, looking down -z.
-DrawList frame() {
-  DrawList list;
-  list.width = 400;
-  list.height = 400;
-  list.camera.projection = Projection::Orthographic;
-  list.camera.eye = {0, 0, 10};
-  list.camera.half_height = 2.0f;
-  return list;
-}
 
 Mesh sphere(float radius, const Color& color, bool outline = true) {
   Mesh m;
@@ -47,7 +38,7 @@ std::vector<Eigen::Vector2f> discPixels(const Eigen::Vector2f& centre, float rad
 }
 
 TEST(SphereGradient, TheShadeIsTheGlShadersAtTheSpheresNormal) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   ScreenSphere s;
   s.centre = {200, 200};
   s.radius = 100;
@@ -66,7 +57,7 @@ TEST(SphereGradient, TheShadeIsTheGlShadersAtTheSpheresNormal) {
 }
 
 TEST(SphereGradient, StopsFollowTheShadingAcrossTheDisc) {
-  const DrawList list = frame();
+  const DrawList list = orthographicPicture();
   ScreenSphere s;
   s.centre = {180, 210};
   s.radius = 60;
@@ -105,7 +96,7 @@ TEST(SphereGradient, StopsFollowTheShadingAcrossTheDisc) {
 }
 
 TEST(SphereGradient, EveryFaceOfASpherePartHasThePartsOneGradient) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   Mesh capsule;
   capsule.shape = Shape::Capsule;
   capsule.size = {0.3f, 0.3f, 1.2f};
@@ -137,7 +128,7 @@ TEST(SphereGradient, EveryFaceOfASpherePartHasThePartsOneGradient) {
 }
 
 TEST(SphereGradient, ASphereIsOnePolygonWithOneGradientInTheSvg) {
-  DrawList list = frame();
+  DrawList list = orthographicPicture();
   list.meshes.push_back(sphere(1.0f, {0.36f, 0.72f, 0.36f, 1}));
   const std::vector<ShadedPolygon> merged =
       mergeSolidFacets(shadedSolids(list, SphereFill::Radial));
