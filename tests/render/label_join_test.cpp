@@ -16,20 +16,12 @@
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
 
+#include "tests/render/orthographic_picture.hpp"
+
 namespace kinviz::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-// An orthographic 400 x 300 picture, 100 px per world unit, looking down -z.
-DrawList emptyList() {
-  DrawList list;
-  list.width = 400;
-  list.height = 300;
-  list.camera.projection = Projection::Orthographic;
-  list.camera.half_height = 1.5f;
-  return list;
-}
 
 // A frame axis from tail to head, labelled `markup` beyond its head as the scene view labels
 // axes.
@@ -68,10 +60,10 @@ std::string glyphText(const FinishedLabel& label) {
 }
 
 TEST(LabelJoin, TwoCoincidingAxesGetOneLabelNamingBothAtTheirTip) {
-  DrawList list = emptyList();
+  DrawList list = orthographicPicture(400, 300);
   addAxis(list, {0, 0, 0}, {0, 1, 0}, "z_I");
   addAxis(list, {0, 0, 0}, {0, 1, 0}, "z_B'");
-  DrawList alone = emptyList();
+  DrawList alone = orthographicPicture(400, 300);
   addAxis(alone, {0, 0, 0}, {0, 1, 0}, "z_I");
   finishPicture(list);
   finishPicture(alone);
@@ -92,7 +84,7 @@ TEST(LabelJoin, TwoCoincidingAxesGetOneLabelNamingBothAtTheirTip) {
 }
 
 TEST(LabelJoin, ThreeCoincidingAxesGetOneLabelInListOrder) {
-  DrawList list = emptyList();
+  DrawList list = orthographicPicture(400, 300);
   addAxis(list, {0, 0, 0}, {1, 0, 0}, "x_I");
   addAxis(list, {0, 0, 0}, {0, 1, 0}, "y_I");
   addAxis(list, {0, 0, 0}, {1, 0, 0}, "x_B'");
@@ -110,7 +102,7 @@ TEST(LabelJoin, ThreeCoincidingAxesGetOneLabelInListOrder) {
 
 TEST(LabelJoin, AFramesNameIsNotJoinedWithItsAxes) {
   // A frame's name names its first axis but is anchored at the axis's tail.
-  DrawList list = emptyList();
+  DrawList list = orthographicPicture(400, 300);
   addAxis(list, {0, 0, 0}, {1, 0, 0}, "x_I");
   addAxis(list, {0, 0, 0}, {1, 0, 0}, "x_B");
   Text name = list.texts[0];
@@ -129,7 +121,7 @@ TEST(LabelJoin, AxesAPixelOrADegreeApartKeepTheirLabels) {
   const float c = std::cos(0.035f), s = std::sin(0.035f);
   for (const Eigen::Vector3f& other :
        {Eigen::Vector3f(0.02f, 1, 0), Eigen::Vector3f(s, c, 0), Eigen::Vector3f(0, 1.03f, 0)}) {
-    DrawList list = emptyList();
+    DrawList list = orthographicPicture(400, 300);
     addAxis(list, {0, 0, 0}, {0, 1, 0}, "z_I");
     addAxis(list, other.x() == 0.02f ? Eigen::Vector3f(0.02f, 0, 0) : Eigen::Vector3f::Zero(),
             other, "z_B'");
@@ -137,7 +129,7 @@ TEST(LabelJoin, AxesAPixelOrADegreeApartKeepTheirLabels) {
     EXPECT_EQ(list.finished.labels.size(), 2u) << other.transpose();
   }
   // Within the tolerance: half a pixel and half a degree.
-  DrawList list = emptyList();
+  DrawList list = orthographicPicture(400, 300);
   addAxis(list, {0, 0, 0}, {0, 1, 0}, "z_I");
   addAxis(list, {0.005f, 0, 0}, {0.005f + std::sin(0.003f), std::cos(0.003f), 0}, "z_B'");
   finishPicture(list);
@@ -146,14 +138,14 @@ TEST(LabelJoin, AxesAPixelOrADegreeApartKeepTheirLabels) {
 
 TEST(LabelJoin, ADashedAxisWhoseArrowIsItsHeadJoinsTheSolidAxisUnderIt) {
   // A ghost frame's dashed axis: a polyline shaft and an arrow that is only the head.
-  DrawList list = emptyList();
+  DrawList list = orthographicPicture(400, 300);
   addAxis(list, {0, 0, 0}, {0, 1, 0}, "z_I");
   addAxis(list, {0, 0.86f, 0}, {0, 1, 0}, "z_B'");
   finishPicture(list);
   ASSERT_EQ(list.finished.labels.size(), 1u);
   EXPECT_EQ(list.finished.labels[0].also_names.size(), 1u);
   // A head-only arrow beside the axis (not on it) is another axis.
-  DrawList apart = emptyList();
+  DrawList apart = orthographicPicture(400, 300);
   addAxis(apart, {0, 0, 0}, {0, 1, 0}, "z_I");
   addAxis(apart, {0.05f, 0.86f, 0}, {0, 1, 0}, "z_B'");
   finishPicture(apart);
@@ -162,14 +154,14 @@ TEST(LabelJoin, ADashedAxisWhoseArrowIsItsHeadJoinsTheSolidAxisUnderIt) {
 
 TEST(LabelJoin, AxesInLineOnlyAlongTheLineOfSightOrNotAxesStayApart) {
   // The same pixels, one axis a unit behind the other (the camera looks down -z).
-  DrawList behind = emptyList();
+  DrawList behind = orthographicPicture(400, 300);
   addAxis(behind, {0, 0, 0}, {1, 0, 0}, "x_I");
   addAxis(behind, {0, 0, -1}, {1, 0, -1}, "x_B");
   finishPicture(behind);
   ASSERT_EQ(behind.finished.arrows[0].tip, behind.finished.arrows[1].tip);
   EXPECT_EQ(behind.finished.labels.size(), 2u);
   // Two velocities drawn alike are two quantities: two labels.
-  DrawList vectors = emptyList();
+  DrawList vectors = orthographicPicture(400, 300);
   addAxis(vectors, {0, 0, 0}, {1, 0, 0}, "v_P", Quantity::Velocity);
   addAxis(vectors, {0, 0, 0}, {1, 0, 0}, "v_Q", Quantity::Velocity);
   finishPicture(vectors);
@@ -182,7 +174,7 @@ TEST(LabelJoin, InAnAnimationAJoinedPairHoldsWithinTwiceTheTolerance) {
   LabelHistory history;
   std::vector<std::size_t> counts;
   for (const float dx : {0.0f, 0.015f, 0.03f}) {
-    DrawList list = emptyList();
+    DrawList list = orthographicPicture(400, 300);
     addAxis(list, {0, 0, 0}, {0, 1, 0}, "z_I");
     addAxis(list, {dx, 0, 0}, {dx, 1, 0}, "z_B'");
     finishPicture(list, &history);
@@ -190,7 +182,7 @@ TEST(LabelJoin, InAnAnimationAJoinedPairHoldsWithinTwiceTheTolerance) {
   }
   EXPECT_EQ(counts, (std::vector<std::size_t>{1, 1, 2}));
   // Without the history the second frame is two labels.
-  DrawList still = emptyList();
+  DrawList still = orthographicPicture(400, 300);
   addAxis(still, {0, 0, 0}, {0, 1, 0}, "z_I");
   addAxis(still, {0.015f, 0, 0}, {0.015f, 1, 0}, "z_B'");
   finishPicture(still);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/picture.hpp"
+#include "tests/render/orthographic_picture.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -13,11 +14,7 @@ namespace {
 // A 400 x 300 orthographic picture, 100 px per world unit, with one arrow `px` pixels long to
 // the right of the centre and a label at its head naming it.
 DrawList oneArrow(float px, Quantity quantity) {
-  DrawList list;
-  list.width = 400;
-  list.height = 300;
-  list.camera.projection = Projection::Orthographic;
-  list.camera.half_height = 1.5f;
+  DrawList list = orthographicPicture(400, 300);
   Arrow a;
   a.tail = {0, 0, 0};
   a.head = {px / 100.0f, 0, 0};

@@ -7,21 +7,13 @@
 
 #include <cmath>
 
+#include "tests/render/orthographic_picture.hpp"
+
 namespace kinviz::render {
 namespace {
 
-// A 400 x 300 orthographic view of the xy plane, 100 px per world unit, origin at the centre.
-DrawList planeView() {
-  DrawList list;
-  list.width = 400;
-  list.height = 300;
-  list.camera.projection = Projection::Orthographic;
-  list.camera.half_height = 1.5f;
-  return list;
-}
-
 TEST(ScreenGeometry, ProjectsTheOriginToTheCentreAndYUpToPixelsUp) {
-  const Projector p(planeView());
+  const Projector p(orthographicPicture(400, 300));
   const ScreenPoint o = p.project({0, 0, 0}), up = p.project({0, 1, 0});
   ASSERT_TRUE(o.valid);
   EXPECT_NEAR(o.px.x(), 200.0f, 1e-3f);
@@ -30,7 +22,7 @@ TEST(ScreenGeometry, ProjectsTheOriginToTheCentreAndYUpToPixelsUp) {
 }
 
 TEST(ScreenGeometry, AnArrowIsOnePolygonFromTailToTip) {
-  const Projector p(planeView());
+  const Projector p(orthographicPicture(400, 300));
   Arrow a;
   a.tail = {0, 0, 0};
   a.head = {1, 0, 0};
@@ -56,7 +48,7 @@ TEST(ScreenGeometry, AnArrowIsOnePolygonFromTailToTip) {
 }
 
 TEST(ScreenGeometry, DashesAlternateOnAndOffAlongTheLine) {
-  const Projector p(planeView());
+  const Projector p(orthographicPicture(400, 300));
   Polyline l;
   l.points = {{-1, 0, 0}, {0, 0, 0}, {1, 0, 0}};  // 200 px
   l.dashed = true;
@@ -75,7 +67,7 @@ TEST(ScreenGeometry, DashesAlternateOnAndOffAlongTheLine) {
 }
 
 TEST(ScreenGeometry, AMarkerHasItsPixelSizeAtAnyScale) {
-  DrawList list = planeView();
+  DrawList list = orthographicPicture(400, 300);
   list.scale = 2.0f;
   Marker m;
   m.size_px = 8;
@@ -86,7 +78,7 @@ TEST(ScreenGeometry, AMarkerHasItsPixelSizeAtAnyScale) {
 }
 
 TEST(ScreenGeometry, ABoxFacingTheEyeShowsItsFrontFaceOnly) {
-  const DrawList list = planeView();
+  const DrawList list = orthographicPicture(400, 300);
   const Projector p(list);
   Mesh box;
   box.shape = Shape::Box;

@@ -17,7 +17,7 @@ namespace kinviz::render {
 namespace {
 
 DrawList frame() {
-  return orthographicPicture({0.3f, -0.5f, 10});
+  return orthographicPicture(400, 400, {0.3f, -0.5f, 10});
 }
 
 // A capsule of radius 0.3 and length 2 along x (its local z), turned a little towards the eye.

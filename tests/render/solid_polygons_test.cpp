@@ -19,7 +19,7 @@ Mesh box(const Eigen::Vector3f& size, const Color& color, bool outline = true) {
 }
 
 TEST(SolidPolygons, ABoxSeenHeadOnIsItsFrontFaceOverItsOutlineHull) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   list.meshes.push_back(box({1, 1, 1}, {0.2f, 0.4f, 0.8f, 1}));
   const std::vector<ShadedPolygon> polys = shadedSolids(list);
   ASSERT_EQ(polys.size(), 2u);  // the front face, and the hull's back face behind it
@@ -49,7 +49,7 @@ TEST(SolidPolygons, ABoxSeenHeadOnIsItsFrontFaceOverItsOutlineHull) {
 }
 
 TEST(SolidPolygons, ShadingFollowsTheGlShader) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   list.light.direction = {0, 0, 1};
   list.light.ambient = 0.25f;
   const Color c{1, 0.5f, 0.25f, 1};
@@ -62,7 +62,7 @@ TEST(SolidPolygons, ShadingFollowsTheGlShader) {
 }
 
 TEST(SolidPolygons, ASphereIsRoundSmoothAndFacesTheEye) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   Mesh sphere;
   sphere.shape = Shape::Sphere;
   sphere.size = {1, 1, 1};
@@ -93,7 +93,7 @@ TEST(SolidPolygons, ASphereIsRoundSmoothAndFacesTheEye) {
 }
 
 TEST(SolidPolygons, TranslucentSolidsHaveNoOutlineAndKeepTheirAlpha) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   list.meshes.push_back(box({1, 1, 1}, {0.2f, 0.4f, 0.8f, 0.3f}));
   const std::vector<ShadedPolygon> polys = shadedSolids(list);
   ASSERT_EQ(polys.size(), 1u);
@@ -102,7 +102,7 @@ TEST(SolidPolygons, TranslucentSolidsHaveNoOutlineAndKeepTheirAlpha) {
 }
 
 TEST(SolidPolygons, ANearerSolidIsDrawnLater) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   Mesh far = box({2, 2, 0.2f}, {0.5f, 0.5f, 0.5f, 1}, false);
   Mesh near = box({1, 1, 0.2f}, {0.9f, 0.1f, 0.1f, 1}, false);
   near.pose.translation() = Eigen::Vector3f(0, 0, 1);
@@ -114,7 +114,7 @@ TEST(SolidPolygons, ANearerSolidIsDrawnLater) {
 }
 
 TEST(SolidPolygons, UndrawableSolidsAndEmptyImagesGiveNothing) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   list.meshes.push_back(box({0, 1, 1}, {1, 1, 1, 1}));
   list.meshes.push_back(box({1, 1, 1}, {1, 1, 1, 0}));
   EXPECT_TRUE(shadedSolids(list).empty());

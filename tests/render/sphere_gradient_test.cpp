@@ -38,7 +38,7 @@ std::vector<Eigen::Vector2f> discPixels(const Eigen::Vector2f& centre, float rad
 }
 
 TEST(SphereGradient, TheShadeIsTheGlShadersAtTheSpheresNormal) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   ScreenSphere s;
   s.centre = {200, 200};
   s.radius = 100;
@@ -57,7 +57,7 @@ TEST(SphereGradient, TheShadeIsTheGlShadersAtTheSpheresNormal) {
 }
 
 TEST(SphereGradient, StopsFollowTheShadingAcrossTheDisc) {
-  const DrawList list = orthographicPicture();
+  const DrawList list = orthographicPicture(400, 400);
   ScreenSphere s;
   s.centre = {180, 210};
   s.radius = 60;
@@ -96,7 +96,7 @@ TEST(SphereGradient, StopsFollowTheShadingAcrossTheDisc) {
 }
 
 TEST(SphereGradient, EveryFaceOfASpherePartHasThePartsOneGradient) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   Mesh capsule;
   capsule.shape = Shape::Capsule;
   capsule.size = {0.3f, 0.3f, 1.2f};
@@ -105,8 +105,10 @@ TEST(SphereGradient, EveryFaceOfASpherePartHasThePartsOneGradient) {
   list.meshes.push_back(sphere(0.5f, {0.36f, 0.72f, 0.36f, 1}));
   list.meshes[0].pose.translation() = Eigen::Vector3f(-1.2f, 0.8f, 0);
   list.meshes.push_back(capsule);
+  // The polygons own the gradients the pointers below point to: kept for the whole test.
+  const std::vector<ShadedPolygon> polygons = shadedSolids(list, SphereFill::Radial);
   std::vector<const RadialGradient*> gradients;
-  for (const ShadedPolygon& p : shadedSolids(list, SphereFill::Radial)) {
+  for (const ShadedPolygon& p : polygons) {
     if (p.hull || !p.radial) continue;
     if (std::find(gradients.begin(), gradients.end(), p.radial.get()) == gradients.end())
       gradients.push_back(p.radial.get());
@@ -128,7 +130,7 @@ TEST(SphereGradient, EveryFaceOfASpherePartHasThePartsOneGradient) {
 }
 
 TEST(SphereGradient, ASphereIsOnePolygonWithOneGradientInTheSvg) {
-  DrawList list = orthographicPicture();
+  DrawList list = orthographicPicture(400, 400);
   list.meshes.push_back(sphere(1.0f, {0.36f, 0.72f, 0.36f, 1}));
   const std::vector<ShadedPolygon> merged =
       mergeSolidFacets(shadedSolids(list, SphereFill::Radial));
