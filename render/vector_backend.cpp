@@ -382,6 +382,17 @@ std::vector<Eigen::Vector2f> grown(const std::vector<Eigen::Vector2f>& points,
   return out;
 }
 
+// Fills the current path with `pattern` coloured by `stops`, and releases the pattern.
+void fillGradient(cairo_t* cr, cairo_pattern_t* pattern, const std::vector<GradientStop>& stops) {
+  for (const GradientStop& s : stops) {
+    const Color& c = s.color;
+    cairo_pattern_add_color_stop_rgba(pattern, s.offset, c.r, c.g, c.b, c.a);
+  }
+  cairo_set_source(cr, pattern);
+  cairo_fill(cr);
+  cairo_pattern_destroy(pattern);
+}
+
 // Fills the current path with a radial gradient (sphere_gradient.hpp): in pattern
 // coordinates from its focus (radius 0) to its circle, placed by its pixels <- pattern map.
 void fillRadial(cairo_t* cr, const RadialGradient& g) {
@@ -393,13 +404,7 @@ void fillRadial(cairo_t* cr, const RadialGradient& g) {
   cairo_matrix_init(&m, inv(0, 0), inv(1, 0), inv(0, 1), inv(1, 1), shift.x(), shift.y());
   cairo_pattern_set_matrix(pattern, &m);
   cairo_pattern_set_extend(pattern, CAIRO_EXTEND_PAD);
-  for (const GradientStop& s : g.stops) {
-    const Color& c = s.color;
-    cairo_pattern_add_color_stop_rgba(pattern, s.offset, c.r, c.g, c.b, c.a);
-  }
-  cairo_set_source(cr, pattern);
-  cairo_fill(cr);
-  cairo_pattern_destroy(pattern);
+  fillGradient(cr, pattern, g.stops);
 }
 
 // Fills one face. An opaque face is grown by a third of a pixel across its inner edges, under
@@ -424,13 +429,7 @@ void fillPolygon(cairo_t* cr, const ShadedPolygon& poly) {
       cairo_pattern_add_color_stop_rgba(gradient, 0, a.r, a.g, a.b, a.a);
       cairo_pattern_add_color_stop_rgba(gradient, 1, b.r, b.g, b.b, b.a);
     }
-    for (const GradientStop& s : poly.stops) {
-      const Color& c = s.color;
-      cairo_pattern_add_color_stop_rgba(gradient, s.offset, c.r, c.g, c.b, c.a);
-    }
-    cairo_set_source(cr, gradient);
-    cairo_fill(cr);
-    cairo_pattern_destroy(gradient);
+    fillGradient(cr, gradient, poly.stops);
   } else {
     setSource(cr, poly.color);
     cairo_fill(cr);
