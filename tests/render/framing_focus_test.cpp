@@ -14,6 +14,7 @@
 #include "render/label_markup.hpp"
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
+#include "tests/render/finished_still.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -38,13 +39,7 @@ ViewOptions slide() {
 
 // The still figure of `scene` at its figure time, finished.
 DrawList figure(const Scene& scene, const ViewOptions& o) {
-  SceneView view(scene, o);
-  Data now(scene.model);
-  evaluate(scene.model, now, scene.figure_times.back());
-  view.frameFor(now);
-  DrawList list = view.buildFigure(now);
-  finishPicture(list);
-  return list;
+  return finishedStill(scene, o);
 }
 
 // The distance in pixels between two points of the scene in the picture.

@@ -16,6 +16,7 @@
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
 
+#include "tests/render/finished_still.hpp"
 #include "tests/render/orthographic_picture.hpp"
 
 namespace kinviz::render {
@@ -224,13 +225,7 @@ DrawList still(const std::string& name, double t) {
   ViewOptions o;
   o.width = 640;
   o.height = 400;
-  SceneView view(scene, o);
-  Data now(scene.model);
-  evaluate(scene.model, now, t);
-  view.frameFor(now);
-  DrawList list = view.buildFigure(now);
-  finishPicture(list);
-  return list;
+  return finishedStill(scene, o, t);
 }
 
 int joinedLabels(const DrawList& list) {

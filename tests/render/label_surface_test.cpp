@@ -14,6 +14,7 @@
 #include "render/label_halo.hpp"
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
+#include "tests/render/finished_still.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -137,16 +138,11 @@ const FinishedLabel* labelOf(const DrawList& list, const std::string& text) {
 TEST(LabelSurface, WheelOnCircleDarkFigure) {
   const Scene scene =
       loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/wheel_on_circle.yaml");
-  Data now(scene.model);
-  evaluate(scene.model, now, scene.figure_times.back());
   ViewOptions options;
   options.width = 960;
   options.height = 600;
   options.theme = Theme::Dark;
-  SceneView view(scene, options);
-  view.frameFor(now);
-  DrawList list = view.buildFigure(now);
-  finishPicture(list);
+  DrawList list = finishedStill(scene, options);
   const Palette& pal = palette(Theme::Dark);
   const std::vector<ShadedPolygon> faces = shadedSolids(list);
 

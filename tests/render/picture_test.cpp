@@ -21,6 +21,7 @@
 #include "render/scene_view.hpp"
 #include "render/screen_geometry.hpp"
 #include "tests/example_names.hpp"
+#include "tests/render/finished_still.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -315,12 +316,7 @@ TEST(FinishPicture, TheSpinningTopsPrecessionLabelIsClearOfTheConeBesideItsArrow
     ViewOptions o;
     o.width = 960;
     o.height = 600;
-    SceneView view(scene, o);
-    Data now(scene.model);
-    evaluate(scene.model, now, scene.figure_times.back());
-    view.frameFor(now);
-    DrawList list = view.buildFigure(now);
-    finishPicture(list);
+    const DrawList list = finishedStill(scene, o);
     const auto solids = solidOutlines(list);
     int found = 0;
     for (std::size_t i = 0; i < list.finished.labels.size(); ++i) {

@@ -19,6 +19,7 @@
 #include "render/picture.hpp"
 #include "render/scene_view.hpp"
 #include "tests/example_names.hpp"
+#include "tests/render/finished_still.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -129,12 +130,7 @@ TEST(SceneFraming, AnIcrNearTheMechanismIsFramed) {
   const Scene scene = example("ackermann");
   ViewOptions o = view(960, 600);
   o.layers.icr = true;
-  SceneView sv(scene, o);
-  Data now(scene.model);
-  evaluate(scene.model, now, scene.figure_times.back());
-  sv.frameFor(now);
-  DrawList list = sv.buildFigure(now);
-  finishPicture(list);
+  const DrawList list = finishedStill(scene, o);
   const float margin = marginOf(scene, list);
   int icrs = 0;
   for (std::size_t k = 0; k < list.markers.size(); ++k) {
