@@ -1,4 +1,6 @@
-# app: command line, image and video writers, image comparison, ImGui panel and viewer.
+# app: the command line (cli/), the commands (commands/), evaluation tables and quantities
+# (eval/), plots' command side (plot/), image and video writers and inputs (io/), the viewer
+# window with its Dear ImGui side panel (viewer/).
 # Built-in scenes: assets/scenes/*.yaml compiled into the binary.
 file(GLOB KINVIZ_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.yaml)
 set(EMBEDDED_SCENES_INC ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.inc)
@@ -9,16 +11,16 @@ add_custom_command(
   DEPENDS ${KINVIZ_SCENES} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
   COMMENT "Embedding built-in scenes")
 
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+file(GLOB_RECURSE APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(kinviz_app ${KINVIZ_LIBRARY_TYPE} ${APP_SOURCES} ${EMBEDDED_SCENES_INC})
 target_include_directories(kinviz_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(kinviz_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(kinviz_app PUBLIC KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(kinviz_app PUBLIC kinematics render render_gl PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
+target_link_libraries(kinviz_app PUBLIC scene render render_gl PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
                       PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 
 kinviz_precompile(kinviz_app)
 
-add_executable(kinviz main.cpp)
+add_executable(kinviz cli/main.cpp)
 target_link_libraries(kinviz PRIVATE kinviz_app)

@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/aba.hpp"
-#include "kinematics/crba.hpp"
-#include "kinematics/dynamics_data.hpp"
-#include "kinematics/evaluate.hpp"
-#include "kinematics/rnea.hpp"
-#include "kinematics/scene.hpp"
+#include "kinematics/dynamics/aba.hpp"
+#include "kinematics/dynamics/crba.hpp"
+#include "kinematics/dynamics/dynamics_data.hpp"
+#include "kinematics/dynamics/rnea.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
 
 namespace {
 

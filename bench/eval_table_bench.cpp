@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/quantities.hpp"
-#include "kinematics/scene.hpp"
+#include "app/eval/quantities.hpp"
+#include "kinematics/scene/scene.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "bench/simulated_example.hpp"
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
-#include "render/scene_view.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
+#include "render/view/scene_view.hpp"
 
 namespace kinviz::bench {
 

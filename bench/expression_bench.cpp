@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "kinematics/expression.hpp"
-#include "kinematics/keyframes.hpp"
+#include "kinematics/motion/expression.hpp"
+#include "kinematics/motion/keyframes.hpp"
 
 namespace kinviz {
 namespace {

@@ -1,18 +1,18 @@
 // What the vector backend's solids cost: the shaded facets of a still (shadedSolids,
-// render/solid_polygons.cpp) and joining them into as few polygons as keep their look
-// (mergeSolidFacets, render/solid_facet_merge.cpp), for three examples with many round solids,
-// at the figure size of `kinviz figure` (1600x1000); each with the sphere parts' faces shaded
-// on their own (second argument 0) and with their parts' radial gradients (1: what the vector
-// backend draws; the fits are in BM_ShadedSolids).
+// render/solids/solid_polygons.cpp) and joining them into as few polygons as keep their look
+// (mergeSolidFacets, render/solids/solid_facet_merge.cpp), for three examples with many round
+// solids, at the figure size of `kinviz figure` (1600x1000); each with the sphere parts' faces
+// shaded on their own (second argument 0) and with their parts' radial gradients (1: what the
+// vector backend draws; the fits are in BM_ShadedSolids).
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
 #include "bench/example_figure.hpp"
-#include "render/picture.hpp"
-#include "render/solid_facet_merge.hpp"
-#include "render/solid_polygons.hpp"
+#include "render/finish/picture.hpp"
+#include "render/solids/solid_facet_merge.hpp"
+#include "render/solids/solid_polygons.hpp"
 
 namespace {
 

@@ -6,12 +6,11 @@
 #include <array>
 #include <random>
 
-#include "kinematics/euler.hpp"
-#include "kinematics/rigid_body.hpp"
-#include "kinematics/rotation.hpp"
-#include "kinematics/so3.hpp"
-#include "kinematics/transform.hpp"
-#include "kinematics/twist.hpp"
+#include "kinematics/spatial/euler.hpp"
+#include "kinematics/spatial/rigid_body.hpp"
+#include "kinematics/spatial/rotation.hpp"
+#include "kinematics/spatial/so3.hpp"
+#include "kinematics/spatial/transform.hpp"
 
 namespace {
 
@@ -161,14 +160,6 @@ void BM_PointVelocity(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PointVelocity);
-
-void BM_TwistShift(benchmark::State& state) {
-  const Samples& s = samples();
-  const Twist twist(s.phi[0], s.rates[0], s.angles[0], "I", "P");
-  int n = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(twist.velocityAt(s.angles[n++ % kSamples]));
-}
-BENCHMARK(BM_TwistShift);
 
 }  // namespace
 

@@ -1,13 +1,13 @@
-// What suiting labels to the surfaces under them costs (render/label_surface.cpp): the whole
-// finishing pass of a 960x600 still, and the label-surface step alone (it shades the solids
-// when a label lies on one), for three examples with labels on bodies.
+// What suiting labels to the surfaces under them costs (render/finish/labels/label_surface.cpp):
+// the whole finishing pass of a 960x600 still, and the label-surface step alone (it shades the
+// solids when a label lies on one), for three examples with labels on bodies.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "bench/example_figure.hpp"
-#include "render/label_surface.hpp"
-#include "render/picture.hpp"
+#include "render/finish/labels/label_surface.hpp"
+#include "render/finish/picture.hpp"
 
 namespace {
 

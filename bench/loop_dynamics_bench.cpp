@@ -7,12 +7,12 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/simulated_example.hpp"
-#include "kinematics/crba.hpp"
-#include "kinematics/dynamics_data.hpp"
-#include "kinematics/evaluate.hpp"
-#include "kinematics/loop_dynamics.hpp"
-#include "kinematics/rnea.hpp"
-#include "kinematics/scene.hpp"
+#include "kinematics/dynamics/crba.hpp"
+#include "kinematics/dynamics/dynamics_data.hpp"
+#include "kinematics/dynamics/loop_dynamics.hpp"
+#include "kinematics/dynamics/rnea.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "app/png.hpp"
+#include "app/io/png.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC

@@ -9,7 +9,7 @@
 #include <string>
 #include <tuple>
 
-#include "render/gl_renderer.hpp"
+#include "render/backends/gl/gl_renderer.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
 
 namespace {
 

@@ -1,15 +1,15 @@
 // What traces cost: the motion samples (sampleMotion) of three examples with their traces
-// refined (render/trace_refinement.cpp) and, for comparison, of the same scene without traces
+// refined (render/view/trace_refinement.cpp) and, for comparison, of the same scene without traces
 // (the even sampling alone: bounds, centrodes, framing states); and one still figure's draw
-// list, whose traces are cubic Hermite pieces cut into chords (render/trace_curve.cpp).
+// list, whose traces are cubic Hermite pieces cut into chords (render/view/trace_curve.cpp).
 #include <benchmark/benchmark.h>
 
 #include <map>
 #include <string>
 
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
-#include "render/scene_view.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
+#include "render/view/scene_view.hpp"
 
 namespace {
 

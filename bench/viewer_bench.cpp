@@ -5,9 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "app/hud.hpp"
-#include "app/scene_source.hpp"
-#include "app/viewer.hpp"
+#include "app/io/scene_source.hpp"
+#include "app/viewer/hud.hpp"
+#include "app/viewer/viewer.hpp"
 
 namespace {
 
@@ -45,7 +45,7 @@ void BM_HoldCoordinateRebuild(benchmark::State& state) {
   kinviz::render::ViewOptions vo;
   vo.width = 800;
   vo.height = 500;
-  kinviz::PanelState ps = kinviz::initialPanelState(scene, vo);
+  kinviz::SidePanelState ps = kinviz::initialSidePanelState(scene, vo);
   ps.overrides[0].enabled = true;
   for (auto _ : state) {
     ps.overrides[0].value += 1e-3;

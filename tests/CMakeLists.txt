@@ -1,4 +1,5 @@
-# One test executable per tests/<module>/*_test.cpp, linked against that module's library.
+# One test executable per tests/<module>/**/*_test.cpp (the tests mirror the sources' folders),
+# linked against that module's library.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -37,7 +38,7 @@ set(kinviz_cost_ghost_contrast_test 15)
 set(kinviz_cost_eval_extras_test 15)
 
 function(kinviz_add_tests module library)
-  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  file(GLOB_RECURSE tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   # One precompiled header per module, made by a carrier that links what the module's tests link,
   # so it is compiled with exactly their definitions (the app's tests get SDL2's _REENTRANT).
   if(KINVIZ_TEST_PCH)
@@ -61,14 +62,19 @@ function(kinviz_add_tests module library)
   endforeach()
 endfunction()
 
-kinviz_add_tests(kinematics kinematics)
+# The core's tests load scene files too: they link the scene layer (production code of the core
+# never does; tests/layering_check.sh).
+kinviz_add_tests(kinematics scene)
 kinviz_add_tests(render render_gl)
 kinviz_add_tests(app kinviz_app)
 # A test that uses a library directly links it itself (the sanitizer build's shared libraries do
 # not pass on their private dependencies).
 target_link_libraries(gl_renderer_test PRIVATE PkgConfig::STB)
 
-# Command-line tests: shell scripts tests/cli/*.sh run against the built binary.
+# Command-line tests: shell scripts tests/cli/*.sh run against the built binary. A tool one of them
+# needs (python3, ffmpeg, rsvg-convert, pdftoppm, Xvfb, xdotool...) is in packages.txt; without it
+# the script fails with one line naming the tool and its Debian package (require_tool,
+# tests/cli/common.bash).
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${cli_tests})
   get_filename_component(name ${script} NAME_WE)
@@ -92,9 +98,9 @@ endif()
 add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp)
 target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
 # An input slower than fuzz_max_ms is a finding (the sanitizers make everything ~10x slower).
-# The run tries exactly fuzz_runs inputs (fuzz_seconds is then no bound), so a faster or slower
-# machine tries the same inputs as were tried here (seed 1: 60,000 inputs in
-# the Release build, 21,000 under the sanitizers, no finding; the sanitizer run keeps the first
+# The run tries exactly fuzz_runs inputs (fuzz_seconds is then no bound), so every machine, fast
+# or slow, tries the same inputs (seed 1 gives no finding in its first 60,000 inputs in the
+# Release build nor in its first 21,000 under the sanitizers; the sanitizer run keeps the first
 # 5,000, which cover every target, in well under a minute).
 if(KINVIZ_SANITIZE)
   set(fuzz_seconds 60)
@@ -122,11 +128,16 @@ if(KINVIZ_SANITIZE)
 endif()
 
 # The tracked C++ sources are formatted by the project's .clang-format (clang-format from
-# packages.txt; Debian 12 ships version 14, whose output this tree follows).
-find_program(CLANG_FORMAT clang-format REQUIRED)
+# packages.txt; Debian 12 ships version 14, whose output this tree follows). Without clang-format
+# or git, or outside a git checkout, the test fails with one line saying what is missing, as the
+# command-line tests do.
+find_program(CLANG_FORMAT clang-format)
+if(NOT CLANG_FORMAT)
+  set(CLANG_FORMAT clang-format)
+endif()
 add_test(NAME format.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh
                                           ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
-set_tests_properties(format.clang_format PROPERTIES LABELS format SKIP_RETURN_CODE 77)
+set_tests_properties(format.clang_format PROPERTIES LABELS format)
 
 # The layers include only downwards and only the GL files include GL (tests/layering_check.sh).
 add_test(NAME layering.includes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "app/image_compare.hpp"
-#include "app/png.hpp"
-#include "app/scene_source.hpp"
-#include "render/gl_renderer.hpp"
-#include "render/scene_view.hpp"
+#include "app/io/image_compare.hpp"
+#include "app/io/png.hpp"
+#include "app/io/scene_source.hpp"
+#include "render/backends/gl/gl_renderer.hpp"
+#include "render/view/scene_view.hpp"
 #include "tests/app/golden.hpp"
 
 namespace kinviz {
@@ -32,7 +32,7 @@ constexpr int kWidth = 640, kHeight = 400;
 // One renderer for the whole program, as the CLI uses it (OSMesa, 4 samples).
 render::GlRenderer& renderer() {
   // Never destroyed: GL contexts torn down by static destructors can crash inside Mesa's own
-  // exit-time clean-up (see tests/render/gl_renderer_test.cpp).
+  // exit-time clean-up (see tests/render/backends/gl/gl_renderer_test.cpp).
   static render::GlRenderer* const r = new render::GlRenderer();
   return *r;
 }

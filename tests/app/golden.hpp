@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "app/image_compare.hpp"
+#include "app/io/image_compare.hpp"
 
 namespace kinviz::golden {
 

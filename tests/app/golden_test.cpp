@@ -21,20 +21,20 @@
 #include <tuple>
 #include <vector>
 
-#include "app/embedded_scenes.hpp"
-#include "app/image_compare.hpp"
-#include "app/panels_figure.hpp"
-#include "app/panels_option.hpp"
-#include "app/plot_model.hpp"
-#include "app/plot_panel.hpp"
-#include "app/plot_picture.hpp"
-#include "app/png.hpp"
-#include "app/scene_source.hpp"
-#include "render/crop.hpp"
-#include "render/gl_renderer.hpp"
-#include "render/picture.hpp"
-#include "render/scene_view.hpp"
-#include "render/vector_backend.hpp"
+#include "app/commands/panels_figure.hpp"
+#include "app/commands/panels_option.hpp"
+#include "app/io/embedded_scenes.hpp"
+#include "app/io/image_compare.hpp"
+#include "app/io/png.hpp"
+#include "app/io/scene_source.hpp"
+#include "app/plot/plot_model.hpp"
+#include "app/plot/plot_panel_request.hpp"
+#include "render/backends/gl/gl_renderer.hpp"
+#include "render/backends/vector/vector_backend.hpp"
+#include "render/finish/picture.hpp"
+#include "render/framing/crop.hpp"
+#include "render/plot/plot_picture.hpp"
+#include "render/view/scene_view.hpp"
 #include "tests/app/golden.hpp"
 
 namespace kinviz {
@@ -142,9 +142,9 @@ std::vector<GoldenCase> goldenCases() {
   coupler.scale = 2.0f;
   coupler.theme = render::Theme::Dark;
   cases.push_back(coupler);
-  // A plot panel beside the mechanism (render/figure --plot, app/plot_panel.hpp): a render frame
-  // drawn by GL (each panel into its viewport) and a figure by the CPU raster (cairo), each with
-  // the cursor at its time.
+  // A plot panel beside the mechanism (render/figure --plot, render/plot/plot_panel.hpp): a render
+  // frame drawn by GL (each panel into its viewport) and a figure by the CPU raster (cairo), each
+  // with the cursor at its time.
   GoldenCase plot_frame;
   plot_frame.name = "two_link_frame_0067_plot";
   plot_frame.scene = "two_link";
@@ -181,9 +181,9 @@ std::vector<GoldenCase> goldenCases() {
     a.height = 250;
     cases.push_back(a);
   }
-  // A figure of panels (scene key `panels:`, app/panels_figure.hpp) as `kinviz figure` draws it
-  // (CPU raster): z-x-z Euler angles one rotation per panel, the previous frame faded, arrows
-  // with the rotations between the panels, captions and a title.
+  // A figure of panels (scene key `panels:`, app/commands/panels_figure.hpp) as `kinviz figure`
+  // draws it (CPU raster): z-x-z Euler angles one rotation per panel, the previous frame faded,
+  // arrows with the rotations between the panels, captions and a title.
   GoldenCase panels;
   panels.name = "euler_zxz_panels_figure";
   panels.scene = "euler_zxz_panels";
@@ -191,8 +191,9 @@ std::vector<GoldenCase> goldenCases() {
   panels.panels = true;
   panels.scale = 0.75f;
   cases.push_back(panels);
-  // `figure slider_crank --panels 0:1.5:0.5` (app/panels_option.hpp): a stroboscopic strip, one
-  // panel per instant captioned with its time, the panels as high as the flat mechanism needs.
+  // `figure slider_crank --panels 0:1.5:0.5` (app/commands/panels_option.hpp): a stroboscopic
+  // strip, one panel per instant captioned with its time, the panels as high as the flat mechanism
+  // needs.
   GoldenCase strip = panels;
   strip.name = "slider_crank_panels";
   strip.scene = "slider_crank";
@@ -215,7 +216,7 @@ std::vector<GoldenCase> goldenCases() {
 // One renderer for the whole program, as the CLI uses it (OSMesa, 4 samples).
 render::GlRenderer& renderer() {
   // Never destroyed: GL contexts torn down by static destructors can crash inside Mesa's own
-  // exit-time clean-up (see tests/render/gl_renderer_test.cpp).
+  // exit-time clean-up (see tests/render/backends/gl/gl_renderer_test.cpp).
   static render::GlRenderer* const r = new render::GlRenderer();
   return *r;
 }
@@ -236,13 +237,13 @@ render::Image renderCase(const GoldenCase& c) {
     request.x = c.plot_x;
     request.from = scene.model.start_time;
     request.to = scene.model.end_time;
-    PlotStyle style;
+    render::PlotStyle style;
     style.width = int(std::lround(c.width * c.scale));
     style.height = int(std::lround(c.height * c.scale));
     style.scale = c.scale;
     style.theme = c.theme;
     render::Image image;
-    renderer().render(plotDrawList(buildPlotModel(scene, request), style), image);
+    renderer().render(render::plotDrawList(buildPlotModel(scene, request), style), image);
     return image;
   }
   render::ViewOptions options;
@@ -252,7 +253,7 @@ render::Image renderCase(const GoldenCase& c) {
   options.theme = c.theme;
   PlotPanelRequest request;  // as render_commands.cpp makes it for --plot
   request.y = c.plot_panel;
-  if (c.plot_under) request.placement = PlotPlacement::Under;
+  if (c.plot_under) request.placement = render::PlotPlacement::Under;
   const std::optional<PlotPanel> plot = plotPanelFor(scene, request, options);
   render::SceneView view(scene, options);
   double t = scene.model.start_time + double(c.frame) / scene.fps;

@@ -1,4 +1,4 @@
-# A quadrotor without inputs (the built-in controller is gone: the law is written in the scene).
+# A quadrotor without inputs (there is no built-in controller: the law is written in the scene).
 frames:
   - name: body
     joint: {type: free, sequence: zyx, coordinates: [x, y, z, yaw, pitch, roll]}

@@ -1,4 +1,4 @@
-# A quadrotor with the removed built-in controller's key: the law is now written in the scene.
+# A quadrotor with a `control` key, which kinviz does not know: a scene writes the law as inputs.
 frames:
   - name: body
     joint: {type: free, sequence: zyx, coordinates: [x, y, z, yaw, pitch, roll]}

@@ -3,7 +3,8 @@
 # removed on exit, fail MESSAGE (counts into $failures) and run NAME ARGS... (runs kinviz,
 # keeps stdout/stderr in $tmp/NAME.out / .err, returns its status) and
 # usage_error COMMAND EXPECT ARGS... (kinviz COMMAND ARGS... must exit 2 with EXPECT and the
-# command's usage line on stderr) and checked_examples (the built-in examples a test goes over).
+# command's usage line on stderr), checked_examples (the built-in examples a test goes over) and
+# require_tool NAME PACKAGE (a tool the test needs; packages.txt lists its package).
 kinviz=$1
 src=${2:-}
 tmp=$(mktemp -d)
@@ -40,4 +41,12 @@ usage_error() {
 # the point is the memory checks of the same code, which a few examples exercise).
 checked_examples() {
   "$kinviz" examples | awk -v n="${KINVIZ_EXAMPLES_EVERY:-1}" '(NR - 1) % n == 0 || $1 == "two_link" {print $1}'
+}
+# require_tool NAME PACKAGE: the test needs the program NAME, from the Debian package PACKAGE
+# (listed in packages.txt, which ./run-tests installs); without it the test fails at once with
+# one line naming both.
+require_tool() {
+  command -v "$1" >/dev/null 2>&1 && return 0
+  echo "FAIL: $1 is not installed (Debian package $2, listed in packages.txt)" >&2
+  exit 1
 }

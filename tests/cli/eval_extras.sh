@@ -3,6 +3,7 @@
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
+require_tool python3 python3
 
 # four_bar lists four bodies: six relative instant centres, in JSON and in the text.
 run ic eval four_bar --time 0.6 --json || fail "eval four_bar --json exited $?: $(cat "$tmp/ic.err")"

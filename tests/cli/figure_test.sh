@@ -5,6 +5,8 @@
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
+require_tool python3 python3
+require_tool ffmpeg ffmpeg # tests/cli/png_pixels.py decodes the PNGs with it
 # pnginfo FILE: prints "WIDTH HEIGHT A_TOPLEFT A_TOPRIGHT A_BOTTOMLEFT A_BOTTOMRIGHT A_CENTREROW_MIN"
 # (alpha 255 for a PNG without an alpha channel), decoded by tests/cli/png_pixels.py.
 pnginfo() {

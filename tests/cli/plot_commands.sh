@@ -5,6 +5,10 @@
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
+require_tool python3 python3
+require_tool rsvg-convert librsvg2-bin
+require_tool pdftoppm poppler-utils
+require_tool pdftotext poppler-utils
 
 # JSON Lines: one object per line, each the object of `eval --time T --json`.
 run jsonl eval four_bar --times 0:1:0.25 --json || fail "eval --times --json exited $?: $(cat "$tmp/jsonl.err")"
@@ -55,17 +59,15 @@ for ext in png svg pdf; do
     fail "plot -o plot.$ext exited $?: $(cat "$tmp/plot_$ext.err")"
   [ -s "$tmp/plot.$ext" ] || fail "plot -o plot.$ext wrote nothing"
 done
-if command -v rsvg-convert >/dev/null && command -v pdftoppm >/dev/null; then
-  rsvg-convert -w $W -h $H -b white "$tmp/plot.svg" -o "$tmp/plot.svg.png" || fail "rsvg-convert fails on plot.svg"
-  pdftoppm -r 96 -scale-to-x $W -scale-to-y $H -png -singlefile "$tmp/plot.pdf" "$tmp/plot.pdf" ||
-    fail "pdftoppm fails on plot.pdf"
-  for ext in svg pdf; do
-    run "cmp_$ext" compare "$tmp/plot.png" "$tmp/plot.$ext.png" --metric perceptual --tol $((W * H / 100)) ||
-      fail "plot.$ext differs from plot.png: $(grep perceptual "$tmp/cmp_$ext.out")"
-  done
-  pdftotext "$tmp/plot.pdf" "$tmp/plot.txt" && grep -q "Two-link" "$tmp/plot.txt" ||
-    fail "plot.pdf: the title is not selectable text"
-fi
+rsvg-convert -w $W -h $H -b white "$tmp/plot.svg" -o "$tmp/plot.svg.png" || fail "rsvg-convert fails on plot.svg"
+pdftoppm -r 96 -scale-to-x $W -scale-to-y $H -png -singlefile "$tmp/plot.pdf" "$tmp/plot.pdf" ||
+  fail "pdftoppm fails on plot.pdf"
+for ext in svg pdf; do
+  run "cmp_$ext" compare "$tmp/plot.png" "$tmp/plot.$ext.png" --metric perceptual --tol $((W * H / 100)) ||
+    fail "plot.$ext differs from plot.png: $(grep perceptual "$tmp/cmp_$ext.out")"
+done
+pdftotext "$tmp/plot.pdf" "$tmp/plot.txt" && grep -q "Two-link" "$tmp/plot.txt" ||
+  fail "plot.pdf: the title is not selectable text"
 run phase plot four_bar --x points.K.position.x --y points.K.position.y -o "$tmp/coupler.png" ||
   fail "plot --x (a coupler curve) exited $?: $(cat "$tmp/phase.err")"
 

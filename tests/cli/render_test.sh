@@ -4,6 +4,9 @@
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
+require_tool python3 python3
+require_tool ffmpeg ffmpeg # kinviz render --video runs it
+require_tool ffprobe ffmpeg
 small=(--size 320x200 --quiet)
 
 # A frame range and the full run give the same bytes, under the full run's frame names.

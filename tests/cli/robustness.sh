@@ -4,6 +4,7 @@
 # replaced device. $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
+require_tool python3 python3
 
 # expect STATUS MESSAGE ARGS...: kinviz ARGS... exits STATUS with MESSAGE on stderr's first line.
 expect() {

@@ -3,6 +3,7 @@
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
+require_tool python3 python3
 
 # `kinviz examples` lists every file of assets/scenes, one line each.
 "$kinviz" examples >"$tmp/examples" 2>"$tmp/err" || fail "examples exited $?: $(cat "$tmp/err")"

@@ -8,12 +8,10 @@
 # $1: the kinviz binary, $2: the source directory.
 set -u
 source "$(dirname "$0")/common.bash"
-for tool in rsvg-convert pdftoppm pdftotext pdffonts; do
-  command -v "$tool" >/dev/null || {
-    echo "vector_figures: $tool missing (packages librsvg2-bin, poppler-utils)" >&2
-    exit 1
-  }
-done
+require_tool rsvg-convert librsvg2-bin
+require_tool pdftoppm poppler-utils
+require_tool pdftotext poppler-utils
+require_tool pdffonts poppler-utils
 W=800 H=500
 # Differing pixels allowed per image (anti-aliasing is ignored by the metric): 0.25% for the
 # SVG, 1% for the PDF (poppler anti-aliases edges further from llvmpipe's 4x MSAA than librsvg),

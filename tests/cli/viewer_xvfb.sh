@@ -1,31 +1,21 @@
 #!/usr/bin/env bash
 # `kinviz view` in a real window under Xvfb: it starts, takes mouse and key input sent with
 # xdotool, and its screenshot shows the panel. $1: the kinviz binary, $2: the source directory.
-# Skipped (exit 0) only when Xvfb is not installed.
 set -u
-kinviz=$1
-if ! command -v Xvfb >/dev/null 2>&1; then
-  echo "SKIP: Xvfb is not installed (Debian package xvfb)"
-  exit 0
-fi
-if ! command -v xdotool >/dev/null 2>&1; then
-  echo "FAIL: xdotool is not installed (Debian package xdotool)" >&2
-  exit 1
-fi
-tmp=$(mktemp -d)
+source "$(dirname "$0")/common.bash"
+require_tool Xvfb xvfb
+require_tool xdotool xdotool
+require_tool python3 python3
+require_tool ffmpeg ffmpeg # tests/cli/png_pixels.py decodes the screenshots with it
 xvfb_pid=""
 viewer_pid=""
+# On exit: the viewer and the X server stopped, and the temporary folder removed.
 cleanup() {
   [ -n "$viewer_pid" ] && kill "$viewer_pid" 2>/dev/null
   [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
 
 # A free display number: Xvfb refuses one that is taken, so try until one stays up.
 display=""

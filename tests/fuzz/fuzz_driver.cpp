@@ -46,7 +46,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/png.hpp"
+#include "app/io/png.hpp"
 #include "tests/fuzz/fuzz_targets.hpp"
 
 namespace kinviz::fuzz {

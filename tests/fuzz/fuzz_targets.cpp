@@ -9,10 +9,10 @@
 #include <sstream>
 #include <tuple>
 
-#include "app/png.hpp"
-#include "kinematics/evaluate.hpp"
-#include "kinematics/expression.hpp"
-#include "kinematics/scene.hpp"
+#include "app/io/png.hpp"
+#include "kinematics/motion/expression.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
 
 namespace kinviz::fuzz {
 

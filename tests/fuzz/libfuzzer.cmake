@@ -2,14 +2,14 @@
 # decoder (tests/fuzz/libfuzzer_entry.cpp with the targets of fuzz_targets.cpp), built only with
 # -DKINVIZ_LIBFUZZER=ON and clang (the top-level CMakeLists instruments everything with
 # -fsanitize=fuzzer-no-link and ASan+UBSan then). They link only what the targets reach:
-# kinematics and the PNG reader with its file helpers, not the renderers.
+# the core and the scene layer, and the PNG reader with its file helpers, not the renderers.
 # docs/testing.md, "libFuzzer", says how to run them.
-add_library(kinviz_fuzz_png STATIC ${PROJECT_SOURCE_DIR}/app/png.cpp
-                                   ${PROJECT_SOURCE_DIR}/app/atomic_file.cpp
-                                   ${PROJECT_SOURCE_DIR}/app/temp_cleanup.cpp
-                                   ${PROJECT_SOURCE_DIR}/app/short_path.cpp)
+add_library(kinviz_fuzz_png STATIC ${PROJECT_SOURCE_DIR}/app/io/png.cpp
+                                   ${PROJECT_SOURCE_DIR}/app/io/atomic_file.cpp
+                                   ${PROJECT_SOURCE_DIR}/app/io/temp_cleanup.cpp
+                                   ${PROJECT_SOURCE_DIR}/app/cli/short_path.cpp)
 target_include_directories(kinviz_fuzz_png PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kinviz_fuzz_png PUBLIC kinematics PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB)
+target_link_libraries(kinviz_fuzz_png PUBLIC scene PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB)
 
 foreach(target Scene Expression Png)
   string(TOLOWER ${target} name)

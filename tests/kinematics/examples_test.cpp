@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/euler.hpp"
-#include "kinematics/evaluate.hpp"
-#include "kinematics/expression.hpp"
-#include "kinematics/icr.hpp"
-#include "kinematics/rnea.hpp"
-#include "kinematics/rotation.hpp"
-#include "kinematics/scene.hpp"
+#include "kinematics/algorithm/icr.hpp"
+#include "kinematics/dynamics/rnea.hpp"
+#include "kinematics/motion/jet.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
+#include "kinematics/spatial/euler.hpp"
+#include "kinematics/spatial/rotation.hpp"
 #include "tests/eigen_near.hpp"
 
 namespace kinviz {
@@ -31,16 +31,6 @@ std::string scenePath(const std::string& name) {
 
 Scene load(const std::string& name) {
   return loadSceneFile(scenePath(name));
-}
-
-// True when the expression language knows floor and mod (legged_walker needs them).
-bool hasFloorAndMod() {
-  try {
-    Expression::parse("floor(t) + mod(t, 2)");
-    return true;
-  } catch (const ExpressionError&) {
-    return false;
-  }
 }
 
 int frameOf(const Scene& s, const std::string& name) {
@@ -93,7 +83,6 @@ TEST(Examples, EveryExampleLoadsAndEvaluatesWithoutNaN) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string name = entry.path().stem().string();
-    if (name == "legged_walker" && !hasFloorAndMod()) continue;
     SCOPED_TRACE(name);
     Scene scene;
     ASSERT_NO_THROW(scene = loadSceneFile(entry.path().string()));
@@ -557,8 +546,9 @@ TEST(Examples, QuadrotorRotorAngularVelocityComposes) {
   }
 }
 
+// In step k = floor(t / T) the stance foot (F_A in even steps, F_B in odd ones) stands still at
+// (k s, 0), s = 2 L sin(beta), and is its shin's instantaneous centre of rotation.
 TEST(Examples, LeggedWalkerStanceFootIsPivot) {
-  if (!hasFloorAndMod()) GTEST_SKIP() << "the expression language has no floor/mod yet";
   const Scene s = load("legged_walker");
   const double T = param(s, "T"), L = param(s, "L"), beta = param(s, "beta");
   const double step = 2 * L * std::sin(beta);

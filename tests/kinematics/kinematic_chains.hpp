@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
 
 namespace kinviz::test_chains {
 

@@ -12,7 +12,7 @@
 #include <random>
 #include <string>
 
-#include "kinematics/model.hpp"
+#include "kinematics/multibody/model.hpp"
 
 namespace kinviz::testing {
 

@@ -3,10 +3,10 @@
 // (default its last figure time), framed for that pose, built and finished on the CPU.
 #include <optional>
 
-#include "kinematics/evaluate.hpp"
-#include "kinematics/scene.hpp"
-#include "render/picture.hpp"
-#include "render/scene_view.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/scene.hpp"
+#include "render/finish/picture.hpp"
+#include "render/view/scene_view.hpp"
 
 namespace kinviz::render {
 

@@ -3,7 +3,7 @@
 // looking down -z from `eye` at the origin (which is at the picture's centre).
 #include <Eigen/Core>
 
-#include "render/draw_list.hpp"
+#include "render/draw_list/draw_list.hpp"
 
 namespace kinviz::render {
 

@@ -1,0 +1,127 @@
+#include "app/commands/plot_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/args.hpp"
+#include "app/cli/message_number.hpp"
+#include "app/cli/written_message.hpp"
+#include "app/commands/figure_output.hpp"
+#include "app/io/png.hpp"
+#include "app/io/scene_source.hpp"
+#include "app/plot/plot_model.hpp"
+#include "render/backends/gl/gl_renderer.hpp"
+#include "render/plot/plot_picture.hpp"
+
+namespace kinviz {
+
+int runPlot(const std::vector<std::string>& words) {
+  Args args(
+      "kinviz plot SCENE -o FILE.png|.svg|.pdf --y Q1,Q2,... [--x Q] [--from T] [--to T] "
+      "[--samples N] [--in FRAME] [--size WxH] [--scale K] [--dpi N] [--theme light|dark]");
+  args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
+      .option("y", "quantities on the y axis, comma-separated or repeated (docs/plot.md)", true)
+      .option("x", "quantity on the x axis (default time): a phase portrait or a curve")
+      .option("from", "first time (default: the scene's start time)")
+      .option("to", "last time (default: the scene's end time)")
+      .option("samples", "instants evenly from --from to --to, 2..100000 (default 600)")
+      .option("in", "express every vector in this frame (default I)")
+      .option("size", "image size WxH in pixels (before --scale; default 1200x750)")
+      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
+      .option("dpi",
+              "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
+              "page size (default 96 there, none in a PNG)")
+      .option("theme", "light or dark (default light)")
+      .flag("transparent", "transparent background")
+      .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true);
+  return runCommand<SceneError>(args, [&] {
+    args.parse(words);
+    if (args.helpRequested()) {
+      std::cout << args.help()
+                << "Plots quantities over time (or against another quantity). Names are the\n"
+                   "columns of 'kinviz eval SCENE --csv', e.g. coordinates.theta1.q,\n"
+                   "points.P.velocity.x, frames.B.angular_velocity.z.\n";
+      return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("plot needs exactly one SCENE");
+    const auto out = args.get("o");
+    if (!out) throw UsageError("plot needs -o FILE.png, FILE.svg or FILE.pdf");
+    FigureFormat format = FigureFormat::Png;
+    try {
+      format = figureFormatForPath(*out);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("option -o: ") + e.what());
+    }
+    PlotRequest request;
+    request.y = quantityList(args.all("y"), "y");
+    if (request.y.empty())
+      throw UsageError("option --y: missing, expected the quantities to plot (docs/plot.md)");
+    if (const auto x = args.get("x")) request.x = *x;
+    if (const auto n = args.integer("samples")) {
+      if (*n < 2 || *n > kMaxPlotSamples)
+        throw UsageError("option --samples: " + *args.get("samples") +
+                         " is out of range, expected 2.." + std::to_string(kMaxPlotSamples));
+      request.samples = *n;
+    }
+    render::PlotStyle style;
+    const auto scale = args.number("scale");
+    if (scale && (!(*scale > 0.0) || *scale > 16.0))
+      throw UsageError("option --scale: " + *args.get("scale") +
+                       " is out of range, expected (0, 16]");
+    style.scale = float(scale.value_or(1.0));
+    auto [w, h] =
+        args.get("size") ? parseSize(*args.get("size"), "size") : std::pair<int, int>{1200, 750};
+    if (w < 320 || h < 200)
+      throw UsageError("option --size: " + *args.get("size") +
+                       " is too small for a plot, expected at least 320x200");
+    style.width = int(std::lround(w * style.scale));
+    style.height = int(std::lround(h * style.scale));
+    if (style.width > 8192 || style.height > 8192)
+      throw UsageError("option --scale: --size times --scale gives " + std::to_string(style.width) +
+                       "x" + std::to_string(style.height) + ", larger than 8192x8192");
+    const auto dpi = args.number("dpi");
+    if (dpi && (!(*dpi >= 1.0) || *dpi > 10000.0))
+      throw UsageError("option --dpi: " + *args.get("dpi") +
+                       " is out of range, expected pixels per inch in 1..10000");
+    if (const auto theme = args.get("theme")) {
+      if (*theme == "dark") {
+        style.theme = render::Theme::Dark;
+      } else if (*theme != "light") {
+        throw UsageError("option --theme: '" + *theme + "' is not a theme, expected light or dark");
+      }
+    }
+    style.transparent = args.has("transparent");
+    const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    const Model& m = scene.model;
+    request.from = args.number("from").value_or(m.start_time);
+    request.to = args.number("to").value_or(m.end_time);
+    if (!(request.from < request.to))
+      throw UsageError("option --to: " + messageNumber(request.to) + " is not after --from " +
+                       messageNumber(request.from) + ", expected a time range with from < to");
+    if (const auto f = args.get("in")) {
+      request.in_frame = m.frameIndex(*f);
+      if (request.in_frame < 0)
+        throw UsageError("option --in: '" + *f + "' is not a frame of the scene");
+      request.in_given = true;
+    }
+    const render::PlotModel model = buildPlotModel(scene, request);
+    const render::DrawList list = render::plotDrawList(model, style);
+    if (format != FigureFormat::Png) {
+      writeVectorFigure(*out, list, format, dpi.value_or(96.0));
+      reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi.value_or(96.0)));
+      return 0;
+    }
+    render::GlRenderer renderer;
+    render::Image image;
+    renderer.render(list, image);
+    PngOptions png;
+    png.dpi = dpi.value_or(0.0);
+    writePng(*out, image, png);
+    reportWritten(*out,
+                  "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
+    return 0;
+  });
+}
+
+}  // namespace kinviz

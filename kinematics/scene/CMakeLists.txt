@@ -1,0 +1,8 @@
+# scene: the scene layer. Reads a scene file (YAML) and builds the core's Model and the figure
+# specifications (figure/: display, camera, bodies, panels, annotations, styles, label syntax).
+# The core includes nothing of it (tests/layering_check.sh).
+file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(scene ${KINVIZ_LIBRARY_TYPE} ${SCENE_SOURCES})
+target_include_directories(scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scene PUBLIC kinematics yaml-cpp)
+kinviz_precompile(scene)

@@ -1,0 +1,36 @@
+#pragma once
+// The scene file's `styles:` mapping (docs/scene-format.md, "Styles"):
+//
+//   styles:
+//     frames:  {B: {color: teal, triad: single, width: 2, dash: [6, 4], opacity: 0.8}, ...}
+//     points:  {P: {color: "#c62828"}}
+//     vectors: {r_OP: {color: black, width: 2, dash: [8, 4]}}
+//     traces:  {Q: {color: teal, width: 3, opacity: 0.6, tail: 2}}
+//     bodies:  {crank: {color: orange, opacity: 0.5, ghost: true}}
+//     ghost:   {opacity: 0.3, dash: [5, 4], color: grey, times: true}
+//
+// readStyles checks the structure and the values (a colour name or '#rrggbb' or [r, g, b(, a)],
+// a width >= 0, opacity in [0, 1], a dash list of positive numbers) and buildStyles resolves
+// the names against the built scene; every error is a SceneError at the offending node.
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "kinematics/scene/figure/style_description.hpp"
+
+namespace kinviz {
+
+struct Scene;
+
+/// The top-level key of the styles mapping.
+inline constexpr const char* kStylesKey = "styles";
+
+/// Reads root["styles"] (if present) into `out`.
+void readStyles(const YAML::Node& root, StylesDescription& out, const std::string& source);
+
+/// Resolves the names of `d` into scene.styles; call once frames, points, vectors and bodies
+/// are built. An unknown name is a SceneError at its place with a "did you mean".
+void buildStyles(const StylesDescription& d, const std::string& source, Scene& scene);
+
+}  // namespace kinviz

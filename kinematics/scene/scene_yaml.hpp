@@ -1,0 +1,16 @@
+#pragma once
+// The YAML reader of scene files: YAML text -> SceneDescription (scene_description.hpp). It
+// checks the structure (keys, lists, mappings, keywords such as joint types and shapes) and
+// keeps every value's file:line:col; giving the values meaning is the builder's job
+// (scene_builder.hpp). Errors are SceneError at the offending node.
+
+#include <string>
+
+#include "kinematics/scene/scene_description.hpp"
+
+namespace kinviz {
+
+/// Reads the YAML text of a scene file; `source` names it in error messages. Throws SceneError.
+SceneDescription readSceneYaml(const std::string& yaml, const std::string& source);
+
+}  // namespace kinviz

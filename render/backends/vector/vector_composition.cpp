@@ -1,0 +1,77 @@
+#include "render/backends/vector/vector_backend.hpp"
+
+#include <cairo.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "render/backends/vector/vector_drawing.hpp"
+
+namespace kinviz::render {
+namespace {
+
+using vector_drawing::document;
+using vector_drawing::drawPicture;
+using vector_drawing::imageOf;
+using vector_drawing::imageSurface;
+using vector_drawing::kMaxImageSize;
+using vector_drawing::pictureContext;
+using vector_drawing::setSource;
+
+// The composition: its background, each panel clipped to its rectangle, the overlay.
+void drawComposition(cairo_surface_t* surface, const Composition& c, double units_per_px,
+                     bool raster) {
+  const auto context = pictureContext(surface, units_per_px, raster);
+  cairo_t* cr = context.get();
+  if (!c.transparent) {
+    setSource(cr, c.background);
+    cairo_rectangle(cr, 0, 0, c.width, c.height);
+    cairo_fill(cr);
+  }
+  for (const CompositionPanel& p : c.panels) {
+    cairo_save(cr);
+    cairo_translate(cr, p.rect.x, p.rect.y);
+    cairo_rectangle(cr, 0, 0, p.rect.w, p.rect.h);
+    cairo_clip(cr);
+    drawPicture(cr, p.list);
+    cairo_restore(cr);
+  }
+  drawPicture(cr, c.overlay);
+}
+
+// Checks a composition's size and that its lists are finished; throws std::invalid_argument.
+void checkComposition(const Composition& c) {
+  if (c.width < 1 || c.height < 1 || c.width > kMaxImageSize || c.height > kMaxImageSize)
+    throw std::invalid_argument("vector: composition size " + std::to_string(c.width) + " x " +
+                                std::to_string(c.height) + " is out of range");
+  const auto check = [](const DrawList& l) {
+    if (!l.finished.done)
+      throw std::invalid_argument("vector: a composition's lists must be finished first");
+  };
+  for (const CompositionPanel& p : c.panels) {
+    check(p.list);
+    if (p.list.width != p.rect.w || p.list.height != p.rect.h)
+      throw std::invalid_argument("vector: a panel's list is not the size of its rectangle");
+  }
+  check(c.overlay);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> renderVector(const Composition& composition,
+                                       const VectorOptions& options) {
+  checkComposition(composition);
+  return document(composition.width, composition.height, options,
+                  [&](cairo_surface_t* surface, double units) {
+                    drawComposition(surface, composition, units, false);
+                  });
+}
+
+Image renderRaster(const Composition& composition) {
+  checkComposition(composition);
+  const auto surface = imageSurface(composition.width, composition.height);
+  drawComposition(surface.get(), composition, 1.0, true);
+  return imageOf(surface.get(), composition.width, composition.height);
+}
+
+}  // namespace kinviz::render

@@ -1,0 +1,141 @@
+#include "app/plot/plot_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "app/cli/args.hpp"
+#include "app/cli/time_list.hpp"
+#include "app/eval/eval_table.hpp"
+#include "app/io/scene_source.hpp"
+#include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/multibody/forward_kinematics.hpp"
+
+namespace kinviz {
+namespace {
+
+// The CSV `kinviz eval --times T1,T2,... --csv` prints, as columns by name.
+std::map<std::string, std::vector<double>> evalCsv(const Scene& scene,
+                                                   const std::vector<double>& times) {
+  std::FILE* f = std::tmpfile();
+  writeEvalTable(scene, 0, false, times, TableFormat::Csv, f);
+  std::rewind(f);
+  std::string text;
+  char buf[65536];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  std::fclose(f);
+  std::stringstream ss(text);
+  std::string line, cell;
+  std::getline(ss, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  while (std::getline(hs, cell, ',')) names.push_back(cell);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(ss, line)) {
+    std::stringstream rs(line + ",");
+    for (const std::string& name : names) {
+      std::getline(rs, cell, ',');
+      columns[name].push_back(cell.empty() ? NAN : std::strtod(cell.c_str(), nullptr));
+    }
+  }
+  return columns;
+}
+
+TEST(PlotModel, QuantityListsSplitAtCommasInOrderAndNameTheirOption) {
+  EXPECT_EQ(quantityList({"a.q,b.qd", "c.x"}, "y"),
+            (std::vector<std::string>{"a.q", "b.qd", "c.x"}));
+  EXPECT_TRUE(quantityList({}, "plot").empty());
+  for (const std::string bad : {"a,,b", "a,", ",a", ""}) {
+    try {
+      quantityList({bad}, "plot");
+      FAIL() << bad;
+    } catch (const UsageError& e) {
+      EXPECT_EQ(std::string(e.what()), "option --plot: '" + bad +
+                                           "' has an empty quantity name, expected names "
+                                           "separated by commas");
+    }
+  }
+}
+
+TEST(PlotModel, PlottedDataAreTheEvalOutputAtTheSameTimes) {
+  const Scene scene = loadScene("spatial_arm");
+  PlotRequest r;
+  r.y = {"coordinates.q1.qd", "points.E.velocity.x", "frames.L3.angular_velocity.z"};
+  r.from = 0.0;
+  r.to = 2.0;
+  r.samples = 57;
+  const render::PlotModel model = buildPlotModel(scene, r);
+  ASSERT_EQ(model.times, evenTimes(0.0, 2.0, 57));
+  const auto csv = evalCsv(scene, model.times);
+  ASSERT_EQ(model.y.size(), 3u);
+  for (const render::PlotQuantity& q : model.y) {
+    ASSERT_TRUE(csv.count(q.path)) << q.path;
+    EXPECT_EQ(q.values, csv.at(q.path)) << q.path;  // exactly: the same doubles
+  }
+  EXPECT_EQ(model.x.values, model.times);
+  EXPECT_TRUE(model.x_is_time);
+}
+
+TEST(PlotModel, PhasePortraitPairsQuantitiesAtEachInstant) {
+  const Scene scene = loadScene("two_link");
+  PlotRequest r;
+  r.x = "coordinates.theta1.q";
+  r.y = {"coordinates.theta1.qd"};
+  r.from = 0.0;
+  r.to = 3.0;
+  r.samples = 31;
+  const render::PlotModel model = buildPlotModel(scene, r);
+  Data data(scene.model);
+  for (std::size_t k = 0; k < model.times.size(); ++k) {
+    evaluate(scene.model, data, model.times[k]);
+    EXPECT_EQ(model.x.values[k], data.q[0].v);
+    EXPECT_EQ(model.y[0].values[k], data.q[0].d);
+  }
+  EXPECT_FALSE(model.x_is_time);
+  EXPECT_EQ(model.x.unit, "rad");
+  EXPECT_EQ(model.y[0].unit, "rad/s");
+  EXPECT_EQ(model.y[0].markup, "thetadot_{1}");
+}
+
+TEST(PlotModel, BadNameIsAUsageErrorWithASuggestion) {
+  const Scene scene = loadScene("two_link");
+  PlotRequest r;
+  r.y = {"points.Q.velocty.x"};
+  r.to = 1.0;
+  try {
+    buildPlotModel(scene, r);
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("option --y: 'points.Q.velocty.x' is not a quantity"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'points.Q.velocity.x'"), std::string::npos)
+        << e.what();
+  }
+  r.y = {"time"};
+  r.x = "tme";
+  EXPECT_THROW(buildPlotModel(scene, r), UsageError);
+}
+
+TEST(PlotModel, LabelsUseTheSeedNotation) {
+  EXPECT_EQ(quantityMarkup("time", "I"), "t");
+  EXPECT_EQ(quantityMarkup("coordinates.theta1.q", "I"), "theta_{1}");
+  EXPECT_EQ(quantityMarkup("coordinates.phi.qdd", "I"), "phiddot");
+  EXPECT_EQ(quantityMarkup("points.Q.velocity.x", "I"), "v_{Q,x}");
+  EXPECT_EQ(quantityMarkup("points.Q.position.y", "I"), "y_{Q}");
+  EXPECT_EQ(quantityMarkup("frames.B.angular_velocity.z", "I"), "omega_{IB,z}");
+  EXPECT_EQ(quantityMarkup("frames.B.rotation.x.y", "I"), "R_{IB,xy}");
+  EXPECT_EQ(quantityMarkup("frames.B.icr.position.x", "I"), "x_{C,B}");
+  EXPECT_EQ(quantityMarkup("dynamics.tau.theta1", "I"), "tau_{theta1}");
+  EXPECT_EQ(quantityMarkup("dynamics.mass_matrix.0.1", "I"), "M_{12}");
+  EXPECT_EQ(quantityMarkup("dynamics.energy.kinetic", "I"), "T");
+  EXPECT_EQ(quantityMarkup("coordinates.W.travel.qd", "I"), "W.traveldot");
+  EXPECT_EQ(quantityMarkup("points.W.c.velocity.y", "I"), "v_{W.c,y}");
+  EXPECT_EQ(quantityMarkup("vectors.r_OP.components.x", "I"), "r_{OP,x}");
+}
+
+}  // namespace
+}  // namespace kinviz

@@ -1,0 +1,127 @@
+#include "render/solids/solid_polygons.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/render/orthographic_picture.hpp"
+
+namespace kinviz::render {
+namespace {
+
+Mesh box(const Eigen::Vector3f& size, const Color& color, bool outline = true) {
+  Mesh m;
+  m.shape = Shape::Box;
+  m.size = size;
+  m.color = color;
+  m.outline = outline;
+  return m;
+}
+
+TEST(SolidPolygons, ABoxSeenHeadOnIsItsFrontFaceOverItsOutlineHull) {
+  DrawList list = orthographicPicture(400, 400);
+  list.meshes.push_back(box({1, 1, 1}, {0.2f, 0.4f, 0.8f, 1}));
+  const std::vector<ShadedPolygon> polys = shadedSolids(list);
+  ASSERT_EQ(polys.size(), 2u);  // the front face, and the hull's back face behind it
+  EXPECT_TRUE(polys[0].hull);
+  EXPECT_FALSE(polys[1].hull);
+  // The front face: 1 world unit = 100 px, centred in the image.
+  float x0 = 1e9f, x1 = -1e9f;
+  for (const Eigen::Vector2f& p : polys[1].points) {
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+  }
+  EXPECT_NEAR(x0, 150.0f, 1e-3f);
+  EXPECT_NEAR(x1, 250.0f, 1e-3f);
+  // The hull is 1.25 px larger on every side and dark.
+  float h0 = 1e9f;
+  for (const Eigen::Vector2f& p : polys[0].points) h0 = std::min(h0, p.x());
+  EXPECT_NEAR(h0, 150.0f - 1.25f, 1e-3f);
+  EXPECT_NEAR(polys[0].color.b, 0.8f * 0.3f, 1e-6f);
+  // The front face has the shader's colour for its normal +z.
+  const Color expected = shadeSurface(list, list.meshes[0].color, {0, 0, 1}, {0, 0, 0.5f}, true);
+  EXPECT_NEAR(polys[1].color.r, expected.r, 1e-6f);
+  EXPECT_NEAR(polys[1].color.b, expected.b, 1e-6f);
+  EXPECT_FALSE(polys[1].gradient);
+  // Its neighbours are seen edge-on and left out: every edge is on the outline.
+  ASSERT_EQ(polys[1].inner_edge.size(), polys[1].points.size());
+  for (const char inner : polys[1].inner_edge) EXPECT_FALSE(inner);
+}
+
+TEST(SolidPolygons, ShadingFollowsTheGlShader) {
+  DrawList list = orthographicPicture(400, 400);
+  list.light.direction = {0, 0, 1};
+  list.light.ambient = 0.25f;
+  const Color c{1, 0.5f, 0.25f, 1};
+  // Facing the light: ambient + diffuse = 1, no edge darkening.
+  EXPECT_NEAR(shadeSurface(list, c, {0, 0, 1}, {0, 0, 0}, true).g, 0.5f, 1e-6f);
+  // Perpendicular to the light: ambient only, darkened to 0.75 at the silhouette.
+  EXPECT_NEAR(shadeSurface(list, c, {1, 0, 0}, {0, 0, 0}, false).r, 0.25f, 1e-6f);
+  EXPECT_NEAR(shadeSurface(list, c, {1, 0, 0}, {0, 0, 0}, true).r, 0.25f * 0.75f, 1e-6f);
+  EXPECT_NEAR(shadeFactor(list, {0, -1, 0}, {0, 0, 0}, false), 0.25f, 1e-6f);
+}
+
+TEST(SolidPolygons, ASphereIsRoundSmoothAndFacesTheEye) {
+  DrawList list = orthographicPicture(400, 400);
+  Mesh sphere;
+  sphere.shape = Shape::Sphere;
+  sphere.size = {1, 1, 1};
+  sphere.color = {0.8f, 0.3f, 0.3f, 1};
+  list.meshes.push_back(sphere);
+  const std::vector<ShadedPolygon> polys = shadedSolids(list);
+  ASSERT_GT(polys.size(), 50u);
+  int gradients = 0;
+  const Eigen::Vector2f centre(200, 200);
+  for (const ShadedPolygon& p : polys) {
+    gradients += p.gradient;
+    for (const Eigen::Vector2f& q : p.points) {
+      // Inside the silhouette of radius 100 px (101.25 px with the outline hull).
+      EXPECT_LE((q - centre).norm(), (p.hull ? 101.25f : 100.0f) + 1e-2f);
+    }
+  }
+  EXPECT_GT(gradients, 10) << "round faces are lit by a gradient, not one flat colour";
+  // Inside the sphere faces share edges; only the faces at the silhouette have outline edges.
+  int inner = 0, outline = 0;
+  for (const ShadedPolygon& p : polys) {
+    for (const char e : p.inner_edge) (e ? inner : outline)++;
+  }
+  EXPECT_GT(inner, 10 * outline);
+  EXPECT_GT(outline, 0);
+  // The hull comes first: everything of the sphere is drawn over it.
+  EXPECT_TRUE(polys.front().hull);
+  EXPECT_FALSE(polys.back().hull);
+}
+
+TEST(SolidPolygons, TranslucentSolidsHaveNoOutlineAndKeepTheirAlpha) {
+  DrawList list = orthographicPicture(400, 400);
+  list.meshes.push_back(box({1, 1, 1}, {0.2f, 0.4f, 0.8f, 0.3f}));
+  const std::vector<ShadedPolygon> polys = shadedSolids(list);
+  ASSERT_EQ(polys.size(), 1u);
+  EXPECT_FALSE(polys[0].opaque);
+  EXPECT_NEAR(polys[0].color.a, 0.3f, 1e-6f);
+}
+
+TEST(SolidPolygons, ANearerSolidIsDrawnLater) {
+  DrawList list = orthographicPicture(400, 400);
+  Mesh far = box({2, 2, 0.2f}, {0.5f, 0.5f, 0.5f, 1}, false);
+  Mesh near = box({1, 1, 0.2f}, {0.9f, 0.1f, 0.1f, 1}, false);
+  near.pose.translation() = Eigen::Vector3f(0, 0, 1);
+  list.meshes = {near, far};
+  const std::vector<ShadedPolygon> polys = shadedSolids(list);
+  ASSERT_EQ(polys.size(), 2u);
+  EXPECT_EQ(polys[0].mesh, 1u);
+  EXPECT_EQ(polys[1].mesh, 0u);
+}
+
+TEST(SolidPolygons, UndrawableSolidsAndEmptyImagesGiveNothing) {
+  DrawList list = orthographicPicture(400, 400);
+  list.meshes.push_back(box({0, 1, 1}, {1, 1, 1, 1}));
+  list.meshes.push_back(box({1, 1, 1}, {1, 1, 1, 0}));
+  EXPECT_TRUE(shadedSolids(list).empty());
+  list.width = 0;
+  list.meshes.push_back(box({1, 1, 1}, {1, 1, 1, 1}));
+  EXPECT_TRUE(shadedSolids(list).empty());
+}
+
+}  // namespace
+}  // namespace kinviz::render
