@@ -16,6 +16,8 @@ foreach(src ${benches})
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE kinviz_app benchmark::benchmark)
+  # The benchmarks load the built-in scenes from the source tree.
+  target_compile_definitions(${name} PRIVATE KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(name STREQUAL "dynamics_bench")
     target_include_directories(${name} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
                                                       ${MUJOCO_INCLUDE_DIR})

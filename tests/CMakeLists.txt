@@ -97,6 +97,7 @@ endif()
 # BUILD/fuzz-current.bin (what a crash leaves behind).
 add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp)
 target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
+target_compile_definitions(kinviz_fuzz PRIVATE KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # An input slower than fuzz_max_ms is a finding (the sanitizers make everything ~10x slower).
 # The run tries exactly fuzz_runs inputs (fuzz_seconds is then no bound), so every machine, fast
 # or slow, tries the same inputs (seed 1 gives no finding in its first 60,000 inputs in the
