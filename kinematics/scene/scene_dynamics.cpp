@@ -7,10 +7,162 @@
 #include "kinematics/motion/did_you_mean.hpp"
 #include "kinematics/multibody/evaluate.hpp"
 #include "kinematics/multibody/loop_closure.hpp"
+#include "kinematics/scene/scene_description.hpp"
 #include "kinematics/scene/shape_inertia.hpp"
+#include "kinematics/scene/yaml_location.hpp"
+#include "kinematics/scene/yaml_reader.hpp"
 #include "kinematics/spatial/spatial_inertia.hpp"
 
 namespace kinviz {
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+// Exactly three numbers [x, y, z] (a gravity or a centre of mass has no 2-d form).
+SourceVector vec3(const YamlReader& r, const YAML::Node& node, const std::string& what) {
+  if (!node.IsSequence() || node.size() != 3)
+    r.fail(node, what + " must be a list of 3 numbers [x, y, z]");
+  SourceVector v;
+  v.at = yamlLocation(node);
+  for (std::size_t i = 0; i < 3; ++i)
+    v.components.push_back(r.scalar(node[i], what + " component " + std::to_string(i + 1)));
+  return v;
+}
+
+}  // namespace
+
+void readFrameInertia(const YAML::Node& frame, FrameDescription& d, const YamlReader& r) {
+  const YAML::Node node = frame[kFrameDynamicsKey];
+  if (!node) return;
+  const std::string what = "inertia of frame '" + d.name.text + "'";
+  if (!node.IsMap()) r.fail(node, what + " must be a mapping {mass, com, tensor}");
+  const std::vector<std::string> keys = {"mass", "com", "tensor"};
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      r.fail(kv.first, "unknown key '" + key + "' in " + what + didYouMean(key, keys) +
+                           "; expected one of: mass, com, tensor");
+  }
+  InertiaDescription in;
+  in.at = yamlLocation(node);
+  if (!node["mass"]) r.fail(node, what + " needs the key 'mass'");
+  in.mass = r.scalar(node["mass"], what + " mass");
+  if (node["com"]) in.com = vec3(r, node["com"], what + " centre of mass");
+  if (const YAML::Node t = node["tensor"]) {
+    in.tensor_at = yamlLocation(t);
+    const std::string tw = what + " tensor";
+    const bool rows = t.IsSequence() && t.size() == 3 && t[0].IsSequence();
+    if (rows) {
+      for (std::size_t row = 0; row < 3; ++row) {
+        if (!t[row].IsSequence() || t[row].size() != 3)
+          r.fail(t[row], tw + " row " + std::to_string(row + 1) + " must be 3 numbers");
+        for (std::size_t c = 0; c < 3; ++c) in.tensor.push_back(r.scalar(t[row][c], tw + " entry"));
+      }
+    } else if (t.IsSequence() && (t.size() == 3 || t.size() == 6)) {
+      for (std::size_t i = 0; i < t.size(); ++i) in.tensor.push_back(r.scalar(t[i], tw));
+    } else {
+      r.fail(t, tw + " must be [Ixx, Iyy, Izz], [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] or three rows of 3");
+    }
+  }
+  d.inertia = in;
+}
+
+void readBodyMass(const YAML::Node& body, BodyDescription& d, const YamlReader& r) {
+  if (body["mass"] && body["density"])
+    r.fail(body["density"], "a body has a mass or a density, not both");
+  if (body["mass"]) d.mass = r.scalar(body["mass"], "body mass");
+  if (body["density"]) d.density = r.scalar(body["density"], "body density");
+}
+
+void readJointDamping(const YAML::Node& joint, JointDescription& d, const YamlReader& r) {
+  if (const YAML::Node n = joint[kJointDynamicsKey]) d.damping = r.scalar(n, "joint damping");
+}
+
+void readGravity(const YAML::Node& root, SceneDescription& d, const YamlReader& r) {
+  if (const YAML::Node n = root[kSceneDynamicsKey]) d.gravity = vec3(r, n, "gravity");
+}
+
+void readSimulatedMotion(const YAML::Node& motion, MotionDescription& m, const YamlReader& r) {
+  m.kind = MotionDescription::Kind::Simulate;
+  m.expression = r.scalar(motion["simulate"], "simulated motion initial value");
+  if (motion["rate"]) m.rate = r.scalar(motion["rate"], "simulated motion rate");
+  if (motion["force"]) m.force = r.scalar(motion["force"], "simulated motion force");
+}
+
+namespace {
+
+// A list of names (each a plain scalar) or 'all'.
+NameList names(const YamlReader& r, const YAML::Node& node, const std::string& what,
+               const char* kind) {
+  NameList out;
+  if (node.IsScalar() && node.Scalar() == "all") {
+    out.all = true;
+    return out;
+  }
+  if (!node.IsSequence())
+    r.fail(node, what + " must be a list of " + std::string(kind) + " names (or 'all')");
+  for (const auto& n : node) {
+    if (!n.IsScalar()) r.fail(n, what + " entries must be " + std::string(kind) + " names");
+    out.names.push_back({n.Scalar(), yamlLocation(n), false});
+  }
+  return out;
+}
+
+}  // namespace
+
+void readShowDynamics(const YAML::Node& show, ShowDynamicsDescription& s, const YamlReader& r) {
+  if (const YAML::Node n = show["torques"]) s.torques = names(r, n, "show torques", "coordinate");
+  if (const YAML::Node n = show["gravity_forces"])
+    s.gravity_forces = names(r, n, "show gravity_forces", "frame");
+  if (const YAML::Node n = show["centre_of_mass"]) {
+    const std::string v = n.IsScalar() ? n.Scalar() : "";
+    if (v == "true" || v == "yes" || v == "on")
+      s.centre_of_mass = true;
+    else if (v == "false" || v == "no" || v == "off")
+      s.centre_of_mass = false;
+    else
+      r.fail(n, "show centre_of_mass must be true or false (got '" + v + "')");
+  }
+  if (const YAML::Node n = show["constraint_reactions"]) {
+    s.constraint_reactions_at = yamlLocation(n);
+    const std::string v = n.IsScalar() ? n.Scalar() : "";
+    if (v == "true" || v == "yes" || v == "on")
+      s.constraint_reactions = NameList{true, {}};
+    else if (v == "false" || v == "no" || v == "off")
+      s.constraint_reactions = NameList{};
+    else if (n.IsSequence())
+      s.constraint_reactions = names(r, n, "show constraint_reactions", "frame");
+    else
+      r.fail(n,
+             "show constraint_reactions must be true, false or a list of the frames the loops "
+             "close on (got '" +
+                 v + "')");
+  }
+  if (const YAML::Node n = show["torque_scale"]) s.torque_scale = r.scalar(n, "show torque_scale");
+  if (const YAML::Node n = show["force_scale"]) s.force_scale = r.scalar(n, "show force_scale");
+}
+
+void readSimulation(const YAML::Node& root, SceneDescription& d, const YamlReader& r) {
+  const YAML::Node n = root[kSimulationKey];
+  if (!n) return;
+  if (!n.IsMap()) r.fail(n, "simulation must be a mapping {integrator, step}");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "integrator" && key != "step")
+      r.fail(kv.first, "unknown key '" + key + "' in simulation" +
+                           didYouMean(key, {"integrator", "step"}) +
+                           "; expected one of: integrator, step");
+  }
+  if (n["integrator"]) d.integrator = r.scalar(n["integrator"], "simulation integrator");
+  if (n["step"]) d.simulation_step = r.scalar(n["step"], "simulation step");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Building
+// ---------------------------------------------------------------------------------------------
 
 namespace {
 

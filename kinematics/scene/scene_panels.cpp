@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "kinematics/motion/did_you_mean.hpp"
 #include "kinematics/scene/figure/label_syntax.hpp"
 #include "kinematics/scene/scene_annotations.hpp"
-#include "kinematics/scene/scene_annotations_yaml.hpp"
+#include "kinematics/scene/scene_description.hpp"
 #include "kinematics/scene/yaml_location.hpp"
+#include "kinematics/scene/yaml_reader.hpp"
 
 namespace kinviz {
 
@@ -19,56 +21,31 @@ namespace {
   failAt(source, at, message);
 }
 
-[[noreturn]] void fail(const std::string& source, const YAML::Node& node,
-                       const std::string& message) {
-  failAt(source, node, message);
-}
-
-void checkKeys(const std::string& source, const YAML::Node& map,
-               const std::vector<std::string>& allowed, const std::string& what) {
-  if (!map.IsMap()) fail(source, map, what + " must be a mapping of keys to values");
-  for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) fail(source, kv.first, "a key in " + what + " must be a name");
-    const std::string key = kv.first.Scalar();
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    fail(source, kv.first,
-         "unknown key '" + excerpt(key) + "' in " + what + didYouMean(key, allowed) +
-             "; expected one of: " + list);
-  }
-}
-
-SourceText scalar(const std::string& source, const YAML::Node& node, const std::string& what,
+SourceText scalar(const YamlReader& r, const YAML::Node& node, const std::string& what,
                   std::size_t max_length = kMaxNameLength) {
-  if (!node.IsScalar()) fail(source, node, what + " must be a single value");
-  if (node.Scalar().size() > max_length)
-    fail(source, node,
-         what + " is " + std::to_string(node.Scalar().size()) + " bytes long, expected at most " +
-             std::to_string(max_length) + " (see docs/limits.md)");
-  return {node.Scalar(), yamlLocation(node), node.Tag() == "!"};
+  return r.boundedScalar(node, what, " must be a single value", max_length);
 }
 
-std::optional<SourceText> optionalScalar(const std::string& source, const YAML::Node& node,
+std::optional<SourceText> optionalScalar(const YamlReader& r, const YAML::Node& node,
                                          const std::string& what,
                                          std::size_t max_length = kMaxNameLength) {
   if (!node) return std::nullopt;
-  return scalar(source, node, what, max_length);
+  return scalar(r, node, what, max_length);
 }
 
 // A title, caption or arrow text in the label markup (its groups and quotes closed).
-std::optional<SourceText> optionalLabel(const std::string& source, const YAML::Node& node,
+std::optional<SourceText> optionalLabel(const YamlReader& r, const YAML::Node& node,
                                         const std::string& what) {
-  std::optional<SourceText> l = optionalScalar(source, node, what, kMaxTextLength);
-  if (l) checkLabelSyntax(source, l->text, l->at, l->quoted, what);
+  std::optional<SourceText> l = optionalScalar(r, node, what, kMaxTextLength);
+  if (l) checkLabelSyntax(r.source(), l->text, l->at, l->quoted, what);
   return l;
 }
 
-std::vector<SourceText> names(const std::string& source, const YAML::Node& node,
+std::vector<SourceText> names(const YamlReader& r, const YAML::Node& node,
                               const std::string& what) {
-  if (!node.IsSequence()) fail(source, node, what + " must be a list of names, e.g. [I, B]");
+  if (!node.IsSequence()) r.fail(node, what + " must be a list of names, e.g. [I, B]");
   std::vector<SourceText> out;
-  for (const auto& n : node) out.push_back(scalar(source, n, what));
+  for (const auto& n : node) out.push_back(scalar(r, n, what));
   return out;
 }
 
@@ -86,39 +63,38 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::string& source) {
+void readScenePanels(const YAML::Node& root, SceneDescription& d, const YamlReader& r) {
   const YAML::Node node = root[kPanelsKey];
   if (!node) return;
-  checkKeys(source, node, {"title", "columns", "hide", "list"}, "panels");
+  r.checkKeys(node, {"title", "columns", "hide", "list"}, "panels", KeyNameMessage::MustBeName);
   auto p = std::make_shared<PanelsDescription>();
   p->at = yamlLocation(node);
-  p->title = optionalLabel(source, node["title"], "panels title");
-  p->columns = optionalScalar(source, node["columns"], "panels columns");
-  if (const YAML::Node h = node["hide"]) p->hide = names(source, h, "panels hide");
+  p->title = optionalLabel(r, node["title"], "panels title");
+  p->columns = optionalScalar(r, node["columns"], "panels columns");
+  if (const YAML::Node h = node["hide"]) p->hide = names(r, h, "panels hide");
   const YAML::Node list = node["list"];
-  if (!list) fail(source, node, "panels needs the key 'list' (the panels, left to right)");
+  if (!list) r.fail(node, "panels needs the key 'list' (the panels, left to right)");
   if (!list.IsSequence() || list.size() == 0)
-    fail(source, list, "panels list must be a list of panels {time, frames, caption, ...}");
+    r.fail(list, "panels list must be a list of panels {time, frames, caption, ...}");
   if (list.size() > std::size_t(kMaxPanels))
-    fail(source, list,
-         "panels list has " + std::to_string(list.size()) + " panels, expected at most " +
-             std::to_string(kMaxPanels) + " (see docs/limits.md)");
+    r.fail(list, "panels list has " + std::to_string(list.size()) + " panels, expected at most " +
+                     std::to_string(kMaxPanels) + " (see docs/limits.md)");
   for (const auto& e : list) {
-    checkKeys(source, e,
-              {"time", "frames", "ghost", "caption", "arrow", "hide", "azimuth", "elevation",
-               kAnnotationsKey},
-              "a panel");
+    r.checkKeys(e,
+                {"time", "frames", "ghost", "caption", "arrow", "hide", "azimuth", "elevation",
+                 kAnnotationsKey},
+                "a panel", KeyNameMessage::MustBeName);
     PanelDescription pd;
     pd.at = yamlLocation(e);
-    pd.time = optionalScalar(source, e["time"], "panel time");
-    if (const YAML::Node f = e["frames"]) pd.frames = names(source, f, "panel frames");
-    if (const YAML::Node g = e["ghost"]) pd.ghosts = names(source, g, "panel ghost");
-    pd.caption = optionalLabel(source, e["caption"], "panel caption");
-    pd.arrow = optionalLabel(source, e["arrow"], "panel arrow");
-    if (const YAML::Node h = e["hide"]) pd.hide = names(source, h, "panel hide");
-    pd.azimuth = optionalScalar(source, e["azimuth"], "panel azimuth (degrees)");
-    pd.elevation = optionalScalar(source, e["elevation"], "panel elevation (degrees)");
-    readAnnotations(e, pd.annotations, source);
+    pd.time = optionalScalar(r, e["time"], "panel time");
+    if (const YAML::Node f = e["frames"]) pd.frames = names(r, f, "panel frames");
+    if (const YAML::Node g = e["ghost"]) pd.ghosts = names(r, g, "panel ghost");
+    pd.caption = optionalLabel(r, e["caption"], "panel caption");
+    pd.arrow = optionalLabel(r, e["arrow"], "panel arrow");
+    if (const YAML::Node h = e["hide"]) pd.hide = names(r, h, "panel hide");
+    pd.azimuth = optionalScalar(r, e["azimuth"], "panel azimuth (degrees)");
+    pd.elevation = optionalScalar(r, e["elevation"], "panel elevation (degrees)");
+    readAnnotations(e, pd.annotations, r);
     p->panels.push_back(std::move(pd));
   }
   d.panels = std::move(p);

@@ -22,11 +22,15 @@
 #include <string>
 #include <vector>
 
+#include "kinematics/scene/build_context.hpp"
 #include "kinematics/scene/scene.hpp"
-#include "kinematics/scene/scene_description.hpp"
-#include "kinematics/scene/scene_dynamics.hpp"
+#include "kinematics/scene/scene_annotations.hpp"
+#include "kinematics/scene/scene_values.hpp"
 
 namespace kinviz {
+
+class YamlReader;
+struct SceneDescription;
 
 /// The top-level key.
 inline constexpr const char* kPanelsKey = "panels";
@@ -41,7 +45,7 @@ struct PanelDescription {
   std::optional<SourceText> caption, arrow;
   std::vector<SourceText> hide;
   std::optional<SourceText> azimuth, elevation;
-  std::vector<AnnotationDescription> annotations;  ///< the panel's own (scene_annotations_yaml)
+  std::vector<AnnotationDescription> annotations;  ///< the panel's own (scene_annotations.hpp)
 };
 
 struct PanelsDescription {
@@ -52,7 +56,7 @@ struct PanelsDescription {
 };
 
 /// Reads root["panels"] (if present) into d.panels.
-void readScenePanels(const YAML::Node& root, SceneDescription& d, const std::string& source);
+void readScenePanels(const YAML::Node& root, SceneDescription& d, const YamlReader& r);
 
 /// Resolves d.panels into scene.panels; call once the frames are built.
 void buildScenePanels(const SceneDescription& d, Scene& scene, const NumberCompiler& number);

@@ -9,7 +9,9 @@
 
 #include "kinematics/motion/did_you_mean.hpp"
 #include "kinematics/quadrotor/quadrotor_law.hpp"
+#include "kinematics/scene/scene_description.hpp"
 #include "kinematics/scene/yaml_location.hpp"
+#include "kinematics/scene/yaml_reader.hpp"
 
 namespace kinviz {
 
@@ -29,7 +31,7 @@ const std::map<std::string, std::size_t> kVectors = {
 const std::set<std::string> kMaps = {"start"};
 constexpr const char* kLetKey = "let";
 
-void flatten(const std::string& source, const YAML::Node& node, const std::string& prefix,
+void flatten(const YamlReader& r, const YAML::Node& node, const std::string& prefix,
              std::map<std::string, SourceText>& out) {
   std::vector<std::string> keys;
   for (const std::string& k : kScalars)
@@ -44,51 +46,49 @@ void flatten(const std::string& source, const YAML::Node& node, const std::strin
   std::sort(keys.begin(), keys.end());
   const std::string where =
       prefix.empty() ? "a quadrotor" : "quadrotor " + prefix.substr(0, prefix.size() - 1);
-  if (!node.IsMap()) fail(source, yamlLocation(node), where + " must be a mapping");
+  if (!node.IsMap()) r.fail(yamlLocation(node), where + " must be a mapping");
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     const std::string path = prefix + key;
     if (prefix.empty() && key == "control")
-      fail(source, yamlLocation(kv.first),
-           "unknown key 'control' in a quadrotor: the controller is written in the scene as the "
-           "inputs 'thrust' and 'torque' (or 'rotors'), expressions of the state "
-           "(docs/scene-format.md, \"Quadrotors\")");
+      r.fail(yamlLocation(kv.first),
+             "unknown key 'control' in a quadrotor: the controller is written in the scene as the "
+             "inputs 'thrust' and 'torque' (or 'rotors'), expressions of the state "
+             "(docs/scene-format.md, \"Quadrotors\")");
     if (!std::count(keys.begin(), keys.end(), key)) {
       std::string list;
       for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
-      fail(source, yamlLocation(kv.first),
-           "unknown key '" + key + "' in " + where + didYouMean(key, keys) +
-               "; expected one of: " + list);
+      r.fail(yamlLocation(kv.first), "unknown key '" + key + "' in " + where +
+                                         didYouMean(key, keys) + "; expected one of: " + list);
     }
     const YAML::Node v = kv.second;
     if (path == kLetKey) {
       if (!v.IsMap())
-        fail(source, yamlLocation(v),
-             "quadrotor let must be a mapping of names to expressions {NAME: \"expression\"}");
+        r.fail(yamlLocation(v),
+               "quadrotor let must be a mapping of names to expressions {NAME: \"expression\"}");
       for (const auto& def : v) {
         const std::string name = def.first.as<std::string>();
         if (!def.second.IsScalar())
-          fail(source, yamlLocation(def.second),
-               "quadrotor let " + name + " must be an expression");
+          r.fail(yamlLocation(def.second), "quadrotor let " + name + " must be an expression");
         out["let." + name] = {def.second.Scalar(), yamlLocation(def.second),
                               def.second.Tag() == "!"};
         out["let:" + name] = {name, yamlLocation(def.first), false};
       }
     } else if (kMaps.count(path)) {
-      flatten(source, v, path + ".", out);
+      flatten(r, v, path + ".", out);
     } else if (kVectors.count(path)) {
       const std::size_t n = kVectors.at(path);
       const std::string list =
           "quadrotor " + path + " must be a list of " + std::to_string(n) + " values";
-      if (!v.IsSequence() || v.size() != n) fail(source, yamlLocation(v), list);
+      if (!v.IsSequence() || v.size() != n) r.fail(yamlLocation(v), list);
       for (std::size_t i = 0; i < n; ++i) {
-        if (!v[i].IsScalar()) fail(source, yamlLocation(v[i]), list);
+        if (!v[i].IsScalar()) r.fail(yamlLocation(v[i]), list);
         out[path + "." + std::to_string(i + 1)] = {v[i].Scalar(), yamlLocation(v[i]),
                                                    v[i].Tag() == "!"};
       }
     } else {
       if (!v.IsScalar())
-        fail(source, yamlLocation(v), "quadrotor " + path + " must be a number or an expression");
+        r.fail(yamlLocation(v), "quadrotor " + path + " must be a number or an expression");
       out[path] = {v.Scalar(), yamlLocation(v), v.Tag() == "!"};
     }
   }
@@ -96,18 +96,17 @@ void flatten(const std::string& source, const YAML::Node& node, const std::strin
 
 }  // namespace
 
-void readQuadrotors(const YAML::Node& root, SceneDescription& d, const std::string& source) {
+void readQuadrotors(const YAML::Node& root, SceneDescription& d, const YamlReader& r) {
   const YAML::Node list = root[kQuadrotorsKey];
   if (!list) return;
   if (!list.IsSequence())
-    fail(source, yamlLocation(list), "quadrotors must be a list of mappings {frame, mass, ...}");
+    r.fail(yamlLocation(list), "quadrotors must be a list of mappings {frame, mass, ...}");
   for (const YAML::Node& q : list) {
     std::map<std::string, SourceText> keys;
     keys[""] = {"", yamlLocation(q), false};
-    flatten(source, q, "", keys);
+    flatten(r, q, "", keys);
     if (!keys.count("frame"))
-      fail(source, yamlLocation(q),
-           "a quadrotor needs the key 'frame' (a frame with a free joint)");
+      r.fail(yamlLocation(q), "a quadrotor needs the key 'frame' (a frame with a free joint)");
     d.quadrotors.push_back(keys);
   }
 }

@@ -28,14 +28,17 @@
 
 #include "kinematics/motion/expression.hpp"
 #include "kinematics/scene/scene.hpp"
-#include "kinematics/scene/scene_description.hpp"
+#include "kinematics/scene/scene_values.hpp"
 
 namespace kinviz {
+
+class YamlReader;
+struct SceneDescription;
 
 inline constexpr const char* kQuadrotorsKey = "quadrotors";
 
 /// Reads root["quadrotors"] into d.quadrotors.
-void readQuadrotors(const YAML::Node& root, SceneDescription& d, const std::string& source);
+void readQuadrotors(const YAML::Node& root, SceneDescription& d, const YamlReader& r);
 
 using QuadrotorNumber = std::function<double(const SourceText& text, const std::string& what)>;
 /// Compiles an expression of the quadrotor's inputs with `symbols` (errors at their place).

@@ -2,7 +2,8 @@
 // The YAML reader of scene files: YAML text -> SceneDescription (scene_description.hpp). It
 // checks the structure (keys, lists, mappings, keywords such as joint types and shapes) and
 // keeps every value's file:line:col; giving the values meaning is the builder's job
-// (scene_builder.hpp). Errors are SceneError at the offending node.
+// (scene_builder.hpp). It reads the key families in turn with the shared toolkit of
+// yaml_reader.hpp. Errors are SceneError at the offending node.
 
 #include <string>
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "kinematics/scene/scene.hpp"
-#include "kinematics/scene/scene_description.hpp"
+#include "kinematics/scene/scene_show.hpp"
 
 namespace kinviz {
 

@@ -3,7 +3,7 @@
 // docs/scene-format.md "Styles"): colour, line width, dash pattern and opacity of frames,
 // points, position vectors, traces and bodies, one-colour frame triads, the ghost style (faded,
 // dashed) of frames and bodies, and how stroboscope ghosts are drawn. Plain data, resolved to
-// indices by the builder (scene_style_yaml.hpp); the scene view applies it
+// indices by the builder (scene_styles.hpp); the scene view applies it
 // (render/view/element_style.hpp).
 
 #include <array>

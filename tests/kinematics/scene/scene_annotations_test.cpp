@@ -1,6 +1,5 @@
-// The annotations list: read (scene_annotations_yaml) and built (scene_annotations) into
-// Scene::annotations with names resolved; bad input is a SceneError at its place with a
-// "did you mean".
+// The annotations list: read and built (scene_annotations) into Scene::annotations with names
+// resolved; bad input is a SceneError at its place with a "did you mean".
 #include "kinematics/scene/scene_annotations.hpp"
 
 #include <gtest/gtest.h>

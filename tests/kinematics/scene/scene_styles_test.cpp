@@ -1,7 +1,7 @@
 // The scene file's `styles:` mapping: values read and resolved to element indices, and every
 // bad value a SceneError at its place.
 
-#include "kinematics/scene/scene_style_yaml.hpp"
+#include "kinematics/scene/scene_styles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ std::string errorOf(const std::string& styles) {
   return "no error";
 }
 
-TEST(SceneStyleYaml, ReadsAndResolvesEveryKindOfElement) {
+TEST(SceneStyles, ReadsAndResolvesEveryKindOfElement) {
   const Scene s = withStyles(
       R"(  frames: {F1: {color: teal, triad: single, width: 2, dash: [6, 4], opacity: 0.5}, I: {ghost: true}}
   points: {P: {color: "#ff0000", width: 12}}
@@ -72,14 +72,14 @@ TEST(SceneStyleYaml, ReadsAndResolvesEveryKindOfElement) {
   EXPECT_TRUE(s.styles.ghost.time_labels);
 }
 
-TEST(SceneStyleYaml, NoStylesMeansDefaults) {
+TEST(SceneStyles, NoStylesMeansDefaults) {
   const Scene s = parseScene(kBase, "styled.yaml");
   EXPECT_TRUE(s.styles.frames.empty());
   EXPECT_TRUE(s.styles.bodies.empty());
   EXPECT_FALSE(s.styles.ghost.time_labels);
 }
 
-TEST(SceneStyleYaml, BadValuesAreErrorsAtTheirPlace) {
+TEST(SceneStyles, BadValuesAreErrorsAtTheirPlace) {
   // Line 17 is the first line after "styles:".
   EXPECT_EQ(errorOf("  frames: {F1: {color: tealish}}\n"),
             "styled.yaml:17:24: styles frames F1 color 'tealish' is not a colour; "

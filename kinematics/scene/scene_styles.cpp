@@ -1,12 +1,12 @@
-#include "kinematics/scene/scene_style_yaml.hpp"
+#include "kinematics/scene/scene_styles.hpp"
 
 #include <cmath>
 #include <cstdlib>
 
 #include "kinematics/motion/did_you_mean.hpp"
-#include "kinematics/scene/figure/color_names.hpp"
 #include "kinematics/scene/scene.hpp"
 #include "kinematics/scene/yaml_location.hpp"
+#include "kinematics/scene/yaml_reader.hpp"
 
 namespace kinviz {
 
@@ -19,11 +19,10 @@ constexpr float kMaxDashPx = 1000.0f;
 
 class StyleReader {
  public:
-  explicit StyleReader(const std::string& source) : source_(source) {}
+  explicit StyleReader(const YamlReader& r) : r_(r) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    const SourceLocation at = yamlLocation(node);
-    throw SceneError(source_, at.line, at.column, message);
+    r_.fail(node, message);
   }
 
   void keys(const YAML::Node& node, const std::vector<std::string>& allowed,
@@ -66,13 +65,7 @@ class StyleReader {
       return c;
     }
     if (!node.IsScalar()) fail(node, what + " must be a colour name, '#rrggbb' or [r, g, b]");
-    const std::string s = node.Scalar();
-    if (const auto it = colorNames().find(s); it != colorNames().end()) return it->second;
-    if (const auto hex = hexColor(s)) return *hex;
-    std::vector<std::string> names;
-    for (const auto& [k, v] : colorNames()) names.push_back(k);
-    fail(node, what + " '" + s + "' is not a colour" + didYouMean(s, names) +
-                   "; expected '#rrggbb', [r, g, b] or a name (blue, red, green, ...)");
+    return r_.namedColor(node, node.Scalar(), what);
   }
 
   std::vector<float> dash(const YAML::Node& node, const std::string& what) const {
@@ -146,15 +139,15 @@ class StyleReader {
   }
 
  private:
-  std::string source_;
+  const YamlReader& r_;
 };
 
 }  // namespace
 
-void readStyles(const YAML::Node& root, StylesDescription& out, const std::string& source) {
+void readStyles(const YAML::Node& root, StylesDescription& out, const YamlReader& reader) {
   const YAML::Node node = root[kStylesKey];
   if (!node) return;
-  const StyleReader r(source);
+  const StyleReader r(reader);
   r.keys(node, {"frames", "points", "vectors", "traces", "bodies", "ghost"}, "styles");
   for (const char* kind : {"frames", "points", "vectors", "traces", "bodies"}) {
     const YAML::Node group = node[kind];

@@ -16,18 +16,36 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
-#include "kinematics/scene/figure/style_description.hpp"
+#include "kinematics/multibody/model.hpp"
+#include "kinematics/scene/figure/element_style.hpp"
 
 namespace kinviz {
 
+class YamlReader;
 struct Scene;
 
 /// The top-level key of the styles mapping.
 inline constexpr const char* kStylesKey = "styles";
 
+/// One element's style as written.
+struct StyleEntryDescription {
+  std::string kind;   ///< frames, points, vectors, traces, bodies
+  std::string name;   ///< the element's name
+  SourceLocation at;  ///< of the name
+  ElementStyle style;
+};
+
+/// The styles as read: each styled element by its kind and name, where it was written, and its
+/// checked values; names are resolved by buildStyles.
+struct StylesDescription {
+  std::vector<StyleEntryDescription> entries;
+  GhostStyle ghost;
+};
+
 /// Reads root["styles"] (if present) into `out`.
-void readStyles(const YAML::Node& root, StylesDescription& out, const std::string& source);
+void readStyles(const YAML::Node& root, StylesDescription& out, const YamlReader& r);
 
 /// Resolves the names of `d` into scene.styles; call once frames, points, vectors and bodies
 /// are built. An unknown name is a SceneError at its place with a "did you mean".
