@@ -10,6 +10,7 @@
 #include "app/commands/figure_output.hpp"
 #include "app/io/png.hpp"
 #include "app/io/scene_source.hpp"
+#include "app/plot/plot_axis_options.hpp"
 #include "app/plot/plot_model.hpp"
 #include "render/backends/gl/gl_renderer.hpp"
 #include "render/plot/plot_picture.hpp"
@@ -19,14 +20,19 @@ namespace kinviz {
 int runPlot(const std::vector<std::string>& words) {
   Args args(
       "kinviz plot SCENE -o FILE.png|.svg|.pdf --y Q1,Q2,... [--x Q] [--from T] [--to T] "
-      "[--samples N] [--in FRAME] [--size WxH] [--scale K] [--dpi N] [--theme light|dark]");
+      "[--samples N] [--units deg|rad] [--xlabel TEXT] [--ylabel TEXT] [--xrange A:B] "
+      "[--yrange A:B] [--in FRAME] [--size WxH] [--scale K] [--dpi N] [--theme light|dark]");
   args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
-      .option("y", "quantities on the y axis, comma-separated or repeated (docs/plot.md)", true)
+      .option("y",
+              "quantities on the y axis, comma-separated or repeated; NAME:deg shows an angle "
+              "in degrees (docs/plot.md)",
+              true)
       .option("x", "quantity on the x axis (default time): a phase portrait or a curve")
       .option("from", "first time (default: the scene's start time)")
       .option("to", "last time (default: the scene's end time)")
-      .option("samples", "instants evenly from --from to --to, 2..100000 (default 600)")
-      .option("in", "express every vector in this frame (default I)")
+      .option("samples", "instants evenly from --from to --to, 2..100000 (default 600)");
+  declarePlotAxisOptions(args, "");
+  args.option("in", "express every vector in this frame (default I)")
       .option("size", "image size WxH in pixels (before --scale; default 1200x750)")
       .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
       .option("dpi",
@@ -58,6 +64,10 @@ int runPlot(const std::vector<std::string>& words) {
     if (request.y.empty())
       throw UsageError("option --y: missing, expected the quantities to plot (docs/plot.md)");
     if (const auto x = args.get("x")) request.x = *x;
+    const PlotAxisOptions axes = plotAxisOptions(args, "");
+    request.angles = axes.angles;
+    request.x_axis = axes.x;
+    request.y_axis = axes.y;
     if (const auto n = args.integer("samples")) {
       if (*n < 2 || *n > kMaxPlotSamples)
         throw UsageError("option --samples: " + *args.get("samples") +

@@ -49,6 +49,7 @@ void declarePictureOptions(Args& args) {
   declareStyleOptions(args);
   declareViewOptions(args);
   declarePlotPanelOptions(args);
+  declarePlotPanelAxisOptions(args);
 }
 
 struct PictureSetup {

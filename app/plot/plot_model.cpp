@@ -110,40 +110,69 @@ std::vector<std::string> quantityList(const std::vector<std::string>& values,
 render::PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request) {
   QuantitySet quantities(scene, request.in_frame, request.in_given);
   const std::string& in = scene.model.frames[std::size_t(request.in_frame)].name;
-  const auto column = [&](const std::string& name, const std::string& option) {
+  // A quantity with the unit it is shown in: the name as a whole, or the name before a unit
+  // suffix (":deg", ":rad"), which only an angle quantity takes.
+  struct Shown {
+    QuantityColumn column;
+    bool degrees;  ///< an angle quantity shown in degrees
+  };
+  const auto column = [&](const std::string& spec, const std::string& option) {
+    std::string name = spec;
+    AngleUnit angles = request.angles;
+    bool suffix = false;
+    if (const std::size_t colon = spec.rfind(':');
+        quantities.columnIndex(spec) < 0 && colon != std::string::npos) {
+      const std::string unit = spec.substr(colon + 1);
+      const std::optional<AngleUnit> a = parseAngleUnit(unit);
+      if (!a)
+        throw UsageError("option --" + option + ": '" + spec + "' asks for the unit '" + unit +
+                         "', expected :deg or :rad after an angle quantity");
+      name = spec.substr(0, colon);
+      angles = *a;
+      suffix = true;
+    }
     const int c = quantities.columnIndex(name);
     if (c < 0) {
       throw UsageError("option --" + option + ": '" + name + "' is not a quantity of the scene" +
                        didYouMean(name, quantities.paths()) +
                        ", expected a name from 'kinviz eval SCENE --csv' (docs/plot.md)");
     }
-    return quantities.columns()[std::size_t(c)];
+    const QuantityColumn& qc = quantities.columns()[std::size_t(c)];
+    if (suffix && !isAngleUnit(qc.unit))
+      throw UsageError("option --" + option + ": '" + spec + "': '" + name + "' is in " +
+                       (qc.unit.empty() ? std::string("no unit") : qc.unit) +
+                       ", not an angle, expected :deg or :rad only after an angle or an angular "
+                       "rate (rad, rad/s, rad/s\u00b2)");
+    return Shown{qc, angles == AngleUnit::Degree && isAngleUnit(qc.unit)};
   };
   render::PlotModel model;
   model.title = scene.title.empty() ? scene.name : scene.title;
   model.times = evenTimes(request.from, request.to, request.samples);
-  std::vector<QuantityColumn> ys;
-  for (const std::string& name : request.y) ys.push_back(column(name, "y"));
-  const QuantityColumn xc = column(request.x, "x");
-  model.x_is_time = request.x == "time";
-  const auto quantity = [&](const QuantityColumn& c) {
+  model.x_axis = request.x_axis;
+  model.y_axis = request.y_axis;
+  std::vector<Shown> ys;
+  for (const std::string& name : request.y) ys.push_back(column(name, request.y_option));
+  const Shown xc = column(request.x, request.x_option);
+  model.x_is_time = xc.column.path == "time";
+  const auto quantity = [&](const Shown& c) {
     render::PlotQuantity q;
-    q.path = c.path;
-    q.unit = c.unit;
-    q.markup = quantityMarkup(c.path, in);
+    q.path = c.column.path;
+    q.unit = shownAngleUnit(c.column.unit, c.degrees ? AngleUnit::Degree : AngleUnit::Radian);
+    q.markup = quantityMarkup(c.column.path, in);
     q.values.reserve(model.times.size());
     return q;
   };
+  const auto shown = [](double v, bool degrees) { return degrees ? radiansToDegrees(v) : v; };
   model.x = quantity(xc);
-  for (const QuantityColumn& c : ys) model.y.push_back(quantity(c));
+  for (const Shown& c : ys) model.y.push_back(quantity(c));
   std::vector<double> values;
   const int total = int(model.times.size());
   ProgressBar progress(total, stderr, total >= 20000 && ::isatty(STDERR_FILENO) == 1);
   for (int k = 0; k < total; ++k) {
     quantities.evaluate(model.times[std::size_t(k)], values);
-    model.x.values.push_back(values[std::size_t(xc.slot)]);
+    model.x.values.push_back(shown(values[std::size_t(xc.column.slot)], xc.degrees));
     for (std::size_t i = 0; i < ys.size(); ++i)
-      model.y[i].values.push_back(values[std::size_t(ys[i].slot)]);
+      model.y[i].values.push_back(shown(values[std::size_t(ys[i].column.slot)], ys[i].degrees));
     if ((k & 1023) == 0) progress.update(k + 1);
   }
   progress.finish();

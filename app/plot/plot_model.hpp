@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/plot/plot_units.hpp"
 #include "kinematics/scene/scene.hpp"
 #include "render/plot/plot_model.hpp"
 #include "render/plot/plot_picture.hpp"
@@ -18,12 +19,17 @@ inline constexpr int kMaxPlotSamples = 100000;
 
 /// A request from the command line.
 struct PlotRequest {
-  std::vector<std::string> y;  ///< quantity names (eval --json paths)
+  /// Quantity names (eval --json paths), each with an optional unit suffix ":deg" or ":rad"
+  /// for an angle quantity ("coordinates.theta2.q:deg").
+  std::vector<std::string> y;
   std::string x = "time";
   double from = 0, to = 0;  ///< time range (from < to)
   int samples = 600;        ///< instants, evenly from `from` to `to`
   int in_frame = 0;
   bool in_given = false;
+  AngleUnit angles = AngleUnit::Radian;        ///< angle quantities without a suffix (--units)
+  render::PlotAxisChoice x_axis, y_axis;       ///< the author's labels and ranges
+  std::string y_option = "y", x_option = "x";  ///< the options errors name (without "--")
 };
 
 /// The quantity names of an option's values, each a comma-separated list ("Q1,Q2"), in order
@@ -32,8 +38,10 @@ struct PlotRequest {
 std::vector<std::string> quantityList(const std::vector<std::string>& values,
                                       const std::string& option);
 
-/// Evaluates the request. Throws UsageError ("option --y: 'points.Q.velocty.x' is not a
-/// quantity of the scene (did you mean 'points.Q.velocity.x'?)") for a bad name.
+/// Evaluates the request, angle quantities in degrees where asked (q * 180 / pi, unit "°",
+/// "°/s", "°/s²"). Throws UsageError ("option --y: 'points.Q.velocty.x' is not a quantity of
+/// the scene (did you mean 'points.Q.velocity.x'?)") for a bad name, a unit suffix other than
+/// :deg and :rad, and a unit suffix on a quantity that is not an angle.
 render::PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request);
 
 /// The label markup and the unit of a quantity path (exposed for tests): "coordinates.theta1.q"

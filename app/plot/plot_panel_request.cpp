@@ -52,6 +52,13 @@ void declarePlotPanelOptions(Args& args) {
       .flag("plot-under", "put the --plot panel under the picture instead of beside it");
 }
 
+void declarePlotPanelAxisOptions(Args& args) {
+  args.option("plot-x",
+              "the --plot panel's x quantity (default time): a phase portrait, one angle "
+              "against another");
+  declarePlotAxisOptions(args, "plot-");
+}
+
 PlotPanelRequest plotPanelRequest(const Args& args) {
   PlotPanelRequest r;
   r.y = quantityList(args.all("plot"), "plot");
@@ -59,23 +66,29 @@ PlotPanelRequest plotPanelRequest(const Args& args) {
     if (r.y.empty()) throw UsageError("option --plot-under: needs --plot QUANTITIES");
     r.placement = render::PlotPlacement::Under;
   }
+  if (const auto x = args.get("plot-x")) {
+    if (r.y.empty()) throw UsageError("option --plot-x: needs --plot QUANTITIES");
+    r.x = *x;
+  }
+  r.axes = plotAxisOptions(args, "plot-");
+  if (!r.axes.first_given.empty() && r.y.empty())
+    throw UsageError("option --" + r.axes.first_given + ": needs --plot QUANTITIES");
   return r;
 }
 
 render::PlotModel PlotPanel::sample(const Scene& scene, const PlotPanelRequest& request) {
   PlotRequest pr;
   pr.y = request.y;
+  pr.x = request.x;
   pr.from = scene.model.start_time;
   pr.to = scene.model.end_time;
   pr.samples = request.samples;
-  try {
-    return buildPlotModel(scene, pr);
-  } catch (const UsageError& e) {
-    // buildPlotModel names the option --y; here the quantities come from --plot.
-    std::string what = e.what();
-    if (what.rfind("option --y", 0) == 0) what = "option --plot" + what.substr(10);
-    throw UsageError(what);
-  }
+  pr.angles = request.axes.angles;
+  pr.x_axis = request.axes.x;
+  pr.y_axis = request.axes.y;
+  pr.y_option = "plot";
+  pr.x_option = "plot-x";
+  return buildPlotModel(scene, pr);
 }
 
 PlotPanel::PlotPanel(const Scene& scene, const PlotPanelRequest& request, int width, int height,

@@ -1,6 +1,8 @@
 #pragma once
 // A plot panel asked for on the command line (`render --plot`, `figure --plot`, `view --plot`):
-// the options --plot and --plot-under, the request they make, and the plot panel of
+// the options --plot and --plot-under (and, for `render` and `figure`, --plot-x and the axes'
+// options of plot_axis_options.hpp with the prefix "plot-"), the request they make, and the
+// plot panel of
 // render/plot/plot_panel.hpp with its series sampled from the scene (buildPlotModel, the same
 // evaluation as `eval`) and its errors reported as errors of the option --plot.
 
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "app/cli/args.hpp"
+#include "app/plot/plot_axis_options.hpp"
 #include "app/plot/plot_model.hpp"
 #include "render/plot/plot_panel.hpp"
 #include "render/view/view_options.hpp"
@@ -17,7 +20,9 @@ namespace kinviz {
 
 /// What a plot panel shows and how.
 struct PlotPanelRequest {
-  std::vector<std::string> y;  ///< quantity names (eval --csv columns)
+  std::vector<std::string> y;  ///< quantity names (eval --csv columns), ":deg" suffixes allowed
+  std::string x = "time";      ///< --plot-x: the x quantity (a phase portrait against another)
+  PlotAxisOptions axes;        ///< --plot-units, --plot-xlabel, ... (plot_axis_options.hpp)
   render::PlotPlacement placement = render::PlotPlacement::Beside;
   int samples = 600;  ///< instants over the scene's time span
   /// Columns at the output's right edge that the mechanism and the plot leave free (the
@@ -27,8 +32,12 @@ struct PlotPanelRequest {
 
 /// Declares --plot and --plot-under (render, figure and view).
 void declarePlotPanelOptions(Args& args);
-/// The request of --plot Q1,Q2 (repeatable) and --plot-under; empty y without --plot. Throws
-/// UsageError for an empty name or --plot-under without --plot.
+/// Declares --plot-x and --plot-units, --plot-xlabel, --plot-ylabel, --plot-xrange,
+/// --plot-yrange (render and figure).
+void declarePlotPanelAxisOptions(Args& args);
+/// The request of --plot Q1,Q2 (repeatable), --plot-under and the options of
+/// declarePlotPanelAxisOptions when declared; empty y without --plot. Throws UsageError for an
+/// empty name, a bad axis option, and --plot-under or an axis option without --plot.
 PlotPanelRequest plotPanelRequest(const Args& args);
 
 /// The plot panel of a request: render::PlotPanel in the request's layout, its series sampled
@@ -46,7 +55,7 @@ class PlotPanel : public render::PlotPanel {
             float scale, render::Theme theme, bool transparent);
 
   /// The series of a request over the scene's time span (the evaluation of `eval`). Throws
-  /// UsageError naming --plot for a bad quantity name.
+  /// UsageError naming --plot (--plot-x) for a bad quantity name or unit suffix.
   static render::PlotModel sample(const Scene& scene, const PlotPanelRequest& request);
 };
 

@@ -55,9 +55,11 @@ double PlotPanel::timeAt(float x) const {
   return std::clamp(t, model_.times.front(), model_.times.back());
 }
 
-double PlotPanel::valueAt(std::size_t series, double t) const {
-  const std::vector<double>& times = model_.times;
-  const std::vector<double>& v = model_.y.at(series).values;
+namespace {
+
+// values (one per time of `times`, increasing) at t: linear between the samples, exactly the
+// sample at a sample time, the first or last value outside.
+double interpolate(const std::vector<double>& times, const std::vector<double>& v, double t) {
   if (times.empty()) return NAN;
   if (t <= times.front()) return v.front();
   if (t >= times.back()) return v.back();
@@ -67,6 +69,28 @@ double PlotPanel::valueAt(std::size_t series, double t) const {
   if (t == t0) return v[k - 1];
   const double u = (t - t0) / (t1 - t0);
   return v[k - 1] + u * (v[k] - v[k - 1]);
+}
+
+}  // namespace
+
+double PlotPanel::valueAt(std::size_t series, double t) const {
+  return interpolate(model_.times, model_.y.at(series).values, t);
+}
+
+double PlotPanel::xAt(double t) const {
+  if (model_.x_is_time && !model_.times.empty())
+    return std::clamp(t, model_.times.front(), model_.times.back());
+  return interpolate(model_.times, model_.x.values, t);
+}
+
+std::optional<Eigen::Vector2f> PlotPanel::dotAt(std::size_t series, double t) const {
+  if (model_.times.empty()) return std::nullopt;
+  const double tc = std::clamp(t, model_.times.front(), model_.times.back());
+  const double x = xAt(tc), y = valueAt(series, tc);
+  if (!std::isfinite(x) || !std::isfinite(y) || x < area_.xlo || x > area_.xhi || y < area_.ylo ||
+      y > area_.yhi)
+    return std::nullopt;
+  return Eigen::Vector2f(area_.px(x), area_.py(y));
 }
 
 Composition PlotPanel::compose(DrawList mechanism, double t) const {
@@ -81,18 +105,17 @@ Composition PlotPanel::compose(DrawList mechanism, double t) const {
   c.panels.push_back({layout_.plot, plot_});
   c.overlay = overlayList(width_, height_, scale_);
   CompositionOverlay o(c.overlay);
-  if (model_.x_is_time && !model_.times.empty()) {
-    const double tc = std::clamp(t, model_.times.front(), model_.times.back());
+  // Against time a line across the area at t; against another quantity (a phase portrait)
+  // only the dots, each where its curve is at t.
+  const double tc = model_.x_is_time ? xAt(t) : NAN;
+  if (tc >= area_.xlo && tc <= area_.xhi) {
     const float x = area_.px(tc);
     Color cursor = pal.text;
     cursor.a = 0.55f;
     o.line({{x, area_.y0}, {x, area_.y1}}, cursor, 1.5f);
-    for (std::size_t i = 0; i < model_.y.size(); ++i) {
-      const double y = valueAt(i, tc);
-      if (!std::isfinite(y) || y < area_.ylo || y > area_.yhi) continue;
-      o.dot({x, area_.py(y)}, seriesColor(theme_, int(i)), 9.0f);
-    }
   }
+  for (std::size_t i = 0; i < model_.y.size(); ++i)
+    if (const auto dot = dotAt(i, t)) o.dot(*dot, seriesColor(theme_, int(i)), 9.0f);
   finishComposition(c);
   return c;
 }

@@ -1,11 +1,16 @@
 #pragma once
 // The plot beside the animation: one composition (render/compose/composition.hpp) of the
-// mechanism's picture and a plot panel of quantities over the scene's time span, with a cursor
-// at the picture's time: a vertical line across the plot area and a dot on each series. The
+// mechanism's picture and a plot panel of quantities over the scene's time span, against time
+// or against another quantity (a phase portrait, the rocker's angle against the crank's), with
+// a cursor at the picture's time: a dot on each series where it is at that time and, against
+// time, a vertical line across the plot area. The
 // plot's draw list is made and finished once; each frame only places the mechanism's list and
 // draws the cursor in the composition's overlay. No GL.
 
 #include <cstddef>
+#include <optional>
+
+#include <Eigen/Core>
 
 #include "render/compose/composition.hpp"
 #include "render/draw_list/draw_list.hpp"
@@ -46,7 +51,8 @@ class PlotPanel {
   const PlotArea& area() const { return area_; }
 
   /// The composition of the instant t: `mechanism` (finished, of mechanismRect()'s size), the
-  /// plot, and the cursor at t (clamped to the plotted times) in the overlay, finished.
+  /// plot, and the cursor at t (clamped to the plotted times) in the overlay, finished: the
+  /// dots of dotAt() and, against time, a line across the area at t.
   Composition compose(DrawList mechanism, double t) const;
 
   /// The time under output column x (continuous pixels, as area()): the inverse of the
@@ -56,6 +62,12 @@ class PlotPanel {
   /// The value of series `series` at t, linear between the samples (NaN where the series has
   /// none); at a sample time, exactly the sample.
   double valueAt(std::size_t series, double t) const;
+  /// The x quantity at t, as valueAt; against time, t clamped to the plotted times.
+  double xAt(double t) const;
+  /// The cursor's dot of series `series` at t (clamped to the plotted times) in output pixels:
+  /// (xAt, valueAt) on the axes; nullopt where the series has no value or the point lies
+  /// outside the axes' ranges.
+  std::optional<Eigen::Vector2f> dotAt(std::size_t series, double t) const;
 
  private:
   PlotPanelLayout layout_;

@@ -87,6 +87,32 @@ usage_error figure "option --hud: not with --plot" two_link -o "$tmp/no.png" --h
 usage_error figure "option --plot: the plot panel would be" two_link -o "$tmp/no.png" \
   --size 500x300 --plot coordinates.theta1.q
 [ -e "$tmp/bad/frame_0000.png" ] && fail "a failed render wrote frames"
+# A phase portrait beside the mechanism: the rocker's angle against the crank's, in degrees.
+require_tool pdftotext poppler-utils
+run fphase figure four_bar -o "$tmp/phase.pdf" --plot coordinates.theta4.q --plot-x coordinates.theta2.q \
+  --plot-units deg --plot-ylabel "rocker theta_4 [\"deg\"]" ||
+  fail "figure --plot-x exited $?: $(cat "$tmp/fphase.err")"
+pdftotext "$tmp/phase.pdf" "$tmp/phase.txt" || fail "pdftotext fails on phase.pdf"
+grep -q "rocker" "$tmp/phase.txt" && grep -q "\[°\]" "$tmp/phase.txt" && grep -qx "360" "$tmp/phase.txt" ||
+  fail "figure --plot-x: the plot's texts: $(tr '\n' ' ' <"$tmp/phase.txt")"
+run rphase render four_bar -o "$tmp/phase_frames" --frames 0:2 --size 960x540 \
+  --plot coordinates.theta4.q:deg --plot-x coordinates.theta2.q:deg --plot-xrange 0:360 ||
+  fail "render --plot-x exited $?: $(cat "$tmp/rphase.err")"
+[ -f "$tmp/phase_frames/frame_0001.png" ] || fail "render --plot-x wrote no frame_0001.png"
+usage_error figure "option --plot-x: needs --plot QUANTITIES" four_bar -o "$tmp/no.png" \
+  --plot-x coordinates.theta2.q
+usage_error render "option --plot-units: 'grad' is not a unit of angles" four_bar -o "$tmp/bad" \
+  --plot coordinates.theta4.q --plot-units grad
+usage_error figure "option --plot-xrange: '0:' is not a range" four_bar -o "$tmp/no.png" \
+  --plot coordinates.theta4.q --plot-xrange 0:
+usage_error figure "option --plot-x: 'coordinates.theta2.qq' is not a quantity of the scene (did you mean 'coordinates.theta2.q'?)" \
+  four_bar -o "$tmp/no.png" --plot coordinates.theta4.q --plot-x coordinates.theta2.qq
+usage_error figure "option --plot: 'points.K.position.x:deg': 'points.K.position.x' is in m, not an angle" \
+  four_bar -o "$tmp/no.png" --plot points.K.position.x:deg
+usage_error figure "option --plot-yrange: needs --plot QUANTITIES" four_bar -o "$tmp/no.png" \
+  --plot-yrange 0:1
+[ -e "$tmp/no.png" ] && fail "a rejected figure wrote its output file"
+
 # The viewer's --plot: bad input is a usage error before any window opens (no display needed).
 usage_error view "option --plot: 'coordinates.theta1.qq' is not a quantity of the scene (did you mean 'coordinates.theta1.q'?)" \
   two_link --plot coordinates.theta1.qq

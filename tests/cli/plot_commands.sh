@@ -79,6 +79,49 @@ usage_error plot "option -o:" two_link --y time -o "$tmp/x.jpg"
 usage_error plot "option --samples: 1 is out of range" two_link --y time --samples 1 -o "$tmp/x.png"
 usage_error plot "option --to:.*is not after --from" two_link --y time --from 2 --to 1 -o "$tmp/x.png"
 usage_error plot "option --theme:" two_link --y time --theme blue -o "$tmp/x.png"
+# Angles in degrees (per quantity, or --units deg), the author's labels and ranges: the PDF's
+# text shows the units as ISO 80000 writes them and the ticks at multiples of 90°; in radians
+# an angle axis over a turn is labelled in multiples of pi/2.
+run deg plot four_bar --x coordinates.theta2.q:deg --y coordinates.theta4.q:deg -o "$tmp/deg.pdf" ||
+  fail "plot --x coordinates.theta2.q:deg exited $?: $(cat "$tmp/deg.err")"
+pdftotext "$tmp/deg.pdf" "$tmp/deg.txt" || fail "pdftotext fails on deg.pdf"
+grep -q "\[°\]" "$tmp/deg.txt" || fail "deg.pdf: no [°] in its labels: $(cat "$tmp/deg.txt")"
+for tick in 90 180 270 360; do
+  grep -qx "$tick" "$tmp/deg.txt" || fail "deg.pdf: no tick $tick°: $(tr '\n' ' ' <"$tmp/deg.txt")"
+done
+run units plot two_link --y coordinates.theta1.q,coordinates.theta1.qd --units deg -o "$tmp/units.pdf" ||
+  fail "plot --units deg exited $?: $(cat "$tmp/units.err")"
+pdftotext "$tmp/units.pdf" "$tmp/units.txt" || fail "pdftotext fails on units.pdf"
+grep -q "\[°\]" "$tmp/units.txt" && grep -q "\[°/s\]" "$tmp/units.txt" ||
+  fail "plot --units deg: the legend lacks [°] and [°/s]: $(tr '\n' ' ' <"$tmp/units.txt")"
+run rad plot four_bar --x coordinates.theta2.q --y coordinates.theta4.q -o "$tmp/rad.pdf" ||
+  fail "plot --x coordinates.theta2.q exited $?: $(cat "$tmp/rad.err")"
+pdftotext "$tmp/rad.pdf" "$tmp/rad.txt" || fail "pdftotext fails on rad.pdf"
+for tick in "π/2" "π" "3π/2" "2π"; do
+  grep -qx "$tick" "$tmp/rad.txt" || fail "rad.pdf: no tick $tick: $(tr '\n' ' ' <"$tmp/rad.txt")"
+done
+run labels plot two_link --y coordinates.theta1.q:deg --xlabel "time since release" \
+  --ylabel "shoulder angle" --xrange 1:3 --yrange 10:60 -o "$tmp/labels.pdf" ||
+  fail "plot --xlabel --ylabel --xrange --yrange exited $?: $(cat "$tmp/labels.err")"
+pdftotext "$tmp/labels.pdf" "$tmp/labels.txt" || fail "pdftotext fails on labels.pdf"
+grep -q "time since release" "$tmp/labels.txt" && grep -q "shoulder angle" "$tmp/labels.txt" ||
+  fail "plot --xlabel/--ylabel: $(tr '\n' ' ' <"$tmp/labels.txt")"
+grep -q "\[°\]\|\[s\]" "$tmp/labels.txt" && fail "plot --xlabel/--ylabel kept the default labels"
+grep -qx "10" "$tmp/labels.txt" && grep -qx "60" "$tmp/labels.txt" ||
+  fail "plot --yrange 10:60: the axis does not end at 10 and 60: $(tr '\n' ' ' <"$tmp/labels.txt")"
+
+usage_error plot "option --units: 'grad' is not a unit of angles, expected deg or rad" \
+  two_link --y coordinates.theta1.q --units grad -o "$tmp/x.png"
+usage_error plot "option --y: 'coordinates.theta1.q:grad' asks for the unit 'grad', expected :deg or :rad" \
+  two_link --y coordinates.theta1.q:grad -o "$tmp/x.png"
+usage_error plot "option --x: 'points.Q.position.x:deg': 'points.Q.position.x' is in m, not an angle" \
+  two_link --x points.Q.position.x:deg --y time -o "$tmp/x.png"
+usage_error plot "option --xrange: '3:1' does not end after it starts, expected A:B with A < B" \
+  two_link --y time --xrange 3:1 -o "$tmp/x.png"
+usage_error plot "option --yrange: '0-1' is not a range, expected A:B with A < B" \
+  two_link --y time --yrange 0-1 -o "$tmp/x.png"
+usage_error plot "option --ylabel: 'v_{Q': '{' opens a group that is not closed" \
+  two_link --y time --ylabel "v_{Q" -o "$tmp/x.png"
 [ -e "$tmp/x.png" ] && fail "a rejected plot wrote its output file"
 
 [ $failures -eq 0 ] && echo "plot_commands: all passed"

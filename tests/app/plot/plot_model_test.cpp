@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <sstream>
 
 #include "app/cli/args.hpp"
@@ -118,6 +119,73 @@ TEST(PlotModel, BadNameIsAUsageErrorWithASuggestion) {
   r.y = {"time"};
   r.x = "tme";
   EXPECT_THROW(buildPlotModel(scene, r), UsageError);
+}
+
+// Degrees on request: per quantity with ":deg", for every angle quantity with --units deg (a
+// ":rad" keeps one in radians); each value exactly q * 180 / pi of the value eval prints, the
+// unit as ISO 80000 writes it.
+TEST(PlotModel, AnglesInDegreesAreTheEvalValuesTimes180OverPi) {
+  const Scene scene = loadScene("two_link");
+  PlotRequest r;
+  r.x = "coordinates.theta1.q:deg";
+  r.y = {"coordinates.theta2.q:deg", "coordinates.theta1.qd", "frames.F2.angular_velocity.z",
+         "points.Q.position.x"};
+  r.to = 3.0;
+  r.samples = 23;
+  r.angles = AngleUnit::Radian;
+  const render::PlotModel rad = buildPlotModel(scene, r);
+  const auto csv = evalCsv(scene, rad.times);
+  EXPECT_EQ(rad.x.unit, "°");
+  EXPECT_EQ(rad.y[0].unit, "°");
+  EXPECT_EQ(rad.y[1].unit, "rad/s");
+  for (std::size_t k = 0; k < rad.times.size(); ++k) {
+    EXPECT_EQ(rad.x.values[k], csv.at("coordinates.theta1.q")[k] * 180.0 / std::numbers::pi);
+    EXPECT_EQ(rad.y[0].values[k], csv.at("coordinates.theta2.q")[k] * 180.0 / std::numbers::pi);
+    EXPECT_EQ(rad.y[1].values[k], csv.at("coordinates.theta1.qd")[k]);
+  }
+  EXPECT_FALSE(rad.x_is_time);
+  r.angles = AngleUnit::Degree;  // --units deg
+  r.y[0] = "coordinates.theta2.q:rad";
+  const render::PlotModel deg = buildPlotModel(scene, r);
+  EXPECT_EQ(deg.y[0].unit, "rad");
+  EXPECT_EQ(deg.y[1].unit, "°/s");
+  EXPECT_EQ(deg.y[2].unit, "°/s");
+  EXPECT_EQ(deg.y[3].unit, "m");  // not an angle: as it is
+  for (std::size_t k = 0; k < deg.times.size(); ++k) {
+    EXPECT_EQ(deg.y[0].values[k], csv.at("coordinates.theta2.q")[k]);
+    EXPECT_EQ(deg.y[1].values[k], csv.at("coordinates.theta1.qd")[k] * 180.0 / std::numbers::pi);
+    EXPECT_EQ(deg.y[2].values[k],
+              csv.at("frames.F2.angular_velocity.z")[k] * 180.0 / std::numbers::pi);
+    EXPECT_EQ(deg.y[3].values[k], csv.at("points.Q.position.x")[k]);
+  }
+}
+
+TEST(PlotModel, AUnitSuffixOnlyDegOrRadAndOnlyOnAnAngle) {
+  const Scene scene = loadScene("two_link");
+  const auto error = [&](const std::string& x, const std::string& y) {
+    PlotRequest r;
+    r.x = x;
+    r.y = {y};
+    r.to = 1.0;
+    r.samples = 3;
+    try {
+      buildPlotModel(scene, r);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("time", "coordinates.theta1.q:grad"),
+            "option --y: 'coordinates.theta1.q:grad' asks for the unit 'grad', expected :deg or "
+            ":rad after an angle quantity");
+  EXPECT_EQ(error("points.Q.position.x:deg", "time"),
+            "option --x: 'points.Q.position.x:deg': 'points.Q.position.x' is in m, not an angle, "
+            "expected :deg or :rad only after an angle or an angular rate (rad, rad/s, rad/s²)");
+  EXPECT_EQ(error("time", "coordinates.theta1.qq:deg")
+                .rfind("option --y: 'coordinates.theta1.qq' is not a quantity of the scene (did "
+                       "you mean 'coordinates.theta1.q'?)",
+                       0),
+            0u);
 }
 
 TEST(PlotModel, LabelsUseTheSeedNotation) {

@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 #include "app/cli/args.hpp"
 #include "app/eval/eval_table.hpp"
 #include "app/io/scene_source.hpp"
+#include "kinematics/multibody/evaluate.hpp"
 
 namespace kinviz {
 namespace {
@@ -95,6 +97,79 @@ TEST(PlotPanelRequest, ABadQuantityIsAPlotOptionError) {
   EXPECT_THROW(PlotPanel(scene, request({"coordinates.theta1.q"}), 500, 300, 1.0f,
                          render::Theme::Light, false),
                UsageError);
+}
+
+// The rocker's angle against the crank's beside four_bar, both in degrees (--plot
+// coordinates.theta4.q --plot-x coordinates.theta2.q --plot-units deg): the dot at the
+// picture's instant is the evaluated (theta2, theta4) in degrees, exactly at a sample time and
+// within a hundredth of a pixel at a frame time between two samples.
+TEST(PlotPanelRequest, APhasePortraitsDotIsTheEvaluatedPointAtTheInstant) {
+  const Scene scene = loadScene("four_bar");
+  PlotPanelRequest r = request({"coordinates.theta4.q"});
+  r.x = "coordinates.theta2.q";
+  r.axes.angles = AngleUnit::Degree;
+  r.samples = 600;
+  const PlotPanel panel(scene, r, 1280, 720, 1.0f, render::Theme::Light, false);
+  const render::PlotModel& m = panel.model();
+  EXPECT_EQ(m.x.unit, "°");
+  EXPECT_EQ(m.y[0].unit, "°");
+  EXPECT_FALSE(m.x_is_time);
+  const render::PlotArea& a = panel.area();
+  const int theta2 = scene.model.coordinateIndex("theta2");
+  const int theta4 = scene.model.coordinateIndex("theta4");
+  ASSERT_GE(theta2, 0);
+  ASSERT_GE(theta4, 0);
+  Data data(scene.model);
+  const auto evaluated = [&](double t) {
+    evaluate(scene.model, data, t);
+    const double x = data.q[std::size_t(theta2)].v * 180.0 / std::numbers::pi;
+    const double y = data.q[std::size_t(theta4)].v * 180.0 / std::numbers::pi;
+    return Eigen::Vector2f(a.px(x), a.py(y));
+  };
+  for (const std::size_t k : {std::size_t(0), std::size_t(233), std::size_t(599)}) {
+    const auto dot = panel.dotAt(0, m.times[k]);
+    ASSERT_TRUE(dot);
+    EXPECT_EQ(*dot, evaluated(m.times[k])) << "t = " << m.times[k];
+  }
+  for (const int frame : {7, 50, 101}) {
+    const double t = scene.model.start_time + frame / scene.fps;
+    const auto dot = panel.dotAt(0, t);
+    ASSERT_TRUE(dot);
+    EXPECT_LT((*dot - evaluated(t)).norm(), 0.01f) << "t = " << t;
+  }
+}
+
+TEST(PlotPanelRequest, AxisOptionsNeedPlotAndNameTheirOption) {
+  const auto error = [](const std::vector<std::string>& words) {
+    Args args("kinviz figure SCENE");
+    declarePlotPanelOptions(args);
+    declarePlotPanelAxisOptions(args);
+    args.parse(words);
+    try {
+      plotPanelRequest(args);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({"--plot-x", "coordinates.theta2.q"}),
+            "option --plot-x: needs --plot QUANTITIES");
+  EXPECT_EQ(error({"--plot-yrange", "0:1"}), "option --plot-yrange: needs --plot QUANTITIES");
+  EXPECT_EQ(error({"--plot", "coordinates.theta4.q", "--plot-units", "gon"}),
+            "option --plot-units: 'gon' is not a unit of angles, expected deg or rad");
+  EXPECT_EQ(error({"--plot", "coordinates.theta4.q", "--plot-x", "coordinates.theta2.q:deg",
+                   "--plot-xrange", "0:360"}),
+            "");
+  const Scene scene = loadScene("four_bar");
+  PlotPanelRequest r = request({"coordinates.theta4.q:deg"});
+  r.x = "points.K.position.x:deg";
+  try {
+    PlotPanel(scene, r, 1280, 720, 1.0f, render::Theme::Light, false);
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("option --plot-x: 'points.K.position.x:deg'", 0), 0u)
+        << e.what();
+  }
 }
 
 TEST(PlotPanelRequest, SeriesWithoutAFiniteValueAreAPlotOptionError) {

@@ -87,6 +87,45 @@ TEST(PlotPanel, TheCursorIsAtTheTimeWithADotOnEverySeries) {
   EXPECT_NEAR(early.overlay.finished.polylines[0].runs[0].px[0].x(), a.x0, 1e-3);
 }
 
+// A phase portrait beside the mechanism (theta1' against theta1): no line across the plot, a dot
+// on each curve at the point of the instant, exactly the sample at a sample time and on the
+// segment between two samples elsewhere.
+TEST(PlotPanel, APhasePortraitHasADotAtThePointOfTheInstant) {
+  PlotModel m = twoLinkPlot({"coordinates.theta1.qd", "coordinates.theta2.q"}, 0.0, 4.5, 50);
+  const PlotModel angles = twoLinkPlot({"coordinates.theta1.q"}, 0.0, 4.5, 50);
+  m.x = angles.y[0];
+  m.x_is_time = false;
+  const PlotPanel p(m, plotPanelLayout(1280, 720, PlotPlacement::Beside), 1280, 720, 1.0f,
+                    Theme::Light, false);
+  const PlotArea& a = p.area();
+  const PanelRect& mech = p.mechanismRect();
+  DrawList list;
+  list.width = mech.w;
+  list.height = mech.h;
+  finishPicture(list);
+  for (const std::size_t k : {std::size_t(0), std::size_t(17), std::size_t(49)}) {
+    const double t = m.times[k];
+    const Composition c = p.compose(list, t);
+    EXPECT_TRUE(c.overlay.finished.polylines.empty());
+    ASSERT_EQ(c.overlay.finished.markers.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto dot = p.dotAt(i, t);
+      ASSERT_TRUE(dot);
+      EXPECT_EQ(dot->x(), a.px(m.x.values[k]));
+      EXPECT_EQ(dot->y(), a.py(m.y[i].values[k]));
+      EXPECT_NEAR(c.overlay.finished.markers[i].centre.x(), dot->x(), 1e-3);
+      EXPECT_NEAR(c.overlay.finished.markers[i].centre.y(), dot->y(), 1e-3);
+    }
+  }
+  const double t = 0.25 * m.times[20] + 0.75 * m.times[21];
+  EXPECT_DOUBLE_EQ(p.xAt(t), 0.25 * m.x.values[20] + 0.75 * m.x.values[21]);
+  // A dot outside a chosen range is not drawn.
+  m.x_axis.range = PlotRange{0.8, 1.2};
+  const PlotPanel narrow(m, plotPanelLayout(1280, 720, PlotPlacement::Beside), 1280, 720, 1.0f,
+                         Theme::Light, false);
+  EXPECT_FALSE(narrow.dotAt(0, 0.0));  // theta1(0) = pi/6 < 0.8
+}
+
 TEST(PlotPanel, NoFiniteDataIsAnError) {
   PlotModel m = twoLinkPlot({"coordinates.theta1.q"}, 0.0, 4.5, 50);
   for (double& v : m.y[0].values) v = NAN;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 namespace kinviz::render {
@@ -91,6 +92,72 @@ TEST(NiceTicks, ManyRandomRangesAreCoveredWith4To8NiceTicks) {
     if (a > b) std::swap(a, b);
     expectGood(a, b);
   }
+}
+
+// Angles in radians over a few multiples of pi/2: ticks at exactly k pi/2, labelled in pi.
+TEST(AngleTicks, RadiansOverAFewQuarterTurnsAreMultiplesOfHalfPi) {
+  const double pi = std::numbers::pi;
+  const AxisTicks t = niceTicks(0.0, 2 * pi, 8, TickScale::HalfPi);
+  EXPECT_EQ(t.labels, (std::vector<std::string>{"0", "π/2", "π", "3π/2", "2π"}));
+  ASSERT_EQ(t.values.size(), 5u);
+  for (std::size_t k = 0; k < t.values.size(); ++k) EXPECT_EQ(t.values[k], double(k) * (pi / 2));
+  EXPECT_EQ(t.values.back(), 2 * pi);
+  EXPECT_EQ(t.step, pi / 2);
+  // Negative multiples, and pi as the step when pi/2 gives too many.
+  EXPECT_EQ(niceTicks(-pi, pi, 8, TickScale::HalfPi).labels,
+            (std::vector<std::string>{"-π", "-π/2", "0", "π/2", "π"}));
+  EXPECT_EQ(niceTicks(0.0, 4 * pi, 6, TickScale::HalfPi).labels,
+            (std::vector<std::string>{"0", "π", "2π", "3π", "4π"}));
+  EXPECT_EQ(niceTicks(0.0, 40 * pi, 6, TickScale::HalfPi).labels,
+            (std::vector<std::string>{"0", "10π", "20π", "30π", "40π"}));
+  EXPECT_EQ(halfPiLabel(-3), "-3π/2");
+  EXPECT_EQ(halfPiLabel(5), "5π/2");
+  EXPECT_EQ(halfPiLabel(-2), "-π");
+}
+
+// An axis that ends at the data (four_bar's crank from 0.6 rad through one turn): the
+// multiples of pi/2 inside it, the ends at the data.
+TEST(AngleTicks, AnExactAxisKeepsTheMultiplesOfHalfPiInsideIt) {
+  const double pi = std::numbers::pi;
+  const AxisTicks t = exactTicks(0.6, 0.6 + 2 * pi, 8, TickScale::HalfPi);
+  EXPECT_EQ(t.lo, 0.6);
+  EXPECT_EQ(t.hi, 0.6 + 2 * pi);
+  EXPECT_EQ(t.labels, (std::vector<std::string>{"π/2", "π", "3π/2", "2π"}));
+  EXPECT_EQ(t.values[3], 2 * pi);
+}
+
+// Degrees: multiples of 90 over a turn, 45 or 30 when they fit better, decimal over a few
+// degrees; labels are whole numbers without noise.
+TEST(AngleTicks, DegreesAreMultiplesOf90Or45Or30) {
+  EXPECT_EQ(niceTicks(0.0, 360.0, 8, TickScale::Degrees).labels,
+            (std::vector<std::string>{"0", "90", "180", "270", "360"}));
+  EXPECT_EQ(niceTicks(0.0, 270.0, 8, TickScale::Degrees).step, 45.0);
+  EXPECT_EQ(niceTicks(-90.0, 90.0, 8, TickScale::Degrees).labels,
+            (std::vector<std::string>{"-90", "-60", "-30", "0", "30", "60", "90"}));
+  EXPECT_EQ(niceTicks(0.0, 90.0, 8, TickScale::Degrees).step, 15.0);
+  EXPECT_EQ(niceTicks(40.0, 100.0, 8, TickScale::Degrees).step, 10.0);
+  EXPECT_EQ(niceTicks(0.0, 4.0, 8, TickScale::Degrees).labels,
+            niceTicks(0.0, 4.0, 8, TickScale::Decimal).labels);
+  EXPECT_EQ(niceTicks(0.0, 1440.0, 8, TickScale::Degrees).step, 360.0);
+  EXPECT_EQ(niceTicks(0.0, 5000.0, 8, TickScale::Degrees).step, 720.0);
+  // Crank angle from 34.4° through one turn on an axis that ends at the data, at most 5 ticks.
+  const AxisTicks x = exactTicks(34.377, 394.377, 5, TickScale::Degrees);
+  EXPECT_EQ(x.labels, (std::vector<std::string>{"90", "180", "270", "360"}));
+}
+
+// Which ladder an axis takes from its unit and its data.
+TEST(AngleTicks, TheLadderFollowsTheUnitAndTheSpan) {
+  const double pi = std::numbers::pi;
+  EXPECT_EQ(tickScaleFor("°", 40.0, 100.0, true), TickScale::Degrees);
+  EXPECT_EQ(tickScaleFor("°/s", 0.0, 360.0, true), TickScale::Decimal);
+  EXPECT_EQ(tickScaleFor("rad", 0.2, 1.7, true), TickScale::Decimal);  // less than 3 multiples
+  EXPECT_EQ(tickScaleFor("rad", 0.0, pi, true), TickScale::HalfPi);
+  EXPECT_EQ(tickScaleFor("rad", 0.6, 0.6 + 2 * pi, true), TickScale::HalfPi);
+  EXPECT_EQ(tickScaleFor("rad/s", 0.0, 2 * pi, true), TickScale::Decimal);
+  // -1.6..1.6 holds -pi/2, 0, pi/2, but covering it with them takes -pi..pi: decimal ticks for a
+  // y axis, pi/2 ticks inside an x axis that ends at the data.
+  EXPECT_EQ(tickScaleFor("rad", -1.6, 1.6, true), TickScale::Decimal);
+  EXPECT_EQ(tickScaleFor("rad", -1.6, 1.6, false), TickScale::HalfPi);
 }
 
 TEST(NiceTicks, RejectsBadRanges) {
