@@ -4,16 +4,18 @@
 // evaluated to a Jet (value and exact first and second time derivatives, forward-mode AD).
 //
 // Grammar (lowest to highest precedence):
-//   expression := sum unit?
-//   unit    := 'deg' | '°'                  degrees: the whole expression times pi/180, so
-//                                           "30 deg", "30deg", "90°" and "(1 + 2) deg" read
-//                                           as degrees; elsewhere write "*deg" (30*deg)
+//   expression := sum
 //   sum     := product (('+' | '-') product)*
 //   product := signed (('*' | '/') signed)*
 //   signed  := ('-' | '+') signed | power
 //   power   := primary ('^' signed)?        right-associative, binds tighter than unary minus:
 //                                           -2^2 = -4, 2^3^2 = 2^9, 2^-1 = 0.5
-//   primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
+//   primary := number unit? | name | name '(' sum (',' sum)* ')' | '(' sum ')'
+//   unit    := 'deg' | '°'                  degrees: the number just before it times pi/180,
+//                                           as a physicist reads "20 deg + 0.4*sin(t)",
+//                                           "r*cos(60 deg)", "-30 deg" (= -(30 deg)),
+//                                           "1.5e1 deg" and "90°"; a unit after a name, a call
+//                                           or ')' is an error: write "(a + b)*deg", "x*deg"
 // Numbers: 123, 1.5, 1e-3, .5, 5.  Names: t (time), pi, e, deg (= pi/180; these four are
 // reserved), and the scene parameters given at parse time (a parameter "adeg" is just a name).
 // Functions: sin cos tan asin acos atan atan2(y, x) sinh cosh tanh sqrt exp log abs sign min(a, b)

@@ -25,9 +25,8 @@ ExpressionParser::ExpressionParser(std::string_view text, const ParameterLookup&
 Expression ExpressionParser::parse() {
   skipSpace();
   if (pos_ == text_.size()) fail(pos_, "empty expression, expected a number, name or '('");
-  const std::size_t start = parseSum();
+  parseSum();
   skipSpace();
-  parseDegreeSuffix(start);
   if (pos_ != text_.size()) failTrailing();
 
   Expression e;
@@ -51,20 +50,6 @@ Expression ExpressionParser::parse() {
   }
   e.maxStack_ = max_depth;
   return e;
-}
-
-// A trailing unit "deg" or "°" after the whole expression: multiply it by pi/180.
-void ExpressionParser::parseDegreeSuffix(std::size_t start) {
-  const std::string_view rest = text_.substr(pos_);
-  std::size_t length = 0;
-  if (rest.substr(0, 3) == "deg" && (rest.size() == 3 || !isNameChar(rest[3]))) length = 3;
-  if (rest.substr(0, 2) == "\xC2\xB0") length = 2;  // U+00B0 DEGREE SIGN in UTF-8
-  if (length == 0) return;
-  const int column = columnAt(pos_);
-  pos_ += length;
-  skipSpace();
-  code_.emitConst(kDegree, column);
-  code_.emitBinary(Op::kMul, start, code_.size() - 1, column);
 }
 
 std::size_t ExpressionParser::parseSum() {
@@ -109,6 +94,7 @@ std::size_t ExpressionParser::parseSigned() {
 std::size_t ExpressionParser::parsePower() {
   const std::size_t start = parsePrimary();
   skipSpace();
+  if (unitLength() != 0) failMisplacedUnit();
   if (peek() != '^') return start;
   const int column = columnAt(pos_);
   ++pos_;
@@ -149,10 +135,27 @@ std::size_t ExpressionParser::parsePrimary() {
   fail(pos_, detail);
 }
 
+// A number, and the unit deg or ° written after it: the number times pi/180, folded into one
+// constant (at the unit's column).
 void ExpressionParser::parseNumber() {
   const std::size_t begin = pos_;
+  const std::size_t start = code_.size();
   const double value = scanNumber();
   code_.emitConst(value, columnAt(begin));
+  skipSpace();
+  const std::size_t length = unitLength();
+  if (length == 0) return;
+  const int column = columnAt(pos_);
+  pos_ += length;
+  code_.emitConst(kDegree, column);
+  code_.emitBinary(Op::kMul, start, start + 1, column);
+}
+
+// A unit after a name, a call or a parenthesis: it converts only the number written before it.
+void ExpressionParser::failMisplacedUnit() const {
+  const std::string unit(text_.substr(pos_, unitLength()));
+  fail(pos_, "'" + unit + "' must follow a number (as in 30" + (unit == "deg" ? " " : "") + unit +
+                 "); write (EXPR)*deg to convert an expression");
 }
 
 void ExpressionParser::parseName() {

@@ -32,7 +32,6 @@ class ExpressionParser : private expression_detail::ExpressionScanner {
  private:
   // Every parse function emits the code of one sub-expression at the end of code_ and returns
   // the index where it starts.
-  void parseDegreeSuffix(std::size_t start);
   std::size_t parseSum();
   std::size_t parseProduct();
   std::size_t parseSigned();
@@ -44,6 +43,7 @@ class ExpressionParser : private expression_detail::ExpressionScanner {
   void parseHostCall(const ExpressionFunction& f, int index, std::size_t name_begin, int column);
   void parseCall(std::string_view name, std::size_t name_begin, int column);
   void expectClose(std::size_t open, std::string_view expected);
+  [[noreturn]] void failMisplacedUnit() const;
   [[noreturn]] void failTrailing();
 
   void enter();

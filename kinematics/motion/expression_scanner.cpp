@@ -73,6 +73,13 @@ std::string_view ExpressionScanner::scanName(bool dotted) {
   return text_.substr(begin, pos_ - begin);
 }
 
+std::size_t ExpressionScanner::unitLength() const {
+  const std::string_view rest = text_.substr(pos_);
+  if (rest.substr(0, 3) == "deg" && (rest.size() == 3 || !isNameChar(rest[3]))) return 3;
+  if (rest.substr(0, 2) == "\xC2\xB0") return 2;  // U+00B0 DEGREE SIGN in UTF-8
+  return 0;
+}
+
 void ExpressionScanner::fail(std::size_t pos, const std::string& detail) const {
   throw ExpressionError(detail, text_, columnAt(pos));
 }

@@ -37,6 +37,9 @@ class ExpressionScanner {
   /// Reads the name at the cursor and advances past it; `dotted`: also a name with dots
   /// ("link1.angle_dot").
   std::string_view scanName(bool dotted);
+  /// The length in bytes of the unit "deg" or "°" at the cursor (not "degx"), 0 when there is
+  /// none.
+  std::size_t unitLength() const;
 
   /// Throws the ExpressionError `detail` at byte offset pos.
   [[noreturn]] void fail(std::size_t pos, const std::string& detail) const;

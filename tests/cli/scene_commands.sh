@@ -160,6 +160,21 @@ status=$?
 [ "$status" -eq 2 ] || fail "bad --set name: exit status $status, expected 2"
 grep -q "^--set:1:1: 'a11' is neither" "$tmp/err" || fail "bad --set name: '$(cat "$tmp/err")'"
 
+# --set with a unit inside a sum: 30 deg is the number 30 in degrees, so the rate stays 0.5 rad/s;
+# a unit after an expression is an error at its column (--set counts in NAME=VALUE).
+"$kinviz" eval euler_zxz --time 2 --json --set "psi=0.5*t + 30 deg" >"$tmp/setdeg.json" 2>"$tmp/err" ||
+  fail "--set psi=0.5*t + 30 deg exited $?: $(cat "$tmp/err")"
+python3 -c "
+import json, math, sys
+c = json.load(open(sys.argv[1]))['coordinates']['psi']
+assert abs(c['q'] - (1 + math.pi / 6)) < 1e-15 and c['qd'] == 0.5 and c['qdd'] == 0, c
+" "$tmp/setdeg.json" || fail "--set psi=0.5*t + 30 deg: $(cat "$tmp/setdeg.json")"
+"$kinviz" eval euler_zxz --set "psi=(0.5*t + 30) deg" >/dev/null 2>"$tmp/err"
+status=$?
+[ "$status" -eq 2 ] || fail "--set with a misplaced unit: exit status $status, expected 2"
+grep -q "^--set:1:18: .*'deg' must follow a number (as in 30 deg); write (EXPR)\*deg" "$tmp/err" ||
+  fail "--set with a misplaced unit: '$(cat "$tmp/err")'"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2
   exit 1

@@ -501,28 +501,80 @@ TEST(ExpressionPiecewise, FloorModClamp) {
 namespace kinviz {
 namespace {
 
-// `deg` is a unit of the grammar and a reserved constant, not a suffix stripped from the text.
+// `deg` is a unit of the grammar that binds to the number before it, and a reserved constant;
+// not a suffix stripped from the text.
 TEST(Expression, DegreesAreAUnitAndAConstant) {
   const double deg = std::numbers::pi / 180.0;
   const std::vector<std::pair<std::string, double>> cases = {
-      {"30*deg", 30 * deg},     {"30 deg", 30 * deg},         {"30deg", 30 * deg},
-      {"-90deg", -90 * deg},    {"(10 + 20) deg", 30 * deg},  {"1 + 2 deg", 3 * deg},
-      {"90\xC2\xB0", 90 * deg}, {"2*deg + 1", 2 * deg + 1.0}, {"deg", deg},
+      {"30*deg", 30 * deg},         {"30 deg", 30 * deg},         {"30deg", 30 * deg},
+      {"-90deg", -90 * deg},        {"(10 + 20)*deg", 30 * deg},  {"1 + 2 deg", 1 + 2 * deg},
+      {"90\xC2\xB0", 90 * deg},     {"2*deg + 1", 2 * deg + 1.0}, {"deg", deg},
+      {"30 deg + 1", 30 * deg + 1}, {"-30 deg", -kPi / 6},        {"1.5e1 deg", 15 * deg},
+      {"cos(60 deg)", 0.5},
   };
   for (const auto& [text, value] : cases)
     EXPECT_DOUBLE_EQ(Expression::parse(text).value(0.0), value) << text;
-  // A trailing deg converts a motion and its derivatives.
-  const Jet j = Expression::parse("30*t deg").evaluate(2.0);
+  // The literal and its unit are one constant, folded when parsing: exactly value * pi/180.
+  for (const char* text : {"30 deg", "-30 deg", "1.5e1 deg", "60\xC2\xB0"}) {
+    const Expression e = Expression::parse(text);
+    EXPECT_EQ(e.instructionCount(), 1u) << text;
+  }
+  EXPECT_EQ(Expression::parse("30 deg").value(0.0), 30 * deg);
+  EXPECT_EQ(Expression::parse("-30 deg").value(0.0), -(30 * deg));
+  EXPECT_EQ(Expression::parse("1.5e1 deg").value(0.0), 15 * deg);
+  EXPECT_EQ(Expression::parse("(10 + 20)*deg").value(0.0), 30 * deg);
+  // 20 deg + 0.4 sin t: a constant offset in degrees, the motion in radians.
+  for (double t : {0.0, 0.7, 2.0}) {
+    expectJetNear(Expression::parse("20 deg + 0.4*sin(t)").evaluate(t),
+                  20 * deg + 0.4 * std::sin(t), 0.4 * std::cos(t), -0.4 * std::sin(t), 1e-15,
+                  "20 deg + 0.4*sin(t)");
+    // 0.5 t + 30 deg: q' = 0.5 rad/s, not 0.5 deg/s.
+    const Jet j = Expression::parse("0.5*t + 30 deg").evaluate(t);
+    EXPECT_EQ(j.v, 0.5 * t + 30 * deg);
+    EXPECT_EQ(j.d, 0.5);
+    EXPECT_EQ(j.dd, 0.0);
+    // r cos(60 deg + t) with a parameter r = 2.
+    expectJetNear(Expression::parse("r*cos(60 deg + t)", {{"r", 2.0}}).evaluate(t),
+                  2 * std::cos(kPi / 3 + t), -2 * std::sin(kPi / 3 + t), -2 * std::cos(kPi / 3 + t),
+                  1e-15, "r*cos(60 deg + t)");
+  }
+  EXPECT_DOUBLE_EQ(Expression::parse("r*cos(60 deg)", {{"r", 2.0}}).value(0.0), 1.0);
+  // A motion in degrees is written with the constant: (30*t)*deg, 30*t*deg.
+  const Jet j = Expression::parse("(30*t)*deg").evaluate(2.0);
   EXPECT_DOUBLE_EQ(j.v, 60 * deg);
   EXPECT_DOUBLE_EQ(j.d, 30 * deg);
+  EXPECT_DOUBLE_EQ(Expression::parse("deg*t").evaluate(2.0).d, deg);
   // A parameter whose name ends in deg is a name like any other.
   EXPECT_EQ(Expression::parse("adeg", {{"adeg", 5.0}}).value(0.0), 5.0);
-  EXPECT_DOUBLE_EQ(Expression::parse("adeg deg", {{"adeg", 5.0}}).value(0.0), 5 * deg);
+  EXPECT_DOUBLE_EQ(Expression::parse("adeg*deg", {{"adeg", 5.0}}).value(0.0), 5 * deg);
   EXPECT_THROW(Expression::parse("a", {{"adeg", 5.0}}), ExpressionError);
-  // deg is reserved, and a unit only at the end.
+  // deg is reserved; "degx" is not the unit.
   EXPECT_THROW(Expression::parse("deg", {{"deg", 2.0}}), ExpressionError);
-  EXPECT_THROW(Expression::parse("30 deg + 1"), ExpressionError);
   EXPECT_THROW(Expression::parse("30 degx"), ExpressionError);
+}
+
+// A unit after a name, a call or a parenthesis is an error at the unit: it converts a number.
+TEST(Expression, DegreesAfterSomethingOtherThanANumberAreAnError) {
+  const std::string message =
+      "'deg' must follow a number (as in 30 deg); write (EXPR)*deg to convert an expression";
+  const std::vector<ErrorCase> cases = {
+      {"(45 + 15) deg", 11, message},
+      {"x deg", 3, message},
+      {"30*t deg", 6, message},
+      {"2*sin(t) deg", 10, message},
+      {"pi deg", 4, message},
+      {"deg deg", 5, message},
+      {"30 deg deg", 8, message},
+      {"2^t deg + 1", 5, message},
+      {"x\xC2\xB0", 2,
+       "'\xC2\xB0' must follow a number (as in 30\xC2\xB0); write (EXPR)*deg to convert an "
+       "expression"},
+  };
+  for (const ErrorCase& c : cases) {
+    const ExpressionError e = parseError(c.text, {{"x", 1.0}});
+    EXPECT_EQ(e.column(), c.column) << c.text << ": " << e.what();
+    EXPECT_EQ(e.detail(), c.message) << c.text;
+  }
 }
 
 }  // namespace
