@@ -26,12 +26,13 @@ FigureFormat figureFormatForPath(const std::filesystem::path& path) {
 }
 
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
-                       FigureFormat format, double dpi) {
-  writeVectorFigure(path, list, format, dpi, {0, 0, list.width, list.height});
+                       FigureFormat format, double dpi, render::SvgText svg_text) {
+  writeVectorFigure(path, list, format, dpi, {0, 0, list.width, list.height}, svg_text);
 }
 
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
-                       FigureFormat format, double dpi, const render::CropRect& crop) {
+                       FigureFormat format, double dpi, const render::CropRect& crop,
+                       render::SvgText svg_text) {
   if (format == FigureFormat::Png) {
     throw std::invalid_argument("writeVectorFigure: PNG is not a vector format");
   }
@@ -40,18 +41,21 @@ void writeVectorFigure(const std::filesystem::path& path, const render::DrawList
       format == FigureFormat::Svg ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
   options.dpi = dpi;
   options.crop = crop;
+  options.svg_text = svg_text;
   writeFileAtomic(path, render::renderVector(list, options));
 }
 
 std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
                                            const render::Composition& composition,
                                            FigureFormat format, double dpi,
-                                           const render::RendererOptions* gl) {
+                                           const render::RendererOptions* gl,
+                                           render::SvgText svg_text) {
   if (format != FigureFormat::Png) {
     render::VectorOptions options;
     options.format =
         format == FigureFormat::Svg ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
     options.dpi = dpi > 0 ? dpi : 96.0;
+    options.svg_text = svg_text;
     writeFileAtomic(path, render::renderVector(composition, options));
     return {composition.width, composition.height};
   }

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "render/backends/gl/gl_renderer.hpp"
+#include "render/backends/vector/vector_backend.hpp"
 #include "render/compose/composition.hpp"
 #include "render/draw_list/draw_list.hpp"
 #include "render/framing/crop.hpp"
@@ -20,21 +21,24 @@ enum class FigureFormat { Png, Svg, Pdf };
 FigureFormat figureFormatForPath(const std::filesystem::path& path);
 
 /// Draws `list` as an SVG or PDF (format must be one of them) with the page size of its
-/// pixels at `dpi`, and writes it to `path` atomically. Throws IoError for the file,
-/// std::runtime_error when drawing fails.
+/// pixels at `dpi`, an SVG's labels as `svg_text` says, and writes it to `path` atomically.
+/// Throws IoError for the file, std::runtime_error when drawing fails.
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
-                       FigureFormat format, double dpi);
+                       FigureFormat format, double dpi,
+                       render::SvgText svg_text = render::SvgText::Text);
 /// The same, of the rectangle `crop` of the picture only (--crop): the page is its size.
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
-                       FigureFormat format, double dpi, const render::CropRect& crop);
+                       FigureFormat format, double dpi, const render::CropRect& crop,
+                       render::SvgText svg_text = render::SvgText::Text);
 
 /// Writes a composition (render/compose/composition.hpp) as `format` to `path` atomically: SVG /
-/// PDF by the vector backend at `dpi`, PNG by its CPU raster, or by the GL renderer with `gl` (dpi
-/// > 0: the PNG's pHYs chunk). Returns the pixel size written. Throws IoError for the file,
-/// std::runtime_error when drawing fails.
+/// PDF by the vector backend at `dpi` (an SVG's labels as `svg_text` says), PNG by its CPU
+/// raster, or by the GL renderer with `gl` (dpi > 0: the PNG's pHYs chunk). Returns the pixel
+/// size written. Throws IoError for the file, std::runtime_error when drawing fails.
 std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
                                            const render::Composition& composition,
                                            FigureFormat format, double dpi,
-                                           const render::RendererOptions* gl = nullptr);
+                                           const render::RendererOptions* gl = nullptr,
+                                           render::SvgText svg_text = render::SvgText::Text);
 
 }  // namespace kinviz

@@ -325,13 +325,30 @@ std::optional<double> cropMargin(const Args& args, bool hud) {
   return args.number("crop", 0.0, 1000.0);
 }
 
+constexpr const char* kSvgTextHelp =
+    "the labels of an SVG: text (default: <text> elements in the DejaVu fonts, editable and "
+    "searchable) or outlines (glyph outlines: the same look where the fonts are missing)";
+
+// --svg-text text|outlines, for an SVG only.
+render::SvgText svgTextOption(const Args& args, FigureFormat format) {
+  const auto value = args.get("svg-text");
+  if (!value) return render::SvgText::Text;
+  if (*value != "text" && *value != "outlines")
+    throw UsageError("option --svg-text: '" + *value + "' is not a way to draw text, expected " +
+                     "text or outlines");
+  if (format != FigureFormat::Svg)
+    throw UsageError(std::string("option --svg-text: only for an .svg output, not .") +
+                     (format == FigureFormat::Png ? "png" : "pdf"));
+  return *value == "text" ? render::SvgText::Text : render::SvgText::Outlines;
+}
+
 }  // namespace
 
 int runFigure(const std::vector<std::string>& words) {
   Args args(
       "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,... | --panels "
       "T1,T2,... [--columns N]] [--size WxH] [--scale K] [--dpi N] [--crop [N]] [--transparent] "
-      "[--gl osmesa|egl]");
+      "[--svg-text text|outlines] [--gl osmesa|egl]");
   args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("time", "time of the figure (default: the scene's figure time)")
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
@@ -341,15 +358,17 @@ int runFigure(const std::vector<std::string>& words) {
       .option("dpi",
               "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
               "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)")
-      .flagWithNumber("crop", kCropHelp);
+      .flagWithNumber("crop", kCropHelp)
+      .option("svg-text", kSvgTextHelp);
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Renders one print-quality still. The extension of -o picks the format:\n"
-                   ".png (raster), .svg or .pdf (vectors: shaded polygons, real text,\n"
-                   "selectable in the PDF). --dpi sets the printed size without changing the\n"
+                   ".png (raster), .svg or .pdf (vectors: shaded polygons, real text:\n"
+                   "selectable in the PDF, <text> elements in the SVG, or glyph outlines with\n"
+                   "--svg-text outlines). --dpi sets the printed size without changing the\n"
                    "picture: a 1600x1000 figure at --dpi 300 is 5.33 x 3.33 inches.\n"
                    "A .png is drawn by the vector backend's drawing rasterised on the CPU\n"
                    "(cairo, no GL); with --hud (the overlay needs GL) or an explicit --gl it is\n"
@@ -367,6 +386,7 @@ int runFigure(const std::vector<std::string>& words) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("option -o: ") + e.what());
     }
+    const render::SvgText svg_text = svgTextOption(args, format);
     const double scale = parseScale(args).value_or(1.0);
     const auto dpi = args.number("dpi", 1.0, 10000.0);
     const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
@@ -395,9 +415,9 @@ int runFigure(const std::vector<std::string>& words) {
       if (setup.hud || !plot_request.y.empty())
         throw UsageError(std::string("option ") + (setup.hud ? "--hud" : "--plot") +
                          ": not with a figure of panels, expected --time T for one picture");
-      const auto [w, h] =
-          writeCompositionFigure(*out, panelsComposition(args, scene, setup.view), format,
-                                 dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr);
+      const auto [w, h] = writeCompositionFigure(
+          *out, panelsComposition(args, scene, setup.view), format, dpi.value_or(0.0),
+          args.has("gl") ? &setup.renderer : nullptr, svg_text);
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", " +
                               std::to_string(scene.panels.panels.size()) + " panels)");
       return 0;
@@ -426,14 +446,14 @@ int runFigure(const std::vector<std::string>& words) {
     if (plot) {
       const auto [w, h] =
           writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi.value_or(0.0),
-                                 args.has("gl") ? &setup.renderer : nullptr);
+                                 args.has("gl") ? &setup.renderer : nullptr, svg_text);
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ")");
       return 0;
     }
     const render::CropRect rect = crop ? render::cropRectOf(list, float(*crop * scale))
                                        : render::CropRect{0, 0, list.width, list.height};
     if (format != FigureFormat::Png) {
-      writeVectorFigure(*out, list, format, dpi.value_or(96.0), rect);
+      writeVectorFigure(*out, list, format, dpi.value_or(96.0), rect, svg_text);
       reportWritten(*out, pixelsAtDpi(rect.width, rect.height, dpi.value_or(96.0)));
       return 0;
     }

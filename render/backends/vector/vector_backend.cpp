@@ -25,6 +25,7 @@ using vector_drawing::imageSurface;
 using vector_drawing::kMaxImageSize;
 using vector_drawing::pictureContext;
 using vector_drawing::setSource;
+using vector_drawing::SvgTextLayers;
 
 // The list to draw: `given` when it has been through the finishing pass, else a finished copy
 // (as a still). Throws std::invalid_argument for a size or scale out of range.
@@ -53,10 +54,11 @@ void checkCrop(const CropRect& crop) {
   }
 }
 
-// The rectangle `crop` of the picture of `list`, its top-left at the surface's origin. A crop
-// beyond the picture shows background there, as a cropped GL image does.
+// The rectangle `crop` of the picture of `list`, its top-left at the surface's origin, the
+// labels into `svg_text` when it is given. A crop beyond the picture shows background there, as
+// a cropped GL image does.
 void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_per_px, bool raster,
-                 const CropRect& crop) {
+                 const CropRect& crop, SvgTextLayers* svg_text = nullptr) {
   const auto context = pictureContext(surface, units_per_px, raster);
   cairo_t* cr = context.get();
   cairo_translate(cr, -crop.x, -crop.y);
@@ -71,7 +73,7 @@ void drawPicture(cairo_surface_t* surface, const DrawList& list, double units_pe
   }
   cairo_rectangle(cr, 0, 0, list.width, list.height);
   cairo_clip(cr);
-  drawPicture(cr, list);
+  drawPicture(cr, list, svg_text);
 }
 
 }  // namespace
@@ -82,9 +84,14 @@ std::vector<std::uint8_t> renderVector(const DrawList& unfinished_or_finished,
   const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
   const CropRect crop = options.crop.value_or(CropRect{0, 0, list.width, list.height});
   checkCrop(crop);
-  return document(crop.width, crop.height, options, [&](cairo_surface_t* surface, double units) {
-    drawPicture(surface, list, units, false, crop);
-  });
+  const bool svg_text = options.format == VectorFormat::Svg && options.svg_text == SvgText::Text;
+  SvgTextLayers text;
+  std::vector<std::uint8_t> bytes =
+      document(crop.width, crop.height, options, [&](cairo_surface_t* surface, double units) {
+        drawPicture(surface, list, units, false, crop, svg_text ? &text : nullptr);
+      });
+  if (svg_text) text.splice(bytes);
+  return bytes;
 }
 
 Image renderRaster(const DrawList& unfinished_or_finished) {

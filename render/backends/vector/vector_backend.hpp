@@ -5,7 +5,9 @@
 // gradient (sphere_gradient.hpp, orthographic cameras); lines, arrows, markers and labels are drawn
 // as the GL shaders draw them, in pixels of the draw list, and the page is width x height pixels at
 // `dpi` (points = pixels * 72 / dpi). Text is real text in the DejaVu faces the raster picture
-// uses, embedded as subsets; in a PDF it can be selected and searched. The same drawing onto a
+// uses: in a PDF cairo's text with the faces embedded as subsets (it can be selected and
+// searched), in an SVG <text> elements at the glyphs' pen positions (vector_svg_text.cpp; cairo
+// writes glyph outlines, kept as SvgText::Outlines). The same drawing onto a
 // cairo image surface is the CPU raster of a still figure (renderRaster; the analogue of
 // matplotlib's Agg): no GL context, no shader compiles, a fraction of the GL path's memory. No GL.
 
@@ -23,6 +25,11 @@ namespace kinviz::render {
 
 enum class VectorFormat { Svg, Pdf };
 
+/// How an SVG draws the labels: as <text> elements in the DejaVu faces, each glyph at the pen
+/// position of the finished picture (editable, searchable; the viewer needs the fonts), or as
+/// cairo's glyph outlines (the same look without the fonts; the text cannot be edited).
+enum class SvgText { Text, Outlines };
+
 struct VectorOptions {
   VectorFormat format = VectorFormat::Svg;
   /// Pixels per inch of the draw list: sets the physical page size. 96 is the CSS pixel, so an
@@ -31,6 +38,8 @@ struct VectorOptions {
   /// Draw only this rectangle of the picture (--crop, crop.hpp): the page is its size, the
   /// part outside the image is background.
   std::optional<CropRect> crop{};
+  /// The labels of an SVG (a PDF always has cairo's text with embedded fonts).
+  SvgText svg_text = SvgText::Text;
 };
 
 /// The document bytes for `list`. Throws std::invalid_argument for a size or scale out of

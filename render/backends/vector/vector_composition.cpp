@@ -17,10 +17,12 @@ using vector_drawing::imageSurface;
 using vector_drawing::kMaxImageSize;
 using vector_drawing::pictureContext;
 using vector_drawing::setSource;
+using vector_drawing::SvgTextLayers;
 
-// The composition: its background, each panel clipped to its rectangle, the overlay.
+// The composition: its background, each panel clipped to its rectangle, the overlay; the
+// labels into `svg_text` when it is given.
 void drawComposition(cairo_surface_t* surface, const Composition& c, double units_per_px,
-                     bool raster) {
+                     bool raster, SvgTextLayers* svg_text = nullptr) {
   const auto context = pictureContext(surface, units_per_px, raster);
   cairo_t* cr = context.get();
   if (!c.transparent) {
@@ -33,10 +35,10 @@ void drawComposition(cairo_surface_t* surface, const Composition& c, double unit
     cairo_translate(cr, p.rect.x, p.rect.y);
     cairo_rectangle(cr, 0, 0, p.rect.w, p.rect.h);
     cairo_clip(cr);
-    drawPicture(cr, p.list);
+    drawPicture(cr, p.list, svg_text);
     cairo_restore(cr);
   }
-  drawPicture(cr, c.overlay);
+  drawPicture(cr, c.overlay, svg_text);
 }
 
 // Checks a composition's size and that its lists are finished; throws std::invalid_argument.
@@ -61,10 +63,14 @@ void checkComposition(const Composition& c) {
 std::vector<std::uint8_t> renderVector(const Composition& composition,
                                        const VectorOptions& options) {
   checkComposition(composition);
-  return document(composition.width, composition.height, options,
-                  [&](cairo_surface_t* surface, double units) {
-                    drawComposition(surface, composition, units, false);
-                  });
+  const bool svg_text = options.format == VectorFormat::Svg && options.svg_text == SvgText::Text;
+  SvgTextLayers text;
+  std::vector<std::uint8_t> bytes = document(
+      composition.width, composition.height, options, [&](cairo_surface_t* surface, double units) {
+        drawComposition(surface, composition, units, false, svg_text ? &text : nullptr);
+      });
+  if (svg_text) text.splice(bytes);
+  return bytes;
 }
 
 Image renderRaster(const Composition& composition) {

@@ -28,9 +28,9 @@ void setSourceOpaque(cairo_t* cr, const Color& c) {
 
 // Draws the finished picture of `list` with `cr` (its pixel (0, 0) at the context's origin).
 // The one drawing code of every cairo surface, document or image, and of every panel.
-void drawPicture(cairo_t* cr, const DrawList& list) {
+void drawPicture(cairo_t* cr, const DrawList& list, SvgTextLayers* svg_text) {
   const FinishedPicture& fin = list.finished;
-  CairoFonts* fonts = fin.labels.empty() ? nullptr : &cairoFonts();
+  CairoFonts* fonts = fin.labels.empty() || svg_text ? nullptr : &cairoFonts();
   if (!list.transparent) {
     setSource(cr, list.background);
     cairo_rectangle(cr, 0, 0, list.width, list.height);
@@ -47,6 +47,8 @@ void drawPicture(cairo_t* cr, const DrawList& list) {
   for (const LeaderLine& l : fin.leaders) drawLeader(cr, l);
   if (fonts) {
     for (const FinishedLabel& label : fin.labels) drawLabel(cr, *fonts, label);
+  } else if (svg_text && !fin.labels.empty()) {
+    svg_text->add(cr, defaultFonts(), fin.labels);
   }
   checkStatus(cr);
 }

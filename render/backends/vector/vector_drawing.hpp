@@ -2,8 +2,9 @@
 // The vector backend's drawing with cairo, shared by its files (the API is vector_backend.hpp):
 // one finished picture drawn in the order of the GL picture (vector_drawing.cpp) from its
 // polylines and leader lines (vector_lines.cpp), arrows and markers (vector_markers.cpp), labels
-// (vector_text.cpp) and solids (vector_solids.cpp), onto the surfaces of a document or a CPU
-// raster (vector_surfaces.cpp). Coordinates are pixels of the draw list. Internal to
+// (vector_text.cpp; in an SVG as <text> elements, vector_svg_text.cpp and
+// vector_svg_text_splice.cpp) and solids (vector_solids.cpp), onto the surfaces of a document or
+// a CPU raster (vector_surfaces.cpp). Coordinates are pixels of the draw list. Internal to
 // render/backends/vector/.
 
 #include <cairo.h>
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "render/backends/vector/vector_backend.hpp"
@@ -36,9 +38,12 @@ void setSource(cairo_t* cr, const Color& c);
 /// Makes `c` without its alpha (opaque) the source of `cr`.
 void setSourceOpaque(cairo_t* cr, const Color& c);
 
-/// Draws the finished picture of `list` with `cr` (its pixel (0, 0) at the context's origin);
-/// throws std::runtime_error when cairo fails or a font is missing.
-void drawPicture(cairo_t* cr, const DrawList& list);
+class SvgTextLayers;
+
+/// Draws the finished picture of `list` with `cr` (its pixel (0, 0) at the context's origin),
+/// its labels as glyphs, or into `svg_text` as <text> elements when it is given; throws
+/// std::runtime_error when cairo fails or a font is missing.
+void drawPicture(cairo_t* cr, const DrawList& list, SvgTextLayers* svg_text = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 // The items of a picture
@@ -66,6 +71,36 @@ struct CairoFonts {
 CairoFonts& cairoFonts();
 /// Draws a label's halo and glyphs with `fonts` (vector_text.cpp).
 void drawLabel(cairo_t* cr, CairoFonts& fonts, const FinishedLabel& label);
+
+// ---------------------------------------------------------------------------------------------
+// Labels as SVG text (vector_svg_text.cpp, vector_svg_text_splice.cpp)
+// ---------------------------------------------------------------------------------------------
+
+/// The <text> elements of `labels` (one per label, a <tspan> per run of one face and size, in
+/// it one per glyph at its pen position, the spaces the layout does not draw put back; a halo
+/// as a clone of the text under it) in a <g> whose transform is `to_device` (pixels of the
+/// labels -> units of the document). The texts with a halo get the ids kinviz-label-N from
+/// `next_id` on, which it counts up.
+std::string svgTextElements(const std::vector<FinishedLabel>& labels, const FontSet& fonts,
+                            const cairo_matrix_t& to_device, int& next_id);
+
+/// The labels of an SVG document as text elements. cairo writes no <text>: each picture's
+/// labels leave a marker in cairo's drawing where they are drawn in the paint order (inside
+/// the clip of their panel), and splice() replaces the markers by their text elements once
+/// cairo has written the document.
+class SvgTextLayers {
+ public:
+  /// Draws with `cr` the marker of `labels`, which are drawn in the current transform and clip
+  /// of `cr`, and keeps their text elements. Labels wholly clipped away leave nothing.
+  void add(cairo_t* cr, const FontSet& fonts, const std::vector<FinishedLabel>& labels);
+  /// Replaces the markers in `svg`, the document cairo wrote, by the text elements, in the
+  /// order they were added; throws std::runtime_error when they are not there as drawn.
+  void splice(std::vector<std::uint8_t>& svg) const;
+
+ private:
+  std::vector<std::string> layers_;
+  int next_id_ = 1;  // of the next label with a halo (kinviz-label-N)
+};
 
 /// Draws the solids of `list` with its depth-tested polylines among them (vector_solids.cpp).
 void drawSolidsAndLines(cairo_t* cr, const DrawList& list);

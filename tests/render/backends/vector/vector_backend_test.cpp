@@ -32,18 +32,25 @@ DrawList figure() {
   return list;
 }
 
-std::string svg(const DrawList& list, double dpi = 96) {
-  const std::vector<std::uint8_t> bytes = renderVector(list, {VectorFormat::Svg, dpi});
+std::string svg(const DrawList& list, double dpi = 96, SvgText text = SvgText::Text) {
+  VectorOptions options{VectorFormat::Svg, dpi};
+  options.svg_text = text;
+  const std::vector<std::uint8_t> bytes = renderVector(list, options);
   return {bytes.begin(), bytes.end()};
 }
 
-TEST(VectorBackend, SvgHasThePageSizeBackgroundAndGlyphs) {
+TEST(VectorBackend, SvgHasThePageSizeBackgroundAndText) {
   const std::string doc = svg(figure());
   EXPECT_EQ(doc.rfind("<?xml", 0), 0u);
   EXPECT_NE(doc.find("width=\"240pt\" height=\"150pt\""), std::string::npos) << doc.substr(0, 300);
   EXPECT_NE(doc.find("fill:rgb(100%,0%,0%)"), std::string::npos) << "no red background";
-  EXPECT_NE(doc.find("xlink:href=\"#glyph"), std::string::npos) << "no glyphs";
+  EXPECT_NE(doc.find("<text"), std::string::npos) << "no text";
+  EXPECT_EQ(doc.find("xlink:href=\"#glyph"), std::string::npos) << "glyph outlines";
   EXPECT_EQ(doc.find("<image"), std::string::npos) << "a raster fallback in the SVG";
+  // The glyphs' outlines instead when asked for.
+  const std::string outlines = svg(figure(), 96, SvgText::Outlines);
+  EXPECT_NE(outlines.find("xlink:href=\"#glyph"), std::string::npos) << "no glyphs";
+  EXPECT_EQ(outlines.find("<text"), std::string::npos);
   // Another dpi changes the page, not the drawing.
   EXPECT_NE(svg(figure(), 192).find("width=\"120pt\" height=\"75pt\""), std::string::npos);
 }
