@@ -42,6 +42,8 @@ inline constexpr float kPrimeRaise = 0.04f;
 
 /// Decodes UTF-8; throws std::invalid_argument naming the byte offset of a malformed sequence.
 std::u32string decodeUtf8(std::string_view text);
+/// Appends code point c to out as UTF-8 (c at most U+10FFFF).
+void appendUtf8(std::string& out, char32_t c);
 /// True for the combining marks drawn above the previous glyph (U+0300..U+0314).
 bool isCombiningAbove(char32_t codepoint);
 /// True for the prime, double and triple prime (U+2032..U+2034), set a little raised.

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "render/text/text_layout.hpp"
+
 namespace kinviz::render::vector_drawing {
 
 // ---------------------------------------------------------------------------------------------
@@ -58,24 +60,6 @@ CairoFonts& cairoFonts() {
 // ---------------------------------------------------------------------------------------------
 
 namespace {
-
-void appendUtf8(std::string& out, char32_t c) {
-  if (c < 0x80) {
-    out += char(c);
-  } else if (c < 0x800) {
-    out += char(0xC0 | (c >> 6));
-    out += char(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    out += char(0xE0 | (c >> 12));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  } else {
-    out += char(0xF0 | (c >> 18));
-    out += char(0x80 | ((c >> 12) & 0x3F));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  }
-}
 
 /// Consecutive glyphs of one face and size: one cairo text call.
 struct GlyphRun {
