@@ -24,3 +24,8 @@ foreach(src ${benches})
     target_link_libraries(${name} PRIVATE ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY})
   endif()
 endforeach()
+# The label ink census (render/finish/labels/label_census.hpp over every example and the crowded
+# scenes of tests/scenes): a plain program that prints its counts, run by hand.
+add_executable(label_ink_census label_ink_census.cpp)
+target_link_libraries(label_ink_census PRIVATE render)
+target_compile_definitions(label_ink_census PRIVATE KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -97,6 +97,7 @@ void ViewerCore::resize(int width, int height) {
                      std::to_string(width) + "x" + std::to_string(height));
   options_.width = width;
   options_.height = height;
+  picture_.reset();
   if (view_) {
     rebuildPlot();
     view_->setOptions(screenView());
@@ -123,6 +124,7 @@ render::ViewOptions ViewerCore::exportView() const {
 }
 
 void ViewerCore::rebuildScene() {
+  picture_.reset();
   Scene next = applyOverrides(base_, state_.overrides);
   const render::ViewOptions v = screenView();
   std::unique_ptr<render::SceneView> view;
@@ -216,9 +218,15 @@ const render::Image& ViewerCore::frame(double dt) {
   runRequests();
   stepSequence();
 
-  // data_ is the one evaluation of this frame: the panel's readout, the draw list.
-  render::DrawList list = view_->build(data_);
-  render::finishPicture(list, &label_history_);
+  // data_ is the one evaluation of this frame: the panel's readout, the draw list. A frame in
+  // which nothing the picture shows changed draws the last finished picture again: its labels
+  // stay exactly where they are (a label placed anew could still try another spot).
+  const bool same = picture_ && !changes.any() && !camera && !played && !scrub.time;
+  if (!same) {
+    picture_ = view_->build(data_);
+    render::finishPicture(*picture_, &label_history_);
+  }
+  render::DrawList list = *picture_;
   const ImDrawData* draw_data = ImGui::GetDrawData();
   const render::GlOverlay panel = [&](const render::GlFunctions& gl, int w, int h) {
     gui_->gl.draw(gl, *draw_data, w, h);

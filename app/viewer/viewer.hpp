@@ -126,7 +126,8 @@ class ViewerCore {
   SidePanelState state_;
   Data data_;
   std::unique_ptr<render::SceneView> view_;
-  render::LabelHistory label_history_;  ///< label placement carried from frame to frame
+  render::LabelHistory label_history_;       ///< label placement carried from frame to frame
+  std::optional<render::DrawList> picture_;  ///< the last finished picture of the scene
   std::unique_ptr<render::GlRenderer> renderer_;
   struct Gui;
   std::unique_ptr<Gui> gui_;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "render/finish/backdrop_gaps.hpp"
 #include "render/finish/labels/label_halo.hpp"
@@ -10,7 +9,6 @@
 #include "render/finish/labels/label_surface.hpp"
 #include "render/finish/labels/label_vanishing_vector.hpp"
 #include "render/finish/screen_geometry.hpp"
-#include "render/framing/framing_items.hpp"
 #include "render/text/label_markup.hpp"
 #include "render/text/text_layout.hpp"
 
@@ -18,77 +16,31 @@ namespace kinviz::render {
 
 namespace {
 
-// The label-obstacle group of an item (label_placement.hpp): arrow k is group arrow_group[k]
-// (k, or the first of the coinciding arrows one label names), marker k is group arrows + k; -1
-// for anything else.
-int obstacleGroup(const DrawList& list, const std::vector<int>& arrow_group, ItemRef ref) {
-  if (ref.index < 0) return -1;
-  if (ref.kind == ItemKind::Arrow && std::size_t(ref.index) < list.arrows.size())
-    return arrow_group[std::size_t(ref.index)];
-  if (ref.kind == ItemKind::Marker && std::size_t(ref.index) < list.markers.size())
-    return int(list.arrows.size()) + ref.index;
-  return -1;
-}
-
-// The arrows (shaft and head), markers and opaque solids in pixels, for label placement.
-LabelObstacles labelObstacles(const DrawList& list, const Projector& p,
-                              const std::vector<int>& arrow_group) {
-  const FinishedPicture& f = list.finished;
-  const float scale = list.scale;
-  LabelObstacles o;
-  for (std::size_t k = 0; k < f.arrows.size(); ++k) {
-    const ScreenArrow& a = f.arrows[k];
-    if (!a.visible) continue;
-    // One head's length at most 0.7 of the arrow, as the first head of a double arrow.
-    const float hl = std::min(std::max(list.arrows[k].head_px * scale, 1.0f), 0.7f * a.length);
-    o.segments.push_back({a.tail, a.tip, a.shaft_half_width + scale, arrow_group[k]});
-    o.discs.push_back({a.tip - 0.5f * hl * a.dir, 0.5f * hl, arrow_group[k]});
-  }
-  for (std::size_t k = 0; k < f.polylines.size() && k < list.polylines.size(); ++k) {
-    if (!list.polylines[k].label_obstacle) continue;
-    const ScreenPolyline& l = f.polylines[k];
-    for (const auto& run : l.runs)
-      for (std::size_t i = 1; i < run.px.size(); ++i)
-        o.segments.push_back({run.px[i - 1], run.px[i], l.half_width + scale, -1});
-  }
-  for (std::size_t k = 0; k < f.markers.size(); ++k) {
-    const ScreenMarker& m = f.markers[k];
-    if (m.visible) o.discs.push_back({m.centre, m.radius + scale, int(f.arrows.size() + k)});
-  }
-  for (std::size_t k = 0; k < f.solids.size(); ++k) {
-    if (list.meshes[k].color.a < 1.0f) continue;  // ghosts are faint: no obstacle
-    if (f.solids[k].hull.size() < 3) continue;    // not drawn
-    // The outline as drawn (framing's silhouette points), tighter than the projected bounding
-    // box of f.solids[k].hull: a thin bar seen at an angle leaves room beside it.
-    std::vector<Eigen::Vector2f> outline;
-    for (const Eigen::Vector3f& q : silhouettePoints(list.meshes[k], list.camera)) {
-      const ScreenPoint s = p.project(q);
-      if (s.valid) outline.push_back(s.px);
-    }
-    o.solids.push_back(outline.size() >= 3 ? convexHull(std::move(outline)) : f.solids[k].hull);
-  }
-  return o;
-}
-
-// Where the item `text` names is, for spots beside it (label_beside_item.hpp): the label's
-// anchor on screen (`at`) with the reach of the item's ink there; none for a label naming no
-// arrow or marker, or one not drawn.
-std::optional<ItemAnchor> itemAnchor(const Text& text, const FinishedPicture& f,
-                                     const Eigen::Vector2f& at) {
+// The points of the item `text` names to try spots round (label_beside_item.hpp): first where
+// the label is anchored (`at`, on screen) with the reach of the item's ink there; for an arrow
+// labelled along its shaft (a copied vector at its middle), points along the shaft too; none
+// for a label naming no arrow or marker, or one not drawn.
+std::vector<ItemAnchor> itemAnchors(const Text& text, const FinishedPicture& f,
+                                    const Eigen::Vector2f& at) {
   const ItemRef r = text.names;
-  if (r.index < 0) return std::nullopt;
+  if (r.index < 0) return {};
   if (r.kind == ItemKind::Marker && std::size_t(r.index) < f.markers.size()) {
     const ScreenMarker& m = f.markers[std::size_t(r.index)];
-    if (m.visible) return ItemAnchor{m.centre, m.radius + m.line_half_width};
+    const float reach = m.shape == MarkerShape::Icr ? 1.3f * m.radius : m.radius;
+    if (m.visible) return {ItemAnchor{m.centre, reach + m.line_half_width}};
   }
   if (r.kind == ItemKind::Arrow && std::size_t(r.index) < f.arrows.size()) {
     const ScreenArrow& a = f.arrows[std::size_t(r.index)];
-    if (!a.visible) return std::nullopt;
+    if (!a.visible) return {};
     // At the head: its half width; along the shaft: the shaft's.
     const bool at_head = (at - a.tip).norm() <= std::max(a.head_length, 1.0f);
-    return ItemAnchor{at, at_head ? a.head_half_width : a.shaft_half_width};
+    std::vector<ItemAnchor> anchors{{at, at_head ? a.head_half_width : a.shaft_half_width}};
+    if (!at_head)
+      for (const float t : {0.3f, 0.7f})
+        anchors.push_back({a.tail + t * (a.tip - a.tail), a.shaft_half_width});
+    return anchors;
   }
-  return std::nullopt;
+  return {{at, 0.0f}};
 }
 
 // Moves `pos` so that [pos + lo, pos + hi] lies inside [0, limit]; keeps the low end inside
@@ -169,30 +121,23 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
   std::vector<LabelBox> boxes;
   std::set<std::string> unlabelled;  // vanishing vectors' labels left out this frame
   const std::vector<std::string> keys = labelKeys(list);
-  // Coinciding axes get one label (label_join.hpp), the first text's, and their arrows one
-  // obstacle group: the label is beside all of them.
+  // Coinciding axes get one label (label_join.hpp), the first text's, naming all their arrows:
+  // the label is beside all of them.
   const LabelJoins joins = joinCoincidingLabels(list, keys, history ? &history->joins : nullptr);
-  std::vector<int> arrow_group(list.arrows.size());
-  std::iota(arrow_group.begin(), arrow_group.end(), 0);
-  for (std::size_t i = 0; i < list.texts.size(); ++i) {
-    if (!joins.joined(int(i))) continue;
-    for (const int m : joins.members[i])
-      arrow_group[std::size_t(list.texts[std::size_t(m)].names.index)] = list.texts[i].names.index;
-  }
   for (std::size_t i = 0; i < list.texts.size(); ++i) {
     const Text& text = list.texts[i];
     if (joins.lead[i] != int(i)) continue;  // shown by the label of the axis it coincides with
     const float size = text.size_px * scale;
     if (!(size > 0.0f) || text.spans.empty() || !fonts) continue;
     Eigen::Vector2f origin;
-    std::optional<ItemAnchor> item;
+    std::vector<ItemAnchor> anchors;
     if (text.screen_space) {
       origin = text.anchor.head<2>();
     } else {
       const ScreenPoint q = p.project(text.anchor);
       if (!q.valid) continue;
       origin = q.px;
-      item = itemAnchor(text, f, q.px);
+      anchors = itemAnchors(text, f, q.px);
     }
     if (!text.screen_space && offPicture(text, f, width, height)) continue;
     if (!text.screen_space && text.names.kind == ItemKind::Arrow && text.names.index >= 0 &&
@@ -214,33 +159,42 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     const float margin = halo + 1.0f;
     origin.x() = inside(layout.ink_x0 - margin, layout.ink_x1 + margin, origin.x(), float(width));
     origin.y() = inside(layout.ink_y0 - margin, layout.ink_y1 + margin, origin.y(), float(height));
-    LabelBox box{{origin.x() + layout.ink_x0 - margin, origin.y() + layout.ink_y0 - margin,
-                  origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin},
-                 !text.screen_space,
-                 text.screen_space ? -1 : obstacleGroup(list, arrow_group, text.names),
-                 std::nullopt,
-                 item};
+    LabelBox box;
+    box.box = {origin.x() + layout.ink_x0 - margin, origin.y() + layout.ink_y0 - margin,
+               origin.x() + layout.ink_x1 + margin, origin.y() + layout.ink_y1 + margin};
+    box.margin = margin;
+    box.movable = !text.screen_space;
+    if (box.movable) {
+      if (joins.joined(int(i))) {
+        for (const int m : joins.members[i]) box.items.push_back(list.texts[std::size_t(m)].names);
+      } else if (text.names.kind != ItemKind::None) {
+        box.items.push_back(text.names);
+      }
+      box.anchors = std::move(anchors);
+    }
     if (history && box.movable) {
       const auto it = history->shifts.find(keys[i]);
       if (it != history->shifts.end()) box.previous = it->second * scale;
+      const auto u = history->unsettled.find(keys[i]);
+      if (u != history->unsettled.end()) box.unsettled = u->second;
     }
     boxes.push_back(box);
     plans.push_back({int(i), std::move(layout), origin, margin});
   }
-  const std::vector<Eigen::Vector2f> shifts = placeLabels(
-      boxes, labelObstacles(list, p, arrow_group), width, height, kMaxLabelStepPx * scale,
-      [&](std::size_t k, const Box2& b) {
-        const ItemRef item = list.texts[std::size_t(plans[k].text)].names;
-        if (item.kind == ItemKind::None) return 0.0f;
-        // From the ink, as the leader rule below measures (the box has the halo margin).
-        const float m = plans[k].margin;
-        const float d = distanceToItem({b.x0 + m, b.y0 + m, b.x1 - m, b.y1 - m}, f, item);
-        return std::isfinite(d) ? d : 0.0f;
-      },
-      kLeaderMinPx * scale, /*still=*/history == nullptr);
+  // Every drawn item is ink the labels keep off (label_ink.hpp), placed all together.
+  const std::vector<InkPiece> ink = pictureInk(list, p);
+  PlacementOptions placement;
+  placement.still = history == nullptr;
+  placement.leader_px = kLeaderMinPx;
+  placement.leader_after_px = kLeaderAfterPx;
+  placement.glide_px = kMaxLabelStepPx;
+  const std::vector<LabelSpot> spots = placeLabels(boxes, {&ink, width, height, scale}, placement);
+  std::vector<Eigen::Vector2f> shifts;
+  for (const LabelSpot& s : spots) shifts.push_back(s.shift);
 
   if (history) {
     history->shifts.clear();
+    history->unsettled.clear();
     history->unlabelled = std::move(unlabelled);
   }
   for (std::size_t k = 0; k < plans.size(); ++k) {
@@ -271,18 +225,17 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
     for (const PlacedGlyph& g : layout.glyphs)
       label.glyphs.push_back({g.style, g.glyph, g.codepoint, label.origin.x() + g.x,
                               label.origin.y() + g.y, g.size_px});
-    if (history && !text.screen_space)
-      history->shifts[keys[std::size_t(plan.text)]] = shifts[k] / scale;
+    if (history && !text.screen_space) {
+      const std::string& key = keys[std::size_t(plan.text)];
+      history->shifts[key] = shifts[k] / scale;
+      if (!spots[k].settled) history->unsettled[key] = boxes[k].unsettled + 1;
+    }
 
-    // A label moved away from its item gets a leader line back to it.
-    if (!text.screen_space && text.names.kind != ItemKind::None && !shifts[k].isZero()) {
-      const Box2 preferred{label.ink.x0 - shifts[k].x(), label.ink.y0 - shifts[k].y(),
-                           label.ink.x1 - shifts[k].x(), label.ink.y1 - shifts[k].y()};
+    // A label beyond the set distance from its item gets a leader line back to it.
+    if (!text.screen_space && text.names.kind != ItemKind::None && spots[k].leader) {
       Eigen::Vector2f item_point;
       const float now = distanceToItem(label.ink, f, text.names, &item_point);
-      const float before = distanceToItem(preferred, f, text.names);
-      if (std::isfinite(now) && now > before + kLeaderAfterPx * scale &&
-          now > kLeaderMinPx * scale) {
+      if (std::isfinite(now)) {
         LeaderLine leader;
         leader.to = item_point;
         leader.from = {std::clamp(item_point.x(), label.ink.x0, label.ink.x1),

@@ -1,13 +1,15 @@
 #pragma once
 // The finishing pass: a draw list in world units -> the finished picture in output pixels
 // (DrawList::finished, see draw_list.hpp). It projects every item (screen_geometry.hpp), lays
-// out every text (text_layout.hpp), keeps labels inside the image, moves them off each other
-// and off other items (label_placement.hpp), and gives a label that had to move away from the
-// item it names a leader line back to it. Backends draw the result and decide nothing.
+// out every text (text_layout.hpp), keeps labels inside the image, places them all together
+// off every drawn item, their own included, and off each other (label_ink.hpp,
+// label_placement.hpp), and gives a label beyond the set distance from the item it names a
+// leader line back to it. Backends draw the result and decide nothing.
 //
 // In an animation, pass the same LabelHistory to every frame in order: a label then keeps its
-// previous shift while that spot stays acceptable (hysteresis) and moves to a new spot by a
-// few pixels per frame (kMaxLabelStepPx), so labels move continuously. No GL.
+// previous spot while that stays clear, glides by a few pixels per frame (kMaxLabelStepPx, three
+// times that off ink), and jumps only off its own item or when it has been unsettled for a few
+// frames (label_placement.hpp). No GL.
 
 #include <map>
 #include <optional>
@@ -20,13 +22,13 @@
 
 namespace kinviz::render {
 
-/// Change of a label's placement shift from one frame to the next (pixels at scale 1) when the
-/// frames share a LabelHistory: at most this, or kCoveredStepFactor (label_placement.hpp) times
-/// this while the label's previous spot is covered by another label or item.
+/// A label's glide: the change of its placement shift from one frame to the next (pixels at
+/// scale 1) that costs little when the frames share a LabelHistory (PlacementOptions::glide_px).
 inline constexpr float kMaxLabelStepPx = 3.0f;
 
-/// A label that ends farther than kLeaderAfterPx from its item than at its preferred spot, and
-/// more than kLeaderMinPx from it (pixels at scale 1), gets a leader line.
+/// The set distance: a label that ends farther than kLeaderAfterPx from its item than at its
+/// preferred spot, and more than kLeaderMinPx from it (pixels at scale 1, from its ink box to
+/// the item's ink), gets a leader line.
 inline constexpr float kLeaderAfterPx = 8.0f;
 inline constexpr float kLeaderMinPx = 26.0f;
 
@@ -34,6 +36,9 @@ inline constexpr float kLeaderMinPx = 26.0f;
 /// (its plain text and how many labels before it in the list had the same text).
 struct LabelHistory {
   std::map<std::string, Eigen::Vector2f> shifts;
+  /// For how many frames each label has been unsettled (label_placement.hpp), by label key;
+  /// settled labels are not listed.
+  std::map<std::string, int> unsettled;
   JoinHistory joins;  ///< which labels of coinciding axes were one label (label_join.hpp)
   /// The labels of vanishing vectors left out (label_vanishing_vector.hpp), by label key.
   std::set<std::string> unlabelled;

@@ -5,7 +5,7 @@
 #include <limits>
 #include <mutex>
 
-#include "render/finish/labels/label_placement.hpp"
+#include "render/finish/convex_polygon.hpp"
 #include "render/finish/msaa_regions.hpp"
 #include "render/solids/unit_meshes.hpp"
 

@@ -19,6 +19,7 @@
 #include "app/io/png.hpp"
 #include "app/io/scene_source.hpp"
 #include "render/backends/gl/gl_renderer.hpp"
+#include "render/finish/picture.hpp"
 #include "render/view/scene_view.hpp"
 #include "tests/app/golden.hpp"
 
@@ -107,15 +108,17 @@ TEST(CompareUsefulness, OnePixelWideArrowRemovedFails) {
 }
 
 TEST(CompareUsefulness, LabelShiftedByThreePixelsFails) {
-  // Without the pin support and angle arcs: a label beside them is held in place by them (the
-  // placement keeps labels off annotation lines), so moving its preferred spot by 3 px need not
-  // move the label at all.
-  const render::DrawList list = twoLinkFigure(std::nullopt, false);
+  // Without the pin support and angle arcs, as before the placement kept labels off every item.
+  // Each finished label is moved after placement, glyphs and all: what a placement that puts it
+  // a few pixels off would draw.
+  render::DrawList list = twoLinkFigure(std::nullopt, false);
+  render::finishPicture(list);
   const render::Image base = draw(list);
   int labels = 0;
-  for (std::size_t i = 0; i < list.texts.size(); ++i) {
-    const render::Text& text = list.texts[i];
-    if (text.screen_space) continue;  // the legend
+  for (std::size_t i = 0; i < list.finished.labels.size(); ++i) {
+    const render::FinishedLabel& label = list.finished.labels[i];
+    if (label.screen_space) continue;  // the legend
+    const render::Text& text = list.texts.at(label.text);
     std::vector<Eigen::Vector2f> shifts = {{3, 0}, {-3, 0}, {2, -2}};
     // A lone upright "I" moved along its own stroke changes only its two ends (about 5 pixels):
     // the one vertical shift the pixel-count tolerance does not see (docs/testing.md).
@@ -125,8 +128,17 @@ TEST(CompareUsefulness, LabelShiftedByThreePixelsFails) {
     }
     for (const Eigen::Vector2f& shift : shifts) {
       render::DrawList moved = list;
-      moved.texts[i].offset_px += shift;
-      const CompareResult r = compareImages(base, draw(moved));
+      render::FinishedLabel& m = moved.finished.labels[i];
+      for (render::FinishedGlyph& g : m.glyphs) {
+        g.x += shift.x();
+        g.y += shift.y();
+      }
+      m.origin += shift;
+      m.ink = {m.ink.x0 + shift.x(), m.ink.y0 + shift.y(), m.ink.x1 + shift.x(),
+               m.ink.y1 + shift.y()};
+      const render::Image shifted = draw(moved);
+      const CompareResult r = compareImages(base, shifted);
+      if (golden::matches(r)) keep("label_shift_" + std::to_string(i), base, shifted);
       EXPECT_FALSE(golden::matches(r)) << "label " << i << " '" << text.spans.at(0).text
                                        << "' shifted by (" << shift.transpose() << ") px:\n"
                                        << golden::describe(r);
@@ -140,7 +152,11 @@ TEST(CompareUsefulness, LabelShiftedByThreePixelsFails) {
 // every edge (4 samples, the most llvmpipe offers), yet stays within the tolerances.
 TEST(CompareUsefulness, SubPixelCameraShiftPassesButIsNotIdentical) {
   // With the camera given, as the shifted ones are (the legend's corner then comes alike).
-  const render::DrawList list = twoLinkFigure(twoLinkFigure().camera);
+  // The labels keep their spots, moved with the picture by the sub-pixel shift: placement may
+  // choose another spot of about the same cost for a shifted picture, which is a real change of
+  // the picture (of discrete candidates), not the noise this test is about.
+  render::DrawList list = twoLinkFigure(twoLinkFigure().camera);
+  render::finishPicture(list);
   const render::Image base = draw(list);
   const float wpp = list.camera.worldPerPixel(list.camera.target, kHeight);
   const std::vector<Eigen::Vector2f> shifts = {
@@ -150,7 +166,25 @@ TEST(CompareUsefulness, SubPixelCameraShiftPassesButIsNotIdentical) {
     const Eigen::Vector3f d(px.x() * wpp, px.y() * wpp, 0.0f);
     cam.target += d;
     cam.eye += d;
-    const render::Image shifted = draw(twoLinkFigure(cam));
+    render::DrawList moved = twoLinkFigure(cam);
+    render::finishPicture(moved);
+    const Eigen::Vector2f on_screen =
+        moved.finished.markers.at(0).centre - list.finished.markers.at(0).centre;
+    ASSERT_NEAR(on_screen.norm(), px.norm(), 1e-3f);
+    moved.finished.labels = list.finished.labels;
+    for (render::FinishedLabel& label : moved.finished.labels) {
+      if (label.screen_space) continue;  // the legend stays in its corner
+      for (render::FinishedGlyph& g : label.glyphs) {
+        g.x += on_screen.x();
+        g.y += on_screen.y();
+      }
+    }
+    moved.finished.leaders = list.finished.leaders;
+    for (render::LeaderLine& leader : moved.finished.leaders) {
+      leader.from += on_screen;
+      leader.to += on_screen;
+    }
+    const render::Image shifted = draw(moved);
     const CompareResult r = compareImages(base, shifted);
     keep("camera_shift", base, shifted);
     EXPECT_TRUE(golden::matches(r)) << "camera shifted by (" << px.transpose() << ") px:\n"

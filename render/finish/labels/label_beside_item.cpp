@@ -11,17 +11,18 @@ Eigen::Vector2f besideShift(const Box2& box, const ItemAnchor& anchor, const Eig
   const Eigen::Vector2f centre(0.5f * (box.x0 + box.x1), 0.5f * (box.y0 + box.y1));
   const float want = std::max(0.0f, anchor.radius + gap);
   // The distance from the anchor to a box of these half sizes centred at anchor + t dir grows
-  // with t (from 0 inside the box): bisect for t where it is `want`.
-  const auto distance = [&](float t) {
+  // with t (from 0 inside the box): bisect for t where it is `want` (squared, both).
+  const float want2 = want * want;
+  const auto distance2 = [&](float t) {
     const float dx = std::max(std::abs(t * dir.x()) - half.x(), 0.0f);
     const float dy = std::max(std::abs(t * dir.y()) - half.y(), 0.0f);
-    return std::hypot(dx, dy);
+    return dx * dx + dy * dy;
   };
   float lo = 0.0f, hi = half.x() + half.y() + want + 1.0f;
-  while (distance(hi) < want) hi *= 2.0f;
-  for (int i = 0; i < 24; ++i) {
+  while (distance2(hi) < want2) hi *= 2.0f;
+  for (int i = 0; i < 16; ++i) {
     const float mid = 0.5f * (lo + hi);
-    (distance(mid) < want ? lo : hi) = mid;
+    (distance2(mid) < want2 ? lo : hi) = mid;
   }
   return anchor.px + hi * dir - centre;
 }

@@ -1,97 +1,93 @@
 #pragma once
-// Label placement: moves world-anchored labels off each other and off the arrows and markers
-// they would cover, so a figure with v_E, omega_IE and an axis letter at one point stays
-// legible. Each label starts where the scene view put it (its preferred spot); a label that
-// overlaps nothing there stays. Otherwise it takes the first clear candidate shift (rings of 16
-// directions around the preferred spot, vertical ones first, up to about three text heights
-// away; after the two nearest rings, spots just beside the item it names, all round it),
-// nearness to the item it names first: a clear spot close to the item (within half of
-// beside_px), else one beside it (within beside_px, no leader line needed), before one farther
-// away; or the one with the least overlap when none is clear. In an animation a label with a
-// previous shift moves continuously from it (LabelBox::previous). Solids are softer: a spot clear
-// of them too is preferred, but a label does not leave its spot for a solid alone unless a
-// fully clear spot is near. Greedy in order, fixed labels
-// first: deterministic, and stable when the picture moves by a fraction of a pixel. No GL.
+// Label placement: every world-anchored label takes a spot near the item it names where it
+// covers no ink, chosen for all labels together by a cost (Christensen, Marks & Shieber 1995).
+//
+// Every drawn item is ink every label keeps off (label_ink.hpp), its own item included: a label
+// across its own arrow hides what it names. Each label has candidate spots (label_spots.hpp):
+// where the scene view put it (its preferred spot), rings of shifts round that, and spots just
+// beside its item all round it (label_beside_item.hpp: beside the head or the point it names,
+// and along the shaft of an arrow labelled at its middle). A spot costs
+//   - much when the label's ink box covers ink (its own item's most), any ink at all, then by
+//     the area covered; a little for ink under its halo only (it cuts it, but a gap reads better);
+//   - a little for lying on a solid's face (a clear spot beside it is better; on a large body
+//     the label stays on it);
+//   - by its distance from the item beyond the preferred spot's, and a leader line's worth when
+//     it is farther than the set distance (leader_px): such a label gets a leader line; in a
+//     still a leader line is better than covering ink, in an animation (where it would come and
+//     go) worse than another item passing under the label for a frame or two;
+//   - by how far it is from the preferred spot, and a little for the reading direction (beside
+//     and above the item reads first, left and below last);
+//   - in an animation, by how far it is from the label's previous spot: staying costs nothing,
+//     a glide of a few pixels a frame little (but more than it gains by nearing the preferred
+//     spot alone, so an unchanging picture's labels stay put), a faster glide (three times as far)
+//     more, a jump more than covering other ink for a frame, so a label keeps its spot while that
+//     stays clear, glides off another item that comes over it (which has usually passed in a frame
+//     or two), and jumps off its own item at once (it never lies across it) and off anything else,
+//     or back from a leader line, only when it has been unsettled there for a few frames: a jump
+//     costs half as much for each frame it has been unsettled;
+// and two labels on each other, or a label on another's leader line, cost as ink does. The
+// spots are chosen greedily (the labels with fewest clear spots first, each its cheapest given
+// those placed), then improved in rounds (each label its cheapest given all the others) until
+// no label moves; labels still on ink or on each other then try spots farther out, and the
+// rounds go on. Deterministic. No GL.
 
 #include <Eigen/Core>
-#include <functional>
 #include <optional>
 #include <vector>
 
 #include "render/draw_list/draw_list.hpp"
 #include "render/finish/labels/label_beside_item.hpp"
+#include "render/finish/labels/label_ink.hpp"
 
 namespace kinviz::render {
 
-/// One label: its box at the preferred spot (inked glyphs with halo), whether it may move, and
-/// the obstacle group it labels (its own arrow or point, a soft obstacle for it, like solids),
-/// -1 for none.
+/// One label: its box at the preferred spot (inked glyphs grown by the halo margin), whether it
+/// may move, the items it names (their ink is its own) and the points of them to try spots
+/// round, the first where it is anchored.
 struct LabelBox {
   Box2 box;
+  float margin = 0;  ///< the halo margin: the box less it is the label's ink box
   bool movable = true;
-  int owner = -1;
-  /// The shift this label had in the previous frame of an animation, if any: it keeps it while
-  /// that spot is about as good as the best one (hysteresis), goes back to its preferred spot
-  /// once that is clear, and glides by at most max_step pixels per frame (see placeLabels).
+  std::vector<ItemRef> items = {};
+  std::vector<ItemAnchor> anchors = {};
+  /// The shift this label had in the previous frame of an animation, if any ...
   std::optional<Eigen::Vector2f> previous = std::nullopt;
-  /// Where the item it names is (label_beside_item.hpp), if on screen: spots beside it all
-  /// round are candidates too, tried after the two nearest rings.
-  std::optional<ItemAnchor> item = std::nullopt;
+  /// ... and for how many frames up to that one it has been unsettled (LabelSpot::settled).
+  int unsettled = 0;
 };
 
-/// The distance in pixels from `box` to the item that labels[label] names (0 when they touch),
-/// for placeLabels to rank clear spots by; 0 for a label that names none.
-using ItemDistance = std::function<float(std::size_t label, const Box2& box)>;
-
-/// What labels should not cover, in pixels: thick segments (arrows) and discs (markers), and,
-/// softer, the solids' outlines (convex polygons): a label leaves a solid when a spot clear of
-/// everything is near, but stays on it (the disc of a rotating frame) rather than go far.
-struct LabelObstacles {
-  struct Segment {
-    Eigen::Vector2f a, b;
-    float half_width = 1;
-    int group = -1;  ///< which arrow it is part of (LabelBox::owner), -1 for none
-  };
-  struct Disc {
-    Eigen::Vector2f centre;
-    float radius = 1;
-    int group = -1;
-  };
-  std::vector<Segment> segments;
-  std::vector<Disc> discs;
-  std::vector<std::vector<Eigen::Vector2f>> solids;  ///< convex polygons
+/// What the labels are placed over: the picture's ink (label_ink.hpp) and its size.
+struct LabelField {
+  const std::vector<InkPiece>* ink = nullptr;
+  int width = 0, height = 0;
+  float scale = 1;  ///< the picture's scale: every pixel constant below is multiplied by it
 };
 
-/// The convex hull of `points` (counter-clockwise in x right / y down pixels seen as a plain
-/// xy plane; collinear points dropped); fewer than 3 points come back as they are.
-std::vector<Eigen::Vector2f> convexHull(std::vector<Eigen::Vector2f> points);
+/// A label's spot: its shift from the preferred spot, whether it is beyond the set distance
+/// from its item (it then gets a leader line), and whether it is settled there: covering no ink
+/// and no other label, without a leader line.
+struct LabelSpot {
+  Eigen::Vector2f shift{0, 0};
+  bool leader = false;
+  bool settled = true;
+};
 
-/// The area of `box` covered by the convex polygon `hull`.
-float coveredArea(const Box2& box, const std::vector<Eigen::Vector2f>& hull);
+/// How placement weighs a spot; pixels and px^2 at scale 1.
+struct PlacementOptions {
+  bool still = true;          ///< no previous spots to keep (LabelBox::previous ignored)
+  float leader_px = 26;       ///< the set distance from the item (label_ink to its ink)
+  float leader_after_px = 8;  ///< ... or this much farther than the preferred spot, if more
+  float glide_px = 3;         ///< an animated label's cheap move per frame
+};
 
-/// How much faster than max_step a label moves while its previous spot is covered.
-inline constexpr float kCoveredStepFactor = 3.0f;
+/// The spots of `labels`, in the order given. A label whose preferred box lies inside the
+/// width x height image stays inside; fixed labels stay and are obstacles for the others.
+std::vector<LabelSpot> placeLabels(const std::vector<LabelBox>& labels, const LabelField& field,
+                                   const PlacementOptions& options = {});
 
-/// Returns the shift (pixels) to apply to each label, in the order given. Shifted boxes stay
-/// inside the width x height image when the preferred one was. Fixed labels get (0, 0) and
-/// are obstacles for all movable ones. max_step: the largest change of a shift from a label's
-/// previous one (pixels), kCoveredStepFactor times that while the previous spot is covered.
-/// item_distance (empty: every spot is near) and beside_px: how far from its item a label
-/// still reads as beside it; clear spots within half of it come first, then those within it, then
-/// the others, each group in the fixed order of shifts. An animated label leaves its previous spot
-/// for a nearer group's as well as for a clearer spot. still: a still figure (no frames to keep
-/// steady), where a spot beside the item clear of the solids too comes before a nearer one on a
-/// solid; in an animation the nearer one on the solid wins.
-std::vector<Eigen::Vector2f> placeLabels(const std::vector<LabelBox>& labels,
-                                         const LabelObstacles& obstacles, int width, int height,
-                                         float max_step = 3.0f,
-                                         const ItemDistance& item_distance = {},
-                                         float beside_px = 26.0f, bool still = false);
-
-/// The overlap measure placeLabels minimises for `box` (area in px^2: other boxes count in
-/// full, segments and discs at half weight; obstacles of group `owner` do not count; solids do
-/// not count here). Exposed for tests.
-float labelOverlap(const Box2& box, const std::vector<Box2>& placed,
-                   const LabelObstacles& obstacles, int owner = -1);
+/// The distance from `box` to the ink of the items a label names (0 when they meet, or when it
+/// names none drawn): the set distance is measured so (label_census.hpp measures it alike).
+float distanceToOwnInk(const Box2& box, const std::vector<InkPiece>& ink,
+                       const std::vector<std::size_t>& own);
 
 }  // namespace kinviz::render

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "render/finish/picture.hpp"
+#include "render/finish/screen_geometry.hpp"
 
 namespace kinviz::render {
 namespace {
@@ -56,7 +57,8 @@ TEST(BackdropGaps, GridGivesWayUnderALabel) {
 }
 
 // Under a label on the picture (a point's name), only the grid is cut: a trace or a
-// construction line through it stays whole.
+// construction line through it stays whole. (Placement keeps a label off such a line; here the
+// label is put back across both lines and the cut done again.)
 TEST(BackdropGaps, OnlyTheGridGivesWayUnderAWorldLabel) {
   DrawList list;
   list.width = 400;
@@ -75,7 +77,14 @@ TEST(BackdropGaps, OnlyTheGridGivesWayUnderAWorldLabel) {
   list.texts.push_back(t);
   finishPicture(list);
   ASSERT_EQ(list.finished.labels.size(), 1u);
-  const Box2 ink = list.finished.labels[0].ink;
+  FinishedLabel& label = list.finished.labels[0];
+  const float h = label.ink.y1 - label.ink.y0;
+  label.ink.y0 = 100.0f - 0.5f * h, label.ink.y1 = 100.0f + 0.5f * h;
+  const Projector p(list);
+  for (std::size_t k = 0; k < 2; ++k)
+    list.finished.polylines[k] = screenPolyline(list.polylines[k], p);
+  cutBackdropUnderLabels(list, 3.0f);
+  const Box2 ink = label.ink;
   ASSERT_LT(ink.y0, 100.0f);
   ASSERT_GT(ink.y1, 100.0f);
   EXPECT_EQ(list.finished.polylines[0].runs.size(), 2u);

@@ -1,8 +1,8 @@
 // The finishing pass on real scenes, on the CPU only (no GL): every label names its own item
-// and stays beside it or gets a leader line, the legend keeps its corner over a whole render,
-// and labels move continuously from frame to frame. The built-in examples are the YAML files
-// of assets/scenes. The largest per-frame label jumps are printed ("label jump: ...") and
-// noted in docs/architecture.md.
+// and stays beside it or gets a leader line, covers its own item in no frame, the legend keeps
+// its corner over a whole render, and labels seldom jump from frame to frame. The built-in
+// examples are the YAML files of assets/scenes. The per-example counts are printed ("label
+// jump: ...") and noted in docs/architecture.md.
 
 #include "render/finish/picture.hpp"
 
@@ -15,6 +15,8 @@
 #include <map>
 #include <string>
 
+#include "render/finish/convex_polygon.hpp"
+#include "render/finish/labels/label_census.hpp"
 #include "render/finish/labels/label_placement.hpp"
 #include "render/finish/screen_geometry.hpp"
 #include "render/framing/framing_items.hpp"
@@ -30,13 +32,16 @@ using test_support::exampleNames;
 
 namespace fs = std::filesystem;
 
-// Farthest a label without a leader may be from its item (pixels at scale 1): the scene view
-// puts labels 5 to 25 px from what they name (a frame's name below the origin of its axes);
-// placement may move one a little farther before it gets a leader (kLeaderMinPx).
-constexpr float kBesidePx = 30.0f;
+// Farthest a label without a leader may be from its item (pixels at scale 1, as distanceToItem
+// measures from the ink box to the item's line): the scene view puts labels 5 to 25 px from what
+// they name (a frame's name below the origin of its axes); placement may move one to 26 px from
+// its item's ink (kLeaderMinPx) before it gets a leader, which is a little more from its line
+// at a wide arrow head.
+constexpr float kBesidePx = 32.0f;
 
-// The largest glide of a label's placement from one frame to the next (pixels at scale 1).
-constexpr float kGlide = kCoveredStepFactor * kMaxLabelStepPx + 0.5f;
+// A jump of a label's placement from one frame to the next: more than a fast glide (pixels at
+// scale 1).
+constexpr float kGlide = 3.0f * kMaxLabelStepPx + 0.5f;
 
 Scene example(const std::string& name) {
   return loadSceneFile(
@@ -111,22 +116,28 @@ float checkLabels(const DrawList& list, const std::string& where) {
     EXPECT_NE(text.names.kind, ItemKind::None) << what << " names no item";
     if (text.names.kind == ItemKind::None) continue;
     EXPECT_TRUE(anchoredAtItsItem(list, text)) << what << " is not anchored at the item it names";
-    const float d = distanceToItem(label.ink, f, text.names);
+    // From the nearest of the items it names (one label for coinciding axes names them all).
+    float d = distanceToItem(label.ink, f, text.names);
+    for (const ItemRef& r : label.also_names) d = std::min(d, distanceToItem(label.ink, f, r));
     if (!std::isfinite(d)) continue;  // its item is not on screen (an arrow seen end on)
     if (!hasLeader(f, i)) {
       EXPECT_LE(d, kBesidePx * list.scale) << what << " is " << d << " px from its item";
       farthest = std::max(farthest, d);
     }
   }
+  // No label covers its own item; none is beyond the set distance without a leader line.
+  const LabelCensus census = labelCensus(list);
+  EXPECT_EQ(census.over_own, 0) << where << "\n" << labelsOverInk(list);
+  EXPECT_EQ(census.beyond, 0) << where;
   return farthest;
 }
 
 // How many world-anchored labels of a finished frame lie on ink that is not theirs: another
 // label's glyphs, or an arrow or marker they do not name (their ink boxes, less a pixel and a
-// half on every side, touch: grazing does not count).
+// half on every side at scale 1, touch: grazing does not count).
 int labelsOnOtherInk(const DrawList& list) {
   const FinishedPicture& f = list.finished;
-  constexpr float kGraze = 1.5f;
+  const float graze = 1.5f * list.scale;
   const auto meet = [](const Box2& a, const Box2& b) {
     return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
   };
@@ -134,7 +145,7 @@ int labelsOnOtherInk(const DrawList& list) {
   for (std::size_t i = 0; i < f.labels.size(); ++i) {
     const FinishedLabel& l = f.labels[i];
     if (l.screen_space) continue;
-    const Box2 ink{l.ink.x0 + kGraze, l.ink.y0 + kGraze, l.ink.x1 - kGraze, l.ink.y1 - kGraze};
+    const Box2 ink{l.ink.x0 + graze, l.ink.y0 + graze, l.ink.x1 - graze, l.ink.y1 - graze};
     bool covers = false;
     for (std::size_t j = 0; j < f.labels.size() && !covers; ++j)
       covers = j != i && meet(ink, f.labels[j].ink);
@@ -199,12 +210,13 @@ int legendCorner(const DrawList& list) {
   return -1;
 }
 
-TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsContinuously) {
+TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndSeldomJumpsALabel) {
   // leaders: leader lines over all frames; leader fr.: frames with one; on ink: labels on
   // another label, arrow or marker over all frames.
   std::printf("label jump: %-21s %7s %12s %6s %13s %8s %7s %7s\n", "example", "frames",
               "shift jump", "jumps", "beyond item", "leaders", "ldr fr.", "on ink");
-  std::size_t all_frames = 0, all_leader_frames = 0, all_on_ink = 0;
+  std::size_t all_frames = 0, all_leader_frames = 0, all_on_ink = 0, all_jumps = 0;
+  std::size_t all_label_frames = 0;
   for (const std::string& name : exampleNames()) {
     SCOPED_TRACE(name);
     const Scene scene = example(name);
@@ -249,28 +261,28 @@ TEST(FinishPicture, EveryExampleLabelsItsOwnItemsKeepsTheLegendAndMovesLabelsCon
         max_label_jump = std::max(max_label_jump, beyond);
       }
     }
-    // Placement glides a label by a few pixels a frame (faster while covered), never jumps.
-    EXPECT_EQ(jumps, 0u) << "of " << label_frames << " label frames";
     std::printf("label jump: %-21s %7zu %9.2f px %6zu %10.2f px %8zu %7zu %7zu\n", name.c_str(),
                 frames.size(), double(max_shift_jump), jumps, double(max_label_jump), leaders,
                 leader_frames, on_ink);
     all_frames += frames.size();
     all_leader_frames += leader_frames;
     all_on_ink += on_ink;
+    all_jumps += jumps;
+    all_label_frames += label_frames;
   }
-  std::printf("label jump: %-21s %7zu %34s %7zu %7zu\n", "all", all_frames, "", all_leader_frames,
-              all_on_ink);
-  // Labels sit beside their items when there is room: a leader line is the exception, in 1.8% of
-  // the frames (92 of 5051; placement looks beside the item first, "beside" measured from the ink
-  // as the leader rule measures it; a crowded label also tries spots all round its item and
-  // labels left far choose first; a triad small on screen is not lettered, a vanishing vector
-  // not labelled; coinciding axes are joined; the quadrotors' framing is fitted), and labels do
-  // not end up on other ink for it (a label on another label, arrow or marker: 0.249 per frame,
-  // most of them gliding past in one frame). The bounds below are those figures with a little
-  // room.
+  std::printf("label jump: %-21s %7zu %15s %6zu %18s %7zu %7zu\n", "all", all_frames, "", all_jumps,
+              "", all_leader_frames, all_on_ink);
+  // Labels sit beside their items, off every drawn item (their own in every frame, checked in
+  // checkLabels): a leader line is rare, in 0.2% of the frames (11 of 5051); a label on another
+  // label, arrow or marker is too (254 label-frames, 0.05 per frame: mostly an item passing
+  // over a label for a frame or two, which it glides off rather than jump); and a label's
+  // placement jumps (moves farther than a fast glide, 9 px) in 0.9% of the label-frames (423 of
+  // 46,769: off its own item at once, off other ink after a few frames). The bounds below are
+  // those figures with a little room.
   if (test_support::checksEveryExample()) {
-    EXPECT_LE(double(all_leader_frames), 0.02 * double(all_frames));
-    EXPECT_LE(double(all_on_ink), 0.26 * double(all_frames));
+    EXPECT_LE(double(all_leader_frames), 0.005 * double(all_frames));
+    EXPECT_LE(double(all_on_ink), 0.06 * double(all_frames));
+    EXPECT_LE(double(all_jumps), 0.012 * double(all_label_frames));
   }
 }
 
@@ -290,7 +302,7 @@ TEST(FinishPicture, AStillFigureOfEveryExampleLabelsItsOwnItems) {
     finishPicture(list);
     checkLabels(list, name + " figure");
     // A still is placed with no history to keep: no label on other ink.
-    EXPECT_EQ(labelsOnOtherInk(list), 0);
+    EXPECT_EQ(labelsOnOtherInk(list), 0) << labelsOverInk(list);
     // Every label on the picture is in the math typography (serif; label_markup.hpp).
     for (const Text& t : list.texts)
       for (const TextSpan& span : t.spans)
@@ -435,9 +447,10 @@ TEST(FinishPicture, ALabelMovedAwayFromItsItemGetsALeaderLine) {
   }
 }
 
-TEST(FinishPicture, LabelsKeepOffPolylinesMarkedAsObstacles) {
-  // A free label on a line: it stays put unless the line is a label obstacle (annotations).
-  for (const bool obstacle : {false, true}) {
+TEST(FinishPicture, LabelsKeepOffEveryLineButTheGroundGridsThinLines) {
+  // A free label on a line: it moves off any line (a construction line, a trace, an annotation,
+  // the grid's axis) but stays on a thin line of the ground grid, which gives way under it.
+  for (const int kind : {0, 1, 2}) {  // a line, the grid's axis, a thin grid line
     DrawList list;
     list.width = 400;
     list.height = 300;
@@ -445,8 +458,15 @@ TEST(FinishPicture, LabelsKeepOffPolylinesMarkedAsObstacles) {
     list.camera.half_height = 1.5f;
     Polyline line;
     line.points = {{-1, 0, 0}, {1, 0, 0}};
-    line.label_obstacle = obstacle;
+    line.backdrop = kind != 0;
+    line.width_px = kind == 2 ? 1.0f : 1.6f;
     list.polylines.push_back(line);
+    if (kind != 0) {
+      Polyline other = line;  // the grid's other lines: one thin, one as wide as the axis
+      other.width_px = 2.6f - line.width_px;
+      other.points = {{-1, 1, 0}, {1, 1, 0}};
+      list.polylines.push_back(other);
+    }
     Text t;
     t.spans = {{"text", Script::Normal, false, false}};
     t.anchor = {0, 0, 0};
@@ -455,8 +475,8 @@ TEST(FinishPicture, LabelsKeepOffPolylinesMarkedAsObstacles) {
     finishPicture(list);
     ASSERT_EQ(list.finished.labels.size(), 1u);
     const Box2& ink = list.finished.labels[0].ink;
-    const float y = list.finished.polylines[0].runs[0].px[0].y();
-    EXPECT_EQ(ink.y0 <= y && y <= ink.y1, !obstacle) << obstacle;
+    const float y = 150.0f;
+    EXPECT_EQ(ink.y0 <= y && y <= ink.y1, kind == 2) << kind;
   }
 }
 

@@ -143,8 +143,11 @@ TEST(SceneFraming, AnIcrNearTheMechanismIsFramed) {
   EXPECT_EQ(icrs, 1);
   for (const FinishedLabel& l : list.finished.labels) {
     if (plainText(list.texts[std::size_t(l.text)].spans) != "ICR") continue;
-    EXPECT_EQ(l.shift, Eigen::Vector2f::Zero());  // at its own spot, not pushed in from the edge
+    // Its own spot is not pushed in from the edge (placement may move it off the construction
+    // lines below it, within the frame).
+    EXPECT_GE(l.ink.x0 - l.shift.x(), margin - l.halo_px - 1.0f);
     EXPECT_GE(l.ink.x0, margin - l.halo_px - 1.0f);
+    EXPECT_GE(l.ink.y0, margin - l.halo_px - 1.0f);
   }
 }
 

@@ -6,10 +6,14 @@
 #include <cmath>
 #include <random>
 
+#include "render/finish/convex_polygon.hpp"
+
 namespace kinviz::render {
 namespace {
 
 constexpr int kW = 640, kH = 400;
+// The halo margin of the labels below: their ink is the box less 3 px.
+constexpr float kMargin = 3.0f;
 
 Box2 box(float x, float y, float w = 40, float h = 20) {
   return {x, y, x + w, y + h};
@@ -19,242 +23,240 @@ Box2 moved(const Box2& b, const Eigen::Vector2f& s) {
   return {b.x0 + s.x(), b.y0 + s.y(), b.x1 + s.x(), b.y1 + s.y()};
 }
 
+Box2 inkOf(const Box2& b) {
+  return {b.x0 + kMargin, b.y0 + kMargin, b.x1 - kMargin, b.y1 - kMargin};
+}
+
 float overlapArea(const Box2& a, const Box2& b) {
   const float w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0);
   const float h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
   return w > 0 && h > 0 ? w * h : 0.0f;
 }
 
-TEST(LabelOverlap, MeasuresBoxesSegmentsAndDiscs) {
-  const Box2 b = box(100, 100);  // 40 x 20
-  EXPECT_FLOAT_EQ(labelOverlap(b, {box(120, 110)}, {}), 20.0f * 10.0f);
-  EXPECT_FLOAT_EQ(labelOverlap(b, {box(300, 300)}, {}), 0.0f);
-  LabelObstacles o;
-  o.segments.push_back({{90, 110}, {200, 110}, 2.0f});  // crosses the box horizontally
-  // Clipped to the box grown by the half width: 44 px long, 4 px wide, half weight.
-  EXPECT_FLOAT_EQ(labelOverlap(b, {}, o), 0.5f * 44.0f * 4.0f);
-  o.segments = {{{0, 0}, {50, 0}, 2.0f}};  // far away
-  EXPECT_FLOAT_EQ(labelOverlap(b, {}, o), 0.0f);
-  o.segments.clear();
-  o.discs.push_back({{100, 100}, 4.0f});  // a quarter of its square inside
-  EXPECT_NEAR(labelOverlap(b, {}, o), 0.5f * 0.785398f * 16.0f, 1e-3f);
+InkPiece piece(std::vector<Eigen::Vector2f> polygon, ItemRef item) {
+  InkPiece p;
+  p.bounds = boundsOf(polygon);
+  p.core = polygon;
+  p.polygon = std::move(polygon);
+  p.item = item;
+  return p;
+}
+
+ItemRef arrow(int k) {
+  return {ItemKind::Arrow, k};
+}
+
+// A label at `b` naming `items`, anchored at `at` (the item's reach there `radius`).
+LabelBox label(const Box2& b, std::vector<ItemRef> items = {},
+               std::optional<ItemAnchor> at = std::nullopt) {
+  LabelBox l;
+  l.box = b;
+  l.margin = kMargin;
+  l.items = std::move(items);
+  if (at) l.anchors.push_back(*at);
+  return l;
+}
+
+// Whether the label's ink box (less the 1 px graze) meets any of the pieces.
+bool onInk(const Box2& b, const std::vector<InkPiece>& ink) {
+  const Box2 i = inkOf(b);
+  const Box2 core{i.x0 + 1, i.y0 + 1, i.x1 - 1, i.y1 - 1};
+  return std::any_of(ink.begin(), ink.end(),
+                     [&](const InkPiece& p) { return boxMeetsInk(core, p); });
+}
+
+std::vector<LabelSpot> place(const std::vector<LabelBox>& labels, const std::vector<InkPiece>& ink,
+                             bool still = true) {
+  PlacementOptions o;
+  o.still = still;
+  return placeLabels(labels, {&ink, kW, kH, 1.0f}, o);
 }
 
 TEST(PlaceLabels, ALabelOverlappingNothingStays) {
-  const auto shifts = placeLabels({{box(100, 100)}, {box(300, 100)}}, {}, kW, kH);
-  ASSERT_EQ(shifts.size(), 2u);
-  EXPECT_EQ(shifts[0], Eigen::Vector2f::Zero());
-  EXPECT_EQ(shifts[1], Eigen::Vector2f::Zero());
+  const std::vector<InkPiece> ink;
+  const auto spots = place({label(box(100, 100)), label(box(300, 100))}, ink);
+  ASSERT_EQ(spots.size(), 2u);
+  for (const LabelSpot& s : spots) {
+    EXPECT_EQ(s.shift, Eigen::Vector2f::Zero());
+    EXPECT_FALSE(s.leader);
+    EXPECT_TRUE(s.settled);
+  }
 }
 
 TEST(PlaceLabels, TheSecondOfTwoLabelsOnOneSpotMovesClearAndStaysNear) {
-  const std::vector<LabelBox> labels = {{box(200, 200)}, {box(205, 203)}};
-  const auto shifts = placeLabels(labels, {}, kW, kH);
-  EXPECT_EQ(shifts[0], Eigen::Vector2f::Zero());  // first come, first placed
-  const Box2 second = moved(labels[1].box, shifts[1]);
-  EXPECT_EQ(overlapArea(labels[0].box, second), 0.0f);
-  EXPECT_LT(shifts[1].norm(), 4 * 0.45f * 20 + 1);  // within the rings of candidates
-  // The nearest clear spot: straight down or up by about the height (20 px), not sideways by
-  // the width.
-  EXPECT_LT(std::abs(shifts[1].x()), std::abs(shifts[1].y()));
+  const std::vector<LabelBox> labels = {label(box(200, 200)), label(box(205, 203))};
+  const auto spots = place(labels, {});
+  const Box2 a = moved(labels[0].box, spots[0].shift), b = moved(labels[1].box, spots[1].shift);
+  EXPECT_EQ(overlapArea(inkOf(a), inkOf(b)), 0.0f);
+  // One of them moved, by about a label's height, not far.
+  EXPECT_LT(spots[0].shift.norm() + spots[1].shift.norm(), 30.0f);
 }
 
 TEST(PlaceLabels, FixedLabelsDoNotMoveAndMovableOnesAvoidThem) {
-  const std::vector<LabelBox> labels = {{box(200, 200), true}, {box(200, 200), false}};
-  const auto shifts = placeLabels(labels, {}, kW, kH);
-  EXPECT_EQ(shifts[1], Eigen::Vector2f::Zero());  // the legend-like fixed label
-  EXPECT_EQ(overlapArea(moved(labels[0].box, shifts[0]), labels[1].box), 0.0f);
+  LabelBox legend = label(box(200, 200));
+  legend.movable = false;
+  const std::vector<LabelBox> labels = {label(box(200, 200)), legend};
+  const auto spots = place(labels, {});
+  EXPECT_EQ(spots[1].shift, Eigen::Vector2f::Zero());
+  EXPECT_EQ(overlapArea(inkOf(moved(labels[0].box, spots[0].shift)), inkOf(labels[1].box)), 0.0f);
 }
 
-TEST(PlaceLabels, ALabelOnAnArrowMovesOffIt) {
-  LabelObstacles o;
-  o.segments.push_back({{150, 210}, {300, 210}, 2.0f});
-  o.discs.push_back({{300, 210}, 6.0f});
-  const std::vector<LabelBox> labels = {{box(200, 200)}};
-  const auto shifts = placeLabels(labels, o, kW, kH);
-  EXPECT_GT(shifts[0].norm(), 0.0f);
-  EXPECT_EQ(labelOverlap(moved(labels[0].box, shifts[0]), {}, o), 0.0f);
+// A velocity's label across its own arrow (the copied v_P of a velocity sum, labelled at its
+// middle): it moves beside the arrow, off it, within the set distance (no leader line).
+TEST(PlaceLabels, ALabelAcrossItsOwnArrowMovesBesideIt) {
+  const std::vector<InkPiece> ink = {piece(thickSegment({100, 210}, {300, 210}, 3.0f), arrow(0))};
+  const LabelBox l = label(box(180, 200), {arrow(0)}, ItemAnchor{{200, 210}, 3.0f});
+  ASSERT_TRUE(onInk(l.box, ink));
+  const LabelSpot s = place({l}, ink).at(0);
+  const Box2 b = moved(l.box, s.shift);
+  EXPECT_FALSE(onInk(b, ink));
+  EXPECT_FALSE(s.leader);
+  EXPECT_LE(distanceToOwnInk(inkOf(b), ink, {0}), 8.0f);
 }
 
-// A label may touch its own arrow (the scene view put it at the head), not another one; lying
-// across its own arrow, it moves beside it.
-TEST(PlaceLabels, ALabelMayTouchItsOwnArrowButNotAnother) {
-  LabelObstacles o;
-  o.segments.push_back({{100, 210}, {196, 210}, 2.0f, 0});
-  o.discs.push_back({{197, 210}, 6.0f, 0});  // the head, just touching the label's box
-  LabelBox own{box(200, 200)};
-  own.owner = 0;
-  EXPECT_EQ(labelOverlap(own.box, {}, o, 0), 0.0f);
-  EXPECT_GT(labelOverlap(own.box, {}, o, 1), 2.0f);
-  EXPECT_EQ(placeLabels({own}, o, kW, kH)[0], Eigen::Vector2f::Zero());
-  own.owner = 1;
-  EXPECT_NE(placeLabels({own}, o, kW, kH)[0], Eigen::Vector2f::Zero());
-
-  LabelObstacles across;  // its own arrow runs through the middle of the label
-  across.segments.push_back({{150, 210}, {300, 210}, 2.0f, 0});
-  own.owner = 0;
-  const Eigen::Vector2f s = placeLabels({own}, across, kW, kH)[0];
-  EXPECT_GT(s.norm(), 0.0f);
-  EXPECT_EQ(labelOverlap(moved(own.box, s), {}, across, -1), 0.0f);
+TEST(PlaceLabels, ALabelOnAnotherItemMovesOffIt) {
+  const std::vector<InkPiece> ink = {piece(thickSegment({150, 210}, {300, 210}, 2.0f), arrow(1)),
+                                     piece(discPolygon({120, 240}, 4.0f), {ItemKind::Marker, 0})};
+  const LabelBox l = label(box(200, 200), {{ItemKind::Marker, 0}}, ItemAnchor{{120, 240}, 4.0f});
+  const LabelSpot s = place({l}, ink).at(0);
+  EXPECT_FALSE(onInk(moved(l.box, s.shift), ink));
 }
 
-// A label pushed off its spot by another arrow takes a clear spot close to the point it names
-// (below, beside the point) rather than the first clear one in the fixed order (up, farther
-// from it): no leader line is needed.
-TEST(PlaceLabels, ADisplacedLabelTakesTheClearSpotNearestItsItemFirst) {
-  const Eigen::Vector2f point(200, 200);
-  LabelObstacles o;
-  o.discs.push_back({point, 4.0f, 0});                      // its point
-  o.segments.push_back({{205, 190}, {400, 190}, 2.0f, 1});  // another arrow across the label
-  LabelBox label{box(212, 180)};
-  label.owner = 0;
-  const auto distance = [&](std::size_t, const Box2& b) {
-    const Eigen::Vector2f q(std::clamp(point.x(), b.x0, b.x1), std::clamp(point.y(), b.y0, b.y1));
-    return std::max(0.0f, (q - point).norm() - 4.0f);
-  };
-  // Without distances: the first clear spot in order, up and away from the point.
-  const Eigen::Vector2f first = placeLabels({label}, o, kW, kH)[0];
-  EXPECT_LT(first.y(), 0.0f);
-  EXPECT_GT(distance(0, moved(label.box, first)), 13.0f);
-  // With them: the clear spot beside the point.
-  constexpr float kBeside = 26.0f;
-  const Eigen::Vector2f s = placeLabels({label}, o, kW, kH, 3.0f, distance, kBeside)[0];
-  const Box2 b = moved(label.box, s);
-  EXPECT_LE(labelOverlap(b, {}, o, 0), 2.0f);
-  EXPECT_LE(distance(0, b), 0.5f * kBeside);
-  EXPECT_LT(distance(0, b), distance(0, moved(label.box, first)));
+// Two labels and few clear spots: the first label's cheapest spot is the second's only one.
+// Placed one after another in the order given, the second would cover ink; placed together,
+// the first takes its other spot.
+TEST(PlaceLabels, LabelsAreChosenTogetherNotOneAfterAnother) {
+  // Ink everywhere round the two labels' spots but for two slots of a label's size (and a few
+  // px round them): one straight above the first label's spot, one at both spots.
+  std::vector<InkPiece> ink;
+  const Box2 slot_up = box(234, 157), slot_shared = box(240, 180);
+  for (int y = 100; y < 340; y += 4)
+    for (int x = 140; x < 380; x += 4) {
+      const Box2 cell{float(x), float(y), float(x + 1), float(y + 1)};
+      bool free = false;
+      for (const Box2& s : {slot_up, slot_shared})
+        free = free || (overlapArea(cell, {s.x0 - 5, s.y0 - 5, s.x1 + 5, s.y1 + 5}) > 0);
+      if (!free)
+        ink.push_back(piece({{cell.x0, cell.y0}, {cell.x1, cell.y0}, {cell.x1, cell.y1}},
+                            {ItemKind::Polyline, 0}));
+    }
+  // The first label's preferred spot is the shared slot shifted a little; the second's too.
+  const LabelBox first = label(moved(slot_shared, {-6, 4}));
+  const LabelBox second = label(moved(slot_shared, {4, 6}));
+  const auto spots = place({first, second}, ink);
+  const Box2 a = moved(first.box, spots[0].shift), b = moved(second.box, spots[1].shift);
+  EXPECT_FALSE(onInk(a, ink));
+  EXPECT_FALSE(onInk(b, ink));
+  EXPECT_EQ(overlapArea(inkOf(a), inkOf(b)), 0.0f);
 }
 
 // A point in a crowd (a joint with its links and axes): the label's spot below right is
 // covered, and so is everything near the point but a narrow slot straight above it, between two
-// arrows. The rings of shifts around the preferred spot miss the slot; going round the point
-// (ItemAnchor) finds it: the label stays beside the point, no leader line needed.
+// arrows: going round the point (ItemAnchor) finds it, no leader line needed.
 TEST(PlaceLabels, ALabelInACrowdGoesRoundItsPointToTheFreeSlot) {
   const Eigen::Vector2f point(200, 200);
-  LabelObstacles o;
-  o.discs.push_back({point, 4.0f, 0});
-  o.segments.push_back({{192.5f, 196}, {192.5f, 60}, 2.0f, 1});  // the slot's left side
-  o.segments.push_back({{207.5f, 196}, {207.5f, 60}, 2.0f, 2});  // its right side
-  o.segments.push_back({{200, 200}, {360, 200}, 2.0f, 3});       // right
-  o.segments.push_back({{200, 200}, {40, 200}, 2.0f, 4});        // left
-  o.segments.push_back({{200, 200}, {200, 360}, 2.0f, 5});       // down
-  o.segments.push_back({{200, 200}, {320, 320}, 2.0f, 6});       // down right
-  o.segments.push_back({{200, 200}, {80, 320}, 2.0f, 7});        // down left
-  o.discs.push_back({{240, 165}, 30.0f, 8});                     // markers beside the slot
-  o.discs.push_back({{160, 165}, 30.0f, 9});
-  o.discs.push_back({{200, 245}, 42.0f, 10});  // and below the point
-  LabelBox label{box(204, 204, 10, 14)};
-  label.owner = 0;
-  const auto distance = [&](std::size_t, const Box2& b) {
-    const Eigen::Vector2f q(std::clamp(point.x(), b.x0, b.x1), std::clamp(point.y(), b.y0, b.y1));
-    return std::max(0.0f, (q - point).norm() - 4.0f);
-  };
-  constexpr float kBeside = 26.0f;
-  const Eigen::Vector2f rings = placeLabels({label}, o, kW, kH, 3.0f, distance, kBeside)[0];
-  label.item = ItemAnchor{point, 4.0f};
-  const Eigen::Vector2f round = placeLabels({label}, o, kW, kH, 3.0f, distance, kBeside)[0];
-  const Box2 b = moved(label.box, round);
-  EXPECT_LE(labelOverlap(b, {}, o, 0), 2.0f);
-  EXPECT_LE(distance(0, b), 0.5f * kBeside);
-  EXPECT_GT(distance(0, moved(label.box, rings)), kBeside);
-  // In the slot above the point.
-  EXPECT_GT(b.x0, 192.5f);
-  EXPECT_LT(b.x1, 207.5f);
+  const ItemRef marker{ItemKind::Marker, 0};
+  std::vector<InkPiece> ink = {piece(discPolygon(point, 4.0f), marker)};
+  int k = 1;
+  for (const auto& [a, b] : std::vector<std::pair<Eigen::Vector2f, Eigen::Vector2f>>{
+           {{190.5f, 196}, {190.5f, 60}},  // the slot's left side
+           {{209.5f, 196}, {209.5f, 60}},  // its right side
+           {{200, 200}, {360, 200}},
+           {{200, 200}, {40, 200}},
+           {{200, 200}, {200, 360}},
+           {{200, 200}, {320, 320}},
+           {{200, 200}, {80, 320}}})
+    ink.push_back(piece(thickSegment(a, b, 2.0f), arrow(k++)));
+  ink.push_back(piece(discPolygon({240, 160}, 28.0f), {ItemKind::Marker, 1}));
+  ink.push_back(piece(discPolygon({160, 160}, 28.0f), {ItemKind::Marker, 2}));
+  const LabelBox l = label(box(204, 204, 12, 16), {marker}, ItemAnchor{point, 4.0f});
+  const LabelSpot s = place({l}, ink).at(0);
+  const Box2 b = moved(l.box, s.shift);
+  EXPECT_FALSE(onInk(b, ink));
+  EXPECT_FALSE(s.leader);
+  EXPECT_GT(b.x0 + kMargin, 190.5f);
+  EXPECT_LT(b.x1 - kMargin, 209.5f);
   EXPECT_LT(b.y1, point.y());
 }
 
-TEST(ConvexHull, KeepsTheOutlineAndCoveredAreaClipsItToTheBox) {
-  // A square with a point inside and one on an edge: the hull is the four corners.
-  const std::vector<Eigen::Vector2f> hull =
-      convexHull({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {5, 5}, {5, 0}});
-  EXPECT_EQ(hull.size(), 4u);
-  EXPECT_FLOAT_EQ(coveredArea(box(-5, -5, 10, 10), hull), 25.0f);  // a corner
-  EXPECT_FLOAT_EQ(coveredArea(box(2, 2, 4, 4), hull), 16.0f);      // inside
-  EXPECT_FLOAT_EQ(coveredArea(box(20, 20), hull), 0.0f);           // apart
-  // A diamond: the box over its right half covers half of it.
-  const auto diamond = convexHull({{0, -10}, {10, 0}, {0, 10}, {-10, 0}});
-  EXPECT_NEAR(coveredArea(box(0, -20, 40, 40), diamond), 100.0f, 1e-3f);
-}
-
-// A label on a thin link moves beside it when a clear spot is near; a label on a large solid
-// (the disc of a rotating frame) stays where the scene view put it.
-TEST(PlaceLabels, SolidsAreLeftWhenASpotNearbyIsClearElseTheLabelStays) {
-  LabelObstacles thin;
-  thin.solids.push_back(convexHull({{100, 205}, {400, 205}, {400, 215}, {100, 215}}));
-  const std::vector<LabelBox> on_link = {{box(200, 200)}};
-  const auto moved_off = placeLabels(on_link, thin, kW, kH);
-  EXPECT_GT(moved_off[0].norm(), 0.0f);
-  EXPECT_LT(coveredArea(moved(on_link[0].box, moved_off[0]), thin.solids[0]), 40.0f);
-
-  LabelObstacles disc;
-  disc.solids.push_back(convexHull({{50, 50}, {450, 50}, {450, 380}, {50, 380}}));
-  EXPECT_EQ(placeLabels(on_link, disc, kW, kH)[0], Eigen::Vector2f::Zero());
-}
-
-// The label of a short arrow at the tip of a cone (spinning_top's omega_IB'' on the z_I axis):
-// its preferred spot is on the axis, and the spots close to the arrow straddle the cone's
-// outline. A still takes a spot beside the arrow clear of the cone; an animation the nearer one
-// on the cone (the body carries it along from frame to frame).
-TEST(PlaceLabels, AStillPrefersAClearSpotBesideItsItemToANearerOneOnASolid) {
-  const Eigen::Vector2f tip(200, 260);
-  LabelObstacles o;
-  o.segments.push_back({tip, {200, 220}, 2.0f, 0});              // its arrow, short
-  o.segments.push_back({tip, {200, 80}, 2.0f, 1});               // the axis it lies on
-  o.segments.push_back({tip, {260, 80}, 2.0f, 2});               // another arrow from the tip
-  o.segments.push_back({tip, {320, 320}, 2.0f, 3});              // and one down the right
-  o.solids.push_back(convexHull({tip, {60, 100}, {340, 100}}));  // the cone, tip down
-  LabelBox frame_name{box(175, 264, 20, 20)};                    // "I" below the tip, fixed
-  frame_name.movable = false;
-  LabelBox label{box(180, 195)};  // above the arrow's head, on the axis
-  label.owner = 0;
-  const std::vector<LabelBox> labels = {frame_name, label};
-  const auto distance = [&](std::size_t k, const Box2& b) {
-    if (k != 1) return 0.0f;
-    // From the box to the arrow's segment x = 200, y in [220, 260].
-    const float dx = std::max({b.x0 - 200.0f, 200.0f - b.x1, 0.0f});
-    const float dy = std::max({b.y0 - 260.0f, 220.0f - b.y1, 0.0f});
-    return std::hypot(dx, dy);
-  };
-  constexpr float kBeside = 26.0f;
-  const float area = 40.0f * 20.0f;
-  const auto place = [&](bool still) {
-    return moved(label.box, placeLabels(labels, o, kW, kH, 3.0f, distance, kBeside, still).at(1));
-  };
-  const Box2 in_still = place(true), in_animation = place(false);
-  for (const Box2& b : {in_still, in_animation}) {
-    EXPECT_LE(labelOverlap(b, {frame_name.box}, o, 0), 2.0f);  // clear of the axis and arrows
-    EXPECT_LE(distance(1, b), kBeside);                        // beside its arrow
-  }
-  EXPECT_LE(coveredArea(in_still, o.solids[0]), 0.05f * area);
-  EXPECT_GT(coveredArea(in_animation, o.solids[0]), 0.05f * area);
-  EXPECT_LE(distance(1, in_animation), 0.5f * kBeside);
+// No clear spot within the set distance: a clear one farther, flagged for a leader line.
+TEST(PlaceLabels, ALabelWithNoClearSpotNearGoesFartherWithALeader) {
+  const Eigen::Vector2f point(300, 200);
+  const ItemRef marker{ItemKind::Marker, 0};
+  std::vector<InkPiece> ink = {piece(discPolygon(point, 4.0f), marker)};
+  // A solid block of lines round the point, 40 px each way.
+  for (int y = 160; y <= 240; y += 3)
+    ink.push_back(
+        piece(thickSegment({250, float(y)}, {350, float(y)}, 1.0f), {ItemKind::Polyline, 0}));
+  const LabelBox l = label(box(306, 206, 30, 16), {marker}, ItemAnchor{point, 4.0f});
+  const LabelSpot s = place({l}, ink).at(0);
+  EXPECT_FALSE(onInk(moved(l.box, s.shift), ink));
+  EXPECT_TRUE(s.leader);
+  EXPECT_FALSE(s.settled);
 }
 
 TEST(PlaceLabels, ShiftedLabelsStayInsideTheImage) {
-  // Two labels stacked in the top-left corner: the second cannot go up or left.
-  const std::vector<LabelBox> labels = {{box(0, 0)}, {box(0, 0)}};
-  const auto shifts = placeLabels(labels, {}, kW, kH);
-  const Box2 b = moved(labels[1].box, shifts[1]);
-  EXPECT_GE(b.x0, 0.0f);
-  EXPECT_GE(b.y0, 0.0f);
-  EXPECT_EQ(overlapArea(labels[0].box, b), 0.0f);
+  const auto spots = place({label(box(0, 0)), label(box(0, 0))}, {});
+  for (int i = 0; i < 2; ++i) {
+    const Box2 b = moved(box(0, 0), spots[std::size_t(i)].shift);
+    EXPECT_GE(b.x0, 0.0f);
+    EXPECT_GE(b.y0, 0.0f);
+  }
+  EXPECT_EQ(
+      overlapArea(inkOf(moved(box(0, 0), spots[0].shift)), inkOf(moved(box(0, 0), spots[1].shift))),
+      0.0f);
 }
 
-TEST(PlaceLabels, ManyLabelsOverlapLessAndTheSameInputGivesTheSameShifts) {
+TEST(PlaceLabels, ManyLabelsEndClearAndTheSameInputGivesTheSameSpots) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> x(150, 250), y(150, 250);
   std::vector<LabelBox> labels;
-  for (int i = 0; i < 12; ++i) labels.push_back({box(x(rng), y(rng), 30, 16)});
-  const auto shifts = placeLabels(labels, {}, kW, kH);
-  EXPECT_EQ(placeLabels(labels, {}, kW, kH), shifts);
-  float before = 0, after = 0;
+  for (int i = 0; i < 12; ++i) labels.push_back(label(box(x(rng), y(rng), 30, 16)));
+  const auto spots = place(labels, {});
+  const auto again = place(labels, {});
+  float after = 0;
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      before += overlapArea(labels[i].box, labels[j].box);
-      after += overlapArea(moved(labels[i].box, shifts[i]), moved(labels[j].box, shifts[j]));
+    EXPECT_EQ(spots[i].shift, again[i].shift);
+    for (std::size_t j = 0; j < i; ++j)
+      after += overlapArea(inkOf(moved(labels[i].box, spots[i].shift)),
+                           inkOf(moved(labels[j].box, spots[j].shift)));
+  }
+  EXPECT_EQ(after, 0.0f);
+}
+
+// In an animation a label keeps its previous spot while it stays clear (it does not jump home),
+// gliding home by at most glide_px a frame.
+TEST(PlaceLabels, AnAnimatedLabelGlidesHomeFromItsPreviousSpot) {
+  LabelBox l = label(box(200, 200));
+  l.previous = Eigen::Vector2f(0, -30);
+  const LabelSpot s = place({l}, {}, /*still=*/false).at(0);
+  EXPECT_LE((s.shift - *l.previous).norm(), 3.0f + 1e-3f);
+  EXPECT_LT(s.shift.norm(), 30.0f);  // towards home
+  EXPECT_TRUE(place({l}, {}, /*still=*/true).at(0).shift.isZero());
+}
+
+// Its own arrow turning into its spot: it jumps off at once (never lies across its own item);
+// another item coming over it: it stays for a frame (gliding, the item has usually passed in
+// a frame or two) and jumps only when it has been unsettled for a few frames.
+TEST(PlaceLabels, AnAnimatedLabelJumpsOffItsOwnItemAtOnceAndOffAnotherLater) {
+  const Box2 b = box(200, 200, 40, 20);
+  const Eigen::Vector2f previous(0, 0);
+  for (const bool own : {true, false}) {
+    // A wide band (a body) across the label and far round it: no glide gets clear of it.
+    const std::vector<InkPiece> ink = {
+        piece(thickSegment({100, 210}, {340, 210}, 20.0f), own ? arrow(0) : arrow(1))};
+    LabelBox l = label(b, {arrow(0)}, ItemAnchor{{150, 210}, 20.0f});
+    l.previous = previous;
+    const LabelSpot first = place({l}, ink, /*still=*/false).at(0);
+    if (own) {
+      EXPECT_FALSE(onInk(moved(b, first.shift), ink));
+    } else {
+      EXPECT_LE((first.shift - previous).norm(), 9.0f + 1e-3f);  // at most a fast glide
+      EXPECT_FALSE(first.settled);
+      l.unsettled = 3;
+      EXPECT_FALSE(onInk(moved(b, place({l}, ink, /*still=*/false).at(0).shift), ink));
     }
   }
-  EXPECT_LT(after, 0.1f * before);
 }
 
 }  // namespace

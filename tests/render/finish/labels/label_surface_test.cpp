@@ -180,8 +180,37 @@ TEST(LabelSurface, WheelOnCircleDarkFigure) {
       EXPECT_NEAR(l.halo_px, kHaloPerSize * size, 1e-3f);
     }
   }
+  // Placement keeps every label off the solids' outlines (label_ink.hpp): none lies across a
+  // disc's edge, mostly on solids but not wholly.
   EXPECT_GT(on_background, 0);
-  EXPECT_GT(across, 0);
+  EXPECT_EQ(across, 0);
+
+  // A label put across the disc's edge, mostly on it, gets the thin outline.
+  const FinishedLabel* o_label = labelOf(list, "O");
+  ASSERT_NE(o_label, nullptr);
+  FinishedLabel& moved = list.finished.labels[std::size_t(o_label - list.finished.labels.data())];
+  const float size = moved.glyphs.front().size_px;
+  bool found = false;
+  for (float dx = 0; dx < float(list.width) && !found; dx += 2.0f) {
+    FinishedLabel l = moved;
+    for (FinishedGlyph& g : l.glyphs) g.x += dx;
+    l.ink = {moved.ink.x0 + dx, moved.ink.y0, moved.ink.x1 + dx, moved.ink.y1};
+    const Box2 reach{l.ink.x0 - l.halo_px, l.ink.y0 - l.halo_px, l.ink.x1 + l.halo_px,
+                     l.ink.y1 + l.halo_px};
+    Color solids;
+    const Color halo{pal.halo.r, pal.halo.g, pal.halo.b, 1};
+    const int on = pointsOnSolids(reach, faces, &solids);
+    if (on < 6 || on > 8 || contrastRatio(halo, solids) <= kHaloPatchContrast) continue;
+    found = true;
+    const LabelHalo theme = labelHalo(list.texts[std::size_t(l.text)], list, size);
+    l.halo_px = theme.px, l.halo_color = theme.color;
+    l.color = list.texts[std::size_t(l.text)].color;
+    moved = l;
+    suitLabelsToSurfaces(list);
+    EXPECT_NEAR(moved.halo_px, kThinHaloPerSize * size, 1e-3f);
+    EXPECT_EQ(moved.halo_color.r, pal.halo.r);
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace
