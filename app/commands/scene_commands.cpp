@@ -20,6 +20,7 @@
 #include "kinematics/algorithm/icr.hpp"
 #include "kinematics/dynamics/dynamics_data.hpp"
 #include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/scene/figure/quantity_names.hpp"
 
 namespace kinviz {
 
@@ -252,8 +253,11 @@ int runEval(const std::vector<std::string>& words) {
         os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
         for (std::size_t k = 0; k < dyn->coordinates.size(); ++k) {
           char buf[160];
-          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n",
-                        m.coordinates[std::size_t(dyn->coordinates[k])].name.c_str(),
+          // The coordinate with its joint force as the picture and the plot name it.
+          const int c = dyn->coordinates[k];
+          const std::string row = m.coordinates[std::size_t(c)].name + " (" +
+                                  jointForceText(m, scene.show.dynamics.torques, c) + ")";
+          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n", row.c_str(),
                         dyn->tau(Eigen::Index(k)), dyn->bias(Eigen::Index(k)));
           os << buf;
         }

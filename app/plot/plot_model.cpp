@@ -7,6 +7,7 @@
 #include "app/cli/time_list.hpp"
 #include "app/eval/quantities.hpp"
 #include "kinematics/motion/did_you_mean.hpp"
+#include "kinematics/scene/figure/quantity_names.hpp"
 
 #include <unistd.h>
 
@@ -25,23 +26,14 @@ std::vector<std::string> split(const std::string& path) {
   }
 }
 
-// "theta1" -> ("theta", "1"); "phi_r" -> ("phi", "r"); "x" -> ("x", "").
-std::pair<std::string, std::string> symbolAndIndex(const std::string& name) {
-  const std::size_t us = name.find('_');
-  if (us != std::string::npos && us > 0) return {name.substr(0, us), name.substr(us + 1)};
-  std::size_t k = name.size();
-  while (k > 0 && std::isdigit(static_cast<unsigned char>(name[k - 1]))) --k;
-  if (k == 0 || k == name.size()) return {name, ""};
-  return {name.substr(0, k), name.substr(k)};
-}
-
 std::string sub(const std::string& s) {
   return s.empty() ? "" : "_{" + s + "}";
 }
 
 }  // namespace
 
-std::string quantityMarkup(const std::string& path, const std::string& expressed_in) {
+std::string quantityMarkup(const std::string& path, const std::string& expressed_in,
+                           const Scene* scene) {
   if (path == "time") return "t";
   // category.NAME.quantity[.component[.component]]: NAME may itself contain dots, so the
   // quantity is found from the ends.
@@ -55,7 +47,16 @@ std::string quantityMarkup(const std::string& path, const std::string& expressed
   const std::string& last = p.back();
   if (p[0] == "dynamics" && k >= 3) {
     if (p[1] == "energy") return last == "kinetic" ? "T" : last == "potential" ? "V" : "E";
-    if (p[1] == "tau") return "tau" + sub(name(0).substr(4));
+    if (p[1] == "tau") {
+      const std::string coordinate = name(0).substr(4);
+      if (scene) {
+        const Model& m = scene->model;
+        for (std::size_t c = 0; c < m.coordinates.size(); ++c)
+          if (m.coordinates[c].name == coordinate)
+            return jointForceMarkup(m, scene->show.dynamics.torques, int(c));
+      }
+      return "tau" + sub(coordinate);
+    }
     if (p[1] == "bias") return "h" + sub(name(0).substr(5));
     if (p[1] == "mass_matrix" && k == 4)
       return "M" + sub(std::to_string(std::stoi(p[2]) + 1) + std::to_string(std::stoi(p[3]) + 1));
@@ -158,7 +159,7 @@ render::PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request)
     render::PlotQuantity q;
     q.path = c.column.path;
     q.unit = shownAngleUnit(c.column.unit, c.degrees ? AngleUnit::Degree : AngleUnit::Radian);
-    q.markup = quantityMarkup(c.column.path, in);
+    q.markup = quantityMarkup(c.column.path, in, &scene);
     q.values.reserve(model.times.size());
     return q;
   };

@@ -46,7 +46,10 @@ render::PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request)
 
 /// The label markup and the unit of a quantity path (exposed for tests): "coordinates.theta1.q"
 /// -> "theta_1"; ".qd" -> "thetadot_1"; "points.Q.velocity.x" -> "v_{Q,x}";
-/// "frames.B.angular_velocity.z" -> "omega_{IB,z}" (with I the frame of expression).
-std::string quantityMarkup(const std::string& path, const std::string& expressed_in);
+/// "frames.B.angular_velocity.z" -> "omega_{IB,z}" (with I the frame of expression); a joint
+/// force "dynamics.tau.theta1" as the picture names it (jointForceMarkup of
+/// kinematics/scene/figure/quantity_names.hpp: "tau_{1}") when `scene` is given.
+std::string quantityMarkup(const std::string& path, const std::string& expressed_in,
+                           const Scene* scene = nullptr);
 
 }  // namespace kinviz

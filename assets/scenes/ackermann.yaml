@@ -55,3 +55,5 @@ show:
   traces: [M]
   grid: false
   scale: {velocity: 0.45}
+# A mobile robot's instantaneous centre of rotation, by the name robotics gives it.
+labels: {icr.car: "ICR"}

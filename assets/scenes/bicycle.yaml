@@ -44,3 +44,5 @@ show:
   traces: [R, F]
   scale: {velocity: 0.5}
 camera: {focus: car}
+# A mobile robot's instantaneous centre of rotation, by the name robotics gives it.
+labels: {icr.car: "ICR"}

@@ -42,3 +42,5 @@ show:
   traces: [C]
   scale: {velocity: 1.2}
 camera: {focus: robot}
+# A mobile robot's instantaneous centre of rotation, by the name robotics gives it.
+labels: {icr.robot: "ICR"}

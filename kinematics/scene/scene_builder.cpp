@@ -75,6 +75,7 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
   buildAnnotations(d.annotations, b.source, scene, number);
   buildScenePanels(d, scene, number);
   buildStyles(d.styles, b.source, scene);
+  buildLabels(d.labels, b);
   if (d.show.velocity_sum) checkVelocitySums(scene, *d.show.velocity_sum, b.source);
   checkOverridesUsed(b);
   Model& m = scene.model;

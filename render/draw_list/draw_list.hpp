@@ -102,7 +102,9 @@ struct Marker {
   float size_px = 8.0f;
 };
 
-enum class Script { Normal, Subscript, Superscript };
+/// Where a span sits: on the baseline, in a subscript or superscript, or in a subscript's own
+/// subscript (the 1 of v with subscript P₁, label_markup.hpp namedSymbol).
+enum class Script { Normal, Subscript, Superscript, Subsubscript };
 
 /// One run of text with one style. Text is UTF-8; a combining dot above (U+0307) or two dots
 /// (U+0308) after a letter are drawn over it (phi-dot). serif: DejaVu Serif (mathematical

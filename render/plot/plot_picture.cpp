@@ -58,9 +58,23 @@ std::vector<TextSpan> plain(const std::string& s) {
   return {span};
 }
 
+// A quantity over its unit as ISO 80000-1 labels an axis: "t / s", "τ₁ / (N·m)" (a unit of
+// several symbols in parentheses; brackets would mean "the unit of"), the unit upright serif.
 std::vector<TextSpan> withUnit(const std::string& markup, const std::string& unit) {
   std::vector<TextSpan> spans = parseLabel(markup);
-  if (!unit.empty()) spans.push_back(plain(" [" + unit + "]").front());
+  if (unit.empty()) return spans;
+  const bool compound = unit.find_first_of(" */^") != std::string::npos ||
+                        unit.find("\u00b2") != std::string::npos ||
+                        unit.find("\u00b3") != std::string::npos;
+  TextSpan over;
+  over.text = compound ? " / (" : " / ";
+  over.serif = true;
+  spans.push_back(over);
+  for (TextSpan& u : unitText(unit)) spans.push_back(std::move(u));
+  if (compound) {
+    over.text = ")";
+    spans.push_back(over);
+  }
   return spans;
 }
 
@@ -184,7 +198,7 @@ DrawList plotDrawList(const PlotModel& model, const PlotStyle& style, PlotArea* 
   if (model.y.size() == 1) {
     ylabel_default = withUnit(model.y[0].markup, model.y[0].unit);
   } else if (same_unit && !model.y[0].unit.empty()) {
-    ylabel_default = plain("[" + model.y[0].unit + "]");
+    ylabel_default = unitText(model.y[0].unit);  // the unit the series share
   }
   const std::vector<TextSpan> ylabel = axisLabel(model.y_axis, std::move(ylabel_default));
   const std::vector<TextSpan> xlabel =

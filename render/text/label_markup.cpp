@@ -1,5 +1,6 @@
 #include "render/text/label_markup.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 
@@ -259,6 +260,52 @@ std::vector<TextSpan> mathSymbol(std::string_view name, std::string_view sub, bo
   return s;
 }
 
+NameParts nameParts(std::string_view name) {
+  std::string n;
+  for (const char c : name)
+    if (c != '{' && c != '}') n += c;
+  NameParts parts;
+  const std::size_t us = n.find('_');
+  if (us != std::string::npos && us > 0) {
+    parts.stem = n.substr(0, us);
+    for (const char c : n.substr(us + 1))
+      if (c != '_') parts.index += c;
+  } else {
+    std::size_t k = n.size();
+    while (k > 0 && std::isdigit(static_cast<unsigned char>(n[k - 1]))) --k;
+    parts.stem = n.substr(0, k == 0 ? n.size() : k);
+    if (k > 0) parts.index = n.substr(k);
+  }
+  const bool word = parts.stem.size() > 1 && greek().find(parts.stem) == greek().end() &&
+                    std::all_of(parts.stem.begin(), parts.stem.end(), [](char c) {
+                      return std::islower(static_cast<unsigned char>(c)) != 0;
+                    });
+  if (word && !parts.index.empty()) parts = {parts.index, ""};
+  return parts;
+}
+
+std::vector<TextSpan> namedSymbol(std::string_view symbol, const std::vector<std::string>& names,
+                                  bool bold) {
+  std::vector<TextSpan> s = mathSymbol(symbol, "", bold);
+  for (const std::string& name : names) {
+    const NameParts parts = nameParts(name);
+    std::string stem;
+    for (const char c : parts.stem)
+      if (c != '^') stem += c;
+    pushScript(s, stem, Script::Subscript);
+    pushScript(s, parts.index, Script::Subsubscript);
+  }
+  return s;
+}
+
+std::vector<TextSpan> unitText(std::string_view units) {
+  std::string written;
+  for (const char c : units) written += c == ' ' ? '*' : c;  // "N m" -> N·m
+  std::vector<TextSpan> spans;
+  pushUpright(spans, written, Script::Normal);
+  return spans;
+}
+
 std::vector<TextSpan> legendText(std::string_view text) {
   std::vector<TextSpan> spans;
   const std::u32string cps = decodeUtf8(text);
@@ -295,7 +342,9 @@ std::string plainText(const std::vector<TextSpan>& spans) {
   Script previous = Script::Normal;
   for (const TextSpan& s : spans) {
     // One '_' or '^' for a script however its letters are set (italic names, upright digits).
-    if (s.script != previous && s.script == Script::Subscript) out += "_";
+    if (s.script != previous && s.script == Script::Subscript && previous != Script::Subsubscript)
+      out += "_";
+    if (s.script != previous && s.script == Script::Subsubscript) out += "_";
     if (s.script != previous && s.script == Script::Superscript) out += "^";
     previous = s.script;
     out += s.text;

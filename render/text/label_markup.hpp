@@ -33,6 +33,26 @@ std::vector<TextSpan> parseLabel(std::string_view markup);
 /// keep their italics ("FA").
 std::vector<TextSpan> mathSymbol(std::string_view name, std::string_view sub, bool bold);
 
+/// A name given in a scene file (a point's or a frame's, or its label) as a textbook sets it in
+/// a subscript: its stem and the stem's own index. The index is what follows the first '_'
+/// ("P_1", "B_{12}") or else the trailing digits ("P1", "B2"); a stem that is a lower-case word
+/// of several letters describes what is numbered ("link3", "body_2"), and the index alone names
+/// it ("3", "2"). Names without an index ("B", "Q'", "wheel", "3") are their own stem. Braces
+/// are dropped.
+struct NameParts {
+  std::string stem;
+  std::string index;  ///< empty when the name has none
+};
+NameParts nameParts(std::string_view name);
+
+/// A symbol subscripted by the names of points or frames, as the scene view draws quantities:
+/// `symbol` as in mathSymbol, then each name's stem in the subscript (its letters italic, as
+/// pushed by the markup's scripts) with the stem's index as a subscript of its own (upright
+/// digits): v with subscript P₁ for the point "P_1" or "P1", r with P₁Q for the
+/// points "P1" and "Q", ω with 3 for the frame "link3".
+std::vector<TextSpan> namedSymbol(std::string_view symbol, const std::vector<std::string>& names,
+                                  bool bold);
+
 /// A legend entry's text: words in upright DejaVu Sans, the mathematical symbols in it (a lone
 /// letter, a Greek letter, written in Unicode: "\u03c9 \u00d7 r (relative part)") in bold
 /// italic DejaVu Serif, as they appear on the picture.
@@ -44,7 +64,12 @@ std::vector<TextSpan> legendText(std::string_view text);
 /// alone).
 std::vector<TextSpan> quantityText(std::string_view number, std::string_view units);
 
-/// The label's plain text (for tests and logs): spans concatenated, a subscript after one '_'.
+/// Upright unit symbols as ISO 80000 writes them: "N m" and "N*m" as N·m, "m/s^2" with the 2 a
+/// superscript, "deg" as °, others as written ("rad/s²", "m").
+std::vector<TextSpan> unitText(std::string_view units);
+
+/// The label's plain text (for tests and logs): spans concatenated, a subscript after one '_'
+/// (a subscript's subscript after another: "v_P_1").
 std::string plainText(const std::vector<TextSpan>& spans);
 
 }  // namespace kinviz::render

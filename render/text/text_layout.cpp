@@ -88,6 +88,8 @@ TextLayout layoutText(const std::vector<TextSpan>& spans, float size_px, Align a
     float size = size_px, baseline = 0;
     if (span.script == Script::Subscript) size *= kScriptScale, baseline = 0.24f * size_px;
     if (span.script == Script::Superscript) size *= kScriptScale, baseline = -0.42f * size_px;
+    if (span.script == Script::Subsubscript)
+      size *= kScriptScale * kSubscriptScale2, baseline = (0.24f + kSubscriptDrop2) * size_px;
     int prev_in_span = -1;
     for (const char32_t cp : decodeUtf8(span.text)) {
       const int glyph = font.glyphIndex(cp);

@@ -33,6 +33,10 @@ struct TextLayout {
 
 /// Size factor of sub- and superscripts relative to the normal text.
 inline constexpr float kScriptScale = 0.7f;
+/// Size factor of a subscript's subscript relative to the subscript, and how far below the
+/// subscript's baseline it sits (a fraction of the normal size).
+inline constexpr float kSubscriptScale2 = 0.8f;
+inline constexpr float kSubscriptDrop2 = 0.13f;
 
 /// Primes (U+2032..U+2034: B′, B″) as a textbook sets them: DejaVu's are short ticks at the
 /// capitals' height, so they are drawn kPrimeScale times larger, growing downwards, with their

@@ -21,6 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 void SceneView::addArrows(DrawList& list, const Data& data) const {
   const Model& m = scene_.model;
   const DisplaySpec& show = scene_.show;
+  const SceneLabels& labels = scene_.labels;
   const Palette& pal = palette(options_.theme);
   const float lift = show.planar ? float(0.05 * motion_.characteristic) : 0.0f;
   const auto arrow = [&](const Eigen::Vector3d& tail, const Eigen::Vector3d& vec,
@@ -66,7 +67,8 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
   if (options_.layers.velocity) {
     for (int p : show.velocity) {
       const PointState s = pointState(m, data, p);
-      arrow(s.I_r_OP, s.I_v_P * vs, pal.velocity, Quantity::Velocity, symbol("v", pointName(m, p)));
+      arrow(s.I_r_OP, s.I_v_P * vs, pal.velocity, Quantity::Velocity,
+            itemLabel(labels.velocity, p, symbol("v", {pointName(m, p)})));
     }
     for (const VelocitySum& sum : show.velocity_sums) {
       // v_Q = v_P + omega x r_PQ, drawn head to tail at Q.
@@ -76,18 +78,20 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
       const std::size_t arrows_before = list.arrows.size();
       arrow(Q.I_r_OP, P.I_v_P * vs, pal.velocity, Quantity::Velocity, {});
       const bool copied = list.arrows.size() > arrows_before;
-      std::vector<TextSpan> t = symbol("\u03c9", "", true);
+      // The relative part names its body's angular velocity: omega_B x r_PQ.
+      std::vector<TextSpan> t = symbol("\u03c9", {frameName(m, sum.frame)}, true);
       t.push_back({" \u00d7 ", Script::Normal, false, false, true});
-      const auto r = symbol("r", pointName(m, sum.base) + pointName(m, sum.point));
+      const auto r = symbol("r", {pointName(m, sum.base), pointName(m, sum.point)});
       t.insert(t.end(), r.begin(), r.end());
-      arrow(Q.I_r_OP + P.I_v_P * vs, wxr * vs, pal.relative_velocity, Quantity::Velocity, t, false,
-            true);
+      arrow(Q.I_r_OP + P.I_v_P * vs, wxr * vs, pal.relative_velocity, Quantity::Velocity,
+            itemLabel(labels.sum_relative, sum.point, std::move(t)), false, true);
       // Label the copied v_P at its middle.
-      if (copied) {
+      const std::vector<TextSpan> base =
+          itemLabel(labels.sum_base, sum.point, symbol("v", {pointName(m, sum.base)}));
+      if (copied && !base.empty()) {
         const Eigen::Vector3f mid = f3(Q.I_r_OP + 0.5 * P.I_v_P * vs) + Eigen::Vector3f(0, 0, lift);
-        list.texts.push_back(label(symbol("v", pointName(m, sum.base)), mid,
-                                   Eigen::Vector2f(-14, -10), pal.velocity, pal, kLabelPx,
-                                   Align::Right));
+        list.texts.push_back(
+            label(base, mid, Eigen::Vector2f(-14, -10), pal.velocity, pal, kLabelPx, Align::Right));
         names(list, ItemKind::Arrow, arrows_before);
       }
     }
@@ -96,14 +100,15 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
     for (int p : show.acceleration) {
       const PointState s = pointState(m, data, p);
       arrow(s.I_r_OP, s.I_a_P * as, pal.acceleration, Quantity::Acceleration,
-            symbol("a", pointName(m, p)));
+            itemLabel(labels.acceleration, p, symbol("a", {pointName(m, p)})));
     }
   }
   if (options_.layers.angular_velocity) {
     const Eigen::Vector3d view = (camera_.eye - camera_.target).cast<double>().normalized();
     for (int f : show.angular_velocity) {
       const NodeState s = frameState(m, data, f);
-      const auto text = symbol("\u03c9", "I" + frameName(m, f));
+      const auto text =
+          itemLabel(labels.angular_velocity, f, symbol("\u03c9", {"I", frameName(m, f)}));
       if (std::abs(s.I_omega_IN.normalized().dot(view)) > 0.95 && s.I_omega_IN.norm() > 1e-9) {
         // Along the line of sight: a curved arrow around the origin, turning with omega.
         const double sign = s.I_omega_IN.dot(view) > 0 ? 1.0 : -1.0;
@@ -129,9 +134,11 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
         tip.width_px = kArrowWidthPx * 0.8f;
         tip.head_px = 13.0f;
         list.arrows.push_back(tip);
-        list.texts.push_back(
-            label(text, f3(s.I_r_ON), Eigen::Vector2f(0, -48), pal.angular_velocity, pal));
-        names(list, ItemKind::Polyline, list.polylines.size() - 1);
+        if (!text.empty()) {
+          list.texts.push_back(
+              label(text, f3(s.I_r_ON), Eigen::Vector2f(0, -48), pal.angular_velocity, pal));
+          names(list, ItemKind::Polyline, list.polylines.size() - 1);
+        }
         continue;
       }
       arrow(s.I_r_ON, s.I_omega_IN * ws, pal.angular_velocity, Quantity::AngularVelocity, text,
@@ -149,7 +156,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
     for (int k = 0; k < 4; ++k)
       arrow(b.I_r_ON + b.R_IN * (q.body.arm * at[k]),
             b.R_IN.col(2) * (0.15 * data.quadrotors[i].thrust(k)), thrust, Quantity::Other,
-            symbol("f", std::to_string(k + 1)));
+            symbol("f", {std::to_string(k + 1)}));
   }
 }
 

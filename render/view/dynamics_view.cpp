@@ -5,6 +5,7 @@
 
 #include "kinematics/algorithm/centre_of_mass.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
+#include "kinematics/scene/figure/quantity_names.hpp"
 #include "render/text/label_markup.hpp"
 #include "render/view/constraint_reactions_view.hpp"
 #include "render/view/torque_arc_side.hpp"
@@ -50,7 +51,7 @@ Text label(std::vector<TextSpan> spans, const Eigen::Vector3f& anchor,
   return t;
 }
 
-// "tau_3" or "m_2 g" in the seed's notation, set like every other label (label_markup.hpp):
+// "m_2 g" in the seed's notation, set like every other label (label_markup.hpp):
 // the variable in italic serif, its index an upright subscript, g bold (a vector).
 std::vector<TextSpan> subscripted(const std::string& symbol, int index, const std::string& tail) {
   std::vector<TextSpan> s = mathSymbol(symbol, std::to_string(index), false);
@@ -169,7 +170,10 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     const Eigen::Vector3d axis = (s.R_IN * node.axis).normalized();
     const double t = tau(c);
     if (!std::isfinite(t)) continue;
-    const std::vector<TextSpan> text = subscripted("\u03c4", c + 1, "");
+    const LabelOverride* own = findLabel(scene.labels.torque, c);
+    const std::vector<TextSpan> text =
+        own ? (own->hidden ? std::vector<TextSpan>{} : parseLabel(own->markup))
+            : parseLabel(jointForceMarkup(m, show.torques, c));
     if (node.joint == AxisJoint::Prismatic) {
       const Eigen::Vector3d vec = axis * t * show.torque_scale;
       if (vec.norm() < 1e-9) continue;
@@ -180,8 +184,9 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
       a.width_px = kWidthPx;
       a.head_px = kHeadPx;
       list.arrows.push_back(a);
-      list.texts.push_back(label(text, a.head, {0, -16}, colors, colors.torque, ItemKind::Arrow,
-                                 list.arrows.size() - 1));
+      if (!text.empty())
+        list.texts.push_back(label(text, a.head, {0, -16}, colors, colors.torque, ItemKind::Arrow,
+                                   list.arrows.size() - 1));
       continue;
     }
     double sweep = std::clamp(t * show.torque_scale, -kMaxSweep, kMaxSweep);
@@ -230,8 +235,9 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     const Eigen::Vector3f p1 = cam.project(f3(centre) + dir, list.width, list.height);
     Eigen::Vector2f out(p1.x() - p0.x(), p1.y() - p0.y());
     out = out.norm() > 1e-6f ? Eigen::Vector2f(out.normalized()) : Eigen::Vector2f(0, -1);
-    list.texts.push_back(label(text, top, out * 18.0f + Eigen::Vector2f(0, 7), colors,
-                               colors.torque, ItemKind::Polyline, list.polylines.size() - 1));
+    if (!text.empty())
+      list.texts.push_back(label(text, top, out * 18.0f + Eigen::Vector2f(0, 7), colors,
+                                 colors.torque, ItemKind::Polyline, list.polylines.size() - 1));
   }
 }
 

@@ -1,4 +1,5 @@
-// The instantaneous centres of a scene view (SceneView::addIcr): each shown body's ICR with
+// The instantaneous centres of a scene view (SceneView::addIcr): each shown body's ICR (I with
+// the subscripts of ground 1 and the body, as an instant centre is named) with
 // its construction lines to the velocities of its points, the instant centres of every pair of
 // the listed bodies (Kennedy), and the fixed and moving centrodes from the motion samples.
 
@@ -39,10 +40,13 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
       mk.shape = MarkerShape::Icr;
       mk.size_px = 16.0f;
       list.markers.push_back(mk);
-      list.texts.push_back(label(symbol("ICR", show.icr.size() > 1 ? frameName(m, f) : "", false),
-                                 mk.position, Eigen::Vector2f(14, 24), pal.icr, pal, kLabelPx,
-                                 Align::Left));
-      names(list, ItemKind::Marker, list.markers.size() - 1);
+      const std::vector<TextSpan> text =
+          itemLabel(scene_.labels.icr, f, symbol("I", {bodyName(m, 0), bodyName(m, f)}, false));
+      if (!text.empty()) {
+        list.texts.push_back(
+            label(text, mk.position, Eigen::Vector2f(14, 24), pal.icr, pal, kLabelPx, Align::Left));
+        names(list, ItemKind::Marker, list.markers.size() - 1);
+      }
       // The construction: each velocity is perpendicular to the line from the ICR.
       const float px = worldPerPixel() * options_.scale;
       for (int p : show.velocity) {
@@ -54,7 +58,6 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
     }
     // Instant centres of every pair of the listed bodies (Kennedy), I counts as body "1".
     const std::vector<int>& bodies = show.instant_centres;
-    const auto bodyLabel = [&](int f) { return f == 0 ? std::string("1") : frameName(m, f); };
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       for (std::size_t j = i + 1; j < bodies.size(); ++j) {
         const Icr icr = relativeIcr(frameState(m, data, bodies[i]), frameState(m, data, bodies[j]));
@@ -67,9 +70,9 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
         mk.shape = MarkerShape::Icr;
         mk.size_px = 13.0f;
         list.markers.push_back(mk);
-        list.texts.push_back(label(symbol("I", bodyLabel(bodies[i]) + bodyLabel(bodies[j]), false),
-                                   mk.position, Eigen::Vector2f(12, 22), pal.icr, pal, kSmallPx + 2,
-                                   Align::Left));
+        list.texts.push_back(
+            label(symbol("I", {bodyName(m, bodies[i]), bodyName(m, bodies[j])}, false), mk.position,
+                  Eigen::Vector2f(12, 22), pal.icr, pal, kSmallPx + 2, Align::Left));
         names(list, ItemKind::Marker, list.markers.size() - 1);
       }
     }

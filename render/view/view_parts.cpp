@@ -29,8 +29,16 @@ Text label(const std::vector<TextSpan>& spans, const Eigen::Vector3f& anchor,
   return t;
 }
 
-std::vector<TextSpan> symbol(const std::string& name, const std::string& sub, bool bold) {
-  return mathSymbol(name, sub, bold);
+std::vector<TextSpan> symbol(const std::string& name, const std::vector<std::string>& names,
+                             bool bold) {
+  return namedSymbol(name, names, bold);
+}
+
+std::vector<TextSpan> itemLabel(const std::map<int, LabelOverride>& labels, int key,
+                                std::vector<TextSpan> generated) {
+  const LabelOverride* own = findLabel(labels, key);
+  if (!own) return generated;
+  return own->hidden ? std::vector<TextSpan>{} : parseLabel(own->markup);
 }
 
 float shortArrowReach(float length_px, float scale) {
@@ -47,6 +55,10 @@ const std::string& pointName(const Model& m, int p) {
 
 const std::string& frameName(const Model& m, int f) {
   return m.frames[f].label.empty() ? m.frames[f].name : m.frames[f].label;
+}
+
+std::string bodyName(const Model& m, int f) {
+  return f == 0 ? std::string("1") : frameName(m, f);
 }
 
 }  // namespace kinviz::render

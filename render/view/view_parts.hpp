@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kinematics/multibody/model.hpp"
+#include "kinematics/scene/figure/label_overrides.hpp"
 #include "render/draw_list/draw_list.hpp"
 #include "render/view/palette.hpp"
 
@@ -33,9 +34,15 @@ Text label(const std::vector<TextSpan>& spans, const Eigen::Vector3f& anchor,
            const Eigen::Vector2f& offset, const Color& color, const Palette& pal,
            float size = kLabelPx, Align align = Align::Center);
 
-/// The spans of a quantity's symbol `name` with subscript `sub` (mathSymbol of
-/// label_markup.hpp).
-std::vector<TextSpan> symbol(const std::string& name, const std::string& sub, bool bold = true);
+/// The spans of a quantity's symbol `name` subscripted by the names of points or frames
+/// (namedSymbol of label_markup.hpp: v with P₁ for the point "P_1").
+std::vector<TextSpan> symbol(const std::string& name, const std::vector<std::string>& names,
+                             bool bold = true);
+
+/// An item's label: the one the scene sets for `key` in `labels` (`labels:` of the scene file,
+/// no spans for `false`) or else `generated`.
+std::vector<TextSpan> itemLabel(const std::map<int, LabelOverride>& labels, int key,
+                                std::vector<TextSpan> generated);
 
 /// How far out an arrow's label sits, as a fraction of its full offset: 1 for arrows longer
 /// than 24 px (at scale 1), less for shorter ones, 0 for none, so that the label moves
@@ -49,5 +56,8 @@ void names(DrawList& list, ItemKind kind, std::size_t index);
 const std::string& pointName(const Model& m, int p);
 /// The name a frame is shown by: its label, or its name when it has none.
 const std::string& frameName(const Model& m, int f);
+/// The name a body counts by among the instant centres: frame I (the ground) is body "1",
+/// others their frameName (so I with subscript 13 for the frame "3" or "link3").
+std::string bodyName(const Model& m, int f);
 
 }  // namespace kinviz::render

@@ -90,10 +90,10 @@ usage_error figure "option --plot: the plot panel would be" two_link -o "$tmp/no
 # A phase portrait beside the mechanism: the rocker's angle against the crank's, in degrees.
 require_tool pdftotext poppler-utils
 run fphase figure four_bar -o "$tmp/phase.pdf" --plot coordinates.theta4.q --plot-x coordinates.theta2.q \
-  --plot-units deg --plot-ylabel "rocker theta_4 [\"deg\"]" ||
+  --plot-units deg --plot-ylabel "rocker theta_4 / \"deg\"" ||
   fail "figure --plot-x exited $?: $(cat "$tmp/fphase.err")"
 pdftotext "$tmp/phase.pdf" "$tmp/phase.txt" || fail "pdftotext fails on phase.pdf"
-grep -q "rocker" "$tmp/phase.txt" && grep -q "\[°\]" "$tmp/phase.txt" && grep -qx "360" "$tmp/phase.txt" ||
+grep -q "rocker" "$tmp/phase.txt" && grep -q "/ °" "$tmp/phase.txt" && grep -qx "360" "$tmp/phase.txt" ||
   fail "figure --plot-x: the plot's texts: $(tr '\n' ' ' <"$tmp/phase.txt")"
 run rphase render four_bar -o "$tmp/phase_frames" --frames 0:2 --size 960x540 \
   --plot coordinates.theta4.q:deg --plot-x coordinates.theta2.q:deg --plot-xrange 0:360 ||

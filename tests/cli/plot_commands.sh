@@ -85,15 +85,15 @@ usage_error plot "option --theme:" two_link --y time --theme blue -o "$tmp/x.png
 run deg plot four_bar --x coordinates.theta2.q:deg --y coordinates.theta4.q:deg -o "$tmp/deg.pdf" ||
   fail "plot --x coordinates.theta2.q:deg exited $?: $(cat "$tmp/deg.err")"
 pdftotext "$tmp/deg.pdf" "$tmp/deg.txt" || fail "pdftotext fails on deg.pdf"
-grep -q "\[°\]" "$tmp/deg.txt" || fail "deg.pdf: no [°] in its labels: $(cat "$tmp/deg.txt")"
+grep -q "/ °" "$tmp/deg.txt" || fail "deg.pdf: no / ° in its labels: $(cat "$tmp/deg.txt")"
 for tick in 90 180 270 360; do
   grep -qx "$tick" "$tmp/deg.txt" || fail "deg.pdf: no tick $tick°: $(tr '\n' ' ' <"$tmp/deg.txt")"
 done
 run units plot two_link --y coordinates.theta1.q,coordinates.theta1.qd --units deg -o "$tmp/units.pdf" ||
   fail "plot --units deg exited $?: $(cat "$tmp/units.err")"
 pdftotext "$tmp/units.pdf" "$tmp/units.txt" || fail "pdftotext fails on units.pdf"
-grep -q "\[°\]" "$tmp/units.txt" && grep -q "\[°/s\]" "$tmp/units.txt" ||
-  fail "plot --units deg: the legend lacks [°] and [°/s]: $(tr '\n' ' ' <"$tmp/units.txt")"
+grep -q "/ °" "$tmp/units.txt" && grep -q "/ (°/s)" "$tmp/units.txt" ||
+  fail "plot --units deg: the legend lacks / ° and / (°/s): $(tr '\n' ' ' <"$tmp/units.txt")"
 run rad plot four_bar --x coordinates.theta2.q --y coordinates.theta4.q -o "$tmp/rad.pdf" ||
   fail "plot --x coordinates.theta2.q exited $?: $(cat "$tmp/rad.err")"
 pdftotext "$tmp/rad.pdf" "$tmp/rad.txt" || fail "pdftotext fails on rad.pdf"
@@ -106,7 +106,7 @@ run labels plot two_link --y coordinates.theta1.q:deg --xlabel "time since relea
 pdftotext "$tmp/labels.pdf" "$tmp/labels.txt" || fail "pdftotext fails on labels.pdf"
 grep -q "time since release" "$tmp/labels.txt" && grep -q "shoulder angle" "$tmp/labels.txt" ||
   fail "plot --xlabel/--ylabel: $(tr '\n' ' ' <"$tmp/labels.txt")"
-grep -q "\[°\]\|\[s\]" "$tmp/labels.txt" && fail "plot --xlabel/--ylabel kept the default labels"
+grep -q "/ °\|/ s" "$tmp/labels.txt" && fail "plot --xlabel/--ylabel kept the default labels"
 grep -qx "10" "$tmp/labels.txt" && grep -qx "60" "$tmp/labels.txt" ||
   fail "plot --yrange 10:60: the axis does not end at 10 and 60: $(tr '\n' ' ' <"$tmp/labels.txt")"
 

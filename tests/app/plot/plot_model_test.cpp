@@ -10,10 +10,14 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/time_list.hpp"
+#include "app/commands/scene_commands.hpp"
 #include "app/eval/eval_table.hpp"
 #include "app/io/scene_source.hpp"
 #include "kinematics/multibody/evaluate.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
+#include "kinematics/scene/figure/quantity_names.hpp"
+#include "render/text/label_markup.hpp"
+#include "render/view/scene_view.hpp"
 
 namespace kinviz {
 namespace {
@@ -203,6 +207,43 @@ TEST(PlotModel, LabelsUseTheSeedNotation) {
   EXPECT_EQ(quantityMarkup("coordinates.W.travel.qd", "I"), "W.traveldot");
   EXPECT_EQ(quantityMarkup("points.W.c.velocity.y", "I"), "v_{W.c,y}");
   EXPECT_EQ(quantityMarkup("vectors.r_OP.components.x", "I"), "r_{OP,x}");
+}
+
+// One naming source for joint forces: the plot legend, the picture's torque labels and the rows
+// of `kinviz eval` name the torque of theta1 alike (jointForceMarkup).
+TEST(PlotModel, JointForcesAreNamedAsThePictureAndEvalNameThem) {
+  const Scene scene = loadScene("two_link_pd");
+  ASSERT_EQ(scene.show.dynamics.torques.size(), 2u);
+  PlotRequest r;
+  r.y = {"dynamics.tau.theta1", "dynamics.tau.theta2"};
+  r.from = 0.0;
+  r.to = 1.0;
+  r.samples = 3;
+  const render::PlotModel model = buildPlotModel(scene, r);
+  Data data(scene.model);
+  evaluate(scene.model, data, 0.5);
+  render::ViewOptions o;
+  o.width = 800;
+  o.height = 600;
+  const render::DrawList list = render::SceneView(scene, o).build(data);
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(runEval({"two_link_pd", "--time", "0.5"}), 0);
+  const std::string eval = testing::internal::GetCapturedStdout();
+  for (int c = 0; c < 2; ++c) {
+    SCOPED_TRACE(c);
+    EXPECT_EQ(model.y[std::size_t(c)].markup,
+              jointForceMarkup(scene.model, scene.show.dynamics.torques, c));
+    EXPECT_EQ(model.y[std::size_t(c)].markup, "tau_{" + std::to_string(c + 1) + "}");
+    const std::string drawn = render::plainText(render::parseLabel(model.y[std::size_t(c)].markup));
+    bool in_picture = false;
+    for (const render::Text& t : list.texts) in_picture |= render::plainText(t.spans) == drawn;
+    EXPECT_TRUE(in_picture) << drawn;
+    const std::string row = scene.model.coordinates[std::size_t(c)].name + " (" +
+                            jointForceText(scene.model, scene.show.dynamics.torques, c) + ")";
+    EXPECT_NE(eval.find(row), std::string::npos) << eval;
+  }
+  // Without the model (no scene to ask) the path's name stays.
+  EXPECT_EQ(quantityMarkup("dynamics.tau.theta1", "I"), "tau_{theta1}");
 }
 
 }  // namespace

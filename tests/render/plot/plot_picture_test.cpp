@@ -115,7 +115,7 @@ TEST(PlotPicture, AShortPlotKeepsMostOfItsHeightForTheData) {
     const Text& title = *std::find_if(list.texts.begin(), list.texts.end(),
                                       [&](const Text& t) { return plainText(t.spans) == m.title; });
     const Text& entry = *std::find_if(list.texts.begin(), list.texts.end(), [&](const Text& t) {
-      return plainText(t.spans).find("[m/s]") != std::string::npos;
+      return plainText(t.spans).find("/ (m/s)") != std::string::npos;
     });
     EXPECT_EQ(title.anchor.y(), entry.anchor.y());
   }
@@ -166,8 +166,9 @@ TEST(PlotPicture, LabelsCarryUnitsAndNotation) {
   bool y = false, x = false;
   for (const Text& t : list.texts) {
     const std::string s = plainText(t.spans);
-    y = y || s == "θ\u0307_1 [rad/s]";
-    x = x || s == "t [s]";
+    // ISO 80000-1: the quantity over its unit, a unit of several symbols in parentheses.
+    y = y || s == "θ\u0307_1 / (rad/s)";
+    x = x || s == "t / s";
   }
   EXPECT_TRUE(y);
   EXPECT_TRUE(x);
@@ -214,7 +215,7 @@ TEST(PlotPicture, AnAngleAxisInRadiansEndsAtTheDataWithTicksAtMultiplesOfHalfPi)
   EXPECT_EQ(a.xlo, m.x.values.front());
   EXPECT_EQ(a.xhi, m.x.values.back());
   const std::vector<std::string> below = textsBelow(list, a);
-  for (const std::string l : {"π/2", "π", "3π/2", "2π", "θ_2 [rad]"})
+  for (const std::string l : {"π/2", "π", "3π/2", "2π", "θ_2 / rad"})
     EXPECT_TRUE(has(below, l)) << l;
   // The tick lines stand at exactly k pi/2.
   int at_2pi = 0;
@@ -236,10 +237,10 @@ TEST(PlotPicture, AnAngleAxisInDegreesHasTicksAtMultiplesOf90) {
   PlotArea a;
   const DrawList list = plotDrawList(m, PlotStyle{}, &a);
   const std::vector<std::string> below = textsBelow(list, a);
-  for (const std::string l : {"90", "180", "270", "360", "θ_2 [°]"})
+  for (const std::string l : {"90", "180", "270", "360", "θ_2 / °"})
     EXPECT_TRUE(has(below, l)) << l;
   bool ylabel = false;
-  for (const Text& t : list.texts) ylabel |= plainText(t.spans) == "θ_4 [°]";
+  for (const Text& t : list.texts) ylabel |= plainText(t.spans) == "θ_4 / °";
   EXPECT_TRUE(ylabel);
   EXPECT_EQ(a.xlo, m.x.values.front());
 }
@@ -284,14 +285,14 @@ TEST(PlotPicture, ChosenRangesAreTheAxesAndTheLinesStayInside) {
 // gives its room to the data.
 TEST(PlotPicture, ChosenAxisLabelsReplaceTheDefaults) {
   PlotModel m = crankRocker(true);
-  m.x_axis.label = "crank angle theta_2 [\"deg\"]";
+  m.x_axis.label = "crank angle theta_2 / \"deg\"";
   m.y_axis.label = "";
   PlotArea a, a0;
   const DrawList list = plotDrawList(m, PlotStyle{}, &a);
   bool x = false;
   for (const Text& t : list.texts) {
     const std::string s = plainText(t.spans);
-    x |= s == "crank angle θ_2 [°]";
+    x |= s == "crank angle θ_2 / °";
     EXPECT_EQ(s.find("θ_4"), std::string::npos) << s;
   }
   EXPECT_TRUE(x);

@@ -26,9 +26,10 @@ std::string describe(const std::vector<TextSpan>& spans) {
   std::string out;
   for (const TextSpan& s : spans) {
     out += s.text + "|" +
-           (s.script == Script::Subscript     ? "sub"
-            : s.script == Script::Superscript ? "sup"
-                                              : "n") +
+           (s.script == Script::Subscript      ? "sub"
+            : s.script == Script::Superscript  ? "sup"
+            : s.script == Script::Subsubscript ? "sub2"
+                                               : "n") +
            "|" + (s.bold ? "b" : "-") + (s.italic ? "i" : "-") + (s.serif ? "s" : "-") + "\n";
   }
   return out;
@@ -101,6 +102,48 @@ TEST(LabelMarkup, MathSymbolFlattensTheSubscriptKeepingItalics) {
   EXPECT_EQ(describe(mathSymbol("\u03c9", "I2", true)), "\u03c9|n|bis\nI|sub|-is\n2|sub|--s\n");
   EXPECT_EQ(describe(mathSymbol("ICR", "", false)), "ICR|n|--s\n");
   EXPECT_EQ(describe(mathSymbol("I", "12", false)), "I|n|-is\n12|sub|--s\n");
+}
+
+TEST(LabelMarkup, NamesSplitIntoStemAndIndex) {
+  const auto parts = [](std::string_view name) {
+    const NameParts p = nameParts(name);
+    return p.stem + "|" + p.index;
+  };
+  EXPECT_EQ(parts("P_1"), "P|1");
+  EXPECT_EQ(parts("P1"), "P|1");
+  EXPECT_EQ(parts("B_{12}"), "B|12");
+  EXPECT_EQ(parts("B"), "B|");
+  EXPECT_EQ(parts("Q'"), "Q'|");
+  EXPECT_EQ(parts("3"), "3|");
+  EXPECT_EQ(parts("OP"), "OP|");
+  // A word numbers what it describes: the number names it.
+  EXPECT_EQ(parts("link3"), "3|");
+  EXPECT_EQ(parts("body_2"), "2|");
+  EXPECT_EQ(parts("wheel"), "wheel|");
+  // A Greek name keeps its index.
+  EXPECT_EQ(parts("theta1"), "theta|1");
+}
+
+TEST(LabelMarkup, NamedSymbolSetsEachNamesIndexAsItsOwnSubscript) {
+  // v with subscript P1, the 1 a subscript of P (not "P1" flattened into one subscript).
+  const std::string v_p1 = "v|n|bis\nP|sub|-is\n1|sub2|--s\n";
+  EXPECT_EQ(describe(namedSymbol("v", {"P_1"}, true)), v_p1);
+  EXPECT_EQ(describe(namedSymbol("v", {"P1"}, true)), v_p1);
+  EXPECT_EQ(plainText(namedSymbol("v", {"P1"}, true)), "v_P_1");
+  EXPECT_EQ(describe(namedSymbol("r", {"P1", "Q"}, true)),
+            "r|n|bis\nP|sub|-is\n1|sub2|--s\nQ|sub|-is\n");
+  EXPECT_EQ(describe(namedSymbol("\u03c9", {"link3"}, true)), "\u03c9|n|bis\n3|sub|--s\n");
+  EXPECT_EQ(describe(namedSymbol("\u03c9", {"I", "B"}, true)), "\u03c9|n|bis\nIB|sub|-is\n");
+  // Names without an index are set as mathSymbol sets them.
+  EXPECT_EQ(describe(namedSymbol("I", {"1", "3"}, false)), describe(mathSymbol("I", "13", false)));
+}
+
+TEST(LabelMarkup, UnitsAsIso80000WritesThem) {
+  EXPECT_EQ(describe(unitText("N m")), "N\u00b7m|n|--s\n");
+  EXPECT_EQ(describe(unitText("N*m")), "N\u00b7m|n|--s\n");
+  EXPECT_EQ(describe(unitText("m/s^2")), "m/s|n|--s\n2|sup|--s\n");
+  EXPECT_EQ(describe(unitText("rad/s\u00b2")), "rad/s\u00b2|n|--s\n");
+  EXPECT_EQ(describe(unitText("deg")), "\u00b0|n|--s\n");
 }
 
 TEST(LabelMarkup, QuantitiesSetNumberAndUnitUpright) {

@@ -64,6 +64,16 @@ TEST(TextLayout, SubscriptsAreSmallerAndLowerSuperscriptsHigher) {
   EXPECT_GT(t.glyphs[1].x, t.glyphs[0].x);
 }
 
+TEST(TextLayout, ASubscriptsSubscriptIsSmallerAndLowerStill) {
+  // v with subscript P1, the 1 a subscript of P.
+  const TextLayout t = layoutText({{"v"}, {"P", Script::Subscript}, {"1", Script::Subsubscript}},
+                                  20, Align::Left, fonts());
+  ASSERT_EQ(t.glyphs.size(), 3u);
+  EXPECT_FLOAT_EQ(t.glyphs[2].size_px, 20.0f * kScriptScale * kSubscriptScale2);
+  EXPECT_GT(t.glyphs[2].y, t.glyphs[1].y + 2.0f);
+  EXPECT_GT(t.glyphs[2].x, t.glyphs[1].x);
+}
+
 TEST(TextLayout, CombiningDotSitsCentredAbovePhi) {
   const TextLayout t = layoutText({{"\xcf\x86\xcc\x87"}}, 40, Align::Left, fonts());
   ASSERT_EQ(t.glyphs.size(), 2u);

@@ -101,7 +101,7 @@ TEST(DynamicsView, TorqueArcTurnsWithTheTorqueAndSweepsInProportion) {
     EXPECT_NEAR(swept, tau * 0.1, 1e-5) << t;
     const Text* label = labelNaming(list, ItemKind::Polyline, index);
     ASSERT_NE(label, nullptr);
-    EXPECT_EQ(plain(*label), "\u03c4_1");
+    EXPECT_EQ(plain(*label), "\u03c4_\u03b8");  // tau of the coordinate theta
     EXPECT_TRUE(sameColor(label->color, colors.torque));
   }
 }
@@ -132,7 +132,7 @@ TEST(DynamicsView, DrawsTheTorquesOfTheEvaluation) {
     }
     for (std::size_t i = 0; i < list.arrows.size(); ++i) {
       const Text* label = labelNaming(list, ItemKind::Arrow, i);
-      if (label != nullptr && plain(*label) == "\u03c4_2")
+      if (label != nullptr && plain(*label) == "\u03c4_s")
         slide = double(list.arrows[i].head.x() - list.arrows[i].tail.x());
     }
     return std::pair(swept, slide);
@@ -180,7 +180,7 @@ TEST(DynamicsView, PrismaticForceGravityForcesAndCentreOfMass) {
       if (!link) {
         EXPECT_EQ(plain(*label), "m_2 g");
       }
-    } else if (label != nullptr && plain(*label) == "\u03c4_2") {
+    } else if (label != nullptr && plain(*label) == "\u03c4_s") {
       // The slider's force: m s'' = 3 * 0.8 along x (gravity is across the axis).
       ++prismatic;
       EXPECT_NEAR(a.head.x() - a.tail.x(), 3.0 * 0.8 * 0.1, 1e-6);
@@ -313,14 +313,16 @@ TEST(DynamicsView, TorqueAndWeightLabelsUseTheMathTypography) {
   int checked = 0;
   for (const Text& t : list.texts) {
     const std::string p = plain(t);
-    if (p != "\u03c4_1" && p != "m_1 g" && p != "C") continue;
+    if (p != "\u03c4_\u03b8" && p != "m_1 g" && p != "C") continue;
     ++checked;
     for (const TextSpan& span : t.spans) {
       if (span.text == " ") continue;
       EXPECT_TRUE(span.serif) << p << ": " << span.text;
       const bool digit = std::isdigit(static_cast<unsigned char>(span.text[0])) != 0;
       EXPECT_EQ(span.italic, !digit) << p << ": " << span.text;
-      EXPECT_EQ(span.script == Script::Subscript, digit) << p << ": " << span.text;
+      // The subscripts: the 1 of m_1, the theta of tau_theta (the coordinate's name).
+      const bool subscript = digit || span.text == "\u03b8";
+      EXPECT_EQ(span.script == Script::Subscript, subscript) << p << ": " << span.text;
       EXPECT_EQ(span.bold, span.text == "g") << p << ": " << span.text;
     }
   }
