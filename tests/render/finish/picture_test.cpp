@@ -387,7 +387,10 @@ TEST(FinishPicture, SixRimPointsEachVelocityLabelNamesTheArrowAtItsPoint) {
       const Arrow& a = list.arrows.at(std::size_t(t.names.index));
       EXPECT_EQ(a.quantity, Quantity::Velocity) << s;
       // The arrow starts at the point the label's subscript names.
-      const int p = scene.model.pointIndex(s.substr(2));
+      // (P1 is set as P with the subscript 1: "v_P_1" in plain text.)
+      std::string name = s.substr(2);
+      name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
+      const int p = scene.model.pointIndex(name);
       ASSERT_GE(p, 0) << s;
       EXPECT_TRUE(near(t.anchor, a.head)) << s;
     }
