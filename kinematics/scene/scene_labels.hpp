@@ -10,12 +10,15 @@
 //     velocity_sum.Q.base: "v_P"          # the copied v_P of the velocity sum at Q
 //     velocity_sum.Q.relative: false      # its relative part (omega x r_PQ)
 //     torque.theta1: "M_1"                # the joint torque of coordinate theta1 (show: torques)
+//     point.P: {side: below left}         # the point's own label, on that side of the point
+//     vector.r_OP: {text: "r", offset: [0, -6]}   # a position vector's label, moved 6 px up
 //
 // Read as text; built into Scene::labels (figure/label_overrides.hpp) once `show:` is built, so
 // that a key names an item the pictures draw.
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <vector>
 
 #include "kinematics/scene/scene_values.hpp"
@@ -28,11 +31,13 @@ struct BuildContext;
 /// The top-level key of the labels mapping.
 inline constexpr const char* kLabelsKey = "labels";
 
-/// One `KEY: TEXT` or `KEY: false` as written.
+/// One `KEY: TEXT`, `KEY: false` or `KEY: {text: TEXT, side: SIDE, offset: [x, y]}` as written.
 struct LabelDescription {
-  SourceText key;     ///< "velocity.P_1", at the key
-  SourceText markup;  ///< the label (checked markup) unless hidden
+  SourceText key;                    ///< "velocity.P_1", at the key
+  std::optional<SourceText> markup;  ///< the label (checked markup), if given
   bool hidden = false;
+  std::optional<SourceText> side;      ///< "above left", checked
+  std::optional<SourceVector> offset;  ///< [x, y] pixels, x right, y down
 };
 
 /// Reads root["labels"] (if present) into `out`.

@@ -144,6 +144,15 @@ struct Text {
   bool halo = true;
   Align align = Align::Left;
   ItemRef names;  ///< the item this label names (None: free text, e.g. the legend)
+  /// The scene file's key of the labelled item ("velocity.P", "point.Q"): what `labels:`
+  /// re-words, hides or moves (render/view/label_overrides_view.hpp); empty for other text.
+  std::string item_key;
+  /// Not zero: the label lies on this side of its anchor (x right, y down, components -1, 0 or
+  /// 1; (0, -1) is above), moved by offset_px, and placement keeps it on that side.
+  Eigen::Vector2f side{0, 0};
+  /// Placed where the scene asked (a side or an offset): placement moves it only off ink, with
+  /// no preference of its own for a reading direction.
+  bool hinted = false;
 };
 
 /// Directional light (towards the light, world) and an ambient term.

@@ -154,6 +154,19 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
         layoutText(joins.joined(int(i)) ? joinedSpans(list, joins.members[i]) : text.spans, size,
                    text.align, *fonts);
     if (layout.glyphs.empty()) continue;
+    const bool sided = !text.screen_space && !text.side.isZero();
+    if (sided) {
+      // On that side of its anchor (beyond the item's reach there), as TikZ's `above left`
+      // places a node: the ink box's centre out along the side by its half size and a gap.
+      const Eigen::Vector2f at = p.project(text.anchor).px;
+      const float gap = (anchors.empty() ? 0.0f : anchors.front().radius) + 4.0f * scale;
+      const Eigen::Vector2f half(0.5f * (layout.ink_x1 - layout.ink_x0),
+                                 0.5f * (layout.ink_y1 - layout.ink_y0));
+      const Eigen::Vector2f mid(0.5f * (layout.ink_x0 + layout.ink_x1),
+                                0.5f * (layout.ink_y0 + layout.ink_y1));
+      origin = at + text.side.cwiseProduct(half + Eigen::Vector2f(gap, gap)) - mid +
+               text.offset_px * scale;
+    }
     const float halo = labelHalo(text, list, size).px;
     // Keep the inked box (with halo) inside the image; if it does not fit, keep its top-left.
     const float margin = halo + 1.0f;
@@ -171,6 +184,11 @@ void finishImpl(DrawList& list, const FontSet* fonts, LabelHistory* history) {
         box.items.push_back(text.names);
       }
       box.anchors = std::move(anchors);
+      box.hinted = text.hinted;
+      if (sided) {
+        box.side = text.side;
+        box.side_at = p.project(text.anchor).px;
+      }
     }
     if (history && box.movable) {
       const auto it = history->shifts.find(keys[i]);

@@ -21,12 +21,12 @@ constexpr double kPi = 3.14159265358979323846;
 void SceneView::addArrows(DrawList& list, const Data& data) const {
   const Model& m = scene_.model;
   const DisplaySpec& show = scene_.show;
-  const SceneLabels& labels = scene_.labels;
   const Palette& pal = palette(options_.theme);
   const float lift = show.planar ? float(0.05 * motion_.characteristic) : 0.0f;
   const auto arrow = [&](const Eigen::Vector3d& tail, const Eigen::Vector3d& vec,
                          const Color& color, Quantity q, const std::vector<TextSpan>& text,
-                         bool double_head = false, bool label_at_middle = false) {
+                         const std::string& key, bool double_head = false,
+                         bool label_at_middle = false) {
     // Shorter than a pixel (a point at rest, up to rounding): no arrow, so no orphan label.
     if (vec.norm() < 1e-9 || vec.norm() < double(worldPerPixel() * options_.scale)) return;
     Arrow a;
@@ -58,6 +58,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
           label(text, a.head, d * (16.0f * reach) + Eigen::Vector2f(0, 7), color, pal));
     }
     names(list, ItemKind::Arrow, list.arrows.size() - 1);
+    list.texts.back().item_key = key;
   };
   // Scales are world units per unit of the quantity, or pixels per unit (scale: {units: pixels}).
   const double unit = show.scale_in_pixels ? double(worldPerPixel()) : 1.0;
@@ -68,7 +69,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
     for (int p : show.velocity) {
       const PointState s = pointState(m, data, p);
       arrow(s.I_r_OP, s.I_v_P * vs, pal.velocity, Quantity::Velocity,
-            itemLabel(labels.velocity, p, symbol("v", {pointName(m, p)})));
+            symbol("v", {pointName(m, p)}), "velocity." + m.points[p].name);
     }
     for (const VelocitySum& sum : show.velocity_sums) {
       // v_Q = v_P + omega x r_PQ, drawn head to tail at Q.
@@ -76,23 +77,23 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
       const NodeState body = frameState(m, data, sum.frame);
       const Eigen::Vector3d wxr = body.I_omega_IN.cross(Q.I_r_OP - P.I_r_OP);
       const std::size_t arrows_before = list.arrows.size();
-      arrow(Q.I_r_OP, P.I_v_P * vs, pal.velocity, Quantity::Velocity, {});
+      arrow(Q.I_r_OP, P.I_v_P * vs, pal.velocity, Quantity::Velocity, {}, "");
       const bool copied = list.arrows.size() > arrows_before;
       // The relative part names its body's angular velocity: omega_B x r_PQ.
       std::vector<TextSpan> t = symbol("\u03c9", {frameName(m, sum.frame)}, true);
       t.push_back({" \u00d7 ", Script::Normal, false, false, true});
       const auto r = symbol("r", {pointName(m, sum.base), pointName(m, sum.point)});
       t.insert(t.end(), r.begin(), r.end());
-      arrow(Q.I_r_OP + P.I_v_P * vs, wxr * vs, pal.relative_velocity, Quantity::Velocity,
-            itemLabel(labels.sum_relative, sum.point, std::move(t)), false, true);
+      arrow(Q.I_r_OP + P.I_v_P * vs, wxr * vs, pal.relative_velocity, Quantity::Velocity, t,
+            "velocity_sum." + m.points[sum.point].name + ".relative", false, true);
       // Label the copied v_P at its middle.
-      const std::vector<TextSpan> base =
-          itemLabel(labels.sum_base, sum.point, symbol("v", {pointName(m, sum.base)}));
+      const std::vector<TextSpan> base = symbol("v", {pointName(m, sum.base)});
       if (copied && !base.empty()) {
         const Eigen::Vector3f mid = f3(Q.I_r_OP + 0.5 * P.I_v_P * vs) + Eigen::Vector3f(0, 0, lift);
         list.texts.push_back(
             label(base, mid, Eigen::Vector2f(-14, -10), pal.velocity, pal, kLabelPx, Align::Right));
         names(list, ItemKind::Arrow, arrows_before);
+        list.texts.back().item_key = "velocity_sum." + m.points[sum.point].name + ".base";
       }
     }
   }
@@ -100,15 +101,15 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
     for (int p : show.acceleration) {
       const PointState s = pointState(m, data, p);
       arrow(s.I_r_OP, s.I_a_P * as, pal.acceleration, Quantity::Acceleration,
-            itemLabel(labels.acceleration, p, symbol("a", {pointName(m, p)})));
+            symbol("a", {pointName(m, p)}), "acceleration." + m.points[p].name);
     }
   }
   if (options_.layers.angular_velocity) {
     const Eigen::Vector3d view = (camera_.eye - camera_.target).cast<double>().normalized();
     for (int f : show.angular_velocity) {
       const NodeState s = frameState(m, data, f);
-      const auto text =
-          itemLabel(labels.angular_velocity, f, symbol("\u03c9", {"I", frameName(m, f)}));
+      const auto text = symbol("\u03c9", {"I", frameName(m, f)});
+      const std::string key = "angular_velocity." + m.frames[f].name;
       if (std::abs(s.I_omega_IN.normalized().dot(view)) > 0.95 && s.I_omega_IN.norm() > 1e-9) {
         // Along the line of sight: a curved arrow around the origin, turning with omega.
         const double sign = s.I_omega_IN.dot(view) > 0 ? 1.0 : -1.0;
@@ -138,10 +139,11 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
           list.texts.push_back(
               label(text, f3(s.I_r_ON), Eigen::Vector2f(0, -48), pal.angular_velocity, pal));
           names(list, ItemKind::Polyline, list.polylines.size() - 1);
+          list.texts.back().item_key = key;
         }
         continue;
       }
-      arrow(s.I_r_ON, s.I_omega_IN * ws, pal.angular_velocity, Quantity::AngularVelocity, text,
+      arrow(s.I_r_ON, s.I_omega_IN * ws, pal.angular_velocity, Quantity::AngularVelocity, text, key,
             true);
     }
   }
@@ -156,7 +158,7 @@ void SceneView::addArrows(DrawList& list, const Data& data) const {
     for (int k = 0; k < 4; ++k)
       arrow(b.I_r_ON + b.R_IN * (q.body.arm * at[k]),
             b.R_IN.col(2) * (0.15 * data.quadrotors[i].thrust(k)), thrust, Quantity::Other,
-            symbol("f", {std::to_string(k + 1)}));
+            symbol("f", {std::to_string(k + 1)}), "");
   }
 }
 

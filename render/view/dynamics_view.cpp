@@ -170,10 +170,8 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     const Eigen::Vector3d axis = (s.R_IN * node.axis).normalized();
     const double t = tau(c);
     if (!std::isfinite(t)) continue;
-    const LabelOverride* own = findLabel(scene.labels.torque, c);
-    const std::vector<TextSpan> text =
-        own ? (own->hidden ? std::vector<TextSpan>{} : parseLabel(own->markup))
-            : parseLabel(jointForceMarkup(m, show.torques, c));
+    const std::vector<TextSpan> text = parseLabel(jointForceMarkup(m, show.torques, c));
+    const std::string key = "torque." + m.coordinates[std::size_t(c)].name;
     if (node.joint == AxisJoint::Prismatic) {
       const Eigen::Vector3d vec = axis * t * show.torque_scale;
       if (vec.norm() < 1e-9) continue;
@@ -184,9 +182,11 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
       a.width_px = kWidthPx;
       a.head_px = kHeadPx;
       list.arrows.push_back(a);
-      if (!text.empty())
+      if (!text.empty()) {
         list.texts.push_back(label(text, a.head, {0, -16}, colors, colors.torque, ItemKind::Arrow,
                                    list.arrows.size() - 1));
+        list.texts.back().item_key = key;
+      }
       continue;
     }
     double sweep = std::clamp(t * show.torque_scale, -kMaxSweep, kMaxSweep);
@@ -235,9 +235,11 @@ void addTorques(DrawList& list, const kinviz::Scene& scene, const Data& data,
     const Eigen::Vector3f p1 = cam.project(f3(centre) + dir, list.width, list.height);
     Eigen::Vector2f out(p1.x() - p0.x(), p1.y() - p0.y());
     out = out.norm() > 1e-6f ? Eigen::Vector2f(out.normalized()) : Eigen::Vector2f(0, -1);
-    if (!text.empty())
+    if (!text.empty()) {
       list.texts.push_back(label(text, top, out * 18.0f + Eigen::Vector2f(0, 7), colors,
                                  colors.torque, ItemKind::Polyline, list.polylines.size() - 1));
+      list.texts.back().item_key = key;
+    }
   }
 }
 

@@ -40,13 +40,10 @@ void SceneView::addIcr(DrawList& list, const Data& data) const {
       mk.shape = MarkerShape::Icr;
       mk.size_px = 16.0f;
       list.markers.push_back(mk);
-      const std::vector<TextSpan> text =
-          itemLabel(scene_.labels.icr, f, symbol("I", {bodyName(m, 0), bodyName(m, f)}, false));
-      if (!text.empty()) {
-        list.texts.push_back(
-            label(text, mk.position, Eigen::Vector2f(14, 24), pal.icr, pal, kLabelPx, Align::Left));
-        names(list, ItemKind::Marker, list.markers.size() - 1);
-      }
+      list.texts.push_back(label(symbol("I", {bodyName(m, 0), bodyName(m, f)}, false), mk.position,
+                                 Eigen::Vector2f(14, 24), pal.icr, pal, kLabelPx, Align::Left));
+      names(list, ItemKind::Marker, list.markers.size() - 1);
+      list.texts.back().item_key = "icr." + m.frames[f].name;
       // The construction: each velocity is perpendicular to the line from the ICR.
       const float px = worldPerPixel() * options_.scale;
       for (int p : show.velocity) {

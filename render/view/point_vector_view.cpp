@@ -28,6 +28,7 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
       list.texts.push_back(label(parseLabel(name), mk.position, Eigen::Vector2f(12, -12), pal.text,
                                  pal, kLabelPx, Align::Left));
       names(list, ItemKind::Marker, list.markers.size() - 1);
+      list.texts.back().item_key = "point." + m.points[p].name;
     }
   }
   if (!options_.layers.vectors || !scene_.show.vectors) return;
@@ -54,6 +55,7 @@ void SceneView::addPointsAndVectors(DrawList& list, const Data& data) const {
     list.texts.push_back(label(parseLabel(v.label), 0.5f * (a.tail + a.head),
                                n * (18.0f * reach) + Eigen::Vector2f(0, 7), a.color, pal));
     names(list, ItemKind::Arrow, vector_arrow);
+    list.texts.back().item_key = "vector." + v.name;
   }
 }
 

@@ -10,6 +10,7 @@
 #include "render/view/annotations/annotation_view.hpp"
 #include "render/view/dynamics_view.hpp"
 #include "render/view/element_style.hpp"
+#include "render/view/label_overrides_view.hpp"
 
 namespace kinviz::render {
 
@@ -97,6 +98,7 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
                 scene_.show.planar ? float(0.05 * motion_.characteristic) : 0.0f, torque_gaps_);
   addIcr(list, now);
   if (options_.layers.annotations) addAnnotations(list, scene_, now, motion_, pal);
+  applyLabelOverrides(list, scene_.labels);
   removeRepeatedLabels(list.texts);
   if (options_.layers.legend) addLegend(list, grid_lines, still);
   if (!options_.layers.labels)

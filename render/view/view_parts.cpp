@@ -34,13 +34,6 @@ std::vector<TextSpan> symbol(const std::string& name, const std::vector<std::str
   return namedSymbol(name, names, bold);
 }
 
-std::vector<TextSpan> itemLabel(const std::map<int, LabelOverride>& labels, int key,
-                                std::vector<TextSpan> generated) {
-  const LabelOverride* own = findLabel(labels, key);
-  if (!own) return generated;
-  return own->hidden ? std::vector<TextSpan>{} : parseLabel(own->markup);
-}
-
 float shortArrowReach(float length_px, float scale) {
   return std::clamp(length_px / (24.0f * scale), 0.0f, 1.0f);
 }

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "kinematics/multibody/model.hpp"
-#include "kinematics/scene/figure/label_overrides.hpp"
 #include "render/draw_list/draw_list.hpp"
 #include "render/view/palette.hpp"
 
@@ -38,11 +37,6 @@ Text label(const std::vector<TextSpan>& spans, const Eigen::Vector3f& anchor,
 /// (namedSymbol of label_markup.hpp: v with P₁ for the point "P_1").
 std::vector<TextSpan> symbol(const std::string& name, const std::vector<std::string>& names,
                              bool bold = true);
-
-/// An item's label: the one the scene sets for `key` in `labels` (`labels:` of the scene file,
-/// no spans for `false`) or else `generated`.
-std::vector<TextSpan> itemLabel(const std::map<int, LabelOverride>& labels, int key,
-                                std::vector<TextSpan> generated);
 
 /// How far out an arrow's label sits, as a fraction of its full offset: 1 for arrows longer
 /// than 24 px (at scale 1), less for shorter ones, 0 for none, so that the label moves

@@ -1,7 +1,7 @@
 #pragma once
 // The render tests' still figure of a scene as `kinviz figure` draws it: evaluated at a time
-// (default its last figure time), framed for that pose, built and finished on the CPU; or with
-// every figure time of the scene, the earlier ones as ghosts (a stroboscope).
+// (default its last figure time, or its start), framed for that pose, built and finished on the
+// CPU; or with every figure time of the scene, the earlier ones as ghosts (a stroboscope).
 #include <optional>
 #include <vector>
 
@@ -16,7 +16,10 @@ inline DrawList finishedStill(const Scene& scene, const ViewOptions& options,
                               std::optional<double> t = std::nullopt) {
   SceneView view(scene, options);
   Data now(scene.model);
-  evaluate(scene.model, now, t ? *t : scene.figure_times.back());
+  const double at = t                            ? *t
+                    : scene.figure_times.empty() ? scene.model.start_time
+                                                 : scene.figure_times.back();
+  evaluate(scene.model, now, at);
   view.frameFor(now);
   DrawList list = view.buildFigure(now);
   finishPicture(list);

@@ -54,6 +54,12 @@ struct LabelBox {
   std::optional<Eigen::Vector2f> previous = std::nullopt;
   /// ... and for how many frames up to that one it has been unsettled (LabelSpot::settled).
   int unsettled = 0;
+  /// Not zero: the side of `side_at` its ink box must lie on (x right, y down, components -1,
+  /// 0 or 1: a side the scene asked for); its spots are all on that side.
+  Eigen::Vector2f side{0, 0};
+  Eigen::Vector2f side_at{0, 0};
+  /// Where the scene asked (Text::hinted): no reading-direction preference.
+  bool hinted = false;
 };
 
 /// What the labels are placed over: the picture's ink (label_ink.hpp) and its size.

@@ -201,8 +201,8 @@ Spot LabelSpots::cheap(const Eigen::Vector2f& s) const {
   cost += kHaloArea * std::max(0.0f, map_.hard(spot.halo) - in_core) / area;
   const Box2 ink_box = shrunkBox(spot.halo, label_.margin);
   cost += kFaceArea * map_.soft(ink_box) / area;
-  if (!label_.anchors.empty()) {
-    // Right of and a little above the item reads first.
+  if (!label_.anchors.empty() && !label_.hinted) {
+    // Right of and a little above the item reads first (unless the scene chose the spot).
     const Eigen::Vector2f v = centre(ink_box) - label_.anchors.front().px;
     const float n = v.norm();
     if (n > 1e-3f) cost += kReading * 0.5f * (1.0f - v.dot(Eigen::Vector2f(0.894f, -0.447f)) / n);
@@ -226,8 +226,20 @@ void LabelSpots::complete(Spot& spot) const {
   }
 }
 
+bool LabelSpots::onSide(const Eigen::Vector2f& s) const {
+  const Eigen::Vector2f& side = label_.side;
+  if (side.isZero() || s.isZero()) return true;  // the preferred spot is on it
+  const Box2 ink = shrunkBox(shifted(label_.box, s), label_.margin);
+  const Eigen::Vector2f& at = label_.side_at;
+  const float slack = 0.5f * field_.scale;
+  return (side.x() <= 0 || ink.x0 >= at.x() - slack) &&
+         (side.x() >= 0 || ink.x1 <= at.x() + slack) &&
+         (side.y() <= 0 || ink.y0 >= at.y() - slack) && (side.y() >= 0 || ink.y1 <= at.y() + slack);
+}
+
 void LabelSpots::consider(Eigen::Vector2f s) {
   if (inside_) s = keptInside(label_.box, s, field_.width, field_.height);
+  if (!onSide(s)) return;
   // Each candidate once (to a quarter pixel).
   const std::int64_t key = (std::int64_t(std::lround(4.0f * s.x())) << 32) ^
                            std::int64_t(std::uint32_t(std::lround(4.0f * s.y())));

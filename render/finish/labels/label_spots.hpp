@@ -84,6 +84,7 @@ class LabelSpots {
   Spot cheap(const Eigen::Vector2f& shift) const;
   void complete(Spot& spot) const;
   float motion(const Eigen::Vector2f& shift) const;
+  bool onSide(const Eigen::Vector2f& shift) const;
   void consider(Eigen::Vector2f shift);
   void keep();
 

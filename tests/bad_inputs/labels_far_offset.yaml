@@ -1,0 +1,9 @@
+name: bad
+frames:
+  - {name: F1, joint: {type: revolute, axis: z, coordinate: theta1, motion: "t"}}
+points:
+  - {name: P, frame: F1, position: [1, 0, 0]}
+show:
+  points: [P]
+  velocity: [P]
+labels: {point.P: {offset: [0, 2000]}}
