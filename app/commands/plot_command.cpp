@@ -6,6 +6,7 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/message_number.hpp"
+#include "app/cli/print_size.hpp"
 #include "app/cli/written_message.hpp"
 #include "app/commands/figure_output.hpp"
 #include "app/io/png.hpp"
@@ -21,7 +22,8 @@ int runPlot(const std::vector<std::string>& words) {
   Args args(
       "kinviz plot SCENE -o FILE.png|.svg|.pdf --y Q1,Q2,... [--x Q] [--from T] [--to T] "
       "[--samples N] [--units deg|rad] [--xlabel TEXT] [--ylabel TEXT] [--xrange A:B] "
-      "[--yrange A:B] [--in FRAME] [--size WxH] [--scale K] [--dpi N] [--theme light|dark]");
+      "[--yrange A:B] [--in FRAME] [--size WxH] [--width L] [--font-size L] [--scale K] [--dpi N] "
+      "[--theme light|dark]");
   args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("y",
               "quantities on the y axis, comma-separated or repeated; NAME:deg shows an angle "
@@ -33,11 +35,15 @@ int runPlot(const std::vector<std::string>& words) {
       .option("samples", "instants evenly from --from to --to, 2..100000 (default 600)");
   declarePlotAxisOptions(args, "");
   args.option("in", "express every vector in this frame (default I)")
-      .option("size", "image size WxH in pixels (before --scale; default 1200x750)")
-      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
+      .option("size",
+              "image size WxH in pixels (before --scale; default 1200x750), or printed in "
+              "lengths: 16cmx10cm")
+      .option("width", "printed width (12cm, 4.7in); the height keeps 16:10")
+      .option("font-size", "printed size of the axis labels (default 9pt) of a printed plot")
+      .option("scale", "screen scale: multiplies the pixel size, line widths and text (default 1)")
       .option("dpi",
-              "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
-              "page size (default 96 there, none in a PNG)")
+              "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk (default 300 "
+              "for a printed PNG), the SVG/PDF page size (points = pixels * 72 / dpi)")
       .option("theme", "light or dark (default light)")
       .flag("transparent", "transparent background")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true);
@@ -75,25 +81,17 @@ int runPlot(const std::vector<std::string>& words) {
       request.samples = *n;
     }
     render::PlotStyle style;
-    const auto scale = args.number("scale");
-    if (scale && (!(*scale > 0.0) || *scale > 16.0))
-      throw UsageError("option --scale: " + *args.get("scale") +
-                       " is out of range, expected (0, 16]");
-    style.scale = float(scale.value_or(1.0));
-    auto [w, h] =
-        args.get("size") ? parseSize(*args.get("size"), "size") : std::pair<int, int>{1200, 750};
-    if (w < 320 || h < 200)
-      throw UsageError("option --size: " + *args.get("size") +
-                       " is too small for a plot, expected at least 320x200");
-    style.width = int(std::lround(w * style.scale));
-    style.height = int(std::lround(h * style.scale));
-    if (style.width > 8192 || style.height > 8192)
-      throw UsageError("option --scale: --size times --scale gives " + std::to_string(style.width) +
-                       "x" + std::to_string(style.height) + ", larger than 8192x8192");
-    const auto dpi = args.number("dpi");
-    if (dpi && (!(*dpi >= 1.0) || *dpi > 10000.0))
-      throw UsageError("option --dpi: " + *args.get("dpi") +
-                       " is out of range, expected pixels per inch in 1..10000");
+    const PrintLayout print =
+        printLayout(args, format != FigureFormat::Png, 1200, 750, render::kPlotLabelPx);
+    style.scale = print.scale;
+    style.width = print.width;
+    style.height = print.height;
+    if (float(style.width) < 320.0f * style.scale || float(style.height) < 200.0f * style.scale)
+      throw UsageError("option --size: " + std::to_string(style.width) + "x" +
+                       std::to_string(style.height) +
+                       " pixels is too small for a plot at its text size, expected at least " +
+                       "320x200 (at --scale 1; with 9pt labels at least 12cm x 7.5cm)");
+    const double dpi = print.dpi;  // 0: a screen picture
     if (const auto theme = args.get("theme")) {
       if (*theme == "dark") {
         style.theme = render::Theme::Dark;
@@ -118,15 +116,15 @@ int runPlot(const std::vector<std::string>& words) {
     const render::PlotModel model = buildPlotModel(scene, request);
     const render::DrawList list = render::plotDrawList(model, style);
     if (format != FigureFormat::Png) {
-      writeVectorFigure(*out, list, format, dpi.value_or(96.0));
-      reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi.value_or(96.0)));
+      writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0);
+      reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi > 0 ? dpi : 96.0));
       return 0;
     }
     render::GlRenderer renderer;
     render::Image image;
     renderer.render(list, image);
     PngOptions png;
-    png.dpi = dpi.value_or(0.0);
+    png.dpi = dpi;
     writePng(*out, image, png);
     reportWritten(*out,
                   "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");

@@ -16,6 +16,7 @@
 #include "app/cli/args.hpp"
 #include "app/cli/frame_count.hpp"
 #include "app/cli/output_path.hpp"
+#include "app/cli/print_size.hpp"
 #include "app/cli/progress.hpp"
 #include "app/cli/written_message.hpp"
 #include "app/commands/figure_output.hpp"
@@ -35,6 +36,7 @@
 #include "render/finish/picture.hpp"
 #include "render/framing/crop.hpp"
 #include "render/view/scene_view.hpp"
+#include "render/view/view_parts.hpp"
 
 namespace kinviz {
 
@@ -42,7 +44,8 @@ namespace {
 
 // Options shared by render and figure.
 void declarePictureOptions(Args& args) {
-  args.option("size", "image size WxH in pixels (before --scale)")
+  args.option("size",
+              "image size WxH in pixels (before --scale); a figure's also in lengths: 12cmx8cm")
       .flag("transparent", "transparent background (PNG alpha; no background in SVG/PDF)")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true)
       .flag("hud", "draw the time and each coordinate's q, q', q'' into the picture");
@@ -58,21 +61,28 @@ struct PictureSetup {
   bool hud = false;
 };
 
-PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float scale) {
+// The picture options with the picture's size and text scale already known.
+PictureSetup pictureSetupSized(const Args& args, int width, int height, float scale) {
   PictureSetup s;
-  auto [w, h] = args.get("size") ? parseSize(*args.get("size"), "size")
-                                 : std::pair<int, int>{default_w, default_h};
   s.view.scale = scale;
-  s.view.width = int(std::lround(w * scale));
-  s.view.height = int(std::lround(h * scale));
-  if (s.view.width > 8192 || s.view.height > 8192)
-    throw UsageError("--size times --scale gives " + std::to_string(s.view.width) + "x" +
-                     std::to_string(s.view.height) + ", larger than 8192x8192");
+  s.view.width = width;
+  s.view.height = height;
   s.view.transparent = args.has("transparent");
   applyStyleOptions(args, s.view, s.renderer);
   applyViewOptions(args, s.view);
   s.hud = args.has("hud");
   return s;
+}
+
+PictureSetup pictureSetup(const Args& args, int default_w, int default_h, float scale) {
+  auto [w, h] = args.get("size") ? parseSize(*args.get("size"), "size")
+                                 : std::pair<int, int>{default_w, default_h};
+  const int width = int(std::lround(w * scale));
+  const int height = int(std::lround(h * scale));
+  if (width > 8192 || height > 8192)
+    throw UsageError("--size times --scale gives " + std::to_string(width) + "x" +
+                     std::to_string(height) + ", larger than 8192x8192");
+  return pictureSetupSized(args, width, height, scale);
 }
 
 // --scale: multiplies the pixel size, line widths and text; 0.25 .. 16 (docs/limits.md).
@@ -218,11 +228,11 @@ int renderJob(const RenderJob& job) {
   return 0;
 }
 
-// The composition of a scene's panels (panels_figure.hpp): --size is the whole figure, else
-// each panel has the default panel size.
+// The composition of a scene's panels (panels_figure.hpp): --size (or --width) is the whole figure,
+// else each panel has the default panel size.
 render::Composition panelsComposition(const Args& args, const Scene& scene,
                                       render::ViewOptions view) {
-  if (!args.get("size")) {
+  if (!args.get("size") && !args.get("width")) {
     std::tie(view.width, view.height) = fittedPanelsSize(scene, view);
     if (view.width > 8192 || view.height > 8192)
       throw UsageError("option --size: the panels need " + std::to_string(view.width) + "x" +
@@ -348,17 +358,20 @@ render::SvgText svgTextOption(const Args& args, FigureFormat format) {
 int runFigure(const std::vector<std::string>& words) {
   Args args(
       "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,... | --panels "
-      "T1,T2,... [--columns N]] [--size WxH] [--scale K] [--dpi N] [--crop [N]] [--transparent] "
+      "T1,T2,... [--columns N]] [--size WxH] [--width L] [--font-size L] [--scale K] [--dpi N] "
+      "[--crop [N]] [--transparent] "
       "[--svg-text text|outlines] [--gl osmesa|egl]");
   args.option("o", "output file (required): .png (raster), .svg or .pdf (vectors)")
       .option("time", "time of the figure (default: the scene's figure time)")
       .option("times", "stroboscopic figure: earlier poses as fading ghosts, the last solid")
       .option("panels", kPanelsHelp)
       .option("columns", "panels per row of a figure of panels (default: at most 4 for --panels)")
-      .option("scale", "print scale: multiplies the pixel size, line widths and text (default 1)")
+      .option("scale", "screen scale: multiplies the pixel size, line widths and text (default 1)")
+      .option("width", "printed width (8.5cm, 60mm, 3.2in, 240pt); the height keeps 16:10")
+      .option("font-size", "printed label size (default 9pt) of a printed figure")
       .option("dpi",
-              "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
-              "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)")
+              "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk (default 300 "
+              "for a printed PNG), the SVG/PDF page size (points = pixels * 72 / dpi)")
       .flagWithNumber("crop", kCropHelp)
       .option("svg-text", kSvgTextHelp);
   declarePictureOptions(args);
@@ -369,8 +382,13 @@ int runFigure(const std::vector<std::string>& words) {
                 << "Renders one print-quality still. The extension of -o picks the format:\n"
                    ".png (raster), .svg or .pdf (vectors: shaded polygons, real text:\n"
                    "selectable in the PDF, <text> elements in the SVG, or glyph outlines with\n"
-                   "--svg-text outlines). --dpi sets the printed size without changing the\n"
-                   "picture: a 1600x1000 figure at --dpi 300 is 5.33 x 3.33 inches.\n"
+                   "--svg-text outlines).\n"
+                   "A printed figure (an .svg or .pdf without --size; --size in lengths such as\n"
+                   "12cmx8cm; --width; --font-size; --dpi) has its page, labels and lines in\n"
+                   "points at the printed size: labels --font-size (default 9pt), an .svg or\n"
+                   ".pdf 16cm x 10cm by default, a .png at --dpi (default 300) pixels per inch;\n"
+                   "--size 1000x650 --dpi 300 is 8.47cm x 5.5cm with 9pt labels. A --size in\n"
+                   "pixels alone is a picture for the screen (labels 21 px times --scale).\n"
                    "A .png is drawn by the vector backend's drawing rasterised on the CPU\n"
                    "(cairo, no GL); with --hud (the overlay needs GL) or an explicit --gl it is\n"
                    "drawn by the GL renderer, as `render` draws frames. --samples applies to the\n"
@@ -388,9 +406,11 @@ int runFigure(const std::vector<std::string>& words) {
       throw UsageError(std::string("option -o: ") + e.what());
     }
     const render::SvgText svg_text = svgTextOption(args, format);
-    const double scale = parseScale(args).value_or(1.0);
-    const auto dpi = args.number("dpi", 1.0, 10000.0);
-    const PictureSetup setup = pictureSetup(args, 1600, 1000, float(scale));
+    const PrintLayout print =
+        printLayout(args, format != FigureFormat::Png, 1600, 1000, render::kLabelPx);
+    const double scale = print.scale;
+    const double dpi = print.dpi;  // 0: a screen picture
+    const PictureSetup setup = pictureSetupSized(args, print.width, print.height, print.scale);
     const std::optional<double> crop = cropMargin(args, setup.hud);
     if (setup.hud && format != FigureFormat::Png)
       throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
@@ -416,9 +436,9 @@ int runFigure(const std::vector<std::string>& words) {
       if (setup.hud || !plot_request.y.empty())
         throw UsageError(std::string("option ") + (setup.hud ? "--hud" : "--plot") +
                          ": not with a figure of panels, expected --time T for one picture");
-      const auto [w, h] = writeCompositionFigure(
-          *out, panelsComposition(args, scene, setup.view), format, dpi.value_or(0.0),
-          args.has("gl") ? &setup.renderer : nullptr, svg_text);
+      const auto [w, h] =
+          writeCompositionFigure(*out, panelsComposition(args, scene, setup.view), format, dpi,
+                                 args.has("gl") ? &setup.renderer : nullptr, svg_text);
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", " +
                               std::to_string(scene.panels.panels.size()) + " panels)");
       return 0;
@@ -446,7 +466,7 @@ int runFigure(const std::vector<std::string>& words) {
     render::finishPicture(list);
     if (plot) {
       const auto [w, h] =
-          writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi.value_or(0.0),
+          writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi,
                                  args.has("gl") ? &setup.renderer : nullptr, svg_text);
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ")");
       return 0;
@@ -454,8 +474,8 @@ int runFigure(const std::vector<std::string>& words) {
     const render::CropRect rect = crop ? render::cropRectOf(list, float(*crop * scale))
                                        : render::CropRect{0, 0, list.width, list.height};
     if (format != FigureFormat::Png) {
-      writeVectorFigure(*out, list, format, dpi.value_or(96.0), rect, svg_text);
-      reportWritten(*out, pixelsAtDpi(rect.width, rect.height, dpi.value_or(96.0)));
+      writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0, rect, svg_text);
+      reportWritten(*out, pixelsAtDpi(rect.width, rect.height, dpi > 0 ? dpi : 96.0));
       return 0;
     }
     render::Image image;
@@ -474,7 +494,7 @@ int runFigure(const std::vector<std::string>& words) {
       if (crop) image = render::cropImage(image, rect, list.background, list.transparent);
     }
     PngOptions png;
-    png.dpi = dpi.value_or(0.0);
+    png.dpi = dpi;
     writePng(*out, image, png);
     reportWritten(*out,
                   "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");

@@ -17,7 +17,7 @@ namespace {
 // Sizes in pixels at scale 1.
 constexpr float kTitlePx = 24.0f;
 constexpr float kTickPx = 16.0f;
-constexpr float kLabelPx = 18.0f;
+constexpr float kLabelPx = kPlotLabelPx;
 constexpr float kPadPx = 16.0f;
 // A title centred in its band keeps at least this from either edge (the least margin of the
 // axes' frame at the right), so that a long title set smaller to fit does not end at the edge.

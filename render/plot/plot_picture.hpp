@@ -13,6 +13,9 @@
 
 namespace kinviz::render {
 
+/// The height of a plot's axis labels and legend at scale 1, in pixels (ticks are 16).
+inline constexpr float kPlotLabelPx = 18.0f;
+
 struct PlotStyle {
   int width = 1200;  ///< output pixels (scale applied)
   int height = 750;

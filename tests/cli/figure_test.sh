@@ -7,6 +7,7 @@ set -u
 source "$(dirname "$0")/common.bash"
 require_tool python3 python3
 require_tool ffmpeg ffmpeg # tests/cli/png_pixels.py decodes the PNGs with it
+require_tool pdfinfo poppler-utils
 # pnginfo FILE: prints "WIDTH HEIGHT A_TOPLEFT A_TOPRIGHT A_BOTTOMLEFT A_BOTTOMRIGHT A_CENTREROW_MIN"
 # (alpha 255 for a PNG without an alpha channel), decoded by tests/cli/png_pixels.py.
 pnginfo() {
@@ -106,11 +107,16 @@ read -r c20w c20h _ <<<"$(pnginfo "$tmp/crop20.png")"
 run crop_gl figure two_link --crop=20 --gl osmesa -o "$tmp/crop_gl.png" || fail "figure --crop --gl exited $?"
 read -r gw gh _ <<<"$(pnginfo "$tmp/crop_gl.png")"
 [ "$gw x $gh" = "$c20w x $c20h" ] || fail "figure --crop 20 --gl is $gw x $gh, expected $c20w x $c20h"
-run crop_svg figure two_link --crop 20 --dpi 192 -o "$tmp/crop.svg" || fail "figure --crop -o .svg exited $?"
-grep -q "width=\"$((c20w * 3 / 8))\(\.[0-9]*\)\?pt\"" "$tmp/crop.svg" ||
-  fail "SVG --crop 20 --dpi 192 is not $c20w px wide at 0.375 pt per px: $(head -c 300 "$tmp/crop.svg")"
-run crop_pdf figure two_link --crop 20 --dpi 72 -o "$tmp/crop.pdf" || fail "figure --crop -o .pdf exited $?"
-grep -aq "MediaBox \[ *0 0 $c20w $c20h *\]" "$tmp/crop.pdf" || fail "PDF --crop 20 has no $c20w x $c20h pt MediaBox"
+# A printed figure crops alike: the PNG at 96 dpi has the vector figure's picture (16 cm x 10 cm
+# at 96 pixels per inch), whose page is 0.75 pt per pixel.
+run crop96 figure two_link --crop 20 --dpi 96 -o "$tmp/crop96.png" || fail "figure --crop --dpi 96 exited $?"
+read -r p96w p96h _ <<<"$(pnginfo "$tmp/crop96.png")"
+run crop_svg figure two_link --crop 20 -o "$tmp/crop.svg" || fail "figure --crop -o .svg exited $?"
+grep -q "width=\"$(python3 -c "print('%g' % ($p96w * 0.75))")pt\"" "$tmp/crop.svg" ||
+  fail "SVG --crop 20 is not $p96w px wide at 0.75 pt per px: $(head -c 300 "$tmp/crop.svg")"
+run crop_pdf figure two_link --crop 20 -o "$tmp/crop.pdf" || fail "figure --crop -o .pdf exited $?"
+[ "$(pdfinfo "$tmp/crop.pdf" | awk '/^Page size:/ {print $3, $5}')" = "$(python3 -c "print('%g %g' % ($p96w * 0.75, $p96h * 0.75))")" ] ||
+  fail "PDF --crop 20 is not $p96w x $p96h px at 0.75 pt per px: $(pdfinfo "$tmp/crop.pdf" | grep 'Page size')"
 run crop_s2 figure two_link --crop 20 --scale 2 -o "$tmp/crop_s2.png" || fail "figure --crop --scale 2 exited $?"
 read -r s2w s2h _ <<<"$(pnginfo "$tmp/crop_s2.png")"
 [ $((s2w - 2 * c20w)) -ge -2 ] && [ $((s2w - 2 * c20w)) -le 2 ] ||
