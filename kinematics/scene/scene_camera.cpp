@@ -13,7 +13,7 @@ void readCamera(const YAML::Node& root, CameraDescription& out, const YamlReader
   CameraDescription& c = out;
   r.checkKeys(node,
               {"projection", "eye", "target", "up", "half_height", "fov", "azimuth", "elevation",
-               "margin", "focus"},
+               "margin", "focus", "fit"},
               "camera");
   if (const YAML::Node p = node["projection"]) {
     const std::string s = r.text(p, "camera projection");
@@ -30,6 +30,14 @@ void readCamera(const YAML::Node& root, CameraDescription& out, const YamlReader
   c.elevation = r.optionalScalar(node["elevation"], "camera elevation (degrees)");
   c.margin = r.optionalScalar(node["margin"], "camera margin");
   if (const YAML::Node f = node["focus"]) c.focus = r.name(f, "camera focus");
+  if (const YAML::Node f = node["fit"]) {
+    const std::string s = r.text(f, "camera fit");
+    if (s != "all" && s != "mechanism")
+      r.fail(f, "camera fit '" + s +
+                    "' is not a fit, expected all (everything drawn) or mechanism (all but the "
+                    "arrows, so arrow scales move nothing)");
+    c.fit_arrows = s == "all";
+  }
 }
 
 void buildCamera(const CameraDescription& d, BuildContext& b) {
@@ -44,6 +52,7 @@ void buildCamera(const CameraDescription& d, BuildContext& b) {
   if (d.elevation) c.elevation_deg = b.number(*d.elevation, "camera elevation (degrees)");
   if (d.margin) c.margin = b.number(*d.margin, "camera margin");
   if (d.focus) c.focus = b.frameRef(*d.focus, "camera focus");
+  if (d.fit_arrows) c.fit_arrows = *d.fit_arrows;
   // A focused still is fitted to its part: a fixed eye or size would leave nothing to fit.
   if (d.focus && (d.eye || d.half_height))
     b.fail(d.focus->at,

@@ -24,6 +24,7 @@ struct CameraDescription {
   std::optional<SourceVector> eye, target, up;
   std::optional<SourceText> half_height, fov, azimuth, elevation, margin;
   std::optional<SourceText> focus;  ///< a frame name
+  std::optional<bool> fit_arrows;   ///< fit: all (true) or mechanism (false)
 };
 
 /// Reads root["camera"] (if present) into `out`.

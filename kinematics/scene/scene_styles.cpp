@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "kinematics/motion/did_you_mean.hpp"
+#include "kinematics/scene/figure/quantity_names.hpp"
 #include "kinematics/scene/scene.hpp"
 #include "kinematics/scene/yaml_location.hpp"
 #include "kinematics/scene/yaml_reader.hpp"
@@ -165,11 +166,25 @@ void readStyles(const YAML::Node& root, StylesDescription& out, const YamlReader
     }
   }
   if (const YAML::Node g = node["ghost"]) {
-    r.keys(g, {"opacity", "dash", "color", "times"}, "styles ghost");
+    r.keys(g, {"opacity", "dash", "color", "times", "label"}, "styles ghost");
     if (g["opacity"]) out.ghost.opacity = r.opacity(g["opacity"], "styles ghost opacity");
     if (g["dash"]) out.ghost.dash_px = r.dash(g["dash"], "styles ghost dash");
     if (g["color"]) out.ghost.color = r.color(g["color"], "styles ghost color");
     if (g["times"]) out.ghost.time_labels = r.boolean(g["times"], "styles ghost times");
+    if (const YAML::Node l = g["label"]) {
+      // label: time (as times: true) or a coordinate, whose value labels each instant.
+      if (!l.IsScalar() || l.Scalar().empty())
+        r.fail(l, "styles ghost label must be time or a coordinate's name");
+      const std::string what = l.Scalar();
+      if (g["times"])
+        r.fail(l, "styles ghost: label and times label the same instants, expected one of them");
+      if (what == "time") {
+        out.ghost.time_labels = true;
+      } else {
+        out.ghost_label = what;
+        out.ghost_label_at = yamlLocation(l);
+      }
+    }
   }
 }
 
@@ -177,6 +192,26 @@ void buildStyles(const StylesDescription& d, const std::string& source, Scene& s
   const Model& m = scene.model;
   scene.styles = {};
   scene.styles.ghost = d.ghost;
+  if (!d.ghost_label.empty()) {
+    const int c = m.coordinateIndex(d.ghost_label);
+    if (c < 0) {
+      std::vector<std::string> names{"time"};
+      for (const Coordinate& co : m.coordinates) names.push_back(co.name);
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw SceneError(source, d.ghost_label_at.line, d.ghost_label_at.column,
+                       "styles ghost label '" + d.ghost_label +
+                           "' is neither time nor a coordinate" + didYouMean(d.ghost_label, names) +
+                           "; expected one of " + list);
+    }
+    GhostStyle& g = scene.styles.ghost;
+    g.time_labels = true;
+    g.label_coordinate = c;
+    const auto [symbol, index] = symbolAndIndex(d.ghost_label);
+    g.label_markup = index.empty() ? symbol : symbol + "_{" + index + "}";
+    for (const Node& n : m.nodes)
+      if (n.coordinate == c && n.joint == AxisJoint::Revolute) g.label_in_degrees = true;
+  }
   for (const StyleEntryDescription& e : d.entries) {
     std::vector<std::string> names;
     int index = -1;

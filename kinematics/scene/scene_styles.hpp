@@ -42,6 +42,9 @@ struct StyleEntryDescription {
 struct StylesDescription {
   std::vector<StyleEntryDescription> entries;
   GhostStyle ghost;
+  /// ghost label: a coordinate's name, where it was written (resolved by buildStyles).
+  std::string ghost_label;
+  SourceLocation ghost_label_at;
 };
 
 /// Reads root["styles"] (if present) into `out`.

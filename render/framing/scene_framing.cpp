@@ -206,6 +206,11 @@ void SceneView::fitCamera(const std::vector<const Data*>& instants,
   if (scene_.camera.target) fv.target = f3(*scene_.camera.target);
   const Layers shown = options_.layers;
   options_.layers.icr = options_.layers.centrodes = false;
+  if (!scene_.camera.fit_arrows) {
+    // fit: mechanism. The arrows (and their labels) are drawn where they fall.
+    options_.layers.velocity = options_.layers.acceleration = false;
+    options_.layers.angular_velocity = options_.layers.dynamics = false;
+  }
   // A still framed on one frame's part (camera focus, framing_focus.hpp) fits the picture of
   // that part only; the rest is drawn where it falls.
   std::optional<kinviz::Scene> focused;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+
+#include "render/text/label_markup.hpp"
 
 namespace kinviz::render {
 
@@ -94,8 +97,24 @@ std::vector<TextSpan> ghostTimeLabel(double t, int decimals) {
   return {var, rest};
 }
 
-void addGhostTimeLabel(DrawList& list, std::size_t first_mesh, double t, const Color& color,
-                       const Color& halo) {
+std::vector<TextSpan> ghostValueLabel(const GhostStyle& ghost, double q) {
+  char buf[48];
+  if (ghost.label_in_degrees) {
+    const double deg = q * 180.0 / std::numbers::pi;
+    const bool whole = std::abs(deg - std::round(deg)) < 0.05;
+    std::snprintf(buf, sizeof buf, "%.*f", whole ? 0 : 1, whole ? std::round(deg) + 0.0 : deg);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.2f", std::abs(q) < 0.005 ? 0.0 : q);
+  }
+  std::vector<TextSpan> out = parseLabel(ghost.label_markup);
+  out.push_back(TextSpan{" = ", Script::Normal, false, false, true});
+  for (TextSpan& s : quantityText(buf, ghost.label_in_degrees ? "deg" : "m"))
+    out.push_back(std::move(s));
+  return out;
+}
+
+void addGhostLabel(DrawList& list, std::size_t first_mesh, std::vector<TextSpan> spans,
+                   const Color& color, const Color& halo) {
   std::size_t best = list.meshes.size();
   float best_y = 0;
   for (std::size_t i = first_mesh; i < list.meshes.size(); ++i) {
@@ -110,7 +129,7 @@ void addGhostTimeLabel(DrawList& list, std::size_t first_mesh, double t, const C
   const Eigen::Vector3f end =
       mesh.pose * Eigen::Vector3f(0, 0, 0.5f * mesh.size.z() + mesh.size.x());
   Text text;
-  text.spans = ghostTimeLabel(t);
+  text.spans = std::move(spans);
   text.anchor = mesh.shape == Shape::Capsule ? end : mesh.pose.translation();
   text.offset_px = mesh.shape == Shape::Capsule ? Eigen::Vector2f(0, -10) : Eigen::Vector2f(0, -16);
   text.size_px = 15.0f;

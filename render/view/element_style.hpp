@@ -42,10 +42,14 @@ std::size_t addStyledArrow(DrawList& list, Arrow arrow, const ElementStyle* styl
 /// variable italic, number and unit upright.
 std::vector<TextSpan> ghostTimeLabel(double t, int decimals = 2);
 
-/// Labels the instant t of a stroboscope ghost whose bodies are list.meshes[first_mesh, end):
-/// ghostTimeLabel(t) beyond the far end of the mesh that is highest on screen (a link) or
-/// above it, naming it (nothing when the instant has no bodies).
-void addGhostTimeLabel(DrawList& list, std::size_t first_mesh, double t, const Color& color,
-                       const Color& halo);
+/// The label of a stroboscope instant by the coordinate `ghost` names (GhostStyle::
+/// label_coordinate) at value q: "θ₂ = 15°" (degrees, whole or to a tenth) or "s = 0.25 m".
+std::vector<TextSpan> ghostValueLabel(const GhostStyle& ghost, double q);
+
+/// Labels an instant of a stroboscope whose bodies are list.meshes[first_mesh, end) with
+/// `spans` beyond the far end of the mesh that is highest on screen (a link) or above it,
+/// naming it (nothing when the instant has no bodies).
+void addGhostLabel(DrawList& list, std::size_t first_mesh, std::vector<TextSpan> spans,
+                   const Color& color, const Color& halo);
 
 }  // namespace kinviz::render

@@ -72,8 +72,10 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
   if (ms.bounds.isEmpty()) ms.bounds.extend(Eigen::Vector3d::Zero());
   ms.characteristic = std::max(ms.bounds.diagonal().norm(), 0.5);
   storeRefinedTraces(scene, std::move(trace_sampling), ms);
-  // Velocity arrow heads belong in the picture too (so nothing is clipped).
-  for (std::size_t k = 0; k < ms.times.size() && !show.scale_in_pixels; k += 8) {
+  // Velocity arrow heads belong in the picture too (so nothing is clipped), unless the camera
+  // fits the mechanism alone (camera fit: mechanism).
+  const bool arrows = !show.scale_in_pixels && scene.camera.fit_arrows;
+  for (std::size_t k = 0; k < ms.times.size() && arrows; k += 8) {
     evaluate(m, data, ms.times[k]);
     for (int p : show.velocity) {
       const PointState s = pointState(m, data, p);

@@ -77,18 +77,25 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
   list.transparent = options_.transparent;
   if (options_.layers.grid && scene_.show.grid) addGrid(list);
   const std::size_t grid_lines = list.polylines.size();
+  const GhostStyle& ghost = scene_.styles.ghost;
+  // A stroboscope's instants: labelled by their time or by the value of a coordinate.
+  const auto instantLabel = [&](const Data& d) {
+    return ghost.label_coordinate >= 0
+               ? ghostValueLabel(ghost, d.q[std::size_t(ghost.label_coordinate)].v)
+               : ghostTimeLabel(d.time);
+  };
   if (options_.layers.bodies) {
     for (std::size_t g = 0; g < ghosts.size(); ++g) {
       const std::size_t before = list.meshes.size();
       addBodies(list, *ghosts[g], 0.12f + 0.33f * float(g + 1) / float(ghosts.size() + 1));
-      if (scene_.styles.ghost.time_labels)
-        addGhostTimeLabel(list, before, ghosts[g]->time, pal.text, pal.halo);
+      if (ghost.time_labels)
+        addGhostLabel(list, before, instantLabel(*ghosts[g]), pal.text, pal.halo);
     }
   }
   const std::size_t meshes_before_now = list.meshes.size();
   if (options_.layers.bodies) addBodies(list, now, 1.0f);
-  if (options_.layers.bodies && !ghosts.empty() && scene_.styles.ghost.time_labels)
-    addGhostTimeLabel(list, meshes_before_now, now.time, pal.text, pal.halo);
+  if (options_.layers.bodies && !ghosts.empty() && ghost.time_labels)
+    addGhostLabel(list, meshes_before_now, instantLabel(now), pal.text, pal.halo);
   if (options_.layers.traces) addTraces(list, now, whole_span);
   if (options_.layers.frames) addFrames(list, now);
   addPointsAndVectors(list, now);

@@ -20,6 +20,9 @@ struct CameraSpec {
   double margin = 0.04;         ///< auto-framing: free band on every side, fraction of min(W, H)
   /// A still figure is framed on this frame's part only (render/framing/framing_focus.hpp).
   std::optional<int> focus;
+  /// `fit: mechanism`: the fit leaves out the arrows (velocities, accelerations, angular
+  /// velocities, forces and torques) and their labels, so arrow scales change no framing.
+  bool fit_arrows = true;
 };
 
 }  // namespace kinviz

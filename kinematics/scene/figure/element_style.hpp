@@ -9,6 +9,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace kinviz {
@@ -32,6 +33,10 @@ struct GhostStyle {
   std::vector<float> dash_px{6.0f, 4.0f};     ///< ghost frames' axes
   std::optional<std::array<float, 4>> color;  ///< one colour for ghost frames (default grey)
   bool time_labels = false;                   ///< strobe ghosts carry "t = 0.50 s"
+  /// Not -1: strobe instants carry this coordinate's value instead ("θ₂ = 15°", "s = 0.25 m").
+  int label_coordinate = -1;
+  std::string label_markup;       ///< its symbol in label markup ("theta_{2}")
+  bool label_in_degrees = false;  ///< a revolute coordinate's angle, in degrees (else metres)
 };
 
 /// The styles of a scene, by index into the model's frames / points / vectors and the scene's

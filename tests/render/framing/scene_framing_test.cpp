@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "render/finish/picture.hpp"
@@ -211,6 +213,37 @@ TEST(SceneFraming, HidingALayerOrZoomingFramesAgain) {
   const SceneView near(top, zt);
   EXPECT_NEAR((near.camera().eye - near.camera().target).norm(),
               0.5f * (far.camera().eye - far.camera().target).norm(), 1e-4f);
+}
+
+// `camera: {fit: mechanism}`: the fit leaves the arrows out, so tuning an arrow scale moves
+// nothing, in an animation's framing and in a still's; without it the longer arrows take room.
+TEST(SceneFraming, AMechanismFitIgnoresArrowScales) {
+  std::ifstream in(fs::path(KINVIZ_SOURCE_DIR) / "assets" / "scenes" / "two_link.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto scaled = [&](const std::string& scale, bool mechanism) {
+    std::string text = yaml;
+    text.replace(text.find("scale: {velocity: 0.7}"), 22, "scale: {velocity: " + scale + "}");
+    if (mechanism) text += "camera: {fit: mechanism}\n";
+    return parseScene(text, "two_link.yaml");
+  };
+  const auto still = [&](const Scene& scene) {
+    SceneView sv(scene, view(640, 400));
+    Data now(scene.model);
+    evaluate(scene.model, now, scene.figure_times.back());
+    sv.frameFor(now);
+    return sv.camera();
+  };
+  const Scene short_arrows = scaled("0.3", true), long_arrows = scaled("1.4", true);
+  const Camera a = SceneView(short_arrows, view(640, 400)).camera();
+  const Camera b = SceneView(long_arrows, view(640, 400)).camera();
+  EXPECT_EQ(a.half_height, b.half_height);
+  EXPECT_EQ((a.target - b.target).norm(), 0.0f);
+  const Camera sa = still(short_arrows), sb = still(long_arrows);
+  EXPECT_EQ(sa.half_height, sb.half_height);
+  EXPECT_EQ((sa.target - sb.target).norm(), 0.0f);
+  // The default fit makes room for the longer arrows.
+  EXPECT_GT(still(scaled("1.4", false)).half_height,
+            1.05f * still(scaled("0.3", false)).half_height);
 }
 
 TEST(SceneFraming, AGivenCameraIsKept) {

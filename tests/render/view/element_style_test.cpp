@@ -11,6 +11,7 @@
 #include <string>
 
 #include "render/finish/screen_geometry.hpp"
+#include "render/text/label_markup.hpp"
 #include "render/view/scene_view.hpp"
 
 namespace kinviz::render {
@@ -184,6 +185,31 @@ TEST(ElementStyle, StroboscopeGhostsCarryTheirTimeOnlyWhenAsked) {
   const DrawList list = figure(scene("  ghost: {times: true}\n"), {0.0, 0.5});
   EXPECT_EQ(times(list), (std::vector<std::string>{"t = 0.00 s", "t = 0.50 s", "t = 1.00 s"}));
   EXPECT_EQ(ghostTimeLabel(0.25)[0].italic, true);
+}
+
+// `ghost: {label: theta1}`: each instant carries the coordinate's value, theta1 = 0.4 + t in
+// degrees (0.4 rad = 22.92 deg, 0.9 rad = 51.57 deg, 1.4 rad = 80.21 deg), naming its bodies.
+TEST(ElementStyle, StroboscopeInstantsCarryACoordinatesValueWhenAsked) {
+  const DrawList list = figure(scene("  ghost: {label: theta1}\n"), {0.0, 0.5});
+  std::vector<std::string> labels;
+  for (const Text& t : list.texts) {
+    if (t.names.kind != ItemKind::Mesh) continue;
+    std::string s;
+    for (const TextSpan& sp : t.spans) s += sp.text;
+    labels.push_back(s);
+    EXPECT_TRUE(t.spans[0].italic);
+    EXPECT_EQ(t.spans[1].script, Script::Subscript);
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"\u03b81 = 22.9\u00b0", "\u03b81 = 51.6\u00b0",
+                                              "\u03b81 = 80.2\u00b0"}));
+  GhostStyle metres;
+  metres.label_markup = "s";
+  EXPECT_EQ(plainText(ghostValueLabel(metres, -0.001)), "s = 0.00\u2009m");
+  GhostStyle whole;
+  whole.label_markup = "phi";
+  whole.label_in_degrees = true;
+  EXPECT_EQ(plainText(ghostValueLabel(whole, -15.0 * std::acos(-1.0) / 180.0)),
+            "\u03c6 = -15\u00b0");
 }
 
 TEST(ElementStyle, DashPatternsCutLinesIntoTheirPieces) {

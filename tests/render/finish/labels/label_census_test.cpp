@@ -141,8 +141,8 @@ std::vector<std::pair<std::string, fs::path>> examplesAndCrowdedScenes() {
   const fs::path root(KINVIZ_SOURCE_DIR);
   for (const std::string& name : test_support::exampleNames())
     out.push_back({name, root / "assets" / "scenes" / (name + ".yaml")});
-  for (const char* name :
-       {"crowded_three_link", "crowded_wheel_ring", "crowded_car", "crowded_strobe"})
+  for (const char* name : {"crowded_three_link", "crowded_wheel_ring", "crowded_car",
+                           "crowded_strobe", "crowded_slider_strobe"})
     out.push_back({name, root / "tests" / "scenes" / (std::string(name) + ".yaml")});
   return out;
 }
@@ -171,8 +171,8 @@ TEST(LabelCensus, NoLabelOfAStillFigureCoversInk) {
 
 TEST(LabelCensus, NoLabelOfACrowdedAnimationCoversItsOwnItemInAnyFrame) {
   const fs::path root(KINVIZ_SOURCE_DIR);
-  for (const char* name :
-       {"crowded_three_link", "crowded_wheel_ring", "crowded_car", "crowded_strobe"}) {
+  for (const char* name : {"crowded_three_link", "crowded_wheel_ring", "crowded_car",
+                           "crowded_strobe", "crowded_slider_strobe"}) {
     SCOPED_TRACE(name);
     const Scene scene =
         loadSceneFile((root / "tests" / "scenes" / (std::string(name) + ".yaml")).string());

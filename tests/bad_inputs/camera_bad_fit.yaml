@@ -1,0 +1,8 @@
+name: bad
+frames:
+  - {name: F1, joint: {type: revolute, axis: z, coordinate: theta1, motion: "t"}}
+points:
+  - {name: P, frame: F1, position: [1, 0, 0]}
+show:
+  velocity: [P]
+camera: {fit: arrows}
