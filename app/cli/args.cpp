@@ -131,7 +131,7 @@ std::string Args::help() const {
   os << "usage: " << usage_ << "\n";
   for (const auto& name : order_) {
     const Spec& s = specs_.at(name);
-    std::string left = (name.size() == 1 ? "-" : "--") + name;
+    std::string left = optionSpelling(name);
     if (s.takes_value) left += " VALUE";
     if (s.optional_number) left += " [N]";
     os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << s.help
@@ -141,7 +141,9 @@ std::string Args::help() const {
 }
 
 std::string optionSpelling(const std::string& name) {
-  return (name.size() == 1 ? "-" : "--") + name;
+  // -o as every Unix tool spells it; the axes are --x and --y as the docs write them (-x and
+  // -y are accepted too).
+  return (name == "o" ? "-" : "--") + name;
 }
 
 std::optional<double> parseDecimal(std::string_view text) {

@@ -93,7 +93,7 @@ int runCommand(const Args& args, Body&& body) {
   }
 }
 
-/// "--name", or "-o" for a one-letter name: the option as it is spelled on the command line.
+/// "--name", or "-o" for the output: the option as it is spelled on the command line.
 std::string optionSpelling(const std::string& name);
 
 /// Parses a plain decimal number: an optional sign, digits with an optional fraction and an

@@ -35,7 +35,7 @@ const char* kUsage =
     "  view SCENE               open the interactive viewer (window with a control panel)\n"
     "\n"
     "SCENE is a built-in example name (see 'kinviz examples') or a path to a YAML file.\n"
-    "Every command has --help.\n";
+    "Every command has --help; --version prints the version.\n";
 
 int runCliCommand(int argc, char** argv);
 
