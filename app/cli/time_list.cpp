@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/cli/args.hpp"
+#include "app/cli/message_number.hpp"
 
 namespace kinviz {
 
@@ -24,8 +25,8 @@ double number(const std::string& piece, const std::string& option, const std::st
 
 std::string tooMany(const std::string& option, double n) {
   std::ostringstream s;
-  s << "option --" << option << ": " << n << " instants is more than the limit of " << kMaxInstants
-    << " (docs/limits.md), expected a larger step or a shorter range";
+  s << "option --" << option << ": " << messageNumber(n) << " instants is more than the limit of "
+    << kMaxInstants << " (docs/limits.md), expected a larger step or a shorter range";
   return s.str();
 }
 

@@ -15,6 +15,7 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/frame_count.hpp"
+#include "app/cli/message_number.hpp"
 #include "app/cli/output_path.hpp"
 #include "app/cli/print_size.hpp"
 #include "app/cli/progress.hpp"
@@ -138,8 +139,9 @@ int renderJob(const RenderJob& job) {
   const std::optional<int> count = animationFrameCount(duration, fps);
   if (!count) {
     std::ostringstream os;
-    os << duration << " s at " << fps << " frames/s is more than " << kMaxFrames
-       << " frames, expected at most " << kMaxFrames << " frames (see docs/limits.md)";
+    os << messageNumber(duration) << " s at " << messageNumber(fps) << " frames/s is more than "
+       << kMaxFrames << " frames, expected at most " << kMaxFrames
+       << " frames (see docs/limits.md)";
     if (job.duration > 0) throw UsageError("option --duration: " + os.str());
     if (job.fps > 0) throw UsageError("option --fps: " + os.str());
     throw SceneError(scene.source, 1, 1,

@@ -22,8 +22,11 @@ expect 2 "kinviz: option --fps: 1e9 is out of range, expected a number in (0, 10
   render two_link --fps 1e9 -o "$tmp/r"
 expect 2 "kinviz: option --duration: 1e308 is out of range, expected a number in (0, 1e+06] (see docs/limits.md)" \
   render two_link --duration 1e308 -o "$tmp/r"
-expect 2 "kinviz: option --duration: 1e+06 s at 1000 frames/s is more than 1000000 frames, expected at most 1000000 frames (see docs/limits.md)" \
+expect 2 "kinviz: option --duration: 1000000 s at 1000 frames/s is more than 1000000 frames, expected at most 1000000 frames (see docs/limits.md)" \
   render two_link --duration 1e6 --fps 1000 -o "$tmp/r"
+# The numbers of a message are the ones given, not rounded (1000.001 s, not 1000 s).
+expect 2 "kinviz: option --duration: 1000.001 s at 1000 frames/s is more than 1000000 frames, expected at most 1000000 frames (see docs/limits.md)" \
+  render two_link --duration 1000.001 --fps 1000 -o "$tmp/r"
 [ ! -e "$tmp/r" ] || fail "a rejected render created its output folder"
 expect 2 "kinviz: option --frames: '0x1:5' is not a frame range, expected A:B with 0 <= A < B (half-open)" \
   render two_link --frames 0x1:5 -o "$tmp/r"
@@ -31,7 +34,7 @@ expect 2 "kinviz: option --duration: 1e308 is out of range, expected a number in
   view two_link --duration 1e308
 # A scene whose own time span has too many frames: render says so at once (not 1e9 frames).
 printf 'time: {start: 0, end: 1000, fps: 1000000}\n' >"$tmp/long.yaml"
-expect 2 "$tmp/long.yaml:1:1: the scene's time span, 1000 s at 1e+06 frames/s is more than 1000000 frames, expected at most 1000000 frames (see docs/limits.md); choose --duration or --fps" \
+expect 2 "$tmp/long.yaml:1:1: the scene's time span, 1000 s at 1000000 frames/s is more than 1000000 frames, expected at most 1000000 frames (see docs/limits.md); choose --duration or --fps" \
   render "$tmp/long.yaml" -o "$tmp/r"
 [ ! -e "$tmp/r" ] || fail "a rejected render created its output folder"
 rm -f "$tmp/long.yaml"
