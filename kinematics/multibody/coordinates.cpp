@@ -23,7 +23,13 @@ bool isFinite(const Jet& q) {
   std::ostringstream os;
   os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v << ", rate "
      << q.d << ", acceleration " << q.dd << ")";
-  throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
+  if (c.where.command_line) {
+    os.str("");
+    os << "in --set " << c.name << ": motion is not finite at t = " << t << " (value " << q.v
+       << ", rate " << q.d << ", acceleration " << q.dd << ")";
+  }
+  throw EvaluationError(c.where.command_line ? "--set" : model.source, c.where.line, c.where.column,
+                        os.str());
 }
 
 }  // namespace

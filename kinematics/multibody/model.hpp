@@ -24,6 +24,7 @@ namespace kinviz {
 struct SourceLocation {
   int line = 1;
   int column = 1;
+  bool command_line = false;  ///< in a --set NAME=VALUE, not in the scene file
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -62,6 +62,17 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
   buildPoints(d.points, b);
   buildVectors(d.vectors, b);
   buildBodies(d.bodies, b);
+  // Where each motion is written, and every motion finite, before anything evaluates the model
+  // (the loops' closure, the dynamics, the velocity sums' check).
+  Model& m = scene.model;
+  m.source = b.source;
+  for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+    m.coordinates[i].where = b.coordinate_at[i];
+    if (b.overridden.count(int(i)))
+      m.coordinates[i].where = {1, int(m.coordinates[i].name.size()) + 2, true};
+  }
+  for (std::size_t i = 0; i < m.bases.size(); ++i) m.bases[i].where = b.base_at[i];
+  checkMotions(b);
   buildLoops(d, b);
   buildShow(d.show, b);
   buildCamera(d.camera, b);
@@ -78,13 +89,7 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
   buildLabels(d.labels, b);
   if (d.show.velocity_sum) checkVelocitySums(scene, *d.show.velocity_sum, b.source);
   checkOverridesUsed(b);
-  Model& m = scene.model;
-  m.source = b.source;
-  for (std::size_t i = 0; i < m.coordinates.size(); ++i)
-    m.coordinates[i].where = b.coordinate_at[i];
-  for (std::size_t i = 0; i < m.bases.size(); ++i) m.bases[i].where = b.base_at[i];
   for (LoopConstraint& l : m.loops) l.where = d.loops_at;
-  checkMotions(b);
   checkLoopsClose(d, b);
   return std::move(b.scene);
 }

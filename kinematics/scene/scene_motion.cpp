@@ -214,8 +214,12 @@ void checkMotions(const BuildContext& b) {
         std::ostringstream os;
         os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v
            << ", rate " << q.d << ", acceleration " << q.dd << ")";
-        if (b.overridden.count(int(i)))
-          throw SceneError("--set", 1, int(c.name.size()) + 2, os.str());
+        if (b.overridden.count(int(i))) {
+          std::ostringstream set;
+          set << "in --set " << c.name << ": motion is not finite at t = " << t << " (value " << q.v
+              << ", rate " << q.d << ", acceleration " << q.dd << ")";
+          throw SceneError("--set", 1, int(c.name.size()) + 2, set.str());
+        }
         b.fail(b.coordinate_at[i], os.str());
       }
     }

@@ -102,6 +102,12 @@ for args in "eval $tmp/pole.yaml --time 1.01" "figure $tmp/pole.yaml --time 1.01
   [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "'$args': more than one line on stderr"
 done
 [ ! -e "$tmp/pole.png" ] || fail "figure at a pole wrote a file"
+# The same pole in a motion given with --set is located at --set, not at the scene line it
+# replaced.
+"$kinviz" eval two_link --time 0.25 --set 'theta1=1/(t-0.25)' >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] || fail "eval with a --set pole: exit status is not 2"
+grep -q "^--set:1:8: in --set theta1: motion is not finite at t = 0.25" "$tmp/err" ||
+  fail "eval with a --set pole: stderr is '$(cat "$tmp/err")', expected --set:1:8: ..."
 printf '%s\n' 'name: big' 'frames:' '  - name: A' \
   '    joint: {type: revolute, motion: {keyframes: [[0, -1e308], [0.001, 1e308], [1, 0]]}}' \
   >"$tmp/big.yaml"

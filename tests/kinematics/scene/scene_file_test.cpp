@@ -326,8 +326,8 @@ TEST(SceneFile, BadOverrides) {
   expectError(kOneLink, 1, 12, {"'tt'"}, {{"theta1", "0.3*tt"}}, "--set");
   expectError(kOneLink, 1, 4, {"must not depend on time"}, {{"a1", "t"}}, "--set");
   // A motion that --set makes non-finite is reported at --set, not in the scene file.
-  expectError(kOneLink, 1, 8, {"motion of 'theta1' is not finite at t = 0"}, {{"theta1", "log(t)"}},
-              "--set");
+  expectError(kOneLink, 1, 8, {"in --set theta1: motion is not finite at t = 0"},
+              {{"theta1", "log(t)"}}, "--set");
 }
 
 TEST(SceneFile, DerivedCoordinatesCannotBeSetAndSaySo) {
