@@ -140,6 +140,14 @@ std::string Args::help() const {
   return os.str();
 }
 
+std::string Args::usageErrorLine(const std::string& message) const {
+  // "kinviz figure SCENE ..." -> "kinviz figure".
+  const std::size_t first = usage_.find(' ');
+  const std::size_t second = first == std::string::npos ? first : usage_.find(' ', first + 1);
+  const std::string command = usage_.substr(0, second);
+  return "kinviz: " + message + " (" + command + " --help shows the usage)";
+}
+
 std::string optionSpelling(const std::string& name) {
   // -o as every Unix tool spells it; the axes are --x and --y as the docs write them (-x and
   // -y are accepted too).

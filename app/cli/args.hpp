@@ -55,6 +55,9 @@ class Args {
   bool helpRequested() const { return help_; }
 
   const std::string& usage() const { return usage_; }
+  /// The one line a usage error prints: "kinviz: MESSAGE (kinviz figure --help shows the
+  /// usage)"; the usage itself only with --help.
+  std::string usageErrorLine(const std::string& message) const;
   /// Usage line plus one line per option.
   std::string help() const;
 
@@ -73,15 +76,15 @@ class Args {
   bool help_ = false;
 };
 
-/// Runs a command's body and maps its errors to exit statuses: UsageError (printed with the
-/// usage line) and SceneError-like input errors (any exception type listed in InputErrors,
-/// printed as they are: "file:line:col: ...") give 2, every other std::exception 1.
+/// Runs a command's body and maps its errors to exit statuses: UsageError (one line, naming
+/// the command's --help) and SceneError-like input errors (any exception type listed in
+/// InputErrors, printed as they are: "file:line:col: ...") give 2, every other std::exception 1.
 template <typename... InputErrors, typename Body>
 int runCommand(const Args& args, Body&& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
+    std::cerr << args.usageErrorLine(e.what()) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "kinviz: out of memory (see docs/limits.md for the sizes kinviz accepts)\n";

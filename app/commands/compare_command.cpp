@@ -100,7 +100,7 @@ int runCompare(const std::vector<std::string>& args, std::ostream& out, std::ost
                      std::to_string(files.size()));
     }
   } catch (const BadUsage& e) {
-    err << "kinviz compare: " << e.what() << "\n" << kUsageLine << "\n";
+    err << "kinviz compare: " << e.what() << " (kinviz compare --help shows the usage)\n";
     return 2;
   }
 

@@ -223,7 +223,7 @@ int runView(const std::vector<std::string>& words) {
     if (const auto state = args.get("state")) writeText(*state, core.stateDump());
     return 0;
   } catch (const UsageError& e) {
-    std::cerr << "kinviz: " << e.what() << "\nusage: " << args.usage() << "\n";
+    std::cerr << args.usageErrorLine(e.what()) << "\n";
     return 2;
   } catch (const SceneError& e) {
     std::cerr << e.what() << "\n";

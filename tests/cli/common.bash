@@ -2,8 +2,8 @@
 # $1: the kinviz binary, $2: the source directory. Gives $kinviz, $src, a temporary folder $tmp
 # removed on exit, fail MESSAGE (counts into $failures) and run NAME ARGS... (runs kinviz,
 # keeps stdout/stderr in $tmp/NAME.out / .err, returns its status) and
-# usage_error COMMAND EXPECT ARGS... (kinviz COMMAND ARGS... must exit 2 with EXPECT and the
-# command's usage line on stderr), checked_examples (the built-in examples a test goes over) and
+# usage_error COMMAND EXPECT ARGS... (kinviz COMMAND ARGS... must exit 2 with EXPECT on one line
+# of stderr that names kinviz COMMAND --help), checked_examples (the built-in examples a test goes over) and
 # require_tool NAME PACKAGE (a tool the test needs; packages.txt lists its package).
 kinviz=$1
 src=${2:-}
@@ -34,7 +34,10 @@ usage_error() {
   local status=$?
   [ $status -eq 2 ] || fail "$command $* exited $status, expected 2"
   grep -q -- "$expect" "$tmp/bad.err" || fail "$command $*: stderr lacks '$expect': $(cat "$tmp/bad.err")"
-  grep -q "^usage: kinviz $command" "$tmp/bad.err" || fail "$command $*: no usage line: $(cat "$tmp/bad.err")"
+  # One line, naming the command's --help (the usage itself only with --help).
+  [ "$(wc -l <"$tmp/bad.err")" -eq 1 ] || fail "$command $*: stderr is not one line: $(cat "$tmp/bad.err")"
+  grep -q "(kinviz $command --help shows the usage)$" "$tmp/bad.err" ||
+    fail "$command $*: the line does not name kinviz $command --help: $(cat "$tmp/bad.err")"
 }
 # checked_examples: the names of the built-in examples a test goes over, one per line; with
 # KINVIZ_EXAMPLES_EVERY=N every N-th only, and two_link always (the sanitizer build sets it: there

@@ -13,7 +13,12 @@ expect() {
   timeout 20 "$kinviz" "$@" >"$tmp/out" 2>"$tmp/err"
   local status=$?
   [ $status -eq "$want" ] || fail "kinviz $*: exit status $status, expected $want: $(head -c 300 "$tmp/err")"
-  [ "$(head -n 1 "$tmp/err")" = "$message" ] ||
+  # One line; a usage error ends by naming the command's --help, which is not compared here.
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "kinviz ${*:0:4}: stderr is not one line: $(head -c 300 "$tmp/err")"
+  local line
+  line=$(head -n 1 "$tmp/err")
+  line=${line% (kinviz * --help shows the usage)}
+  [ "$line" = "$message" ] ||
     fail "kinviz ${*:0:4}: stderr is '$(head -c 300 "$tmp/err")', expected '$message'"
 }
 

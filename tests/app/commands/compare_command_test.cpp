@@ -74,7 +74,8 @@ TEST_F(CompareCommand, SizeMismatchExitsOne) {
 TEST_F(CompareCommand, BadInputExitsTwo) {
   EXPECT_EQ(run({path("white.png"), path("line.png"), "--frobnicate"}), 2);
   EXPECT_NE(err_.str().find("unknown option '--frobnicate'"), std::string::npos);
-  EXPECT_NE(err_.str().find("usage: kinviz compare"), std::string::npos);
+  EXPECT_NE(err_.str().find("(kinviz compare --help shows the usage)\n"), std::string::npos);
+  EXPECT_EQ(err_.str().find("usage:"), std::string::npos) << "one line, no usage";
   EXPECT_EQ(run({path("white.png"), path("text.png")}), 2);
   EXPECT_EQ(err_.str(), "kinviz compare: " + path("text.png") + ": not a PNG file\n");
   EXPECT_EQ(run({path("white.png"), path("nope.png")}), 2);
