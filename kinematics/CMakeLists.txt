@@ -4,7 +4,7 @@
 #               quadrotors. Eigen only: no files, no YAML, no picture settings.
 #   scene       the scene layer (scene/): the scene file's reading and building, and the figure
 #               specifications (scene/figure/). Built on the core and yaml-cpp.
-set(KINVIZ_CORE_FOLDERS spatial motion multibody algorithm dynamics bases quadrotor)
+set(KINVIZ_CORE_FOLDERS spatial motion multibody algorithm graphical dynamics bases quadrotor)
 set(KINEMATICS_SOURCES)
 foreach(folder ${KINVIZ_CORE_FOLDERS})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)

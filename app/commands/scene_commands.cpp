@@ -12,6 +12,7 @@
 #include "app/cli/time_list.hpp"
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_extras.hpp"
+#include "app/eval/eval_graphical.hpp"
 #include "app/eval/eval_table.hpp"
 #include "app/eval/quantities.hpp"
 #include "app/io/embedded_scenes.hpp"
@@ -248,6 +249,7 @@ int runEval(const std::vector<std::string>& words) {
         os << buf << textVec(frameState(m, data, frame).R_IN.transpose() * I_r) << "\n";
       }
       appendEvalExtrasText(os, scene, data, EvalExtras(scene, jacobian), in);
+      appendEvalGraphicalText(os, scene, data, in);
       if (const auto dyn = dynamicsAt(m, data)) {
         os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
         for (std::size_t k = 0; k < dyn->coordinates.size(); ++k) {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "app/eval/eval_dynamics.hpp"
+#include "app/eval/eval_graphical.hpp"
 #include "kinematics/algorithm/icr.hpp"
 #include "kinematics/multibody/evaluate.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
@@ -112,6 +113,7 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
   }
   sink.end();
   walkEvalExtras(scene, data, extras, in, pos, R_FI, sink);
+  walkEvalGraphical(scene, data, pos, R_FI, sink);
   if (dyn) {
     // Joint forces: N m about a revolute axis, N along a prismatic one.
     const auto perCoordinate = [&](std::string_view key, const Eigen::VectorXd& x) {

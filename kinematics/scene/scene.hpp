@@ -18,6 +18,7 @@
 #include "kinematics/scene/figure/camera_spec.hpp"
 #include "kinematics/scene/figure/display_spec.hpp"
 #include "kinematics/scene/figure/element_style.hpp"
+#include "kinematics/scene/figure/graphical_spec.hpp"
 #include "kinematics/scene/figure/panels_spec.hpp"
 
 namespace kinviz {
@@ -38,6 +39,7 @@ struct Scene {
   std::vector<Annotation> annotations;  ///< the figure's annotations (annotation.hpp)
   ScenePanels panels;                   ///< `kinviz figure` as panels (scene_panels.hpp)
   SceneStyles styles;                   ///< per-element drawing styles (element_style.hpp)
+  GraphicalSpec graphical;  ///< velocity/acceleration polygons, Kennedy (scene_graphical.hpp)
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.

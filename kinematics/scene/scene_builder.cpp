@@ -72,6 +72,7 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
       [&b](const SourceText& t, const std::string& w, const ExpressionSymbols* symbols) {
         return b.expression(t, w, false, symbols);
       });
+  buildGraphical(d.graphical, b);
   buildAnnotations(d.annotations, b.source, scene, number);
   buildScenePanels(d, scene, number);
   buildStyles(d.styles, b.source, scene);

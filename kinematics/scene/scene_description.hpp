@@ -9,7 +9,7 @@
 // Each key family declares its part of the description with its reader and its builder:
 // scene_parameters, scene_time, scene_frames (with joints/ and scene_motion), scene_points
 // (points and vectors), scene_bodies, scene_loops, scene_show, scene_camera, scene_dynamics,
-// scene_quadrotor, scene_annotations, scene_panels and scene_styles; the values they are made
+// scene_quadrotor, scene_annotations, scene_panels, scene_styles and scene_graphical; the values they are made
 // of are scene_values.hpp's.
 
 #include <map>
@@ -23,6 +23,7 @@
 #include "kinematics/scene/scene_camera.hpp"
 #include "kinematics/scene/scene_dynamics.hpp"
 #include "kinematics/scene/scene_frames.hpp"
+#include "kinematics/scene/scene_graphical.hpp"
 #include "kinematics/scene/scene_loops.hpp"
 #include "kinematics/scene/scene_parameters.hpp"
 #include "kinematics/scene/scene_points.hpp"
@@ -59,6 +60,7 @@ struct SceneDescription {
   std::vector<AnnotationDescription> annotations;   ///< (scene_annotations.hpp)
   std::shared_ptr<const PanelsDescription> panels;  ///< panels: (scene_panels.hpp)
   StylesDescription styles;                         ///< (scene_styles.hpp)
+  GraphicalDescription graphical;                   ///< (scene_graphical.hpp)
 };
 
 }  // namespace kinviz

@@ -22,7 +22,7 @@ SceneDescription readScene(const YAML::Node& root, const YamlReader& r) {
   r.checkKeys(root,
               {"name", "title", "description", kParametersKey, kTimeKey, kFramesKey, kPointsKey,
                kVectorsKey, kBodiesKey, kLoopsKey, kShowKey, kCameraKey, kSceneDynamicsKey,
-               kSimulationKey, kAnnotationsKey, kPanelsKey, kStylesKey, kQuadrotorsKey},
+               kSimulationKey, kAnnotationsKey, kPanelsKey, kStylesKey, kQuadrotorsKey, kGraphicalKey},
               "the scene");
   SceneDescription scene;
   scene.source = r.source();
@@ -45,6 +45,7 @@ SceneDescription readScene(const YAML::Node& root, const YamlReader& r) {
   readAnnotations(root, scene.annotations, r);
   readScenePanels(root, scene, r);
   readStyles(root, scene.styles, r);
+  readGraphical(root, scene.graphical, r);
   return scene;
 }
 
