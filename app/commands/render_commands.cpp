@@ -22,6 +22,7 @@
 #include "app/commands/frame_pipeline.hpp"
 #include "app/commands/panels_figure.hpp"
 #include "app/commands/panels_option.hpp"
+#include "app/commands/polygon_panels.hpp"
 #include "app/io/atomic_file.hpp"
 #include "app/io/png.hpp"
 #include "app/io/scene_source.hpp"
@@ -429,6 +430,16 @@ int runFigure(const std::vector<std::string>& words) {
       throw UsageError("option --crop: not with --plot, expected one of them");
     render::ViewOptions view_options = setup.view;
     const std::optional<PlotPanel> plot = plotPanelFor(scene, plot_request, view_options);
+    // A scene with polygons: the mechanism beside its velocity and acceleration polygons (not
+    // with --plot, --hud or --crop, which keep the mechanism's picture alone).
+    const bool polygons = scene.graphical.hasPolygons() && !plot && !setup.hud && !crop;
+    const PolygonPanelsLayout polygon_layout =
+        polygonPanelsLayout(view_options.width, view_options.height);
+    const int output_w = view_options.width, output_h = view_options.height;
+    if (polygons) {
+      view_options.width = polygon_layout.mechanism.w;
+      view_options.height = polygon_layout.mechanism.h;
+    }
     render::SceneView view(scene, view_options);
     const double t = times.back();
     times.pop_back();
@@ -444,6 +455,15 @@ int runFigure(const std::vector<std::string>& words) {
     view.frameFor(data, ghosts);  // framed on this picture, not on the whole motion
     render::DrawList list = view.buildFigure(data, ghosts);
     render::finishPicture(list);
+    if (polygons) {
+      const auto [w, h] = writeCompositionFigure(
+          *out,
+          polygonComposition(scene, data, std::move(list), polygon_layout, setup.view, output_w,
+                             output_h),
+          format, dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr, svg_text);
+      reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", with polygons)");
+      return 0;
+    }
     if (plot) {
       const auto [w, h] =
           writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi.value_or(0.0),

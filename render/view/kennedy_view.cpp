@@ -1,0 +1,110 @@
+// Kennedy's construction in a scene view (SceneView::addKennedy), for scenes with
+// graphical.instant_centres: every instant centre found (kinematics/graphical/
+// kennedy_construction.hpp) as a marker labelled I_ij with the links' labels (the ground is
+// "1"), and for each secondary centre its two Kennedy lines, each through the two centres it was
+// drawn from and on to the centre found. A line through a centre at infinity is the parallel to
+// its direction; a centre at infinity has no marker. Lines are cut to the region around the
+// mechanism that the instant centres markers also keep to.
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "kinematics/graphical/kennedy_construction.hpp"
+#include "render/view/construction_line.hpp"
+#include "render/view/scene_view.hpp"
+#include "render/view/view_parts.hpp"
+
+namespace kinviz::render {
+
+namespace {
+
+/// A line through `centres` (at least one finite), drawn over the extent of the finite ones
+/// along it plus `past` at both ends; false when there is no such line.
+bool kennedyLine(const std::vector<const KennedyCentre*>& centres, double past,
+                 std::vector<Eigen::Vector3d>& ends) {
+  const KennedyCentre* base = nullptr;
+  Eigen::Vector3d dir = Eigen::Vector3d::Zero();
+  for (const KennedyCentre* c : centres) {
+    if (c->at_infinity) {
+      dir = c->direction;
+    } else if (!base) {
+      base = c;
+    } else if (dir.isZero()) {
+      const Eigen::Vector3d d = c->I_r_OC - base->I_r_OC;
+      if (d.norm() > 1e-12) dir = d.normalized();
+    }
+  }
+  if (!base || dir.isZero()) return false;
+  double lo = 0.0, hi = 0.0;
+  for (const KennedyCentre* c : centres) {
+    if (c->at_infinity) continue;
+    const double s = (c->I_r_OC - base->I_r_OC).dot(dir);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  ends = {base->I_r_OC + (lo - past) * dir, base->I_r_OC + (hi + past) * dir};
+  return true;
+}
+
+}  // namespace
+
+void SceneView::addKennedy(DrawList& list, const Data& data) const {
+  const std::vector<int>& bodies = scene_.graphical.instant_centres;
+  if (bodies.empty() || !options_.layers.icr) return;
+  const Model& m = scene_.model;
+  const Palette& pal = palette(options_.theme);
+  const KennedyConstruction k = kennedyConstruction(m, data, bodies);
+  const double far = 3.0 * motion_.characteristic;
+  const Eigen::Vector3d centre = motion_.bounds.center();
+  const float lift = scene_.show.planar ? float(0.06 * motion_.characteristic) : 0.0f;
+  const Eigen::Vector3f up(0, 0, lift);
+  const float px = worldPerPixel() * options_.scale;
+  const auto near = [&](const KennedyCentre& c) {
+    return !c.at_infinity && (c.I_r_OC - centre).norm() <= far;
+  };
+  const auto bodyLabel = [&](int i) {
+    const int f = bodies[std::size_t(i)];
+    return f == 0 ? std::string("1") : frameName(m, f);
+  };
+  // The lines first, under the markers: lighter for the line of three known centres.
+  Color line = pal.icr;
+  line.a = 0.55f;
+  for (const auto& [i, j] : k.order) {
+    const KennedyCentre& c = k.centre(i, j);
+    for (const int via : {c.k, c.l}) {
+      std::vector<Eigen::Vector3d> ends;
+      if (!kennedyLine({&k.centre(i, via), &k.centre(via, j), &c}, 20.0 * double(px), ends))
+        continue;
+      // Cut to the region around the mechanism.
+      for (Eigen::Vector3d& e : ends) {
+        const Eigen::Vector3d d = e - centre;
+        if (d.norm() > far) e = centre + d * (far / d.norm());
+      }
+      Polyline p;
+      p.points = {f3(ends[0]) + up, f3(ends[1]) + up};
+      p.color = line;
+      p.width_px = 1.2f;
+      p.dashed = true;
+      p.dash_px = 6.0f;
+      list.polylines.push_back(std::move(p));
+    }
+  }
+  for (int i = 0; i < int(bodies.size()); ++i)
+    for (int j = i + 1; j < int(bodies.size()); ++j) {
+      const KennedyCentre& c = k.centre(i, j);
+      if (c.source == KennedyCentre::Source::Unknown || !near(c)) continue;
+      Marker mk;
+      mk.position = f3(c.I_r_OC) + up;
+      mk.color = pal.icr;
+      mk.shape =
+          c.source == KennedyCentre::Source::Kennedy ? MarkerShape::Icr : MarkerShape::Circle;
+      mk.size_px = 12.0f;
+      list.markers.push_back(mk);
+      list.texts.push_back(label(symbol("I", bodyLabel(i) + bodyLabel(j), false), mk.position,
+                                 Eigen::Vector2f(11, 20), pal.icr, pal, kSmallPx + 1, Align::Left));
+      names(list, ItemKind::Marker, list.markers.size() - 1);
+    }
+}
+
+}  // namespace kinviz::render
