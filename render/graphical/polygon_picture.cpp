@@ -210,10 +210,12 @@ DrawList velocityPolygonPicture(const Scene& scene, const VelocityPolygon& polyg
     segments.push_back(
         {a, a + e.value, sliding ? pal.relative_velocity : pal.text, sliding, false});
   }
-  return picture(
-      vertices, segments, "velocity polygon", "o", "m/s",
-      {{"absolute", pal.velocity}, {"relative", pal.text}, {"sliding", pal.relative_velocity}},
-      style);
+  std::vector<KeyEntry> key{{"absolute", pal.velocity}, {"relative", pal.text}};
+  const bool any_sliding =
+      std::any_of(polygon.edges.begin(), polygon.edges.end(),
+                  [](const VelocityEdge& e) { return e.kind == VelocityEdge::Kind::Sliding; });
+  if (any_sliding) key.push_back({"sliding", pal.relative_velocity});
+  return picture(vertices, segments, "velocity polygon", "o", "m/s", key, style);
 }
 
 DrawList accelerationPolygonPicture(const Scene& scene, const AccelerationPolygon& polygon,
@@ -236,13 +238,17 @@ DrawList accelerationPolygonPicture(const Scene& scene, const AccelerationPolygo
     segments.push_back({a + e.first, a + e.first + e.second,
                         sliding ? pal.relative_velocity : pal.icr, true, false});
   }
-  return picture(vertices, segments, "acceleration polygon", "o\u2032", "m/s²",
-                 {{"absolute", pal.acceleration},
-                  {"normal", withAlpha(pal.text, 0.8f)},
-                  {"tangential", pal.icr},
-                  {"Coriolis", pal.angular_velocity},
-                  {"sliding", pal.relative_velocity}},
-                 style);
+  std::vector<KeyEntry> key{{"absolute", pal.acceleration},
+                            {"normal", withAlpha(pal.text, 0.8f)},
+                            {"tangential", pal.icr}};
+  const bool any_sliding =
+      std::any_of(polygon.edges.begin(), polygon.edges.end(),
+                  [](const AccelerationEdge& e) { return e.kind == VelocityEdge::Kind::Sliding; });
+  if (any_sliding) {
+    key.push_back({"Coriolis", pal.angular_velocity});
+    key.push_back({"sliding", pal.relative_velocity});
+  }
+  return picture(vertices, segments, "acceleration polygon", "o\u2032", "m/s²", key, style);
 }
 
 }  // namespace kinviz::render

@@ -94,5 +94,30 @@ TEST(PolygonPicture, AccelerationPartsHeadToTail) {
   EXPECT_GE(chained, 3);  // the lever's two tangential parts and the sliding part
 }
 
+bool hasWord(const DrawList& list, const std::string& word) {
+  for (const Text& t : list.texts)
+    for (const TextSpan& x : t.spans)
+      if (x.text == word) return true;
+  return false;
+}
+
+TEST(PolygonPicture, TheKeyNamesCoriolisOnlyWhenAPointSlides) {
+  const Scene qr = quickReturn();
+  const Scene fb =
+      loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/four_bar_polygons.yaml");
+  for (const Scene* s : {&qr, &fb}) {
+    Data d(s->model);
+    evaluate(s->model, d, 0.5);
+    const DrawList a =
+        accelerationPolygonPicture(*s, accelerationPolygon(s->model, d, s->graphical.polygons), {});
+    const DrawList v =
+        velocityPolygonPicture(*s, velocityPolygon(s->model, d, s->graphical.polygons), {});
+    const bool slides = s == &qr;
+    EXPECT_EQ(hasWord(a, "Coriolis"), slides) << s->name;
+    EXPECT_EQ(hasWord(v, "sliding"), slides) << s->name;
+    EXPECT_TRUE(hasWord(a, "tangential")) << s->name;
+  }
+}
+
 }  // namespace
 }  // namespace kinviz::render
