@@ -42,6 +42,21 @@ run six figure six_bar -o "$tmp/six.svg" || fail "figure six_bar exited $?: $(ca
 # The 15 centres are labelled I_ij: 15 texts "I" followed by a subscript.
 [ "$(grep -o '>I<' "$tmp/six.svg" | wc -l)" -ge 15 ] || fail "six_bar SVG has fewer than 15 centre labels"
 
+# docs/graphical-methods.md: every command it shows runs (in a folder of its own).
+mkdir -p "$tmp/doc"
+kinviz_path=$(realpath "$kinviz")
+count=0
+while read -r line; do
+  read -r -a words <<<"${line#kinviz }"
+  (cd "$tmp/doc" && "$kinviz_path" "${words[@]}" >/dev/null 2>"$tmp/doc.err") ||
+    fail "docs/graphical-methods.md: '$line' exited $?: $(cat "$tmp/doc.err")"
+  count=$((count + 1))
+done < <(awk '/^```sh$/ {on = 1; next} /^```$/ {on = 0} on && /^kinviz /' "$src/docs/graphical-methods.md")
+[ "$count" -ge 5 ] || fail "docs/graphical-methods.md: only $count commands found"
+for f in four_bar_polygons.png quick_return.png six_bar.png; do
+  [ -s "$tmp/doc/$f" ] || fail "docs/graphical-methods.md's commands did not write $f"
+done
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2
   exit 1
