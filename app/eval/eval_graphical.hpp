@@ -89,6 +89,7 @@ void walkEvalGraphical(const Scene& scene, const Data& data, const Pos& pos,
     const int n = int(k.bodies.size());
     sink.begin("kennedy", false);
     sink.number("found", double(k.order.size()), "");
+    sink.begin("centres", false);
     for (int i = 0; i + 1 < n; ++i) {
       sink.begin(frameName(k.bodies[std::size_t(i)]), false);
       for (int j = i + 1; j < n; ++j) {
@@ -112,6 +113,7 @@ void walkEvalGraphical(const Scene& scene, const Data& data, const Pos& pos,
       }
       sink.end();
     }
+    sink.end();
     if (n >= 3) {
       // omega_j / omega_1 of every further link j, 1 the first link after the ground.
       sink.begin("angular_velocity_ratios", true);

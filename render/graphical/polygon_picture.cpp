@@ -83,7 +83,7 @@ DrawList picture(std::vector<Vertex> vertices, const std::vector<Segment>& segme
     lo = lo.cwiseMin(v.tip.head<2>());
     hi = hi.cwiseMax(v.tip.head<2>());
   }
-  const float margin = 48.0f * s, top = 40.0f * s, bottom = 44.0f * s;
+  const float margin = 48.0f * s, top = 56.0f * s, bottom = 44.0f * s;
   const double w = std::max(1.0, double(style.width) - 2.0 * margin);
   const double h = std::max(1.0, double(style.height) - top - bottom - margin);
   const double span_x = std::max(hi.x() - lo.x(), 1e-12), span_y = std::max(hi.y() - lo.y(), 1e-12);
@@ -159,13 +159,13 @@ DrawList picture(std::vector<Vertex> vertices, const std::vector<Segment>& segme
   // The title, top left, and the scale bar with its value, bottom left.
   CompositionOverlay overlay(list);
   overlay.text(title, {16.0f * s, 26.0f * s}, kTitlePx, Align::Left, pal.text);
-  // The key: what each colour stands for, right-aligned on the title's line.
-  float x = float(style.width) - 16.0f * s;
-  for (auto it = key.rbegin(); it != key.rend(); ++it) {
+  // The key under the title: what each colour stands for.
+  float x = 16.0f * s;
+  for (const KeyEntry& e : key) {
     TextSpan word;
-    word.text = it->word;
-    overlay.text({word}, {x, 26.0f * s}, kNotePx, Align::Right, it->color);
-    x -= (7.4f * float(it->word.size()) + 14.0f) * s;
+    word.text = e.word;
+    overlay.text({word}, {x, 46.0f * s}, kNotePx, Align::Left, e.color);
+    x += (7.6f * float(e.word.size()) + 16.0f) * s;
   }
   const double bar = niceScaleLength(0.3 * double(style.width) / k);
   const float y = float(style.height) - 22.0f * s, x0 = 16.0f * s;

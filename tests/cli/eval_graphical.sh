@@ -42,15 +42,14 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 k = d["graphical"]["kennedy"]
 assert k["found"] == 8, k["found"]
-centres = [(i, j, c) for i in k if isinstance(k[i], dict) and i != "angular_velocity_ratios"
-           for j, c in k[i].items()]
+centres = [(i, j, c) for i in k["centres"] for j, c in k["centres"][i].items()]
 assert len(centres) == 15, len(centres)
 assert sorted(c["source"] for _, _, c in centres) == ["kennedy"] * 8 + ["pin"] * 7
 assert sorted(c["step"] for _, _, c in centres if c["source"] == "kennedy") == list(range(1, 9))
 assert all(c["found"] and not c["at_infinity"] for _, _, c in centres)
 # I-crank is the pin A, crank-coupler the pin B.
-assert k["I"]["crank"]["position"] == d["points"]["A"]["position"]
-assert all(abs(a - b) < 1e-12 for a, b in zip(k["crank"]["coupler"]["position"], d["points"]["B"]["position"]))
+assert k["centres"]["I"]["crank"]["position"] == d["points"]["A"]["position"]
+assert all(abs(a - b) < 1e-12 for a, b in zip(k["centres"]["crank"]["coupler"]["position"], d["points"]["B"]["position"]))
 # omega_output / omega_crank from the centres, against the kinematics.
 f = d["frames"]
 ratio = f["output"]["angular_velocity"][2] / f["crank"]["angular_velocity"][2]
