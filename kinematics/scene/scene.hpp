@@ -19,6 +19,7 @@
 #include "kinematics/scene/figure/display_spec.hpp"
 #include "kinematics/scene/figure/element_style.hpp"
 #include "kinematics/scene/figure/graphical_spec.hpp"
+#include "kinematics/scene/figure/label_overrides.hpp"
 #include "kinematics/scene/figure/panels_spec.hpp"
 
 namespace kinviz {
@@ -40,6 +41,7 @@ struct Scene {
   ScenePanels panels;                   ///< `kinviz figure` as panels (scene_panels.hpp)
   SceneStyles styles;                   ///< per-element drawing styles (element_style.hpp)
   GraphicalSpec graphical;  ///< velocity/acceleration polygons, Kennedy (scene_graphical.hpp)
+  SceneLabels labels;       ///< labels set in place of the generated ones
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.

@@ -19,10 +19,10 @@ namespace {
 SceneDescription readScene(const YAML::Node& root, const YamlReader& r) {
   if (!root.IsMap())
     r.fail(root, "a scene file must be a mapping with frames, points, bodies, ...");
-  r.checkKeys(root,
-              {"name", "title", "description", kParametersKey, kTimeKey, kFramesKey, kPointsKey,
-               kVectorsKey, kBodiesKey, kLoopsKey, kShowKey, kCameraKey, kSceneDynamicsKey,
-               kSimulationKey, kAnnotationsKey, kPanelsKey, kStylesKey, kQuadrotorsKey, kGraphicalKey},
+  r.checkKeys(root, {"name",     "title",    "description",     kParametersKey, kTimeKey,
+                     kFramesKey, kPointsKey, kVectorsKey,       kBodiesKey,     kLoopsKey,
+                     kShowKey,   kCameraKey, kSceneDynamicsKey, kSimulationKey, kAnnotationsKey,
+                     kPanelsKey, kStylesKey, kQuadrotorsKey,    kLabelsKey,     kGraphicalKey},
               "the scene");
   SceneDescription scene;
   scene.source = r.source();
@@ -45,6 +45,7 @@ SceneDescription readScene(const YAML::Node& root, const YamlReader& r) {
   readAnnotations(root, scene.annotations, r);
   readScenePanels(root, scene, r);
   readStyles(root, scene.styles, r);
+  readLabels(root, scene.labels, r);
   readGraphical(root, scene.graphical, r);
   return scene;
 }

@@ -63,10 +63,7 @@ void SceneView::addKennedy(DrawList& list, const Data& data) const {
   const auto near = [&](const KennedyCentre& c) {
     return !c.at_infinity && (c.I_r_OC - centre).norm() <= far;
   };
-  const auto bodyLabel = [&](int i) {
-    const int f = bodies[std::size_t(i)];
-    return f == 0 ? std::string("1") : frameName(m, f);
-  };
+  const auto bodyLabel = [&](int i) { return bodyName(m, bodies[std::size_t(i)]); };
   // The lines first, under the markers: lighter for the line of three known centres.
   Color line = pal.icr;
   line.a = 0.55f;
@@ -101,7 +98,7 @@ void SceneView::addKennedy(DrawList& list, const Data& data) const {
           c.source == KennedyCentre::Source::Kennedy ? MarkerShape::Icr : MarkerShape::Circle;
       mk.size_px = 12.0f;
       list.markers.push_back(mk);
-      list.texts.push_back(label(symbol("I", bodyLabel(i) + bodyLabel(j), false), mk.position,
+      list.texts.push_back(label(symbol("I", {bodyLabel(i), bodyLabel(j)}, false), mk.position,
                                  Eigen::Vector2f(11, 20), pal.icr, pal, kSmallPx + 1, Align::Left));
       names(list, ItemKind::Marker, list.markers.size() - 1);
     }

@@ -101,7 +101,7 @@ if bad:
 PY
 
 # A browser's search finds the labels, the legend's words and the symbols with their subscripts.
-words=("position vector" "velocity" "vQ" $'\u03c9 \u00d7 rPQ' $'\u03b81')
+words=("position vector" "velocity" "vQ" $'\u03c9F2' $'\u00d7 rPQ' $'\u03b81')
 expected=$(printf '%s=true ' "${words[@]}")
 [ "$(found "$tmp/two_link.svg" "${words[@]}")" = "${expected% }" ] ||
   fail "Chromium's search does not find the labels: $(found "$tmp/two_link.svg" "${words[@]}")"
