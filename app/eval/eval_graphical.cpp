@@ -108,6 +108,39 @@ void appendEvalGraphicalText(std::ostream& os, const Scene& scene, const Data& d
       }
     }
   }
+  if (g.hasCurvature()) {
+    const BodyCurvature c = bodyCurvature(m, data, g.curvature_body, g.curvature_points);
+    os << "\ncurvature of the motion of " << frameName(g.curvature_body) << "\n";
+    if (!c.turning) {
+      os << "  it does not turn: no acceleration pole, no inflection circle\n";
+      return;
+    }
+    const auto line = [&](const std::string& what, const std::string& value) {
+      os << "  " << padded(what, 22) << value << "\n";
+    };
+    char buf[64];
+    line("instant centre", textVec(pos(c.I_r_OP)));
+    line("acceleration pole", textVec(pos(c.I_r_OQ)));
+    std::snprintf(buf, sizeof buf, "  diameter %12.6f", c.inflection_diameter);
+    line("inflection circle", textVec(pos(c.inflection_centre)) + buf);
+    if (c.has_bresse) {
+      std::snprintf(buf, sizeof buf, "  diameter %12.6f", c.bresse_diameter);
+      line("second Bresse circle", textVec(pos(c.bresse_centre)) + buf);
+    } else {
+      line("second Bresse circle", "a line (no angular acceleration)");
+    }
+    for (const PathCurvature& pc : c.points) {
+      const std::string what = "centre of curvature " + m.points[std::size_t(pc.point)].name;
+      if (pc.at_pole) {
+        line(what, "none (the point is at the instant centre)");
+      } else if (pc.straight) {
+        line(what, "at infinity (on the inflection circle)");
+      } else {
+        std::snprintf(buf, sizeof buf, "  radius %12.6f", pc.radius);
+        line(what, textVec(pos(pc.I_r_OC)) + buf);
+      }
+    }
+  }
 }
 
 }  // namespace kinviz

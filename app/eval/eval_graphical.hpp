@@ -2,7 +2,9 @@
 // The graphical constructions of `kinviz eval` for scenes with a `graphical:` key
 // (kinematics/scene/scene_graphical.hpp): the velocity and acceleration polygons (vertices and
 // edges with their parts) and Kennedy's construction of the instant centres (how each was
-// found, in which order, from which two lines) with the angular velocity ratios. One walk,
+// found, in which order, from which two lines) with the angular velocity ratios, and the
+// curvature of a link's motion (acceleration pole, inflection and second Bresse circles, the
+// centres of curvature of its points' paths). One walk,
 // walkEvalGraphical, feeds the JSON tree of quantities.cpp; appendEvalGraphicalText writes the
 // same numbers as text. docs/eval-json.md describes the keys.
 
@@ -10,7 +12,11 @@
 #include <ostream>
 #include <string>
 
+#include <cmath>
+#include <limits>
+
 #include "kinematics/graphical/acceleration_polygon.hpp"
+#include "kinematics/graphical/curvature.hpp"
 #include "kinematics/graphical/kennedy_construction.hpp"
 #include "kinematics/graphical/velocity_polygon.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
@@ -32,7 +38,7 @@ void walkEvalGraphical(const Scene& scene, const Data& data, const Pos& pos,
                        const Eigen::Matrix3d& R_FI, Sink& sink) {
   const Model& m = scene.model;
   const GraphicalSpec& g = scene.graphical;
-  if (!g.hasPolygons() && g.instant_centres.empty()) return;
+  if (!g.hasPolygons() && g.instant_centres.empty() && !g.hasCurvature()) return;
   const auto frameName = [&](int f) -> const std::string& { return m.frames[std::size_t(f)].name; };
   sink.begin("graphical", false);
   if (g.hasPolygons()) {
@@ -121,6 +127,41 @@ void walkEvalGraphical(const Scene& scene, const Data& data, const Pos& pos,
         sink.number(frameName(k.bodies[std::size_t(j)]), angularVelocityRatio(k, 1, j), "");
       sink.end();
     }
+    sink.end();
+  }
+  if (g.hasCurvature()) {
+    // Present only when the link turns (a translation has no pole and no circles).
+    const BodyCurvature c = bodyCurvature(m, data, g.curvature_body, g.curvature_points);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const auto when = [&](bool b, double v) { return b ? v : nan; };
+    sink.begin("curvature", false);
+    sink.text("body", frameName(g.curvature_body));
+    const int turning = sink.boolean("turning", c.turning);
+    sink.vec("instant_centre", pos(c.I_r_OP), "m", {{turning, 1.0}});
+    sink.vec("acceleration_at_centre", R_FI * c.I_a_P, "m/s²", {{turning, 1.0}});
+    sink.vec("acceleration_pole", pos(c.I_r_OQ), "m", {{turning, 1.0}});
+    sink.begin("inflection_circle", true);
+    sink.vec("centre", pos(c.inflection_centre), "m", {{turning, 1.0}});
+    sink.number("diameter", when(c.turning, c.inflection_diameter), "m");
+    sink.end();
+    sink.begin("bresse_circle", true);
+    const int bresse = sink.boolean("circle", c.has_bresse);
+    sink.vec("centre", pos(c.bresse_centre), "m", {{turning, 1.0}, {bresse, 1.0}});
+    sink.number("diameter", when(c.has_bresse, c.bresse_diameter), "m");
+    sink.end();
+    sink.begin("points", false);
+    for (std::size_t p = 0; p < g.curvature_points.size(); ++p) {
+      const PathCurvature pc = p < c.points.size() ? c.points[p] : PathCurvature{};
+      const bool finite = c.turning && !pc.straight && !pc.at_pole;
+      sink.begin(m.points[std::size_t(g.curvature_points[p])].name, true);
+      const int straight = sink.boolean("straight", c.turning && pc.straight);
+      const int at_pole = sink.boolean("at_instant_centre", c.turning && pc.at_pole);
+      sink.vec("centre_of_curvature", pos(pc.I_r_OC), "m",
+               {{turning, 1.0}, {straight, 0.0}, {at_pole, 0.0}});
+      sink.number("radius", when(finite, pc.radius), "m");
+      sink.end();
+    }
+    sink.end();
     sink.end();
   }
   sink.end();

@@ -35,7 +35,7 @@ void readGraphical(const YAML::Node& root, GraphicalDescription& out, const Yaml
   if (!node) return;
   out.present = true;
   out.at = yamlLocation(node);
-  r.checkKeys(node, {"polygons", "instant_centres"}, "graphical");
+  r.checkKeys(node, {"polygons", "instant_centres", "curvature"}, "graphical");
   if (const YAML::Node p = node["polygons"]) {
     out.polygons_at = yamlLocation(p);
     r.checkKeys(p, {"links", "sliding"}, "graphical polygons");
@@ -70,6 +70,14 @@ void readGraphical(const YAML::Node& root, GraphicalDescription& out, const Yaml
   if (const YAML::Node c = node["instant_centres"]) {
     out.instant_centres_at = yamlLocation(c);
     out.instant_centres = names(c, "graphical instant_centres", kMaxGraphicalLinks, r);
+  }
+  if (const YAML::Node c = node["curvature"]) {
+    r.checkKeys(c, {"body", "points"}, "graphical curvature");
+    GraphicalDescription::Curvature cv;
+    cv.body = r.name(r.require(c, "body", "graphical curvature"), "graphical curvature body");
+    if (const YAML::Node pts = c["points"])
+      cv.points = names(pts, "graphical curvature points", kMaxLinkPoints, r);
+    out.curvature = cv;
   }
 }
 
@@ -124,6 +132,27 @@ void buildGraphical(const GraphicalDescription& d, BuildContext& b) {
       b.fail(d.instant_centres_at,
              "graphical instant_centres lists " + std::to_string(g.instant_centres.size()) +
                  " link(s), expected at least three (the ground first) for Kennedy's construction");
+  }
+  if (d.curvature) {
+    const int f = b.frameRef(d.curvature->body, "graphical curvature body");
+    if (linkOf(m, f).root == 0)
+      b.fail(d.curvature->body.at, "frame '" + d.curvature->body.text +
+                                       "' is the ground, which does not move; expected a moving "
+                                       "link for the curvature of its motion");
+    g.curvature_body = f;
+    for (const SourceText& p : d.curvature->points) {
+      const int point = b.pointRef(p, "graphical curvature point");
+      if (!pointOnLink(m, point, f))
+        b.fail(p.at, "point '" + p.text + "' is not on body " + frameName(f) +
+                         " (neither fixed to it nor at a pin joining it), expected a point of "
+                         "the body");
+      if (std::find(g.curvature_points.begin(), g.curvature_points.end(), point) !=
+          g.curvature_points.end())
+        b.fail(p.at, "point '" + p.text +
+                         "' is listed twice for the curvature, expected each "
+                         "point once");
+      g.curvature_points.push_back(point);
+    }
   }
 }
 

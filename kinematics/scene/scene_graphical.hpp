@@ -1,7 +1,8 @@
 #pragma once
 // The scene file's `graphical:` mapping (docs/scene-format.md, "Graphical methods"): the
 // velocity and acceleration polygons (`polygons: {links: [{body, points}], sliding: [{point,
-// on}]}`) and Kennedy's construction (`instant_centres: [frames]`) of a planar mechanism. Read
+// on}]}`), Kennedy's construction (`instant_centres: [frames]`) and the curvature of a link's
+// motion (`curvature: {body, points}`) of a planar mechanism. Read
 // with the names as written; built into Scene::graphical (figure/graphical_spec.hpp) once the
 // frames, points and loops exist: a scene whose motion leaves the xy plane, or a point not on
 // its body, is an error at its place in the file.
@@ -38,6 +39,11 @@ struct GraphicalDescription {
   SourceLocation polygons_at;
   std::optional<std::vector<SourceText>> instant_centres;
   SourceLocation instant_centres_at;
+  struct Curvature {
+    SourceText body;
+    std::vector<SourceText> points;
+  };
+  std::optional<Curvature> curvature;
 };
 
 /// Reads root["graphical"] (if present) into `out`.

@@ -68,6 +68,11 @@ void SceneView::chooseLegendCorner() {
     entries.push_back("fixed centrode");
     entries.push_back("moving centrode (dashed)");
   }
+  if (ly.icr && scene_.graphical.hasCurvature()) {
+    entries.push_back("inflection circle (dashed)");
+    entries.push_back("second Bresse circle (dotted)");
+    entries.push_back("osculating circle");
+  }
   legend_corner_ = 0;
   if (entries.empty()) return;
   std::size_t longest = 0;
@@ -151,6 +156,15 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) co
   if (ly.centrodes && !show.centrodes.empty() && drawnLine(pal.moving_centrode)) {
     entries.push_back({"fixed centrode", pal.fixed_centrode});
     entries.push_back({"moving centrode (dashed)", pal.moving_centrode});
+  }
+  // The curvature of a link's motion (curvature_view.cpp), in the colours drawn there.
+  if (ly.icr && scene_.graphical.hasCurvature()) {
+    if (drawnLine(pal.acceleration))
+      entries.push_back({"inflection circle (dashed)", pal.acceleration});
+    if (drawnLine(pal.relative_velocity))
+      entries.push_back({"second Bresse circle (dotted)", pal.relative_velocity});
+    if (drawnLine(pal.angular_velocity))
+      entries.push_back({"osculating circle", pal.angular_velocity});
   }
   if (ly.dynamics) addDynamicsLegend(list, options_.theme == Theme::Dark, entries);
   if (entries.empty()) return;

@@ -97,6 +97,7 @@ DrawList SceneView::buildImpl(const Data& now, const std::vector<const Data*>& g
                 scene_.show.planar ? float(0.05 * motion_.characteristic) : 0.0f, torque_gaps_);
   addIcr(list, now);
   addKennedy(list, now);
+  addCurvature(list, now);
   if (options_.layers.annotations) addAnnotations(list, scene_, now, motion_, pal);
   removeRepeatedLabels(list.texts);
   if (options_.layers.legend) addLegend(list, grid_lines, still);

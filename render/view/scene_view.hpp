@@ -11,6 +11,7 @@
 //                                               acceleration and angular velocity arrows
 //   trace_view.cpp, icr_view.cpp                traces; ICRs, instant centres and centrodes
 //   kennedy_view.cpp                            Kennedy's construction (graphical.instant_centres)
+//   curvature_view.cpp                          a link's curvature (graphical.curvature)
 //   grid_view.cpp, legend_view.cpp              the ground grid; the legend and its corner
 //   view_parts.hpp                              what these share (sizes, labels, names)
 
@@ -70,6 +71,7 @@ class SceneView {
   void addTraces(DrawList& list, const Data& data, bool whole_span) const;  // trace_view.cpp
   void addIcr(DrawList& list, const Data& data) const;                      // icr_view.cpp
   void addKennedy(DrawList& list, const Data& data) const;                  // kennedy_view.cpp
+  void addCurvature(DrawList& list, const Data& data) const;                // curvature_view.cpp
   void addGrid(DrawList& list) const;                                       // grid_view.cpp
   void addLegend(DrawList& list, std::size_t grid_lines, bool still) const;  // legend_view.cpp
   DrawList buildImpl(const Data& now, const std::vector<const Data*>& ghosts, bool whole_span,

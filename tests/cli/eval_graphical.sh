@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # kinviz eval's graphical constructions (the scene's `graphical:` key): the velocity and
 # acceleration polygons of the quick-return mechanism and Kennedy's construction of the six-bar's
-# 15 instant centres, in JSON, over time (--csv) and in text. $1: the kinviz binary, $2: the
+# 15 instant centres, the four-bar coupler's curvature, in JSON, over time (--csv) and in text. $1: the kinviz binary, $2: the
 # source directory.
 set -u
 source "$(dirname "$0")/common.bash"
@@ -77,6 +77,42 @@ doc_block "six_bar Kennedy" >"$tmp/six_k_doc.txt"
 [ -s "$tmp/six_k_doc.txt" ] || fail "docs/eval-json.md lacks the six_bar block"
 cmp -s "$tmp/six_k.txt" "$tmp/six_k_doc.txt" ||
   fail "docs/eval-json.md six_bar block differs: $(diff "$tmp/six_k_doc.txt" "$tmp/six_k.txt")"
+
+# The coupler's curvature: the centre of curvature of K's path at |v|^3 / |v x a| from K, towards
+# the normal part of a; the acceleration pole on the inflection circle; over time as columns.
+run curv eval four_bar_curvature --time 2.6 --json || fail "eval four_bar_curvature --json exited $?: $(cat "$tmp/curv.err")"
+python3 - "$tmp/curv.out" <<'PY' || fail "four_bar_curvature curvature in JSON"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+c = d["graphical"]["curvature"]
+assert c["body"] == "coupler" and c["turning"], c
+k = d["points"]["K"]
+v, a, p = k["velocity"], k["acceleration"], k["position"]
+cross = v[0] * a[1] - v[1] * a[0]
+rho = math.hypot(v[0], v[1]) ** 3 / abs(cross)
+K = c["points"]["K"]
+assert not K["straight"] and not K["at_instant_centre"], K
+assert abs(K["radius"] - rho) < 1e-9 * (1 + rho), (K["radius"], rho)
+assert abs(math.dist(K["centre_of_curvature"], p) - rho) < 1e-9 * (1 + rho)
+vv = v[0] ** 2 + v[1] ** 2
+an = [a[i] - (a[0] * v[0] + a[1] * v[1]) / vv * v[i] for i in range(2)]
+n = math.hypot(*an)
+expect = [p[i] + rho * an[i] / n for i in range(2)]
+assert math.dist(K["centre_of_curvature"][:2], expect) < 1e-9 * (1 + rho), (K, expect)
+ic = c["inflection_circle"]
+assert abs(math.dist(c["acceleration_pole"], ic["centre"]) - ic["diameter"] / 2) < 1e-9 * (1 + ic["diameter"])
+assert abs(math.dist(c["instant_centre"], ic["centre"]) - ic["diameter"] / 2) < 1e-9 * (1 + ic["diameter"])
+assert c["bresse_circle"]["circle"], c["bresse_circle"]
+PY
+run curvt eval four_bar_curvature --time 2.6 || fail "eval four_bar_curvature exited $?"
+sed -n "/^curvature of the motion/,\$p" "$tmp/curvt.out" >"$tmp/curv_txt.txt"
+doc_block "four_bar_curvature curvature" >"$tmp/curv_doc.txt"
+[ -s "$tmp/curv_doc.txt" ] || fail "docs/eval-json.md lacks the four_bar_curvature block"
+cmp -s "$tmp/curv_txt.txt" "$tmp/curv_doc.txt" ||
+  fail "docs/eval-json.md four_bar_curvature block differs: $(diff "$tmp/curv_doc.txt" "$tmp/curv_txt.txt")"
+run curvcsv eval four_bar_curvature --times 0:1:0.5 --csv || fail "eval four_bar_curvature --csv exited $?"
+head -1 "$tmp/curvcsv.out" | tr ',' '\n' | grep -qx "graphical.curvature.points.K.radius" ||
+  fail "csv lacks the radius column"
 
 # Over time: the columns of the construction are there at every instant.
 run csv eval quick_return --times 0:2:0.5 --csv || fail "eval quick_return --csv exited $?"
