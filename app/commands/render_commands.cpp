@@ -20,6 +20,8 @@
 #include "app/cli/written_message.hpp"
 #include "app/commands/figure_output.hpp"
 #include "app/commands/frame_pipeline.hpp"
+#include "app/commands/kennedy_panels.hpp"
+#include "app/commands/kennedy_steps.hpp"
 #include "app/commands/panels_figure.hpp"
 #include "app/commands/panels_option.hpp"
 #include "app/commands/polygon_panels.hpp"
@@ -119,7 +121,11 @@ struct RenderJob {
   std::vector<Override> overrides;
   PlotPanelRequest plot;  // --plot: a plot panel beside the picture
   bool quiet = false;
+  bool steps = false;  // --steps: Kennedy's construction step by step, at the figure time
 };
+
+/// How long each step of `render --steps` is held, seconds.
+constexpr double kStepSeconds = 1.5;
 
 int renderJob(const RenderJob& job) {
   const Scene scene = loadScene(job.scene, job.overrides);
@@ -136,7 +142,21 @@ int renderJob(const RenderJob& job) {
     throw SceneError(scene.source, 1, 1,
                      "the scene's time span, " + os.str() + "; choose --duration or --fps");
   }
-  const int total = *count;
+  // --steps: the construction at the figure time, each step held kStepSeconds.
+  std::vector<render::Composition> step_pages;
+  int hold = 1;
+  if (job.steps) {
+    if (scene.graphical.instant_centres.empty())
+      throw UsageError("option --steps: scene '" + scene.name +
+                       "' has no graphical instant_centres, expected a scene with Kennedy's "
+                       "construction");
+    Data at(scene.model);
+    evaluate(scene.model, at,
+             scene.figure_times.empty() ? scene.model.start_time : scene.figure_times.back());
+    step_pages = kennedyStepPages(scene, at, job.setup.view);
+    hold = std::max(1, int(std::lround(kStepSeconds * fps)));
+  }
+  const int total = job.steps ? int(step_pages.size()) * hold : *count;
   int first = 0, last = total;
   if (job.range) {
     first = job.range->first;
@@ -149,6 +169,15 @@ int renderJob(const RenderJob& job) {
   // With --plot the picture is the mechanism's panel of a composition (plot_panel.hpp).
   render::ViewOptions view_options = job.setup.view;
   const std::optional<PlotPanel> plot = plotPanelFor(scene, job.plot, view_options);
+  // A scene with polygons: the mechanism beside its velocity and acceleration polygons, both
+  // redrawn every frame (not with --plot or --hud).
+  const bool polygons = scene.graphical.hasPolygons() && !plot && !job.setup.hud && !job.steps;
+  const PolygonPanelsLayout polygon_layout =
+      polygonPanelsLayout(job.setup.view.width, job.setup.view.height);
+  if (polygons) {
+    view_options.width = polygon_layout.mechanism.w;
+    view_options.height = polygon_layout.mechanism.h;
+  }
   render::SceneView view(scene, view_options);
   render::GlRenderer renderer(job.setup.renderer);
   std::filesystem::create_directories(job.out_dir);
@@ -171,7 +200,7 @@ int renderJob(const RenderJob& job) {
   // Label placement carries over from frame to frame; a part of a run (--frames A:B) replays
   // the placement of the frames before it so that its frames are those of the full run.
   render::LabelHistory history;
-  for (int k = 0; k < first; ++k) {
+  for (int k = 0; k < first && !job.steps; ++k) {
     evaluate(scene.model, data, scene.model.start_time + double(k) / fps);
     render::DrawList list = view.build(data);
     render::finishPicture(list, &history);
@@ -180,6 +209,15 @@ int renderJob(const RenderJob& job) {
   const auto t0 = std::chrono::steady_clock::now();
   double draw_ms = 0, readback_ms = 0, build_ms = 0;
   for (int k = first; k < last; ++k) {
+    render::Image image = pipeline.recycledImage();
+    if (job.steps) {
+      renderer.render(step_pages[std::size_t(k / hold)], image);
+      draw_ms += renderer.lastTimings().draw_ms;
+      readback_ms += renderer.lastTimings().readback_ms;
+      pipeline.push(k, std::move(image));
+      progress.update(k - first + 1);
+      continue;
+    }
     const double t = scene.model.start_time + double(k) / fps;
     const auto b0 = std::chrono::steady_clock::now();
     evaluate(scene.model, data, t);
@@ -187,8 +225,12 @@ int renderJob(const RenderJob& job) {
     render::finishPicture(list, &history);
     build_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
-    render::Image image = pipeline.recycledImage();
-    if (plot) {
+    if (polygons) {
+      renderer.render(
+          polygonComposition(scene, data, std::move(list), polygon_layout, job.setup.view,
+                             job.setup.view.width, job.setup.view.height),
+          image);
+    } else if (plot) {
       renderer.render(plot->compose(std::move(list), t), image);
     } else if (hud) {
       hud->render(renderer, list, scene.model, data, image);
@@ -252,7 +294,10 @@ int runRender(const std::vector<std::string>& words) {
       .option("scale",
               "multiplies the pixel size, line widths and text (default: pixel size as given, "
               "text and lines grown by max(1, height / 720))")
-      .flag("quiet", "print nothing but errors");
+      .flag("quiet", "print nothing but errors")
+      .flag("steps",
+            "Kennedy's construction step by step at the figure time (a scene with "
+            "graphical.instant_centres): each step held 1.5 s, with its caption");
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -301,7 +346,10 @@ int runRender(const std::vector<std::string>& words) {
       job.video = *v;
     }
     job.quiet = args.has("quiet");
+    job.steps = args.has("steps");
     job.plot = plotPanelRequest(args);
+    if (job.steps && (!job.plot.y.empty() || job.setup.hud))
+      throw UsageError("option --steps: not with --plot or --hud");
     if (!job.plot.y.empty() && job.setup.hud)
       throw UsageError("option --hud: not with --plot, expected one of them");
     try {
@@ -361,7 +409,10 @@ int runFigure(const std::vector<std::string>& words) {
               "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
               "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)")
       .flagWithNumber("crop", kCropHelp)
-      .option("svg-text", kSvgTextHelp);
+      .option("svg-text", kSvgTextHelp)
+      .flag("steps",
+            "Kennedy's construction step by step (a scene with graphical.instant_centres): a PDF "
+            "of one page per step, or a PNG/SVG of one panel per step");
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -428,6 +479,22 @@ int runFigure(const std::vector<std::string>& words) {
       throw UsageError("option --hud: not with --plot, expected one of them");
     if (!plot_request.y.empty() && crop)
       throw UsageError("option --crop: not with --plot, expected one of them");
+    if (args.has("steps")) {
+      if (scene.graphical.instant_centres.empty())
+        throw UsageError("option --steps: scene '" + scene.name +
+                         "' has no graphical instant_centres, expected a scene with Kennedy's "
+                         "construction");
+      if (!plot_request.y.empty() || setup.hud || crop || times.size() > 1)
+        throw UsageError("option --steps: not with --plot, --hud, --crop or --times");
+      Data data(scene.model);
+      evaluate(scene.model, data, times.back());
+      const int n =
+          writeKennedySteps(*out, scene, data, setup.view, format, dpi.value_or(0.0), svg_text);
+      reportWritten(*out, "(" + std::to_string(setup.view.width) + "x" +
+                              std::to_string(setup.view.height) + ", " + std::to_string(n) +
+                              (format == FigureFormat::Pdf ? " pages)" : " steps)"));
+      return 0;
+    }
     render::ViewOptions view_options = setup.view;
     const std::optional<PlotPanel> plot = plotPanelFor(scene, plot_request, view_options);
     // A scene with polygons: the mechanism beside its velocity and acceleration polygons (not
@@ -439,6 +506,16 @@ int runFigure(const std::vector<std::string>& words) {
     if (polygons) {
       view_options.width = polygon_layout.mechanism.w;
       view_options.height = polygon_layout.mechanism.h;
+    }
+    // A scene with Kennedy's construction and no polygons: the mechanism beside its circle
+    // diagram (the same exceptions).
+    const bool diagram =
+        !polygons && !scene.graphical.instant_centres.empty() && !plot && !setup.hud && !crop;
+    const KennedyPanelsLayout diagram_layout =
+        kennedyPanelsLayout(view_options.width, view_options.height);
+    if (diagram) {
+      view_options.width = diagram_layout.mechanism.w;
+      view_options.height = diagram_layout.mechanism.h;
     }
     render::SceneView view(scene, view_options);
     const double t = times.back();
@@ -462,6 +539,16 @@ int runFigure(const std::vector<std::string>& words) {
                              output_h),
           format, dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr, svg_text);
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", with polygons)");
+      return 0;
+    }
+    if (diagram) {
+      const auto [w, h] = writeCompositionFigure(
+          *out,
+          kennedyComposition(scene, data, std::move(list), diagram_layout, setup.view, output_w,
+                             output_h),
+          format, dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr, svg_text);
+      reportWritten(*out,
+                    "(" + std::to_string(w) + "x" + std::to_string(h) + ", with circle diagram)");
       return 0;
     }
     if (plot) {

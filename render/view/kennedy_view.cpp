@@ -3,14 +3,17 @@
 // kennedy_construction.hpp) as a marker labelled I_ij with the links' labels (the ground is
 // "1"), and for each secondary centre its two Kennedy lines, each through the two centres it was
 // drawn from and on to the centre found. A line through a centre at infinity is the parallel to
-// its direction; a centre at infinity has no marker. Lines are cut to the region around the
-// mechanism that the instant centres markers also keep to.
+// its direction; a centre at infinity is drawn as its direction: a double-headed arrow along it
+// labelled I_ij ∞, at the slider it comes from (or at a finite centre of its Kennedy lines).
+// Lines are cut to the region around the mechanism that the instant centres markers also keep
+// to.
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
 #include "kinematics/graphical/kennedy_construction.hpp"
+#include "kinematics/graphical/link_joints.hpp"
 #include "render/view/construction_line.hpp"
 #include "render/view/scene_view.hpp"
 #include "render/view/view_parts.hpp"
@@ -67,8 +70,14 @@ void SceneView::addKennedy(DrawList& list, const Data& data) const {
   // The lines first, under the markers: lighter for the line of three known centres.
   Color line = pal.icr;
   line.a = 0.55f;
+  // Revealed step by step: the centres found up to the step, the lines of the step alone.
+  const int steps = options_.kennedy_steps;
+  const auto shown = [&](const KennedyCentre& c) {
+    return c.source != KennedyCentre::Source::Kennedy || steps < 0 || c.step < steps;
+  };
   for (const auto& [i, j] : k.order) {
     const KennedyCentre& c = k.centre(i, j);
+    if (steps >= 0 && c.step != steps - 1) continue;
     for (const int via : {c.k, c.l}) {
       std::vector<Eigen::Vector3d> ends;
       if (!kennedyLine({&k.centre(i, via), &k.centre(via, j), &c}, 20.0 * double(px), ends))
@@ -87,10 +96,41 @@ void SceneView::addKennedy(DrawList& list, const Data& data) const {
       list.polylines.push_back(std::move(p));
     }
   }
+  // Centres at infinity: their direction, where the centre comes from.
+  const std::vector<LinkJoint> joints = linkJoints(m);
   for (int i = 0; i < int(bodies.size()); ++i)
     for (int j = i + 1; j < int(bodies.size()); ++j) {
       const KennedyCentre& c = k.centre(i, j);
-      if (c.source == KennedyCentre::Source::Unknown || !near(c)) continue;
+      if (c.source == KennedyCentre::Source::Unknown || !c.at_infinity || !shown(c)) continue;
+      Eigen::Vector3d at = centre;
+      if (c.joint >= 0 && joints[std::size_t(c.joint)].frame >= 0) {
+        at = frameState(m, data, joints[std::size_t(c.joint)].frame).I_r_ON;
+      } else if (c.k >= 0) {
+        for (const KennedyCentre* o : {&k.centre(i, c.k), &k.centre(c.k, j)})
+          if (!o->at_infinity && o->source != KennedyCentre::Source::Unknown) at = o->I_r_OC;
+      }
+      const Eigen::Vector3f half = f3(c.direction) * (45.0f * px);
+      Arrow a;
+      a.tail = f3(at) + up - half;
+      a.head = f3(at) + up + half;
+      a.color = pal.icr;
+      a.width_px = 1.8f;
+      a.head_px = 10.0f;
+      a.double_head = true;
+      list.arrows.push_back(a);
+      std::vector<TextSpan> text = symbol("I", {bodyLabel(i), bodyLabel(j)}, false);
+      TextSpan inf;
+      inf.text = " \u221e";
+      inf.serif = true;
+      text.push_back(inf);
+      list.texts.push_back(
+          label(text, a.head, Eigen::Vector2f(8, 14), pal.icr, pal, kSmallPx + 1, Align::Left));
+      names(list, ItemKind::Arrow, list.arrows.size() - 1);
+    }
+  for (int i = 0; i < int(bodies.size()); ++i)
+    for (int j = i + 1; j < int(bodies.size()); ++j) {
+      const KennedyCentre& c = k.centre(i, j);
+      if (c.source == KennedyCentre::Source::Unknown || !near(c) || !shown(c)) continue;
       Marker mk;
       mk.position = f3(c.I_r_OC) + up;
       mk.color = pal.icr;

@@ -32,6 +32,10 @@ struct ViewOptions {
   double zoom = 1.0;
   Eigen::Vector2d pan = Eigen::Vector2d::Zero();
   int trace_samples = 400;  ///< samples of each trace over the whole time span
+  /// Kennedy's construction (graphical.instant_centres) revealed up to this step: the primary
+  /// centres and the secondary ones found in steps 1..kennedy_steps, with the Kennedy lines of
+  /// the last step only; all, with every step's lines, when negative.
+  int kennedy_steps = -1;
 };
 
 }  // namespace kinviz::render

@@ -62,6 +62,11 @@ std::vector<std::uint8_t> renderVector(const Composition& composition,
                                        const VectorOptions& options);
 Image renderRaster(const Composition& composition);
 
+/// A PDF of one page per composition, in order, each of the first one's size (a beamer slide
+/// uncovers a construction page by page). Throws as renderVector does, and
+/// std::invalid_argument for no pages or pages of different sizes.
+std::vector<std::uint8_t> renderPdfPages(const std::vector<Composition>& pages, double dpi);
+
 /// "svg" / "pdf".
 const char* vectorFormatName(VectorFormat format);
 

@@ -73,6 +73,25 @@ std::vector<std::uint8_t> renderVector(const Composition& composition,
   return bytes;
 }
 
+std::vector<std::uint8_t> renderPdfPages(const std::vector<Composition>& pages, double dpi) {
+  if (pages.empty()) throw std::invalid_argument("vector: a PDF of pages needs at least one page");
+  for (const Composition& c : pages) {
+    checkComposition(c);
+    if (c.width != pages.front().width || c.height != pages.front().height)
+      throw std::invalid_argument("vector: the pages of a PDF must have one size");
+  }
+  VectorOptions options;
+  options.format = VectorFormat::Pdf;
+  options.dpi = dpi;
+  return document(pages.front().width, pages.front().height, options,
+                  [&](cairo_surface_t* surface, double units) {
+                    for (std::size_t i = 0; i < pages.size(); ++i) {
+                      drawComposition(surface, pages[i], units, false);
+                      if (i + 1 < pages.size()) cairo_surface_show_page(surface);
+                    }
+                  });
+}
+
 Image renderRaster(const Composition& composition) {
   checkComposition(composition);
   const auto surface = imageSurface(composition.width, composition.height);

@@ -2,6 +2,7 @@
 // at the centres the construction finds, and two dashed lines per secondary centre.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -41,6 +42,58 @@ TEST(KennedyView, SixBarShowsItsFifteenCentresAndTheirLines) {
   view.setOptions(options);
   const DrawList bare = view.buildFigure(d);
   for (const Text& t : bare.texts) EXPECT_FALSE(t.spans.size() == 2 && t.spans[0].text == "I");
+}
+
+TEST(KennedyView, StepsRevealTheCentresInTheOrderFound) {
+  const Scene s = loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/six_bar.yaml");
+  ViewOptions options;
+  options.width = 1000;
+  options.height = 1000;
+  Data d(s.model);
+  evaluate(s.model, d, 0.4);
+  for (const int steps : {0, 1, 5, 8}) {
+    options.kennedy_steps = steps;
+    SceneView view(s, options);
+    const DrawList list = view.buildFigure(d);
+    int centres = 0, dashed = 0;
+    for (const Text& t : list.texts)
+      centres += t.names.kind == ItemKind::Marker && !t.spans.empty() && t.spans[0].text == "I";
+    for (const Polyline& p : list.polylines) dashed += p.dashed && p.points.size() == 2;
+    EXPECT_EQ(centres, 7 + steps) << steps;
+    // The two Kennedy lines of the last step only.
+    EXPECT_EQ(dashed, steps == 0 ? 0 : 2) << steps;
+  }
+}
+
+TEST(KennedyView, ACentreAtInfinityIsDrawnAsItsDirection) {
+  // The quick-return's block slides along the lever: their centre is at infinity, perpendicular
+  // to the lever.
+  const Scene s =
+      loadSceneFile(std::string(KINVIZ_SOURCE_DIR) + "/assets/scenes/quick_return.yaml");
+  ViewOptions options;
+  SceneView view(s, options);
+  Data d(s.model);
+  evaluate(s.model, d, 0.5);
+  const KennedyConstruction k = kennedyConstruction(s.model, d, s.graphical.instant_centres);
+  const DrawList list = view.buildFigure(d);
+  int at_infinity = 0;
+  for (const KennedyCentre& c : k.centres) at_infinity += c.at_infinity;
+  ASSERT_GE(at_infinity, 1);
+  int arrows = 0;
+  for (const Text& t : list.texts) {
+    if (t.names.kind != ItemKind::Arrow || t.spans.empty() || t.spans.back().text != " \u221e")
+      continue;
+    const Arrow& a = list.arrows[std::size_t(t.names.index)];
+    EXPECT_TRUE(a.double_head);
+    const Eigen::Vector3f dir = (a.head - a.tail).normalized();
+    bool along = false;
+    for (const KennedyCentre& c : k.centres)
+      along = along || (c.at_infinity &&
+                        std::abs(std::abs(dir.dot(c.direction.cast<float>())) - 1.0f) < 1e-4f);
+    EXPECT_TRUE(along);
+    ++arrows;
+  }
+  EXPECT_EQ(arrows, at_infinity);
 }
 
 }  // namespace
