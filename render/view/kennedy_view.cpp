@@ -4,7 +4,7 @@
 // "1"), and for each secondary centre its two Kennedy lines, each through the two centres it was
 // drawn from and on to the centre found. A line through a centre at infinity is the parallel to
 // its direction; a centre at infinity is drawn as its direction: a double-headed arrow along it
-// labelled I_ij ∞, at the slider it comes from (or at a finite centre of its Kennedy lines).
+// labelled I_ij ∞, beside the slider it comes from (or a finite centre of its Kennedy lines).
 // Lines are cut to the region around the mechanism that the instant centres markers also keep
 // to.
 
@@ -109,10 +109,12 @@ void SceneView::addKennedy(DrawList& list, const Data& data) const {
         for (const KennedyCentre* o : {&k.centre(i, c.k), &k.centre(c.k, j)})
           if (!o->at_infinity && o->source != KennedyCentre::Source::Unknown) at = o->I_r_OC;
       }
-      const Eigen::Vector3f half = f3(c.direction) * (45.0f * px);
+      // Beside the slider, on the side away from the mechanism's middle, clear of the block.
+      Eigen::Vector3f dir = f3(c.direction);
+      if (dir.dot(f3(at - centre)) < 0.0f) dir = -dir;
       Arrow a;
-      a.tail = f3(at) + up - half;
-      a.head = f3(at) + up + half;
+      a.tail = f3(at) + up + dir * (16.0f * px);
+      a.head = f3(at) + up + dir * (76.0f * px);
       a.color = pal.icr;
       a.width_px = 1.8f;
       a.head_px = 10.0f;
