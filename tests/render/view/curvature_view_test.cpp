@@ -24,7 +24,7 @@ TEST(CurvatureView, FourBarCouplerPolesAndOsculatingCircle) {
   ViewOptions options;
   SceneView view(s, options);
   Data d(s.model);
-  evaluate(s.model, d, 0.6);
+  evaluate(s.model, d, 2.6);  // the figure time: both circles beside the mechanism
   const DrawList list = view.buildFigure(d);
   const BodyCurvature c =
       bodyCurvature(s.model, d, s.graphical.curvature_body, s.graphical.curvature_points);
