@@ -510,8 +510,7 @@ int runFigure(const std::vector<std::string>& words) {
         throw UsageError("option --steps: not with --plot, --hud, --crop or --times");
       Data data(scene.model);
       evaluate(scene.model, data, times.back());
-      const int n =
-          writeKennedySteps(*out, scene, data, setup.view, format, dpi.value_or(0.0), svg_text);
+      const int n = writeKennedySteps(*out, scene, data, setup.view, format, dpi, svg_text);
       reportWritten(*out, "(" + std::to_string(setup.view.width) + "x" +
                               std::to_string(setup.view.height) + ", " + std::to_string(n) +
                               (format == FigureFormat::Pdf ? " pages)" : " steps)"));
@@ -555,20 +554,20 @@ int runFigure(const std::vector<std::string>& words) {
     render::DrawList list = view.buildFigure(data, ghosts);
     render::finishPicture(list);
     if (polygons) {
-      const auto [w, h] = writeCompositionFigure(
-          *out,
-          polygonComposition(scene, data, std::move(list), polygon_layout, setup.view, output_w,
-                             output_h),
-          format, dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr, svg_text);
+      const auto [w, h] =
+          writeCompositionFigure(*out,
+                                 polygonComposition(scene, data, std::move(list), polygon_layout,
+                                                    setup.view, output_w, output_h),
+                                 format, dpi, args.has("gl") ? &setup.renderer : nullptr, svg_text);
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", with polygons)");
       return 0;
     }
     if (diagram) {
-      const auto [w, h] = writeCompositionFigure(
-          *out,
-          kennedyComposition(scene, data, std::move(list), diagram_layout, setup.view, output_w,
-                             output_h),
-          format, dpi.value_or(0.0), args.has("gl") ? &setup.renderer : nullptr, svg_text);
+      const auto [w, h] =
+          writeCompositionFigure(*out,
+                                 kennedyComposition(scene, data, std::move(list), diagram_layout,
+                                                    setup.view, output_w, output_h),
+                                 format, dpi, args.has("gl") ? &setup.renderer : nullptr, svg_text);
       reportWritten(*out,
                     "(" + std::to_string(w) + "x" + std::to_string(h) + ", with circle diagram)");
       return 0;

@@ -3,7 +3,7 @@
 would type it, with kinviz being the built binary. A block runs as one bash script (set -e) in a
 fresh folder that sees the source tree's assets/, docs/ and tests/; it must exit 0 within its
 time, and every file it names after -o, --video or --screenshot, or redirects its output to,
-must exist and not be empty. Where the text quotes the output of a block (a ```text block right
+must exist and not be empty (a folder after render's -o: not empty). Where the text quotes the output of a block (a ```text block right
 after it), the block's standard output must be exactly that text.
 
 A block is left out only with a reason, written on the line before it:
@@ -117,7 +117,11 @@ def main():
                     continue
                 for f in outputs(script):
                     p = os.path.join(work, f)
-                    if not os.path.isfile(p) or os.path.getsize(p) == 0:
+                    if os.path.isdir(p):  # render -o DIR: its frames
+                        if not os.listdir(p):
+                            failures += 1
+                            print(f"FAIL {where}: wrote nothing into {f}/", file=sys.stderr)
+                    elif not os.path.isfile(p) or os.path.getsize(p) == 0:
                         failures += 1
                         print(f"FAIL {where}: wrote no {f}", file=sys.stderr)
                 if quoted is not None and r.stdout != quoted:

@@ -10,7 +10,10 @@ require_tool python3 python3
 
 for ext in png svg pdf; do
   run qr$ext figure quick_return -o "$tmp/qr.$ext" || fail "figure quick_return .$ext exited $?: $(cat "$tmp/qr$ext.err")"
-  grep -q "(1600x1000, with polygons)" "$tmp/qr$ext.err" "$tmp/qr$ext.out" ||
+  # A screen PNG is 1600x1000; an SVG or PDF is printed, 16 cm x 10 cm (605x378 at 96 dpi).
+  size=1600x1000
+  [ $ext = png ] || size=605x378
+  grep -q "($size, with polygons)" "$tmp/qr$ext.err" "$tmp/qr$ext.out" ||
     fail "figure quick_return .$ext: no polygons reported: $(cat "$tmp/qr$ext.err" "$tmp/qr$ext.out")"
   [ -s "$tmp/qr.$ext" ] || fail "figure quick_return .$ext wrote nothing"
 done
