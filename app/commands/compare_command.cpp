@@ -99,6 +99,13 @@ int runCompare(const std::vector<std::string>& args, std::ostream& out, std::ost
       throw BadUsage("expected two PNG files (EXPECTED and ACTUAL), got " +
                      std::to_string(files.size()));
     }
+    if (diffPath) {
+      try {
+        checkNotAnInput(*diffPath, files, "diff");
+      } catch (const UsageError& e) {
+        throw BadUsage(e.what());
+      }
+    }
   } catch (const BadUsage& e) {
     err << "kinviz compare: " << e.what() << "\n" << kUsageLine << "\n";
     return 2;

@@ -6,6 +6,7 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/message_number.hpp"
+#include "app/cli/output_path.hpp"
 #include "app/cli/written_message.hpp"
 #include "app/commands/figure_output.hpp"
 #include "app/io/png.hpp"
@@ -53,6 +54,7 @@ int runPlot(const std::vector<std::string>& words) {
     if (args.positional().size() != 1) throw UsageError("plot needs exactly one SCENE");
     const auto out = args.get("o");
     if (!out) throw UsageError("plot needs -o FILE.png, FILE.svg or FILE.pdf");
+    checkNotAnInput(*out, {args.positional()[0]}, "o");
     FigureFormat format = FigureFormat::Png;
     try {
       format = figureFormatForPath(*out);

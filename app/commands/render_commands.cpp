@@ -292,6 +292,7 @@ int runRender(const std::vector<std::string>& words) {
     checkOutputFolder(job.out_dir.string(), "o");
     if (const auto v = args.get("video")) {
       checkOutputFile(*v, "video");
+      checkNotAnInput(*v, {job.scene}, "video");
       try {
         videoFormatForPath(*v);  // rejects an unknown extension before any rendering
       } catch (const std::invalid_argument& e) {
@@ -381,6 +382,7 @@ int runFigure(const std::vector<std::string>& words) {
     const auto out = args.get("o");
     if (!out) throw UsageError("figure needs -o FILE.png, FILE.svg or FILE.pdf");
     checkOutputFile(*out, "o");
+    checkNotAnInput(*out, {args.positional()[0]}, "o");
     FigureFormat format = FigureFormat::Png;
     try {
       format = figureFormatForPath(*out);

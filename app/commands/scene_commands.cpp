@@ -1,5 +1,6 @@
 #include "app/commands/scene_commands.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -25,9 +26,18 @@ namespace kinviz {
 
 namespace {
 
+// The first at most n bytes of text, not cutting a UTF-8 character.
+std::string excerptOf(const std::string& text, std::size_t n) {
+  if (text.size() <= n) return text;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return text.substr(0, n);
+}
+
 // check evaluates every animation frame of the time span, but at most this many evenly spaced
 // instants (docs/limits.md).
 constexpr double kMaxCheckInstants = 100'000;
+// and at most this many expression operations over all of them (docs/limits.md).
+constexpr double kCheckOperations = 2e7;
 
 std::string textVec(const Eigen::Vector3d& v) {
   char buf[96];
@@ -72,9 +82,16 @@ int runCheck(const std::vector<std::string>& words) {
     {
       Data data(m);
       // In double first: a long span times the frame rate may not fit an int.
+      // The instants also shrink with the cost of one: at most kCheckOperations expression
+      // operations in all (but always 100 instants), so that a scene of long expressions is
+      // checked in well under a second.
+      double operations = 1.0;
+      for (const Coordinate& c : m.coordinates)
+        if (c.expression) operations += double(c.expression->instructionCount());
+      const double most =
+          std::min(kMaxCheckInstants, std::max(100.0, kCheckOperations / operations));
       const double wanted = (m.end_time - m.start_time) * scene.fps;
-      const int frames =
-          wanted >= kMaxCheckInstants ? int(kMaxCheckInstants) : std::max(1, int(wanted));
+      const int frames = wanted >= most ? int(most) : std::max(1, int(wanted));
       for (int k = 0; k <= frames; ++k) {
         try {
           evaluate(m, data, m.start_time + (m.end_time - m.start_time) * k / frames);
@@ -106,9 +123,12 @@ int runCheck(const std::vector<std::string>& words) {
     static_assert(std::size(kinds) == std::size_t(MotionKind::Flown) + 1,
                   "a name for every MotionKind");
     for (const Coordinate& c : m.coordinates) {
+      // An expression is echoed up to 200 bytes (a file may hold one of megabytes).
+      std::string text = c.expression ? std::string(c.expression->text()) : "";
+      if (text.size() > 200)
+        text = excerptOf(text, 197) + "... (" + std::to_string(text.size()) + " bytes)";
       std::printf("    %-14s %s%s%s\n", c.name.c_str(), kinds[int(c.kind)],
-                  c.expression ? ": " : "",
-                  c.expression ? std::string(c.expression->text()).c_str() : "");
+                  c.expression ? ": " : "", text.c_str());
     }
     std::printf("  degrees of freedom  %d\n", m.degreesOfFreedom());
     std::printf("  loops        %zu (%d equations)\n", m.loops.size(), m.loopEquationCount());

@@ -11,6 +11,7 @@
 #include "kinematics/algorithm/icr.hpp"
 #include "kinematics/multibody/evaluate.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
+#include "kinematics/multibody/utf8_text.hpp"
 
 namespace kinviz {
 
@@ -156,11 +157,19 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
 }
 
 // A JSON string literal: '"' and '\\' escaped, every control character (NUL included) as
-// \u00XX, other bytes (UTF-8) as they are.
+// \u00XX, valid UTF-8 as it is, and each byte that is not part of a valid UTF-8 sequence as
+// \uFFFD (the replacement character): every byte printed is valid UTF-8 (docs/eval-json.md).
 void appendString(std::string& out, const std::string& s) {
   out += '"';
-  for (const char c : s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const char c = s[i];
     const auto u = static_cast<unsigned char>(c);
+    const std::size_t n = utf8SequenceLength(s, i);
+    if (n == 0) {
+      out += "\\uFFFD";
+      ++i;
+      continue;
+    }
     if (c == '"' || c == '\\') {
       out += '\\';
       out += c;
@@ -169,8 +178,9 @@ void appendString(std::string& out, const std::string& s) {
       std::snprintf(buf, sizeof buf, "\\u%04X", unsigned(u));
       out += buf;
     } else {
-      out += c;
+      out.append(s, i, n);
     }
+    i += n;
   }
   out += '"';
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/io/input_files.hpp"
 #include "app/io/temp_cleanup.hpp"
 
 namespace kinviz {
@@ -82,6 +83,9 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
     if (fd_ < 0) throw IoError(ioErrorMessage(path_, "cannot write to standard output", errno));
     return;
   }
+  if (isInputFile(path_))
+    throw IoError(shortPath(path_.string()) +
+                  ": is an input of this command, not replaced; expected another output name");
   struct stat st {};
   if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     if (!S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode)) checkReplaceable(path_);

@@ -15,6 +15,7 @@
 
 #include "app/cli/short_path.hpp"
 #include "app/io/atomic_file.hpp"
+#include "app/io/input_files.hpp"
 
 namespace kinviz {
 
@@ -186,7 +187,7 @@ const char* decodeInto(const std::uint8_t* data, std::size_t size, render::Image
   // buffer exists), ancillary chunks (text, ICC profiles, unknown chunks) and their number.
   png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
   png_set_chunk_malloc_max(png, kMaxPngChunkBytes);
-  png_set_chunk_cache_max(png, 1000);
+  png_set_chunk_cache_max(png, kMaxPngAncillaryChunks);
   png_read_info(png, info);
 
   const png_uint_32 width = png_get_image_width(png, info);
@@ -245,6 +246,7 @@ const char* checkChunkLengths(std::span<const std::uint8_t> bytes, char* message
   std::size_t pos = 8;
   std::uint64_t idat = 0;
   std::uint64_t needed = 0;  // uncompressed image data the header asks for (0: unknown)
+  std::size_t ancillary = 0;
   while (bytes.size() - pos >= 8) {
     const std::uint8_t* c = bytes.data() + pos;
     const std::uint32_t length = readU32(c);
@@ -273,6 +275,30 @@ const char* checkChunkLengths(std::span<const std::uint8_t> bytes, char* message
       // (An image over the pixel limit is left to that clearer message.)
       if (channels != 0 && depth >= 1 && depth <= 16 && w * h <= kMaxPngPixels)
         needed = h * ((w * channels * depth + 7) / 8 + 1) / (interlace ? 2 : 1);
+    }
+    // Ancillary chunks (a lower-case first letter: tEXt, iCCP, unknown ones) within the limits
+    // of docs/limits.md; libpng would skip those past its own limits with a warning only.
+    if ((c[4] & 0x20) != 0) {
+      char type[5] = {};
+      for (int i = 0; i < 4; ++i) {
+        const char ch = static_cast<char>(c[4 + i]);
+        type[i] = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') ? ch : '?';
+      }
+      if (length > kMaxPngChunkBytes) {
+        std::snprintf(message, size,
+                      "ancillary chunk '%s' at byte %zu has %u bytes, more than the limit of "
+                      "%llu bytes (16 MiB)",
+                      type, pos, unsigned(length),
+                      static_cast<unsigned long long>(kMaxPngChunkBytes));
+        return message;
+      }
+      if (++ancillary > kMaxPngAncillaryChunks) {
+        std::snprintf(message, size,
+                      "ancillary chunk '%s' at byte %zu is one more than the limit of %zu "
+                      "ancillary chunks",
+                      type, pos, kMaxPngAncillaryChunks);
+        return message;
+      }
     }
     if (std::memcmp(c + 4, "IDAT", 4) == 0) idat += length;
     if (std::memcmp(c + 4, "IEND", 4) == 0) break;
@@ -439,6 +465,7 @@ render::Image readPng(const std::filesystem::path& path) {
                          " bytes, more than the limit of " + std::to_string(kMaxPngFileBytes) +
                          " bytes for a PNG file");
   }
+  noteInputFile(path);
   std::vector<std::uint8_t> bytes;
   bytes.reserve(static_cast<std::size_t>(st.st_size));
   std::uint8_t buffer[1 << 16];

@@ -3,6 +3,7 @@
 // filter choice per row); decoding uses libpng and accepts every colour type and bit depth.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -21,6 +22,8 @@ inline constexpr std::uint32_t kMaxPngSide = 65535;
 /// Largest PNG file readPng() reads, and largest ancillary chunk the decoder keeps in memory.
 inline constexpr std::uint64_t kMaxPngFileBytes = 512ull << 20;
 inline constexpr std::uint64_t kMaxPngChunkBytes = 16ull << 20;
+/// Most ancillary chunks (text, ICC profile, unknown) a PNG may hold.
+inline constexpr std::size_t kMaxPngAncillaryChunks = 1000;
 
 /// A file that is not a valid PNG (or cannot be read); the message starts with the file name.
 class PngFormatError : public std::runtime_error {

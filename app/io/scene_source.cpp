@@ -10,6 +10,7 @@
 #include "app/cli/args.hpp"
 #include "app/cli/short_path.hpp"
 #include "app/io/embedded_scenes.hpp"
+#include "app/io/input_files.hpp"
 #include "kinematics/motion/did_you_mean.hpp"
 
 namespace kinviz {
@@ -66,6 +67,7 @@ Scene loadScene(const std::string& name_or_path, const std::vector<Override>& ov
                      "the scene file has " + std::to_string(st.st_size) +
                          " bytes, more than the limit of " + std::to_string(kMaxSceneFileBytes) +
                          " (see docs/limits.md)");
+  noteInputFile(name_or_path);
   Scene scene = loadSceneFile(name_or_path, overrides);
   if (scene.name.empty()) scene.name = std::filesystem::path(name_or_path).stem().string();
   return scene;

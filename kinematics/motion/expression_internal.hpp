@@ -76,6 +76,7 @@ using Instruction = Expression::Instruction;
 
 constexpr int kMaxStack = 64;     // evaluation stack slots (on the C++ stack, no allocation)
 constexpr int kMaxNesting = 200;  // parser recursion depth
+constexpr std::size_t kMaxInstructions = 10'000;      // operations of one compiled expression
 constexpr double kDegree = std::numbers::pi / 180.0;  // the unit deg, in rad
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

@@ -13,6 +13,16 @@ namespace kinviz {
 
 using namespace expression_detail;
 
+namespace {
+
+// A name for a message: itself up to 60 bytes, else its first 57 and "..." (a name may be as
+// long as the whole expression; a message stays one short line).
+std::string nameExcerpt(std::string_view name) {
+  return name.size() <= 60 ? std::string(name) : std::string(name.substr(0, 57)) + "...";
+}
+
+}  // namespace
+
 ExpressionParser::ExpressionParser(std::string_view text, const ParameterLookup& lookup,
                                    const std::vector<std::string>& known_names,
                                    const ExpressionSymbols* symbols)
@@ -44,6 +54,13 @@ Expression ExpressionParser::parse() {
     if (in.op == Op::kVar || in.op == Op::kHost) e.dependsOnState_ = true;
   }
   assert(depth == 1 && "postfix code must leave exactly one value");
+  // Every evaluation runs the whole program: a flat sum of a million terms would cost
+  // milliseconds per instant, seconds over a check (docs/limits.md).
+  if (e.code_.size() > kMaxInstructions) {
+    fail(0, "expression too long: " + std::to_string(e.code_.size()) +
+                " operations after folding constants, at most " + std::to_string(kMaxInstructions) +
+                " are supported (see docs/limits.md)");
+  }
   if (max_depth > kMaxStack) {
     fail(0, "expression too complex: it needs " + std::to_string(max_depth) +
                 " evaluation stack slots, at most " + std::to_string(kMaxStack) + " are supported");
@@ -218,9 +235,9 @@ void ExpressionParser::parseName() {
     candidates.emplace_back("deg");
   const std::string suggestion = closestName(name, candidates).value_or("");
   if (!suggestion.empty()) {
-    fail(begin, "unknown name '" + std::string(name) + "' (did you mean '" + suggestion + "'?)");
+    fail(begin, "unknown name '" + nameExcerpt(name) + "' (did you mean '" + suggestion + "'?)");
   }
-  fail(begin, "unknown name '" + std::string(name) + "', expected t, pi, e, a scene parameter" +
+  fail(begin, "unknown name '" + nameExcerpt(name) + "', expected t, pi, e, a scene parameter" +
                   (symbols_ ? ", " + symbols_->variableKinds : std::string()) +
                   " or a function call");
 }
@@ -305,8 +322,8 @@ void ExpressionParser::parseCall(std::string_view name, std::size_t name_begin, 
   }
   if (f == nullptr) {
     if (isReservedName(name) || (lookup_ && lookup_(name).has_value())) {
-      fail(name_begin, "'" + std::string(name) + "' is not a function; write '" +
-                           std::string(name) + "*(...)' to multiply");
+      fail(name_begin, "'" + nameExcerpt(name) + "' is not a function; write '" +
+                           nameExcerpt(name) + "*(...)' to multiply");
     }
     std::vector<std::string> candidates;
     for (const FunctionInfo& g : builtinFunctions()) candidates.emplace_back(g.name);
@@ -315,7 +332,7 @@ void ExpressionParser::parseCall(std::string_view name, std::size_t name_begin, 
     }
     const std::string suggestion = closestName(name, candidates).value_or("");
     fail(name_begin,
-         "unknown function '" + std::string(name) + "'" +
+         "unknown function '" + nameExcerpt(name) + "'" +
              (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)"));
   }
   const std::size_t open = pos_;

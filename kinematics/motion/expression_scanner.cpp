@@ -1,5 +1,6 @@
 #include "kinematics/motion/expression_scanner.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <cstdio>
@@ -31,7 +32,13 @@ void ExpressionScanner::skipSpace() {
 }
 
 int ExpressionScanner::columnAt(std::size_t pos) const {
-  return columnOf(text_, pos);
+  pos = std::min(pos, text_.size());
+  if (pos < columnPos_) return columnOf(text_, pos);
+  for (std::size_t i = columnPos_; i < pos; ++i) {
+    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column_;
+  }
+  columnPos_ = pos;
+  return column_;
 }
 
 double ExpressionScanner::scanNumber() {
@@ -42,7 +49,17 @@ double ExpressionScanner::scanNumber() {
     ++pos_;
     while (pos_ < text_.size() && isDigit(text_[pos_])) ++pos_, digits = true;
   }
-  if (!digits) fail(begin, "malformed number '.', expected digits");
+  if (!digits) {
+    // YAML's non-finite floats (.nan, .inf, .Inf, ...) read as '.' and a name otherwise.
+    std::string word(text_.substr(begin, 4));
+    for (char& ch : word) ch = char(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    if ((word == ".nan" || word == ".inf") &&
+        (begin + 4 >= text_.size() || !isNameChar(text_[begin + 4])))
+      fail(begin, "'" + std::string(text_.substr(begin, 4)) +
+                      "' (YAML's not-a-number or infinity) is not a finite number, expected a "
+                      "finite number");
+    fail(begin, "malformed number '.', expected digits");
+  }
   if (peek() == 'e' || peek() == 'E') {
     std::size_t p = pos_ + 1;
     if (p < text_.size() && (text_[p] == '+' || text_[p] == '-')) ++p;

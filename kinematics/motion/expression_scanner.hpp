@@ -28,7 +28,9 @@ class ExpressionScanner {
   void skipSpace();
   /// The character at the cursor, or '\0' at the end of the text.
   char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
-  /// The 1-based column (in characters) of byte offset pos.
+  /// The 1-based column (in characters) of byte offset pos. Counted on from the last offset
+  /// asked for when pos is not before it, so a left-to-right parse counts each byte once (a
+  /// flat sum of a million terms stays linear).
   int columnAt(std::size_t pos) const;
 
   /// Reads the number at the cursor (digits, '.', an exponent) and advances past it; throws on
@@ -48,6 +50,10 @@ class ExpressionScanner {
 
   std::string_view text_;
   std::size_t pos_ = 0;
+
+ private:
+  mutable std::size_t columnPos_ = 0;  // byte offset of the last columnAt() answer
+  mutable int column_ = 1;             // and that answer
 };
 
 }  // namespace kinviz::expression_detail

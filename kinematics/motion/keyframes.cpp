@@ -4,6 +4,7 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -13,14 +14,11 @@ namespace kinviz {
 
 namespace {
 
+// The shortest text that reads back as x ("1", "0.25", "1e+16", "nan"), never 300 digits.
 std::string numberText(double x) {
-  std::string s = std::to_string(x);
-  // std::to_string prints 6 decimals; trim trailing zeros for readability.
-  if (s.find('.') != std::string::npos) {
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-  }
-  return s;
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
 }
 
 // Quintic Hermite piece on [0, h] with end values, velocities and accelerations:
@@ -147,6 +145,7 @@ void Keyframes::buildCubic() {
                         0.0,
                         0.0};
   }
+  checkFinite();
 }
 
 // Complete quintic spline: each piece is the quintic Hermite interpolant of (q, q', q'') at its
@@ -180,12 +179,15 @@ void Keyframes::buildQuintic() {
         const double hp = h[piece];
         const double p0 = values_[piece];
         const double p1 = values_[piece + 1];
-        auto ends = [&](double v0, double a0, double v1, double a1) {
-          const PieceEnds e = pieceEnds(quinticPiece(hp, p0, v0, a0, p1, v1, a1), hp);
+        // The key values enter only the constant part; the linear part is evaluated with them
+        // zero, so that it does not vanish in the roundoff of huge values (e - base at q ~ 1e16
+        // was 0 and left the matrix singular).
+        auto ends = [&](double q0, double q1, double v0, double a0, double v1, double a1) {
+          const PieceEnds e = pieceEnds(quinticPiece(hp, q0, v0, a0, q1, v1, a1), hp);
           return at_end ? std::array<double, 2>{e.jerk1, e.snap1}
                         : std::array<double, 2>{e.jerk0, e.snap0};
         };
-        const std::array<double, 2> base = ends(0.0, 0.0, 0.0, 0.0);
+        const std::array<double, 2> base = ends(p0, p1, 0.0, 0.0, 0.0, 0.0);
         for (int r = 0; r < 2; ++r) rhs(row + r) -= sign * row_scale[r] * base[r];
         // Unknowns of the piece's two keys (end keys are fixed at zero and carry no column).
         for (int side = 0; side < 2; ++side) {
@@ -196,11 +198,10 @@ void Keyframes::buildQuintic() {
           for (int u = 0; u < 2; ++u) {
             double args[4] = {0.0, 0.0, 0.0, 0.0};  // v0, a0, v1, a1
             args[2 * side + u] = col_scale[u];
-            const std::array<double, 2> e = ends(args[0], args[1], args[2], args[3]);
+            const std::array<double, 2> e = ends(0.0, 0.0, args[0], args[1], args[2], args[3]);
             const int col = static_cast<int>(2 * (key - 1)) + u;
-            for (int r = 0; r < 2; ++r) {
-              entries.emplace_back(row + r, col, sign * row_scale[r] * (e[r] - base[r]));
-            }
+            for (int r = 0; r < 2; ++r)
+              entries.emplace_back(row + r, col, sign * row_scale[r] * e[r]);
           }
         }
       };
@@ -211,7 +212,10 @@ void Keyframes::buildQuintic() {
     a.setFromTriplets(entries.begin(), entries.end());
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
     lu.compute(a);
-    assert(lu.info() == Eigen::Success && "the complete quintic spline system is nonsingular");
+    // The matrix depends on the key spacings only (scaled to O(1)), so it is nonsingular for any
+    // keys; a failure is still an error, never an unchecked solve.
+    if (lu.info() != Eigen::Success)
+      throw std::invalid_argument("keyframes: the quintic spline system could not be solved");
     const Eigen::VectorXd x = lu.solve(rhs);
     for (std::size_t k = 1; k + 1 < n; ++k) {
       const double sk = scale(k);
@@ -224,6 +228,35 @@ void Keyframes::buildQuintic() {
   for (std::size_t k = 0; k + 1 < n; ++k) {
     coefficients_[k] =
         quinticPiece(h[k], values_[k], vel[k], acc[k], values_[k + 1], vel[k + 1], acc[k + 1]);
+  }
+  checkFinite();
+}
+
+// Keys near the largest double (1e308) or spaced by 1e-300 overflow the slopes and the
+// polynomial coefficients; such a track is refused rather than evaluated to inf or NaN. For
+// 0 <= s <= h every partial sum of Horner's scheme for p, p', p'' is bounded by
+// sum_j j^m |c_j| h^(j-m) (m = 0, 1, 2), so these bounds being finite means that evaluate()
+// answers finite numbers at every t.
+void Keyframes::checkFinite() const {
+  for (std::size_t k = 0; k < coefficients_.size(); ++k) {
+    const double h = times_[k + 1] - times_[k];
+    const std::array<double, 6>& c = coefficients_[k];
+    bool finite = std::isfinite(h);
+    for (int m = 0; m < 3 && finite; ++m) {
+      double bound = 0.0;
+      for (int j = m; j < 6; ++j) {
+        bound +=
+            std::pow(double(j), m) * std::fabs(c[static_cast<std::size_t>(j)]) * std::pow(h, j - m);
+      }
+      finite = std::isfinite(bound);
+    }
+    if (!finite) {
+      throw std::invalid_argument(
+          "keyframes: key index " + std::to_string(k + 1) + ": the " +
+          std::string(interpolationName(interpolation_)) + " spline from value " +
+          numberText(values_[k]) + " to " + numberText(values_[k + 1]) + " in " + numberText(h) +
+          " s overflows a double, expected smaller values or wider key spacing");
+    }
   }
 }
 

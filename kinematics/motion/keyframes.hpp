@@ -38,7 +38,8 @@ std::string_view interpolationName(Interpolation interpolation);
 class Keyframes {
  public:
   /// Builds the spline; throws std::invalid_argument on no keys, different lengths, non-finite
-  /// numbers or times that do not increase strictly (naming the offending index).
+  /// numbers, times that do not increase strictly, or keys whose spline overflows a double
+  /// (naming the offending index). Any finite keys give finite numbers or this error.
   Keyframes(std::vector<double> times, std::vector<double> values,
             Interpolation interpolation = Interpolation::Cubic);
   /// The same from (time, value) pairs.
@@ -66,6 +67,8 @@ class Keyframes {
  private:
   void buildCubic();
   void buildQuintic();
+  /// Throws std::invalid_argument when a piece's coefficients or its q, q', q'' overflow.
+  void checkFinite() const;
 
   std::vector<double> times_;
   std::vector<double> values_;

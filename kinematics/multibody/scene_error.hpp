@@ -8,7 +8,8 @@
 namespace kinviz {
 
 /// Bad scene input: what() is "file:line:col: message" (line and column 1-based; control
-/// characters of the file name and message written as escapes, so it is one line).
+/// characters and bytes that are not UTF-8 of the file name and message written as escapes
+/// \xNN, so it is one line of valid UTF-8).
 class SceneError : public std::runtime_error {
  public:
   SceneError(std::string file, int line, int column, std::string message);

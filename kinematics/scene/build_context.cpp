@@ -67,7 +67,8 @@ double BuildContext::number(const SourceText& node, const std::string& what) con
   const Expression e = expression(node, what);
   if (e.dependsOnTime()) fail(node.at, what + " must not depend on time t");
   const double v = e.value(0.0);
-  if (!std::isfinite(v)) fail(node.at, what + " is not a finite number (got " + node.text + ")");
+  if (!std::isfinite(v))
+    fail(node.at, what + " is not a finite number (got " + excerpt(node.text) + ")");
   return v;
 }
 

@@ -236,8 +236,11 @@ void checkSimulation(const SceneDescription& d, Scene& scene,
   } catch (const EvaluationError& e) {
     // Thrown before the model knows its file and where its motions are (a mass of 1e308 gives
     // an infinite acceleration): the message goes to the simulated coordinate's motion.
-    fail(d, coordinate_at[first],
-         e.message() + "; expected masses, inertias and forces that give finite accelerations");
+    // The simulation's own message may already say what was expected: said once.
+    const std::string expected =
+        "; expected masses, inertias and forces that give finite accelerations";
+    const std::string& m = e.message();
+    fail(d, coordinate_at[first], m.find(expected) == std::string::npos ? m + expected : m);
   } catch (const LoopError& e) {
     fail(d, d.loops_at, e.what());
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "kinematics/motion/did_you_mean.hpp"
@@ -101,7 +102,11 @@ void applyMotion(Coordinate& c, const MotionDescription& motion, const std::stri
           b.fail(k[0].at, what + " keyframe times must increase");
       }
       c.kind = MotionKind::Keyframes;
-      c.keyframes = Keyframes(times, values, motion.interpolation);
+      try {
+        c.keyframes = Keyframes(times, values, motion.interpolation);
+      } catch (const std::invalid_argument& e) {  // keys whose spline overflows a double
+        b.fail(motion.at, what + " " + e.what());
+      }
       return;
     }
     case MotionDescription::Kind::Follow:

@@ -22,9 +22,13 @@ namespace kinviz {
 inline constexpr std::size_t kMaxNameLength = 256;
 inline constexpr std::size_t kMaxTextLength = 4096;
 
-/// `text` for a one-line message: itself up to 60 bytes, else its first 57 and "...".
+/// `text` for a one-line message: itself up to 60 bytes, else its first 57 (fewer, so as not to
+/// cut a UTF-8 character) and "...".
 inline std::string excerpt(const std::string& text) {
-  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+  if (text.size() <= 60) return text;
+  std::size_t n = 57;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return text.substr(0, n) + "...";
 }
 
 /// A scalar as written: a number or expression (compiled by the builder) or a name.

@@ -4,13 +4,13 @@
 // messages.
 #include "kinematics/scene/scene_yaml.hpp"
 
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "kinematics/scene/scene.hpp"
 #include "kinematics/scene/scene_panels.hpp"
 #include "kinematics/scene/scene_quadrotor.hpp"
 #include "kinematics/scene/yaml_reader.hpp"
+#include "kinematics/scene/yaml_strict.hpp"
 
 namespace kinviz {
 
@@ -51,15 +51,7 @@ SceneDescription readScene(const YAML::Node& root, const YamlReader& r) {
 }  // namespace
 
 SceneDescription readSceneYaml(const std::string& yaml, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::DeepRecursion& e) {  // parse_scene's own limit normally comes first
-    throw SceneError(source, e.mark.line + 1, e.mark.column + 1,
-                     "lists and mappings nested too deeply (see docs/limits.md)");
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(source, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = loadStrictYaml(yaml, source);
   try {
     return readScene(root, YamlReader(source));
   } catch (const YAML::BadConversion& e) {

@@ -246,3 +246,66 @@ TEST(Keyframes, BadInputThrowsNamingTheKey) {
 
 }  // namespace
 }  // namespace kinviz
+
+namespace kinviz {
+namespace {
+
+// A spline is linear in its key values: the track through c * q_k is c times the track through
+// q_k. At c = 1e16 the quintic system's linear part used to be taken as a difference of two
+// evaluations at the key values, which was zero in roundoff and left the sparse LU singular
+// (SIGSEGV in the solve).
+TEST(Keyframes, HugeValuesScaleExactly) {
+  const std::vector<double> times = {0.0, 1.0, 2.0, 3.5};
+  const std::vector<double> unit = {0.0, 1.0, 0.0, -0.5};
+  for (Interpolation i : kBoth) {
+    const Keyframes one(times, unit, i);
+    for (double c : {3e15, 1e16, 1.3e17, 1e100, 1e300}) {
+      std::vector<double> big = unit;
+      for (double& v : big) v *= c;
+      const Keyframes scaled(times, big, i);
+      for (double t = -0.5; t < 4.0; t += 0.125) {
+        const Jet a = one.evaluate(t);
+        const Jet b = scaled.evaluate(t);
+        EXPECT_NEAR(b.v / c, a.v, 1e-12) << nameOf(i) << " c=" << c << " t=" << t;
+        EXPECT_NEAR(b.d / c, a.d, 1e-11) << nameOf(i) << " c=" << c << " t=" << t;
+        EXPECT_NEAR(b.dd / c, a.dd, 1e-10) << nameOf(i) << " c=" << c << " t=" << t;
+      }
+    }
+  }
+}
+
+// Every finite key set gives finite q, q', q'' everywhere or a std::invalid_argument naming the
+// key: values up to the largest double, spacings down to 1e-300.
+TEST(Keyframes, AnyFiniteKeysGiveFiniteNumbersOrAnError) {
+  int refused = 0;
+  for (Interpolation i : kBoth) {
+    for (int e = 0; e <= 308; e += 4) {
+      for (double h : {1.0, 1e-3, 1e-300}) {
+        const double q = std::pow(10.0, e);
+        try {
+          const Keyframes k({0.0, h, 2 * h, 3 * h}, {0.0, q, -q, 0.0}, i);
+          for (int j = 0; j <= 48; ++j) {
+            const Jet r = k.evaluate(-h + j * h / 12.0);
+            ASSERT_TRUE(std::isfinite(r.v) && std::isfinite(r.d) && std::isfinite(r.dd))
+                << nameOf(i) << " q=" << q << " h=" << h;
+          }
+        } catch (const std::invalid_argument& ex) {
+          ++refused;
+          EXPECT_NE(std::string(ex.what()).find("overflows a double"), std::string::npos)
+              << ex.what();
+        }
+      }
+    }
+  }
+  EXPECT_GT(refused, 0);  // 1e308 in 1e-300 s overflows
+  const std::string m = invalidArgumentMessage([] {
+    Keyframes::fromPairs({{0.0, 0.0}, {1.0, 1.7e308}, {2.0, -1.7e308}}, Interpolation::Quintic);
+  });
+  EXPECT_NE(m.find("key index 1: the quintic spline from value 0 to 1.7e+308 in 1 s "
+                   "overflows a double"),
+            std::string::npos)
+      << m;
+}
+
+}  // namespace
+}  // namespace kinviz

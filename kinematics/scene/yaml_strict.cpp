@@ -1,0 +1,104 @@
+#include "kinematics/scene/yaml_strict.hpp"
+
+#include <yaml-cpp/depthguard.h>
+
+#include <cstdio>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "kinematics/multibody/utf8_text.hpp"
+#include "kinematics/scene/scene_values.hpp"
+#include "kinematics/scene/yaml_location.hpp"
+
+namespace kinviz {
+
+namespace {
+
+// yaml-cpp's tag of a node without an explicit tag: "?" for a plain scalar or a collection,
+// "!" for a quoted scalar, "" for a null.
+bool untagged(const std::string& tag) {
+  return tag.empty() || tag == "?" || tag == "!";
+}
+
+// Visits every node once: an alias (*a) shares its anchor's node and mark, so a collection whose
+// start was seen before is not walked again (nested aliases would otherwise cost 2^depth).
+void checkNode(const YAML::Node& node, const std::string& source,
+               std::unordered_set<int>& seen_at) {
+  if ((node.IsSequence() || node.IsMap()) && !seen_at.insert(node.Mark().pos).second) return;
+  if (!untagged(node.Tag()))
+    failAt(source, node,
+           "unknown tag '" + excerpt(node.Tag()) +
+               "', expected a value without a tag (scene files use no YAML tags)");
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) checkNode(item, source, seen_at);
+  } else if (node.IsMap()) {
+    std::unordered_map<std::string, SourceLocation> seen;
+    for (const auto& kv : node) {
+      checkNode(kv.first, source, seen_at);
+      if (kv.first.IsScalar()) {
+        const auto [it, inserted] = seen.emplace(kv.first.Scalar(), yamlLocation(kv.first));
+        if (!inserted)
+          failAt(source, kv.first,
+                 "duplicate key '" + excerpt(kv.first.Scalar()) + "', first at line " +
+                     std::to_string(it->second.line) + ", column " +
+                     std::to_string(it->second.column) + "; expected each key once in a mapping");
+      }
+      checkNode(kv.second, source, seen_at);
+    }
+  }
+}
+
+// The text itself, before YAML reads it: UTF-8 without control characters other than tab, line
+// feed and carriage return (YAML's printable characters). yaml-cpp would read a NUL byte as an
+// "unknown escape character" and pass other bytes into names.
+void checkText(const std::string& yaml, const std::string& source) {
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < yaml.size();) {
+    const auto u = static_cast<unsigned char>(yaml[i]);
+    const std::size_t n = utf8SequenceLength(yaml, i);
+    char code[8];
+    std::snprintf(code, sizeof code, "0x%02x", unsigned(u));
+    if (n == 0)
+      throw SceneError(
+          source, line, column,
+          std::string("the byte ") + code + " is not UTF-8 text, expected a scene file in UTF-8");
+    if ((u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f)
+      throw SceneError(source, line, column,
+                       std::string("control character ") + code +
+                           " in the file, expected text (tab, line feed and carriage return are "
+                           "the only control characters YAML allows)");
+    if (u == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += n;
+  }
+}
+
+}  // namespace
+
+YAML::Node loadStrictYaml(const std::string& yaml, const std::string& source) {
+  checkText(yaml, source);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml);
+  } catch (const YAML::DeepRecursion& e) {  // parse_scene's own limit normally comes first
+    throw SceneError(source, e.mark.line + 1, e.mark.column + 1,
+                     "lists and mappings nested too deeply (see docs/limits.md)");
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(source, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
+  }
+  if (documents.size() > 1)
+    failAt(source, documents[1],
+           "a second YAML document, expected one scene per file (remove the '---' before it)");
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  std::unordered_set<int> seen_at;
+  checkNode(root, source, seen_at);
+  return root;
+}
+
+}  // namespace kinviz

@@ -1,0 +1,3 @@
+frames:
+  - name: B
+    joint: {type: revolute, axis: z, coordinate: q1, coordinate: q2, motion: "t"}

@@ -1,0 +1,3 @@
+frames:
+  - name: "Aÿþ"
+    joint: {type: revolute, axis: z, coordinate: q1, motion: t}

@@ -1,0 +1,6 @@
+frames:
+  - name: A
+    joint: {type: revolute, axis: z, coordinate: q1, motion: "t"}
+---
+frames:
+  - name: B
