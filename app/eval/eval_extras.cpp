@@ -1,6 +1,7 @@
 #include "app/eval/eval_extras.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/cli/args.hpp"
@@ -128,7 +129,16 @@ void appendEvalExtrasText(std::ostream& os, const Scene& scene, const Data& data
     std::snprintf(buf, sizeof buf, "constraint jacobian sigma min %12.6g max %12.6g%s\n",
                   s.loops.sigma_min, s.loops.sigma_max, s.loops.near ? "  NEAR TOGGLE" : "");
     os << "  " << padded("loops", 22) << buf;
+    if (!loopRatesDefined(m, data))
+      os << "  " << padded("", 22)
+         << "AT THE TOGGLE: the rates and accelerations of the loop (nan above) are not defined\n";
   }
+}
+
+bool loopRatesDefined(const Model& model, const Data& data) {
+  for (std::size_t i = 0; i < model.coordinates.size(); ++i)
+    if (model.coordinates[i].kind == MotionKind::Solved && std::isnan(data.q[i].d)) return false;
+  return true;
 }
 
 }  // namespace kinviz

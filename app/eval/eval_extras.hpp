@@ -34,6 +34,10 @@ struct JacobianTarget {
 /// the scene has neither.
 JacobianTarget jacobianTarget(const Model& model, const std::string& name);
 
+/// Whether the rates of the loops' solved coordinates are defined: false at a toggle, where
+/// closeLoops leaves them NaN (kinematics/multibody/loop_closure.hpp).
+bool loopRatesDefined(const Model& model, const Data& data);
+
 /// What the extras of one scene and request are; fixed per scene (the JSON tree's structure).
 struct EvalExtras {
   EvalExtras(const Scene& scene, JacobianTarget jacobian);
@@ -152,6 +156,7 @@ void walkEvalExtras(const Scene& scene, const Data& data, const EvalExtras& extr
     sink.number("sigma_min", s.loops.sigma_min, "");
     sink.number("sigma_max", s.loops.sigma_max, "");
     sink.boolean("near_toggle", s.loops.near);
+    sink.boolean("rates_defined", loopRatesDefined(m, data));
     sink.end();
   }
   sink.end();

@@ -2,7 +2,9 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "kinematics/multibody/coordinates.hpp"
@@ -13,6 +15,10 @@
 namespace kinviz {
 
 namespace {
+
+// sigma_min / sigma_max of the constraint Jacobian below which the loop's rates are not
+// defined (docs/eval-json.md: loop_toggle.rates_defined).
+constexpr double kRatesDefinedRatio = 1e-5;
 
 std::vector<int> solvedCoordinates(const Model& model) {
   std::vector<int> out;
@@ -156,6 +162,17 @@ void closeLoops(const Model& model, Data& data, double t) {
   // Rates and accelerations from the constraint Jacobian: J_u qd_u = -(velocity residual with
   // qd_u = 0), then J_u qdd_u = -(acceleration residual with qdd_u = 0).
   const Eigen::MatrixXd J = loopJacobian(model, data, solved);
+  // At a toggle the Jacobian is singular and the rates are not defined: the driven coordinate's
+  // rate would need an infinite one of the loop (or, at rest there, 0/0 with different limits on
+  // either side). The positions are closed to a residual of 1e-12, so at a toggle the computed
+  // sigma_min is about 1e-6 sigma_max, and below kRatesDefinedRatio the rates would be numbers
+  // made of that roundoff: they are NaN instead (null in `eval --json`, docs/eval-json.md).
+  const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+  if (sigma.size() > 0 && !(sigma(sigma.size() - 1) > kRatesDefinedRatio * sigma(0))) {
+    for (const int k : solved)
+      data.q[k].d = data.q[k].dd = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
   const Eigen::VectorXd qd = qr.solve(-loopResidual(model, data, 1));
   for (std::size_t k2 = 0; k2 < solved.size(); ++k2) data.q[solved[k2]].d = qd(Eigen::Index(k2));

@@ -30,8 +30,9 @@ class LoopError : public std::runtime_error {
 inline constexpr long kMaxContinuationSteps = 100'000;
 
 /// Leaves every coordinate of data.q at time t, the Solved ones closing the loops with their
-/// rates and accelerations (data.nodes are then stale: run forwardKinematics). Throws LoopError
-/// when a loop cannot close.
+/// rates and accelerations (data.nodes are then stale: run forwardKinematics); at a toggle
+/// (sigma_min of the constraint Jacobian at most 1e-5 sigma_max) the rates and accelerations of
+/// the Solved coordinates are not defined and left NaN. Throws LoopError when a loop cannot close.
 void closeLoops(const Model& model, Data& data, double t);
 
 }  // namespace kinviz

@@ -16,9 +16,9 @@ namespace kinviz {
 namespace {
 
 // yaml-cpp's tag of a node without an explicit tag: "?" for a plain scalar or a collection,
-// "!" for a quoted scalar, "" for a null.
-bool untagged(const std::string& tag) {
-  return tag.empty() || tag == "?" || tag == "!";
+// "!" for a quoted scalar, "" for a null; YAML's own tags (!!str, !!float, ...) are known too.
+bool knownTag(const std::string& tag) {
+  return tag.empty() || tag == "?" || tag == "!" || tag.rfind("tag:yaml.org,2002:", 0) == 0;
 }
 
 // Visits every node once: an alias (*a) shares its anchor's node and mark, so a collection whose
@@ -26,10 +26,10 @@ bool untagged(const std::string& tag) {
 void checkNode(const YAML::Node& node, const std::string& source,
                std::unordered_set<int>& seen_at) {
   if ((node.IsSequence() || node.IsMap()) && !seen_at.insert(node.Mark().pos).second) return;
-  if (!untagged(node.Tag()))
+  if (!knownTag(node.Tag()))
     failAt(source, node,
            "unknown tag '" + excerpt(node.Tag()) +
-               "', expected a value without a tag (scene files use no YAML tags)");
+               "', expected a value without a tag (or one of YAML's own, such as !!str)");
   if (node.IsSequence()) {
     for (const YAML::Node& item : node) checkNode(item, source, seen_at);
   } else if (node.IsMap()) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The findings of a grammar-aware fuzzing round, each from its few-line reproducer: a quintic
 # track through huge keys, a flat sum of many terms, an output name that is also an input, an
-# ancillary PNG chunk over the limits, a frame folder named like a video.
+# ancillary PNG chunk over the limits, a four-bar at its toggle, a frame folder named like a
+# video.
 # (Strict YAML and the messages are cases of tests/bad_inputs.) $1: the kinviz binary, $2: the
 # source directory.
 set -u
@@ -108,6 +109,70 @@ run compare compare "$tmp/plain.png" "$tmp/many.png"
 [ $? -eq 2 ] || fail "1001 ancillary chunks: exit status $?, expected 2"
 grep -q "invalid PNG: ancillary chunk 'tEXt' at byte 20033 is one more than the limit of 1000 ancillary chunks" "$tmp/compare.err" ||
   fail "1001 ancillary chunks: '$(cat "$tmp/compare.err")'"
+
+# 8. A non-Grashof four-bar whose crank reaches the toggle at t = 1 s at rest: there the loop's
+# rates are not defined (null, rates_defined false, the text says so), never roundoff (they were
+# 0 and -5.9e5); before it they are the closed form of the velocity loop equation.
+cat >"$tmp/toggle.yaml" <<'YAML'
+parameters: {a: 1.4, b: 0.6, c: 0.7, d: 1.0, th: 1.1000277069974402}
+time: {start: 0, end: 2, fps: 30}
+frames:
+  - name: crank
+    joint: {type: revolute, axis: z, coordinate: theta2, motion: "th - 0.3*(t-1)^2"}
+  - name: coupler
+    parent: crank
+    position: [a, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: theta3, motion: {solve: -3.0997}}
+  - name: rocker
+    position: [d, 0, 0]
+    joint: {type: revolute, axis: z, coordinate: theta4, motion: {solve: 2.2219}}
+loops:
+  - name: L
+    a: {frame: coupler, position: [b, 0, 0]}
+    b: {frame: rocker, position: [c, 0, 0]}
+    components: [x, y]
+points:
+  - {name: C, frame: rocker, position: [c, 0, 0]}
+show:
+  points: [C]
+  velocity: [C]
+  acceleration: [C]
+YAML
+run eval eval "$tmp/toggle.yaml" --time 1 --json || fail "eval at the toggle exited $?: $(cat "$tmp/eval.err")"
+python3 - "$tmp/eval.out" <<'PY' || fail "eval at the toggle: rates not reported as undefined"
+import json, sys
+d = json.load(open(sys.argv[1]))
+for name in ("theta3", "theta4"):
+    q = d["coordinates"][name]
+    assert q["qd"] is None and q["qdd"] is None, q
+assert d["singularities"]["loop_toggle"]["rates_defined"] is False, d["singularities"]
+assert d["singularities"]["loop_toggle"]["near_toggle"] is True
+assert d["coordinates"]["theta2"]["qd"] == 0 and d["coordinates"]["theta2"]["qdd"] == -0.6
+PY
+run eval eval "$tmp/toggle.yaml" --time 1 || fail "eval (text) at the toggle exited $?"
+grep -q "AT THE TOGGLE: the rates and accelerations of the loop (nan above) are not defined" "$tmp/eval.out" ||
+  fail "the text at the toggle does not say the rates are undefined: $(grep -A3 singularities "$tmp/eval.out")"
+run eval eval "$tmp/toggle.yaml" --time 0.5 --json || fail "eval before the toggle exited $?"
+python3 - "$tmp/eval.out" <<'PY' || fail "eval before the toggle: rates are not the closed form"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+c = d["coordinates"]
+a, b, cc = 1.4, 0.6, 0.7
+t2, t3, t4 = (c[n]["q"] for n in ("theta2", "theta3", "theta4"))
+w2 = c["theta2"]["qd"]
+# B + b e(th3_abs) = D + c e(th4), th3_abs = t2 + t3: differentiate, eliminate (Freudenstein).
+p3 = t2 + t3
+w3abs = a * w2 * math.sin(t4 - t2) / (b * math.sin(p3 - t4))
+w4 = a * w2 * math.sin(p3 - t2) / (cc * math.sin(p3 - t4))
+assert abs(c["theta4"]["qd"] - w4) < 1e-9 * max(1, abs(w4)), (c["theta4"]["qd"], w4)
+assert abs(c["theta3"]["qd"] - (w3abs - w2)) < 1e-9 * max(1, abs(w3abs)), (c["theta3"]["qd"], w3abs - w2)
+assert d["singularities"]["loop_toggle"]["rates_defined"] is True
+PY
+for t in 1 0.9; do
+  run figure figure "$tmp/toggle.yaml" --time $t -o "$tmp/toggle.png" ||
+    fail "figure at t = $t (the toggle) exited $?: $(cat "$tmp/figure.err")"
+done
+run check check "$tmp/toggle.yaml" || fail "check of the toggle scene exited $?: $(cat "$tmp/check.err")"
 
 # 9. A frame folder named like a video or a picture is a usage error pointing to --video or to
 # figure, never a folder of that name.

@@ -248,7 +248,13 @@ std::vector<Bytes> seedInputs(Target target, const fs::path& source) {
   std::vector<Bytes> scenes;
   for (const fs::path& p : sortedFiles(source / "assets" / "scenes", ".yaml"))
     scenes.push_back(readFile(p));
-  if (target == Target::Scene) return scenes;
+  if (target == Target::Scene) {
+    // The findings: their reproducers, rejected (tests/bad_inputs) or valid now
+    // (tests/fuzz/corpus).
+    for (const char* folder : {"tests/bad_inputs", "tests/fuzz/corpus"})
+      for (const fs::path& p : sortedFiles(source / folder, ".yaml")) scenes.push_back(readFile(p));
+    return scenes;
+  }
   if (target == Target::Expression) return expressionsIn(scenes);
   std::vector<Bytes> pngs = tinyPngs();
   for (const fs::path& p : sortedFiles(source / "tests" / "golden", ".png"))

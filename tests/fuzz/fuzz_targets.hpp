@@ -39,8 +39,9 @@ Outcome runPng(const Bytes& input);
 /// The target's run.
 Outcome runTarget(Target target, const Bytes& input);
 
-/// The seeds of a target from the source tree: the built-in scenes; the motion expressions in
-/// them plus a few hand-written ones; tiny encoded images and the golden PNGs.
+/// The seeds of a target from the source tree: the built-in scenes and the findings
+/// (tests/bad_inputs, tests/fuzz/corpus); the motion expressions in the built-in scenes plus a
+/// few hand-written ones; tiny encoded images and the golden PNGs.
 std::vector<Bytes> seedInputs(Target target, const std::filesystem::path& source);
 
 Bytes readFile(const std::filesystem::path& p);

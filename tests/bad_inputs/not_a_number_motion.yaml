@@ -1,0 +1,3 @@
+frames:
+  - name: A
+    joint: {type: revolute, axis: z, coordinate: q, motion: "sqrt(t-1)"}
