@@ -20,15 +20,6 @@ bool isFinite(const Jet& q) {
 
 // A motion that is not finite at t (a pole, an overflowing spline) is an input error at the
 // place where the motion is written.
-// A number for the message: "not a number" for a NaN of either sign (the C library prints
-// "-nan"), "inf" or "-inf", else as a stream prints it.
-std::string numberWord(double x) {
-  if (std::isnan(x)) return "not a number";
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
 [[noreturn]] void notFinite(const Model& model, const Coordinate& c, const Jet& q, double t) {
   std::ostringstream os;
   os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << numberWord(q.v)

@@ -1,5 +1,7 @@
 #include "kinematics/multibody/scene_error.hpp"
 
+#include <cmath>
+#include <sstream>
 #include <utility>
 
 #include "kinematics/multibody/utf8_text.hpp"
@@ -57,5 +59,12 @@ SceneError::SceneError(std::string file, int line, int column, std::string messa
       line_(line),
       column_(column),
       message_(std::move(message)) {}
+
+std::string numberWord(double x) {
+  if (std::isnan(x)) return "not a number";
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
 
 }  // namespace kinviz

@@ -33,4 +33,8 @@ class EvaluationError : public SceneError {
   using SceneError::SceneError;
 };
 
+/// A number as a message writes it: "not a number" for a NaN of either sign (the C library
+/// prints "-nan"), "inf" or "-inf", else as a stream prints it.
+std::string numberWord(double x);
+
 }  // namespace kinviz

@@ -45,6 +45,17 @@ void checkOverridesUsed(const BuildContext& b) {
   }
 }
 
+// The model's places in the file: its source, each coordinate's motion, each base, the loops.
+void locateModel(const SceneDescription& d, BuildContext& b) {
+  Model& m = b.scene.model;
+  m.source = b.source;
+  for (std::size_t i = 0; i < m.coordinates.size() && i < b.coordinate_at.size(); ++i)
+    m.coordinates[i].where = b.coordinate_at[i];
+  for (std::size_t i = 0; i < m.bases.size() && i < b.base_at.size(); ++i)
+    m.bases[i].where = b.base_at[i];
+  for (LoopConstraint& l : m.loops) l.where = d.loops_at;
+}
+
 }  // namespace
 
 Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrides) {
@@ -63,6 +74,9 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
   buildVectors(d.vectors, b);
   buildBodies(d.bodies, b);
   buildLoops(d, b);
+  // Located from here on: the checks below evaluate the scene (velocity sums, dynamics), and an
+  // evaluation error names the coordinate's place in the file.
+  locateModel(d, b);
   buildShow(d.show, b);
   buildCamera(d.camera, b);
   const NumberCompiler number = b.numberCompiler();
@@ -78,12 +92,7 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
   buildLabels(d.labels, b);
   if (d.show.velocity_sum) checkVelocitySums(scene, *d.show.velocity_sum, b.source);
   checkOverridesUsed(b);
-  Model& m = scene.model;
-  m.source = b.source;
-  for (std::size_t i = 0; i < m.coordinates.size(); ++i)
-    m.coordinates[i].where = b.coordinate_at[i];
-  for (std::size_t i = 0; i < m.bases.size(); ++i) m.bases[i].where = b.base_at[i];
-  for (LoopConstraint& l : m.loops) l.where = d.loops_at;
+  locateModel(d, b);
   checkMotions(b);
   checkLoopsClose(d, b);
   return std::move(b.scene);

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "kinematics/motion/did_you_mean.hpp"
+#include "kinematics/multibody/scene_error.hpp"
 #include "kinematics/scene/build_context.hpp"
 #include "kinematics/scene/scene_dynamics.hpp"
 #include "kinematics/scene/yaml_location.hpp"
@@ -217,8 +218,9 @@ void checkMotions(const BuildContext& b) {
       const Jet q = c.expression->evaluate(t);
       if (!std::isfinite(q.v) || !std::isfinite(q.d) || !std::isfinite(q.dd)) {
         std::ostringstream os;
-        os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v
-           << ", rate " << q.d << ", acceleration " << q.dd << ")";
+        os << "motion of '" << c.name << "' is not finite at t = " << t << " (value "
+           << numberWord(q.v) << ", rate " << numberWord(q.d) << ", acceleration "
+           << numberWord(q.dd) << ")";
         if (b.overridden.count(int(i)))
           throw SceneError("--set", 1, int(c.name.size()) + 2, os.str());
         b.fail(b.coordinate_at[i], os.str());

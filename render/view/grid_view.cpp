@@ -12,6 +12,13 @@
 
 namespace kinviz::render {
 
+namespace {
+
+// The lines of the grid in each direction: about 15 at a nice step; more only in roundoff.
+constexpr double kMaxGridLines = 200;
+
+}  // namespace
+
 void SceneView::addGrid(DrawList& list) const {
   const Palette& pal = palette(options_.theme);
   const bool planar = scene_.show.planar;
@@ -40,10 +47,17 @@ void SceneView::addGrid(DrawList& list) const {
     l.backdrop = true;
     list.polylines.push_back(l);
   };
-  for (double x = std::ceil(lo.x() / step) * step; x <= hi.x(); x += step)
-    line({x, lo.y(), z}, {x, hi.y(), z}, std::abs(x) < step * 1e-6);
-  for (double y = std::ceil(lo.y() / step) * step; y <= hi.y(); y += step)
-    line({lo.x(), y, z}, {hi.x(), y, z}, std::abs(y) < step * 1e-6);
+  // Lines counted by an int, never by adding the step: far from the origin (a mechanism at
+  // 1e15) the step is below a double's spacing there, and x += step (or ++k for the line's
+  // number k = x / step, past 2^53) would never end.
+  const auto lines = [&](double from, double to, const auto& draw) {
+    if (!(step > 0) || !std::isfinite(from) || !std::isfinite(to)) return;
+    const double first = std::ceil(from / step), last = std::floor(to / step);
+    if (!(last - first < kMaxGridLines)) return;
+    for (int i = 0; i <= int(last - first); ++i) draw((first + i) * step, first + i == 0);
+  };
+  lines(lo.x(), hi.x(), [&](double x, bool axis) { line({x, lo.y(), z}, {x, hi.y(), z}, axis); });
+  lines(lo.y(), hi.y(), [&](double y, bool axis) { line({lo.x(), y, z}, {hi.x(), y, z}, axis); });
 }
 
 }  // namespace kinviz::render

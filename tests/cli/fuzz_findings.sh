@@ -168,6 +168,20 @@ assert abs(c["theta4"]["qd"] - w4) < 1e-9 * max(1, abs(w4)), (c["theta4"]["qd"],
 assert abs(c["theta3"]["qd"] - (w3abs - w2)) < 1e-9 * max(1, abs(w3abs)), (c["theta3"]["qd"], w3abs - w2)
 assert d["singularities"]["loop_toggle"]["rates_defined"] is True
 PY
+# Driven into the toggle at a nonzero crank rate (the rates there are unbounded: they were printed
+# as 7.4e4 and 3.8e15): null too, never a number made of roundoff.
+sed 's/motion: "th - 0.3\*(t-1)^2"/motion: "th + 0.5*(t-1)"/' "$tmp/toggle.yaml" >"$tmp/driven.yaml"
+grep -q 'th + 0.5\*(t-1)' "$tmp/driven.yaml" || fail "the driven toggle scene was not made"
+run eval eval "$tmp/driven.yaml" --time 1 --json || fail "eval driven into the toggle exited $?: $(cat "$tmp/eval.err")"
+python3 - "$tmp/eval.out" <<'PY' || fail "eval driven into the toggle: rates not reported as undefined: $(head -c 600 "$tmp/eval.out")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+for name in ("theta3", "theta4"):
+    q = d["coordinates"][name]
+    assert q["qd"] is None and q["qdd"] is None, q
+assert d["coordinates"]["theta2"]["qd"] == 0.5
+assert d["singularities"]["loop_toggle"]["rates_defined"] is False, d["singularities"]
+PY
 for t in 1 0.9; do
   run figure figure "$tmp/toggle.yaml" --time $t -o "$tmp/toggle.png" ||
     fail "figure at t = $t (the toggle) exited $?: $(cat "$tmp/figure.err")"
@@ -184,6 +198,17 @@ done
 usage_error render "option -o: '$tmp/still.png' names a picture, but -o is the folder for the PNG frames; expected a folder name (kinviz figure -o $tmp/still.png draws one picture)" \
   two_link -o "$tmp/still.png" --frames 0:2
 [ ! -e "$tmp/still.png" ] || fail "render -o still.png made a folder of that name"
+
+# Found by the generated target: a frame at 1e15 made the ground grid a loop without end (its
+# step below a double's spacing there) that took all memory. Now the figure is drawn, within 2 GB.
+for ext in png svg; do
+  (
+    ulimit -v 2000000
+    timeout 20 "$kinviz" figure "$src/tests/fuzz/corpus/far_frame_grid.yaml" --size 200x130 \
+      -o "$tmp/far.$ext" >"$tmp/far.out" 2>"$tmp/far.err"
+  ) || fail "figure of a frame at 1e15 ($ext) exited $?: $(head -c 300 "$tmp/far.err")"
+  [ -s "$tmp/far.$ext" ] || fail "figure of a frame at 1e15 wrote no $ext"
+done
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2
