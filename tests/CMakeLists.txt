@@ -96,7 +96,8 @@ endif()
 # (ASan+UBSan, the CI's second stage, where each input costs ~5x more; the targets take turns, so
 # each gets 1,666). Findings are written to BUILD/fuzz-findings, the input being run to
 # BUILD/fuzz-current.bin (what a crash leaves behind).
-add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp)
+add_executable(kinviz_fuzz fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp fuzz/generated_target.cpp
+                           fuzz/scene_generator.cpp fuzz/option_generator.cpp)
 target_link_libraries(kinviz_fuzz PRIVATE kinviz_app)
 target_compile_definitions(kinviz_fuzz PRIVATE KINVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # An input slower than fuzz_max_ms is a finding (the sanitizers make everything ~10x slower).
@@ -119,13 +120,34 @@ add_test(NAME fuzz_smoke
                  --findings ${PROJECT_BINARY_DIR}/fuzz-findings
                  --current ${PROJECT_BINARY_DIR}/fuzz-current.bin)
 set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 600 COST 55)
+# The grammar-aware run: generated scenes and command lines (tests/fuzz/scene_generator.cpp,
+# option_generator.cpp), each run as `kinviz` runs it, in this process (generated_target.cpp).
+# A fixed number of inputs, a few seconds of CPU: each input costs a figure or a short render.
+# Seed 1 draws a picture in 79 of its first 200 inputs and 11 of its first 40 (docs/testing.md);
+# fewer than min_drew fails, so that the generator keeps reaching the drawing.
+if(KINVIZ_SANITIZE)
+  set(fuzz_generated_runs 40)
+  set(fuzz_generated_max_ms 20000)
+  set(fuzz_generated_min_drew 10)
+else()
+  set(fuzz_generated_runs 200)
+  set(fuzz_generated_max_ms 2000)
+  set(fuzz_generated_min_drew 75)
+endif()
+add_test(NAME fuzz_generated
+         COMMAND kinviz_fuzz --source ${PROJECT_SOURCE_DIR} --target generated --seed 1
+                 --runs ${fuzz_generated_runs} --max-ms ${fuzz_generated_max_ms}
+                 --min-drew ${fuzz_generated_min_drew}
+                 --findings ${PROJECT_BINARY_DIR}/fuzz-findings-generated
+                 --current ${PROJECT_BINARY_DIR}/fuzz-current-generated.bin)
+set_tests_properties(fuzz_generated PROPERTIES LABELS fuzz TIMEOUT 600 COST 20)
 if(KINVIZ_LIBFUZZER)
   include(fuzz/libfuzzer.cmake)
 endif()
 if(KINVIZ_SANITIZE)
   # An allocation over 2 GiB is a finding (ASan reports it and aborts) rather than swapping.
   set_tests_properties(
-    fuzz_smoke PROPERTIES ENVIRONMENT
+    fuzz_smoke fuzz_generated PROPERTIES ENVIRONMENT
                           "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:max_allocation_size_mb=2048")
 endif()
 

@@ -38,4 +38,9 @@ bool isInputFile(const std::filesystem::path& path) {
   return registry().count({st.st_dev, st.st_ino}) != 0;
 }
 
+void forgetInputFiles() {
+  const std::lock_guard<std::mutex> lock(registryMutex());
+  registry().clear();
+}
+
 }  // namespace kinviz

@@ -17,4 +17,8 @@ void noteInputFile(const std::filesystem::path& path);
 /// Whether `path` names a file recorded by noteInputFile().
 bool isInputFile(const std::filesystem::path& path);
 
+/// Forgets every recorded input: for a process that runs one command after another (the fuzz
+/// driver), whose next command's outputs may reuse the inode of a removed earlier input.
+void forgetInputFiles();
+
 }  // namespace kinviz

@@ -18,7 +18,8 @@
 // when there were findings.
 //
 //   kinviz_fuzz --source DIR [--seed N] [--runs N] [--seconds S] [--max-ms MS]
-//               [--findings DIR] [--current FILE] [--target scene|expression|png]
+//               [--findings DIR] [--current FILE] [--target scene|expression|png|generated]
+//               [--min-drew N]   (generated: fewer than N inputs that drew a picture fail)
 //   kinviz_fuzz --source DIR --write-seeds OUT
 //     writes the seeds to OUT/scene, OUT/expression and OUT/png, one file each (the seed corpora
 //     of the libFuzzer entry points, libfuzzer_*.cpp), and exits.
@@ -47,6 +48,7 @@
 #include <vector>
 
 #include "app/io/png.hpp"
+#include "tests/fuzz/fuzz_rng.hpp"
 #include "tests/fuzz/fuzz_targets.hpp"
 
 namespace kinviz::fuzz {
@@ -54,30 +56,6 @@ namespace kinviz::fuzz {
 namespace {
 
 namespace fs = std::filesystem;
-
-// ---------------------------------------------------------------------------------------------
-// Deterministic random numbers (splitmix64: the same sequence on every platform and compiler)
-
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, n) (n > 0).
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-  bool chance(int percent) { return below(100) < static_cast<std::size_t>(percent); }
-  template <typename T>
-  const T& pick(const std::vector<T>& v) {
-    return v[below(v.size())];
-  }
-
- private:
-  std::uint64_t state_;
-};
 
 // ---------------------------------------------------------------------------------------------
 // Dictionaries
@@ -519,6 +497,8 @@ Bytes mutate(Rng& rng, Target target, const Bytes& seed, const Bytes& other) {
       yamlMutation(rng, s, other);
     } else if (target == Target::Expression) {
       expressionMutation(rng, s);
+    } else if (target == Target::Generated) {
+      byteMutation(rng, s, other);  // any bytes seed another scene and command line
     } else {
       pngMutation(rng, s);
     }
@@ -541,10 +521,11 @@ struct Options {
   std::optional<fs::path> current;
   std::optional<Target> only;
   std::optional<fs::path> write_seeds;
+  long min_drew = 0;  ///< generated: fewer inputs that drew a picture is a failure
 };
 
 int writeSeeds(const Options& opt) {
-  for (const Target t : {Target::Scene, Target::Expression, Target::Png}) {
+  for (const Target t : {Target::Scene, Target::Expression, Target::Png, Target::Generated}) {
     const fs::path dir = *opt.write_seeds / targetName(t);
     fs::create_directories(dir);
     const std::vector<Bytes> seeds = seedInputs(t, opt.source);
@@ -588,7 +569,7 @@ long nowMs() {
 
 int run(const Options& opt) {
   std::map<Target, Corpus> corpus;
-  for (const Target t : {Target::Scene, Target::Expression, Target::Png})
+  for (const Target t : {Target::Scene, Target::Expression, Target::Png, Target::Generated})
     corpus[t].inputs = seedInputs(t, opt.source);
   const std::vector<Bytes>& scenes = corpus[Target::Scene].inputs;
   if (scenes.empty()) {
@@ -607,10 +588,10 @@ int run(const Options& opt) {
     while (!g_done.load()) {
       const long start = g_inputStartMs.load();
       if (start >= 0 && nowMs() - start > hang_ms) {
-        std::fprintf(stderr, "kinviz_fuzz: FINDING: an input has run for more than %ld ms%s%s\n",
-                     hang_ms, opt.current ? "; it is in " : "",
-                     opt.current ? opt.current->c_str() : "");
-        std::fflush(stderr);
+        // The console's standard error: a generated command's own is captured to a file.
+        ::dprintf(consoleStderr(),
+                  "kinviz_fuzz: FINDING: an input has run for more than %ld ms%s%s\n", hang_ms,
+                  opt.current ? "; it is in " : "", opt.current ? opt.current->c_str() : "");
         ::_exit(1);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -619,7 +600,7 @@ int run(const Options& opt) {
 
   Rng rng(opt.seed);
   const std::vector<Target> targets = {Target::Scene, Target::Expression, Target::Png};
-  std::map<Target, long> executed, accepted;
+  std::map<Target, long> executed, accepted, drew;
   std::map<Target, double> slowest;
   long findings = 0;
   double slowest_ms = 0;
@@ -647,6 +628,7 @@ int run(const Options& opt) {
     g_inputStartMs.store(-1);
     ++executed[target];
     if (o.signature.rfind("ok", 0) == 0) ++accepted[target];
+    if (o.drew) ++drew[target];
     slowest_ms = std::max(slowest_ms, ms);
     slowest[target] = std::max(slowest[target], ms);
     if (o.ok && ms > opt.max_ms) {
@@ -665,11 +647,11 @@ int run(const Options& opt) {
       std::printf("FINDING %ld (%s, input %ld): %s\n  input: %s%s\n", findings, targetName(target),
                   n, o.problem.c_str(), shown.c_str(), input.size() > 200 ? "..." : "");
       if (opt.findings) {
-        const char* ext = target == Target::Png     ? ".png"
-                          : target == Target::Scene ? ".yaml"
-                                                    : ".txt";
+        const char* ext = target == Target::Png                                    ? ".png"
+                          : target == Target::Scene || target == Target::Generated ? ".yaml"
+                                                                                   : ".txt";
         const fs::path f = *opt.findings / ("finding-" + std::to_string(findings) + ext);
-        std::ofstream(f, std::ios::binary) << input;
+        std::ofstream(f, std::ios::binary) << (o.reproducer.empty() ? input : o.reproducer);
         std::ofstream(fs::path(f).replace_extension(".why")) << o.problem << "\n";
       }
     } else if (c.signatures.insert(o.signature).second && c.inputs.size() < 4000) {
@@ -683,15 +665,24 @@ int run(const Options& opt) {
   std::printf(
       "kinviz_fuzz: seed %llu: %ld inputs in %.1f s (%.0f inputs/s); slowest input %.0f ms\n",
       static_cast<unsigned long long>(opt.seed), n, secs, n / std::max(secs, 1e-9), slowest_ms);
-  for (Target t : targets) {
-    if (opt.only && *opt.only != t) continue;
+  for (Target t : {Target::Scene, Target::Expression, Target::Png, Target::Generated}) {
+    if (executed[t] == 0) continue;
     std::printf(
         "  %-10s %7ld inputs (%ld accepted), corpus %zu (%zu seeds + %zu kept), %zu outcome "
         "shapes, slowest %.0f ms\n",
         targetName(t), executed[t], accepted[t], corpus[t].inputs.size(), seeds[t],
         corpus[t].inputs.size() - seeds[t], corpus[t].signatures.size(), slowest[t]);
+    if (t == Target::Generated)
+      std::printf("  %-10s %7ld of them drew a picture (figure, render or plot written)\n", "",
+                  drew[t]);
   }
   std::printf("kinviz_fuzz: %ld finding(s)\n", findings);
+  const long drawn = drew[Target::Generated];
+  if (drawn < opt.min_drew) {
+    std::printf("kinviz_fuzz: only %ld generated inputs drew a picture, expected at least %ld\n",
+                drawn, opt.min_drew);
+    return 1;
+  }
   return findings == 0 ? 0 : 1;
 }
 
@@ -699,7 +690,7 @@ int run(const Options& opt) {
   std::fprintf(stderr,
                "kinviz_fuzz: %s\nusage: kinviz_fuzz [--source DIR] [--seed N] [--runs N] "
                "[--seconds S] [--max-ms MS] [--findings DIR] [--current FILE] "
-               "[--target scene|expression|png] [--write-seeds DIR]\n",
+               "[--target scene|expression|png|generated] [--min-drew N] [--write-seeds DIR]\n",
                why.c_str());
   std::exit(2);
 }
@@ -723,6 +714,8 @@ int fuzzMain(int argc, char** argv) {
         opt.seconds = std::stod(v);
       } else if (a == "--max-ms") {
         opt.max_ms = std::stod(v);
+      } else if (a == "--min-drew") {
+        opt.min_drew = std::stol(v);
       } else if (a == "--findings") {
         opt.findings = v;
       } else if (a == "--write-seeds") {
@@ -736,6 +729,8 @@ int fuzzMain(int argc, char** argv) {
           opt.only = Target::Expression;
         else if (v == "png")
           opt.only = Target::Png;
+        else if (v == "generated")
+          opt.only = Target::Generated;
         else
           usage("unknown target '" + v + "'");
       } else {

@@ -26,6 +26,8 @@ const char* targetName(Target t) {
       return "expression";
     case Target::Png:
       return "png";
+    case Target::Generated:
+      return "generated";
   }
   return "?";
 }
@@ -187,9 +189,17 @@ Outcome runPng(const Bytes& input) {
 }
 
 Outcome runTarget(Target target, const Bytes& input) {
-  return target == Target::Scene        ? runScene(input)
-         : target == Target::Expression ? runExpression(input)
-                                        : runPng(input);
+  switch (target) {
+    case Target::Scene:
+      return runScene(input);
+    case Target::Expression:
+      return runExpression(input);
+    case Target::Png:
+      return runPng(input);
+    case Target::Generated:
+      return runGenerated(input);
+  }
+  return runPng(input);
 }
 
 Bytes readFile(const fs::path& p) {
@@ -245,6 +255,12 @@ static std::vector<Bytes> tinyPngs() {
 }
 
 std::vector<Bytes> seedInputs(Target target, const fs::path& source) {
+  if (target == Target::Generated) {
+    // Generator seeds: eight bytes each; every mutation of them is another scene and command.
+    std::vector<Bytes> seeds;
+    for (int i = 0; i < 16; ++i) seeds.push_back("seed-" + std::to_string(100 + i));
+    return seeds;
+  }
   std::vector<Bytes> scenes;
   for (const fs::path& p : sortedFiles(source / "assets" / "scenes", ".yaml"))
     scenes.push_back(readFile(p));

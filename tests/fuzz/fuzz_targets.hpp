@@ -7,6 +7,8 @@
 //   scene       SceneError "file:line:col: message" (or a LoopError while evaluating)
 //   expression  ExpressionError with a column inside the text (+1 for "at the end")
 //   png         PngFormatError "name: message"
+//   generated   a generated scene and command line, run as `kinviz` runs it
+//               (generated_target.cpp): exit 0 with its output, or 2 with one located line
 // Anything else is a finding (Outcome::ok false, with the problem).
 
 #include <filesystem>
@@ -17,13 +19,15 @@ namespace kinviz::fuzz {
 
 using Bytes = std::string;  // any bytes, also NUL
 
-enum class Target { Scene, Expression, Png };
+enum class Target { Scene, Expression, Png, Generated };
 const char* targetName(Target t);
 
 struct Outcome {
-  bool ok = true;         // success or an accepted error
-  std::string signature;  // the shape of the result (decides corpus membership)
-  std::string problem;    // for a finding: what is wrong
+  bool ok = true;          // success or an accepted error
+  std::string signature;   // the shape of the result (decides corpus membership)
+  std::string problem;     // for a finding: what is wrong
+  bool drew = false;       // generated: the command drew its picture (figure, render, plot)
+  std::string reproducer;  // generated: the scene, its first line the command line
 };
 
 /// The shape of a message: quoted text, numbers and the file name removed, so that only new
@@ -36,6 +40,11 @@ Outcome runScene(const Bytes& input);
 Outcome runExpression(const Bytes& input);
 /// The PNG decoder.
 Outcome runPng(const Bytes& input);
+/// A scene and a command line generated from the input's bytes (any bytes: they seed the
+/// generators), run in this process as `kinviz` runs it.
+Outcome runGenerated(const Bytes& input);
+/// The descriptor of the console's standard error while a generated command's is captured.
+int consoleStderr();
 /// The target's run.
 Outcome runTarget(Target target, const Bytes& input);
 

@@ -1,5 +1,5 @@
 // The libFuzzer entry point of one fuzz target (fuzz_targets.hpp), chosen at compile time by
-// KINVIZ_FUZZ_TARGET (Scene, Expression or Png): built three times by the optional
+// KINVIZ_FUZZ_TARGET (Scene, Expression, Png or Generated): built four times by the optional
 // KINVIZ_LIBFUZZER build with clang (tests/fuzz/libfuzzer.cmake, docs/testing.md). A finding
 // (an outcome the target does not accept) aborts, so libFuzzer keeps the input as a crash.
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include "tests/fuzz/fuzz_targets.hpp"
 
 #ifndef KINVIZ_FUZZ_TARGET
-#error "KINVIZ_FUZZ_TARGET must name a target: Scene, Expression or Png"
+#error "KINVIZ_FUZZ_TARGET must name a target: Scene, Expression, Png or Generated"
 #endif
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
