@@ -169,26 +169,35 @@ void SceneView::addLegend(DrawList& list, std::size_t grid_lines, bool still) co
   // figure's is the corner that covers the least of this picture.
   int best = legend_corner_;
   if (still && !legend_framed_) {
+    // The picture's places projected once (Camera::project's product, its matrices made once:
+    // a trace may hold a million points), then counted in each corner.
+    const Eigen::Matrix4f projection_view =
+        camera_.projectionMatrix(float(list.width) / float(list.height)) * camera_.view();
+    std::vector<Eigen::Vector2f> seen;
+    const auto hit = [&](const Eigen::Vector3f& w) {
+      const Eigen::Vector4f clip = projection_view * w.homogeneous();
+      const Eigen::Vector3f ndc = clip.head<3>() / clip.w();
+      seen.emplace_back((ndc.x() * 0.5f + 0.5f) * float(list.width),
+                        (0.5f - ndc.y() * 0.5f) * float(list.height));
+    };
+    for (const Mesh& mesh : list.meshes) hit(mesh.pose.translation());
+    for (const Arrow& a : list.arrows) {
+      for (float u = 0; u <= 1.0f; u += 0.25f) hit(a.tail + u * (a.head - a.tail));
+    }
+    for (const Marker& mk : list.markers) hit(mk.position);
+    for (const Text& t : list.texts)
+      if (!t.screen_space) hit(t.anchor);
+    for (std::size_t i = grid_lines; i < list.polylines.size(); ++i) {
+      const auto& pts = list.polylines[i].points;
+      for (std::size_t j = 0; j + 1 < pts.size(); ++j)
+        for (float u = 0; u < 1.0f; u += 0.25f) hit(pts[j] + u * (pts[j + 1] - pts[j]));
+    }
     int best_count = -1;
     for (int c = 0; c < 4; ++c) {
       const Eigen::Vector2f lo = corners[c], hi = corners[c] + Eigen::Vector2f(box_w, box_h);
       int count = 0;
-      const auto hit = [&](const Eigen::Vector3f& w) {
-        const Eigen::Vector3f p = camera_.project(w, list.width, list.height);
+      for (const Eigen::Vector2f& p : seen)
         count += p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
-      };
-      for (const Mesh& mesh : list.meshes) hit(mesh.pose.translation());
-      for (const Arrow& a : list.arrows) {
-        for (float u = 0; u <= 1.0f; u += 0.25f) hit(a.tail + u * (a.head - a.tail));
-      }
-      for (const Marker& mk : list.markers) hit(mk.position);
-      for (const Text& t : list.texts)
-        if (!t.screen_space) hit(t.anchor);
-      for (std::size_t i = grid_lines; i < list.polylines.size(); ++i) {
-        const auto& pts = list.polylines[i].points;
-        for (std::size_t j = 0; j + 1 < pts.size(); ++j)
-          for (float u = 0; u < 1.0f; u += 0.25f) hit(pts[j] + u * (pts[j + 1] - pts[j]));
-      }
       if (best_count < 0 || count < best_count) {
         best = c;
         best_count = count;
