@@ -74,6 +74,16 @@ void flyQuadrotors(const Model& model, Data& data, double t) {
   for (std::size_t i = 0; i < model.quadrotors.size(); ++i) {
     const QuadrotorSpec& q = model.quadrotors[i];
     const QuadrotorState s = quadrotorState(model, data, int(i), t);
+    // A flight that diverged (a controller that overshoots, a step too long for it) is an input
+    // error at the quadrotor, not a rotation with non-finite entries further on.
+    if (!s.position.allFinite() || !s.velocity.allFinite() || !s.attitude.coeffs().allFinite() ||
+        !s.omega.allFinite()) {
+      std::ostringstream os;
+      os << "quadrotor '" << q.frame_name << "' flies off to infinity by t = " << t
+         << " s (its state is not finite); expected thrust and torque laws and a simulation "
+            "step that keep the flight bounded";
+      throw EvaluationError(model.source, q.line, q.column, os.str());
+    }
     const EulerSequence seq = EulerSequence::fromName(q.sequence);
     QuadrotorLawState law(q.body, seq, q.law);
     const RotorThrusts f = flownThrusts(model, q, law, t, s);

@@ -1,4 +1,4 @@
-# kinviz check ./scene.yaml
+# Found by the generated fuzz target: a quadrotor whose flight diverges (was exit 1, a rotation with non-finite entries)
 name: generated
 parameters:
   p1: -0.3182
