@@ -1,8 +1,11 @@
 #include "kinematics/scene/yaml_strict.hpp"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <cstdio>
+#include <optional>
+#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -79,23 +82,75 @@ void checkText(const std::string& yaml, const std::string& source) {
   }
 }
 
+// Where a second YAML document starts: the events of the first are skipped, the first event of
+// the second one stops the parse (its first node's place, or the document's start when it is
+// empty). yaml-cpp's LoadAll builds every document instead, and on some malformed texts
+// (", b]: [a, b]: 1") it builds nodes without end until memory runs out.
+class SecondDocument : public YAML::EventHandler {
+ public:
+  struct Found {
+    YAML::Mark mark;
+  };
+  explicit SecondDocument(bool stop) : stop_(stop) {}
+  void OnDocumentStart(const YAML::Mark& m) override { start_ = m; }
+  void OnDocumentEnd() override { node(start_); }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& m) const {
+    if (stop_) throw Found{m};
+  }
+  bool stop_;
+  YAML::Mark start_;
+};
+
+std::optional<YAML::Mark> secondDocument(const std::string& yaml) {
+  std::istringstream in(yaml);
+  YAML::Parser parser(in);
+  SecondDocument skip(false), stop(true);
+  if (!parser.HandleNextDocument(skip)) return std::nullopt;
+  try {
+    parser.HandleNextDocument(stop);
+  } catch (const SecondDocument::Found& found) {
+    return found.mark;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 YAML::Node loadStrictYaml(const std::string& yaml, const std::string& source) {
   checkText(yaml, source);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  std::optional<YAML::Mark> second;
   try {
-    documents = YAML::LoadAll(yaml);
+    root = YAML::Load(yaml);
+    second = secondDocument(yaml);
   } catch (const YAML::DeepRecursion& e) {  // parse_scene's own limit normally comes first
     throw SceneError(source, e.mark.line + 1, e.mark.column + 1,
                      "lists and mappings nested too deeply (see docs/limits.md)");
   } catch (const YAML::ParserException& e) {
     throw SceneError(source, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
   }
-  if (documents.size() > 1)
-    failAt(source, documents[1],
-           "a second YAML document, expected one scene per file (remove the '---' before it)");
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  if (second)
+    throw SceneError(
+        source, second->line + 1, second->column + 1,
+        "a second YAML document, expected one scene per file (remove the '---' before it)");
   std::unordered_set<int> seen_at;
   checkNode(root, source, seen_at);
   return root;
