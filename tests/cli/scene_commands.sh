@@ -108,7 +108,7 @@ printf '%s\n' 'name: big' 'frames:' '  - name: A' \
 "$kinviz" check "$tmp/big.yaml" >/dev/null 2>"$tmp/err"
 status=$?
 [ "$status" -eq 2 ] || fail "check of overflowing keyframes: exit status $status, expected 2"
-grep -q "^$tmp/big.yaml:4:37: motion of 'A.angle' is not finite" "$tmp/err" ||
+grep -q "^$tmp/big.yaml:4:37: joint of frame 'A' motion keyframes: key index 1: the cubic spline from value -1e+308 to 1e+308 in 0.001 s overflows a double, expected smaller values or wider key spacing$" "$tmp/err" ||
   fail "check of overflowing keyframes: '$(cat "$tmp/err")'"
 # Times beyond the documented limits answer at once with the limit, exit status 2.
 for args in "diff_drive --time 1e6" "diff_drive --time 1e308" "diff_drive --time -1e20" \
