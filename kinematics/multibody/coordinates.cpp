@@ -24,7 +24,14 @@ bool isFinite(const Jet& q) {
   std::ostringstream os;
   os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << numberWord(q.v)
      << ", rate " << numberWord(q.d) << ", acceleration " << numberWord(q.dd) << ")";
-  throw EvaluationError(model.source, c.where.line, c.where.column, os.str());
+  if (c.where.command_line) {
+    os.str("");
+    os << "in --set " << c.name << ": motion is not finite at t = " << t << " (value "
+       << numberWord(q.v) << ", rate " << numberWord(q.d) << ", acceleration " << numberWord(q.dd)
+       << ")";
+  }
+  throw EvaluationError(c.where.command_line ? "--set" : model.source, c.where.line, c.where.column,
+                        os.str());
 }
 
 }  // namespace
