@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "kinematics/bases/mobile_bases.hpp"
 #include "kinematics/dynamics/simulation.hpp"
@@ -21,12 +22,13 @@ bool isFinite(const Jet& q) {
 // place where the motion is written.
 [[noreturn]] void notFinite(const Model& model, const Coordinate& c, const Jet& q, double t) {
   std::ostringstream os;
-  os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v << ", rate "
-     << q.d << ", acceleration " << q.dd << ")";
+  os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << numberWord(q.v)
+     << ", rate " << numberWord(q.d) << ", acceleration " << numberWord(q.dd) << ")";
   if (c.where.command_line) {
     os.str("");
-    os << "in --set " << c.name << ": motion is not finite at t = " << t << " (value " << q.v
-       << ", rate " << q.d << ", acceleration " << q.dd << ")";
+    os << "in --set " << c.name << ": motion is not finite at t = " << t << " (value "
+       << numberWord(q.v) << ", rate " << numberWord(q.d) << ", acceleration " << numberWord(q.dd)
+       << ")";
   }
   throw EvaluationError(c.where.command_line ? "--set" : model.source, c.where.line, c.where.column,
                         os.str());

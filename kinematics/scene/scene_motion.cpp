@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "kinematics/motion/did_you_mean.hpp"
+#include "kinematics/multibody/scene_error.hpp"
 #include "kinematics/scene/build_context.hpp"
 #include "kinematics/scene/scene_dynamics.hpp"
 #include "kinematics/scene/yaml_location.hpp"
@@ -101,7 +103,11 @@ void applyMotion(Coordinate& c, const MotionDescription& motion, const std::stri
           b.fail(k[0].at, what + " keyframe times must increase");
       }
       c.kind = MotionKind::Keyframes;
-      c.keyframes = Keyframes(times, values, motion.interpolation);
+      try {
+        c.keyframes = Keyframes(times, values, motion.interpolation);
+      } catch (const std::invalid_argument& e) {  // keys whose spline overflows a double
+        b.fail(motion.at, what + " " + e.what());
+      }
       return;
     }
     case MotionDescription::Kind::Follow:
@@ -212,12 +218,14 @@ void checkMotions(const BuildContext& b) {
       const Jet q = c.expression->evaluate(t);
       if (!std::isfinite(q.v) || !std::isfinite(q.d) || !std::isfinite(q.dd)) {
         std::ostringstream os;
-        os << "motion of '" << c.name << "' is not finite at t = " << t << " (value " << q.v
-           << ", rate " << q.d << ", acceleration " << q.dd << ")";
+        os << "motion of '" << c.name << "' is not finite at t = " << t << " (value "
+           << numberWord(q.v) << ", rate " << numberWord(q.d) << ", acceleration "
+           << numberWord(q.dd) << ")";
         if (b.overridden.count(int(i))) {
           std::ostringstream set;
-          set << "in --set " << c.name << ": motion is not finite at t = " << t << " (value " << q.v
-              << ", rate " << q.d << ", acceleration " << q.dd << ")";
+          set << "in --set " << c.name << ": motion is not finite at t = " << t << " (value "
+              << numberWord(q.v) << ", rate " << numberWord(q.d) << ", acceleration "
+              << numberWord(q.dd) << ")";
           throw SceneError("--set", 1, int(c.name.size()) + 2, set.str());
         }
         b.fail(b.coordinate_at[i], os.str());
