@@ -1,4 +1,5 @@
 #include "app/io/png.hpp"
+#include "app/io/input_files.hpp"
 #include "tests/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -340,7 +341,9 @@ TEST(PngFile, WriteThenReadBackAndNoTemporaryLeft) {
   writePng(file, img);
   EXPECT_EQ(readPng(file).rgba, img.rgba);
   EXPECT_EQ(dir.fileCount(), 1u);
-  // Overwrite in place: still one file, new content.
+  // Overwrite in place: still one file, new content. (A file read is an input of the command,
+  // which no output may replace, app/io/input_files.hpp: a new command forgets them.)
+  forgetInputFiles();
   const render::Image img2 = makeTestImage(50, 40, true, 6);
   writePng(file, img2);
   EXPECT_EQ(readPng(file).rgba, img2.rgba);

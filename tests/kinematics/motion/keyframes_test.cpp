@@ -291,8 +291,11 @@ TEST(Keyframes, AnyFiniteKeysGiveFiniteNumbersOrAnError) {
           }
         } catch (const std::invalid_argument& ex) {
           ++refused;
-          EXPECT_NE(std::string(ex.what()).find("overflows a double"), std::string::npos)
-              << ex.what();
+          // Refused by the overflow check, or as a quintic system no double can solve.
+          const std::string what = ex.what();
+          EXPECT_TRUE(what.find("overflows a double") != std::string::npos ||
+                      what.find("quintic spline system could not be solved") != std::string::npos)
+              << what;
         }
       }
     }

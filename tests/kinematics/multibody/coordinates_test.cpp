@@ -39,17 +39,24 @@ TEST(Coordinates, APoleBetweenTheCheckSamplesIsAnErrorAtTheMotion) {
 }
 
 TEST(Coordinates, HugeKeyframesAreAnErrorAtTheMotion) {
-  // Keys near the largest double: the spline's rates overflow.
-  const Scene s = parseScene(
-      "name: x\n"
-      "frames:\n"
-      "  - name: A\n"
-      "    joint:\n"
-      "      type: revolute\n"
-      "      coordinate: q\n"
-      "      motion: {keyframes: [[0, -1e308], [0.001, 1e308], [1, 0]]}\n",
-      "test.yaml");
-  expectNotFiniteAt(s, 0.0005, 7, 15, "motion of 'q' is not finite");
+  // Keys near the largest double: the spline's rates overflow, found when the scene is built
+  // (the keyframes' own check), at the motion.
+  try {
+    parseScene(
+        "name: x\n"
+        "frames:\n"
+        "  - name: A\n"
+        "    joint:\n"
+        "      type: revolute\n"
+        "      coordinate: q\n"
+        "      motion: {keyframes: [[0, -1e308], [0.001, 1e308], [1, 0]]}\n",
+        "test.yaml");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_EQ(e.column(), 15);
+    EXPECT_NE(std::string(e.what()).find("overflows a double"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

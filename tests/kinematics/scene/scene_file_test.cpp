@@ -219,12 +219,12 @@ TEST(SceneFile, NonFiniteValues) {
       "name: x\n"
       "parameters:\n"
       "  k: .inf\n",
-      3, 6, {"parameter 'k' '.inf'", "malformed number"});
+      3, 6, {"parameter 'k' '.inf'", "(YAML's not-a-number or infinity) is not a finite number"});
   expectError(
       "name: x\n"
       "parameters:\n"
       "  k: .nan\n",
-      3, 6, {"parameter 'k' '.nan'", "malformed number"});
+      3, 6, {"parameter 'k' '.nan'", "(YAML's not-a-number or infinity) is not a finite number"});
   expectError(
       "name: x\n"
       "time: {start: 0, end: 2}\n"
