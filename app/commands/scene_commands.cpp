@@ -13,6 +13,7 @@
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_extras.hpp"
 #include "app/eval/eval_table.hpp"
+#include "app/eval/eval_terms.hpp"
 #include "app/eval/quantities.hpp"
 #include "app/io/embedded_scenes.hpp"
 #include "app/io/scene_source.hpp"
@@ -124,7 +125,7 @@ int runCheck(const std::vector<std::string>& words) {
 int runEval(const std::vector<std::string>& words) {
   Args args(
       "kinviz eval SCENE [--time T | --times A:B:STEP|T1,T2,...] [--in FRAME] [--json | --csv] "
-      "[--jacobian POINT|FRAME] [--set NAME=VALUE ...]");
+      "[--jacobian POINT|FRAME] [--terms] [--relative-to FRAME|POINT] [--set NAME=VALUE ...]");
   args.option("time", "time in seconds (default: the scene's start time)")
       .option("times",
               "a table of instants: A:B:STEP (A, A+STEP, ... up to B) or T1,T2,...; with --json "
@@ -135,6 +136,13 @@ int runEval(const std::vector<std::string>& words) {
       .option("jacobian",
               "also print the Jacobian of this point's velocity or frame's twist with respect to "
               "the independent coordinates' rates")
+      .flag("terms",
+            "also print the terms of the formulas: each point's velocity and acceleration "
+            "split (base, omega x r, relative, Coriolis, ...), E(q) of Euler joints, M, C q' "
+            "and G")
+      .option("relative-to",
+              "split the points' velocities and accelerations relative to this body (a frame, "
+              "at its origin) or this point (on its frame); implies --terms")
       .option("set", "override a parameter or a coordinate's motion", true);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -166,15 +174,19 @@ int runEval(const std::vector<std::string>& words) {
     }
     const JacobianTarget jacobian =
         args.get("jacobian") ? jacobianTarget(m, *args.get("jacobian")) : JacobianTarget{};
+    TermsRequest terms;
+    terms.on = args.has("terms");
+    if (const auto r = args.get("relative-to")) terms = termsRequest(m, *r);
     if (times || args.has("csv")) {
       if (!times) times = std::vector<double>{args.number("time").value_or(m.start_time)};
       writeEvalTable(scene, in, args.has("in"), *times,
-                     args.has("csv") ? TableFormat::Csv : TableFormat::JsonLines, stdout, jacobian);
+                     args.has("csv") ? TableFormat::Csv : TableFormat::JsonLines, stdout, jacobian,
+                     terms);
       return 0;
     }
     const double t = args.number("time").value_or(m.start_time);
     if (args.has("json")) {
-      QuantitySet quantities(scene, in, args.has("in"), jacobian);
+      QuantitySet quantities(scene, in, args.has("in"), jacobian, terms);
       std::vector<double> values;
       quantities.evaluate(t, values);
       std::string out;
@@ -268,6 +280,7 @@ int runEval(const std::vector<std::string>& words) {
                       dyn->energy.potential, dyn->energy.total());
         os << buf;
       }
+      appendEvalTermsText(os, m, data, terms, in, TextStyle{});
     }
     std::cout << os.str();
     return 0;

@@ -21,8 +21,9 @@ void flush(std::string& buffer, std::FILE* out) {
 }  // namespace
 
 void writeEvalTable(const Scene& scene, int in, bool in_given, const std::vector<double>& times,
-                    TableFormat format, std::FILE* out, JacobianTarget jacobian) {
-  QuantitySet quantities(scene, in, in_given, jacobian);
+                    TableFormat format, std::FILE* out, JacobianTarget jacobian,
+                    TermsRequest terms) {
+  QuantitySet quantities(scene, in, in_given, jacobian, terms);
   std::vector<double> values;
   std::string buffer;
   constexpr std::size_t kChunk = 1 << 20;

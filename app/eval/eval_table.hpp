@@ -8,15 +8,17 @@
 #include <vector>
 
 #include "app/eval/eval_extras.hpp"
+#include "app/eval/eval_terms.hpp"
 #include "kinematics/scene/scene.hpp"
 
 namespace kinviz {
 
 enum class TableFormat { JsonLines, Csv };
 
-/// Writes the table to `out` in chunks as it goes. in / in_given / jacobian as for QuantitySet.
-/// Throws what evaluation throws and std::runtime_error when writing fails.
+/// Writes the table to `out` in chunks as it goes. in / in_given / jacobian / terms as for
+/// QuantitySet. Throws what evaluation throws and std::runtime_error when writing fails.
 void writeEvalTable(const Scene& scene, int in, bool in_given, const std::vector<double>& times,
-                    TableFormat format, std::FILE* out, JacobianTarget jacobian = {});
+                    TableFormat format, std::FILE* out, JacobianTarget jacobian = {},
+                    TermsRequest terms = {});
 
 }  // namespace kinviz

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "app/eval/eval_dynamics.hpp"
+#include "app/eval/eval_terms.hpp"
 #include "kinematics/algorithm/icr.hpp"
 #include "kinematics/multibody/evaluate.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
@@ -30,7 +31,8 @@ constexpr const char* kXyz[3] = {"x", "y", "z"};
 // The builder sink records the tree and the columns; the filling sink only stores values.
 template <typename Sink>
 void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, bool in_given,
-          double t, const EvalExtras& extras, Sink& sink) {
+          double t, const EvalExtras& extras, const TermsRequest& terms, DynamicsData* scratch,
+          Sink& sink) {
   const Model& m = scene.model;
   const NodeState F = frameState(m, data, in);
   const Eigen::Matrix3d R_FI = F.R_IN.transpose();
@@ -152,6 +154,7 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
     }
     sink.end();
   }
+  walkEvalTerms(m, data, terms, R_FI, scratch, sink);
   sink.end();
 }
 
@@ -384,18 +387,21 @@ std::string jsonNumber(double v) {
   return s;
 }
 
-QuantitySet::QuantitySet(const Scene& scene, int in_frame, bool in_given, JacobianTarget jacobian)
+QuantitySet::QuantitySet(const Scene& scene, int in_frame, bool in_given, JacobianTarget jacobian,
+                         TermsRequest terms)
     : scene_(scene),
       in_(in_frame),
       in_given_(in_given),
       data_(scene.model),
-      extras_(scene, jacobian) {
+      extras_(scene, jacobian),
+      terms_(terms) {
   if (hasEvalDynamics(scene.model)) dynamics_.emplace(scene.model);
   // The structure does not depend on the state: walk the (zero) initial state once.
   BuildSink b;
   const std::optional<DynamicsAtT> dyn =
       dynamics_ ? dynamicsAt(scene.model, data_, *dynamics_) : std::nullopt;
-  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, scene.model.start_time, extras_, b);
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, scene.model.start_time, extras_,
+       terms_, dynamics_ ? &*dynamics_ : nullptr, b);
   root_ = std::move(b.root);
   columns_ = std::move(b.columns);
   slot_count_ = b.slots;
@@ -420,7 +426,8 @@ void QuantitySet::evaluate(double t, std::vector<double>& values) {
   FillSink f{values.data(), values.data()};
   const std::optional<DynamicsAtT> dyn =
       dynamics_ ? dynamicsAt(scene_.model, data_, *dynamics_) : std::nullopt;
-  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, t, extras_, f);
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, t, extras_, terms_,
+       dynamics_ ? &*dynamics_ : nullptr, f);
 }
 
 void QuantitySet::appendJson(std::string& out, const std::vector<double>& values,

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "app/eval/eval_extras.hpp"
+#include "app/eval/eval_terms.hpp"
 #include "kinematics/dynamics/dynamics_data.hpp"
 #include "kinematics/multibody/data.hpp"
 #include "kinematics/scene/scene.hpp"
@@ -62,8 +63,9 @@ class QuantitySet {
   /// in_frame: index of the frame every vector is expressed in; in_given: whether it was asked
   /// for (otherwise each named vector keeps its own frame, as eval does).
   /// jacobian: the point or frame of `eval --jacobian` (eval_extras.hpp), if any.
+  /// terms: the "terms" object of `eval --terms` (eval_terms.hpp), when on.
   QuantitySet(const Scene& scene, int in_frame = 0, bool in_given = false,
-              JacobianTarget jacobian = {});
+              JacobianTarget jacobian = {}, TermsRequest terms = {});
 
   const QuantityNode& root() const { return root_; }
   const std::vector<QuantityColumn>& columns() const { return columns_; }
@@ -92,6 +94,7 @@ class QuantitySet {
   bool in_given_;
   Data data_;
   EvalExtras extras_;
+  TermsRequest terms_;
   std::optional<DynamicsData> dynamics_;  ///< scratch of the dynamics block, when the scene has one
   QuantityNode root_;
   std::vector<QuantityColumn> columns_;

@@ -108,7 +108,12 @@ std::vector<std::string> quantityList(const std::vector<std::string>& values,
 }
 
 render::PlotModel buildPlotModel(const Scene& scene, const PlotRequest& request) {
-  QuantitySet quantities(scene, request.in_frame, request.in_given);
+  // The terms of the formulas (eval --terms) when a quantity asks for them, relative to each
+  // point's own frame.
+  TermsRequest terms;
+  for (const std::string& name : request.y) terms.on = terms.on || name.rfind("terms.", 0) == 0;
+  terms.on = terms.on || request.x.rfind("terms.", 0) == 0;
+  QuantitySet quantities(scene, request.in_frame, request.in_given, {}, terms);
   const std::string& in = scene.model.frames[std::size_t(request.in_frame)].name;
   // A quantity with the unit it is shown in: the name as a whole, or the name before a unit
   // suffix (":deg", ":rad"), which only an angle quantity takes.
