@@ -94,7 +94,7 @@ void appendEvalTermsText(std::ostream& os, const Model& m, const Data& data,
     row("= a_Q", t.a);
   }
   for (const EulerJoint& j : eulerJoints(m)) {
-    const EulerRates e = eulerRates(m, data, j);
+    const JointEulerRates e = jointEulerRates(m, data, j);
     std::string names;
     for (int k = 0; k < 3; ++k)
       names += (k ? " " : "") + m.coordinates[std::size_t(j.coordinates[std::size_t(k)])].name;

@@ -92,7 +92,7 @@ void walkEvalTerms(const Model& m, const Data& data, const TermsRequest& request
   if (!joints.empty()) {
     sink.begin("euler_rates", false);
     for (const EulerJoint& j : joints) {
-      const EulerRates e = eulerRates(m, data, j);
+      const JointEulerRates e = jointEulerRates(m, data, j);
       sink.begin(m.frames[std::size_t(j.frame)].name, false);
       sink.begin("angles", true);
       for (int k = 0; k < 3; ++k)

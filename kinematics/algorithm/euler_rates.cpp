@@ -30,8 +30,8 @@ std::vector<EulerJoint> eulerJoints(const Model& model) {
   return out;
 }
 
-EulerRates eulerRates(const Model& model, const Data& data, const EulerJoint& joint) {
-  EulerRates out;
+JointEulerRates jointEulerRates(const Model& model, const Data& data, const EulerJoint& joint) {
+  JointEulerRates out;
   for (int k = 0; k < 3; ++k) {
     const Node& node = model.nodes[std::size_t(joint.nodes[std::size_t(k)])];
     // The node turns about its axis after its placement on the parent, which the angles

@@ -28,7 +28,7 @@ struct EulerJoint {
 /// The three-angle joints of a model, in frame order.
 std::vector<EulerJoint> eulerJoints(const Model& model);
 
-struct EulerRates {
+struct JointEulerRates {
   Eigen::Matrix3d E_I = Eigen::Matrix3d::Zero(), E_B = Eigen::Matrix3d::Zero();
   double det = 0.0;                              ///< det E_I (= det E_B)
   bool invertible = false;                       ///< |det| > kEulerRateInverseTolerance
@@ -38,6 +38,6 @@ struct EulerRates {
 };
 
 /// E(q) and what it gives at the evaluated state `data` (forward kinematics must have run).
-EulerRates eulerRates(const Model& model, const Data& data, const EulerJoint& joint);
+JointEulerRates jointEulerRates(const Model& model, const Data& data, const EulerJoint& joint);
 
 }  // namespace kinviz
