@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/cli/args.hpp"
+#include "app/cli/configuration_options.hpp"
 #include "app/cli/time_list.hpp"
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_extras.hpp"
@@ -125,7 +126,8 @@ int runCheck(const std::vector<std::string>& words) {
 int runEval(const std::vector<std::string>& words) {
   Args args(
       "kinviz eval SCENE [--time T | --times A:B:STEP|T1,T2,...] [--in FRAME] [--json | --csv] "
-      "[--jacobian POINT|FRAME] [--terms] [--relative-to FRAME|POINT] [--set NAME=VALUE ...]");
+      "[--jacobian POINT|FRAME] [--terms] [--relative-to FRAME|POINT] [--q NAME=VALUE,...] "
+      "[--qd ...] [--qdd ...] [--set NAME=VALUE ...]");
   args.option("time", "time in seconds (default: the scene's start time)")
       .option("times",
               "a table of instants: A:B:STEP (A, A+STEP, ... up to B) or T1,T2,...; with --json "
@@ -143,7 +145,14 @@ int runEval(const std::vector<std::string>& words) {
       .option("relative-to",
               "split the points' velocities and accelerations relative to this body (a frame, "
               "at its origin) or this point (on its frame); implies --terms")
-      .option("set", "override a parameter or a coordinate's motion", true);
+      .option("q",
+              "NAME=VALUE[,NAME=VALUE...]: set coordinates' values at the evaluated time "
+              "(units allowed: 40deg)",
+              true)
+      .option("qd", "NAME=VALUE[,...]: set coordinates' rates at the evaluated time (30deg: deg/s)",
+              true)
+      .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the evaluated time", true)
+      .option("set", "override a parameter, a coordinate's motion or a mobile base's input", true);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
@@ -165,7 +174,12 @@ int runEval(const std::vector<std::string>& words) {
       if (!args.has("json") && !args.has("csv"))
         throw UsageError("option --times: prints a table, expected --json or --csv with it");
     }
-    const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    const std::vector<CoordinateSetting> settings =
+        parseConfiguration(args.all("q"), args.all("qd"), args.all("qdd"));
+    if (!settings.empty() && times)
+      throw UsageError("option --times: --q, --qd and --qdd set one instant, expected --time");
+    const Scene scene = loadConfiguredScene(args.positional()[0], parseOverrides(args.all("set")),
+                                            settings, args.number("time"));
     const Model& m = scene.model;
     int in = 0;
     if (const auto f = args.get("in")) {

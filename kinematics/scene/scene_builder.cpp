@@ -22,6 +22,11 @@ void checkOverridesUsed(const BuildContext& b) {
     if (!b.used_overrides.count(o.name)) {
       std::vector<std::string> names = b.parameterNames();
       for (const auto& c : scene.model.coordinates) names.push_back(c.name);
+      for (const MobileBase& base : scene.model.bases) {
+        const bool diff = base.kind == MobileBase::Kind::DiffDrive;
+        names.push_back(base.name + (diff ? ".left" : ".speed"));
+        names.push_back(base.name + (diff ? ".right" : ".steering"));
+      }
       // Coordinates computed from others (a mobile base's x, y, theta, a rolling joint's
       // travel) are listed by check but have no motion of their own to replace.
       if (const int c = scene.model.coordinateIndex(o.name); c >= 0) {

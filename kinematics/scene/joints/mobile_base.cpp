@@ -45,14 +45,28 @@ void buildMobileBaseJoint(const JointDescription& j, const Frame& frame, const s
               : j.type == JointType::Bicycle ? MobileBase::Kind::Bicycle
                                              : MobileBase::Kind::Ackermann;
   if (j.type == JointType::Ackermann) base.track = b.positive(j.track, what + " track");
+  // An input is replaced by --set BASE.left=... (BASE.right, BASE.speed, BASE.steering) like a
+  // parameter: the override's text is compiled in its place.
+  const auto input = [&](const SourceText& text, const char* key, const std::string& name) {
+    const std::string full = frame.name + "." + key;
+    if (const Override* over = b.findOverride(full)) {
+      b.used_overrides.insert(full);
+      try {
+        return b.expression(SourceText{over->value, {1, 1}, false}, "--set " + full);
+      } catch (const SceneError& e) {
+        throw BuildContext::overrideError(full, e);
+      }
+    }
+    return b.expression(text, what + " " + name);
+  };
   if (diff) {
     base.track = b.positive(j.track, what + " track");
-    base.input_a = b.expression(j.input_a, what + " left wheel speed");
-    base.input_b = b.expression(j.input_b, what + " right wheel speed");
+    base.input_a = input(j.input_a, "left", "left wheel speed");
+    base.input_b = input(j.input_b, "right", "right wheel speed");
   } else {
     base.wheelbase = b.positive(j.wheelbase, what + " wheelbase");
-    base.input_a = b.expression(j.input_a, what + " speed");
-    base.input_b = b.expression(j.input_b, what + " steering");
+    base.input_a = input(j.input_a, "speed", "speed");
+    base.input_b = input(j.input_b, "steering", "steering");
   }
   base.wheel_radius = b.positive(j.wheel_radius, what + " wheel_radius");
   if (j.initial) base.initial = b.vec3(*j.initial, what + " initial [x, y, theta]");
