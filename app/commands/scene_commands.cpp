@@ -13,6 +13,7 @@
 #include "app/cli/time_list.hpp"
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_extras.hpp"
+#include "app/eval/eval_report.hpp"
 #include "app/eval/eval_table.hpp"
 #include "app/eval/eval_terms.hpp"
 #include "app/eval/quantities.hpp"
@@ -30,13 +31,6 @@ namespace {
 // check evaluates every animation frame of the time span, but at most this many evenly spaced
 // instants (docs/limits.md).
 constexpr double kMaxCheckInstants = 100'000;
-
-std::string textVec(const Eigen::Vector3d& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%12.6f %12.6f %12.6f)", v.x() == 0 ? 0.0 : v.x(),
-                v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
-  return buf;
-}
 
 }  // namespace
 
@@ -127,7 +121,7 @@ int runEval(const std::vector<std::string>& words) {
   Args args(
       "kinviz eval SCENE [--time T | --times A:B:STEP|T1,T2,...] [--in FRAME] [--json | --csv] "
       "[--jacobian POINT|FRAME] [--terms] [--relative-to FRAME|POINT] [--q NAME=VALUE,...] "
-      "[--qd ...] [--qdd ...] [--set NAME=VALUE ...]");
+      "[--qd ...] [--qdd ...] [--angles deg|rad] [--set NAME=VALUE ...]");
   args.option("time", "time in seconds (default: the scene's start time)")
       .option("times",
               "a table of instants: A:B:STEP (A, A+STEP, ... up to B) or T1,T2,...; with --json "
@@ -152,6 +146,7 @@ int runEval(const std::vector<std::string>& words) {
       .option("qd", "NAME=VALUE[,...]: set coordinates' rates at the evaluated time (30deg: deg/s)",
               true)
       .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the evaluated time", true)
+      .option("angles", "rad|deg: the text's angles and angular rates (default rad)")
       .option("set", "override a parameter, a coordinate's motion or a mobile base's input", true);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -168,6 +163,17 @@ int runEval(const std::vector<std::string>& words) {
       throw UsageError("option --csv: cannot be combined with --json, expected one of them");
     if (args.has("time") && args.has("times"))
       throw UsageError("option --times: cannot be combined with --time, expected one of them");
+    bool degrees = false;
+    if (const auto a = args.get("angles")) {
+      if (*a != "deg" && *a != "rad")
+        throw UsageError("option --angles: '" + *a +
+                         "' is not a unit of angle, expected deg or rad");
+      if (args.has("json") || args.has("csv") || args.has("times"))
+        throw UsageError(
+            "option --angles: the JSON and CSV are in radians, expected it with the text output "
+            "(plots take --units deg)");
+      degrees = *a == "deg";
+    }
     std::optional<std::vector<double>> times;
     if (const auto ts = args.get("times")) {
       times = parseTimeList(*ts, "times");
@@ -210,92 +216,14 @@ int runEval(const std::vector<std::string>& words) {
     }
     Data data(m);
     evaluate(m, data, t);
-    const NodeState F = frameState(m, data, in);
-    const Eigen::Matrix3d R_FI = F.R_IN.transpose();
-    const auto pos = [&](const Eigen::Vector3d& I_r) -> Eigen::Vector3d {
-      return R_FI * (I_r - F.I_r_ON);
-    };
+    EvalReport report;
+    report.in = in;
+    report.in_given = args.has("in");
+    report.jacobian = jacobian;
+    report.terms = terms;
+    report.style.degrees = degrees;
     std::ostringstream os;
-    {
-      os << scene.name << " at t = " << t << " s, vectors expressed in " << m.frames[in].name
-         << "\n\ncoordinates" << std::string(12, ' ') << "q            q'           q''\n";
-      for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f %12.6f\n",
-                      m.coordinates[i].name.c_str(), data.q[i].v, data.q[i].d, data.q[i].dd);
-        os << buf;
-      }
-      os << "\nframes\n";
-      for (std::size_t i = 1; i < m.frames.size(); ++i) {
-        const NodeState s = frameState(m, data, int(i));
-        os << "  " << m.frames[i].name << "\n"
-           << "    position              " << textVec(pos(s.I_r_ON)) << "\n"
-           << "    angular velocity      " << textVec(R_FI * s.I_omega_IN) << "\n"
-           << "    angular acceleration  " << textVec(R_FI * s.I_alpha_IN) << "\n"
-           << "    origin velocity       " << textVec(R_FI * s.I_v_N) << "\n"
-           << "    origin acceleration   " << textVec(R_FI * s.I_a_N) << "\n";
-        const Eigen::Matrix3d R = R_FI * s.R_IN;
-        for (int r = 0; r < 3; ++r)
-          os << (r == 0 ? "    rotation R_" + m.frames[in].name + m.frames[i].name : std::string())
-             << std::string(
-                    r == 0
-                        ? std::max<int>(
-                              1, 22 - 14 - int(m.frames[in].name.size() + m.frames[i].name.size()))
-                        : 26,
-                    ' ')
-             << textVec(R.row(r).transpose()) << "\n";
-        if (scene.show.planar) {
-          const Icr icr = planarIcr(s);
-          os << "    ICR                   "
-             << (icr.at_rest       ? "none (at rest)"
-                 : icr.at_infinity ? "at infinity (pure translation)"
-                                   : textVec(pos(icr.I_r_OC)))
-             << "\n";
-        }
-      }
-      if (!m.points.empty())
-        os << "\npoints" << std::string(14, ' ') << "position" << std::string(33, ' ') << "velocity"
-           << std::string(33, ' ') << "acceleration\n";
-      for (std::size_t i = 0; i < m.points.size(); ++i) {
-        const PointState p = pointState(m, data, int(i));
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "  %-6s", m.points[i].name.c_str());
-        os << buf << textVec(pos(p.I_r_OP)) << " " << textVec(R_FI * p.I_v_P) << " "
-           << textVec(R_FI * p.I_a_P) << "\n";
-      }
-      if (!m.vectors.empty()) os << "\nvectors\n";
-      for (const VectorSpec& v : m.vectors) {
-        const int frame = args.get("in") ? in : v.expressed_in;
-        const Eigen::Vector3d I_r =
-            pointState(m, data, v.to).I_r_OP - pointState(m, data, v.from).I_r_OP;
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "  %-10s in %-6s", v.name.c_str(),
-                      m.frames[frame].name.c_str());
-        os << buf << textVec(frameState(m, data, frame).R_IN.transpose() * I_r) << "\n";
-      }
-      appendEvalExtrasText(os, scene, data, EvalExtras(scene, jacobian), in);
-      if (const auto dyn = dynamicsAt(m, data)) {
-        os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
-        for (std::size_t k = 0; k < dyn->coordinates.size(); ++k) {
-          char buf[160];
-          std::snprintf(buf, sizeof buf, "  %-18s %12.6f %12.6f\n",
-                        m.coordinates[std::size_t(dyn->coordinates[k])].name.c_str(),
-                        dyn->tau(Eigen::Index(k)), dyn->bias(Eigen::Index(k)));
-          os << buf;
-        }
-        for (std::size_t l = 0; l < dyn->reactions.size(); ++l) {
-          const LoopConstraint& loop = m.loops[l];
-          os << "  reaction on " << m.frames[std::size_t(loop.frame_a)].name << " by "
-             << m.frames[std::size_t(loop.frame_b)].name << " (" << loop.name << ") "
-             << textVec(R_FI * dyn->reactions[l].I_F_a) << " N\n";
-        }
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "  energy  T %.6f  V %.6f  E %.6f\n", dyn->energy.kinetic,
-                      dyn->energy.potential, dyn->energy.total());
-        os << buf;
-      }
-      appendEvalTermsText(os, m, data, terms, in, TextStyle{});
-    }
+    appendEvalReport(os, scene, data, t, report);
     std::cout << os.str();
     return 0;
   });

@@ -9,13 +9,6 @@ namespace kinviz {
 
 namespace {
 
-std::string textVec(const Eigen::Vector3d& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%12.6f %12.6f %12.6f)", v.x() == 0 ? 0.0 : v.x(),
-                v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
-  return buf;
-}
-
 std::string padded(const std::string& s, std::size_t width) {
   return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
 }
@@ -66,8 +59,15 @@ EvalJacobian evalJacobian(const Model& model, const Data& data, const JacobianTa
   return out;
 }
 
+Eigen::Vector3d lostDirection(const RankFlag& flag) {
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  for (Eigen::Index k = 0; k < std::min<Eigen::Index>(3, flag.left.size()); ++k)
+    d(k) = flag.left(k);
+  return d;
+}
+
 void appendEvalExtrasText(std::ostream& os, const Scene& scene, const Data& data,
-                          const EvalExtras& extras, int in) {
+                          const EvalExtras& extras, int in, const TextStyle& style) {
   const Model& m = scene.model;
   const NodeState F = frameState(m, data, in);
   const Eigen::Matrix3d R_FI = F.R_IN.transpose();
@@ -92,6 +92,21 @@ void appendEvalExtrasText(std::ostream& os, const Scene& scene, const Data& data
                   f(0), f(1), f(2), f(3), u.u1);
     os << "  " << padded(m.quadrotors[i].frame_name, 18) << buf << textVec(u.u2) << " N m\n";
   }
+  for (std::size_t b = 0; b < m.bases.size(); ++b) {
+    const BaseInputMap map = baseInputMap(m, data, int(b));
+    const std::string& name = m.bases[b].name;
+    os << "\nmobile base " << name << ": body twist (v_x, v_y, omega in " << name << ") = J ("
+       << map.inputs[0] << ", " << map.inputs[1] << ")\n";
+    os << "  " << padded("inputs", 22) << map.inputs[0] << " " << textShort(map.u(0)) << " "
+       << map.units[0] << ", " << map.inputs[1] << " " << textShort(map.u(1)) << " " << map.units[1]
+       << "\n";
+    appendTextBlock(os, "  input jacobian J", map.J, 24);
+    os << "  " << padded("body twist", 22) << textVec(map.twist) << " (m/s, m/s, rad/s)\n"
+       << "  " << padded("rolling constraint", 22)
+       << "A(q) q' = -sin(theta) x' + cos(theta) y' = 0 (it cannot move sideways)\n"
+       << "  " << padded("", 22) << "A(q) " << textVec(map.constraint)
+       << ", A(q) q' = " << textShort(map.constraint_value) << " m/s\n";
+  }
   const SingularityChecks& c = extras.checks;
   if (!extras.jacobian.any() && c.gimbals.empty() && c.arm_points.empty() && !c.loops) return;
   const IndependentRates rates = independentRates(m, data);
@@ -112,21 +127,43 @@ void appendEvalExtrasText(std::ostream& os, const Scene& scene, const Data& data
   const Singularities s = evaluateSingularities(m, data, c, rates);
   os << "\nsingularities\n";
   char buf[200];
+  const double ang = style.degrees ? 180.0 / 3.14159265358979323846 : 1.0;
+  const char* a = style.degrees ? "deg" : "rad";
   for (std::size_t k = 0; k < c.gimbals.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "middle angle %12.6f rad, %10.6f rad from gimbal lock%s\n",
-                  s.gimbals[k].middle_angle, s.gimbals[k].distance,
+    std::snprintf(buf, sizeof buf, "middle angle %12.6f %s, %10.6f %s from gimbal lock%s\n",
+                  ang * s.gimbals[k].middle_angle, a, ang * s.gimbals[k].distance, a,
                   s.gimbals[k].near ? "  NEAR GIMBAL LOCK" : "");
     os << "  " << padded("joint " + m.frames[std::size_t(c.gimbals[k].frame)].name, 22) << buf;
   }
+  char threshold[120];
+  std::snprintf(threshold, sizeof threshold, "  NEAR SINGULAR (sigma min < %g sigma max)",
+                kRankRatio);
+  char roundoff[120];
+  std::snprintf(roundoff, sizeof roundoff, "  SINGULAR (sigma min <= %g sigma max: round-off)",
+                kRoundOffRankRatio);
   for (std::size_t k = 0; k < c.arm_points.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "jacobian sigma min %12.6g max %12.6g%s\n", s.arms[k].sigma_min,
-                  s.arms[k].sigma_max,
-                  s.arms[k].near ? "  NEAR SINGULAR (stretched or folded)" : "");
+    const RankFlag& f = s.arms[k];
+    std::snprintf(buf, sizeof buf, "jacobian sigma min %12.6g max %12.6g%s\n", f.sigma_min,
+                  f.sigma_max,
+                  f.singular ? roundoff
+                  : f.near   ? threshold
+                             : "");
     os << "  " << padded("point " + m.points[std::size_t(c.arm_points[k])].name, 22) << buf;
+    if (!f.near) continue;
+    // What is lost: the direction the point cannot move in, and the rates that do not move it.
+    os << "  " << padded("", 22) << "lost direction " << textVec(R_FI * lostDirection(f)) << " (in "
+       << m.frames[std::size_t(in)].name << "), rates that do not move it:";
+    for (std::size_t r = 0; r < rates.independent.size() && Eigen::Index(r) < f.right.size(); ++r)
+      os << " " << m.coordinates[std::size_t(rates.independent[r])].name << " "
+         << textShort(f.right(Eigen::Index(r)));
+    os << "\n";
   }
   if (c.loops) {
     std::snprintf(buf, sizeof buf, "constraint jacobian sigma min %12.6g max %12.6g%s\n",
-                  s.loops.sigma_min, s.loops.sigma_max, s.loops.near ? "  NEAR TOGGLE" : "");
+                  s.loops.sigma_min, s.loops.sigma_max,
+                  s.loops.singular ? "  TOGGLE (singular: round-off)"
+                  : s.loops.near   ? "  NEAR TOGGLE"
+                                   : "");
     os << "  " << padded("loops", 22) << buf;
   }
 }

@@ -12,8 +12,10 @@
 #include <utility>
 #include <vector>
 
+#include "app/eval/eval_text.hpp"
 #include "kinematics/algorithm/icr.hpp"
 #include "kinematics/algorithm/singularities.hpp"
+#include "kinematics/bases/base_input_map.hpp"
 #include "kinematics/multibody/data.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
 #include "kinematics/multibody/independent_rates.hpp"
@@ -55,6 +57,9 @@ EvalJacobian evalJacobian(const Model& model, const Data& data, const JacobianTa
 /// Unit of a coordinate's value: "rad", "m" or "".
 std::string coordinateUnit(const Model& model, int coordinate);
 
+/// The lost direction of an arm's Jacobian in I (its rows are x, y of I in a planar scene).
+Eigen::Vector3d lostDirection(const RankFlag& flag);
+
 /// Appends the extras to the walk of quantities.cpp (its Sink interface), after "vectors".
 /// `pos` maps a point in I to the frame of expression, R_FI turns vectors.
 template <typename Sink, typename Pos>
@@ -92,6 +97,26 @@ void walkEvalExtras(const Scene& scene, const Data& data, const EvalExtras& extr
       for (int k = 0; k < 4; ++k) sink.number("f" + std::to_string(k + 1), f(k), "N");
       sink.number("thrust", u.u1, "N");
       sink.vec("torque", u.u2, "N m");
+      sink.end();
+    }
+    sink.end();
+  }
+  if (!m.bases.empty()) {
+    // What the inputs do: the input Jacobian to the body twist and the rolling constraint.
+    sink.begin("mobile_bases", false);
+    for (std::size_t b = 0; b < m.bases.size(); ++b) {
+      const BaseInputMap map = baseInputMap(m, data, int(b));
+      sink.begin(m.bases[b].name, false);
+      sink.begin("inputs", true);
+      for (int k = 0; k < 2; ++k)
+        sink.number(map.inputs[std::size_t(k)], map.u(k), map.units[std::size_t(k)]);
+      sink.end();
+      sink.begin("input_jacobian", true);
+      for (int k = 0; k < 2; ++k) sink.vec(map.inputs[std::size_t(k)], map.J.col(k), "");
+      sink.end();
+      sink.vec("body_twist", map.twist, "");
+      sink.vec("constraint", map.constraint, "");
+      sink.number("constraint_value", map.constraint_value, "m/s");
       sink.end();
     }
     sink.end();
@@ -140,9 +165,17 @@ void walkEvalExtras(const Scene& scene, const Data& data, const EvalExtras& extr
     sink.begin("arm", false);
     for (std::size_t k = 0; k < c.arm_points.size(); ++k) {
       sink.begin(m.points[std::size_t(c.arm_points[k])].name, true);
-      sink.number("sigma_min", s.arms[k].sigma_min, "");
-      sink.number("sigma_max", s.arms[k].sigma_max, "");
-      sink.boolean("near_singular", s.arms[k].near);
+      const RankFlag& f = s.arms[k];
+      sink.number("sigma_min", f.sigma_min, "");
+      sink.number("sigma_max", f.sigma_max, "");
+      sink.boolean("near_singular", f.near);
+      sink.boolean("singular", f.singular);
+      sink.vec("lost_direction", R_FI * lostDirection(f), "");
+      sink.begin("null_rates", true);
+      for (std::size_t c = 0; c < rates.independent.size(); ++c)
+        sink.number(m.coordinates[std::size_t(rates.independent[c])].name,
+                    c < std::size_t(f.right.size()) ? f.right(Eigen::Index(c)) : 0.0, "");
+      sink.end();
       sink.end();
     }
     sink.end();
@@ -152,6 +185,7 @@ void walkEvalExtras(const Scene& scene, const Data& data, const EvalExtras& extr
     sink.number("sigma_min", s.loops.sigma_min, "");
     sink.number("sigma_max", s.loops.sigma_max, "");
     sink.boolean("near_toggle", s.loops.near);
+    sink.boolean("singular", s.loops.singular);
     sink.end();
   }
   sink.end();
@@ -160,6 +194,6 @@ void walkEvalExtras(const Scene& scene, const Data& data, const EvalExtras& extr
 /// The text of `kinviz eval` for the extras (nothing when the scene has none): sections
 /// "instant centres", "jacobian" and "singularities".
 void appendEvalExtrasText(std::ostream& os, const Scene& scene, const Data& data,
-                          const EvalExtras& extras, int in);
+                          const EvalExtras& extras, int in, const TextStyle& style = {});
 
 }  // namespace kinviz

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "app/eval/eval_text.hpp"
 #include "kinematics/algorithm/euler_rates.hpp"
 #include "kinematics/algorithm/point_terms.hpp"
 #include "kinematics/dynamics/dynamics_terms.hpp"
@@ -135,11 +136,6 @@ void walkEvalTerms(const Model& m, const Data& data, const TermsRequest& request
   }
   sink.end();
 }
-
-/// How `kinviz eval` prints numbers: angles and rates in rad or in degrees (--angles deg).
-struct TextStyle {
-  bool degrees = false;
-};
 
 /// The text of the terms (nothing unless request.on). `in`: the frame of expression.
 void appendEvalTermsText(std::ostream& os, const Model& m, const Data& data,

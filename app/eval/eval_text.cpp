@@ -13,6 +13,13 @@ std::string textNumber(double v) {
   return buf;
 }
 
+std::string textShort(double v) {
+  if (std::abs(v) < 5e-7) v = 0.0;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
 std::string textVec(const Eigen::Vector3d& v) {
   return "(" + textNumber(v.x()) + " " + textNumber(v.y()) + " " + textNumber(v.z()) + ")";
 }

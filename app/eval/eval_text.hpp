@@ -9,8 +9,16 @@
 
 namespace kinviz {
 
+/// How `kinviz eval` prints numbers: angles and rates in rad or in degrees (--angles deg).
+struct TextStyle {
+  bool degrees = false;
+};
+
 /// One number, "%12.6f" ("-0.000000" written "0.000000"; "nan" for NaN).
 std::string textNumber(double v);
+
+/// One number as "%.6f" without padding (no negative zero either).
+std::string textShort(double v);
 
 /// "(x y z)" of textNumber.
 std::string textVec(const Eigen::Vector3d& v);

@@ -10,6 +10,7 @@
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_terms.hpp"
 #include "kinematics/algorithm/icr.hpp"
+#include "kinematics/algorithm/planar_motion.hpp"
 #include "kinematics/multibody/evaluate.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
 
@@ -76,6 +77,8 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
       const int inf = sink.boolean("at_infinity", icr.at_infinity);
       sink.vec("direction", R_FI * icr.direction, "", {{rest, 0.0}, {inf, 1.0}});
       sink.vec("position", pos(icr.I_r_OC), "m", {{rest, 0.0}, {inf, 0.0}});
+      // false: the frame leaves the xy plane of I, and this is the ICR of the projection.
+      sink.boolean("planar_motion", movesInThePlane(s));
       sink.end();
     } else if (i > 0) {
       const ScrewAxis ax = screwAxis(s);

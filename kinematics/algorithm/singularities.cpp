@@ -23,11 +23,20 @@ std::vector<int> chainTo(const Model& model, int node) {
 RankFlag rankFlag(const Eigen::MatrixXd& J) {
   RankFlag f;
   if (J.size() == 0) return f;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& s = svd.singularValues();
+  const Eigen::Index last = s.size() - 1;
   f.sigma_max = s(0);
-  f.sigma_min = s(s.size() - 1);
+  f.sigma_min = s(last);
   f.near = !(f.sigma_min >= kRankRatio * f.sigma_max) || f.sigma_max == 0.0;
+  f.singular = !(f.sigma_min > kRoundOffRankRatio * f.sigma_max) || f.sigma_max == 0.0;
+  const auto signed_unit = [](Eigen::VectorXd v) {
+    Eigen::Index k = 0;
+    v.cwiseAbs().maxCoeff(&k);
+    return v(k) < 0 ? Eigen::VectorXd(-v) : v;
+  };
+  f.left = signed_unit(svd.matrixU().col(last));
+  f.right = signed_unit(svd.matrixV().col(last));
   return f;
 }
 
@@ -80,12 +89,17 @@ SingularityChecks singularityChecks(const Model& model, bool planar) {
     std::vector<bool> any(n, false);
     const int frame = model.points[p].frame;
     if (frame <= 0) continue;
+    bool on_base = false;
     for (const int node : chainTo(model, model.frames[std::size_t(frame)].node)) {
       const int c = model.nodes[std::size_t(node)].coordinate;
       if (c < 0 || model.nodes[std::size_t(node)].joint == AxisJoint::Fixed) continue;
+      on_base = on_base || model.coordinates[std::size_t(c)].link.base >= 0;
       for (std::size_t k = 0; k < n; ++k) any[k] = any[k] || moves[std::size_t(c)][k];
     }
-    if (std::count(any.begin(), any.end(), true) >= dims) out.arm_points.push_back(int(p));
+    // A mobile base's pose is not free: its inputs and its nonholonomic constraint say how it
+    // moves (kinematics/bases/base_input_map.hpp), not a Jacobian in pose coordinates.
+    if (!on_base && std::count(any.begin(), any.end(), true) >= dims)
+      out.arm_points.push_back(int(p));
   }
   out.loops = model.solvedCount() > 0 && model.loopEquationCount() > 0;
   return out;

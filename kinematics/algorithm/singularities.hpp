@@ -10,10 +10,12 @@
 //                 q2 to the nearest singular middle angle; near when distance < 1 degree.
 //   arm           singular values of the point's Jacobian with respect to the independent
 //                 coordinates' rates (rows x, y of I in a planar scene, x, y, z otherwise);
-//                 near_singular when sigma_min < 1e-2 sigma_max.
+//                 near_singular when sigma_min < 1e-2 sigma_max, singular when sigma_min
+//                 <= 1e-12 sigma_max (round-off), with the singular vectors of sigma_min.
 //   loop toggle   singular values of the constraint Jacobian with respect to the Solved
 //                 coordinates; near_toggle when sigma_min < 1e-2 sigma_max.
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
 
@@ -34,7 +36,7 @@ struct SingularityChecks {
   };
   std::vector<Gimbal> gimbals;
   /// Points that at least as many independent coordinates move as the task has dimensions
-  /// (2 planar, 3 spatial): their Jacobian can lose rank.
+  /// (2 planar, 3 spatial): their Jacobian can lose rank. Not the points a mobile base carries.
   std::vector<int> arm_points;
   bool loops = false;  ///< the scene has Solved coordinates and loop equations
   bool planar = true;
@@ -47,9 +49,18 @@ struct GimbalFlag {
   double distance = 0.0;      ///< to the nearest singular middle angle (rad)
   bool near = false;
 };
+/// sigma_min / sigma_max at or below which a Jacobian is singular, not merely near it: the rank
+/// is lost up to round-off (a stretched two-link arm gives about 1e-17).
+inline constexpr double kRoundOffRankRatio = 1e-12;
+
 struct RankFlag {
   double sigma_min = 0.0, sigma_max = 0.0;
-  bool near = false;
+  bool near = false;      ///< sigma_min < kRankRatio sigma_max (singular ones included)
+  bool singular = false;  ///< sigma_min <= kRoundOffRankRatio sigma_max
+  /// The singular vectors of sigma_min: `left` the task direction the Jacobian hardly reaches
+  /// (the lost direction of motion; for loops, of the constraint equations), `right` the rates
+  /// that hardly move it. Unit; the sign makes the entry largest in magnitude positive.
+  Eigen::VectorXd left, right;
 };
 
 struct Singularities {

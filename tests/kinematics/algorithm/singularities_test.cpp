@@ -11,6 +11,7 @@
 #include <string>
 
 #include "kinematics/multibody/evaluate.hpp"
+#include "kinematics/multibody/jacobians.hpp"
 #include "kinematics/scene/scene.hpp"
 
 namespace kinviz {
@@ -59,6 +60,48 @@ TEST(Singularities, StretchedAndFoldedArmLosesRank) {
     EXPECT_EQ(r.arms[0].near, r.arms[0].sigma_min < kRankRatio * r.arms[0].sigma_max);
     EXPECT_EQ(r.arms[0].near, std::abs(std::sin(theta2)) < 0.01);
   }
+}
+
+// Stretched or folded exactly (theta2 = 0, pi) the Jacobian is singular at round-off; nearly
+// stretched it is only near singular. The lost direction is along the arm (radial from O), and
+// the rates that do not move the tip satisfy (a1 + a2 cos theta2) w1 + a2 cos theta2 w2 = 0
+// (the tip's speed across the straight arm).
+TEST(Singularities, SingularOrNearWithTheLostDirection) {
+  const Scene s = load("two_link");
+  const Model& m = s.model;
+  const double a1 = s.parameters.at("a1"), a2 = s.parameters.at("a2");
+  const SingularityChecks checks = singularityChecks(m, true);
+  Data d(m);
+  for (const double theta2 : {0.0, std::numbers::pi, 0.004, 1.2}) {
+    SCOPED_TRACE(theta2);
+    const double theta1 = 0.7;
+    pose(m, d, {{"theta1", theta1}, {"theta2", theta2}});
+    const RankFlag f = evaluateSingularities(m, d, checks, independentRates(m, d)).arms[0];
+    const bool exact = std::abs(std::sin(theta2)) < 1e-15;
+    EXPECT_EQ(f.singular, exact);
+    EXPECT_EQ(f.near, std::abs(std::sin(theta2)) < 0.01);
+    ASSERT_EQ(f.left.size(), 2);
+    ASSERT_EQ(f.right.size(), 2);
+    EXPECT_NEAR(f.left.norm(), 1.0, 1e-14);
+    EXPECT_NEAR(f.right.norm(), 1.0, 1e-14);
+    if (!f.near) continue;
+    // Q lies along (cos theta1, sin theta1) from O, up to the sign the flag fixes.
+    const Eigen::Vector2d radial(std::cos(theta1), std::sin(theta1));
+    EXPECT_NEAR(std::abs(f.left.dot(radial)), 1.0, 1e-5);
+    if (exact) {
+      const double c2 = std::cos(theta2);
+      EXPECT_NEAR((a1 + a2 * c2) * f.right(0) + a2 * c2 * f.right(1), 0.0, 1e-12);
+      // J times the right vector vanishes.
+      const Point& q = m.points[std::size_t(m.pointIndex("Q"))];
+      const Eigen::MatrixXd J = pointJacobian(m, d, q.frame, q.position);
+      EXPECT_LT((J.topRows(2) * f.right).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(Singularities, PointsOnAMobileBaseAreNoArms) {
+  EXPECT_TRUE(singularityChecks(load("diff_drive").model, true).arm_points.empty());
+  EXPECT_TRUE(singularityChecks(load("bicycle").model, true).arm_points.empty());
 }
 
 TEST(Singularities, GimbalLockAtTheSingularMiddleAngle) {
