@@ -152,7 +152,8 @@ void appendEvalExtrasText(std::ostream& os, const Scene& scene, const Data& data
     if (!f.near) continue;
     // What is lost: the direction the point cannot move in, and the rates that do not move it.
     os << "  " << padded("", 22) << "lost direction " << textVec(R_FI * lostDirection(f)) << " (in "
-       << m.frames[std::size_t(in)].name << "), rates that do not move it:";
+       << m.frames[std::size_t(in)].name << "), rates that "
+       << (f.singular ? "do not move it:" : "hardly move it:");
     for (std::size_t r = 0; r < rates.independent.size() && Eigen::Index(r) < f.right.size(); ++r)
       os << " " << m.coordinates[std::size_t(rates.independent[r])].name << " "
          << textShort(f.right(Eigen::Index(r)));

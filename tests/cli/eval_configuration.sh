@@ -100,6 +100,66 @@ run termscsv eval rotating_frame --times 0:1:0.5 --csv --terms || fail "--terms 
 head -1 "$tmp/termscsv.out" | grep -q "terms.points.P.acceleration.centripetal.x" ||
   fail "--terms --csv lacks the terms columns"
 
+# --angles deg: angles and rates in degrees, labelled; with --in F2, R_IF2 (not the identity
+# R_F2F2) and omega in I and in each frame's own axes; matrices as aligned blocks.
+run deg eval two_link --time 0 --in F2 --angles deg || fail "--angles deg exited $?: $(cat "$tmp/deg.err")"
+grep -q "^  theta1  *30\.000000 .* deg$" "$tmp/deg.out" || fail "theta1 not 30 deg: $(cat "$tmp/deg.out")"
+grep -q "angular velocity .* deg/s$" "$tmp/deg.out" || fail "omega not in deg/s"
+grep -q "^frame F2 in I: rotation R_IF2 " "$tmp/deg.out" || fail "no R_IF2 at the top"
+grep -q "rotation R_IF2 " "$tmp/deg.out" || fail "F2's rotation is not R_IF2"
+grep -q "R_F2F2" "$tmp/deg.out" && fail "R_F2F2 printed"
+[ "$(grep -c '^      in I ' "$tmp/deg.out")" -eq 2 ] || fail "omega in I not beside each frame's"
+grep -q "^      in F1 " "$tmp/deg.out" || fail "F1's omega in F1 missing"
+grep -q -- "-0\.000000" "$tmp/deg.out" && fail "negative zero in the text"
+python3 - "$tmp/deg.out" <<'PY' || fail "rotation rows not aligned: $(grep -A2 'rotation R_' "$tmp/deg.out")"
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+blocks = 0
+for i, l in enumerate(lines):
+    if "rotation R_" in l:
+        cols = {lines[i + k].index("(") for k in range(3)}
+        assert len(cols) == 1, (l, cols)
+        blocks += 1
+assert blocks == 3, blocks
+PY
+run degrad eval two_link --angles rad || fail "--angles rad exited $?"
+grep -q "angular velocity .* rad/s$" "$tmp/degrad.out" || fail "--angles rad: omega not in rad/s"
+expect_usage degbad "option --angles: 'grad' is not a unit of angle" eval two_link --angles grad
+expect_usage degjson "option --angles: the JSON and CSV are in radians" eval two_link --angles deg --json
+
+# A spatial motion in a scene left planar: no ICR of the projection, but the screw axis, and
+# planar_motion false in the JSON.
+cat >"$tmp/spatial.yaml" <<'YAML'
+name: spatial
+frames:
+  - name: B
+    joint: {type: spherical, sequence: zxz, coordinates: [psi, theta, phi], motion: ["0.5*t", "0.3 + 0.2*t", "0.1*t"]}
+YAML
+run spatial eval "$tmp/spatial.yaml" --time 1 || fail "spatial scene exited $?: $(cat "$tmp/spatial.err")"
+grep -q "ICR  *none: the frame leaves the xy plane of I" "$tmp/spatial.out" || fail "no note: $(cat "$tmp/spatial.out")"
+grep -q "screw axis  *through" "$tmp/spatial.out" || fail "no screw axis: $(cat "$tmp/spatial.out")"
+run spatialj eval "$tmp/spatial.yaml" --time 1 --json || fail "spatial --json exited $?"
+python3 -c 'import json,sys; i=json.load(open(sys.argv[1]))["frames"]["B"]["icr"]; assert i["planar_motion"] is False, i' \
+  "$tmp/spatialj.out" || fail "planar_motion of the spatial frame"
+run planarj eval two_link --json || fail "two_link --json exited $?"
+python3 -c 'import json,sys; i=json.load(open(sys.argv[1]))["frames"]["F2"]["icr"]; assert i["planar_motion"] is True, i' \
+  "$tmp/planarj.out" || fail "planar_motion of two_link"
+
+# Exactly and nearly singular: named apart, each with the lost direction.
+run sing eval two_link --q theta2=0 || fail "stretched two_link exited $?"
+grep -q "point Q .*  SINGULAR (sigma min <= 1e-12 sigma max: round-off)" "$tmp/sing.out" ||
+  fail "stretched arm not singular: $(cat "$tmp/sing.out")"
+grep -q "lost direction .*rates that do not move it: theta1" "$tmp/sing.out" || fail "no lost direction"
+run near eval two_link --q theta2=0.005 || fail "nearly stretched two_link exited $?"
+grep -q "point Q .*  NEAR SINGULAR (sigma min < 0.01 sigma max)" "$tmp/near.out" ||
+  fail "nearly stretched arm: $(cat "$tmp/near.out")"
+grep -q "rates that hardly move it" "$tmp/near.out" || fail "near singular: no lost direction"
+# A mobile base: input Jacobian and rolling constraint, no pose-coordinate arm lines.
+run dd eval diff_drive --time 1 || fail "diff_drive exited $?"
+grep -q "^mobile base robot: body twist" "$tmp/dd.out" || fail "no mobile base section"
+grep -q "rolling constraint" "$tmp/dd.out" || fail "no rolling constraint"
+grep -q "jacobian sigma" "$tmp/dd.out" && fail "diff_drive still has arm singularity lines"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2
   exit 1
