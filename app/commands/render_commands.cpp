@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "app/cli/args.hpp"
+#include "app/cli/configuration_options.hpp"
 #include "app/cli/frame_count.hpp"
 #include "app/cli/output_path.hpp"
 #include "app/cli/progress.hpp"
@@ -360,7 +361,10 @@ int runFigure(const std::vector<std::string>& words) {
               "print resolution in pixels per inch, 1..10000: the PNG's pHYs chunk, the SVG/PDF "
               "page size (points = pixels * 72 / dpi; default 96 there, none in a PNG)")
       .flagWithNumber("crop", kCropHelp)
-      .option("svg-text", kSvgTextHelp);
+      .option("svg-text", kSvgTextHelp)
+      .option("q", "NAME=VALUE[,...]: set coordinates' values at the figure's time (40deg)", true)
+      .option("qd", "NAME=VALUE[,...]: set coordinates' rates at the figure's time", true)
+      .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the figure's time", true);
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -396,6 +400,19 @@ int runFigure(const std::vector<std::string>& words) {
       throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
                        std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
     Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+    // --q/--qd/--qdd: the configuration at the one instant the figure shows.
+    const std::vector<CoordinateSetting> settings =
+        parseConfiguration(args.all("q"), args.all("qd"), args.all("qdd"));
+    if (!settings.empty()) {
+      if (args.get("times") || args.get("panels"))
+        throw UsageError(std::string("option --") + (args.get("times") ? "times" : "panels") +
+                         ": --q, --qd and --qdd set one instant, expected --time");
+      const double T = args.number("time").value_or(
+          scene.figure_times.size() == 1 ? scene.figure_times[0] : scene.model.start_time);
+      scene =
+          loadConfiguredScene(args.positional()[0], parseOverrides(args.all("set")), settings, T);
+      scene.figure_times = {T};
+    }
     applyPanelsOptions(args, scene);
     std::vector<double> times;
     if (const auto ts = args.get("times")) {

@@ -47,7 +47,7 @@ TermsBase termsBase(const Model& model, const TermsRequest& request, int point) 
 }
 
 bool termsShown(const Model& model, const TermsRequest& request, int point) {
-  return request.frame >= 0 || model.points[std::size_t(point)].frame != 0;
+  return request.frame == 0 || model.points[std::size_t(point)].frame != 0;
 }
 
 std::string termsBaseName(const Model& model, const TermsRequest& request, int) {

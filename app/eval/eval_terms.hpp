@@ -40,7 +40,8 @@ TermsRequest termsRequest(const Model& model, const std::string& name);
 /// The base of one point's decomposition.
 TermsBase termsBase(const Model& model, const TermsRequest& request, int point);
 
-/// Whether a point has terms: not a point fixed to I split relative to its own frame (all zero).
+/// Whether a point has terms: every point not fixed to I (fixed to I, it has no motion to
+/// split), and every point when the base body is I itself.
 bool termsShown(const Model& model, const TermsRequest& request, int point);
 
 /// The name of the base point ("origin" of the body without one).
