@@ -7,6 +7,7 @@
 #include "kinematics/algorithm/icr.hpp"
 #include "kinematics/algorithm/planar_motion.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
+#include "kinematics/scene/figure/quantity_names.hpp"
 
 namespace kinviz {
 
@@ -124,8 +125,11 @@ void appendEvalReport(std::ostream& os, const Scene& scene, const Data& data, do
     os << "\ndynamics" << std::string(15, ' ') << "tau          bias (h)\n";
     for (std::size_t k = 0; k < dyn->coordinates.size(); ++k) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "  %-18s %s %s\n",
-                    m.coordinates[std::size_t(dyn->coordinates[k])].name.c_str(),
+      // The coordinate with its joint force as the picture and the plot name it.
+      const int c = dyn->coordinates[k];
+      const std::string row = m.coordinates[std::size_t(c)].name + " (" +
+                              jointForceText(m, scene.show.dynamics.torques, c) + ")";
+      std::snprintf(buf, sizeof buf, "  %-18s %s %s\n", row.c_str(),
                     textNumber(dyn->tau(Eigen::Index(k))).c_str(),
                     textNumber(dyn->bias(Eigen::Index(k))).c_str());
       os << buf;
