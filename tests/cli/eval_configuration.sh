@@ -99,6 +99,9 @@ grep -q -- "-0\.000000" "$tmp/terms.out" && fail "--terms text has a negative ze
 run termscsv eval rotating_frame --times 0:1:0.5 --csv --terms || fail "--terms --csv exited $?"
 head -1 "$tmp/termscsv.out" | grep -q "terms.points.P.acceleration.centripetal.x" ||
   fail "--terms --csv lacks the terms columns"
+run termsplot plot two_link -o "$tmp/terms.png" --y terms.points.Q.velocity.omega_x_r.x,terms.dynamics.C_qd.theta1 ||
+  fail "plot of terms exited $?: $(cat "$tmp/termsplot.err")"
+[ -s "$tmp/terms.png" ] || fail "plot of terms wrote nothing"
 
 # --angles deg: angles and rates in degrees, labelled; with --in F2, R_IF2 (not the identity
 # R_F2F2) and omega in I and in each frame's own axes; matrices as aligned blocks.
