@@ -62,7 +62,7 @@ for block in blocks:
             if not os.path.exists(out) or open(out, "rb").read(8) != b"\x89PNG\r\n\x1a\n":
                 print(f"homework.md:{number}: {out} is not a PNG")
                 failures += 1
-assert commands >= 7, f"only {commands} commands in docs/homework.md"
+assert commands >= 9, f"only {commands} commands in docs/homework.md"
 sys.exit(1 if failures else 0)
 PY
 
