@@ -64,6 +64,9 @@ expect_usage badname "option --q: 'thta1' is not a coordinate of the scene.*did 
 expect_usage badqd "option --qd: 'theta3' is not a coordinate" eval two_link --qd theta3=1
 expect_usage badvalue "option --q: 'theta1=40dg': unexpected 'd'" eval two_link --q theta1=40dg
 expect_usage noeq "option --qdd: 'theta1' is not NAME=VALUE" eval two_link --qdd theta1
+expect_usage novalue "option --q: 'theta1=' is not NAME=VALUE" eval two_link --q theta1=
+expect_usage baseinput "^--set:1:12: in --set robot.left 'abc': unknown name 'abc'" \
+  eval diff_drive --set robot.left=abc
 expect_usage twice "option --q: 'theta1' is given twice" eval two_link --q theta1=1,theta1=2
 expect_usage linked "option --q: 'robot.x' is integrated from the inputs of mobile base 'robot'" \
   eval diff_drive --q robot.x=1
