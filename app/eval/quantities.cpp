@@ -9,7 +9,9 @@
 
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_graphical.hpp"
+#include "app/eval/eval_terms.hpp"
 #include "kinematics/algorithm/icr.hpp"
+#include "kinematics/algorithm/planar_motion.hpp"
 #include "kinematics/multibody/evaluate.hpp"
 #include "kinematics/multibody/forward_kinematics.hpp"
 #include "kinematics/multibody/utf8_text.hpp"
@@ -32,7 +34,8 @@ constexpr const char* kXyz[3] = {"x", "y", "z"};
 // The builder sink records the tree and the columns; the filling sink only stores values.
 template <typename Sink>
 void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, bool in_given,
-          double t, const EvalExtras& extras, Sink& sink) {
+          double t, const EvalExtras& extras, const TermsRequest& terms, DynamicsData* scratch,
+          Sink& sink) {
   const Model& m = scene.model;
   const NodeState F = frameState(m, data, in);
   const Eigen::Matrix3d R_FI = F.R_IN.transpose();
@@ -76,6 +79,8 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
       const int inf = sink.boolean("at_infinity", icr.at_infinity);
       sink.vec("direction", R_FI * icr.direction, "", {{rest, 0.0}, {inf, 1.0}});
       sink.vec("position", pos(icr.I_r_OC), "m", {{rest, 0.0}, {inf, 0.0}});
+      // false: the frame leaves the xy plane of I, and this is the ICR of the projection.
+      sink.boolean("planar_motion", movesInThePlane(s));
       sink.end();
     } else if (i > 0) {
       const ScrewAxis ax = screwAxis(s);
@@ -155,6 +160,7 @@ void walk(const Scene& scene, const Data& data, const DynamicsAtT* dyn, int in, 
     }
     sink.end();
   }
+  walkEvalTerms(m, data, terms, R_FI, scratch, sink);
   sink.end();
 }
 
@@ -396,18 +402,21 @@ std::string jsonNumber(double v) {
   return s;
 }
 
-QuantitySet::QuantitySet(const Scene& scene, int in_frame, bool in_given, JacobianTarget jacobian)
+QuantitySet::QuantitySet(const Scene& scene, int in_frame, bool in_given, JacobianTarget jacobian,
+                         TermsRequest terms)
     : scene_(scene),
       in_(in_frame),
       in_given_(in_given),
       data_(scene.model),
-      extras_(scene, jacobian) {
+      extras_(scene, jacobian),
+      terms_(terms) {
   if (hasEvalDynamics(scene.model)) dynamics_.emplace(scene.model);
   // The structure does not depend on the state: walk the (zero) initial state once.
   BuildSink b;
   const std::optional<DynamicsAtT> dyn =
       dynamics_ ? dynamicsAt(scene.model, data_, *dynamics_) : std::nullopt;
-  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, scene.model.start_time, extras_, b);
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, scene.model.start_time, extras_,
+       terms_, dynamics_ ? &*dynamics_ : nullptr, b);
   root_ = std::move(b.root);
   columns_ = std::move(b.columns);
   slot_count_ = b.slots;
@@ -432,7 +441,8 @@ void QuantitySet::evaluate(double t, std::vector<double>& values) {
   FillSink f{values.data(), values.data()};
   const std::optional<DynamicsAtT> dyn =
       dynamics_ ? dynamicsAt(scene_.model, data_, *dynamics_) : std::nullopt;
-  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, t, extras_, f);
+  walk(scene_, data_, dyn ? &*dyn : nullptr, in_, in_given_, t, extras_, terms_,
+       dynamics_ ? &*dynamics_ : nullptr, f);
 }
 
 void QuantitySet::appendJson(std::string& out, const std::vector<double>& values,
