@@ -201,9 +201,15 @@ usage_error render "option -o: '$tmp/still.png' names a picture, but -o is the f
 
 # Found by the generated target: a frame at 1e15 made the ground grid a loop without end (its
 # step below a double's spacing there) that took all memory. Now the figure is drawn, within 2 GB.
+# Under AddressSanitizer (ASAN_OPTIONS set, as the CI's second stage does) an address-space cap
+# leaves no room for its shadow memory: the bound is ASan's own RSS limit there.
 for ext in png svg; do
   (
-    ulimit -v 2000000
+    if [ -n "${ASAN_OPTIONS:-}" ]; then
+      export ASAN_OPTIONS="$ASAN_OPTIONS:hard_rss_limit_mb=2000"
+    else
+      ulimit -v 2000000
+    fi
     timeout 20 "$kinviz" figure "$src/tests/fuzz/corpus/far_frame_grid.yaml" --size 200x130 \
       -o "$tmp/far.$ext" >"$tmp/far.out" 2>"$tmp/far.err"
   ) || fail "figure of a frame at 1e15 ($ext) exited $?: $(head -c 300 "$tmp/far.err")"
