@@ -23,6 +23,7 @@
 #include "render/finish/labels/label_census.hpp"
 #include "render/finish/picture.hpp"
 #include "render/view/scene_view.hpp"
+#include "tests/render/finished_still.hpp"
 
 namespace {
 
@@ -47,22 +48,7 @@ render::ViewOptions sized(int width, int height) {
 }
 
 Counts still(const Scene& scene, const render::ViewOptions& options) {
-  std::vector<double> times = scene.figure_times;
-  if (times.empty()) times = {scene.model.start_time};
-  const double t = times.back();
-  times.pop_back();
-  Data now(scene.model);
-  evaluate(scene.model, now, t);
-  std::vector<Data> ghost_data(times.size(), Data(scene.model));
-  std::vector<const Data*> ghosts;
-  for (std::size_t g = 0; g < times.size(); ++g) {
-    evaluate(scene.model, ghost_data[g], times[g]);
-    ghosts.push_back(&ghost_data[g]);
-  }
-  render::SceneView view(scene, options);
-  view.frameFor(now, ghosts);
-  render::DrawList list = view.buildFigure(now, ghosts);
-  render::finishPicture(list);
+  const render::DrawList list = render::finishedFigure(scene, options);
   if (verbose && render::labelCensus(list).over_own + render::labelCensus(list).over_other > 0)
     std::printf("  ink  still %dx%d: %s", options.width, options.height,
                 render::labelsOverInk(list).c_str());
