@@ -62,6 +62,8 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# Mesh files (STL, OBJ, COLLADA) of scene bodies and robot descriptions: kinematics/scene/mesh/.
+find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

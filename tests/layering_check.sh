@@ -10,7 +10,9 @@
 #                (app/viewer/imgui_gl.*);
 #   render/      includes nothing of kinematics/dynamics/ (RNEA, CRBA, ABA, the loops' KKT solve,
 #                the simulation): the evaluation computes the dynamics the pictures show into
-#                Data::dynamics (kinematics/multibody/data.hpp), the drawers only read it.
+#                Data::dynamics (kinematics/multibody/data.hpp), the drawers only read it;
+#   assimp (<assimp/...>) is included only by kinematics/scene/mesh/'s file reader: the rest of
+#                kinviz sees meshes as kinematics/scene/mesh/triangle_mesh.hpp.
 # usage: tests/layering_check.sh SOURCE_DIR     (prints every offending line; exit 1 if any)
 set -uo pipefail
 root=${1:?usage: layering_check.sh SOURCE_DIR}
@@ -47,6 +49,10 @@ report "GL headers outside render/backends/gl/ and app/viewer/imgui_gl" "${lines
 
 mapfile -t lines < <(sources render | xargs grep -nE '#include +"kinematics/dynamics/' || true)
 report "render includes a dynamics algorithm (the evaluation fills Data::dynamics)" "${lines[@]}"
+
+mapfile -t lines < <(sources kinematics render app | grep -v '^kinematics/scene/mesh/mesh_file\.cpp$' |
+  xargs grep -nE '#include +<assimp/' || true)
+report "assimp outside kinematics/scene/mesh/mesh_file.cpp" "${lines[@]}"
 
 # The folders are the architecture: no source file lies loose at the top of a part.
 mapfile -t lines < <(find kinematics render app -maxdepth 1 -type f \( -name '*.cpp' -o -name '*.hpp' \) | sort)

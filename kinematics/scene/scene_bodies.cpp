@@ -1,11 +1,13 @@
 #include "kinematics/scene/scene_bodies.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <iterator>
 #include <string>
 
 #include "kinematics/motion/did_you_mean.hpp"
 #include "kinematics/scene/build_context.hpp"
+#include "kinematics/scene/mesh/mesh_cache.hpp"
 #include "kinematics/scene/scene_dynamics.hpp"
 #include "kinematics/scene/yaml_location.hpp"
 #include "kinematics/scene/yaml_reader.hpp"
@@ -26,6 +28,8 @@ const char* bodyShapeName(BodyShape shape) {
       return "cone";
     case BodyShape::Link:
       return "link";
+    case BodyShape::Mesh:
+      return "mesh";
   }
   return "box";
 }
@@ -66,13 +70,14 @@ void readBodies(const YAML::Node& root, std::vector<BodyDescription>& out, const
   if (!node) return;
   if (!node.IsSequence()) r.fail(node, "bodies must be a list");
   static const BodyShape shapes[] = {BodyShape::Box,     BodyShape::Cylinder, BodyShape::Sphere,
-                                     BodyShape::Capsule, BodyShape::Cone,     BodyShape::Link};
+                                     BodyShape::Capsule, BodyShape::Cone,     BodyShape::Link,
+                                     BodyShape::Mesh};
   for (const auto& b : node) {
-    r.checkKeys(
-        b,
-        {"name", "frame", "shape", "size", "radius", "length", "height", "from", "to", "width",
-         "position", "rotation", "color", kBodyDynamicsKeys[0], kBodyDynamicsKeys[1]},
-        "body");
+    r.checkKeys(b,
+                {"name", "frame", "shape", "size", "radius", "length", "height", "from", "to",
+                 "width", "position", "rotation", "color", "file", "scale", kBodyDynamicsKeys[0],
+                 kBodyDynamicsKeys[1]},
+                "body");
     BodyDescription d;
     d.at = yamlLocation(b);
     d.frame = r.name(r.require(b, "frame", "body"), "body frame");
@@ -85,7 +90,7 @@ void readBodies(const YAML::Node& root, std::vector<BodyDescription>& out, const
         std::vector<std::string> names;
         for (const BodyShape v : shapes) names.push_back(bodyShapeName(v));
         r.fail(b["shape"], "unknown body shape '" + shape + "'" + didYouMean(shape, names) +
-                               "; expected box, cylinder, sphere, capsule, cone or link");
+                               "; expected box, cylinder, sphere, capsule, cone, link or mesh");
       }
       d.shape = *found;
     }
@@ -96,6 +101,17 @@ void readBodies(const YAML::Node& root, std::vector<BodyDescription>& out, const
       d.width = r.optionalScalar(b["width"], what + " width");
     } else if (d.shape == BodyShape::Box) {
       d.size = r.optionalVec3(b["size"], what + " size");
+    } else if (d.shape == BodyShape::Mesh) {
+      d.file = r.boundedScalar(r.require(b, "file", what), what + " file", " must be a file name",
+                               kMaxMeshPathLength);
+      if (const YAML::Node s = b["scale"]) {
+        if (s.IsSequence()) {
+          if (s.size() != 3) r.fail(s, what + " scale must be a number or [sx, sy, sz]");
+          d.scale_xyz = r.vec3(s, what + " scale");
+        } else {
+          d.scale = r.scalar(s, what + " scale");
+        }
+      }
     } else {
       d.radius = r.scalar(r.require(b, "radius", what), what + " radius");
       if (d.shape != BodyShape::Sphere) {
@@ -104,6 +120,11 @@ void readBodies(const YAML::Node& root, std::vector<BodyDescription>& out, const
         d.length = r.scalar(l, what + " length");
       }
     }
+    if (d.shape != BodyShape::Mesh)
+      for (const char* key : {"file", "scale"})
+        if (b[key])
+          r.fail(b[key], what + " is a " + bodyShapeName(d.shape) + ": '" + key +
+                             "' is a key of shape: mesh");
     d.position = r.optionalVec3(b["position"], what + " position");
     if (b["rotation"]) d.rotation = r.rotation(b["rotation"], what + " rotation");
     if (b["color"]) d.color = readColor(b["color"], what + " color", r);
@@ -126,6 +147,23 @@ void buildBodies(const std::vector<BodyDescription>& bodies, BuildContext& b) {
     } else if (body.shape == BodyShape::Box) {
       body.size = d.size ? b.vec3(*d.size, what + " size") : Eigen::Vector3d(0.2, 0.2, 0.2);
       if (body.size.minCoeff() <= 0.0) b.fail(d.size->at, what + " size must be positive");
+    } else if (body.shape == BodyShape::Mesh) {
+      body.size = Eigen::Vector3d::Ones();
+      if (d.scale) body.size.setConstant(b.number(*d.scale, what + " scale"));
+      if (d.scale_xyz) body.size = b.vec3(*d.scale_xyz, what + " scale");
+      if (body.size.cwiseAbs().minCoeff() == 0.0)
+        b.fail(d.scale ? d.scale->at : d.scale_xyz->at, what + " scale must not be zero");
+      body.mesh_file = d.file->text;
+      // Relative to the scene file's folder ("builtin:" scenes: the working folder).
+      std::filesystem::path path(body.mesh_file);
+      if (path.is_relative() && b.source.rfind("builtin:", 0) != 0)
+        path = std::filesystem::path(b.source).parent_path() / path;
+      try {
+        body.mesh = loadMesh(path.lexically_normal().string(), body.size);
+      } catch (const MeshError& e) {
+        b.fail(d.file->at,
+               what + " mesh '" + path.lexically_normal().string() + "': " + e.message());
+      }
     } else {
       const double radius = b.positive(*d.radius, what + " radius");
       double length = radius;

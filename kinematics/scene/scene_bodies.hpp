@@ -18,6 +18,9 @@ namespace kinviz {
 class YamlReader;
 struct BuildContext;
 
+/// The longest mesh `file:` of a body, in bytes (docs/limits.md).
+inline constexpr std::size_t kMaxMeshPathLength = 4096;
+
 /// The top-level key of the bodies list.
 inline constexpr const char* kBodiesKey = "bodies";
 
@@ -31,13 +34,18 @@ struct BodyDescription {
   std::optional<RotationDescription> rotation;
   std::optional<ColorDescription> color;
   std::optional<SourceText> mass, density;  ///< (scene_dynamics.hpp)
+  std::optional<SourceText> file;           ///< mesh: the file, relative to the scene's folder
+  std::optional<SourceText> scale;          ///< mesh: one factor, or
+  std::optional<SourceVector> scale_xyz;    ///< mesh: a factor per axis
   SourceLocation at;
 };
 
 /// Reads root["bodies"] (if present) into `out`.
 void readBodies(const YAML::Node& root, std::vector<BodyDescription>& out, const YamlReader& r);
 
-/// Builds `bodies` into b.scene.bodies, in their order; call once the frames are built.
+/// Builds `bodies` into b.scene.bodies, in their order; call once the frames are built. A mesh
+/// body's file is loaded here (kinematics/scene/mesh/mesh_cache.hpp), relative to the folder of
+/// the scene file; a file that cannot be used is an error at its `file:` key.
 void buildBodies(const std::vector<BodyDescription>& bodies, BuildContext& b);
 
 }  // namespace kinviz

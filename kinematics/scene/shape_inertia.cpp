@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "kinematics/scene/mesh/triangle_mesh.hpp"
+
 namespace kinviz {
 
 namespace {
@@ -25,6 +27,11 @@ double shapeVolume(const BodySpec& b) {
   if (b.shape == BodyShape::Sphere) return 4.0 / 3.0 * kPi * r * r * r;
   if (b.shape == BodyShape::Capsule) return kPi * r * r * l + 4.0 / 3.0 * kPi * r * r * r;
   if (b.shape == BodyShape::Cone) return kPi * r * r * l / 3.0;
+  if (b.shape == BodyShape::Mesh) {  // open: its bounding box's
+    if (!b.mesh) return 0.0;
+    if (b.mesh->closed) return meshVolume(*b.mesh);
+    return (b.mesh->hi - b.mesh->lo).cast<double>().prod();
+  }
   // link: a cylinder of diameter width
   const double w = 0.5 * b.width;
   return kPi * w * w * (b.to - b.from).norm();
@@ -57,6 +64,8 @@ SpatialInertia shapeInertia(const BodySpec& b, double m) {
     c = Eigen::Vector3d(0, 0, 0.25 * l);
     const double t = m * (3.0 / 20.0 * r * r + 3.0 / 80.0 * l * l);
     I = Eigen::Vector3d(t, t, 0.3 * m * r * r).asDiagonal();
+  } else if (b.shape == BodyShape::Mesh) {
+    if (b.mesh) meshInertia(*b.mesh, m, c, I);
   } else {  // link
     const Eigen::Vector3d d = b.to - b.from;
     I = cylinderInertia(m, 0.5 * b.width, d.norm());

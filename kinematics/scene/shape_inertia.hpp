@@ -4,7 +4,8 @@
 // position). Shapes as drawn: box (full extents), cylinder and capsule (radius, length along the
 // shape's z, centred; a capsule's hemispherical caps lie beyond the length), sphere, cone (base
 // radius at z = 0, apex at z = length), link (counted as a solid cylinder of diameter `width`
-// from `from` to `to`).
+// from `from` to `to`), mesh (the solid its closed surface encloses; an open surface counts as its
+// bounding box).
 
 #include "kinematics/scene/scene.hpp"
 #include "kinematics/spatial/spatial_inertia.hpp"

@@ -18,11 +18,16 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "render/draw_list/camera.hpp"
 #include "render/text/font.hpp"
+
+namespace kinviz {
+struct TriangleMesh;  // kinematics/scene/mesh/triangle_mesh.hpp
+}  // namespace kinviz
 
 namespace kinviz::render {
 
@@ -35,16 +40,19 @@ struct Color {
 // Items
 // ---------------------------------------------------------------------------------------------
 
-enum class Shape { Box, Cylinder, Sphere, Capsule, Cone };
+enum class Shape { Box, Cylinder, Sphere, Capsule, Cone, Triangles };
 
 /// A shaded solid: the unit shape scaled by size and placed by pose (world <- shape).
 /// Box: size = full extents. Cylinder, Capsule: radius size.x, length size.z along local z,
 /// centred on the origin (a capsule's caps are added beyond the length). Sphere: radius size.x.
-/// Cone: base radius size.x at z = 0, apex at z = size.z. Alpha < 1 draws it translucent
-/// (stroboscopic ghosts) after all opaque items.
+/// Cone: base radius size.x at z = 0, apex at z = size.z. Triangles: the loaded mesh
+/// `triangles` (a body's mesh file, kinematics/scene/mesh/), shared, not copied, in its own
+/// coordinates (size not used). Alpha < 1 draws it translucent (stroboscopic ghosts) after all
+/// opaque items.
 struct Mesh {
   Shape shape = Shape::Box;
   Eigen::Vector3f size{1, 1, 1};
+  std::shared_ptr<const TriangleMesh> triangles{};  ///< Triangles: the mesh
   Eigen::Isometry3f pose = Eigen::Isometry3f::Identity();
   Color color;
   bool outline = true;  ///< dark silhouette / edge lines so planar figures stay crisp

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <utility>
 
+#include "kinematics/scene/mesh/triangle_mesh.hpp"
+
 namespace kinviz::render {
 
 namespace {
@@ -20,6 +22,9 @@ std::pair<Eigen::Vector3f, Eigen::Vector3f> localBounds(const Mesh& m) {
   const float r = s.x();
   Eigen::Vector3f hi{r, r, r};  // sphere
   switch (m.shape) {
+    case Shape::Triangles:
+      if (!m.triangles) return {Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
+      return {m.triangles->lo, m.triangles->hi};
     case Shape::Box:
       return {-0.5f * s, 0.5f * s};
     case Shape::Cone:  // base at z = 0, apex at z = length
@@ -37,6 +42,7 @@ std::pair<Eigen::Vector3f, Eigen::Vector3f> localBounds(const Mesh& m) {
 }
 
 bool isDrawable(const Mesh& mesh) {
+  if (mesh.shape == Shape::Triangles && !mesh.triangles) return false;
   return mesh.size.allFinite() && mesh.size.minCoeff() > 0.0f && mesh.pose.matrix().allFinite() &&
          mesh.color.a > 0.0f;
 }

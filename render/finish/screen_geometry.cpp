@@ -212,6 +212,7 @@ ScreenSolid screenSolid(const Mesh& mesh, const Projector& p) {
 }
 
 int solidDetail(const Mesh& mesh, const Projector& p) {
+  if (mesh.shape == Shape::Triangles) return 0;  // drawn as loaded
   const Camera& cam = p.camera();
   const float radius = mesh.size.x() * mesh.pose.linear().colwise().norm().maxCoeff();
   Eigen::Vector3f nearest = mesh.pose.translation();
@@ -250,6 +251,8 @@ std::vector<SolidPart> solidParts(const Mesh& mesh, float grow) {
               {U::Sphere, scaled(r, r, r, -0.5f * z.z())}};
     case Shape::Cone:
       return {{U::Cone, scaled(r, r, z.z() + 2 * grow, -grow)}};
+    case Shape::Triangles:
+      return {};  // no unit mesh: its own triangles (gl_solid_pass, solid_polygons)
   }
   return {};
 }

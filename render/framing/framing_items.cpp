@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinematics/scene/mesh/triangle_mesh.hpp"
 #include "render/finish/labels/label_halo.hpp"
 #include "render/finish/msaa_regions.hpp"
 #include "render/finish/picture.hpp"
@@ -58,6 +59,10 @@ std::vector<Eigen::Vector3f> silhouettePoints(const Mesh& m, const Camera& camer
       out.push_back(centre + r * d);
   };
   switch (m.shape) {
+    case Shape::Triangles:
+      if (m.triangles)
+        for (const Eigen::Vector3f& q : m.triangles->support_points) out.push_back(m.pose * q);
+      break;
     case Shape::Box:
       for (int c = 0; c < 8; ++c)
         local((c & 1 ? 0.5f : -0.5f) * m.size.x(), (c & 2 ? 0.5f : -0.5f) * m.size.y(),

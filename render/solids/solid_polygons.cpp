@@ -6,6 +6,7 @@
 #include <map>
 #include <utility>
 
+#include "kinematics/scene/mesh/triangle_mesh.hpp"
 #include "render/finish/msaa_regions.hpp"
 #include "render/finish/screen_geometry.hpp"
 #include "render/solids/polygon_depth_order.hpp"
@@ -448,9 +449,97 @@ std::vector<ShadedPolygon> shadedSolidsIn(const DrawList& list, const std::vecto
     }
   };
 
+  // Appends the triangles of a loaded mesh (Shape::Triangles) that face the eye, or for its
+  // outline hull (the surface grown by `grow` along its vertex normals) those facing away. A
+  // convex mesh is one group (its faces towards the eye never overlap); the triangles of any
+  // other are ordered among themselves too, each its own group.
+  std::size_t next_group = list.meshes.size();
+  const auto addTriangles = [&](const Mesh& mesh, std::size_t index, bool hull, float grow) {
+    const TriangleMesh& tm = *mesh.triangles;
+    const Eigen::Matrix3f R = mesh.pose.linear();
+    const Eigen::Matrix3f normal_matrix = R.inverse().transpose();
+    std::vector<Eigen::Vector3f> world(tm.positions.size());
+    std::vector<Eigen::Vector2f> px(tm.positions.size());
+    std::vector<char> valid(tm.positions.size());
+    for (std::size_t k = 0; k < tm.positions.size(); ++k) {
+      world[k] = mesh.pose * tm.positions[k];
+      if (hull) world[k] += grow * (normal_matrix * tm.grow_vectors[k]);
+      const Eigen::Vector4f clip = view_proj * world[k].homogeneous();
+      valid[k] = clip.w() > 1e-6f && clip.allFinite();
+      if (valid[k]) {
+        const Eigen::Vector2f ndc = clip.head<2>() / clip.w();
+        px[k] = {(ndc.x() * 0.5f + 0.5f) * W, (0.5f - ndc.y() * 0.5f) * H};
+      }
+    }
+    for (std::size_t t = 0; t < tm.triangles.size(); ++t) {
+      const auto& c = tm.triangles[t];
+      if (!valid[c[0]] || !valid[c[1]] || !valid[c[2]]) continue;
+      const Eigen::Vector2f lo = px[c[0]].cwiseMin(px[c[1]]).cwiseMin(px[c[2]]);
+      const Eigen::Vector2f hi = px[c[0]].cwiseMax(px[c[1]]).cwiseMax(px[c[2]]);
+      const bool seen = std::any_of(regions.begin(), regions.end(), [&](const Box2& r) {
+        return hi.x() >= r.x0 && hi.y() >= r.y0 && lo.x() <= r.x1 && lo.y() <= r.y1;
+      });
+      if (!seen) continue;
+      const Eigen::Vector3f geometric =
+          (world[c[1]] - world[c[0]]).cross(world[c[2]] - world[c[0]]);
+      if (!(geometric.squaredNorm() > 0.0f)) continue;
+      const Eigen::Vector3f centre = (world[c[0]] + world[c[1]] + world[c[2]]) / 3.0f;
+      const Eigen::Vector3f towards_eye = ortho ? view_dir : Eigen::Vector3f(cam.eye - centre);
+      const float facing = geometric.normalized().dot(towards_eye.normalized());
+      if (hull ? !(facing < -1e-6f) : !(facing > 1e-6f)) continue;
+      Attributes a;
+      a.hull = hull;
+      a.opaque = mesh.color.a >= 1.0f;
+      a.mesh = index;
+      if (hull) {
+        a.color = solidOutlineColor(mesh.color, list.background);
+        a.color.a = 1.0f;
+      } else {
+        const Eigen::Vector3f* n = &tm.corner_normals[3 * t];
+        if ((n[0] - n[1]).cwiseAbs().maxCoeff() < 1e-6f &&
+            (n[0] - n[2]).cwiseAbs().maxCoeff() < 1e-6f) {
+          a.color = shadeSurface(list, mesh.color, (normal_matrix * n[0]).normalized(), centre,
+                                 mesh.outline);
+        } else {
+          std::vector<float> shades;
+          std::vector<Eigen::Vector3f> corners;
+          for (std::size_t k = 0; k < 3; ++k) {
+            shades.push_back(
+                shadeFactor(list, (normal_matrix * n[k]).normalized(), world[c[k]], mesh.outline));
+            corners.push_back(world[c[k]]);
+          }
+          a.smooth = true;
+          a.shade = LinearShade::fit(corners, shades, geometric.normalized());
+          a.color = mesh.color;
+        }
+        if (a.opaque) a.color.a = 1.0f;
+      }
+      WorldPolygon poly;
+      poly.points = {world[c[0]], world[c[1]], world[c[2]]};
+      poly.tag = attributes.size();
+      poly.group = tm.convex ? index : next_group++;
+      poly.layer = hull ? 0 : 1;
+      attributes.push_back(a);
+      faces.push_back(std::move(poly));
+    }
+  };
+
   for (std::size_t i = 0; i < list.meshes.size(); ++i) {
     const Mesh& mesh = list.meshes[i];
     if (!isDrawable(mesh)) continue;
+    if (mesh.shape == Shape::Triangles) {
+      std::size_t first = faces.size();
+      addTriangles(mesh, i, false, 0.0f);
+      markInnerEdges(faces, first);
+      if (mesh.outline && mesh.color.a >= 1.0f) {
+        const float grow =
+            1.25f * list.scale * cam.worldPerPixel(mesh.pose.translation(), list.height);
+        first = faces.size();
+        addTriangles(mesh, i, true, grow);
+        markInnerEdges(faces, first);
+      }
+      continue;
+    }
     const int detail = solidDetail(mesh, projector);
     std::size_t first = faces.size();
     for (const Part& part : partsOf(mesh, 0.0f)) addPart(part, detail, i, mesh, false);

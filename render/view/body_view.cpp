@@ -33,6 +33,10 @@ void SceneView::addBodies(DrawList& list, const Data& data, float alpha) const {
       mesh.shape = Shape::Capsule;
       mesh.size = Eigen::Vector3f(float(b.width / 2), float(b.width / 2), float(len));
       pose = lp;
+    } else if (b.shape == BodyShape::Mesh) {
+      if (!b.mesh) continue;
+      mesh.shape = Shape::Triangles;
+      mesh.triangles = b.mesh;
     } else if (b.shape == BodyShape::Box) {
       mesh.shape = Shape::Box;
       mesh.size = b.size.cast<float>();

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "kinematics/algorithm/icr.hpp"
+#include "kinematics/scene/mesh/triangle_mesh.hpp"
 #include "render/view/motion_traces.hpp"
 #include "render/view/view_parts.hpp"
 
@@ -59,6 +60,16 @@ MotionSamples sampleMotion(const kinviz::Scene& scene, const ViewOptions& option
         ms.bounds.extend(from);
         ms.bounds.extend(to);
         for (int u = 0; u <= 4; ++u) ms.body_places.push_back(f3(from + (to - from) * (u / 4.0)));
+      } else if (b.shape == BodyShape::Mesh && b.mesh) {
+        // Its bounding box's corners, placed.
+        for (int c = 0; c < 8; ++c) {
+          const Eigen::Vector3d local{(c & 1 ? b.mesh->hi : b.mesh->lo).x(),
+                                      (c & 2 ? b.mesh->hi : b.mesh->lo).y(),
+                                      (c & 4 ? b.mesh->hi : b.mesh->lo).z()};
+          ms.bounds.extend(Eigen::Vector3d(s.I_r_ON + s.R_IN * (b.offset + b.R * local)));
+        }
+        const Eigen::Vector3d mid = 0.5 * (b.mesh->lo + b.mesh->hi).cast<double>();
+        ms.body_places.push_back(f3(s.I_r_ON + s.R_IN * (b.offset + b.R * mid)));
       } else {
         const double r =
             b.shape == BodyShape::Box ? 0.5 * b.size.norm() : std::max(b.size.x(), b.size.z());

@@ -200,6 +200,13 @@ std::vector<GoldenCase> goldenCases() {
   strip.panel_times = "0:1.5:0.5";
   strip.scale = 0.6f;
   cases.push_back(strip);
+  // Meshes (docs/scene-format.md, "Meshes"): the six-axis arm of tests/scenes/mesh_arm.yaml
+  // drawn with the test robots' meshes, a frame of its animation (GL raster).
+  GoldenCase meshes;
+  meshes.name = "mesh_arm_frame_0045";
+  meshes.scene = (fs::path(KINVIZ_SOURCE_DIR) / "tests" / "scenes" / "mesh_arm.yaml").string();
+  meshes.frame = 45;
+  cases.push_back(meshes);
   // Element styles (docs/scene-format.md, "Styles"): the scenes of its pictures.
   for (const char* style : {"frames", "lines", "bodies", "strobe"}) {
     GoldenCase a = two_link;

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <utility>
 
+#include "kinematics/scene/mesh/triangle_mesh.hpp"
 #include "render/finish/msaa_regions.hpp"
 #include "render/solids/solid_outline.hpp"
 
@@ -11,8 +12,8 @@ namespace kinviz::render {
 
 GlSolidPass::GlSolidPass(const GlFunctions& gl, GLuint program) : gl_(gl), program_(program) {
   const auto m = [&](const char* n) { return gl_.GetUniformLocation(program_, n); };
-  mu = {m("uModel"),   m("uViewProj"), m("uNormalMatrix"), m("uColor"), m("uLightDir"),
-        m("uAmbient"), m("uEye"),      m("uViewDir"),      m("uOrtho"), m("uMode")};
+  mu = {m("uModel"), m("uViewProj"), m("uNormalMatrix"), m("uColor"), m("uLightDir"), m("uAmbient"),
+        m("uEye"),   m("uViewDir"),  m("uOrtho"),        m("uMode"),  m("uGrow")};
   createMeshes();
 }
 
@@ -22,10 +23,66 @@ GlSolidPass::~GlSolidPass() {
   gl_.DeleteVertexArrays(1, &vao_);
   const GLuint buffers[] = {vbo_, ibo_};
   gl_.DeleteBuffers(2, buffers);
+  for (const auto& [key, t] : triangles_) {
+    gl_.DeleteVertexArrays(1, &t.vao);
+    gl_.DeleteBuffers(1, &t.vbo);
+  }
 }
 
 void GlSolidPass::abandon() {
   program_ = vao_ = vbo_ = ibo_ = 0;
+  triangles_.clear();
+}
+
+const GlSolidPass::TriangleBuffers& GlSolidPass::buffersOf(
+    const std::shared_ptr<const TriangleMesh>& mesh) {
+  auto found = triangles_.find(mesh.get());
+  if (found != triangles_.end()) return found->second;
+  struct Vertex {
+    float position[3], normal[3], grow[3];
+  };
+  std::vector<Vertex> vertices;
+  vertices.reserve(3 * mesh->triangles.size());
+  for (std::size_t k = 0; k < mesh->triangles.size(); ++k)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const std::uint32_t v = mesh->triangles[k][c];
+      const Eigen::Vector3f& p = mesh->positions[v];
+      const Eigen::Vector3f& n = mesh->corner_normals[3 * k + c];
+      const Eigen::Vector3f& g = mesh->grow_vectors[v];
+      vertices.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {g.x(), g.y(), g.z()}});
+    }
+  TriangleBuffers t;
+  t.mesh = mesh;
+  t.vertices = GLsizei(vertices.size());
+  gl_.GenVertexArrays(1, &t.vao);
+  gl_.BindVertexArray(t.vao);
+  gl_.GenBuffers(1, &t.vbo);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, t.vbo);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+                 GL_STATIC_DRAW);
+  gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+  gl_.EnableVertexAttribArray(0);
+  gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+  gl_.EnableVertexAttribArray(1);
+  gl_.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, grow)));
+  gl_.EnableVertexAttribArray(2);
+  gl_.BindVertexArray(vao_);
+  return triangles_.emplace(mesh.get(), std::move(t)).first->second;
+}
+
+void GlSolidPass::drawTriangles(const Mesh& mesh, float grow) {
+  const TriangleBuffers& t = buffersOf(mesh.triangles);
+  const Eigen::Matrix4f model = mesh.pose.matrix();
+  const Eigen::Matrix3f normal = model.topLeftCorner<3, 3>().inverse().transpose();
+  gl_.BindVertexArray(t.vao);
+  gl_.UniformMatrix4fv(mu.model, 1, GL_FALSE, model.data());
+  gl_.UniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, normal.data());
+  gl_.Uniform1f(mu.grow, grow);
+  gl_.DrawArrays(GL_TRIANGLES, 0, t.vertices);
+  gl_.Uniform1f(mu.grow, 0.0f);
+  gl_.BindVertexArray(vao_);
 }
 
 void GlSolidPass::createMeshes() {
@@ -105,6 +162,7 @@ void GlSolidPass::drawOpaque(const DrawList& list, const Eigen::Matrix4f& gl_vie
   const Eigen::Vector3f view_dir = (cam.eye - cam.target).normalized();
   gl_.Uniform3f(mu.view_dir, view_dir.x(), view_dir.y(), view_dir.z());
   gl_.Uniform1i(mu.ortho, cam.projection == Projection::Orthographic ? 1 : 0);
+  gl_.Uniform1f(mu.grow, 0.0f);
 
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
@@ -117,6 +175,7 @@ void GlSolidPass::drawOpaque(const DrawList& list, const Eigen::Matrix4f& gl_vie
     gl_.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, 1.0f);
     gl_.Uniform1i(mu.mode, m->outline ? 1 : 0);
     gl_.CullFace(GL_BACK);
+    if (m->shape == Shape::Triangles) drawTriangles(*m, 0.0f);
     for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) drawMeshPart(part);
   }
   // Outline hulls: the back faces of each solid grown by the outline width, drawn behind it.
@@ -128,6 +187,7 @@ void GlSolidPass::drawOpaque(const DrawList& list, const Eigen::Matrix4f& gl_vie
     const float grow = 1.25f * scale * cam.worldPerPixel(centre, height);
     const Color dark = solidOutlineColor(m->color, list.background);
     gl_.Uniform4f(mu.color, dark.r, dark.g, dark.b, 1.0f);
+    if (m->shape == Shape::Triangles) drawTriangles(*m, grow);
     for (const MeshDraw& part : meshParts(*m, grow, projector)) drawMeshPart(part);
   }
   gl_.CullFace(GL_BACK);
@@ -158,6 +218,7 @@ void GlSolidPass::drawTranslucent(const DrawList& list, const Eigen::Matrix4f& g
   for (const auto& [z, m] : sorted) {
     gl_.Uniform4f(mu.color, m->color.r, m->color.g, m->color.b, m->color.a);
     gl_.Uniform1i(mu.mode, m->outline ? 1 : 0);
+    if (m->shape == Shape::Triangles) drawTriangles(*m, 0.0f);
     for (const MeshDraw& part : meshParts(*m, 0.0f, projector)) {
       drawMeshPart(part);
     }

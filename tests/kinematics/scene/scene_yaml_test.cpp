@@ -80,6 +80,10 @@ TEST(SceneYaml, NamesOfJointTypesAndShapesRoundTrip) {
                              bodyShapeName(s) + ", radius: 1, length: 1, to: [1, 0, 0]}\n";
     EXPECT_EQ(readSceneYaml(yaml, "t.yaml").bodies[0].shape, s) << bodyShapeName(s);
   }
+  EXPECT_EQ(readSceneYaml("name: x\nbodies:\n  - {frame: I, shape: mesh, file: a.stl}\n", "t.yaml")
+                .bodies[0]
+                .shape,
+            BodyShape::Mesh);
   // A structural error is the reader's, at its place.
   try {
     readSceneYaml("name: x\nbodies:\n  - {frame: I, shape: cube}\n", "t.yaml");

@@ -39,6 +39,7 @@ SpatialInertia quadrature(const BodySpec& b, double mass) {
       case BodyShape::Cone:
         return p.z() >= 0.0 && p.z() <= l && p.head<2>().norm() <= r * (1.0 - p.z() / l);
       case BodyShape::Link:
+      case BodyShape::Mesh:
         break;
     }
     return false;

@@ -71,6 +71,8 @@ std::vector<Eigen::Vector3f> surfaceSamples(const Mesh& m) {
           out.emplace_back((1 - v) * r * std::cos(a), (1 - v) * r * std::sin(a), v * len);
           out.emplace_back(v * r * std::cos(a), v * r * std::sin(a), 0.0f);
           break;
+        case Shape::Triangles:  // not among the shapes sampled here
+          break;
       }
     }
   }

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "kinematics/scene/mesh/triangle_mesh.hpp"
+#include "render/solids/solid_facet_merge.hpp"
 #include "tests/render/orthographic_picture.hpp"
 
 namespace kinviz::render {
@@ -46,6 +48,49 @@ TEST(SolidPolygons, ABoxSeenHeadOnIsItsFrontFaceOverItsOutlineHull) {
   // Its neighbours are seen edge-on and left out: every edge is on the outline.
   ASSERT_EQ(polys[1].inner_edge.size(), polys[1].points.size());
   for (const char inner : polys[1].inner_edge) EXPECT_FALSE(inner);
+}
+
+// A unit cube as a loaded mesh (Shape::Triangles): 12 triangles.
+Mesh cubeMesh(const Color& color) {
+  std::vector<Eigen::Vector3f> p;
+  for (int c = 0; c < 8; ++c)
+    p.emplace_back(c & 1 ? 0.5f : -0.5f, c & 2 ? 0.5f : -0.5f, c & 4 ? 0.5f : -0.5f);
+  const std::vector<std::array<std::uint32_t, 3>> t = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6},
+                                                       {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3},
+                                                       {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  Mesh m;
+  m.shape = Shape::Triangles;
+  m.triangles = std::make_shared<const TriangleMesh>(makeTriangleMesh("cube", p, t));
+  m.color = color;
+  return m;
+}
+
+TEST(SolidPolygons, AMeshIsDrawnAsTheSameSolidItsTrianglesMake) {
+  // The cube mesh seen head-on: its front face's two triangles and the two of its hull's back
+  // face, merged (coplanar neighbours of one colour) into what the built-in box gives.
+  const Color c{0.2f, 0.4f, 0.8f, 1};
+  DrawList a = orthographicPicture(400, 400), b = orthographicPicture(400, 400);
+  a.meshes.push_back(cubeMesh(c));
+  b.meshes.push_back(box({1, 1, 1}, c));
+  const std::vector<ShadedPolygon> facets = shadedSolids(a);
+  ASSERT_EQ(facets.size(), 4u);
+  const std::vector<ShadedPolygon> merged = mergeSolidFacets(facets);
+  const std::vector<ShadedPolygon> expected = shadedSolids(b);
+  ASSERT_EQ(merged.size(), expected.size());
+  const auto area = [](const ShadedPolygon& p) {
+    float s = 0;
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+      const Eigen::Vector2f &u = p.points[i], &v = p.points[(i + 1) % p.points.size()];
+      s += u.x() * v.y() - u.y() * v.x();
+    }
+    return std::abs(0.5f * s);
+  };
+  for (std::size_t k = 0; k < merged.size(); ++k) {
+    EXPECT_EQ(merged[k].hull, expected[k].hull);
+    EXPECT_NEAR(area(merged[k]), area(expected[k]), 0.5f);
+    EXPECT_NEAR(merged[k].color.r, expected[k].color.r, 1e-6f);
+    EXPECT_NEAR(merged[k].color.b, expected[k].color.b, 1e-6f);
+  }
 }
 
 TEST(SolidPolygons, ShadingFollowsTheGlShader) {
