@@ -51,7 +51,9 @@ EvalJacobian evalJacobian(const Model& model, const Data& data, const JacobianTa
   out.coordinates = rates.independent;
   if (target.point >= 0) {
     const Point& p = model.points[std::size_t(target.point)];
-    out.linear = R_FI * pointJacobian(model, data, p.frame, p.position) * rates.S;
+    out.linear = R_FI *
+                 pointJacobian(model, data, p.frame, pointInFrame(model, data, target.point)) *
+                 rates.S;
   } else {
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J = frameJacobian(model, data, target.frame);
     out.angular = R_FI * J.topRows<3>() * rates.S;

@@ -35,14 +35,14 @@ TermsRequest termsRequest(const Model& model, const std::string& name) {
                    didYouMean(name, names));
 }
 
-TermsBase termsBase(const Model& model, const TermsRequest& request, int point) {
+TermsBase termsBase(const Model& model, const Data& data, const TermsRequest& request, int point) {
   TermsBase b;
   if (request.frame < 0) {
     b.frame = model.points[std::size_t(point)].frame;
     return b;
   }
   b.frame = request.frame;
-  if (request.point >= 0) b.A_r_AB = model.points[std::size_t(request.point)].position;
+  if (request.point >= 0) b.A_r_AB = pointInFrame(model, data, request.point);
   return b;
 }
 
@@ -73,7 +73,7 @@ void appendEvalTermsText(std::ostream& os, const Model& m, const Data& data,
   }
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     if (!termsShown(m, request, int(i))) continue;
-    const TermsBase base = termsBase(m, request, int(i));
+    const TermsBase base = termsBase(m, data, request, int(i));
     const PointTerms t = pointTerms(m, data, base, int(i));
     os << "  " << m.points[i].name << ": body " << m.frames[std::size_t(base.frame)].name
        << ", base point B = " << termsBaseName(m, request, int(i))

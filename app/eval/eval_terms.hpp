@@ -37,8 +37,9 @@ struct TermsRequest {
 /// throws UsageError (option --relative-to) with a suggestion otherwise.
 TermsRequest termsRequest(const Model& model, const std::string& name);
 
-/// The base of one point's decomposition.
-TermsBase termsBase(const Model& model, const TermsRequest& request, int point);
+/// The base of one point's decomposition at the evaluated instant (a base point located on a
+/// rolling joint's carrier, its contact point, moves over the base body).
+TermsBase termsBase(const Model& model, const Data& data, const TermsRequest& request, int point);
 
 /// Whether a point has terms: every point not fixed to I (fixed to I, it has no motion to
 /// split), and every point when the base body is I itself.
@@ -62,7 +63,7 @@ void walkEvalTerms(const Model& m, const Data& data, const TermsRequest& request
     sink.begin("points", false);
     for (std::size_t i = 0; i < m.points.size(); ++i) {
       if (!termsShown(m, request, int(i))) continue;
-      const TermsBase base = termsBase(m, request, int(i));
+      const TermsBase base = termsBase(m, data, request, int(i));
       const PointTerms t = pointTerms(m, data, base, int(i));
       sink.begin(m.points[i].name, false);
       sink.text("body", m.frames[std::size_t(base.frame)].name);

@@ -125,8 +125,9 @@ Singularities evaluateSingularities(const Model& model, const Data& data,
   }
   const Eigen::Index rows = checks.planar ? 2 : 3;
   for (const int p : checks.arm_points) {
-    const Point& pt = model.points[std::size_t(p)];
-    const Eigen::MatrixXd J = pointJacobian(model, data, pt.frame, pt.position) * rates.S;
+    const Eigen::MatrixXd J = pointJacobian(model, data, model.points[std::size_t(p)].frame,
+                                            pointInFrame(model, data, p)) *
+                              rates.S;
     out.arms.push_back(rankFlag(J.topRows(rows)));
   }
   if (checks.loops) {

@@ -137,6 +137,7 @@ bool pointOnLink(const Model& model, int point, int frame) {
   const LinkPlacement lp = linkOf(model, p.frame);
   const int link = linkOf(model, frame).root;
   if (lp.root == link) return true;
+  if (p.located_on >= 0) return false;  // a rolling contact moves over its link: on it alone
   const Eigen::Vector3d L_r_P = lp.R_LF * p.position + lp.L_r_LF;
   for (const LinkJoint& j : linkJoints(model)) {
     if (j.kind != LinkJoint::Kind::Pin) continue;

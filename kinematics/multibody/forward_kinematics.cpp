@@ -111,9 +111,17 @@ PointState pointState(const Model& model, const Data& data, int frame,
           f.I_a_N + f.I_alpha_IN.cross(I_r_FP) + f.I_omega_IN.cross(wxr)};
 }
 
+Eigen::Vector3d pointInFrame(const Model& model, const Data& data, int point) {
+  const Point& p = model.points[std::size_t(point)];
+  if (p.located_on < 0) return p.position;
+  const NodeState& at = data.nodes[std::size_t(p.located_on)];
+  const NodeState f = frameState(model, data, p.frame);
+  return f.R_IN.transpose() * (at.I_r_ON + at.R_IN * p.position - f.I_r_ON);
+}
+
 PointState pointState(const Model& model, const Data& data, int point) {
-  const Point& p = model.points[point];
-  return pointState(model, data, p.frame, p.position);
+  const Point& p = model.points[std::size_t(point)];
+  return pointState(model, data, p.frame, pointInFrame(model, data, point));
 }
 
 }  // namespace kinviz

@@ -28,7 +28,12 @@ struct PointState {
 PointState pointState(const Model& model, const Data& data, int frame,
                       const Eigen::Vector3d& F_r_FP);
 
-/// State of a named point of the model.
+/// Where a point of the model is at this instant, in its frame's coordinates: its fixed
+/// position, or for a point located on another node (a rolling contact) that place seen from
+/// the frame.
+Eigen::Vector3d pointInFrame(const Model& model, const Data& data, int point);
+
+/// State of a point of the model: the frame's material point at pointInFrame.
 PointState pointState(const Model& model, const Data& data, int point);
 
 }  // namespace kinviz

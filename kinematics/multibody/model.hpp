@@ -121,12 +121,16 @@ struct Frame {
   JointType joint_type = JointType::Fixed;
 };
 
-/// A point fixed to a frame.
+/// A point of a frame: fixed to it, or (located_on >= 0) the frame's material point at a place
+/// that moves over it: the contact point of a rolling joint, a fixed point of the joint's
+/// carrier node. Either way its velocity and acceleration are those of the frame's material
+/// point there (a rolling wheel's contact point: zero velocity, acceleration towards the centre).
 struct Point {
   std::string name;
   std::string label;
   int frame = 0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< in that frame
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< in that frame, or in node located_on
+  int located_on = -1;  ///< -1: fixed to the frame; else the node whose fixed point it is at
 };
 
 /// A vector between two points, shown as an arrow, with its components in a chosen frame.

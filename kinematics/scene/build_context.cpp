@@ -106,13 +106,26 @@ NumberCompiler BuildContext::numberCompiler() const {
   return [this](const SourceText& text, const std::string& what) { return number(text, what); };
 }
 
+std::string BuildContext::rollingHint(const std::string& name,
+                                      const std::vector<std::string>& names) const {
+  // W.carrier, W.travel, W.contact: the inner parts of rolling joint W, asked for by name.
+  const auto dot = name.rfind('.');
+  if (dot != std::string::npos && rolling_contacts.count(name.substr(0, dot)) > 0) {
+    const std::string wheel = name.substr(0, dot);
+    return ": it is a part inside the rolling joint of '" + wheel +
+           "'; its contact point is a point of its own, expected {name: K, contact: " + wheel +
+           "} in points";
+  }
+  return didYouMean(name, names);
+}
+
 int BuildContext::frameRef(const SourceText& node, const std::string& what) const {
   const std::string& name = node.text;
   const int i = scene.model.frameIndex(name);
   if (i < 0) {
     std::vector<std::string> names;
     for (const auto& f : scene.model.frames) names.push_back(f.name);
-    fail(node.at, what + " '" + name + "' is not a frame" + didYouMean(name, names));
+    fail(node.at, what + " '" + name + "' is not a frame" + rollingHint(name, names));
   }
   return i;
 }
@@ -123,7 +136,7 @@ int BuildContext::pointRef(const SourceText& node, const std::string& what) cons
   if (i < 0) {
     std::vector<std::string> names;
     for (const auto& p : scene.model.points) names.push_back(p.name);
-    fail(node.at, what + " '" + name + "' is not a point" + didYouMean(name, names));
+    fail(node.at, what + " '" + name + "' is not a point" + rollingHint(name, names));
   }
   return i;
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <unordered_set>
@@ -34,6 +35,13 @@ struct PendingForce {
   int coordinate;
   SourceText text;
   std::string what;
+};
+
+/// Where a rolling joint's wheel touches its track: a fixed point of one of the joint's own
+/// nodes (the carrier), for the points written `contact: W`.
+struct RollingContactSite {
+  std::string node;                                    ///< the node's name (W.travel, W.carrier)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< in that node
 };
 
 /// One build of a scene: its description, the scene so far, and the tools every family's
@@ -91,6 +99,9 @@ struct BuildContext {
   /// The index of the point named by `node` among those built; else an error with a "did you
   /// mean".
   int pointRef(const SourceText& node, const std::string& what) const;
+  /// What to say of an unknown frame or point `name`: the contact point of a rolling joint when
+  /// it names a part of one (W.carrier, W.contact), else a "did you mean" among `names`.
+  std::string rollingHint(const std::string& name, const std::vector<std::string>& names) const;
 
   // -------------------------------------------------------------------------------------------
   // State
@@ -107,6 +118,7 @@ struct BuildContext {
   std::vector<SourceLocation> coordinate_at;  ///< where each coordinate's motion is written
   std::vector<SourceLocation> base_at;        ///< the joint of each mobile base
   std::unordered_set<std::string> coordinate_names;
+  std::map<std::string, RollingContactSite, std::less<>> rolling_contacts;  ///< by frame name
 };
 
 }  // namespace kinviz

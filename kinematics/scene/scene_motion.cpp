@@ -193,8 +193,17 @@ void resolveFollows(BuildContext& b) {
                               "' is neither a coordinate nor a mobile base signal" +
                               didYouMean(target, names));
     }
-    if (m.coordinates[src].kind == MotionKind::Linked ||
-        m.coordinates[src].kind == MotionKind::Solved)
+    const Coordinate& source = m.coordinates[std::size_t(src)];
+    if (source.kind == MotionKind::Linked && source.link.coordinate >= 0) {
+      // W.carrier, W.travel of a rolling joint: say what they follow, to follow that instead.
+      const Coordinate& root = m.coordinates[std::size_t(source.link.coordinate)];
+      b.fail(f.target.at, "follow '" + target + "': it follows '" + root.name + "' itself (" +
+                              target + " = " + numberWord(source.link.scale) + " * " + root.name +
+                              "); a coordinate may follow only a coordinate with its own "
+                              "motion, expected follow: " +
+                              root.name + " with scale: " + numberWord(source.link.scale));
+    }
+    if (source.kind == MotionKind::Linked || source.kind == MotionKind::Solved)
       b.fail(f.target.at, "follow '" + target +
                               "': a coordinate may follow only a coordinate with its own motion");
     c.link.coordinate = src;

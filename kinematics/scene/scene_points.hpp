@@ -26,6 +26,7 @@ struct PointDescription {
   std::optional<SourceText> label;
   std::optional<SourceText> frame;
   std::optional<SourceVector> position;
+  std::optional<SourceText> contact;  ///< `contact: W`: the contact point of rolling frame W
 };
 
 /// One entry of `vectors:` as written.

@@ -71,6 +71,8 @@ void buildRollingAlongALine(const JointDescription& j, const Frame& frame, const
   b.coordinate_at.push_back(j.at);
   nodes.chain.push_back(makeNode(frame.name + ".travel", -1, AxisJoint::Prismatic, along,
                                  int(m.coordinates.size()) - 1));
+  // The travel node moves with the centre and turns not: the contact is a fixed point of it.
+  b.rolling_contacts[frame.name] = {frame.name + ".travel", radius * down};
   nodes.chain.push_back(makeNode(frame.name, -1, AxisJoint::Revolute, axis, angle));
 }
 
@@ -101,6 +103,9 @@ void buildRollingOnACircle(const JointDescription& j, const Frame& frame, const 
   const int spin = linked(frame.name + ".spin", g.spinScale());
   nodes.chain.push_back(makeNode(frame.name + ".carrier", -1, AxisJoint::Revolute,
                                  Eigen::Vector3d::UnitZ(), carrier));
+  // The contact lies on the carrier's x axis at the track's radius, outside or inside.
+  b.rolling_contacts[frame.name] = {frame.name + ".carrier",
+                                    Eigen::Vector3d(g.circle_radius, 0.0, 0.0)};
   Node wheel = makeNode(frame.name, -1, AxisJoint::Revolute, Eigen::Vector3d::UnitZ(), spin);
   wheel.r_placement = Eigen::Vector3d(g.centreDistance(), 0.0, 0.0);
   nodes.chain.push_back(wheel);
