@@ -536,9 +536,19 @@ void mergeRun(const std::vector<ShadedPolygon>& facets, std::size_t first, std::
       }
       member_info.push_back(&info[c]);
       member_polys.push_back(&facets[first + c]);
-      // A sphere part's faces have its one gradient: any of them join.
-      std::optional<Fill> f = s.radial ? std::optional<Fill>(Fill{false, s.color, {}, {}, {}})
-                                       : fitFill(member_info, member_polys, tol);
+      // A sphere part's faces have its one gradient: any of them join. Flat facets join a flat
+      // region of the seed's colour when theirs is within the tolerance of it (no refit over
+      // every member: a loaded mesh's side is thousands of flat facets).
+      const ShadedPolygon& cand = facets[first + c];
+      const bool flat = !s.gradient && s.stops.empty() && !cand.gradient && cand.stops.empty() &&
+                        (!fill || !fill->gradient);
+      std::optional<Fill> f;
+      if (s.radial || (flat && maxDiff(cand.color, s.color) <= tol)) {
+        f.emplace();
+        f->color = s.color;
+      } else if (!flat) {
+        f = fitFill(member_info, member_polys, tol);
+      }
       if (!f) {
         member_info.pop_back();
         member_polys.pop_back();

@@ -495,23 +495,13 @@ std::vector<ShadedPolygon> shadedSolidsIn(const DrawList& list, const std::vecto
         a.color = solidOutlineColor(mesh.color, list.background);
         a.color.a = 1.0f;
       } else {
+        // One colour per triangle, the shader's at its centre with the mean of its corners'
+        // normals: a loaded mesh's triangles are small, and flat facets merge without refits.
         const Eigen::Vector3f* n = &tm.corner_normals[3 * t];
-        if ((n[0] - n[1]).cwiseAbs().maxCoeff() < 1e-6f &&
-            (n[0] - n[2]).cwiseAbs().maxCoeff() < 1e-6f) {
-          a.color = shadeSurface(list, mesh.color, (normal_matrix * n[0]).normalized(), centre,
-                                 mesh.outline);
-        } else {
-          std::vector<float> shades;
-          std::vector<Eigen::Vector3f> corners;
-          for (std::size_t k = 0; k < 3; ++k) {
-            shades.push_back(
-                shadeFactor(list, (normal_matrix * n[k]).normalized(), world[c[k]], mesh.outline));
-            corners.push_back(world[c[k]]);
-          }
-          a.smooth = true;
-          a.shade = LinearShade::fit(corners, shades, geometric.normalized());
-          a.color = mesh.color;
-        }
+        const Eigen::Vector3f mean = normal_matrix * (n[0] + n[1] + n[2]);
+        const Eigen::Vector3f normal =
+            mean.norm() > 1e-6f ? mean.normalized() : geometric.normalized();
+        a.color = shadeSurface(list, mesh.color, normal, centre, mesh.outline);
         if (a.opaque) a.color.a = 1.0f;
       }
       WorldPolygon poly;

@@ -126,10 +126,20 @@ TriangleMesh makeTriangleMesh(std::string file, const std::vector<Eigen::Vector3
       mesh.corner_normals[3 * k + c] = sum.norm() > 0.0f ? sum.normalized() : mesh.face_normals[k];
     }
   }
+  // The grow direction: the normals round a position weighted by the triangles' angles there
+  // (a face counts by its angle, however it is cut into triangles).
+  std::vector<Eigen::Vector3f> angle_sum(mesh.positions.size(), Eigen::Vector3f::Zero());
+  for (std::size_t k = 0; k < nt; ++k)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto& t = mesh.triangles[k];
+      const Eigen::Vector3f u = mesh.positions[t[(c + 1) % 3]] - mesh.positions[t[c]];
+      const Eigen::Vector3f w = mesh.positions[t[(c + 2) % 3]] - mesh.positions[t[c]];
+      const float angle = std::atan2(u.cross(w).norm(), u.dot(w));
+      angle_sum[t[c]] += angle * mesh.face_normals[k];
+    }
   mesh.grow_vectors.resize(mesh.positions.size());
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    for (const std::uint32_t o : around[v]) sum += mesh.face_normals[o];
+    const Eigen::Vector3f sum = angle_sum[v];
     if (!(sum.norm() > 1e-6f)) {
       mesh.grow_vectors[v].setZero();
       continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <utility>
 
 #include "kinematics/scene/mesh/triangle_mesh.hpp"
@@ -25,7 +26,8 @@ GlSolidPass::~GlSolidPass() {
   gl_.DeleteBuffers(2, buffers);
   for (const auto& [key, t] : triangles_) {
     gl_.DeleteVertexArrays(1, &t.vao);
-    gl_.DeleteBuffers(1, &t.vbo);
+    const GLuint mesh_buffers[] = {t.vbo, t.ibo};
+    gl_.DeleteBuffers(2, mesh_buffers);
   }
 }
 
@@ -41,25 +43,52 @@ const GlSolidPass::TriangleBuffers& GlSolidPass::buffersOf(
   struct Vertex {
     float position[3], normal[3], grow[3];
   };
+  // One vertex per (position, shading normal): the corners of a smooth surface are shared, so
+  // the vertex shader runs about once per position instead of three times per triangle.
+  struct Key {
+    std::uint32_t v;
+    float n[3];
+    bool operator==(const Key& o) const {
+      return v == o.v && n[0] == o.n[0] && n[1] == o.n[1] && n[2] == o.n[2];
+    }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::size_t h = k.v;
+      for (const float f : k.n) h = h * 1000003u ^ std::hash<float>()(f);
+      return h;
+    }
+  };
+  std::unordered_map<Key, std::uint32_t, KeyHash> index;
   std::vector<Vertex> vertices;
-  vertices.reserve(3 * mesh->triangles.size());
+  std::vector<std::uint32_t> indices;
+  indices.reserve(3 * mesh->triangles.size());
   for (std::size_t k = 0; k < mesh->triangles.size(); ++k)
     for (std::size_t c = 0; c < 3; ++c) {
       const std::uint32_t v = mesh->triangles[k][c];
-      const Eigen::Vector3f& p = mesh->positions[v];
       const Eigen::Vector3f& n = mesh->corner_normals[3 * k + c];
-      const Eigen::Vector3f& g = mesh->grow_vectors[v];
-      vertices.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {g.x(), g.y(), g.z()}});
+      const auto [it, added] =
+          index.try_emplace(Key{v, {n.x(), n.y(), n.z()}}, std::uint32_t(vertices.size()));
+      if (added) {
+        const Eigen::Vector3f& p = mesh->positions[v];
+        const Eigen::Vector3f& g = mesh->grow_vectors[v];
+        vertices.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {g.x(), g.y(), g.z()}});
+      }
+      indices.push_back(it->second);
     }
   TriangleBuffers t;
   t.mesh = mesh;
-  t.vertices = GLsizei(vertices.size());
+  t.indices = GLsizei(indices.size());
   gl_.GenVertexArrays(1, &t.vao);
   gl_.BindVertexArray(t.vao);
   gl_.GenBuffers(1, &t.vbo);
   gl_.BindBuffer(GL_ARRAY_BUFFER, t.vbo);
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
                  GL_STATIC_DRAW);
+  gl_.GenBuffers(1, &t.ibo);
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, t.ibo);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                 indices.data(), GL_STATIC_DRAW);
   gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
   gl_.EnableVertexAttribArray(0);
   gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
@@ -80,7 +109,7 @@ void GlSolidPass::drawTriangles(const Mesh& mesh, float grow) {
   gl_.UniformMatrix4fv(mu.model, 1, GL_FALSE, model.data());
   gl_.UniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, normal.data());
   gl_.Uniform1f(mu.grow, grow);
-  gl_.DrawArrays(GL_TRIANGLES, 0, t.vertices);
+  gl_.DrawElements(GL_TRIANGLES, t.indices, GL_UNSIGNED_INT, nullptr);
   gl_.Uniform1f(mu.grow, 0.0f);
   gl_.BindVertexArray(vao_);
 }

@@ -49,12 +49,12 @@ class GlSolidPass {
     const Range* range;  ///< the unit mesh
     Eigen::Matrix4f model;
   };
-  /// A loaded mesh's buffers: three vertices per triangle (position, corner normal, the
-  /// position's grow vector).
+  /// A loaded mesh's buffers: one vertex per position and shading normal (position, corner
+  /// normal, the position's grow vector), three indices per triangle.
   struct TriangleBuffers {
     std::shared_ptr<const TriangleMesh> mesh;  ///< kept alive while its buffers are
-    GLuint vao = 0, vbo = 0;
-    GLsizei vertices = 0;
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    GLsizei indices = 0;
   };
   void createMeshes();
   std::vector<MeshDraw> meshParts(const Mesh& mesh, float grow, const Projector& p) const;

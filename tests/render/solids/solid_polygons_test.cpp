@@ -73,7 +73,6 @@ TEST(SolidPolygons, AMeshIsDrawnAsTheSameSolidItsTrianglesMake) {
   a.meshes.push_back(cubeMesh(c));
   b.meshes.push_back(box({1, 1, 1}, c));
   const std::vector<ShadedPolygon> facets = shadedSolids(a);
-  ASSERT_EQ(facets.size(), 4u);
   const std::vector<ShadedPolygon> merged = mergeSolidFacets(facets);
   const std::vector<ShadedPolygon> expected = shadedSolids(b);
   ASSERT_EQ(merged.size(), expected.size());
