@@ -17,6 +17,9 @@ done
 run check check "$src/tests/scenes/mesh_arm.yaml" || fail "check mesh_arm: $(cat "$tmp/check.err")"
 run png figure "$src/tests/scenes/mesh_arm.yaml" -o "$tmp/arm.png" || fail "figure PNG: $(cat "$tmp/png.err")"
 run svg figure "$src/tests/scenes/mesh_arm.yaml" -o "$tmp/arm.svg" || fail "figure SVG: $(cat "$tmp/svg.err")"
+# docs/limits.md: the SVG of the ~48,000-triangle arm is at most 4 MB.
+bytes=$(stat -c %s "$tmp/arm.svg")
+[ "$bytes" -le 4000000 ] || fail "the SVG of mesh_arm has $bytes bytes, more than the 4 MB of docs/limits.md"
 
 # A missing mesh: file:line:col of its `file:` key, exit 2, nothing written.
 sed -e "s#\.\./\.\./assets#$src/assets#" -e 's#meshes/tube.stl#meshes/no_such_tube.stl#' \
