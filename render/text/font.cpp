@@ -1,12 +1,14 @@
 #include "render/text/font.hpp"
 
+#include <fcntl.h>
 #include <stb/stb_truetype.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace kinviz::render {
@@ -20,20 +22,32 @@ bool isSerif(FontStyle style) {
   return static_cast<int>(style) >= static_cast<int>(FontStyle::SerifRegular);
 }
 
+// The file mapped read-only: its pages come from the page cache as stb_truetype touches
+// them, nothing is copied or zero-filled.
 struct Font::Impl {
-  std::vector<unsigned char> data;
+  const unsigned char* data = nullptr;
+  std::size_t size = 0;
   stbtt_fontinfo info{};
   int ascent = 0, descent = 0, line_gap = 0;
   float scale(float size_px) const { return stbtt_ScaleForPixelHeight(&info, size_px); }
+  ~Impl() {
+    if (data) munmap(const_cast<unsigned char*>(data), size);
+  }
 };
 
 Font::Font(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("font: cannot open '" + path + "'");
-  impl_->data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  const int offset = stbtt_GetFontOffsetForIndex(impl_->data.data(), 0);
-  if (impl_->data.size() < 12 || offset < 0 ||
-      !stbtt_InitFont(&impl_->info, impl_->data.data(), offset)) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("font: cannot open '" + path + "'");
+  struct stat st {};
+  void* map = MAP_FAILED;
+  if (fstat(fd, &st) == 0 && st.st_size >= 12)
+    map = mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) throw std::runtime_error("font: '" + path + "' is not a TrueType font");
+  impl_->data = static_cast<const unsigned char*>(map);
+  impl_->size = std::size_t(st.st_size);
+  const int offset = stbtt_GetFontOffsetForIndex(impl_->data, 0);
+  if (offset < 0 || !stbtt_InitFont(&impl_->info, impl_->data, offset)) {
     throw std::runtime_error("font: '" + path + "' is not a TrueType font");
   }
   stbtt_GetFontVMetrics(&impl_->info, &impl_->ascent, &impl_->descent, &impl_->line_gap);
@@ -122,8 +136,13 @@ FontSet::FontSet() {
                                         "DejaVuSans-Oblique.ttf", "DejaVuSans-BoldOblique.ttf",
                                         "DejaVuSerif.ttf",        "DejaVuSerif-Bold.ttf",
                                         "DejaVuSerif-Italic.ttf", "DejaVuSerif-BoldItalic.ttf"};
-  for (int i = 0; i < kFontStyleCount; ++i)
-    faces_[i] = std::make_unique<Font>(findFontFile(files[i]));
+  for (int i = 0; i < kFontStyleCount; ++i) paths_[i] = findFontFile(files[i]);
+}
+
+const Font& FontSet::face(FontStyle style) const {
+  const int i = static_cast<int>(style);
+  std::call_once(loaded_[i], [&] { faces_[i] = std::make_unique<Font>(paths_[i]); });
+  return *faces_[i];
 }
 
 }  // namespace kinviz::render

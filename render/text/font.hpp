@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -87,17 +88,20 @@ class Font {
 /// throws std::runtime_error listing the places searched and the package to install.
 std::string findFontFile(const std::string& file_name);
 
-/// DejaVu Sans and DejaVu Serif in their four styles each, loaded on first use.
+/// DejaVu Sans and DejaVu Serif in their four styles each, each face loaded on its first use.
 class FontSet {
  public:
-  /// Locates and loads DejaVuSans{,-Bold,-Oblique,-BoldOblique}.ttf and
-  /// DejaVuSerif{,-Bold,-Italic,-BoldItalic}.ttf; throws when one is missing.
+  /// Locates DejaVuSans{,-Bold,-Oblique,-BoldOblique}.ttf and
+  /// DejaVuSerif{,-Bold,-Italic,-BoldItalic}.ttf; throws when one is missing. A face is read
+  /// and parsed when it is first asked for (a figure uses two or three of the eight).
   FontSet();
-  /// The face of a style.
-  const Font& face(FontStyle style) const { return *faces_[static_cast<int>(style)]; }
+  /// The face of a style (loaded now if it is not yet; safe from several threads at once).
+  const Font& face(FontStyle style) const;
 
  private:
-  std::unique_ptr<Font> faces_[kFontStyleCount];
+  std::string paths_[kFontStyleCount];
+  mutable std::once_flag loaded_[kFontStyleCount];
+  mutable std::unique_ptr<Font> faces_[kFontStyleCount];
 };
 
 }  // namespace kinviz::render
