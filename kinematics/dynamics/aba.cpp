@@ -30,8 +30,8 @@ const Eigen::VectorXd& aba(const Model& model, DynamicsData& data, const Eigen::
     const Motion vj = jointMotion(body, qd(body.coordinate));
     data.v[i] = data.X[i].toChild(body.parent >= 0 ? data.v[body.parent] : v0) + vj;
     data.c[i] = cross(data.v[i], vj);
-    data.articulated[i] = ArticulatedInertia::fromRigid(body.inertia);
-    data.bias[i] = cross(data.v[i], body.inertia * data.v[i]);
+    data.articulated[i] = data.rigid_articulated[i];
+    data.bias[i] = cross(data.v[i], data.inertia[i] * data.v[i]);
   }
   // Pass 2: articulated inertias and bias forces, leaves to root.
   for (std::size_t i = n; i-- > 0;) {

@@ -8,10 +8,11 @@ namespace kinviz {
 
 namespace {
 
-// I^c S for a joint (a spatial force in the body's coordinates).
-Force compositeTimesAxis(const Node& body, const SpatialInertia& Ic) {
-  return body.joint == AxisJoint::Revolute ? Ic * Motion(body.axis, Eigen::Vector3d::Zero())
-                                           : Ic * Motion(Eigen::Vector3d::Zero(), body.axis);
+// I^c S for a joint (a spatial force in the body's coordinates): for a revolute joint about a,
+// (I_N a, a x h); for a prismatic one, (h x a, m a).
+Force compositeTimesAxis(const Node& body, const OriginInertia& Ic) {
+  if (body.joint == AxisJoint::Revolute) return {Ic.I * body.axis, body.axis.cross(Ic.h)};
+  return {Ic.h.cross(body.axis), Ic.m * body.axis};
 }
 
 }  // namespace
@@ -22,14 +23,12 @@ const Eigen::MatrixXd& crba([[maybe_unused]] const Model& model, DynamicsData& d
   const std::size_t n = data.bodies.size();
   for (std::size_t i = 0; i < n; ++i) {
     data.X[i] = nodeTransform(data.bodies[i], q(data.bodies[i].coordinate));
-    data.composite[i] = data.bodies[i].inertia;
+    data.composite[i] = data.inertia[i];
   }
   data.M.setZero();
   for (std::size_t i = n; i-- > 0;) {
     const Node& body = data.bodies[i];
-    if (body.parent >= 0)
-      data.composite[body.parent] +=
-          data.composite[i].expressedIn(data.X[i].R_PN, data.X[i].P_r_PN);
+    if (body.parent >= 0) data.composite[i].addToParent(data.X[i], data.composite[body.parent]);
     Force F = compositeTimesAxis(body, data.composite[i]);
     const int ci = body.coordinate;
     data.M(ci, ci) = jointForce(body, F);

@@ -51,6 +51,10 @@ std::vector<Node> weldFixedNodes(const Model& model, std::vector<int>& body_node
 DynamicsData::DynamicsData(const Model& model) {
   bodies = weldFixedNodes(model, body_node);
   const std::size_t n = bodies.size();
+  for (const Node& b : bodies) {
+    inertia.push_back(OriginInertia::of(b.inertia));
+    rigid_articulated.push_back(ArticulatedInertia::fromRigid(b.inertia));
+  }
   X.resize(n);
   v.resize(n);
   a.resize(n);

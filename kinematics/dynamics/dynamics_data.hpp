@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "kinematics/dynamics/articulated_inertia.hpp"
+#include "kinematics/dynamics/origin_inertia.hpp"
 #include "kinematics/multibody/model.hpp"
 #include "kinematics/multibody/node_transform.hpp"
 #include "kinematics/spatial/spatial_inertia.hpp"
@@ -33,14 +34,18 @@ struct DynamicsData {
   /// the inertia includes the welded nodes'.
   std::vector<Node> bodies;
   std::vector<int> body_node;  ///< the model node of each body
+  /// Each body's inertia (bodies[b].inertia) about its origin, as the algorithms use it.
+  std::vector<OriginInertia> inertia;
+  /// Each body's inertia as an articulated-body inertia (ABA's start at every call).
+  std::vector<ArticulatedInertia> rigid_articulated;
 
   // Per body, in the body's coordinates.
-  std::vector<NodeTransform> X;           ///< placement on the parent at q
-  std::vector<Motion> v;                  ///< twist of the node relative to I
-  std::vector<Motion> a;                  ///< spatial acceleration (gravity as a base acceleration)
-  std::vector<Force> f;                   ///< force the parent exerts through the joint (RNEA)
-  std::vector<SpatialInertia> composite;  ///< inertia of the body's subtree (CRBA)
-  std::vector<Motion> c;                  ///< velocity-product acceleration v x S qd (ABA)
+  std::vector<NodeTransform> X;          ///< placement on the parent at q
+  std::vector<Motion> v;                 ///< twist of the node relative to I
+  std::vector<Motion> a;                 ///< spatial acceleration (gravity as a base acceleration)
+  std::vector<Force> f;                  ///< force the parent exerts through the joint (RNEA)
+  std::vector<OriginInertia> composite;  ///< inertia of the body's subtree (CRBA)
+  std::vector<Motion> c;                 ///< velocity-product acceleration v x S qd (ABA)
   std::vector<ArticulatedInertia> articulated;  ///< I^A (ABA)
   std::vector<Force> bias;                      ///< p^A (ABA)
   std::vector<Force> U;                         ///< I^A S (ABA)

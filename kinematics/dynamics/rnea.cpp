@@ -29,7 +29,7 @@ const Eigen::VectorXd& newtonEuler(const Model& model, DynamicsData& data, const
       data.a[i] += cross(data.v[i], vj);
     }
     if (qdd) data.a[i] += jointMotion(body, (*qdd)(k));
-    const SpatialInertia& I = body.inertia;
+    const OriginInertia& I = data.inertia[i];
     data.f[i] = I * data.a[i];
     if (qd) data.f[i] += cross(data.v[i], I * data.v[i]);
   }

@@ -5,36 +5,33 @@
 
 namespace kinviz {
 
-namespace {
-
-// Rot(axis, q); about a coordinate axis without Rodrigues' products.
-Eigen::Matrix3d axisRotation(const Eigen::Vector3d& axis, double q) {
-  const double c = std::cos(q), s = std::sin(q);
-  Eigen::Matrix3d R;
-  if (axis == Eigen::Vector3d::UnitZ()) {
-    R << c, -s, 0, s, c, 0, 0, 0, 1;
-  } else if (axis == Eigen::Vector3d::UnitX()) {
-    R << 1, 0, 0, 0, c, -s, 0, s, c;
-  } else if (axis == Eigen::Vector3d::UnitY()) {
-    R << c, 0, s, 0, 1, 0, -s, 0, c;
-  } else {
-    R = Eigen::AngleAxisd(q, axis).toRotationMatrix();
-  }
-  return R;
-}
-
-}  // namespace
-
 NodeTransform nodeTransform(const Node& n, double q) {
   NodeTransform X;
   X.P_r_PN = n.r_placement;
-  const bool placed = n.R_placement != Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d& P = n.R_placement;
   if (n.joint == AxisJoint::Revolute) {
-    const Eigen::Matrix3d R = axisRotation(n.axis, q);
-    X.R_PN = placed ? Eigen::Matrix3d(n.R_placement * R) : R;
+    // R_PN = R_placement Rot(axis, q). About a coordinate axis, Rot turns two of the placement's
+    // columns into each other: (P Rot_z).col(0) = c P.col(0) + s P.col(1), and so on.
+    const double c = std::cos(q), s = std::sin(q);
+    const Eigen::Vector3d& a = n.axis;
+    if (a.x() == 0.0 && a.y() == 0.0 && a.z() == 1.0) {
+      X.R_PN.col(0) = c * P.col(0) + s * P.col(1);
+      X.R_PN.col(1) = c * P.col(1) - s * P.col(0);
+      X.R_PN.col(2) = P.col(2);
+    } else if (a.x() == 1.0 && a.y() == 0.0 && a.z() == 0.0) {
+      X.R_PN.col(0) = P.col(0);
+      X.R_PN.col(1) = c * P.col(1) + s * P.col(2);
+      X.R_PN.col(2) = c * P.col(2) - s * P.col(1);
+    } else if (a.x() == 0.0 && a.y() == 1.0 && a.z() == 0.0) {
+      X.R_PN.col(0) = c * P.col(0) - s * P.col(2);
+      X.R_PN.col(1) = P.col(1);
+      X.R_PN.col(2) = c * P.col(2) + s * P.col(0);
+    } else {
+      X.R_PN.noalias() = P * Eigen::AngleAxisd(q, a).toRotationMatrix();
+    }
   } else {
-    X.R_PN = n.R_placement;
-    if (n.joint == AxisJoint::Prismatic) X.P_r_PN += n.R_placement * (n.axis * q);
+    X.R_PN = P;
+    if (n.joint == AxisJoint::Prismatic) X.P_r_PN.noalias() += P * (n.axis * q);
   }
   return X;
 }
