@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "app/io/png.hpp"
@@ -117,6 +118,38 @@ void BM_EncodePng(benchmark::State& state) {
   reportRate(state, size);
 }
 
+// A real kinviz picture, decoded once: the PNG named by $KINVIZ_PNG_BENCH_IMAGE (a frame of
+// `kinviz render two_link --size 1920x1080 --samples 4`, say), else the golden two-link figure
+// (1600x1000).
+const Image& kinvizFigure() {
+  static const Image img = [] {
+    const char* path = std::getenv("KINVIZ_PNG_BENCH_IMAGE");
+    return kinviz::readPng(path ? std::string(path)
+                                : std::string(KINVIZ_SOURCE_DIR) +
+                                      "/tests/golden/two_link_figure.png");
+  }();
+  return img;
+}
+
+// The deflaters side by side (filter Sub): libdeflate (0) or zlib (1) at a level, zlib's stream
+// in `pieces` pieces deflated on as many threads (CPU time then counts only this thread's; the
+// wall time is the real time column). Frame: 0 the representative frame, 1 kinviz's figure.
+void BM_EncodePngDeflater(benchmark::State& state) {
+  const Image img = state.range(3) == 0 ? representativeFrame(false) : kinvizFigure();
+  kinviz::PngOptions opt;
+  opt.deflater = state.range(0) == 0 ? kinviz::PngDeflater::Libdeflate : kinviz::PngDeflater::Zlib;
+  opt.level = static_cast<int>(state.range(1));
+  opt.pieces = static_cast<int>(state.range(2));
+  kinviz::PngEncoder encoder;
+  std::size_t size = 0;
+  for (auto _ : state) {
+    const auto png = encoder.encode(img, opt);
+    size = png.size();
+    benchmark::DoNotOptimize(png.data());
+  }
+  reportRate(state, size);
+}
+
 void BM_EncodePngRgbaOnly(benchmark::State& state) {
   const Image img = representativeFrame(false);
   kinviz::PngOptions opt;
@@ -169,6 +202,12 @@ BENCHMARK(BM_EncodePng)
     ->Args({2, 2, 0})
     ->Args({1, 4, 1})
     ->Args({2, 4, 1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodePngDeflater)
+    ->ArgNames({"zlib", "level", "pieces", "figure"})
+    ->ArgsProduct({{0}, {1, 2}, {1}, {0, 1}})
+    ->ArgsProduct({{1}, {1, 2, 6}, {1, 2}, {0, 1}})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodePngRgbaOnly)->ArgNames({"level"})->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StbWritePng)->Unit(benchmark::kMillisecond);

@@ -32,7 +32,7 @@ void writeVectorFigure(const std::filesystem::path& path, const render::DrawList
 
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
                        FigureFormat format, double dpi, const render::CropRect& crop,
-                       render::SvgText svg_text) {
+                       render::SvgText svg_text, StageTimes* stages) {
   if (format == FigureFormat::Png) {
     throw std::invalid_argument("writeVectorFigure: PNG is not a vector format");
   }
@@ -42,7 +42,10 @@ void writeVectorFigure(const std::filesystem::path& path, const render::DrawList
   options.dpi = dpi;
   options.crop = crop;
   options.svg_text = svg_text;
-  writeFileAtomic(path, render::renderVector(list, options));
+  const std::vector<std::uint8_t> bytes = render::renderVector(list, options);
+  if (stages) stages->mark("drawing");
+  writeFileAtomic(path, bytes, Durability::Replaced);
+  if (stages) stages->mark("write");
 }
 
 std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
@@ -56,7 +59,7 @@ std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
         format == FigureFormat::Svg ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
     options.dpi = dpi > 0 ? dpi : 96.0;
     options.svg_text = svg_text;
-    writeFileAtomic(path, render::renderVector(composition, options));
+    writeFileAtomic(path, render::renderVector(composition, options), Durability::Replaced);
     return {composition.width, composition.height};
   }
   render::Image image;
@@ -68,7 +71,7 @@ std::pair<int, int> writeCompositionFigure(const std::filesystem::path& path,
   }
   PngOptions png;
   png.dpi = dpi;
-  writePng(path, image, png);
+  writePng(path, image, png, Durability::Replaced);
   return {image.width, image.height};
 }
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "app/cli/stage_times.hpp"
 #include "render/backends/gl/gl_renderer.hpp"
 #include "render/backends/vector/vector_backend.hpp"
 #include "render/compose/composition.hpp"
@@ -26,10 +27,12 @@ FigureFormat figureFormatForPath(const std::filesystem::path& path);
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
                        FigureFormat format, double dpi,
                        render::SvgText svg_text = render::SvgText::Text);
-/// The same, of the rectangle `crop` of the picture only (--crop): the page is its size.
+/// The same, of the rectangle `crop` of the picture only (--crop): the page is its size; marks
+/// the stages "drawing" and "write" in `stages` if given.
 void writeVectorFigure(const std::filesystem::path& path, const render::DrawList& list,
                        FigureFormat format, double dpi, const render::CropRect& crop,
-                       render::SvgText svg_text = render::SvgText::Text);
+                       render::SvgText svg_text = render::SvgText::Text,
+                       StageTimes* stages = nullptr);
 
 /// Writes a composition (render/compose/composition.hpp) as `format` to `path` atomically: SVG /
 /// PDF by the vector backend at `dpi` (an SVG's labels as `svg_text` says), PNG by its CPU

@@ -148,7 +148,8 @@ void FramePipeline::encoderLoop() {
       const std::span<const std::uint8_t> bytes = encoder.encode(slot->image, options_.png);
       const double encodeMs = msSince(t0);
       const auto t1 = std::chrono::steady_clock::now();
-      writeFileAtomic(options_.outputDir / frameFileName(slot->number), bytes);
+      writeFileAtomic(options_.outputDir / frameFileName(slot->number), bytes,
+                      Durability::Replaced);
       const double writeMs = msSince(t1);
       std::lock_guard<std::mutex> lock(mutex_);
       stats_.encodeMs += encodeMs;

@@ -31,7 +31,7 @@ struct FramePipelineOptions {
   std::filesystem::path outputDir;  ///< folder for frame_NNNN.png; empty: write no PNG files
   int encoderThreads = 0;           ///< PNG encoder threads; 0: hardware_concurrency (>= 1)
   int maxInFlight = 0;              ///< frames held at once; 0: encoderThreads + 2
-  PngOptions png;                   ///< encoder settings
+  PngOptions png = kFramePng;       ///< encoder settings
   /// Called on one thread with every frame, in push order (optional); e.g. forwardTo(video).
   std::function<void(int frameNumber, const render::Image& frame)> consumer;
 

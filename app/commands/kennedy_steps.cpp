@@ -94,7 +94,8 @@ int writeKennedySteps(const std::filesystem::path& path, const Scene& scene, con
   const render::Palette& pal = render::palette(view.theme);
   if (format == FigureFormat::Pdf) {
     writeFileAtomic(
-        path, render::renderPdfPages(kennedyStepPages(scene, data, view), dpi > 0 ? dpi : 96.0));
+        path, render::renderPdfPages(kennedyStepPages(scene, data, view), dpi > 0 ? dpi : 96.0),
+        Durability::Replaced);
     return steps;
   }
   // One figure: the mechanism at each step in a grid, its caption under it.

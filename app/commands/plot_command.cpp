@@ -127,7 +127,7 @@ int runPlot(const std::vector<std::string>& words) {
     renderer.render(list, image);
     PngOptions png;
     png.dpi = dpi;
-    writePng(*out, image, png);
+    writePng(*out, image, png, Durability::Replaced);
     reportWritten(*out,
                   "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
     return 0;

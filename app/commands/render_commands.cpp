@@ -20,6 +20,7 @@
 #include "app/cli/output_path.hpp"
 #include "app/cli/print_size.hpp"
 #include "app/cli/progress.hpp"
+#include "app/cli/stage_times.hpp"
 #include "app/cli/written_message.hpp"
 #include "app/commands/figure_output.hpp"
 #include "app/commands/frame_pipeline.hpp"
@@ -432,7 +433,10 @@ int runFigure(const std::vector<std::string>& words) {
             "of one page per step, or a PNG/SVG of one panel per step")
       .option("q", "NAME=VALUE[,...]: set coordinates' values at the figure's time (40deg)", true)
       .option("qd", "NAME=VALUE[,...]: set coordinates' rates at the figure's time", true)
-      .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the figure's time", true);
+      .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the figure's time", true)
+      .flag("stage-times",
+            "print the wall time of each stage (scene, motion, framing, fonts, finishing, "
+            "drawing, encode, write) to stderr");
   declarePictureOptions(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
@@ -475,6 +479,7 @@ int runFigure(const std::vector<std::string>& words) {
     if (setup.hud && format != FigureFormat::Png)
       throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
                        std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
+    StageTimes stages(args.has("stage-times"));
     Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
     // --q/--qd/--qdd: the configuration at the one instant the figure shows.
     const std::vector<CoordinateSetting> settings =
@@ -557,7 +562,6 @@ int runFigure(const std::vector<std::string>& words) {
       view_options.width = diagram_layout.mechanism.w;
       view_options.height = diagram_layout.mechanism.h;
     }
-    render::SceneView view(scene, view_options);
     const double t = times.back();
     times.pop_back();
     // One evaluation per instant, shared by the draw list and the HUD.
@@ -569,9 +573,15 @@ int runFigure(const std::vector<std::string>& words) {
       evaluate(scene.model, ghost_data[g], times[g]);
       ghosts.push_back(&ghost_data[g]);
     }
+    stages.mark("scene");
+    render::MotionSamples motion = render::sampleMotion(scene, view_options);
+    stages.mark("motion");
+    render::SceneView view(scene, view_options, std::move(motion));
     view.frameFor(data, ghosts);  // framed on this picture, not on the whole motion
+    stages.mark("framing");
     render::DrawList list = view.buildFigure(data, ghosts);
     render::finishPicture(list);
+    stages.mark("finishing");
     if (polygons) {
       const auto [w, h] =
           writeCompositionFigure(*out,
@@ -601,7 +611,8 @@ int runFigure(const std::vector<std::string>& words) {
     const render::CropRect rect = crop ? render::cropRectOf(list, float(*crop * scale))
                                        : render::CropRect{0, 0, list.width, list.height};
     if (format != FigureFormat::Png) {
-      writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0, rect, svg_text);
+      writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0, rect, svg_text, &stages);
+      stages.print();
       reportWritten(*out, pixelsAtDpi(rect.width, rect.height, dpi > 0 ? dpi : 96.0));
       return 0;
     }
@@ -620,9 +631,15 @@ int runFigure(const std::vector<std::string>& words) {
       }
       if (crop) image = render::cropImage(image, rect, list.background, list.transparent);
     }
+    stages.mark("drawing");
     PngOptions png;
     png.dpi = dpi;
-    writePng(*out, image, png);
+    PngEncoder encoder;
+    const std::span<const std::uint8_t> bytes = encoder.encode(image, png);
+    stages.mark("encode");
+    writeFileAtomic(*out, bytes, Durability::Replaced);
+    stages.mark("write");
+    stages.print();
     reportWritten(*out,
                   "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
     return 0;

@@ -144,7 +144,7 @@ void AtomicFile::write(std::span<const std::uint8_t> bytes) {
   }
 }
 
-void AtomicFile::commit() {
+void AtomicFile::commit(Durability durability) {
   if (fd_ < 0) throw IoError(shortPath(path_.string()) + ": commit after failure");
   if (tempPath_.empty()) {  // a device or FIFO, written in place
     const int rc = ::close(fd_);
@@ -153,7 +153,7 @@ void AtomicFile::commit() {
     committed_ = true;
     return;
   }
-  if (::fsync(fd_) != 0) {
+  if (durability == Durability::Flushed && ::fsync(fd_) != 0) {
     int err = errno;
     discard();
     throw IoError(ioErrorMessage(path_, "cannot flush to disk", err));
@@ -179,13 +179,14 @@ void AtomicFile::commit() {
   unregisterTemporaryFile(cleanupSlot_);
   cleanupSlot_ = -1;
   committed_ = true;
-  syncFolder(folderOf(path_), path_);
+  if (durability == Durability::Flushed) syncFolder(folderOf(path_), path_);
 }
 
-void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
+void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
+                     Durability durability) {
   AtomicFile file(path);
   file.write(bytes);
-  file.commit();
+  file.commit(durability);
 }
 
 void renameAtomic(const std::filesystem::path& from, const std::filesystem::path& to) {

@@ -38,10 +38,19 @@ void checkReplaceable(const std::filesystem::path& path);
 /// (never renaming over /dev/stdout).
 bool isStandardOutput(const std::filesystem::path& path);
 
+/// Whether committing a file waits for its bytes to reach the disk.
+enum class Durability {
+  Flushed,  ///< fsync the file and its folder: the new file survives a crash of the machine
+  /// Rename only: atomic for readers and on every error (never half-written), but a crash of
+  /// the machine soon after may lose the new file. For outputs a command makes again in a
+  /// moment (figures, frames), where an fsync on a loaded disk costs more than all the drawing.
+  Replaced
+};
+
 /// A file being written atomically: bytes go to a temporary file in the destination folder;
-/// commit() fsyncs, closes and renames it to the final path. Destroying an uncommitted
-/// AtomicFile removes the temporary. An existing character device or FIFO at `path` is written
-/// directly instead (no temporary, no rename).
+/// commit() fsyncs (Durability::Flushed), closes and renames it to the final path. Destroying an
+/// uncommitted AtomicFile removes the temporary. An existing character device or FIFO at `path` is
+/// written directly instead (no temporary, no rename).
 class AtomicFile {
  public:
   /// Creates the temporary next to `path`; throws IoError if the folder is not writable.
@@ -52,8 +61,9 @@ class AtomicFile {
 
   /// Appends bytes to the temporary; throws IoError (e.g. disk full) naming the final path.
   void write(std::span<const std::uint8_t> bytes);
-  /// Flushes to disk, closes and renames onto the final path; throws IoError on any failure.
-  void commit();
+  /// Flushes to disk (Durability::Flushed), closes and renames onto the final path; throws
+  /// IoError on any failure.
+  void commit(Durability durability = Durability::Flushed);
 
   /// The final path.
   const std::filesystem::path& path() const { return path_; }
@@ -71,7 +81,8 @@ class AtomicFile {
 };
 
 /// Writes `bytes` to `path` atomically (see AtomicFile); throws IoError on failure.
-void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
+                     Durability durability = Durability::Flushed);
 
 /// Renames `from` onto `to` and fsyncs the folder of `to`; throws IoError naming `to`.
 void renameAtomic(const std::filesystem::path& from, const std::filesystem::path& to);

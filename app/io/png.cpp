@@ -3,6 +3,7 @@
 #include <libdeflate.h>
 #include <png.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -12,6 +13,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <system_error>
+#include <thread>
 
 #include "app/cli/short_path.hpp"
 #include "app/io/atomic_file.hpp"
@@ -316,6 +319,120 @@ const char* checkChunkLengths(std::span<const std::uint8_t> bytes, char* message
 
 }  // namespace
 
+namespace {
+
+// Filters rows [y0, y1) of `image` into `filtered` (each row: its filter-type byte, then the
+// filtered bytes), with bpp bytes per pixel (3: the alpha dropped). Needs the row above y0 as it
+// is, so pieces of an image filter independently.
+void filterRows(const render::Image& image, std::size_t y0, std::size_t y1, bool rgb,
+                PngFilter filter, std::uint8_t* filtered, std::vector<std::uint8_t>& packed,
+                std::vector<std::uint8_t>& zeroRow,
+                std::array<std::vector<std::uint8_t>, 4>& trial) {
+  const std::size_t w = static_cast<std::size_t>(image.width);
+  const std::size_t bpp = rgb ? 3 : 4;
+  const std::size_t rowBytes = w * bpp;
+  packed.resize(rgb ? 2 * rowBytes : 0);
+  zeroRow.assign(rowBytes, 0);
+  if (filter == PngFilter::Adaptive) {
+    for (auto& t : trial) t.resize(rowBytes);
+  }
+  // Row y as the encoder sees it (RGB rows packed into slot y % 2).
+  const auto rowOf = [&](std::size_t y) -> const std::uint8_t* {
+    const std::uint8_t* src = image.rgba.data() + y * w * 4;
+    if (!rgb) return src;
+    std::uint8_t* dst = packed.data() + (y % 2) * rowBytes;
+    for (std::size_t x = 0; x < w; ++x) {
+      dst[3 * x + 0] = src[4 * x + 0];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+    return dst;
+  };
+  const std::uint8_t* prev = y0 == 0 ? zeroRow.data() : rowOf(y0 - 1);
+  for (std::size_t y = y0; y < y1; ++y) {
+    const std::uint8_t* cur = rowOf(y);
+    std::uint8_t* out = filtered + (y - y0) * (rowBytes + 1);
+    if (filter == PngFilter::Adaptive) {
+      constexpr std::array<PngFilter, 4> kCandidates = {PngFilter::None, PngFilter::Sub,
+                                                        PngFilter::Up, PngFilter::Paeth};
+      std::size_t best = 0;
+      unsigned long bestSum = ~0ul;
+      for (std::size_t k = 0; k < kCandidates.size(); ++k) {
+        const unsigned long s =
+            applyFilter(kCandidates[k], cur, prev, trial[k].data(), rowBytes, bpp);
+        if (s < bestSum) {
+          bestSum = s;
+          best = k;
+        }
+        if (s == 0) break;
+      }
+      out[0] = filterType(kCandidates[best]);
+      std::memcpy(out + 1, trial[best].data(), rowBytes);
+    } else {
+      out[0] = filterType(filter);
+      applyFilter(filter, cur, prev, out + 1, rowBytes, bpp);
+    }
+    prev = cur;
+  }
+}
+
+// Raw deflate of `n` bytes at `data` into `out` with zlib at `level`, primed with the `primed`
+// bytes before data (the window of the piece before). A piece that is not the last ends with a
+// sync flush: byte-aligned, no final block, so the pieces concatenate into one stream.
+void deflatePiece(const std::uint8_t* data, std::size_t n, std::size_t primed, int level, bool last,
+                  std::vector<std::uint8_t>& out) {
+  z_stream zs{};
+  if (deflateInit2(&zs, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw std::bad_alloc();
+  if (primed > 0 && deflateSetDictionary(&zs, data - primed, static_cast<uInt>(primed)) != Z_OK) {
+    deflateEnd(&zs);
+    throw std::runtime_error("encodePng: zlib refused the piece's dictionary");
+  }
+  out.resize(deflateBound(&zs, static_cast<uLong>(n)) + 64);
+  zs.next_in = const_cast<Bytef*>(data);
+  zs.avail_in = static_cast<uInt>(n);
+  zs.next_out = out.data();
+  zs.avail_out = static_cast<uInt>(out.size());
+  const int rc = deflate(&zs, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool done = last ? rc == Z_STREAM_END : rc == Z_OK && zs.avail_in == 0 && zs.avail_out > 0;
+  out.resize(out.size() - zs.avail_out);
+  deflateEnd(&zs);
+  if (!done) throw std::runtime_error("encodePng: zlib output exceeded its bound");
+}
+
+// Calls work(k) for k = 0 .. n - 1, each on its own thread (0 on this one), and rethrows the
+// first exception once all are done.
+template <class Work>
+void forEachPiece(std::size_t n, const Work& work) {
+  if (n == 1) {
+    work(0);
+    return;
+  }
+  std::vector<std::exception_ptr> errors(n);
+  const auto guarded = [&](std::size_t k) {
+    try {
+      work(k);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  threads.reserve(n - 1);
+  for (std::size_t k = 1; k < n; ++k) {
+    try {
+      threads.emplace_back(guarded, k);
+    } catch (const std::system_error&) {
+      guarded(k);  // no thread to spare: this piece here
+    }
+  }
+  guarded(0);
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace
+
 std::span<const std::uint8_t> PngEncoder::encode(const render::Image& image,
                                                  const PngOptions& options) {
   if (image.width < 1 || image.height < 1) {
@@ -330,79 +447,93 @@ std::span<const std::uint8_t> PngEncoder::encode(const render::Image& image,
                                 std::to_string(w * h * 4) + " for " + std::to_string(w) + "x" +
                                 std::to_string(h) + " RGBA8");
   }
-  if (options.level < 0 || options.level > 12) {
+  const bool zlib = options.deflater == PngDeflater::Zlib;
+  const int maxLevel = zlib ? 9 : 12;
+  if (options.level < 0 || options.level > maxLevel) {
     throw std::invalid_argument("encodePng: level " + std::to_string(options.level) +
-                                " outside 0..12");
+                                " outside 0.." + std::to_string(maxLevel));
   }
-  const bool rgb = options.dropOpaqueAlpha && isOpaque(image);
-  const std::size_t bpp = rgb ? 3 : 4;
-  const std::size_t rowBytes = w * bpp;
-
-  // Filtered scanlines: one filter-type byte, then the row.
-  // The buffers keep their capacity between calls: fresh multi-megabyte allocations would be
-  // zero-filled page by page by the kernel, which costs more than the filtering.
-  filtered_.resize(h * (rowBytes + 1));
-  packed_.resize(rgb ? 2 * rowBytes : 0);
-  zeroRow_.assign(rowBytes, 0);
-  if (options.filter == PngFilter::Adaptive) {
-    for (auto& t : trial_) t.resize(rowBytes);
+  if (options.pieces < 1 || options.pieces > 64) {
+    throw std::invalid_argument("encodePng: pieces " + std::to_string(options.pieces) +
+                                " outside 1..64");
   }
-  const std::uint8_t* prev = zeroRow_.data();
-  for (std::size_t y = 0; y < h; ++y) {
-    const std::uint8_t* src = image.rgba.data() + y * w * 4;
-    const std::uint8_t* cur = src;
-    if (rgb) {
-      std::uint8_t* dst = packed_.data() + (y % 2) * rowBytes;
-      for (std::size_t x = 0; x < w; ++x) {
-        dst[3 * x + 0] = src[4 * x + 0];
-        dst[3 * x + 1] = src[4 * x + 1];
-        dst[3 * x + 2] = src[4 * x + 2];
-      }
-      cur = dst;
-    }
-    std::uint8_t* out = filtered_.data() + y * (rowBytes + 1);
-    if (options.filter == PngFilter::Adaptive) {
-      constexpr std::array<PngFilter, 4> kCandidates = {PngFilter::None, PngFilter::Sub,
-                                                        PngFilter::Up, PngFilter::Paeth};
-      std::size_t best = 0;
-      unsigned long bestSum = ~0ul;
-      for (std::size_t k = 0; k < kCandidates.size(); ++k) {
-        const unsigned long s =
-            applyFilter(kCandidates[k], cur, prev, trial_[k].data(), rowBytes, bpp);
-        if (s < bestSum) {
-          bestSum = s;
-          best = k;
-        }
-        if (s == 0) break;
-      }
-      out[0] = filterType(kCandidates[best]);
-      std::memcpy(out + 1, trial_[best].data(), rowBytes);
-    } else {
-      out[0] = filterType(options.filter);
-      applyFilter(options.filter, cur, prev, out + 1, rowBytes, bpp);
-    }
-    prev = cur;
-  }
-
-  thread_local CompressorCache cache;
-  libdeflate_compressor* compressor = cache.get(options.level);
-  // Layout: signature (8), IHDR (12 + 13), pHYs (12 + 9) when a resolution is given, IDAT
-  // (12 + zlib stream), IEND (12). The zlib stream is compressed straight into place.
   if (options.dpi != 0.0 && !(options.dpi > 0.0 && options.dpi < 1e6)) {
     throw std::invalid_argument("encodePng: dpi must be in (0, 1e6), got " +
                                 std::to_string(options.dpi));
   }
+  const bool rgb = options.dropOpaqueAlpha && isOpaque(image);
+  const std::size_t bpp = rgb ? 3 : 4;
+  const std::size_t rowBytes = w * bpp;
+  const std::size_t line = rowBytes + 1;
+
+  // Filtered scanlines: one filter-type byte, then the row.
+  // The buffers keep their capacity between calls: fresh multi-megabyte allocations would be
+  // zero-filled page by page by the kernel, which costs more than the filtering.
+  std::uint8_t* const filtered = filtered_.reserve(h * line);
+  const std::size_t filteredSize = h * line;
+  const std::size_t pieces = zlib ? std::min<std::size_t>(std::size_t(options.pieces), h) : 1;
+  scratch_.resize(std::max<std::size_t>(scratch_.size(), pieces));
+  deflated_.resize(std::max<std::size_t>(deflated_.size(), pieces));
+  std::vector<uLong> adler(pieces, 1);
+  const auto rowsOf = [&](std::size_t k) {
+    return std::pair{h * k / pieces, h * (k + 1) / pieces};
+  };
+  // Pieces filter their rows at once, then deflate them at once (each piece is primed with the
+  // filtered bytes before it, so every piece's filtering is done first).
+  const auto filterPiece = [&](std::size_t k) {
+    const auto [y0, y1] = rowsOf(k);
+    RowScratch& s = scratch_[k];
+    filterRows(image, y0, y1, rgb, options.filter, filtered + y0 * line, s.packed, s.zeroRow,
+               s.trial);
+  };
+  const auto deflate = [&](std::size_t k) {
+    const auto [y0, y1] = rowsOf(k);
+    const std::uint8_t* data = filtered + y0 * line;
+    const std::size_t n = (y1 - y0) * line;
+    adler[k] = adler32(1, data, static_cast<uInt>(n));
+    deflatePiece(data, n, std::min<std::size_t>(y0 * line, 32768), options.level, k + 1 == pieces,
+                 deflated_[k]);
+  };
+  forEachPiece(pieces, filterPiece);
+  if (zlib) forEachPiece(pieces, deflate);
+
+  // Layout: signature (8), IHDR (12 + 13), pHYs (12 + 9) when a resolution is given, IDAT
+  // (12 + zlib stream), IEND (12). The zlib stream is compressed straight into place.
   const std::size_t phys = options.dpi > 0.0 ? 12 + 9 : 0;
   const std::size_t kIdatData = 8 + 25 + phys + 8;
-  const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered_.size());
-  png_.resize(kIdatData + bound + 4 + 12);
-  const std::size_t zsize = libdeflate_zlib_compress(compressor, filtered_.data(), filtered_.size(),
-                                                     png_.data() + kIdatData, bound);
-  if (zsize == 0) throw std::runtime_error("encodePng: libdeflate output exceeded its bound");
+  std::size_t zsize = 0;
+  std::uint8_t* png = nullptr;
+  if (zlib) {
+    std::size_t total = 2 + 4;
+    for (std::size_t k = 0; k < pieces; ++k) total += deflated_[k].size();
+    png = png_.reserve(kIdatData + total + 4 + 12);
+    std::uint8_t* z = png + kIdatData;
+    // zlib header: deflate with a 32 KiB window, the level's FLEVEL, no dictionary.
+    z[0] = 0x78;
+    z[1] = options.level < 2 ? 0x01 : options.level < 6 ? 0x5E : options.level == 6 ? 0x9C : 0xDA;
+    std::size_t at = 2;
+    uLong sum = 1;
+    for (std::size_t k = 0; k < pieces; ++k) {
+      std::memcpy(z + at, deflated_[k].data(), deflated_[k].size());
+      at += deflated_[k].size();
+      const auto [y0, y1] = rowsOf(k);
+      sum = k == 0 ? adler[0]
+                   : adler32_combine(sum, adler[k], static_cast<z_off_t>((y1 - y0) * line));
+    }
+    putU32(z + at, static_cast<std::uint32_t>(sum));
+    zsize = at + 4;
+  } else {
+    thread_local CompressorCache cache;
+    libdeflate_compressor* compressor = cache.get(options.level);
+    const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filteredSize);
+    png = png_.reserve(kIdatData + bound + 4 + 12);
+    zsize = libdeflate_zlib_compress(compressor, filtered, filteredSize, png + kIdatData, bound);
+    if (zsize == 0) throw std::runtime_error("encodePng: libdeflate output exceeded its bound");
+  }
 
   static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  std::memcpy(png_.data(), kSignature, 8);
-  std::uint8_t* ihdr = png_.data() + 8;
+  std::memcpy(png, kSignature, 8);
+  std::uint8_t* ihdr = png + 8;
   putU32(ihdr + 8, static_cast<std::uint32_t>(w));
   putU32(ihdr + 12, static_cast<std::uint32_t>(h));
   ihdr[16] = 8;            // bit depth
@@ -421,7 +552,7 @@ std::span<const std::uint8_t> PngEncoder::encode(const render::Image& image,
   }
   std::uint8_t* iend = finishChunk(idat, "IDAT", zsize);
   std::uint8_t* end = finishChunk(iend, "IEND", 0);
-  return {png_.data(), static_cast<std::size_t>(end - png_.data())};
+  return {png, static_cast<std::size_t>(end - png)};
 }
 
 std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions& options) {
@@ -431,9 +562,9 @@ std::vector<std::uint8_t> encodePng(const render::Image& image, const PngOptions
 }
 
 void writePng(const std::filesystem::path& path, const render::Image& image,
-              const PngOptions& options) {
+              const PngOptions& options, Durability durability) {
   PngEncoder encoder;
-  writeFileAtomic(path, encoder.encode(image, options));
+  writeFileAtomic(path, encoder.encode(image, options), durability);
 }
 
 render::Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {

@@ -1,11 +1,15 @@
 #include "render/text/font.hpp"
 
+#include "render/text/font_loading.hpp"
+
 #include <fcntl.h>
 #include <stb/stb_truetype.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -139,9 +143,25 @@ FontSet::FontSet() {
   for (int i = 0; i < kFontStyleCount; ++i) paths_[i] = findFontFile(files[i]);
 }
 
+namespace {
+
+std::atomic<long long> font_loading_ns{0};
+
+}  // namespace
+
+double fontLoadingMs() {
+  return double(font_loading_ns.load()) * 1e-6;
+}
+
 const Font& FontSet::face(FontStyle style) const {
   const int i = static_cast<int>(style);
-  std::call_once(loaded_[i], [&] { faces_[i] = std::make_unique<Font>(paths_[i]); });
+  std::call_once(loaded_[i], [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    faces_[i] = std::make_unique<Font>(paths_[i]);
+    font_loading_ns +=
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count();
+  });
   return *faces_[i];
 }
 

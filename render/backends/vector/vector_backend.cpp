@@ -103,9 +103,11 @@ Image renderRaster(const DrawList& unfinished_or_finished, const CropRect& crop)
   std::optional<DrawList> finished_copy;
   const DrawList& list = finishedList(unfinished_or_finished, finished_copy);
   checkCrop(crop);
-  const auto surface = imageSurface(crop.width, crop.height);
+  Image image(crop.width, crop.height);
+  const auto surface = vector_drawing::imageSurfaceOn(image);
   drawPicture(surface.get(), list, 1.0, true, crop);
-  return imageOf(surface.get(), crop.width, crop.height);
+  vector_drawing::toStraightRgba(surface.get(), image);
+  return image;
 }
 
 }  // namespace kinviz::render

@@ -94,9 +94,11 @@ std::vector<std::uint8_t> renderPdfPages(const std::vector<Composition>& pages, 
 
 Image renderRaster(const Composition& composition) {
   checkComposition(composition);
-  const auto surface = imageSurface(composition.width, composition.height);
+  Image image(composition.width, composition.height);
+  const auto surface = vector_drawing::imageSurfaceOn(image);
   drawComposition(surface.get(), composition, 1.0, true);
-  return imageOf(surface.get(), composition.width, composition.height);
+  vector_drawing::toStraightRgba(surface.get(), image);
+  return image;
 }
 
 }  // namespace kinviz::render

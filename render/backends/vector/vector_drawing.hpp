@@ -125,6 +125,13 @@ std::unique_ptr<cairo_t, ContextDeleter> pictureContext(cairo_surface_t* surface
 std::unique_ptr<cairo_surface_t, SurfaceDeleter> imageSurface(int width, int height);
 /// The straight-alpha RGBA pixels of the width x height image surface `surface`.
 Image imageOf(cairo_surface_t* surface, int width, int height);
+/// An ARGB32 image surface drawing into `image`'s pixels (all zero: transparent, as cairo's own
+/// surfaces start), so that no second buffer of the picture's size is made and faulted in;
+/// toStraightRgba turns them into the image's RGBA afterwards. Throws like imageSurface.
+std::unique_ptr<cairo_surface_t, SurfaceDeleter> imageSurfaceOn(Image& image);
+/// Converts the pixels `surface` (from imageSurfaceOn(image)) drew into image in place, as
+/// imageOf does.
+void toStraightRgba(cairo_surface_t* surface, Image& image);
 
 /// The bytes of a document of width x height pixels in options.format at options.dpi, drawn by
 /// `draw(surface, points_per_px)`. Throws std::invalid_argument for a dpi that is not positive,

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -65,6 +66,39 @@ Image imageOf(cairo_surface_t* surface, int width, int height) {
     }
   }
   return out;
+}
+
+std::unique_ptr<cairo_surface_t, SurfaceDeleter> imageSurfaceOn(Image& image) {
+  const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, image.width);
+  if (stride != image.width * 4)
+    throw std::runtime_error("vector: cairo's row stride differs from the image's");
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(cairo_image_surface_create_for_data(
+      image.rgba.data(), CAIRO_FORMAT_ARGB32, image.width, image.height, stride));
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("vector: cairo cannot make a raster image: ") +
+                             cairo_status_to_string(cairo_surface_status(surface.get())));
+  }
+  return surface;
+}
+
+void toStraightRgba(cairo_surface_t* surface, Image& image) {
+  cairo_surface_flush(surface);
+  std::uint8_t* p = image.rgba.data();
+  const std::size_t n = std::size_t(image.width) * std::size_t(image.height);
+  for (std::size_t i = 0; i < n; ++i, p += 4) {
+    std::uint32_t argb;
+    std::memcpy(&argb, p, 4);
+    const unsigned a = argb >> 24;
+    const unsigned c[3] = {(argb >> 16) & 0xFFu, (argb >> 8) & 0xFFu, argb & 0xFFu};
+    p[3] = std::uint8_t(a);
+    if (a == 255) {
+      for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(c[k]);
+    } else if (a != 0) {
+      for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(std::min(255u, (c[k] * 255u + a / 2) / a));
+    } else {
+      p[0] = p[1] = p[2] = 0;
+    }
+  }
 }
 
 std::unique_ptr<cairo_surface_t, SurfaceDeleter> imageSurface(int width, int height) {
