@@ -31,6 +31,19 @@ read -r w h a1 a2 a3 a4 _ <<<"$(pnginfo "$tmp/t1.png")"
 [ "$a1 $a2 $a3 $a4" = "255 255 255 255" ] || fail "opaque figure has corner alphas $a1 $a2 $a3 $a4"
 grep -q "t1.png (320x200)" "$tmp/time.out" || fail "figure does not report what it wrote: $(cat "$tmp/time.out")"
 
+# --stage-times: the same picture, one line on stderr with every stage of a figure.
+run stages figure two_link --time 1.0 -o "$tmp/stages.png" "${small[@]}" --stage-times ||
+  fail "figure --stage-times exited $?: $(cat "$tmp/stages.err")"
+cmp -s "$tmp/t1.png" "$tmp/stages.png" || fail "figure --stage-times draws another picture"
+for stage in scene motion framing fonts finishing drawing encode write total; do
+  grep -Eq "^kinviz: stages:.* $stage [0-9.]+ ms" "$tmp/stages.err" ||
+    fail "figure --stage-times does not report the stage '$stage': $(cat "$tmp/stages.err")"
+done
+run stages_svg figure two_link -o "$tmp/stages.svg" --stage-times ||
+  fail "figure --stage-times to SVG exited $?"
+grep -Eq "^kinviz: stages: scene .* drawing [0-9.]+ ms, write [0-9.]+ ms, total" "$tmp/stages_svg.err" ||
+  fail "figure --stage-times to SVG: $(cat "$tmp/stages_svg.err")"
+
 # Another time is another picture; without --time the scene's figure time (two_link: 0.25).
 run time2 figure two_link --time 2.0 -o "$tmp/t2.png" "${small[@]}" || fail "figure --time 2.0 exited $?"
 cmp -s "$tmp/t1.png" "$tmp/t2.png" && fail "figures at t = 1 and t = 2 are identical"
