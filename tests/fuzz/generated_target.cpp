@@ -48,8 +48,8 @@ struct WorkFolder {
 
 const fs::path& workFolder() {
   static const WorkFolder dir{[] {
-    // In memory where the system has it: every figure ends with an fsync, which on a loaded
-    // disk costs more than drawing the picture.
+    // In memory where the system has it: the figures' files (renamed into place without an
+    // fsync) then never wait on a loaded disk.
     std::error_code ec;
     const fs::path base =
         fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
