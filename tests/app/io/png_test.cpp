@@ -90,6 +90,45 @@ INSTANTIATE_TEST_SUITE_P(Sizes, PngRoundTrip,
                                   (info.param.opaque ? "_opaque" : "_transparent");
                          });
 
+// zlib's stream in pieces (each filtered and deflated on its own thread, joined with sync
+// flushes and a combined checksum) decodes to the same pixels, for every filter, with more
+// pieces than the dictionary's reach and more pieces than rows.
+TEST_P(PngRoundTrip, ZlibInPiecesDecodesByteExactPixels) {
+  const SizeCase c = GetParam();
+  const render::Image img = makeTestImage(c.w, c.h, c.opaque, 7);
+  PngEncoder encoder;  // reused: buffers from a larger call are kept
+  for (PngFilter f : {PngFilter::Sub, PngFilter::Paeth, PngFilter::Adaptive}) {
+    for (int level : {0, 1, 6, 9}) {
+      for (int pieces : {1, 2, 3, 7, 64}) {
+        PngOptions opt;
+        opt.deflater = PngDeflater::Zlib;
+        opt.filter = f;
+        opt.level = level;
+        opt.pieces = pieces;
+        const std::span<const std::uint8_t> out = encoder.encode(img, opt);
+        const std::vector<std::uint8_t> bytes(out.begin(), out.end());
+        const std::string what = "filter " + std::to_string(static_cast<int>(f)) + " level " +
+                                 std::to_string(level) + " pieces " + std::to_string(pieces);
+        ASSERT_EQ(decodeWithLibpng(bytes).rgba, img.rgba) << what;
+        EXPECT_EQ(decodePng(bytes).rgba, img.rgba) << what;
+      }
+    }
+  }
+}
+
+TEST(Png, ZlibLevelsAndPiecesOutsideTheirRangesAreRejected) {
+  const render::Image img = makeTestImage(8, 8, true, 3);
+  PngOptions opt;
+  opt.deflater = PngDeflater::Zlib;
+  opt.level = 10;
+  EXPECT_THROW(encodePng(img, opt), std::invalid_argument);
+  opt.level = 1;
+  opt.pieces = 0;
+  EXPECT_THROW(encodePng(img, opt), std::invalid_argument);
+  opt.pieces = 65;
+  EXPECT_THROW(encodePng(img, opt), std::invalid_argument);
+}
+
 TEST(Png, FullHdRoundTripOpaqueAndTransparent) {
   for (bool opaque : {true, false}) {
     const render::Image img = makeTestImage(1920, 1080, opaque, 7);
