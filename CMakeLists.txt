@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Python module (python/) is a shared object that links the project's static libraries, so
+# every object is position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -84,6 +87,17 @@ include(cmake/precompiled_headers.cmake)
 add_subdirectory(kinematics)
 add_subdirectory(render)
 add_subdirectory(app)
+# The Python module: in the Release build only. The sanitizer build's libraries need the ASan
+# runtime loaded first, which a plain python3 does not have (docs/testing.md).
+if(NOT KINVIZ_SANITIZE AND NOT KINVIZ_LIBFUZZER)
+  # Debian's python3, whose packages (python3-numpy, python3-pytest, ...) the module and its tests
+  # use, before another python3 that may come first on PATH.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
+endif()
 
 if(KINVIZ_BUILD_TESTS)
   enable_testing()

@@ -91,6 +91,21 @@ if(KINVIZ_SANITIZE)
   set_tests_properties(cli.vector_figures cli.scene_commands PROPERTIES ${examples_every})
 endif()
 
+# Python tests (pytest): the module against the command line, the notebook, the Dask sweep and
+# the examples of docs/python.md and docs/batch.md. Only in the build that has the module (not
+# under the sanitizers: python/CMakeLists.txt, docs/testing.md).
+if(TARGET kinviz_python)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(
+      python.${name}
+      PROPERTIES LABELS python ENVIRONMENT
+                 "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KINVIZ_BINARY=$<TARGET_FILE:kinviz>;KINVIZ_SOURCE_DIR=${PROJECT_SOURCE_DIR};KINVIZ_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+endif()
+
 # Fuzzing: a deterministic mutation driver over the scene parser and evaluator, the expression
 # compiler and the PNG decoder (tests/fuzz/fuzz_driver.cpp). fuzz_smoke runs it with a fixed
 # seed for a fixed number of inputs: 30,000 in the Release build, 5,000 in the sanitizer build

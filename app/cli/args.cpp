@@ -77,6 +77,12 @@ void Args::parse(const std::vector<std::string>& words) {
   }
 }
 
+std::optional<Args::OptionKind> Args::optionKind(const std::string& name) const {
+  const auto it = specs_.find(name);
+  if (it == specs_.end()) return std::nullopt;
+  return OptionKind{it->second.takes_value, it->second.repeatable, it->second.optional_number};
+}
+
 bool Args::has(const std::string& name) const {
   return values_.count(name) > 0;
 }

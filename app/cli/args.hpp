@@ -52,6 +52,16 @@ class Args {
   /// A value parsed as a whole decimal number; throws UsageError naming the option otherwise.
   std::optional<int> integer(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
+  /// How a declared option is given (a value, repeatable, a flag that may take a number), or
+  /// nullopt when `name` is not one of the command's options.
+  struct OptionKind {
+    bool takes_value = false;
+    bool repeatable = false;
+    bool optional_number = false;
+  };
+  std::optional<OptionKind> optionKind(const std::string& name) const;
+  /// The declared options' names, in the order they were declared.
+  const std::vector<std::string>& optionNames() const { return order_; }
   bool helpRequested() const { return help_; }
 
   const std::string& usage() const { return usage_; }

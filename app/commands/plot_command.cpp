@@ -19,7 +19,7 @@
 
 namespace kinviz {
 
-int runPlot(const std::vector<std::string>& words) {
+Args plotArgs() {
   Args args(
       "kinviz plot SCENE -o FILE.png|.svg|.pdf --y Q1,Q2,... [--x Q] [--from T] [--to T] "
       "[--samples N] [--units deg|rad] [--xlabel TEXT] [--ylabel TEXT] [--xrange A:B] "
@@ -48,6 +48,11 @@ int runPlot(const std::vector<std::string>& words) {
       .option("theme", "light or dark (default light)")
       .flag("transparent", "transparent background")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true);
+  return args;
+}
+
+int runPlot(const std::vector<std::string>& words) {
+  Args args = plotArgs();
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
@@ -57,81 +62,86 @@ int runPlot(const std::vector<std::string>& words) {
                    "points.P.velocity.x, frames.B.angular_velocity.z.\n";
       return 0;
     }
-    if (args.positional().size() != 1) throw UsageError("plot needs exactly one SCENE");
-    const auto out = args.get("o");
-    if (!out) throw UsageError("plot needs -o FILE.png, FILE.svg or FILE.pdf");
-    checkNotAnInput(*out, {args.positional()[0]}, "o");
-    FigureFormat format = FigureFormat::Png;
-    try {
-      format = figureFormatForPath(*out);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("option -o: ") + e.what());
+    return plotFromArgs(args, true);
+  });
+}
+
+int plotFromArgs(const Args& args, bool report) {
+  if (args.positional().size() != 1) throw UsageError("plot needs exactly one SCENE");
+  const auto out = args.get("o");
+  if (!out) throw UsageError("plot needs -o FILE.png, FILE.svg or FILE.pdf");
+  checkNotAnInput(*out, {args.positional()[0]}, "o");
+  FigureFormat format = FigureFormat::Png;
+  try {
+    format = figureFormatForPath(*out);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("option -o: ") + e.what());
+  }
+  PlotRequest request;
+  request.y = quantityList(args.all("y"), "y");
+  if (request.y.empty())
+    throw UsageError("option --y: missing, expected the quantities to plot (docs/plot.md)");
+  if (const auto x = args.get("x")) request.x = *x;
+  const PlotAxisOptions axes = plotAxisOptions(args, "");
+  request.angles = axes.angles;
+  request.x_axis = axes.x;
+  request.y_axis = axes.y;
+  if (const auto n = args.integer("samples")) {
+    if (*n < 2 || *n > kMaxPlotSamples)
+      throw UsageError("option --samples: " + *args.get("samples") +
+                       " is out of range, expected 2.." + std::to_string(kMaxPlotSamples));
+    request.samples = *n;
+  }
+  render::PlotStyle style;
+  const PrintLayout print =
+      printLayout(args, format != FigureFormat::Png, 1200, 750, render::kPlotLabelPx);
+  style.scale = print.scale;
+  style.width = print.width;
+  style.height = print.height;
+  if (float(style.width) < 320.0f * style.scale || float(style.height) < 200.0f * style.scale)
+    throw UsageError("option --size: " + std::to_string(style.width) + "x" +
+                     std::to_string(style.height) +
+                     " pixels is too small for a plot at its text size, expected at least " +
+                     "320x200 (at --scale 1; with 9pt labels at least 12cm x 7.5cm)");
+  const double dpi = print.dpi;  // 0: a screen picture
+  if (const auto theme = args.get("theme")) {
+    if (*theme == "dark") {
+      style.theme = render::Theme::Dark;
+    } else if (*theme != "light") {
+      throw UsageError("option --theme: '" + *theme + "' is not a theme, expected light or dark");
     }
-    PlotRequest request;
-    request.y = quantityList(args.all("y"), "y");
-    if (request.y.empty())
-      throw UsageError("option --y: missing, expected the quantities to plot (docs/plot.md)");
-    if (const auto x = args.get("x")) request.x = *x;
-    const PlotAxisOptions axes = plotAxisOptions(args, "");
-    request.angles = axes.angles;
-    request.x_axis = axes.x;
-    request.y_axis = axes.y;
-    if (const auto n = args.integer("samples")) {
-      if (*n < 2 || *n > kMaxPlotSamples)
-        throw UsageError("option --samples: " + *args.get("samples") +
-                         " is out of range, expected 2.." + std::to_string(kMaxPlotSamples));
-      request.samples = *n;
-    }
-    render::PlotStyle style;
-    const PrintLayout print =
-        printLayout(args, format != FigureFormat::Png, 1200, 750, render::kPlotLabelPx);
-    style.scale = print.scale;
-    style.width = print.width;
-    style.height = print.height;
-    if (float(style.width) < 320.0f * style.scale || float(style.height) < 200.0f * style.scale)
-      throw UsageError("option --size: " + std::to_string(style.width) + "x" +
-                       std::to_string(style.height) +
-                       " pixels is too small for a plot at its text size, expected at least " +
-                       "320x200 (at --scale 1; with 9pt labels at least 12cm x 7.5cm)");
-    const double dpi = print.dpi;  // 0: a screen picture
-    if (const auto theme = args.get("theme")) {
-      if (*theme == "dark") {
-        style.theme = render::Theme::Dark;
-      } else if (*theme != "light") {
-        throw UsageError("option --theme: '" + *theme + "' is not a theme, expected light or dark");
-      }
-    }
-    style.transparent = args.has("transparent");
-    const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
-    const Model& m = scene.model;
-    request.from = args.number("from").value_or(m.start_time);
-    request.to = args.number("to").value_or(m.end_time);
-    if (!(request.from < request.to))
-      throw UsageError("option --to: " + messageNumber(request.to) + " is not after --from " +
-                       messageNumber(request.from) + ", expected a time range with from < to");
-    if (const auto f = args.get("in")) {
-      request.in_frame = m.frameIndex(*f);
-      if (request.in_frame < 0)
-        throw UsageError("option --in: '" + *f + "' is not a frame of the scene");
-      request.in_given = true;
-    }
-    const render::PlotModel model = buildPlotModel(scene, request);
-    const render::DrawList list = render::plotDrawList(model, style);
-    if (format != FigureFormat::Png) {
-      writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0);
-      reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi > 0 ? dpi : 96.0));
-      return 0;
-    }
-    render::GlRenderer renderer;
-    render::Image image;
-    renderer.render(list, image);
-    PngOptions png;
-    png.dpi = dpi;
-    writePng(*out, image, png);
+  }
+  style.transparent = args.has("transparent");
+  const Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+  const Model& m = scene.model;
+  request.from = args.number("from").value_or(m.start_time);
+  request.to = args.number("to").value_or(m.end_time);
+  if (!(request.from < request.to))
+    throw UsageError("option --to: " + messageNumber(request.to) + " is not after --from " +
+                     messageNumber(request.from) + ", expected a time range with from < to");
+  if (const auto f = args.get("in")) {
+    request.in_frame = m.frameIndex(*f);
+    if (request.in_frame < 0)
+      throw UsageError("option --in: '" + *f + "' is not a frame of the scene");
+    request.in_given = true;
+  }
+  const render::PlotModel model = buildPlotModel(scene, request);
+  const render::DrawList list = render::plotDrawList(model, style);
+  if (format != FigureFormat::Png) {
+    writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0);
+    if (report) reportWritten(*out, pixelsAtDpi(list.width, list.height, dpi > 0 ? dpi : 96.0));
+    return 0;
+  }
+  render::GlRenderer renderer;
+  render::Image image;
+  renderer.render(list, image);
+  PngOptions png;
+  png.dpi = dpi;
+  writePng(*out, image, png);
+  if (report)
     reportWritten(*out,
                   "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
-    return 0;
-  });
+  return 0;
 }
 
 }  // namespace kinviz

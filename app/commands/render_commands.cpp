@@ -294,7 +294,7 @@ render::Composition panelsComposition(const Args& args, const Scene& scene,
 
 }  // namespace
 
-int runRender(const std::vector<std::string>& words) {
+Args renderArgs() {
   Args args(
       "kinviz render SCENE [-o DIR] [--fps N] [--duration S] [--frames A:B] [--size WxH] "
       "[--scale K] [--samples N] [--video FILE.mp4|.webm|.gif] [--theme light|dark] "
@@ -312,6 +312,11 @@ int runRender(const std::vector<std::string>& words) {
             "Kennedy's construction step by step at the figure time (a scene with "
             "graphical.instant_centres): each step held 1.5 s, with its caption");
   declarePictureOptions(args);
+  return args;
+}
+
+int runRender(const std::vector<std::string>& words) {
+  Args args = renderArgs();
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
@@ -321,57 +326,61 @@ int runRender(const std::vector<std::string>& words) {
                    "1.5, legible on a projector.\n";
       return 0;
     }
-    if (args.positional().size() != 1) throw UsageError("render needs exactly one SCENE");
-    RenderJob job;
-    job.scene = args.positional()[0];
-    if (const auto scale = parseScale(args)) {
-      job.setup = pictureSetup(args, 1280, 720, float(*scale));
-    } else {
-      job.setup = pictureSetup(args, 1280, 720, 1.0f);
-      job.setup.view.scale = defaultRenderScale(job.setup.view.height);
-    }
-    job.overrides = parseOverrides(args.all("set"));
-    job.fps = args.number("fps", 0.0, kMaxFps, true).value_or(0);
-    job.duration = args.number("duration", 0.0, kMaxDuration, true).value_or(0);
-    if (const auto r = args.get("frames")) {
-      const auto colon = r->find(':');
-      const auto whole = [](std::string_view text, int& out) {
-        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-        return !text.empty() && ec == std::errc() && ptr == text.data() + text.size();
-      };
-      int a = 0, b = 0;
-      if (colon == std::string::npos || !whole(std::string_view(*r).substr(0, colon), a) ||
-          !whole(std::string_view(*r).substr(colon + 1), b) || a < 0 || b <= a)
-        throw UsageError("option --frames: '" + *r +
-                         "' is not a frame range, expected A:B with 0 <= A < B (half-open)");
-      job.range = {a, b};
-    }
-    const std::string name = std::filesystem::path(job.scene).stem().string();
-    job.out_dir = args.get("o").value_or("out/" + name);
-    checkOutputFolder(job.out_dir.string(), "o");
-    if (const auto v = args.get("video")) {
-      checkOutputFile(*v, "video");
-      checkNotAnInput(*v, {job.scene}, "video");
-      try {
-        videoFormatForPath(*v);  // rejects an unknown extension before any rendering
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("option --video: ") + e.what());
-      }
-      job.video = *v;
-    }
-    job.quiet = args.has("quiet");
-    job.steps = args.has("steps");
-    job.plot = plotPanelRequest(args);
-    if (job.steps && (!job.plot.y.empty() || job.setup.hud))
-      throw UsageError("option --steps: not with --plot or --hud");
-    if (!job.plot.y.empty() && job.setup.hud)
-      throw UsageError("option --hud: not with --plot, expected one of them");
-    try {
-      return renderJob(job);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    return renderFromArgs(args);
   });
+}
+
+int renderFromArgs(const Args& args) {
+  if (args.positional().size() != 1) throw UsageError("render needs exactly one SCENE");
+  RenderJob job;
+  job.scene = args.positional()[0];
+  if (const auto scale = parseScale(args)) {
+    job.setup = pictureSetup(args, 1280, 720, float(*scale));
+  } else {
+    job.setup = pictureSetup(args, 1280, 720, 1.0f);
+    job.setup.view.scale = defaultRenderScale(job.setup.view.height);
+  }
+  job.overrides = parseOverrides(args.all("set"));
+  job.fps = args.number("fps", 0.0, kMaxFps, true).value_or(0);
+  job.duration = args.number("duration", 0.0, kMaxDuration, true).value_or(0);
+  if (const auto r = args.get("frames")) {
+    const auto colon = r->find(':');
+    const auto whole = [](std::string_view text, int& out) {
+      const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+      return !text.empty() && ec == std::errc() && ptr == text.data() + text.size();
+    };
+    int a = 0, b = 0;
+    if (colon == std::string::npos || !whole(std::string_view(*r).substr(0, colon), a) ||
+        !whole(std::string_view(*r).substr(colon + 1), b) || a < 0 || b <= a)
+      throw UsageError("option --frames: '" + *r +
+                       "' is not a frame range, expected A:B with 0 <= A < B (half-open)");
+    job.range = {a, b};
+  }
+  const std::string name = std::filesystem::path(job.scene).stem().string();
+  job.out_dir = args.get("o").value_or("out/" + name);
+  checkOutputFolder(job.out_dir.string(), "o");
+  if (const auto v = args.get("video")) {
+    checkOutputFile(*v, "video");
+    checkNotAnInput(*v, {job.scene}, "video");
+    try {
+      videoFormatForPath(*v);  // rejects an unknown extension before any rendering
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("option --video: ") + e.what());
+    }
+    job.video = *v;
+  }
+  job.quiet = args.has("quiet");
+  job.steps = args.has("steps");
+  job.plot = plotPanelRequest(args);
+  if (job.steps && (!job.plot.y.empty() || job.setup.hud))
+    throw UsageError("option --steps: not with --plot or --hud");
+  if (!job.plot.y.empty() && job.setup.hud)
+    throw UsageError("option --hud: not with --plot, expected one of them");
+  try {
+    return renderJob(job);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
 }
 
 namespace {
@@ -408,7 +417,7 @@ render::SvgText svgTextOption(const Args& args, FigureFormat format) {
 
 }  // namespace
 
-int runFigure(const std::vector<std::string>& words) {
+Args figureArgs() {
   Args args(
       "kinviz figure SCENE -o FILE.png|.svg|.pdf [--time T | --times T1,T2,... | --panels "
       "T1,T2,... [--columns N]] [--size WxH] [--width L] [--font-size L] [--scale K] [--dpi N] "
@@ -434,6 +443,11 @@ int runFigure(const std::vector<std::string>& words) {
       .option("qd", "NAME=VALUE[,...]: set coordinates' rates at the figure's time", true)
       .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the figure's time", true);
   declarePictureOptions(args);
+  return args;
+}
+
+int runFigure(const std::vector<std::string>& words) {
+  Args args = figureArgs();
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
     if (args.helpRequested()) {
@@ -454,179 +468,187 @@ int runFigure(const std::vector<std::string>& words) {
                    "GL path only.\n";
       return 0;
     }
-    if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
-    const auto out = args.get("o");
-    if (!out) throw UsageError("figure needs -o FILE.png, FILE.svg or FILE.pdf");
-    checkOutputFile(*out, "o");
-    checkNotAnInput(*out, {args.positional()[0]}, "o");
-    FigureFormat format = FigureFormat::Png;
-    try {
-      format = figureFormatForPath(*out);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("option -o: ") + e.what());
-    }
-    const render::SvgText svg_text = svgTextOption(args, format);
-    const PrintLayout print =
-        printLayout(args, format != FigureFormat::Png, 1600, 1000, render::kLabelPx);
-    const double scale = print.scale;
-    const double dpi = print.dpi;  // 0: a screen picture
-    const PictureSetup setup = pictureSetupSized(args, print.width, print.height, print.scale);
-    const std::optional<double> crop = cropMargin(args, setup.hud);
-    if (setup.hud && format != FigureFormat::Png)
-      throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
-                       std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
-    Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
-    // --q/--qd/--qdd: the configuration at the one instant the figure shows.
-    const std::vector<CoordinateSetting> settings =
-        parseConfiguration(args.all("q"), args.all("qd"), args.all("qdd"));
-    if (!settings.empty()) {
-      if (args.get("times") || args.get("panels"))
-        throw UsageError(std::string("option --") + (args.get("times") ? "times" : "panels") +
-                         ": --q, --qd and --qdd set one instant, expected --time");
-      const double T = args.number("time").value_or(
-          scene.figure_times.size() == 1 ? scene.figure_times[0] : scene.model.start_time);
-      scene =
-          loadConfiguredScene(args.positional()[0], parseOverrides(args.all("set")), settings, T);
-      scene.figure_times = {T};
-    }
-    applyPanelsOptions(args, scene);
-    std::vector<double> times;
-    if (const auto ts = args.get("times")) {
-      times = parseTimes(*ts);
-    } else if (const auto t = args.number("time")) {
-      times = {*t};
-    } else if (!scene.figure_times.empty()) {
-      times = scene.figure_times;
-    } else {
-      times = {scene.model.start_time};
-    }
-    const PlotPanelRequest plot_request = plotPanelRequest(args);
-    if (!scene.panels.panels.empty() && !args.get("time") && !args.get("times")) {
-      if (crop)
-        throw UsageError(
-            "option --crop: not with a figure of panels (their height is fitted to the content), "
-            "expected --time T for one picture");
-      if (setup.hud || !plot_request.y.empty())
-        throw UsageError(std::string("option ") + (setup.hud ? "--hud" : "--plot") +
-                         ": not with a figure of panels, expected --time T for one picture");
-      const auto [w, h] =
-          writeCompositionFigure(*out, panelsComposition(args, scene, setup.view), format, dpi,
-                                 args.has("gl") ? &setup.renderer : nullptr, svg_text);
+    return figureFromArgs(args, true);
+  });
+}
+
+int figureFromArgs(const Args& args, bool report) {
+  if (args.positional().size() != 1) throw UsageError("figure needs exactly one SCENE");
+  const auto out = args.get("o");
+  if (!out) throw UsageError("figure needs -o FILE.png, FILE.svg or FILE.pdf");
+  checkOutputFile(*out, "o");
+  checkNotAnInput(*out, {args.positional()[0]}, "o");
+  FigureFormat format = FigureFormat::Png;
+  try {
+    format = figureFormatForPath(*out);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("option -o: ") + e.what());
+  }
+  const render::SvgText svg_text = svgTextOption(args, format);
+  const PrintLayout print =
+      printLayout(args, format != FigureFormat::Png, 1600, 1000, render::kLabelPx);
+  const double scale = print.scale;
+  const double dpi = print.dpi;  // 0: a screen picture
+  const PictureSetup setup = pictureSetupSized(args, print.width, print.height, print.scale);
+  const std::optional<double> crop = cropMargin(args, setup.hud);
+  if (setup.hud && format != FigureFormat::Png)
+    throw UsageError("option --hud: the HUD is drawn into PNG figures only, not into ." +
+                     std::string(format == FigureFormat::Svg ? "svg" : "pdf"));
+  Scene scene = loadScene(args.positional()[0], parseOverrides(args.all("set")));
+  // --q/--qd/--qdd: the configuration at the one instant the figure shows.
+  const std::vector<CoordinateSetting> settings =
+      parseConfiguration(args.all("q"), args.all("qd"), args.all("qdd"));
+  if (!settings.empty()) {
+    if (args.get("times") || args.get("panels"))
+      throw UsageError(std::string("option --") + (args.get("times") ? "times" : "panels") +
+                       ": --q, --qd and --qdd set one instant, expected --time");
+    const double T = args.number("time").value_or(
+        scene.figure_times.size() == 1 ? scene.figure_times[0] : scene.model.start_time);
+    scene = loadConfiguredScene(args.positional()[0], parseOverrides(args.all("set")), settings, T);
+    scene.figure_times = {T};
+  }
+  applyPanelsOptions(args, scene);
+  std::vector<double> times;
+  if (const auto ts = args.get("times")) {
+    times = parseTimes(*ts);
+  } else if (const auto t = args.number("time")) {
+    times = {*t};
+  } else if (!scene.figure_times.empty()) {
+    times = scene.figure_times;
+  } else {
+    times = {scene.model.start_time};
+  }
+  const PlotPanelRequest plot_request = plotPanelRequest(args);
+  if (!scene.panels.panels.empty() && !args.get("time") && !args.get("times")) {
+    if (crop)
+      throw UsageError(
+          "option --crop: not with a figure of panels (their height is fitted to the content), "
+          "expected --time T for one picture");
+    if (setup.hud || !plot_request.y.empty())
+      throw UsageError(std::string("option ") + (setup.hud ? "--hud" : "--plot") +
+                       ": not with a figure of panels, expected --time T for one picture");
+    const auto [w, h] =
+        writeCompositionFigure(*out, panelsComposition(args, scene, setup.view), format, dpi,
+                               args.has("gl") ? &setup.renderer : nullptr, svg_text);
+    if (report)
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", " +
                               std::to_string(scene.panels.panels.size()) + " panels)");
-      return 0;
-    }
-    if (!plot_request.y.empty() && setup.hud)
-      throw UsageError("option --hud: not with --plot, expected one of them");
-    if (!plot_request.y.empty() && crop)
-      throw UsageError("option --crop: not with --plot, expected one of them");
-    if (args.has("steps")) {
-      if (scene.graphical.instant_centres.empty())
-        throw UsageError("option --steps: scene '" + scene.name +
-                         "' has no graphical instant_centres, expected a scene with Kennedy's "
-                         "construction");
-      if (!plot_request.y.empty() || setup.hud || crop || times.size() > 1)
-        throw UsageError("option --steps: not with --plot, --hud, --crop or --times");
-      Data data(scene.model);
-      evaluate(scene.model, data, times.back());
-      const int n = writeKennedySteps(*out, scene, data, setup.view, format, dpi, svg_text);
+    return 0;
+  }
+  if (!plot_request.y.empty() && setup.hud)
+    throw UsageError("option --hud: not with --plot, expected one of them");
+  if (!plot_request.y.empty() && crop)
+    throw UsageError("option --crop: not with --plot, expected one of them");
+  if (args.has("steps")) {
+    if (scene.graphical.instant_centres.empty())
+      throw UsageError("option --steps: scene '" + scene.name +
+                       "' has no graphical instant_centres, expected a scene with Kennedy's "
+                       "construction");
+    if (!plot_request.y.empty() || setup.hud || crop || times.size() > 1)
+      throw UsageError("option --steps: not with --plot, --hud, --crop or --times");
+    Data data(scene.model);
+    evaluate(scene.model, data, times.back());
+    const int n = writeKennedySteps(*out, scene, data, setup.view, format, dpi, svg_text);
+    if (report)
       reportWritten(*out, "(" + std::to_string(setup.view.width) + "x" +
                               std::to_string(setup.view.height) + ", " + std::to_string(n) +
                               (format == FigureFormat::Pdf ? " pages)" : " steps)"));
-      return 0;
-    }
-    render::ViewOptions view_options = setup.view;
-    const std::optional<PlotPanel> plot = plotPanelFor(scene, plot_request, view_options);
-    // A scene with polygons: the mechanism beside its velocity and acceleration polygons (not
-    // with --plot, --hud or --crop, which keep the mechanism's picture alone).
-    const bool polygons = scene.graphical.hasPolygons() && !plot && !setup.hud && !crop;
-    const PolygonPanelsLayout polygon_layout =
-        polygonPanelsLayout(view_options.width, view_options.height);
-    const int output_w = view_options.width, output_h = view_options.height;
-    if (polygons) {
-      view_options.width = polygon_layout.mechanism.w;
-      view_options.height = polygon_layout.mechanism.h;
-    }
-    // A scene with Kennedy's construction and no polygons: the mechanism beside its circle
-    // diagram (the same exceptions).
-    const bool diagram =
-        !polygons && !scene.graphical.instant_centres.empty() && !plot && !setup.hud && !crop;
-    const KennedyPanelsLayout diagram_layout =
-        kennedyPanelsLayout(view_options.width, view_options.height);
-    if (diagram) {
-      view_options.width = diagram_layout.mechanism.w;
-      view_options.height = diagram_layout.mechanism.h;
-    }
-    render::SceneView view(scene, view_options);
-    const double t = times.back();
-    times.pop_back();
-    // One evaluation per instant, shared by the draw list and the HUD.
-    Data data(scene.model);
-    evaluate(scene.model, data, t);
-    std::vector<Data> ghost_data(times.size(), Data(scene.model));
-    std::vector<const Data*> ghosts;
-    for (std::size_t g = 0; g < times.size(); ++g) {
-      evaluate(scene.model, ghost_data[g], times[g]);
-      ghosts.push_back(&ghost_data[g]);
-    }
-    view.frameFor(data, ghosts);  // framed on this picture, not on the whole motion
-    render::DrawList list = view.buildFigure(data, ghosts);
-    render::finishPicture(list);
-    if (polygons) {
-      const auto [w, h] =
-          writeCompositionFigure(*out,
-                                 polygonComposition(scene, data, std::move(list), polygon_layout,
-                                                    setup.view, output_w, output_h),
-                                 format, dpi, args.has("gl") ? &setup.renderer : nullptr, svg_text);
+    return 0;
+  }
+  render::ViewOptions view_options = setup.view;
+  const std::optional<PlotPanel> plot = plotPanelFor(scene, plot_request, view_options);
+  // A scene with polygons: the mechanism beside its velocity and acceleration polygons (not
+  // with --plot, --hud or --crop, which keep the mechanism's picture alone).
+  const bool polygons = scene.graphical.hasPolygons() && !plot && !setup.hud && !crop;
+  const PolygonPanelsLayout polygon_layout =
+      polygonPanelsLayout(view_options.width, view_options.height);
+  const int output_w = view_options.width, output_h = view_options.height;
+  if (polygons) {
+    view_options.width = polygon_layout.mechanism.w;
+    view_options.height = polygon_layout.mechanism.h;
+  }
+  // A scene with Kennedy's construction and no polygons: the mechanism beside its circle
+  // diagram (the same exceptions).
+  const bool diagram =
+      !polygons && !scene.graphical.instant_centres.empty() && !plot && !setup.hud && !crop;
+  const KennedyPanelsLayout diagram_layout =
+      kennedyPanelsLayout(view_options.width, view_options.height);
+  if (diagram) {
+    view_options.width = diagram_layout.mechanism.w;
+    view_options.height = diagram_layout.mechanism.h;
+  }
+  render::SceneView view(scene, view_options);
+  const double t = times.back();
+  times.pop_back();
+  // One evaluation per instant, shared by the draw list and the HUD.
+  Data data(scene.model);
+  evaluate(scene.model, data, t);
+  std::vector<Data> ghost_data(times.size(), Data(scene.model));
+  std::vector<const Data*> ghosts;
+  for (std::size_t g = 0; g < times.size(); ++g) {
+    evaluate(scene.model, ghost_data[g], times[g]);
+    ghosts.push_back(&ghost_data[g]);
+  }
+  view.frameFor(data, ghosts);  // framed on this picture, not on the whole motion
+  render::DrawList list = view.buildFigure(data, ghosts);
+  render::finishPicture(list);
+  if (polygons) {
+    const auto [w, h] =
+        writeCompositionFigure(*out,
+                               polygonComposition(scene, data, std::move(list), polygon_layout,
+                                                  setup.view, output_w, output_h),
+                               format, dpi, args.has("gl") ? &setup.renderer : nullptr, svg_text);
+    if (report)
       reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ", with polygons)");
-      return 0;
-    }
-    if (diagram) {
-      const auto [w, h] =
-          writeCompositionFigure(*out,
-                                 kennedyComposition(scene, data, std::move(list), diagram_layout,
-                                                    setup.view, output_w, output_h),
-                                 format, dpi, args.has("gl") ? &setup.renderer : nullptr, svg_text);
+    return 0;
+  }
+  if (diagram) {
+    const auto [w, h] =
+        writeCompositionFigure(*out,
+                               kennedyComposition(scene, data, std::move(list), diagram_layout,
+                                                  setup.view, output_w, output_h),
+                               format, dpi, args.has("gl") ? &setup.renderer : nullptr, svg_text);
+    if (report)
       reportWritten(*out,
                     "(" + std::to_string(w) + "x" + std::to_string(h) + ", with circle diagram)");
-      return 0;
-    }
-    if (plot) {
-      const auto [w, h] =
-          writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi,
-                                 args.has("gl") ? &setup.renderer : nullptr, svg_text);
-      reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ")");
-      return 0;
-    }
-    const render::CropRect rect = crop ? render::cropRectOf(list, float(*crop * scale))
-                                       : render::CropRect{0, 0, list.width, list.height};
-    if (format != FigureFormat::Png) {
-      writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0, rect, svg_text);
-      reportWritten(*out, pixelsAtDpi(rect.width, rect.height, dpi > 0 ? dpi : 96.0));
-      return 0;
-    }
-    render::Image image;
-    if (!setup.hud && !args.has("gl")) {
-      // A still without HUD: the vector backend's drawing rasterised by cairo on the CPU, no
-      // GL context (a fraction of the time and memory of the GL path).
-      image = render::renderRaster(list, rect);
+    return 0;
+  }
+  if (plot) {
+    const auto [w, h] =
+        writeCompositionFigure(*out, plot->compose(std::move(list), t), format, dpi,
+                               args.has("gl") ? &setup.renderer : nullptr, svg_text);
+    if (report) reportWritten(*out, "(" + std::to_string(w) + "x" + std::to_string(h) + ")");
+    return 0;
+  }
+  const render::CropRect rect = crop ? render::cropRectOf(list, float(*crop * scale))
+                                     : render::CropRect{0, 0, list.width, list.height};
+  if (format != FigureFormat::Png) {
+    writeVectorFigure(*out, list, format, dpi > 0 ? dpi : 96.0, rect, svg_text);
+    if (report) reportWritten(*out, pixelsAtDpi(rect.width, rect.height, dpi > 0 ? dpi : 96.0));
+    return 0;
+  }
+  render::Image image;
+  if (!setup.hud && !args.has("gl")) {
+    // A still without HUD: the vector backend's drawing rasterised by cairo on the CPU, no
+    // GL context (a fraction of the time and memory of the GL path).
+    image = render::renderRaster(list, rect);
+  } else {
+    render::GlRenderer renderer(setup.renderer);
+    if (setup.hud) {
+      Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
+      hud.render(renderer, list, scene.model, data, image);
     } else {
-      render::GlRenderer renderer(setup.renderer);
-      if (setup.hud) {
-        Hud hud(setup.view.scale, setup.view.theme == render::Theme::Dark);
-        hud.render(renderer, list, scene.model, data, image);
-      } else {
-        renderer.render(list, image);
-      }
-      if (crop) image = render::cropImage(image, rect, list.background, list.transparent);
+      renderer.render(list, image);
     }
-    PngOptions png;
-    png.dpi = dpi;
-    writePng(*out, image, png);
+    if (crop) image = render::cropImage(image, rect, list.background, list.transparent);
+  }
+  PngOptions png;
+  png.dpi = dpi;
+  writePng(*out, image, png);
+  if (report)
     reportWritten(*out,
                   "(" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
-    return 0;
-  });
+  return 0;
 }
 
 int runMainJob() {

@@ -207,11 +207,7 @@ int runEval(const std::vector<std::string>& words) {
     const Scene scene = loadConfiguredScene(args.positional()[0], parseOverrides(args.all("set")),
                                             settings, args.number("time"));
     const Model& m = scene.model;
-    int in = 0;
-    if (const auto f = args.get("in")) {
-      in = m.frameIndex(*f);
-      if (in < 0) throw UsageError("--in '" + *f + "' is not a frame of the scene");
-    }
+    const int in = expressedInFrame(m, args.get("in"));
     const JacobianTarget jacobian =
         args.get("jacobian") ? jacobianTarget(m, *args.get("jacobian")) : JacobianTarget{};
     TermsRequest terms;

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <limits>
 
+#include "app/cli/args.hpp"
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_graphical.hpp"
 #include "app/eval/eval_terms.hpp"
@@ -466,6 +467,13 @@ void QuantitySet::appendCsvRow(std::string& out, const std::vector<double>& valu
     if (std::isfinite(v)) appendNumber(out, v);
   }
   out += '\n';
+}
+
+int expressedInFrame(const Model& m, const std::optional<std::string>& name) {
+  if (!name) return 0;
+  const int in = m.frameIndex(*name);
+  if (in < 0) throw UsageError("--in '" + *name + "' is not a frame of the scene");
+  return in;
 }
 
 }  // namespace kinviz

@@ -101,6 +101,10 @@ class QuantitySet {
   int slot_count_ = 0;
 };
 
+/// The index of the frame `eval --in NAME` expresses every vector in: 0 (I) without a name.
+/// Throws UsageError when NAME is not a frame of the model.
+int expressedInFrame(const Model& m, const std::optional<std::string>& name);
+
 /// Shortest text that reads back as the same double ("-0" printed as "0"); "null" when not
 /// finite. The number format of every kinviz table.
 std::string jsonNumber(double v);
