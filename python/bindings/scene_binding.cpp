@@ -42,6 +42,7 @@ std::optional<std::vector<double>> timeList(const py::object& times) {
     a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(times);
   } catch (const py::error_already_set&) {
   }
+  if (a && a.ndim() == 0) return std::nullopt;  // a numpy scalar
   if (!a || a.ndim() > 1)
     throw py::type_error(
         "option 'times': expected a number, a one-dimensional sequence of numbers or a str");
@@ -55,10 +56,10 @@ std::optional<std::vector<double>> timeList(const py::object& times) {
 }
 
 double timeValue(const py::object& time, const std::string& option) {
-  if (py::isinstance<py::bool_>(time) ||
-      !(py::isinstance<py::float_>(time) || py::isinstance<py::int_>(time)))
+  if (py::isinstance<py::bool_>(time) || py::isinstance<py::str>(time) ||
+      !py::hasattr(time, "__float__"))
     throw py::type_error("option '" + option + "': expected a number");
-  const double t = time.cast<double>();
+  const double t = py::float_(time.attr("__float__")()).cast<double>();
   if (!std::isfinite(t)) throw py::value_error("option '" + option + "': not a finite number");
   return t;
 }

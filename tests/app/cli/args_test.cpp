@@ -69,6 +69,19 @@ TEST(Args, NumberRangeNamesTheOptionAndTheLimit) {
   EXPECT_EQ(ok.number("fps", 0.0, 1000.0, true), 1000.0);
 }
 
+TEST(Args, OptionKindTellsHowEachDeclaredOptionIsGiven) {
+  Args args("kinviz test");
+  args.option("size", "").option("set", "", true).flag("hud", "").flagWithNumber("crop", "");
+  ASSERT_TRUE(args.optionKind("size"));
+  EXPECT_TRUE(args.optionKind("size")->takes_value);
+  EXPECT_FALSE(args.optionKind("size")->repeatable);
+  EXPECT_TRUE(args.optionKind("set")->repeatable);
+  EXPECT_FALSE(args.optionKind("hud")->takes_value);
+  EXPECT_TRUE(args.optionKind("crop")->optional_number);
+  EXPECT_FALSE(args.optionKind("sise"));
+  EXPECT_EQ(args.optionNames(), (std::vector<std::string>{"size", "set", "hud", "crop"}));
+}
+
 TEST(Args, MissingValueIsSpelledAsTheOptionIsWritten) {
   Args a = renderLike();
   EXPECT_EQ(usageError(a, {"-o"}), "option -o needs a value");
