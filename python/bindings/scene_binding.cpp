@@ -105,6 +105,17 @@ std::string configurationText(const py::object& given, const std::vector<std::st
   return text;
 }
 
+// The most values one table of evaluate() or csv() holds (docs/limits.md).
+constexpr double kMaxTableValues = 50'000'000;
+
+void checkTableSize(std::size_t instants, std::size_t quantities) {
+  if (double(instants) * double(quantities) > kMaxTableValues)
+    throw py::value_error("option 'times': " + std::to_string(instants) + " instants of " +
+                          std::to_string(quantities) +
+                          " quantities are more than 50,000,000 values, expected fewer instants " +
+                          "(docs/limits.md)");
+}
+
 const std::string kDynamicsTau = "dynamics.tau.";
 const std::string kDynamicsBias = "dynamics.bias.";
 const std::string kMassMatrix = "dynamics.mass_matrix.";
@@ -178,6 +189,7 @@ py::dict SceneBinding::evaluate(const py::object& times, const py::object& frame
     set.emplace(*scene_, in, !frame.is_none());
   }
   const std::vector<QuantityColumn>& columns = set->columns();
+  checkTableSize(list->size(), columns.size());
   const auto n = py::ssize_t(list->size());
   const auto width = py::ssize_t(columns.size());
   // One table, instant by instant in rows; each quantity a column view of it.
@@ -209,6 +221,7 @@ std::string SceneBinding::csv(const py::object& times, const py::object& frame) 
   } else {
     list = {timeValue(times, "times")};
   }
+  checkTableSize(list.size(), QuantitySet(*scene_, in, !frame.is_none()).columns().size());
   py::gil_scoped_release release;
   char* buffer = nullptr;
   std::size_t size = 0;

@@ -35,7 +35,7 @@ def test_csv_is_eval_csv_byte_for_byte(name, times):
         for k, row in enumerate(rows):
             field = row.split(",")[c]
             v = column[k]
-            assert (field == "" if math.isnan(v) else kinviz.number_text(v) == field), (path, k)
+            assert (field == "" if not math.isfinite(v) else kinviz.number_text(v) == field), (path, k)
 
 
 def test_one_instant_is_eval_json_with_set_and_frame():
@@ -144,6 +144,8 @@ def test_bad_options_name_the_option():
         scene.evaluate(0.5, frame="Z")
     with pytest.raises(ValueError, match="--times"):
         scene.evaluate("1:0:0.1")
+    with pytest.raises(ValueError, match="'times'.*50,000,000 values"):
+        scene.evaluate("0:10000:0.001")
     with pytest.raises(TypeError, match="'set'"):
         kinviz.Scene("two_link", set=[("a1", 1)])
     with pytest.raises(TypeError, match="source"):
