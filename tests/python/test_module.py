@@ -4,6 +4,7 @@ from Python as TypeError/ValueError naming the option; one scene used from sever
 import json
 import math
 import os
+import re
 import threading
 
 import numpy
@@ -81,7 +82,12 @@ def test_dynamics_are_eval_json_with_q_qd_qdd():
 def test_figure_bytes_are_the_cli_figure(tmp_path, fmt, options, args):
     out = str(tmp_path / ("f." + fmt))
     run_cli("figure", "two_link", "-o", out, *args)
-    assert kinviz.Scene("two_link").figure(fmt, **options).data == open(out, "rb").read()
+    data, cli = kinviz.Scene("two_link").figure(fmt, **options).data, open(out, "rb").read()
+    if fmt == "svg":
+        # cairo numbers its surfaces per process: the SVG's group is "surface1" in a fresh
+        # process (the CLI's), "surfaceN" after N-1 drawings in this one; nothing else differs.
+        data = re.sub(rb'id="surface\d+"', b'id="surface1"', data)
+    assert data == cli
 
 
 def test_pdf_figure_plot_and_animation():
@@ -131,7 +137,7 @@ def test_bad_options_name_the_option():
         scene.figure(transparent="yes")
     with pytest.raises(TypeError, match="'time'.*object"):
         scene.figure(time=object())
-    with pytest.raises(ValueError, match="--theme: 'purple'"):
+    with pytest.raises(ValueError, match="--theme must be light or dark, got 'purple'"):
         scene.figure(theme="purple")
     with pytest.raises(ValueError, match="format: 'bmp'"):
         scene.figure("bmp")
@@ -146,7 +152,7 @@ def test_bad_options_name_the_option():
     with pytest.raises(ValueError, match="--times"):
         scene.evaluate("1:0:0.1")
     with pytest.raises(ValueError, match="'times'.*50,000,000 values"):
-        scene.evaluate("0:10000:0.001")
+        scene.evaluate("0:5000:0.001")
     with pytest.raises(TypeError, match="'set'"):
         kinviz.Scene("two_link", set=[("a1", 1)])
     with pytest.raises(TypeError, match="source"):
