@@ -8,6 +8,11 @@ file(GLOB KINVIZ_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bi
 # linking), no stripping.
 pybind11_add_module(kinviz_python MODULE NO_EXTRAS ${KINVIZ_PYTHON_SOURCES})
 target_link_libraries(kinviz_python PRIVATE kinviz_app)
+# The module is a shared object that links the project's static libraries: their objects are
+# position independent (-fPIC). The programs and the tests' precompiled headers keep the
+# compiler's default (-fPIE), so that the test programs and their headers agree.
+set_target_properties(kinematics scene render render_gl kinviz_app
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(kinviz_python PROPERTIES OUTPUT_NAME _kinviz LIBRARY_OUTPUT_DIRECTORY
                                                ${PROJECT_BINARY_DIR}/python/kinviz)
 
