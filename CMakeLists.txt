@@ -86,6 +86,17 @@ include(cmake/precompiled_headers.cmake)
 add_subdirectory(kinematics)
 add_subdirectory(render)
 add_subdirectory(app)
+# The Python module: in the Release build only. The sanitizer build's libraries need the ASan
+# runtime loaded first, which a plain python3 does not have (docs/testing.md).
+if(NOT KINVIZ_SANITIZE AND NOT KINVIZ_LIBFUZZER)
+  # Debian's python3, whose packages (python3-numpy, python3-pytest, ...) the module and its tests
+  # use, before another python3 that may come first on PATH.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
+endif()
 
 if(KINVIZ_BUILD_TESTS)
   enable_testing()
