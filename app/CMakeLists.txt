@@ -16,6 +16,8 @@ list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(kinviz_app ${KINVIZ_LIBRARY_TYPE} ${APP_SOURCES} ${EMBEDDED_SCENES_INC})
 target_include_directories(kinviz_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(kinviz_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# The built-in scenes' URDF robots and meshes are read from the source tree's assets/.
+target_compile_definitions(kinviz_app PRIVATE KINVIZ_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(kinviz_app PUBLIC scene render render_gl PkgConfig::DEFLATE PNG::PNG ZLIB::ZLIB
                       PkgConfig::SDL2 PkgConfig::IMGUI Threads::Threads)
 

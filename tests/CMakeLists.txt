@@ -70,6 +70,18 @@ kinviz_add_tests(app kinviz_app)
 # A test that uses a library directly links it itself (the sanitizer build's shared libraries do
 # not pass on their private dependencies).
 target_link_libraries(gl_renderer_test PRIVATE PkgConfig::STB)
+# The URDF reader against KDL (kdl_parser) and MuJoCo's own URDF loader: test-only packages
+# (packages.txt), never linked into kinviz.
+# kdl_parser's pkg-config file requires ROS's pluginlib, which Debian does not package with it: the
+# library and headers are found directly.
+find_package(orocos_kdl REQUIRED)
+find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+find_library(MUJOCO_TEST_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_TEST_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+target_include_directories(urdf_reference_test SYSTEM PRIVATE ${MUJOCO_TEST_INCLUDE_DIR}
+                                                            ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(urdf_reference_test PRIVATE ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES}
+                      ${MUJOCO_TEST_LIBRARY})
 
 # Command-line tests: shell scripts tests/cli/*.sh run against the built binary. A tool one of them
 # needs (python3, ffmpeg, rsvg-convert, pdftoppm, Xvfb, xdotool...) is in packages.txt; without it

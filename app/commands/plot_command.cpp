@@ -48,8 +48,10 @@ int runPlot(const std::vector<std::string>& words) {
       .option("theme", "light or dark (default light)")
       .flag("transparent", "transparent background")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true);
+  addPackagePathOption(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Plots quantities over time (or against another quantity). Names are the\n"

@@ -312,8 +312,10 @@ int runRender(const std::vector<std::string>& words) {
             "Kennedy's construction step by step at the figure time (a scene with "
             "graphical.instant_centres): each step held 1.5 s, with its caption");
   declarePictureOptions(args);
+  addPackagePathOption(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Renders an animation as a PNG sequence (and a video). Without --scale, text\n"
@@ -434,8 +436,10 @@ int runFigure(const std::vector<std::string>& words) {
       .option("qd", "NAME=VALUE[,...]: set coordinates' rates at the figure's time", true)
       .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the figure's time", true);
   declarePictureOptions(args);
+  addPackagePathOption(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Renders one print-quality still. The extension of -o picks the format:\n"

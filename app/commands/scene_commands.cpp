@@ -65,8 +65,10 @@ int runExamples(const std::vector<std::string>& words) {
 int runCheck(const std::vector<std::string>& words) {
   Args args("kinviz check SCENE [--set NAME=VALUE ...]");
   args.option("set", "override a parameter or a coordinate's motion", true);
+  addPackagePathOption(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help() << "Validates a scene and prints a summary.\n";
       return 0;
@@ -168,8 +170,10 @@ int runEval(const std::vector<std::string>& words) {
       .option("qdd", "NAME=VALUE[,...]: set coordinates' accelerations at the evaluated time", true)
       .option("angles", "rad|deg: the text's angles and angular rates (default rad)")
       .option("set", "override a parameter, a coordinate's motion or a mobile base's input", true);
+  addPackagePathOption(args);
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Prints the state at time T: every frame's pose, angular velocity and\n"

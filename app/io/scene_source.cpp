@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <set>
 
 #include "app/cli/args.hpp"
 #include "app/cli/short_path.hpp"
@@ -26,7 +29,33 @@ const char* fileKind(mode_t mode) {
   return "not a regular file";
 }
 
+// The --package-path folders of this run.
+std::vector<std::string>& packagePaths() {
+  static std::vector<std::string> paths;
+  return paths;
+}
+
+// Each note once per run, however often the scene is loaded.
+void printNotes(const Scene& scene) {
+  static std::mutex mutex;
+  static std::set<std::string> printed;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const std::string& note : scene.notes)
+    if (printed.insert(note).second) std::cerr << note << "\n";
+}
+
 }  // namespace
+
+Args& addPackagePathOption(Args& args) {
+  return args.option("package-path",
+                     "a folder holding the packages of a URDF's package:// meshes (repeatable; "
+                     "then ROS_PACKAGE_PATH)",
+                     true);
+}
+
+void usePackagePaths(const Args& args) {
+  packagePaths() = args.all("package-path");
+}
 
 std::string shortName(const std::string& path) {
   return shortPath(path);
@@ -35,8 +64,12 @@ std::string shortName(const std::string& path) {
 Scene loadScene(const std::string& name_or_path, const std::vector<Override>& overrides) {
   for (const EmbeddedScene& s : embeddedScenes()) {
     if (s.name == name_or_path) {
-      Scene scene = parseScene(std::string(s.yaml), std::string(s.name) + ".yaml", overrides);
+      // A built-in scene's robot is in the assets/robots folder of the source tree.
+      SceneFiles files{std::string(KINVIZ_ASSETS_DIR) + "/scenes", packagePaths()};
+      Scene scene =
+          parseScene(std::string(s.yaml), std::string(s.name) + ".yaml", overrides, files);
       if (scene.name.empty()) scene.name = std::string(s.name);
+      printNotes(scene);
       return scene;
     }
   }
@@ -68,8 +101,9 @@ Scene loadScene(const std::string& name_or_path, const std::vector<Override>& ov
                          " bytes, more than the limit of " + std::to_string(kMaxSceneFileBytes) +
                          " (see docs/limits.md)");
   noteInputFile(name_or_path);
-  Scene scene = loadSceneFile(name_or_path, overrides);
+  Scene scene = loadSceneFile(name_or_path, overrides, SceneFiles{std::nullopt, packagePaths()});
   if (scene.name.empty()) scene.name = std::filesystem::path(name_or_path).stem().string();
+  printNotes(scene);
   return scene;
 }
 

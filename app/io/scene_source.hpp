@@ -9,7 +9,16 @@
 
 namespace kinviz {
 
-/// Loads a built-in example by name ("two_link") or a scene file by path. Throws SceneError.
+class Args;
+
+/// Declares --package-path DIR (repeatable): where a URDF's package:// meshes are looked for.
+Args& addPackagePathOption(Args& args);
+/// Uses the --package-path values of `args` for the scenes loadScene() reads from now on.
+void usePackagePaths(const Args& args);
+
+/// Loads a built-in example by name ("two_link") or a scene file by path (YAML, or a URDF robot
+/// ending in .urdf); prints the scene's notes and warnings (a URDF's ignored elements, motions
+/// beyond limits) to stderr, each once. Throws SceneError.
 Scene loadScene(const std::string& name_or_path, const std::vector<Override>& overrides = {});
 
 /// Largest scene file loadScene() reads (docs/limits.md).

@@ -1,3 +1,4 @@
+#include "app/io/scene_source.hpp"
 #include "app/viewer/viewer.hpp"
 
 #include <SDL.h>
@@ -115,8 +116,10 @@ int runView(const std::vector<std::string>& words) {
   declareStyleOptions(args);
   declareViewOptions(args);
   declarePlotPanelOptions(args);
+  addPackagePathOption(args);
   try {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Opens an interactive window. Mouse: left-drag orbit, right/middle-drag pan, "

@@ -5,4 +5,9 @@ file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(scene ${KINVIZ_LIBRARY_TYPE} ${SCENE_SOURCES})
 target_include_directories(scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scene PUBLIC kinematics yaml-cpp)
+# URDF robots (urdf/): urdfdom reads them, tinyxml2 gives the elements' line numbers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+target_link_libraries(scene PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML2)
 kinviz_precompile(scene)

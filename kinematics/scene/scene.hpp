@@ -42,6 +42,9 @@ struct Scene {
   SceneStyles styles;                   ///< per-element drawing styles (element_style.hpp)
   GraphicalSpec graphical;  ///< velocity/acceleration polygons, Kennedy (scene_graphical.hpp)
   SceneLabels labels;       ///< labels set in place of the generated ones
+  /// "file:line: warning: ..." and "file:line: note: ..." lines for stderr: a motion beyond a
+  /// URDF joint's limit, what a URDF file uses that kinviz ignores (urdf/urdf_scene.hpp)
+  std::vector<std::string> notes;
 };
 
 /// One `--set NAME=VALUE`: a parameter value or, for a coordinate, a new motion expression.
@@ -50,11 +53,20 @@ struct Override {
   std::string value;
 };
 
+/// Where the files a scene names are: the folder its relative paths start from (a URDF robot's
+/// file) and the folders searched for the packages of a URDF's package:// meshes (docs/urdf.md).
+struct SceneFiles {
+  std::optional<std::string> folder;       ///< default: the scene file's own folder
+  std::vector<std::string> package_paths;  ///< --package-path, in order (then ROS_PACKAGE_PATH)
+};
+
 /// Parses a scene from YAML text; `source` names it in error messages. Throws SceneError.
 Scene parseScene(const std::string& yaml, const std::string& source,
-                 const std::vector<Override>& overrides = {});
+                 const std::vector<Override>& overrides = {}, const SceneFiles& files = {});
 
-/// Reads and parses a scene file. Throws SceneError (also when the file cannot be read).
-Scene loadSceneFile(const std::string& path, const std::vector<Override>& overrides = {});
+/// Reads and parses a scene file: YAML, or a URDF robot (a name ending in .urdf). Throws
+/// SceneError (also when the file cannot be read).
+Scene loadSceneFile(const std::string& path, const std::vector<Override>& overrides = {},
+                    const SceneFiles& files = {});
 
 }  // namespace kinviz

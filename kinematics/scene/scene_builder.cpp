@@ -9,6 +9,8 @@
 #include "kinematics/scene/build_context.hpp"
 #include "kinematics/scene/scene_panels.hpp"
 #include "kinematics/scene/scene_quadrotor.hpp"
+#include "kinematics/scene/urdf/urdf_limits.hpp"
+#include "kinematics/scene/urdf/urdf_scene.hpp"
 #include "kinematics/scene/velocity_sum_check.hpp"
 
 namespace kinviz {
@@ -67,6 +69,7 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
   buildPoints(d.points, b);
   buildVectors(d.vectors, b);
   buildBodies(d.bodies, b);
+  buildRobot(d, b);
   // Where each motion is written, and every motion finite, before anything evaluates the model
   // (the loops' closure, the dynamics, the velocity sums' check).
   Model& m = scene.model;
@@ -97,6 +100,7 @@ Scene buildScene(const SceneDescription& d, const std::vector<Override>& overrid
   checkOverridesUsed(b);
   for (LoopConstraint& l : m.loops) l.where = d.loops_at;
   checkLoopsClose(d, b);
+  if (d.robot) checkUrdfLimits(*d.robot, b);
   return std::move(b.scene);
 }
 

@@ -36,6 +36,7 @@
 namespace kinviz {
 
 struct PanelsDescription;  // scene_panels.hpp
+struct UrdfRobot;          // urdf/urdf_robot.hpp
 
 /// A whole scene file as written.
 struct SceneDescription {
@@ -63,6 +64,10 @@ struct SceneDescription {
   StylesDescription styles;                         ///< (scene_styles.hpp)
   GraphicalDescription graphical;                   ///< (scene_graphical.hpp)
   std::vector<LabelDescription> labels;             ///< (scene_labels.hpp)
+  /// robot: {urdf: FILE} or a URDF file itself (urdf/urdf_scene.hpp); its frames and bodies
+  /// are already in `frames` and `bodies`
+  std::shared_ptr<const UrdfRobot> robot;
+  SourceLocation robot_at;
 };
 
 }  // namespace kinviz

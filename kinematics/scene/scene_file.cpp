@@ -6,6 +6,7 @@
 #include "kinematics/scene/scene.hpp"
 #include "kinematics/scene/scene_builder.hpp"
 #include "kinematics/scene/scene_yaml.hpp"
+#include "kinematics/scene/urdf/urdf_scene.hpp"
 #include "kinematics/scene/yaml_nesting.hpp"
 
 namespace kinviz {
@@ -18,7 +19,7 @@ constexpr int kMaxNesting = 64;
 }  // namespace
 
 Scene parseScene(const std::string& yaml, const std::string& source,
-                 const std::vector<Override>& overrides) {
+                 const std::vector<Override>& overrides, const SceneFiles& files) {
   // yaml-cpp recurses once per level: refuse deep nesting before it starts.
   if (const auto deep = findExcessNesting(yaml, kMaxNesting))
     throw SceneError(source, deep->line, deep->column,
@@ -26,7 +27,7 @@ Scene parseScene(const std::string& yaml, const std::string& source,
                          " levels deep, expected at most " + std::to_string(kMaxNesting) +
                          " (see docs/limits.md)");
   try {
-    return buildScene(readSceneYaml(yaml, source), overrides);
+    return buildScene(readSceneYaml(yaml, source, files), overrides);
   } catch (const SceneError& e) {
     // yaml-cpp may place an error one past the end of the text (a one-byte file '&').
     if (e.file() != source) throw;
@@ -36,12 +37,16 @@ Scene parseScene(const std::string& yaml, const std::string& source,
   }
 }
 
-Scene loadSceneFile(const std::string& path, const std::vector<Override>& overrides) {
+Scene loadSceneFile(const std::string& path, const std::vector<Override>& overrides,
+                    const SceneFiles& files) {
+  if (isUrdfPath(path))
+    return buildScene(urdfSceneDescription(path, path, UrdfOptions{files.package_paths}),
+                      overrides);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, 1, 1, "cannot read the scene file (does it exist?)");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parseScene(ss.str(), path, overrides);
+  return parseScene(ss.str(), path, overrides, files);
 }
 
 }  // namespace kinviz

@@ -7,11 +7,14 @@
 
 #include <string>
 
+#include "kinematics/scene/scene.hpp"
 #include "kinematics/scene/scene_description.hpp"
 
 namespace kinviz {
 
 /// Reads the YAML text of a scene file; `source` names it in error messages. Throws SceneError.
-SceneDescription readSceneYaml(const std::string& yaml, const std::string& source);
+/// `files` says where a URDF robot's file is looked for.
+SceneDescription readSceneYaml(const std::string& yaml, const std::string& source,
+                               const SceneFiles& files = {});
 
 }  // namespace kinviz
