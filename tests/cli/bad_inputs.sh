@@ -6,8 +6,8 @@ source "$(dirname "$0")/common.bash"
 
 cd "$src/tests/bad_inputs" || exit 1
 count=0
-for input in *.yaml; do
-  name=${input%.yaml}
+for input in *.yaml *.urdf; do
+  name=${input%.*}
   count=$((count + 1))
   extra=()
   [ -f "$name.args" ] && mapfile -t extra <"$name.args"

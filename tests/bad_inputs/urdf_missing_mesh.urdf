@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base">
+    <visual>
+      <geometry><mesh filename="package://no_such_robot/meshes/base.stl"/></geometry>
+    </visual>
+  </link>
+</robot>

@@ -1,0 +1,1 @@
+robot: {urdf: no_such_robot.urdf}
