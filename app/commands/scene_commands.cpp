@@ -54,7 +54,7 @@ int runExamples(const std::vector<std::string>& words) {
     }
     if (!args.positional().empty()) throw UsageError("examples takes no arguments");
     for (const EmbeddedScene& s : embeddedScenes()) {
-      const Scene scene = parseScene(std::string(s.yaml), std::string(s.name) + ".yaml");
+      const Scene scene = loadScene(std::string(s.name));
       std::printf("%-16s %s\n", std::string(s.name).c_str(),
                   (scene.title.empty() ? scene.description : scene.title).c_str());
     }

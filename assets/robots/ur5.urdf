@@ -24,7 +24,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.15"/></geometry>
+      <geometry><mesh filename="meshes/housing.stl" scale="0.12 0.12 0.15"/></geometry>
       <material name="ur_blue"/>
     </visual>
   </link>
@@ -36,12 +36,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.14"/></geometry>
+      <geometry><mesh filename="meshes/housing.stl" scale="0.12 0.12 0.14"/></geometry>
       <material name="ur_grey"/>
     </visual>
     <visual>
-      <origin xyz="-0.2125 0 0.11" rpy="0 1.5707963267948966 0"/>
-      <geometry><cylinder radius="0.045" length="0.425"/></geometry>
+      <origin xyz="0 0 0.11" rpy="0 -1.5707963267948966 0"/>
+      <geometry><mesh filename="meshes/tube.stl" scale="0.09 0.09 0.425"/></geometry>
       <material name="ur_grey"/>
     </visual>
   </link>
@@ -53,12 +53,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.12"/></geometry>
+      <geometry><mesh filename="meshes/housing.stl" scale="0.1 0.1 0.12"/></geometry>
       <material name="ur_blue"/>
     </visual>
     <visual>
-      <origin xyz="-0.196125 0 0.02" rpy="0 1.5707963267948966 0"/>
-      <geometry><cylinder radius="0.037500000000000006" length="0.39225"/></geometry>
+      <origin xyz="0 0 0.02" rpy="0 -1.5707963267948966 0"/>
+      <geometry><mesh filename="meshes/tube.stl" scale="0.07500000000000001 0.07500000000000001 0.39225"/></geometry>
       <material name="ur_grey"/>
     </visual>
   </link>
@@ -70,12 +70,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.1"/></geometry>
+      <geometry><mesh filename="meshes/housing.stl" scale="0.08 0.08 0.1"/></geometry>
       <material name="ur_grey"/>
     </visual>
     <visual>
-      <origin xyz="0 0 0.054575" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.032" length="0.10915"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/tube.stl" scale="0.064 0.064 0.10915"/></geometry>
       <material name="ur_grey"/>
     </visual>
   </link>
@@ -87,12 +87,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.1"/></geometry>
+      <geometry><mesh filename="meshes/housing.stl" scale="0.08 0.08 0.1"/></geometry>
       <material name="ur_blue"/>
     </visual>
     <visual>
-      <origin xyz="0 0 0.047325" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.032" length="0.09465"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/tube.stl" scale="0.064 0.064 0.09465"/></geometry>
       <material name="ur_grey"/>
     </visual>
   </link>
@@ -104,12 +104,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0375" length="0.06"/></geometry>
+      <geometry><mesh filename="meshes/housing.stl" scale="0.075 0.075 0.06"/></geometry>
       <material name="ur_grey"/>
     </visual>
     <visual>
-      <origin xyz="0 0 0.04115" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.03" length="0.0823"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/tube.stl" scale="0.06 0.06 0.0823"/></geometry>
       <material name="ur_grey"/>
     </visual>
   </link>

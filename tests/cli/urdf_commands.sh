@@ -66,10 +66,11 @@ run limit check "$tmp/stage.yaml" || fail "check stage.yaml: $(cat "$tmp/limit.e
 grep -q "stage.yaml:5:14: warning: joint 'x_joint' reaches .* beyond its upper limit 0.3" "$tmp/limit.err" ||
   fail "no limit warning: $(cat "$tmp/limit.err")"
 
-# package:// meshes: found through --package-path, else a located error and nothing written.
+# package:// meshes: found through --package-path, else a located error and nothing written; a
+# file that is not a mesh is an error at its <visual>.
 mkdir -p "$tmp/ws/src/arm/meshes"
 echo "<package><name>arm</name></package>" >"$tmp/ws/src/arm/package.xml"
-printf 'solid a\nendsolid a\n' >"$tmp/ws/src/arm/meshes/base.stl"
+cp "$src/assets/robots/meshes/housing.stl" "$tmp/ws/src/arm/meshes/base.stl"
 cat >"$tmp/arm.urdf" <<'XML'
 <robot name="arm">
   <link name="base">
@@ -85,6 +86,12 @@ run missing figure "$tmp/arm.urdf" --package-path "$tmp/nothing" -o "$tmp/arm.pn
 grep -q "arm.urdf:3:1: the mesh 'package://arm/meshes/base.stl' of link 'base' is not found; looked in: $tmp/nothing (no package 'arm')" "$tmp/missing.err" ||
   fail "missing mesh message: $(cat "$tmp/missing.err")"
 [ ! -e "$tmp/arm.png" ] || fail "a missing mesh wrote the figure"
+echo "not a mesh" >"$tmp/ws/src/arm/meshes/base.stl"
+run broken figure "$tmp/arm.urdf" --package-path "$tmp/ws" -o "$tmp/arm.png"
+[ $? -eq 2 ] || fail "a broken mesh: exit status not 2"
+grep -q "^$tmp/arm.urdf:3:1: the mesh 'package://arm/meshes/base.stl' of link 'base' " "$tmp/broken.err" ||
+  fail "broken mesh message: $(cat "$tmp/broken.err")"
+[ ! -e "$tmp/arm.png" ] || fail "a broken mesh wrote the figure"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2

@@ -6,12 +6,14 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
 #include "kinematics/multibody/scene_error.hpp"
+#include "kinematics/scene/mesh/mesh_cache.hpp"
 #include "kinematics/scene/urdf/urdf_package_path.hpp"
 #include "kinematics/scene/urdf/urdf_xml.hpp"
 #include "kinematics/spatial/spatial_inertia.hpp"
@@ -147,17 +149,37 @@ void addVisuals(const urdf::Link& link, const UrdfXmlLink& at, const std::string
              "the mesh '" + mesh.filename + "' of link '" + link.name +
                  "' is not found; looked in: " + tried);
       }
-      UrdfMesh m;
-      m.link = link.name;
-      m.path = *found.path;
-      m.scale = {mesh.scale.x, mesh.scale.y, mesh.scale.z};
-      m.position = {v.origin.position.x, v.origin.position.y, v.origin.position.z};
-      double roll = 0, pitch = 0, yaw = 0;
-      v.origin.rotation.getRPY(roll, pitch, yaw);
-      m.rpy = {roll, pitch, yaw};
-      m.color = color;
-      m.line = line;
-      robot.meshes.push_back(m);
+      // Loaded here, so that a file that is not a mesh is an error at this <visual>; the body
+      // builder finds it loaded (mesh_cache.hpp).
+      const std::string file = std::filesystem::absolute(*found.path).lexically_normal().string();
+      const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      if (!scale.allFinite() || scale.cwiseAbs().minCoeff() == 0.0)
+        fail(source, line,
+             "the mesh '" + mesh.filename + "' of link '" + link.name +
+                 "' has a zero or non-finite scale, expected non-zero factors");
+      try {
+        loadMesh(file, scale);
+      } catch (const MeshError& e) {
+        fail(source, line,
+             "the mesh '" + mesh.filename + "' of link '" + link.name + "' (" + *found.path +
+                 "): " + e.message());
+      }
+      BodyDescription b;
+      b.at = {line, 1};
+      if (!v.name.empty()) b.name = SourceText{v.name, {line, 1}, false};
+      b.frame = {link.name, {line, 1}, false};
+      b.shape = BodyShape::Mesh;
+      b.file = SourceText{file, {line, 1}, false};
+      b.scale_xyz = vector(mesh.scale, line);
+      b.position = vector(v.origin.position, line);
+      if (!isIdentity(v.origin.rotation)) b.rotation = rotation(v.origin.rotation, line);
+      if (color) {
+        ColorDescription c;
+        c.fixed = *color;
+        c.at = {line, 1};
+        b.color = c;
+      }
+      robot.bodies.push_back(b);
       continue;
     }
     BodyDescription b;

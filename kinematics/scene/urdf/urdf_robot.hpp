@@ -8,7 +8,8 @@
 // (axis z) -> planar (JOINT.x, .y, .theta); a <mimic> joint follows its joint exactly (q = k q_j +
 // c). Each <inertial> is its link frame's inertia (mass, com at the inertial origin, the tensor
 // turned into the link's axes); each <visual> box, cylinder or sphere a body with its origin and
-// material colour, each mesh a resolved file. Bad input is a SceneError at its line.
+// material colour, each mesh a mesh body of its resolved file (loaded by mesh/mesh_cache.hpp). Bad
+// input is a SceneError at its line.
 
 #include <optional>
 #include <string>
@@ -32,25 +33,13 @@ struct UrdfLimit {
   int line = 1;  ///< the <limit> element
 };
 
-/// A <visual> mesh, its file resolved.
-struct UrdfMesh {
-  std::string link;
-  std::string path;  ///< the file found
-  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  std::optional<Rgba> color;
-  int line = 1;
-};
-
 /// The robot of one URDF file.
 struct UrdfRobot {
   std::string source;                    ///< the file name, for messages
   std::string name;                      ///< <robot name=...>
   std::string root;                      ///< the root link (a frame fixed on I)
   std::vector<FrameDescription> frames;  ///< one per link, parents first
-  std::vector<BodyDescription> bodies;   ///< the box, cylinder and sphere visuals
-  std::vector<UrdfMesh> meshes;          ///< the mesh visuals
+  std::vector<BodyDescription> bodies;   ///< the visuals: box, cylinder, sphere and mesh bodies
   std::vector<UrdfLimit> limits;
   std::vector<std::string> joints;  ///< the joints that move (coordinates), in file order
   std::vector<std::string> notes;   ///< what the file uses that kinviz ignores
