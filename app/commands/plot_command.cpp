@@ -48,6 +48,7 @@ Args plotArgs() {
       .option("theme", "light or dark (default light)")
       .flag("transparent", "transparent background")
       .option("set", "override a parameter or a coordinate's motion: NAME=VALUE", true);
+  addPackagePathOption(args);
   return args;
 }
 
@@ -55,6 +56,7 @@ int runPlot(const std::vector<std::string>& words) {
   Args args = plotArgs();
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Plots quantities over time (or against another quantity). Names are the\n"

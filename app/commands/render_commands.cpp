@@ -313,6 +313,7 @@ Args renderArgs() {
             "Kennedy's construction step by step at the figure time (a scene with "
             "graphical.instant_centres): each step held 1.5 s, with its caption");
   declarePictureOptions(args);
+  addPackagePathOption(args);
   return args;
 }
 
@@ -320,6 +321,7 @@ int runRender(const std::vector<std::string>& words) {
   Args args = renderArgs();
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Renders an animation as a PNG sequence (and a video). Without --scale, text\n"
@@ -447,6 +449,7 @@ Args figureArgs() {
             "print the wall time of each stage (scene, motion, framing, fonts, finishing, "
             "drawing, encode, write) to stderr");
   declarePictureOptions(args);
+  addPackagePathOption(args);
   return args;
 }
 
@@ -454,6 +457,7 @@ int runFigure(const std::vector<std::string>& words) {
   Args args = figureArgs();
   return runCommand<SceneError>(args, [&] {
     args.parse(words);
+    usePackagePaths(args);
     if (args.helpRequested()) {
       std::cout << args.help()
                 << "Renders one print-quality still. The extension of -o picks the format:\n"
