@@ -25,6 +25,7 @@
 #include "app/commands/panels_option.hpp"
 #include "app/io/embedded_scenes.hpp"
 #include "app/io/image_compare.hpp"
+#include "app/io/input_files.hpp"
 #include "app/io/png.hpp"
 #include "app/io/scene_source.hpp"
 #include "app/plot/plot_model.hpp"
@@ -343,6 +344,8 @@ void updateGolden(const GoldenCase& c, const render::Image& actual) {
            << (golden::matches(r) ? " (within tolerance)" : " (beyond tolerance)");
     }
   }
+  // The old image was read to compare (an input of this process): replacing it is the point.
+  forgetInputFiles();
   if (line.str().find("unchanged") == std::string::npos) writePng(path, actual);
   std::printf("%s\n", line.str().c_str());
 }
