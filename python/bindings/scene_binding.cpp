@@ -13,6 +13,7 @@
 #include "app/eval/eval_dynamics.hpp"
 #include "app/eval/eval_table.hpp"
 #include "app/eval/quantities.hpp"
+#include "app/eval/quantity_table.hpp"
 #include "app/io/atomic_file.hpp"
 #include "app/io/scene_source.hpp"
 #include "python/bindings/option_words.hpp"
@@ -197,13 +198,7 @@ py::dict SceneBinding::evaluate(const py::object& times, const py::object& frame
   double* cells = table.mutable_data();
   {
     py::gil_scoped_release release;
-    std::vector<double> values;
-    for (py::ssize_t k = 0; k < n; ++k) {
-      set->evaluate((*list)[std::size_t(k)], values);
-      double* row = cells + k * width;
-      for (py::ssize_t c = 0; c < width; ++c)
-        row[c] = values[std::size_t(columns[std::size_t(c)].slot)];
-    }
+    evaluateTable(*scene_, in, !frame.is_none(), *list, cells);
   }
   for (py::ssize_t c = 0; c < width; ++c) {
     py::array_t<double> column({n}, {py::ssize_t(sizeof(double)) * width}, cells + c, table);

@@ -216,3 +216,16 @@ def test_times_are_the_cli_grid():
                               run_cli("eval", "two_link", "--times", "0:1:0.1", "--csv")
                               .stdout.decode().splitlines()[1:])]
     assert len(scene.times()) == round((scene.end_time - scene.start_time) * scene.fps) + 1
+
+
+def test_a_long_table_split_over_threads_is_the_one_thread_table():
+    # 20,001 instants of spatial_arm (its state at t is a function of t alone) are evaluated on
+    # several threads, each a run of rows; any run of the rows evaluated alone, on one thread,
+    # gives the same numbers bit for bit (app/eval/quantity_table.hpp).
+    scene = kinviz.Scene("spatial_arm")
+    grid = scene.times(0, 2, 1e-4)
+    table = scene.evaluate(grid)
+    for first in (0, 6660, 10000, 13330, 19990):
+        alone = scene.evaluate(grid[first:first + 11])
+        for path, column in table.items():
+            assert numpy.array_equal(column[first:first + 11], alone[path], equal_nan=True), path
