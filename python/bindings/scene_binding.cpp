@@ -305,40 +305,33 @@ py::dict SceneBinding::dynamics(const py::object& q, const py::object& qd, const
   return out;
 }
 
-py::bytes SceneBinding::figure(const std::string& format, const py::dict& options) const {
-  checkFormat(format, {"png", "svg", "pdf"}, "figure");
+py::bytes SceneBinding::stillBytes(Args args, int (*run)(const Args&, bool),
+                                   const std::string& stem, const std::string& format,
+                                   const py::dict& options) const {
   TemporaryFolder folder;
-  const std::string file = (folder.path() / ("figure." + format)).string();
-  Args args = figureArgs();
+  const std::string file = (folder.path() / (stem + "." + format)).string();
   std::vector<std::string> words = {source_, "-o", file};
   for (const std::string& s : set_words_) words.push_back("--set=" + s);
   for (std::string& w : optionWords(args, options, {"o", "set"})) words.push_back(std::move(w));
   args.parse(words);
+  usePackagePaths(args);
   std::string bytes;
   {
     py::gil_scoped_release release;
-    figureFromArgs(args, false);
+    run(args, false);
     bytes = readBytes(file);
   }
   return py::bytes(bytes);
 }
 
+py::bytes SceneBinding::figure(const std::string& format, const py::dict& options) const {
+  checkFormat(format, {"png", "svg", "pdf"}, "figure");
+  return stillBytes(figureArgs(), figureFromArgs, "figure", format, options);
+}
+
 py::bytes SceneBinding::plot(const std::string& format, const py::dict& options) const {
   checkFormat(format, {"png", "svg", "pdf"}, "plot");
-  TemporaryFolder folder;
-  const std::string file = (folder.path() / ("plot." + format)).string();
-  Args args = plotArgs();
-  std::vector<std::string> words = {source_, "-o", file};
-  for (const std::string& s : set_words_) words.push_back("--set=" + s);
-  for (std::string& w : optionWords(args, options, {"o", "set"})) words.push_back(std::move(w));
-  args.parse(words);
-  std::string bytes;
-  {
-    py::gil_scoped_release release;
-    plotFromArgs(args, false);
-    bytes = readBytes(file);
-  }
-  return py::bytes(bytes);
+  return stillBytes(plotArgs(), plotFromArgs, "plot", format, options);
 }
 
 py::bytes SceneBinding::animation(const std::string& format, const py::dict& options) const {

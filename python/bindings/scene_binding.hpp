@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/args.hpp"
 #include "kinematics/scene/scene.hpp"
 
 namespace kinviz::python {
@@ -51,6 +52,10 @@ class SceneBinding {
   pybind11::bytes animation(const std::string& format, const pybind11::dict& options) const;
 
  private:
+  /// The bytes of a still command (`run`: figureFromArgs, plotFromArgs) written as
+  /// STEM.FORMAT in a private folder, with the scene's --set and `options` as its options.
+  pybind11::bytes stillBytes(Args args, int (*run)(const Args&, bool), const std::string& stem,
+                             const std::string& format, const pybind11::dict& options) const;
   std::string source_;
   std::vector<std::string> set_words_;
   std::vector<Override> overrides_;
